@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.25)
+project(arfds VERSION 0.1.0 LANGUAGES CXX)
+
+# arfds: a re-creation of the Automatic Reentry Flight Dynamics Simulator (NASA TM X-3496).
+# Layers, each a library: engine (knows nothing about shuttles) <- blocks (generic block
+# library) <- models/physics (Earth, atmosphere, aero database, rigid body) <- models/orbiter.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+option(ARFDS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARFDS_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(ARFDS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Catch2 2 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+
+# Each layer is an object library built from every .cpp in its folder. Block types register
+# themselves from static initialisers, so programs link the layers' objects directly (an
+# archive would drop the unreferenced registration objects).
+function(arfds_library name dir)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  add_library(${name} OBJECT ${srcs} ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+endfunction()
+
+arfds_library(arfds_engine engine)
+target_link_libraries(arfds_engine PUBLIC yaml-cpp Eigen3::Eigen PkgConfig::LUA Threads::Threads)
+target_compile_definitions(arfds_engine PUBLIC ARFDS_VERSION="${PROJECT_VERSION}")
+arfds_library(arfds_blocks blocks)
+target_link_libraries(arfds_blocks PUBLIC arfds_engine PkgConfig::MUPARSER)
+arfds_library(arfds_physics models/physics)
+target_link_libraries(arfds_physics PUBLIC arfds_blocks)
+arfds_library(arfds_orbiter models/orbiter)
+target_link_libraries(arfds_orbiter PUBLIC arfds_physics)
+
+# Everything a program needs.
+function(arfds_link_all target)
+  target_link_libraries(${target} PRIVATE arfds_engine arfds_blocks arfds_physics arfds_orbiter)
+endfunction()
+
+add_executable(arfds apps/arfds.cpp)
+arfds_link_all(arfds)
+
+# Tests: one Catch2 program per folder of tests/, registered with CTest under that label.
+enable_testing()
+add_library(arfds_test_main OBJECT tests/main.cpp)
+target_link_libraries(arfds_test_main PUBLIC Catch2::Catch2)
+target_compile_definitions(arfds_test_main PUBLIC
+  ARFDS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  ARFDS_SHARED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared")
+foreach(area engine blocks physics orbiter scenario)
+  file(GLOB tsrcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${area}/*.cpp)
+  if(tsrcs)
+    add_executable(test_${area} ${tsrcs} $<TARGET_OBJECTS:arfds_test_main>)
+    arfds_link_all(test_${area})
+    target_link_libraries(test_${area} PRIVATE Catch2::Catch2)
+    target_compile_definitions(test_${area} PRIVATE
+      ARFDS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+      ARFDS_SHARED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared"
+      ARFDS_BINARY="$<TARGET_FILE:arfds>")
+    add_test(NAME ${area} COMMAND test_${area} --order decl)
+    set_tests_properties(${area} PROPERTIES LABELS ${area} TIMEOUT 1200)
+  endif()
+endforeach()
+
+if(ARFDS_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    file(GLOB bsrcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+    foreach(b ${bsrcs})
+      get_filename_component(bn ${b} NAME_WE)
+      add_executable(${bn} ${b})
+      arfds_link_all(${bn})
+      target_link_libraries(${bn} PRIVATE benchmark::benchmark)
+      target_compile_definitions(${bn} PRIVATE ARFDS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    endforeach()
+  endif()
+endif()

@@ -1,0 +1,95 @@
+// The block interface: what every component (gain, convolution filter, guidance,
+// rigid body...) declares and implements.
+//
+// A Block object is immutable once the diagram is loaded: it holds only the
+// indices of its signals, parameters, states and work area. Every mutable value
+// lives in the per-run Context (engine/context.hpp), so one loaded diagram can
+// serve many runs at once, in threads.
+//
+// Step and pass semantics (docs/architecture.md): an integration step of length h
+// is made of one or more passes. Pass 0 is evaluated at the completed state
+// (t_n, x_n) -- the listing's INT = 1 pass -- and is the "major" pass; further
+// passes are at the integration scheme's intermediate states. After the last
+// pass the integrator forms x_{n+1}, and then every block that had a sample hit
+// at pass 0 of this step gets update() for its discrete state (the listing's
+// CONVO1 / MODLAG calls at 006166-006226).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/context.hpp"
+
+namespace arfds {
+
+class BlockSetup;
+
+// How often a block's output() runs.
+//  Continuous: on every pass (aerodynamics, control laws in the listing).
+//  Step:       on the major pass of every step only (the listing's INT<=1 code:
+//              RCS jet logic at 004104); outputs hold during the other passes.
+//  Sampled:    on the major pass of steps whose time is a multiple of the
+//              period (guidance every GUIDDT with function switch 1 set).
+enum class RateKind : std::uint8_t { Continuous, Step, Sampled };
+
+class Block {
+ public:
+  virtual ~Block() = default;
+
+  // Called once per run, before the first pass, after parameters are final.
+  // Compute per-run constants (P(h), Q(h)...) into the work area and set the
+  // initial discrete/continuous state. `period_s` is the interval between this
+  // block's updates in this run (h for Continuous/Step, T for Sampled).
+  virtual void init(Context& /*ctx*/, double /*period_s*/) const {}
+
+  // Compute outputs from inputs (feedthrough) and state. Must not allocate.
+  virtual void output(Context& ctx) const = 0;
+
+  // Continuous-state blocks: write d(state)/dt into ctx.xdot at the block's
+  // state offset. Called on every pass after all outputs are computed.
+  virtual void derivatives(Context& /*ctx*/) const {}
+
+  // Discrete-state blocks: advance the discrete state by one period, after the
+  // integration step in which this block had a sample hit. Uses what output()
+  // saved in the work area at the major pass.
+  virtual void update(Context& /*ctx*/) const {}
+
+  // Identification, for messages: the block's full path ("autopilot.elevator.kalpha").
+  const std::string& path() const { return path_; }
+  const std::string& type() const { return type_; }
+
+  bool has_derivatives() const { return n_cstate_ > 0; }
+  bool has_update() const { return has_update_; }
+  std::size_t cstate_offset() const { return cstate_offset_; }
+  std::size_t n_cstate() const { return n_cstate_; }
+
+ protected:
+  // Helpers for implementations.
+  double in(const Context& c, std::uint32_t sig) const { return c.sig[sig]; }
+  void out(Context& c, std::uint32_t sig, double v) const { c.sig[sig] = v; }
+  template <class T>
+  T& work(Context& c) const {
+    return *reinterpret_cast<T*>(c.work.data() + work_offset_);
+  }
+  template <class T>
+  const T& work(const Context& c) const {
+    return *reinterpret_cast<const T*>(c.work.data() + work_offset_);
+  }
+  double* x(Context& c) const { return c.x.data() + cstate_offset_; }
+  double* xdot(Context& c) const { return c.xdot.data() + cstate_offset_; }
+  double param(const Context& c, std::uint32_t p) const { return c.params[p]; }
+
+ private:
+  friend class BlockSetup;
+  friend class DiagramBuilder;
+  std::string path_;
+  std::string type_;
+  std::size_t cstate_offset_ = 0;
+  std::size_t n_cstate_ = 0;
+  std::size_t work_offset_ = 0;
+  bool has_update_ = false;
+};
+
+}  // namespace arfds

@@ -1,0 +1,121 @@
+// What a block's constructor uses to declare itself: ports, parameters, state
+// and work area. The diagram loader hands one BlockSetup to each block it
+// creates; every name is resolved to an index here, at load.
+//
+// Errors: every method that reads the block's YAML reports problems with
+// BlockSetup::fail(), which throws LoadError naming file:line:column and the
+// block's path.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <type_traits>
+
+#include "engine/error.hpp"
+#include "engine/signal.hpp"
+
+namespace arfds {
+
+class Block;
+class DiagramBuilder;
+
+class BlockSetup {
+ public:
+  BlockSetup(DiagramBuilder& b, const YAML::Node& node, std::string path, std::string type,
+             std::string file);
+
+  // ---- ports -----------------------------------------------------------
+  // A named input port, connected in YAML under `inputs:` (map form
+  // `{port: signal}`, or list form in the order the block declares ports).
+  // `feedthrough` false means output() does not read it (only derivatives()
+  // or update() do), which breaks algebraic loops.
+  std::uint32_t input(const std::string& port, SigType type = SigType::Real,
+                      bool feedthrough = true);
+  // Optional input: returns nullopt when the YAML does not connect it.
+  std::optional<std::uint32_t> optional_input(const std::string& port,
+                                              SigType type = SigType::Real,
+                                              bool feedthrough = true);
+  // Variadic inputs (sum, product, logic): every entry of a list-form
+  // `inputs:`, at least `min_count`.
+  std::vector<std::uint32_t> input_list(std::size_t min_count, SigType type = SigType::Real,
+                                        bool feedthrough = true);
+  // A named output port; its signal is `<block path>.<port>`; a block's first
+  // output may also be referred to by the block path alone.
+  std::uint32_t output(const std::string& port, SigType type = SigType::Real,
+                       const std::string& unit = "");
+
+  // ---- parameters --------------------------------------------------------
+  // A run parameter: YAML gives a number, or the name of a run parameter
+  // (e.g. `GCNB`, declared under a diagram's `parameters:`). A literal becomes
+  // the run parameter `<block path>.<key>`, so every block parameter can be
+  // set by name from a scenario. Returns the parameter id.
+  std::uint32_t param(const std::string& key, const std::string& unit,
+                      const std::string& meaning);
+  std::uint32_t param(const std::string& key, const std::string& unit,
+                      const std::string& meaning, double default_value);
+  // Load-time constants: structural choices (NTERM, a form name, breakpoint
+  // arrays) that shape the block and cannot change between runs.
+  double constant(const std::string& key, const std::string& unit);
+  double constant(const std::string& key, const std::string& unit, double default_value);
+  std::string text(const std::string& key);
+  std::string text(const std::string& key, const std::string& default_value);
+  std::vector<double> reals(const std::string& key);
+  std::vector<double> reals(const std::string& key, const std::vector<double>& default_value);
+  bool has(const std::string& key) const;
+  // Raw access to `params:` for blocks with structured configuration.
+  YAML::Node params_node() const;
+  // A file named relative to the diagram file that declares the block.
+  std::filesystem::path resolve_path(const std::string& relative) const;
+
+  // ---- state and work area ----------------------------------------------
+  void continuous_states(std::size_t n);
+  template <class T>
+  void work() {
+    static_assert(std::is_trivially_copyable_v<T>, "work areas must be trivially copyable");
+    reserve_work(sizeof(T), alignof(T));
+  }
+  void uses_update() { uses_update_ = true; }
+
+  // Throw a LoadError about this block, at the block's YAML location (or
+  // at `where` when given).
+  [[noreturn]] void fail(const std::string& message) const;
+  [[noreturn]] void fail(const YAML::Node& where, const std::string& message) const;
+
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
+  const YAML::Node& node() const { return node_; }
+  bool discovering() const;  // true during the builder's first walk (inputs not yet resolved)
+
+  // Called by the builder after construction.
+  void finish(Block& block);
+
+ private:
+  void reserve_work(std::size_t bytes, std::size_t align);
+  YAML::Node lookup_param(const std::string& key) const;
+  std::uint32_t connect(const std::string& port, const YAML::Node& ref, SigType type,
+                        bool feedthrough);
+
+  DiagramBuilder& builder_;
+  YAML::Node node_;
+  std::string path_;
+  std::string type_;
+  std::string file_;
+  std::size_t n_cstate_ = 0;
+  std::size_t work_bytes_ = 0;
+  std::size_t work_align_ = 1;
+  bool uses_update_ = false;
+  bool raw_params_ = false;
+  std::size_t next_list_index_ = 0;
+  std::vector<std::string> declared_ports_;
+  std::vector<std::string> used_params_;
+};
+
+}  // namespace arfds

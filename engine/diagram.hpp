@@ -1,0 +1,86 @@
+// A loaded block diagram: immutable once built. It holds the blocks in
+// evaluation order, the signal and parameter tables and each block's rate
+// specification. Runs (engine/simulator.hpp) keep every mutable value in their
+// own Context, so one Diagram serves many runs at once.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "engine/block.hpp"
+#include "engine/error.hpp"
+#include "engine/params.hpp"
+#include "engine/signal.hpp"
+
+namespace arfds {
+
+struct SignalInfo {
+  std::string name;  // full path, e.g. "autopilot.elevator.limit.y"
+  SigType type = SigType::Real;
+  std::string unit;
+  int producer = -1;  // index into Diagram::blocks(), or -1 for a free input
+  SourceLocation where;
+};
+
+// A block's rate as written in the diagram; resolved per run against the
+// run's parameters (a sampling period may be a run parameter such as GUIDDT,
+// and `when` gates the rate on a switch such as function switch 1).
+struct RateSpec {
+  RateKind kind = RateKind::Continuous;
+  double period_s = 0.0;                  // literal period, Sampled only
+  std::optional<std::uint32_t> period_param;  // period from a run parameter
+  std::optional<std::uint32_t> when_param;    // if set and 0 at run start: Continuous
+};
+
+class Diagram {
+ public:
+  // Load a YAML diagram file (and the files it includes). Throws LoadError.
+  static std::shared_ptr<const Diagram> load(const std::filesystem::path& file);
+  // Load from YAML text (tests, fuzzing); `name` labels messages.
+  static std::shared_ptr<const Diagram> load_string(const std::string& yaml,
+                                                    const std::string& name = "<string>");
+
+  const std::vector<std::unique_ptr<Block>>& blocks() const { return blocks_; }
+  const std::vector<RateSpec>& rates() const { return rates_; }  // per block
+  const std::vector<SignalInfo>& signals() const { return signals_; }
+  const ParamTable& params() const { return params_; }
+  std::size_t n_cstate() const { return n_cstate_; }
+  std::size_t work_bytes() const { return work_bytes_; }
+  const std::string& name() const { return name_; }
+  const std::string& file() const { return file_; }
+
+  std::optional<std::uint32_t> find_signal(const std::string& name) const;
+  std::optional<std::uint32_t> find_param(const std::string& name) const {
+    return params_.find(name);
+  }
+  std::optional<std::size_t> find_block(const std::string& path) const;
+  // Signals no block produces: free inputs a run may set.
+  std::vector<std::uint32_t> free_inputs() const;
+  // For `arfds diagram`: edges producer block -> consumer block, by signal.
+  struct Edge {
+    std::size_t from, to;
+    std::uint32_t signal;
+    bool feedthrough;
+  };
+  const std::vector<Edge>& edges() const { return edges_; }
+
+ private:
+  friend class DiagramBuilder;
+  std::string name_, file_;
+  std::vector<std::unique_ptr<Block>> blocks_;
+  std::vector<RateSpec> rates_;
+  std::vector<SignalInfo> signals_;
+  std::unordered_map<std::string, std::uint32_t> signal_index_;  // includes aliases
+  std::unordered_map<std::string, std::size_t> block_index_;
+  ParamTable params_;
+  std::vector<Edge> edges_;
+  std::size_t n_cstate_ = 0;
+  std::size_t work_bytes_ = 0;
+};
+
+}  // namespace arfds

@@ -1,0 +1,561 @@
+#include "engine/diagram_builder.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <functional>
+#include <queue>
+#include <sstream>
+
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+#include "engine/yaml_util.hpp"
+
+namespace arfds {
+
+namespace {
+
+constexpr int kMaxIncludeDepth = 32;
+constexpr std::uintmax_t kMaxFileBytes = 64u << 20;  // a diagram file larger than this is refused
+
+const std::set<std::string> kDiagramKeys = {"diagram",    "doc",     "parameters", "inputs",
+                                            "blocks",     "outputs", "subsystems", "rate"};
+const std::set<std::string> kBlockKeys = {"name", "type", "inputs", "params", "rate", "doc"};
+const std::set<std::string> kSubsystemKeys = {"name", "file", "inputs", "rate", "doc"};
+
+YAML::Node parse_yaml_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw LoadError({file.string(), 0, 0}, "", "cannot open diagram file (no such file)");
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec) throw LoadError({file.string(), 0, 0}, "", "cannot read diagram file: " + ec.message());
+  if (size > kMaxFileBytes)
+    throw LoadError({file.string(), 0, 0}, "",
+                    "diagram file is " + std::to_string(size) + " bytes; the limit is " +
+                        std::to_string(kMaxFileBytes));
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw LoadError({file.string(), 0, 0}, "", "cannot open diagram file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    return YAML::Load(ss.str());
+  } catch (const YAML::Exception& e) {
+    throw LoadError({file.string(), e.mark.line + 1, e.mark.column + 1}, "",
+                    "YAML syntax: " + e.msg);
+  }
+}
+
+}  // namespace
+
+SourceLocation DiagramBuilder::location(const YAML::Node& n, const std::string& file) const {
+  if (n && n.Mark().line >= 0) return {file, n.Mark().line + 1, n.Mark().column + 1};
+  return {file, 0, 0};
+}
+
+void DiagramBuilder::fail(const YAML::Node& n, const std::string& file, const std::string& block,
+                          const std::string& msg) const {
+  throw LoadError(location(n, file), block, msg);
+}
+
+std::shared_ptr<Diagram> DiagramBuilder::build_file(const std::filesystem::path& file) {
+  const YAML::Node root = parse_yaml_file(file);
+  run(root, file.string());
+  return d_;
+}
+
+std::shared_ptr<Diagram> DiagramBuilder::build_string(const std::string& yaml,
+                                                      const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw LoadError({name, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax: " + e.msg);
+  }
+  run(root, name);
+  return d_;
+}
+
+void DiagramBuilder::run(const YAML::Node& root, const std::string& file) {
+  if (!root.IsMap()) fail(root, file, "", "a diagram file must be a map (diagram:, blocks:, ...)");
+  for (Mode m : {Mode::Discover, Mode::Build}) {
+    mode_ = m;
+    d_ = std::make_shared<Diagram>();
+    d_->file_ = file;
+    d_->name_ = root["diagram"] && root["diagram"].IsScalar() ? root["diagram"].Scalar() : "";
+    scopes_.clear();
+    blocks_.clear();
+    rates_.clear();
+    block_where_.clear();
+    inputs_.clear();
+    n_cstate_ = work_bytes_ = 0;
+    if (m == Mode::Build) {
+      // Declared run parameters first, in discovery order, so their ids are stable.
+      for (const auto& dp : declared_params_) d_->params_.declare(dp.info);
+    }
+    scopes_.push_back(Scope{"", -1, file, std::nullopt});
+    std::vector<std::string> stack{std::filesystem::weakly_canonical(file).string()};
+    walk(root, file, 0, 0, stack);
+  }
+  sort_and_finish();
+}
+
+void DiagramBuilder::declare_parameters(const YAML::Node& params, const std::string& file) {
+  if (!params) return;
+  if (!params.IsMap()) fail(params, file, "", "'parameters' must be a map NAME: {value, unit, doc}");
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    const std::string name = it->first.Scalar();
+    if (!is_identifier(name)) fail(it->first, file, "", "bad parameter name '" + name + "'");
+    const YAML::Node& spec = it->second;
+    if (!spec.IsMap())
+      fail(spec, file, "",
+           "parameter '" + name + "' must be a map {value: ..., unit: ..., doc: ...}");
+    for (auto k = spec.begin(); k != spec.end(); ++k) {
+      const std::string key = k->first.Scalar();
+      if (key != "value" && key != "unit" && key != "doc")
+        fail(k->first, file, "",
+             "parameter '" + name + "': unknown key '" + key + "' (expected value, unit, doc)");
+    }
+    const auto v = scalar_number(spec["value"]);
+    if (!v) fail(spec["value"] ? spec["value"] : spec, file, "",
+                 "parameter '" + name + "' needs a numeric 'value'");
+    if (!spec["unit"] || !spec["unit"].IsScalar())
+      fail(spec, file, "", "parameter '" + name + "' needs a 'unit' (use \"-\" for none)");
+    ParamInfo info{name, *v, spec["unit"].Scalar(),
+                   spec["doc"] && spec["doc"].IsScalar() ? spec["doc"].Scalar() : "",
+                   location(it->first, file)};
+    if (mode_ == Mode::Discover) {
+      auto f = declared_param_index_.find(name);
+      if (f == declared_param_index_.end()) {
+        declared_param_index_.emplace(name, declared_params_.size());
+        declared_params_.push_back({info});
+      } else if (declared_params_[f->second].info.default_value != info.default_value ||
+                 declared_params_[f->second].info.unit != info.unit) {
+        fail(it->first, file, "",
+             "parameter '" + name + "' is declared again with a different value or unit (first at " +
+                 declared_params_[f->second].info.where.str() + ")");
+      }
+    }
+  }
+}
+
+RateSpec DiagramBuilder::parse_rate(const YAML::Node& n, const std::string& file) const {
+  RateSpec r;
+  auto param_or_number = [&](const YAML::Node& v, const char* what) -> std::pair<double, std::optional<std::uint32_t>> {
+    if (auto num = scalar_number(v)) return {*num, std::nullopt};
+    if (v && v.IsScalar()) {
+      if (mode_ == Mode::Discover) return {0.0, std::nullopt};
+      if (auto id = d_->params_.find(v.Scalar())) return {0.0, *id};
+      fail(v, file, "", std::string("rate ") + what + ": unknown run parameter '" + v.Scalar() + "'");
+    }
+    fail(v ? v : n, file, "", std::string("rate ") + what + " must be a number or a run parameter name");
+  };
+  if (n.IsScalar()) {
+    if (n.Scalar() == "continuous") r.kind = RateKind::Continuous;
+    else if (n.Scalar() == "step") r.kind = RateKind::Step;
+    else fail(n, file, "", "unknown rate '" + n.Scalar() + "' (continuous, step, or {sampled: T})");
+    return r;
+  }
+  if (!n.IsMap()) fail(n, file, "", "rate must be continuous, step, or {sampled: T, when: SWITCH}");
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (k != "sampled" && k != "step" && k != "when")
+      fail(it->first, file, "", "unknown rate key '" + k + "' (sampled, step, when)");
+  }
+  if (n["sampled"]) {
+    r.kind = RateKind::Sampled;
+    auto [v, p] = param_or_number(n["sampled"], "period");
+    r.period_s = v;
+    r.period_param = p;
+    if (!p && mode_ == Mode::Build && !(v > 0.0)) fail(n["sampled"], file, "", "sampling period must be > 0 s");
+  } else if (n["step"]) {
+    r.kind = RateKind::Step;
+  } else {
+    fail(n, file, "", "rate map needs 'sampled: T' or 'step: true'");
+  }
+  if (n["when"]) {
+    if (!n["when"].IsScalar()) fail(n["when"], file, "", "rate 'when' must name a run parameter");
+    if (mode_ == Mode::Build) {
+      auto id = d_->params_.find(n["when"].Scalar());
+      if (!id) fail(n["when"], file, "", "rate 'when': unknown run parameter '" + n["when"].Scalar() + "'");
+      r.when_param = *id;
+    }
+  }
+  return r;
+}
+
+void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int scope, int depth,
+                          std::vector<std::string>& file_stack) {
+  if (!doc.IsMap()) fail(doc, file, "", "a diagram file must be a map (diagram:, blocks:, ...)");
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (!kDiagramKeys.count(key))
+      fail(it->first, file, "",
+           "unknown key '" + key +
+               "' (a diagram has diagram, doc, parameters, inputs, blocks, outputs, subsystems, rate)");
+  }
+  const std::string prefix = scopes_[scope].prefix;
+  declare_parameters(doc["parameters"], file);
+  if (doc["rate"] && !scopes_[scope].default_rate) scopes_[scope].default_rate = parse_rate(doc["rate"], file);
+
+  std::set<std::string> names;  // block, subsystem and input names in this scope
+  // Inputs: bound by the includer; at the root they are free signals a run may set.
+  if (const YAML::Node& ins = doc["inputs"]) {
+    if (!ins.IsSequence()) fail(ins, file, "", "'inputs' must be a list of signal names");
+    for (const auto& in : ins) {
+      if (!in.IsScalar() || !is_identifier(in.Scalar()))
+        fail(in, file, "", "an input must be a plain name (letters, digits, _)");
+      const std::string nm = in.Scalar();
+      if (!names.insert(nm).second) fail(in, file, "", "duplicate name '" + nm + "'");
+      if (scope == 0 && mode_ == Mode::Discover) {
+        const auto id = static_cast<std::uint32_t>(signals_.size());
+        signals_.push_back(SignalInfo{nm, SigType::Real, "", -1, location(in, file)});
+        produced_.emplace(nm, id);
+      }
+    }
+  }
+  // Subsystems first: their exports are names in this scope.
+  if (const YAML::Node& subs = doc["subsystems"]) {
+    if (!subs.IsSequence()) fail(subs, file, "", "'subsystems' must be a list");
+    for (const auto& sn : subs) {
+      if (!sn.IsMap()) fail(sn, file, "", "a subsystem must be a map {name, file, inputs}");
+      for (auto it = sn.begin(); it != sn.end(); ++it)
+        if (!kSubsystemKeys.count(it->first.Scalar()))
+          fail(it->first, file, "", "unknown subsystem key '" + it->first.Scalar() + "' (name, file, inputs, rate, doc)");
+      if (!sn["name"] || !sn["name"].IsScalar() || !is_identifier(sn["name"].Scalar()))
+        fail(sn, file, "", "a subsystem needs a 'name' (letters, digits, _)");
+      const std::string nm = sn["name"].Scalar();
+      if (!names.insert(nm).second) fail(sn["name"], file, "", "duplicate name '" + nm + "'");
+      if (!sn["file"] || !sn["file"].IsScalar()) fail(sn, file, prefix + nm, "a subsystem needs a 'file'");
+      const auto sub_path = (std::filesystem::path(file).parent_path() / sn["file"].Scalar()).lexically_normal();
+      if (depth + 1 > kMaxIncludeDepth)
+        fail(sn, file, prefix + nm, "subsystems nested deeper than " + std::to_string(kMaxIncludeDepth));
+      const std::string canon = std::filesystem::weakly_canonical(sub_path).string();
+      if (std::find(file_stack.begin(), file_stack.end(), canon) != file_stack.end())
+        fail(sn["file"], file, prefix + nm, "subsystem file includes itself: " + sub_path.string());
+      YAML::Node sub_doc;
+      try {
+        sub_doc = parse_yaml_file(sub_path);
+      } catch (const LoadError& e) {
+        // Say where it was included from, too.
+        throw LoadError(e.where(), prefix + nm,
+                        e.bare_message() + " (included from " + location(sn["file"], file).str() + ")");
+      }
+      const int child = static_cast<int>(scopes_.size());
+      Scope sc{prefix + nm + ".", scope, sub_path.string(), scopes_[scope].default_rate};
+      if (sn["rate"]) sc.default_rate = parse_rate(sn["rate"], file);
+      scopes_.push_back(sc);
+      // Bind the child's inputs to references in this scope.
+      std::set<std::string> child_inputs;
+      if (sub_doc.IsMap() && sub_doc["inputs"] && sub_doc["inputs"].IsSequence())
+        for (const auto& in : sub_doc["inputs"])
+          if (in.IsScalar()) child_inputs.insert(in.Scalar());
+      const YAML::Node& binds = sn["inputs"];
+      if (binds && !binds.IsMap()) fail(binds, file, prefix + nm, "subsystem 'inputs' must be a map {its_input: signal}");
+      std::set<std::string> bound;
+      if (binds)
+        for (auto it = binds.begin(); it != binds.end(); ++it) {
+          const std::string in = it->first.Scalar();
+          if (!child_inputs.count(in))
+            fail(it->first, file, prefix + nm, "subsystem has no input '" + in + "' (" + sub_path.filename().string() + ")");
+          if (!it->second.IsScalar()) fail(it->second, file, prefix + nm, "input '" + in + "' must name a signal");
+          bound.insert(in);
+          if (mode_ == Mode::Discover)
+            aliases_[sc.prefix + in] = Alias{scope, it->second.Scalar(), location(it->second, file)};
+        }
+      for (const auto& in : child_inputs)
+        if (!bound.count(in)) fail(sn, file, prefix + nm, "subsystem input '" + in + "' is connected to nothing");
+      file_stack.push_back(canon);
+      walk(sub_doc, sub_path.string(), child, depth + 1, file_stack);
+      file_stack.pop_back();
+    }
+  }
+  if (const YAML::Node& blocks = doc["blocks"]) {
+    if (!blocks.IsSequence()) fail(blocks, file, "", "'blocks' must be a list");
+    for (const auto& bn : blocks) build_block(bn, file, scope, names);
+  }
+  if (const YAML::Node& outs = doc["outputs"]) {
+    if (!outs.IsMap()) fail(outs, file, "", "'outputs' must be a map {export_name: signal}");
+    for (auto it = outs.begin(); it != outs.end(); ++it) {
+      const std::string nm = it->first.Scalar();
+      if (!is_identifier(nm)) fail(it->first, file, "", "bad output name '" + nm + "'");
+      if (!it->second.IsScalar()) fail(it->second, file, "", "output '" + nm + "' must name a signal");
+      if (mode_ == Mode::Discover) {
+        if (names.count(nm)) fail(it->first, file, "", "output '" + nm + "' has the name of a block, input or subsystem");
+        aliases_[prefix + nm] = Alias{scope, it->second.Scalar(), location(it->second, file)};
+      } else if (!resolve(scope, it->second.Scalar())) {
+        fail(it->second, file, "",
+             "output '" + nm + "': unknown signal '" + it->second.Scalar() + "'" + suggestions(scope, it->second.Scalar()));
+      }
+    }
+  }
+}
+
+void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, int scope,
+                                 std::set<std::string>& names) {
+  const std::string prefix = scopes_[scope].prefix;
+  if (!bn.IsMap()) fail(bn, file, "", "a block must be a map {name, type, inputs, params}");
+  for (auto it = bn.begin(); it != bn.end(); ++it)
+    if (!kBlockKeys.count(it->first.Scalar()))
+      fail(it->first, file, bn["name"] && bn["name"].IsScalar() ? prefix + bn["name"].Scalar() : "",
+           "unknown key '" + it->first.Scalar() + "' (a block has name, type, inputs, params, rate, doc)");
+  if (!bn["name"] || !bn["name"].IsScalar() || !is_identifier(bn["name"].Scalar()))
+    fail(bn, file, "", "a block needs a 'name' (letters, digits, _)");
+  const std::string name = bn["name"].Scalar();
+  const std::string path = prefix + name;
+  if (!names.insert(name).second) fail(bn["name"], file, path, "duplicate name '" + name + "'");
+  if (!bn["type"] || !bn["type"].IsScalar()) fail(bn, file, path, "a block needs a 'type'");
+  const std::string type = bn["type"].Scalar();
+  const BlockTypeInfo* info = BlockRegistry::instance().find(type);
+  if (!info) {
+    std::string known;
+    for (const auto& [t, _] : BlockRegistry::instance().all()) {
+      (void)_;
+      if (!known.empty()) known += ", ";
+      known += t;
+    }
+    fail(bn["type"], file, path, "unknown block type '" + type + "' (known: " + known + ")");
+  }
+  current_scope_ = scope;
+  current_block_ = blocks_.size();
+  BlockSetup setup(*this, bn, path, type, file);
+  std::unique_ptr<Block> block;
+  try {
+    block = info->make(setup);
+  } catch (const LoadError&) {
+    throw;
+  } catch (const std::exception& e) {
+    fail(bn, file, path, e.what());
+  }
+  setup.finish(*block);
+  RateSpec rate = scopes_[scope].default_rate.value_or(RateSpec{});
+  if (bn["rate"]) rate = parse_rate(bn["rate"], file);
+  blocks_.push_back(std::move(block));
+  rates_.push_back(rate);
+  block_where_.push_back(location(bn, file));
+}
+
+std::uint32_t DiagramBuilder::declare_output(const BlockSetup& s, const std::string& port,
+                                             SigType type, const std::string& unit,
+                                             const YAML::Node& where) {
+  const std::string full = s.path() + "." + port;
+  if (mode_ == Mode::Discover) {
+    if (produced_.count(full) || aliases_.count(full))
+      throw LoadError(location(where, s.file()), s.path(), "output '" + port + "' declared twice");
+    const auto id = static_cast<std::uint32_t>(signals_.size());
+    signals_.push_back(SignalInfo{full, type, unit, static_cast<int>(current_block_), location(where, s.file())});
+    produced_.emplace(full, id);
+    // A block's first output can be named by the block path alone.
+    if (!aliases_.count(s.path()) && !produced_.count(s.path()))
+      aliases_[s.path()] = Alias{-1, full, {}};
+    return id;
+  }
+  return produced_.at(full);
+}
+
+std::optional<std::uint32_t> DiagramBuilder::lookup(const std::string& full, int depth) const {
+  if (depth > 64) return std::nullopt;  // alias chains this long are cycles
+  if (auto it = produced_.find(full); it != produced_.end()) return it->second;
+  if (auto it = aliases_.find(full); it != aliases_.end()) {
+    if (it->second.scope < 0) return lookup(it->second.ref, depth + 1);
+    return resolve(it->second.scope, it->second.ref, depth + 1);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::uint32_t> DiagramBuilder::resolve(int scope, const std::string& ref, int depth) const {
+  if (!ref.empty() && ref[0] == '/') return lookup(ref.substr(1), depth);  // absolute name
+  return lookup(scopes_[scope].prefix + ref, depth);
+}
+
+std::string DiagramBuilder::suggestions(int scope, const std::string& ref) const {
+  // Offer names in this scope that share the reference's first component or
+  // its last one -- the usual typo is in one part of a dotted name.
+  const std::string& prefix = scopes_[scope].prefix;
+  const std::string head = ref.substr(0, ref.find('.'));
+  const std::string tail = ref.substr(ref.rfind('.') + 1);
+  std::vector<std::string> found;
+  auto consider = [&](const std::string& full) {
+    if (full.compare(0, prefix.size(), prefix) != 0) return;
+    const std::string local = full.substr(prefix.size());
+    if (local.find('.') != local.rfind('.')) return;  // deeper than one level
+    const std::string lh = local.substr(0, local.find('.'));
+    const std::string lt = local.substr(local.rfind('.') + 1);
+    if (lh == head || lt == tail) found.push_back(local);
+  };
+  for (const auto& [n, _] : produced_) { (void)_; consider(n); }
+  for (const auto& [n, _] : aliases_) { (void)_; consider(n); }
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  if (found.empty()) return "";
+  std::string s = " (did you mean: ";
+  for (std::size_t i = 0; i < found.size() && i < 6; ++i) s += (i ? ", " : "") + found[i];
+  return s + ")";
+}
+
+std::uint32_t DiagramBuilder::resolve_input(const BlockSetup& s, const std::string& port,
+                                            const YAML::Node& ref, SigType type, bool feedthrough) {
+  if (mode_ == Mode::Discover) return 0;
+  if (!ref.IsScalar()) throw LoadError(location(ref, s.file()), s.path(), "input '" + port + "' must name a signal");
+  const auto id = resolve(current_scope_, ref.Scalar());
+  if (!id)
+    throw LoadError(location(ref, s.file()), s.path(),
+                    "input '" + port + "' is connected to unknown signal '" + ref.Scalar() + "'" +
+                        suggestions(current_scope_, ref.Scalar()));
+  const SignalInfo& si = signals_[*id];
+  if (!assignable(si.type, type))
+    throw LoadError(location(ref, s.file()), s.path(),
+                    "input '" + port + "' wants a " + std::string(to_string(type)) + " signal but '" +
+                        si.name + "' is " + std::string(to_string(si.type)));
+  inputs_.push_back(PendingInput{current_block_, *id, feedthrough});
+  return *id;
+}
+
+std::uint32_t DiagramBuilder::block_param(const BlockSetup& s, const std::string& key,
+                                          const YAML::Node& value, double default_value,
+                                          bool has_default, const std::string& unit,
+                                          const std::string& meaning) {
+  if (mode_ == Mode::Discover) return 0;
+  double v = default_value;
+  if (value) {
+    if (auto num = scalar_number(value)) {
+      v = *num;
+    } else if (value.IsScalar()) {
+      if (auto id = d_->params_.find(value.Scalar())) return *id;
+      throw LoadError(location(value, s.file()), s.path(),
+                      "parameter '" + key + "': '" + value.Scalar() +
+                          "' is neither a number nor a declared run parameter");
+    } else {
+      throw LoadError(location(value, s.file()), s.path(),
+                      "parameter '" + key + "' must be a number or a run parameter name, not " + node_kind(value));
+    }
+  } else if (!has_default) {
+    throw LoadError(location(s.node(), s.file()), s.path(),
+                    "missing parameter '" + key + "' (" + meaning + ", " + unit + ")");
+  }
+  return d_->params_.declare(ParamInfo{s.path() + "." + key, v, unit, meaning, location(value, s.file())});
+}
+
+void DiagramBuilder::reserve_state(std::size_t n_cstate, std::size_t work_bytes,
+                                   std::size_t work_align, Block& b) {
+  b.cstate_offset_ = n_cstate_;
+  b.n_cstate_ = n_cstate;
+  n_cstate_ += n_cstate;
+  if (work_align > kWorkAlign)
+    throw LoadError({}, b.path(), "work area alignment above 16 bytes is not supported");
+  work_align = std::max<std::size_t>(work_align, 1);
+  work_bytes_ = (work_bytes_ + work_align - 1) / work_align * work_align;
+  b.work_offset_ = work_bytes_;
+  work_bytes_ += work_bytes;
+}
+
+void DiagramBuilder::sort_and_finish() {
+  const std::size_t n = blocks_.size();
+  // Dependency edges through feedthrough inputs.
+  std::vector<std::vector<std::size_t>> succ(n);
+  std::vector<int> indeg(n, 0);
+  std::vector<Diagram::Edge> edges;
+  for (const auto& pi : inputs_) {
+    const int p = signals_[pi.signal].producer;
+    if (p < 0) continue;
+    edges.push_back({static_cast<std::size_t>(p), pi.block, pi.signal, pi.feedthrough});
+    if (!pi.feedthrough) continue;
+    succ[p].push_back(pi.block);
+    ++indeg[pi.block];
+  }
+  // Kahn's algorithm, lowest declaration index first: deterministic order.
+  std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> ready;
+  for (std::size_t i = 0; i < n; ++i)
+    if (indeg[i] == 0) ready.push(i);
+  std::vector<std::size_t> order;
+  order.reserve(n);
+  while (!ready.empty()) {
+    const std::size_t b = ready.top();
+    ready.pop();
+    order.push_back(b);
+    for (auto s : succ[b])
+      if (--indeg[s] == 0) ready.push(s);
+  }
+  if (order.size() != n) {
+    // Find one cycle among the blocks left, and name it.
+    std::vector<int> color(n, 0);  // 0 new, 1 on stack, 2 done
+    std::vector<std::size_t> stack;
+    std::vector<std::size_t> cycle;
+    std::function<bool(std::size_t)> dfs = [&](std::size_t u) {
+      color[u] = 1;
+      stack.push_back(u);
+      for (auto v : succ[u]) {
+        if (indeg[v] == 0) continue;
+        if (color[v] == 1) {
+          auto it = std::find(stack.begin(), stack.end(), v);
+          cycle.assign(it, stack.end());
+          return true;
+        }
+        if (color[v] == 0 && dfs(v)) return true;
+      }
+      stack.pop_back();
+      color[u] = 2;
+      return false;
+    };
+    for (std::size_t i = 0; i < n && cycle.empty(); ++i)
+      if (indeg[i] > 0 && color[i] == 0) dfs(i);
+    std::string msg = "algebraic loop: ";
+    for (auto b : cycle) msg += blocks_[b]->path() + " -> ";
+    msg += blocks_[cycle.front()]->path() +
+           " (every block in the cycle feeds its input straight through; break it with a unit_delay, an integrator or another block with state)";
+    throw LoadError(block_where_[cycle.front()], blocks_[cycle.front()]->path(), msg);
+  }
+  std::vector<std::size_t> new_index(n);
+  for (std::size_t k = 0; k < n; ++k) new_index[order[k]] = k;
+  for (std::size_t k = 0; k < n; ++k) {
+    d_->blocks_.push_back(std::move(blocks_[order[k]]));
+    d_->rates_.push_back(rates_[order[k]]);
+    d_->block_index_.emplace(d_->blocks_.back()->path(), k);
+  }
+  for (auto& e : edges) {
+    e.from = new_index[e.from];
+    e.to = new_index[e.to];
+  }
+  d_->edges_ = std::move(edges);
+  for (auto& si : signals_)
+    if (si.producer >= 0) si.producer = static_cast<int>(new_index[si.producer]);
+  d_->signals_ = signals_;
+  for (const auto& [nm, id] : produced_) d_->signal_index_.emplace(nm, id);
+  for (const auto& [nm, _] : aliases_) {
+    (void)_;
+    if (auto id = lookup(nm, 0)) d_->signal_index_.emplace(nm, *id);
+  }
+  d_->n_cstate_ = n_cstate_;
+  d_->work_bytes_ = work_bytes_;
+}
+
+// ---- Diagram ---------------------------------------------------------------
+
+std::shared_ptr<const Diagram> Diagram::load(const std::filesystem::path& file) {
+  DiagramBuilder b;
+  return b.build_file(file);
+}
+
+std::shared_ptr<const Diagram> Diagram::load_string(const std::string& yaml, const std::string& name) {
+  DiagramBuilder b;
+  return b.build_string(yaml, name);
+}
+
+std::optional<std::uint32_t> Diagram::find_signal(const std::string& name) const {
+  auto it = signal_index_.find(name);
+  if (it == signal_index_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<std::size_t> Diagram::find_block(const std::string& path) const {
+  auto it = block_index_.find(path);
+  if (it == block_index_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::vector<std::uint32_t> Diagram::free_inputs() const {
+  std::vector<std::uint32_t> v;
+  for (std::uint32_t i = 0; i < signals_.size(); ++i)
+    if (signals_[i].producer < 0) v.push_back(i);
+  return v;
+}
+
+}  // namespace arfds

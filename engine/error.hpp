@@ -1,0 +1,53 @@
+// Errors users see: one message, with the file, line and column where the
+// problem is and the block path it concerns.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace arfds {
+
+struct SourceLocation {
+  std::string file;
+  int line = 0;    // 1-based; 0 = unknown
+  int column = 0;  // 1-based; 0 = unknown
+  std::string str() const {
+    std::string s = file.empty() ? std::string("<input>") : file;
+    if (line > 0) {
+      s.append(":").append(std::to_string(line)).append(":").append(std::to_string(column));
+    }
+    return s;
+  }
+};
+
+// A diagram, table, vehicle or scenario file is wrong.
+class LoadError : public std::runtime_error {
+ public:
+  LoadError(SourceLocation where, const std::string& block_path, const std::string& message)
+      : std::runtime_error(format(where, block_path, message)),
+        where_(std::move(where)),
+        block_path_(block_path),
+        message_(message) {}
+  const SourceLocation& where() const { return where_; }
+  const std::string& block_path() const { return block_path_; }
+  const std::string& bare_message() const { return message_; }
+
+ private:
+  static std::string format(const SourceLocation& w, const std::string& b,
+                            const std::string& m) {
+    std::string s = w.str() + ": error: ";
+    if (!b.empty()) s += "block '" + b + "': ";
+    return s + m;
+  }
+  SourceLocation where_;
+  std::string block_path_;
+  std::string message_;
+};
+
+// A run went wrong (NaN, bad parameter value at run start...).
+class RunError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace arfds

@@ -1,0 +1,12 @@
+#include "test_blocks_fixture.hpp"
+
+namespace arfds::test {
+ARFDS_REGISTER_BLOCK(TestOde, "test_ode", "known ODEs for integrator tests", {}, {}, {"y"})
+ARFDS_REGISTER_BLOCK(TestGain, "test_gain", "y = k u", {}, {"u"}, {"y"})
+ARFDS_REGISTER_BLOCK(TestProbe, "test_probe", "rate probe", {}, {"u"}, (std::vector<std::string>{"calls", "seen", "held", "updates"}))
+ARFDS_REGISTER_BLOCK(TestClock, "test_clock", "y = t", {}, {}, {"y"})
+}  // namespace arfds::test
+namespace arfds::test {
+ARFDS_REGISTER_BLOCK(TestBoolSource, "test_bool_source", "y = true", {}, {}, {"y"})
+ARFDS_REGISTER_BLOCK(TestBoolSink, "test_bool_sink", "y = u", {}, {"u"}, {"y"})
+}  // namespace arfds::test

@@ -1,0 +1,176 @@
+// The YAML loader: namespaced subsystems, parameter references, and one clear
+// message with file:line:column and the block path for every kind of mistake.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "engine/diagram.hpp"
+#include "engine/simulation.hpp"
+
+using namespace arfds;
+using Catch::Contains;
+
+namespace {
+
+std::string load_error(const std::string& yaml) {
+  try {
+    Diagram::load_string(yaml, "test.yaml");
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+struct TempDir {
+  std::filesystem::path p;
+  TempDir() {
+    p = std::filesystem::temp_directory_path() / ("arfds_loader_" + std::to_string(::getpid()) + "_" +
+                                                  std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+    std::filesystem::create_directories(p);
+  }
+  ~TempDir() { std::filesystem::remove_all(p); }
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(p / name) << text;
+    return p / name;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("every loader mistake names file:line:column and the block", "[loader]") {
+  SECTION("YAML syntax") {
+    CHECK_THAT(load_error("blocks: [ {name: a, type: test_clock"), Contains("test.yaml:1:") && Contains("YAML syntax"));
+  }
+  SECTION("unknown block type") {
+    const auto m = load_error("blocks:\n  - {name: a, type: no_such_block}\n");
+    CHECK_THAT(m, Contains("test.yaml:2:") && Contains("block 'a'") && Contains("unknown block type 'no_such_block'"));
+  }
+  SECTION("unknown parameter") {
+    const auto m = load_error("blocks:\n  - {name: g, type: test_gain, inputs: {u: c}, params: {kk: 2}}\n  - {name: c, type: test_clock}\n");
+    CHECK_THAT(m, Contains("test.yaml:2:") && Contains("block 'g'") && Contains("unknown parameter 'kk'") && Contains("known: k"));
+  }
+  SECTION("missing parameter") {
+    // test_ode's `problem` has a default; a required param is exercised with a parameter list value.
+    const auto m = load_error("blocks:\n  - {name: o, type: test_ode, params: {lambda: [1, 2]}}\n");
+    CHECK_THAT(m, Contains("test.yaml:2:") && Contains("block 'o'") && Contains("lambda") && Contains("must be a number"));
+  }
+  SECTION("a parameter naming an undeclared run parameter") {
+    const auto m = load_error("blocks:\n  - {name: o, type: test_ode, params: {lambda: GCNB}}\n");
+    CHECK_THAT(m, Contains("block 'o'") && Contains("'GCNB' is neither a number nor a declared run parameter"));
+  }
+  SECTION("input connected to nothing") {
+    const auto m = load_error("blocks:\n  - {name: g, type: test_gain}\n");
+    CHECK_THAT(m, Contains("test.yaml:2:") && Contains("block 'g'") && Contains("input 'u' is connected to nothing"));
+  }
+  SECTION("input connected to an unknown signal, with suggestions") {
+    const auto m = load_error("blocks:\n  - {name: clock, type: test_clock}\n  - {name: g, type: test_gain, inputs: {u: clock.z}}\n");
+    CHECK_THAT(m, Contains("test.yaml:3:") && Contains("unknown signal 'clock.z'") && Contains("clock.y"));
+  }
+  SECTION("unknown input port") {
+    const auto m = load_error("blocks:\n  - {name: c, type: test_clock}\n  - {name: g, type: test_gain, inputs: {u: c, v: c}}\n");
+    CHECK_THAT(m, Contains("unknown input port 'v'"));
+  }
+  SECTION("duplicate name") {
+    const auto m = load_error("blocks:\n  - {name: c, type: test_clock}\n  - {name: c, type: test_clock}\n");
+    CHECK_THAT(m, Contains("test.yaml:3:") && Contains("duplicate name 'c'"));
+  }
+  SECTION("wrong signal type") {
+    const auto m = load_error("blocks:\n  - {name: c, type: test_clock}\n  - {name: s, type: test_bool_sink, inputs: {u: c}}\n");
+    CHECK_THAT(m, Contains("block 's'") && Contains("wants a boolean signal") && Contains("is real"));
+  }
+  SECTION("unknown key") {
+    CHECK_THAT(load_error("blocs: []\n"), Contains("test.yaml:1:1") && Contains("unknown key 'blocs'"));
+  }
+  SECTION("parameter without a unit") {
+    CHECK_THAT(load_error("parameters:\n  K: {value: 1}\n"), Contains("test.yaml:2:") && Contains("needs a 'unit'"));
+  }
+  SECTION("bad rate") {
+    CHECK_THAT(load_error("blocks:\n  - {name: c, type: test_clock, rate: sometimes}\n"), Contains("unknown rate 'sometimes'"));
+  }
+}
+
+TEST_CASE("algebraic loops are refused, naming the blocks in the cycle", "[loader]") {
+  const auto m = load_error(R"(
+blocks:
+  - {name: a, type: test_gain, inputs: {u: c}}
+  - {name: b, type: test_gain, inputs: {u: a}}
+  - {name: c, type: test_gain, inputs: {u: b}}
+)");
+  CHECK_THAT(m, Contains("algebraic loop") && Contains("a -> b -> c -> a"));
+  // A block without direct feedthrough (an integrator) breaks the loop.
+  CHECK_NOTHROW(Diagram::load_string(R"(
+blocks:
+  - {name: a, type: test_gain, inputs: {u: i}, params: {k: -1}}
+  - {name: i, type: test_ode, inputs: {u: a}, params: {problem: 2, x0: 1}}
+)"));
+}
+
+TEST_CASE("blocks are sorted by data dependency whatever their order in the file", "[loader]") {
+  auto d = Diagram::load_string(R"(
+blocks:
+  - {name: g2, type: test_gain, inputs: {u: g1}, params: {k: 3}}
+  - {name: g1, type: test_gain, inputs: {u: clock}, params: {k: 2}}
+  - {name: clock, type: test_clock}
+)");
+  Simulation sim(d);
+  sim.options().steps_per_second = 10;
+  sim.run_until(1.0);
+  CHECK(sim.signal("g2") == Approx(6.0));
+  CHECK(d->blocks().front()->path() == "clock");
+}
+
+TEST_CASE("subsystems: namespaced signals, bound inputs, exports, shared run parameters", "[loader]") {
+  TempDir t;
+  t.write("inner.yaml", R"(
+diagram: inner
+parameters:
+  GAIN_K: {value: 2.0, unit: "-", doc: a shared gain}
+inputs: [u]
+blocks:
+  - {name: k, type: test_gain, inputs: {u: u}, params: {k: GAIN_K}}
+outputs:
+  out: k.y
+)");
+  const auto top = t.write("top.yaml", R"(
+diagram: top
+blocks:
+  - {name: clock, type: test_clock}
+  - {name: after, type: test_gain, inputs: {u: ap.out}, params: {k: 10}}
+subsystems:
+  - {name: ap, file: inner.yaml, inputs: {u: clock}}
+)");
+  auto d = Diagram::load(top);
+  REQUIRE(d->find_signal("ap.k.y"));
+  REQUIRE(d->find_signal("ap.out"));
+  CHECK(*d->find_signal("ap.out") == *d->find_signal("ap.k.y"));
+  Simulation sim(d);
+  sim.set_param("GAIN_K", 4.0);
+  sim.options().steps_per_second = 10;
+  sim.run_until(0.5);
+  CHECK(sim.signal("after") == Approx(0.5 * 4 * 10));
+  // The literal gain is a run parameter too, named by block path.
+  CHECK(d->find_param("after.k"));
+
+  SECTION("an error inside an included file names that file") {
+    t.write("bad.yaml", "inputs: [u]\nblocks:\n  - {name: k, type: test_gain, inputs: {u: nothere}}\n");
+    const auto top2 = t.write("top2.yaml", "subsystems:\n  - {name: s, file: bad.yaml, inputs: {u: c}}\nblocks:\n  - {name: c, type: test_clock}\n");
+    try {
+      Diagram::load(top2);
+      FAIL("no error");
+    } catch (const LoadError& e) {
+      CHECK_THAT(e.what(), Contains("bad.yaml:3:") && Contains("block 's.k'") && Contains("unknown signal 'nothere'"));
+    }
+  }
+  SECTION("an unbound subsystem input is an error") {
+    const auto top3 = t.write("top3.yaml", "subsystems:\n  - {name: s, file: inner.yaml}\n");
+    CHECK_THROWS_WITH(Diagram::load(top3), Contains("top3.yaml:2:") && Contains("input 'u' is connected to nothing"));
+  }
+  SECTION("a file that includes itself is an error, not a hang") {
+    const auto loop = t.write("loop.yaml", "subsystems:\n  - {name: s, file: loop.yaml}\n");
+    CHECK_THROWS_WITH(Diagram::load(loop), Contains("includes itself"));
+  }
+  SECTION("a missing file") {
+    CHECK_THROWS_WITH(Diagram::load(t.p / "nope.yaml"), Contains("nope.yaml") && Contains("no such file"));
+  }
+}

@@ -93,7 +93,7 @@ void Simulation::resolve_rates() {
   minor_list_.clear();
   deriv_list_.clear();
   update_list_.clear();
-  hit_.assign(n, 0);
+  hit_.assign(n, 1);  // blocks with stride 1 hit every step
   for (std::size_t b = 0; b < n; ++b) {
     RateSpec r = rates[b];
     if (r.when_param && ctx_.params[*r.when_param] == 0.0) r.kind = RateKind::Continuous;
@@ -153,9 +153,11 @@ void Simulation::eval_major() {
   const bool any_override = !override_sig_.empty();
   const std::size_t n = blocks.size();
   for (std::size_t b = 0; b < n; ++b) {
-    const bool h = (ctx_.step % stride_[b]) == 0;
-    hit_[b] = h;
-    if (!h) continue;
+    if (stride_[b] != 1) {  // only sampled blocks pay for the modulo
+      const bool h = (ctx_.step % stride_[b]) == 0;
+      hit_[b] = h;
+      if (!h) continue;
+    }
     blocks[b]->output(ctx_);
     if (any_override && block_overridden_[b]) apply_overrides(b);
   }
@@ -180,6 +182,12 @@ void Simulation::derivatives() {
 }
 
 void Simulation::check_finite() const {
+  // Fast path: v*0 is 0 for finite v and NaN otherwise, so one vectorisable
+  // sum tells whether anything is wrong; only then look for what.
+  double acc = 0.0;
+  for (double v : ctx_.sig) acc += v * 0.0;
+  for (double v : ctx_.x) acc += v * 0.0;
+  if (acc == 0.0) return;
   const auto& sigs = diagram_->signals();
   for (std::size_t i = 0; i < ctx_.sig.size(); ++i) {
     if (std::isfinite(ctx_.sig[i])) continue;

@@ -1,0 +1,51 @@
+// Scheduling overhead: a 1,000-block diagram stepped with RK2 (2 passes a
+// step). Reported per block per pass. Run: ./build/bench_engine
+#include <benchmark/benchmark.h>
+
+#include <sstream>
+
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/diagram.hpp"
+#include "engine/registry.hpp"
+#include "engine/simulation.hpp"
+
+namespace arfds {
+namespace {
+// The cheapest useful block: y = k*u + 1, so the chain never collapses to 0.
+class BenchAffine final : public Block {
+ public:
+  explicit BenchAffine(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")), k_(s.param("k", "-", "gain", 0.5)) {}
+  void output(Context& c) const override { out(c, y_, param(c, k_) * in(c, u_) + 1.0); }
+
+ private:
+  std::uint32_t u_, y_, k_;
+};
+ARFDS_REGISTER_BLOCK(BenchAffine, "bench_affine", "y = k u + 1", {}, {"u"}, {"y"})
+
+std::string chain_yaml(int n) {
+  std::ostringstream y;
+  y << "inputs: [u0]\nblocks:\n";
+  for (int i = 0; i < n; ++i)
+    y << "  - {name: b" << i << ", type: bench_affine, inputs: {u: " << (i ? "b" + std::to_string(i - 1) : "u0") << "}}\n";
+  return y.str();
+}
+
+void BM_Scheduler1000Blocks(benchmark::State& state) {
+  const int n = 1000;
+  auto d = Diagram::load_string(chain_yaml(n));
+  Simulation sim(d);
+  sim.options().scheme = Scheme::RK2;
+  sim.start();
+  for (auto _ : state) sim.step();
+  const double passes = static_cast<double>(state.iterations()) * sim.passes_per_step();
+  state.counters["ns_per_block_pass"] =
+      benchmark::Counter(passes * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  benchmark::DoNotOptimize(sim.signal("b999"));
+}
+BENCHMARK(BM_Scheduler1000Blocks)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace arfds
+
+BENCHMARK_MAIN();

@@ -1,0 +1,232 @@
+#include "engine/recorder.hpp"
+
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+
+#include "engine/error.hpp"
+
+#ifndef ARFDS_VERSION
+#define ARFDS_VERSION "unknown"
+#endif
+
+namespace arfds {
+
+namespace json {
+std::string quote(const std::string& s) {
+  std::string o;
+  o.reserve(s.size() + 2);
+  o.push_back('"');
+  for (unsigned char c : s) {
+    switch (c) {
+      case '"': o += "\\\""; break;
+      case '\\': o += "\\\\"; break;
+      case '\n': o += "\\n"; break;
+      case '\r': o += "\\r"; break;
+      case '\t': o += "\\t"; break;
+      default:
+        if (c < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof b, "\\u%04x", c);
+          o += b;
+        } else {
+          o.push_back(static_cast<char>(c));
+        }
+    }
+  }
+  o.push_back('"');
+  return o;
+}
+std::string number(double v) { return std::isfinite(v) ? format_double(v) : "null"; }
+}  // namespace json
+
+std::string format_double(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+// ---- AtomicFile -------------------------------------------------------------
+
+AtomicFile::AtomicFile(std::filesystem::path final_path) : final_(std::move(final_path)) {
+  partial_ = final_;
+  partial_ += ".partial";
+  f_ = std::fopen(partial_.c_str(), "wb");
+  if (!f_)
+    throw RunError("cannot write '" + partial_.string() + "': " + std::strerror(errno));
+}
+
+AtomicFile& AtomicFile::operator=(AtomicFile&& o) noexcept {
+  if (this != &o) {
+    abandon();
+    f_ = std::exchange(o.f_, nullptr);
+    final_ = std::move(o.final_);
+    partial_ = std::move(o.partial_);
+  }
+  return *this;
+}
+
+void AtomicFile::write(const char* data, std::size_t n) {
+  if (!f_) throw RunError("write to a closed output file '" + final_.string() + "'");
+  if (std::fwrite(data, 1, n, f_) != n)
+    throw RunError("cannot write '" + partial_.string() + "': " + std::strerror(errno));
+}
+
+void AtomicFile::commit() {
+  if (!f_) return;
+  const bool ok = std::fflush(f_) == 0;
+  std::fclose(f_);
+  f_ = nullptr;
+  std::error_code ec;
+  if (ok) std::filesystem::rename(partial_, final_, ec);
+  if (!ok || ec) {
+    std::filesystem::remove(partial_, ec);
+    throw RunError("cannot finish '" + final_.string() + "'");
+  }
+}
+
+void AtomicFile::abandon() {
+  if (!f_) return;
+  std::fclose(f_);
+  f_ = nullptr;
+  std::error_code ec;
+  std::filesystem::remove(partial_, ec);
+}
+
+// ---- RecordSchedule ---------------------------------------------------------
+
+bool RecordSchedule::due(double t, double h) const {
+  if (!(often_s > 0.0)) return true;
+  const double tol = std::min(0.0025, 0.25 * h);
+  if (t <= cngrate_s + tol) return true;
+  // Listing 006116: AMOD(T + .0025, OFTEN) - .005 <= 0.
+  return std::fmod(t + tol, often_s) <= 2.0 * tol;
+}
+
+// ---- CsvRecorder --------------------------------------------------------------
+
+void CsvRecorder::open(const std::filesystem::path& file, std::vector<Column> columns) {
+  file_ = AtomicFile(file);
+  n_ = columns.size();
+  rows_ = 0;
+  std::string h = "t [s]";
+  for (const auto& c : columns) {
+    h += ',';
+    h += c.name;
+    h += " [";
+    h += c.unit.empty() ? "-" : c.unit;
+    h += ']';
+  }
+  h += '\n';
+  file_.write(h);
+  line_.reserve(24 * (n_ + 1));
+}
+
+void CsvRecorder::row(double t, const double* v) {
+  char b[32];
+  line_.clear();
+  line_.append(b, static_cast<std::size_t>(std::snprintf(b, sizeof b, "%.17g", t)));
+  for (std::size_t i = 0; i < n_; ++i) {
+    line_.push_back(',');
+    line_.append(b, static_cast<std::size_t>(std::snprintf(b, sizeof b, "%.17g", v[i])));
+  }
+  line_.push_back('\n');
+  file_.write(line_);
+  ++rows_;
+  last_t_ = t;
+}
+
+// ---- EventLog -----------------------------------------------------------------
+
+void EventLog::add(double t, const std::string& kind, const std::string& text,
+                   const std::vector<std::pair<std::string, double>>& values) {
+  std::string s = "{\"t\":" + json::number(t) + ",\"kind\":" + json::quote(kind) +
+                  ",\"text\":" + json::quote(text) + ",\"values\":{";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) s += ',';
+    s += json::quote(values[i].first) + ":" + json::number(values[i].second);
+  }
+  s += "}}\n";
+  file_.write(s);
+  ++count_;
+}
+
+// ---- Manifest -------------------------------------------------------------------
+
+std::string platform_string() {
+  utsname u{};
+  if (uname(&u) != 0) return "unknown";
+  std::string s = std::string(u.sysname) + " " + u.release + " " + u.machine;
+#if defined(__clang__)
+  s += ", clang " __clang_version__;
+#elif defined(__GNUC__)
+  s += ", gcc " __VERSION__;
+#endif
+  return s;
+}
+
+std::string utc_date_string() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char b[32];
+  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return b;
+}
+
+std::uint64_t fnv1a_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return 0;
+  std::uint64_t h = 1469598103934665603ull;
+  char buf[4096];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buf[i]);
+      h *= 1099511628211ull;
+    }
+  }
+  return h;
+}
+
+void write_manifest(const std::filesystem::path& file, const Manifest& m) {
+  using json::quote;
+  char hash[24];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(m.scenario_fnv1a));
+  std::string s = "{\n";
+  s += "  \"engine\": " + quote("arfds") + ",\n";
+  s += "  \"engine_version\": " + quote(ARFDS_VERSION) + ",\n";
+  s += "  \"date_utc\": " + quote(utc_date_string()) + ",\n";
+  s += "  \"platform\": " + quote(platform_string()) + ",\n";
+  s += "  \"scenario_file\": " + quote(m.scenario_file) + ",\n";
+  s += "  \"scenario_fnv1a64\": " + quote(hash) + ",\n";
+  s += "  \"diagram_file\": " + quote(m.diagram_file) + ",\n";
+  s += "  \"diagram_name\": " + quote(m.diagram_name) + ",\n";
+  s += "  \"run_name\": " + quote(m.run_name) + ",\n";
+  s += "  \"options\": {";
+  for (std::size_t i = 0; i < m.options.size(); ++i)
+    s += std::string(i ? ", " : "") + quote(m.options[i].first) + ": " + m.options[i].second;
+  s += "},\n  \"recorded_signals\": [";
+  for (std::size_t i = 0; i < m.recorded_signals.size(); ++i)
+    s += std::string(i ? ", " : "") + quote(m.recorded_signals[i]);
+  s += "],\n  \"parameters\": [\n";
+  for (std::size_t i = 0; i < m.params.size(); ++i) {
+    const auto& p = m.params[i];
+    s += "    {\"name\": " + quote(p.name) + ", \"value\": " + json::number(p.value) +
+         ", \"unit\": " + quote(p.unit) + ", \"changed\": " + (p.changed ? "true" : "false") +
+         ", \"meaning\": " + quote(p.meaning) + "}" + (i + 1 < m.params.size() ? ",\n" : "\n");
+  }
+  s += "  ]";
+  if (!m.result_json.empty()) s += ",\n  \"result\": " + m.result_json;
+  s += "\n}\n";
+  AtomicFile f(file);
+  f.write(s);
+  f.commit();
+}
+
+}  // namespace arfds

@@ -1,0 +1,432 @@
+#include "engine/scenario_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+namespace arfds {
+
+namespace {
+const char* scheme_name(Scheme s) {
+  switch (s) {
+    case Scheme::RK2: return "RK2";
+    case Scheme::RK4: return "RK4";
+    case Scheme::AM2: return "AM2";
+    case Scheme::AM4: return "AM4";
+  }
+  return "?";
+}
+}  // namespace
+
+std::string RunResult::to_json() const {
+  std::string s = "{\"stop_reason\": " + json::quote(stop_reason) + ", \"t\": " + json::number(t_s) +
+                  ", \"interpolated\": " + (interpolated ? "true" : "false") +
+                  ", \"steps\": " + std::to_string(steps) + ", \"overruns\": " + std::to_string(overruns) +
+                  ", \"values\": {";
+  for (std::size_t i = 0; i < values.size(); ++i)
+    s += std::string(i ? ", " : "") + json::quote(values[i].first) + ": " + json::number(values[i].second);
+  return s + "}}";
+}
+
+ScenarioRun::ScenarioRun(std::shared_ptr<const Diagram> diagram, std::string name)
+    : name_(std::move(name)), sim_(std::move(diagram)) {}
+
+ScenarioRun::~ScenarioRun() { abandon_files(); }
+
+// ---- configuration ------------------------------------------------------------
+
+void ScenarioRun::set_steps_per_second(double v) {
+  if (sim_.started()) throw RunError("steps_per_second is set before the run starts");
+  if (!(v > 0.0) || !std::isfinite(v)) throw RunError("steps_per_second must be > 0");
+  steps_per_second_ = v;
+}
+void ScenarioRun::set_scheme(Scheme s) {
+  if (sim_.started()) throw RunError("the integration scheme is set before the run starts");
+  scheme_ = s;
+}
+void ScenarioRun::set_predictor_only(bool v) {
+  if (sim_.started()) throw RunError("predictor_only is set before the run starts");
+  predictor_only_ = v;
+}
+void ScenarioRun::set_t0(double t0) {
+  if (sim_.started()) throw RunError("t0 is set before the run starts");
+  if (!std::isfinite(t0)) throw RunError("t0 must be finite");
+  t0_ = t0;
+}
+
+void ScenarioRun::set(const std::string& name, double value) {
+  if (auto p = diagram().find_param(name)) {
+    if (sim_.started())
+      throw RunError("parameter '" + name + "' is set before the run starts (reset), not during it");
+    if (!std::isfinite(value)) throw RunError("parameter '" + name + "' must be finite");
+    sim_.set_param(*p, value);
+    return;
+  }
+  if (auto s = diagram().find_signal(name)) {
+    if (diagram().signals()[*s].producer >= 0)
+      throw RunError("'" + name + "' is a signal computed by a block; use override to force it");
+    sim_.set_input(*s, value);
+    if (sim_.started()) log("set", name, {{name, value}});
+    return;
+  }
+  throw RunError("unknown parameter or input '" + name + "' in model '" + diagram().name() + "'");
+}
+
+double ScenarioRun::get(const std::string& name) const {
+  if (auto s = diagram().find_signal(name)) return sim_.signal(*s);
+  if (auto p = diagram().find_param(name)) return sim_.param(*p);
+  throw RunError("unknown signal or parameter '" + name + "' in model '" + diagram().name() + "'");
+}
+
+std::uint32_t ScenarioRun::signal_id(const std::string& name) const {
+  auto s = diagram().find_signal(name);
+  if (!s) throw RunError("unknown signal '" + name + "' in model '" + diagram().name() + "'");
+  return *s;
+}
+
+void ScenarioRun::set_output(std::filesystem::path dir, std::string scenario_file) {
+  out_dir_ = std::move(dir);
+  scenario_file_ = std::move(scenario_file);
+}
+
+void ScenarioRun::record(const std::vector<std::string>& signals, std::optional<double> every_s) {
+  if (sim_.started()) throw RunError("record{} is declared before the run starts");
+  if (every_s && (!(*every_s >= 0.0) || !std::isfinite(*every_s)))
+    throw RunError("record every must be >= 0 s");
+  recorded_.clear();
+  for (const auto& s : signals) recorded_.push_back(signal_id(s));
+  every_s_ = every_s;
+}
+
+void ScenarioRun::report(const std::vector<std::string>& signals) {
+  if (sim_.started()) throw RunError("report{} is declared before the run starts");
+  for (const auto& s : signals) reported_.push_back(signal_id(s));
+}
+
+// ---- commands -------------------------------------------------------------------
+
+void ScenarioRun::at(double t, Command f) {
+  if (!std::isfinite(t)) throw RunError("at(t): t must be finite");
+  timed_.push_back(Timed{t, 0.0, 0, t, std::move(f)});
+}
+
+void ScenarioRun::every(double dt, Command f) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw RunError("every(dt): dt must be > 0 s");
+  const double t = sim_.started() ? sim_.time() : t0_.value_or(0.0);
+  timed_.push_back(Timed{t, dt, 0, t, std::move(f)});
+}
+
+void ScenarioRun::when(std::function<bool()> cond, Command f) {
+  conds_.push_back(Conditional{std::move(cond), std::move(f), false});
+}
+
+void ScenarioRun::override_signal(const std::string& name, double value) {
+  if (!std::isfinite(value)) throw RunError("override '" + name + "': value must be finite");
+  sim_.override_signal(signal_id(name), value);
+  log("override", name, {{name, value}});
+}
+
+void ScenarioRun::release_signal(const std::string& name) {
+  sim_.release_signal(signal_id(name));
+  log("release", name);
+}
+
+void ScenarioRun::stop_when(const std::string& name, std::function<double()> distance) {
+  Stop s;
+  s.name = name;
+  s.distance = std::move(distance);
+  stops_.push_back(std::move(s));
+}
+
+void ScenarioRun::stop_when_signal(const std::string& name, const std::string& signal,
+                                   Crossing dir, double threshold) {
+  if (!std::isfinite(threshold)) throw RunError("stop_when '" + name + "': threshold must be finite");
+  Stop s;
+  s.name = name;
+  s.signal = signal_id(signal);
+  s.dir = dir;
+  s.threshold = threshold;
+  stops_.push_back(std::move(s));
+}
+
+void ScenarioRun::stop(const std::string& reason) {
+  stop_requested_ = true;
+  stop_reason_ = reason.empty() ? "stop" : reason;
+}
+
+void ScenarioRun::log(const std::string& kind, const std::string& text,
+                      const std::vector<std::pair<std::string, double>>& values) {
+  const double t = sim_.started() ? sim_.time() : t0_.value_or(0.0);
+  if (events_.is_open())
+    events_.add(t, kind, text, values);
+  else
+    pending_.push_back(PendingEvent{t, kind, text, values});
+}
+
+std::vector<std::pair<std::string, double>> ScenarioRun::changed_params() const {
+  std::vector<std::pair<std::string, double>> v;
+  const auto& ps = diagram().params().all();
+  for (std::uint32_t i = 0; i < ps.size(); ++i)
+    if (sim_.param(i) != ps[i].default_value) v.emplace_back(ps[i].name, sim_.param(i));
+  return v;
+}
+
+// ---- modes ----------------------------------------------------------------------
+
+// Listing names for run options, when a model declares them as parameters:
+// IDELT steps per second, ISKEM scheme, FS2 predictor only, TIC start time.
+// An option given explicitly to the run wins and is copied into the parameter,
+// so the manifest's parameter list and options agree.
+void ScenarioRun::apply_switch_parameters() {
+  RunOptions& o = sim_.options();
+  if (auto id = diagram().find_param("IDELT")) {
+    if (steps_per_second_) sim_.set_param(*id, *steps_per_second_);
+    o.steps_per_second = sim_.param(*id);
+  } else if (steps_per_second_) {
+    o.steps_per_second = *steps_per_second_;
+  }
+  if (auto id = diagram().find_param("ISKEM")) {
+    if (scheme_) sim_.set_param(*id, static_cast<double>(static_cast<int>(*scheme_)));
+    const double k = sim_.param(*id);
+    if (k != 1.0 && k != 2.0 && k != 3.0 && k != 4.0)
+      throw RunError("ISKEM must be 1 (RK2), 2 (RK4), 3 (AM2) or 4 (AM4), not " + format_double(k));
+    o.scheme = static_cast<Scheme>(static_cast<int>(k));
+  } else if (scheme_) {
+    o.scheme = *scheme_;
+  }
+  if (auto id = diagram().find_param("FS2")) {
+    if (predictor_only_) sim_.set_param(*id, *predictor_only_ ? 1.0 : 0.0);
+    o.predictor_only = sim_.param(*id) != 0.0;
+  } else if (predictor_only_) {
+    o.predictor_only = *predictor_only_;
+  }
+  if (auto id = diagram().find_param("TIC")) {
+    if (t0_) sim_.set_param(*id, *t0_);
+    o.t0_s = sim_.param(*id);
+  } else if (t0_) {
+    o.t0_s = *t0_;
+  }
+  if (hooks_ && hooks_->single_step)
+    if (auto id = diagram().find_param("FS3")) sim_.set_param(*id, 1.0);
+}
+
+void ScenarioRun::open_outputs() {
+  if (every_s_) {
+    schedule_ = RecordSchedule{-std::numeric_limits<double>::infinity(), *every_s_};
+  } else {
+    auto c = diagram().find_param("CNGRATE");
+    auto o = diagram().find_param("OFTEN");
+    schedule_ = (c && o) ? RecordSchedule{sim_.param(*c), sim_.param(*o)} : RecordSchedule{0.0, 0.0};
+  }
+  if (out_dir_.empty() || (hooks_ && hooks_->check_only)) return;
+  std::filesystem::create_directories(out_dir_);
+  events_.open(out_dir_ / "events.jsonl");
+  for (const auto& e : pending_) events_.add(e.t, e.kind, e.text, e.values);
+  pending_.clear();
+  if (!recorded_.empty()) {
+    std::vector<CsvRecorder::Column> cols;
+    for (auto id : recorded_) cols.push_back({diagram().signals()[id].name, diagram().signals()[id].unit});
+    csv_.open(out_dir_ / "record.csv", std::move(cols));
+  }
+}
+
+void ScenarioRun::reset() {
+  if (sim_.started()) throw RunError("run '" + name_ + "' was already reset (started)");
+  apply_switch_parameters();
+  sim_.start();
+  open_outputs();
+  log("reset", "initial conditions computed");
+}
+
+void ScenarioRun::hold() {
+  if (!sim_.started()) reset();
+  sim_.evaluate();
+}
+
+void ScenarioRun::gather(std::vector<double>& into) const {
+  for (std::size_t i = 0; i < chosen_.size(); ++i) into[i] = sim_.signal(chosen_[i]);
+}
+
+double ScenarioRun::distance(Stop& s) const {
+  if (s.signal) {
+    const double v = sim_.signal(*s.signal);
+    return s.dir == Crossing::Below ? v - s.threshold : s.threshold - v;
+  }
+  return s.distance();
+}
+
+// Stop conditions at t_n. The earliest crossing wins; ties go to the first declared.
+bool ScenarioRun::check_stops(RunResult& r) {
+  const double t = sim_.time();
+  const double h = sim_.context().h;
+  int best = -1;
+  double best_t = 0.0, best_f = 1.0;
+  bool best_interp = false;
+  for (std::size_t k = 0; k < stops_.size(); ++k) {
+    Stop& s = stops_[k];
+    const double g = distance(s);
+    if (std::isnan(g)) throw RunError("stop condition '" + s.name + "' gave NaN at t = " + format_double(t) + " s");
+    if (g <= 0.0) {
+      double f = 1.0;
+      bool interp = false;
+      if (s.has_prev && s.prev > 0.0) {
+        f = s.prev / (s.prev - g);
+        interp = f < 1.0;
+      }
+      const double tc = interp ? (t - h) + f * h : t;
+      if (best < 0 || tc < best_t) {
+        best = static_cast<int>(k);
+        best_t = tc;
+        best_f = f;
+        best_interp = interp;
+      }
+    }
+    s.prev = g;
+    s.has_prev = true;
+  }
+  if (best < 0) return false;
+  r.stop_reason = stops_[best].name;
+  r.t_s = best_t;
+  r.interpolated = best_interp;
+  // Linear interpolation of the chosen signals between t_{n-1} and t_n.
+  for (std::size_t i = 0; i < chosen_.size(); ++i)
+    tmp_[i] = best_interp ? prev_[i] + best_f * (cur_[i] - prev_[i]) : cur_[i];
+  if (csv_.is_open() && (csv_.rows() == 0 || csv_.last_time() < best_t)) csv_.row(best_t, tmp_.data());
+  for (std::size_t i = 0; i < chosen_.size(); ++i)
+    r.values.emplace_back(diagram().signals()[chosen_[i]].name, tmp_[i]);
+  return true;
+}
+
+RunResult ScenarioRun::go(double t_max) {
+  if (finished_) throw RunError("run '" + name_ + "' has finished; make a new run with model:run{}");
+  if (in_go_) throw RunError("run:go() called from inside one of its own commands");
+  if (std::isnan(t_max)) throw RunError("go(t_max): t_max must be a number");
+  in_go_ = true;
+  t_max_s_ = t_max;
+  // Chosen signals: recorded first (the CSV columns), then reported, then stop signals.
+  chosen_ = recorded_;
+  auto add = [&](std::uint32_t id) {
+    if (std::find(chosen_.begin(), chosen_.end(), id) == chosen_.end()) chosen_.push_back(id);
+  };
+  for (auto id : reported_) add(id);
+  for (const auto& s : stops_)
+    if (s.signal) add(*s.signal);
+  cur_.assign(chosen_.size(), 0.0);
+  prev_.assign(chosen_.size(), 0.0);
+  tmp_.assign(chosen_.size(), 0.0);
+
+  RunResult r;
+  try {
+    if (!sim_.started()) reset();
+    sim_.evaluate();
+    const double h = sim_.context().h;
+    const auto fs3 = diagram().find_param("FS3");
+    const bool single = hooks_ && hooks_->prompt &&
+                        (hooks_->single_step || (fs3 && sim_.param(*fs3) != 0.0));
+    log("operate", "t_max = " + format_double(t_max) + " s");
+    const auto wall0 = std::chrono::steady_clock::now();
+    const std::int64_t n0 = sim_.steps_taken();
+    const double tol = 1e-6 * h;
+    for (;;) {
+      const double t = sim_.time();
+      gather(cur_);
+      if (check_stops(r)) break;
+      if (csv_.is_open() && schedule_.due(t, h)) csv_.row(t, cur_.data());
+      // Commands, by index: a command may add commands.
+      for (std::size_t i = 0; i < timed_.size() && !stop_requested_; ++i) {
+        if (timed_[i].t_next > t + tol) continue;
+        Command f = timed_[i].f;
+        if (timed_[i].dt > 0.0) {
+          Timed& e = timed_[i];
+          while (e.t_next <= t + tol) e.t_next = e.t_first + static_cast<double>(++e.count) * e.dt;
+        } else {
+          timed_[i].t_next = std::numeric_limits<double>::infinity();
+        }
+        f();
+      }
+      for (std::size_t i = 0; i < conds_.size() && !stop_requested_; ++i) {
+        auto cond = conds_[i].cond;
+        const bool now = cond();
+        const bool fire = now && !conds_[i].was_true;
+        conds_[i].was_true = now;
+        if (fire) {
+          Command f = conds_[i].f;
+          log("when", "condition " + std::to_string(i + 1) + " became true");
+          f();
+        }
+      }
+      const bool user_quit = !stop_requested_ && t < t_max - tol && single && !hooks_->prompt(*this);
+      if (user_quit) stop("user");
+      if (stop_requested_ || t >= t_max - tol || (hooks_ && hooks_->check_only)) {
+        r.stop_reason = stop_requested_ ? stop_reason_ : (hooks_ && hooks_->check_only) ? "check" : "t_max";
+        r.t_s = t;
+        for (std::size_t i = 0; i < chosen_.size(); ++i)
+          r.values.emplace_back(diagram().signals()[chosen_[i]].name, cur_[i]);
+        if (csv_.is_open() && (csv_.rows() == 0 || csv_.last_time() < t)) csv_.row(t, cur_.data());
+        break;
+      }
+      if (hooks_ && hooks_->progress) hooks_->progress(*this);
+      std::swap(prev_, cur_);
+      sim_.step();
+      sim_.evaluate();
+      if (hooks_ && hooks_->realtime) {
+        const auto deadline = wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                          std::chrono::duration<double>(h * static_cast<double>(sim_.steps_taken() - n0)));
+        if (std::chrono::steady_clock::now() > deadline)
+          ++r.overruns;
+        else
+          std::this_thread::sleep_until(deadline);
+      }
+    }
+    r.steps = sim_.steps_taken();
+    std::vector<std::pair<std::string, double>> vals = r.values;
+    vals.emplace_back("t_stop", r.t_s);
+    log("stop", r.stop_reason, vals);
+    finish_files(r);
+  } catch (...) {
+    in_go_ = false;
+    finished_ = true;
+    abandon_files();
+    throw;
+  }
+  in_go_ = false;
+  finished_ = true;
+  return r;
+}
+
+void ScenarioRun::finish_files(const RunResult& r) {
+  if (out_dir_.empty() || (hooks_ && hooks_->check_only)) return;
+  csv_.commit();
+  events_.commit();
+  Manifest m;
+  m.scenario_file = scenario_file_;
+  if (!scenario_file_.empty()) m.scenario_fnv1a = fnv1a_file(scenario_file_);
+  m.diagram_file = diagram().file();
+  m.diagram_name = diagram().name();
+  m.run_name = name_;
+  const auto& ps = diagram().params().all();
+  for (std::uint32_t i = 0; i < ps.size(); ++i)
+    m.params.push_back({ps[i].name, sim_.param(i), ps[i].unit, ps[i].meaning, sim_.param(i) != ps[i].default_value});
+  const RunOptions& o = sim_.options();
+  m.options = {{"steps_per_second", json::number(o.steps_per_second)},
+               {"scheme", json::quote(scheme_name(o.scheme))},
+               {"predictor_only", o.predictor_only ? "true" : "false"},
+               {"t0_s", json::number(o.t0_s)},
+               {"t_max_s", json::number(t_max_s_)},
+               {"record_cngrate_s", json::number(schedule_.cngrate_s)},
+               {"record_often_s", json::number(schedule_.often_s)},
+               {"realtime", hooks_ && hooks_->realtime ? "true" : "false"},
+               {"single_step", hooks_ && hooks_->single_step ? "true" : "false"},
+               {"check_finite", o.check_finite ? "true" : "false"}};
+  for (auto id : recorded_) m.recorded_signals.push_back(diagram().signals()[id].name);
+  m.result_json = r.to_json();
+  write_manifest(out_dir_ / "manifest.json", m);
+}
+
+void ScenarioRun::abandon_files() {
+  csv_.abandon();
+  events_.abandon();
+}
+
+}  // namespace arfds

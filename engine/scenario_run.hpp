@@ -1,0 +1,172 @@
+// One scenario run: a Simulation plus what a scenario attaches to it -- timed
+// and conditional commands, stop conditions located between steps by linear
+// interpolation, the recorder, and the run modes (reset, hold, operate,
+// single-step, real-time pacing). Knows nothing about Lua: the scripting layer
+// (engine/lua_scenario.cpp) wraps script functions as the callbacks here.
+//
+// Between two steps (after the major pass at t_n) a run does, in order:
+//   1. stop conditions: each gives a distance g(t_n); g <= 0 stops. The
+//      crossing is placed at t* = t_{n-1} + h g_{n-1}/(g_{n-1} - g_n) and the
+//      chosen signals are interpolated linearly to t* (the interface state).
+//   2. record a CSV row if due (RecordSchedule).
+//   3. commands: at(t), every(dt), when(cond) (edge-triggered), in the order
+//      they were declared; stop() from a command ends the run here.
+//   4. t_n >= t_max ends the run ("t_max").
+//   5. pacing (real time), single-step prompt, progress report; then step.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/recorder.hpp"
+#include "engine/simulation.hpp"
+
+namespace arfds {
+
+class ScenarioRun;
+
+// What the command line adds to every run of a scenario.
+struct RunHooks {
+  bool realtime = false;     // pace steps at the step rate (wall clock)
+  bool single_step = false;  // prompt before every step (also when FS3 != 0)
+  // Single-step prompt: return false to stop the run ("user").
+  std::function<bool(const ScenarioRun&)> prompt;
+  // Called between steps (throttle it yourself).
+  std::function<void(const ScenarioRun&)> progress;
+  bool check_only = false;  // `arfds check`: start and hold only, no integration
+};
+
+struct RunResult {
+  std::string stop_reason;  // a stop condition's name, "t_max", "user", or stop()'s reason
+  double t_s = 0.0;         // stop time (the crossing's, for a stop condition)
+  bool interpolated = false;
+  std::int64_t steps = 0;
+  std::int64_t overruns = 0;  // real-time steps that finished after their deadline
+  std::vector<std::pair<std::string, double>> values;  // chosen signals at t_s
+  std::string to_json() const;
+};
+
+class ScenarioRun {
+ public:
+  using Command = std::function<void()>;
+
+  ScenarioRun(std::shared_ptr<const Diagram> diagram, std::string name);
+  ~ScenarioRun();
+
+  const std::string& name() const { return name_; }
+  Simulation& sim() { return sim_; }
+  const Simulation& sim() const { return sim_; }
+  const Diagram& diagram() const { return sim_.diagram(); }
+
+  // ---- configuration (before start) ------------------------------------
+  void set_steps_per_second(double v);
+  void set_scheme(Scheme s);
+  void set_predictor_only(bool v);
+  void set_t0(double t0_s);
+  // A run parameter (before start), or a free input signal (any time).
+  void set(const std::string& name, double value);
+  double get(const std::string& name) const;  // a signal, else a parameter
+  void set_output(std::filesystem::path dir, std::string scenario_file);
+  void set_hooks(const RunHooks* hooks) { hooks_ = hooks; }
+  // Record these signals; every_s: nullopt = CNGRATE/OFTEN when the model
+  // has them (else every step), 0 = every step, > 0 = at multiples of every_s.
+  void record(const std::vector<std::string>& signals, std::optional<double> every_s);
+  // Report these signals in the result (besides the recorded ones).
+  void report(const std::vector<std::string>& signals);
+
+  // ---- commands ---------------------------------------------------------------
+  void at(double t_s, Command f);
+  void every(double dt_s, Command f);
+  void when(std::function<bool()> cond, Command f);
+  void override_signal(const std::string& name, double value);
+  void release_signal(const std::string& name);
+  void stop_when(const std::string& name, std::function<double()> distance);
+  enum class Crossing { Below, Above };
+  void stop_when_signal(const std::string& name, const std::string& signal, Crossing dir,
+                        double threshold);
+  void stop(const std::string& reason);  // from a command: end the run at this check
+  void log(const std::string& kind, const std::string& text,
+           const std::vector<std::pair<std::string, double>>& values = {});
+
+  // ---- modes ---------------------------------------------------------------------
+  void reset();  // start: initial conditions computed, nothing integrated
+  void hold();   // evaluate outputs at the current state, nothing integrated
+  RunResult go(double t_max_s);  // operate until a stop; commits the output files
+  bool finished() const { return finished_; }
+  double time() const { return sim_.time(); }
+  const std::vector<std::uint32_t>& chosen_signals() const { return chosen_; }
+  // Parameters changed from the diagram's defaults, for listings.
+  std::vector<std::pair<std::string, double>> changed_params() const;
+
+ private:
+  struct Stop {
+    std::string name;
+    std::function<double()> distance;  // script condition, or
+    std::optional<std::uint32_t> signal;
+    Crossing dir = Crossing::Below;
+    double threshold = 0.0;
+    double prev = 0.0;
+    bool has_prev = false;
+  };
+  struct Timed {
+    double t_next;
+    double dt;  // 0 = once
+    std::int64_t count = 0;
+    double t_first;
+    Command f;
+  };
+  struct Conditional {
+    std::function<bool()> cond;
+    Command f;
+    bool was_true = false;
+  };
+
+  std::uint32_t signal_id(const std::string& name) const;
+  void apply_switch_parameters();
+  void open_outputs();
+  void gather(std::vector<double>& into) const;
+  double distance(Stop& s) const;
+  bool check_stops(RunResult& r);
+  void finish_files(const RunResult& r);
+  void abandon_files();
+
+  std::string name_;
+  Simulation sim_;
+  const RunHooks* hooks_ = nullptr;
+  std::optional<double> steps_per_second_, t0_;
+  std::optional<Scheme> scheme_;
+  std::optional<bool> predictor_only_;
+
+  std::filesystem::path out_dir_;
+  std::string scenario_file_;
+  std::vector<std::uint32_t> recorded_, reported_, chosen_;  // chosen = recorded + reported + stop signals
+  RecordSchedule schedule_;
+  std::optional<double> every_s_;
+  CsvRecorder csv_;
+  EventLog events_;
+
+  std::vector<Stop> stops_;
+  std::vector<Timed> timed_;
+  std::vector<Conditional> conds_;
+  std::vector<double> cur_, prev_, tmp_;
+  struct PendingEvent {
+    double t;
+    std::string kind, text;
+    std::vector<std::pair<std::string, double>> values;
+  };
+  std::vector<PendingEvent> pending_;  // logged before the event file is open
+  double t_max_s_ = 0.0;
+  bool stop_requested_ = false;
+  std::string stop_reason_;
+  bool finished_ = false;
+  bool in_go_ = false;
+};
+
+}  // namespace arfds

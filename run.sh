@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# One entry point for a fresh Debian 12 machine:
+#   ./run.sh nominal   install what is needed, build, fly the nominal entry (outputs in runs/nominal)
+#   ./run.sh test      install what is needed, build, run every test
+# Set ARFDS_NO_INSTALL=1 to skip the apt-get step (packages already there).
+set -euo pipefail
+cd "$(dirname "$0")"
+
+packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev liblua5.4-dev catch2
+          libmuparser-dev libbenchmark-dev graphviz python3)
+
+install_packages() {
+  [ "${ARFDS_NO_INSTALL:-0}" = 1 ] && return 0
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  echo "installing: ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
+}
+
+build() {
+  local dir=$1; shift
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake --build "$dir" -j"$(nproc)"
+}
+
+case "${1:-}" in
+  nominal)
+    install_packages
+    build build
+    mkdir -p runs
+    ./build/arfds run scenarios/nominal_entry.lua --out runs/nominal
+    ;;
+  test)
+    install_packages
+    build build
+    (cd build && ctest --output-on-failure)
+    ;;
+  *)
+    echo "usage: ./run.sh nominal | test" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,51 @@
+// The per-step path allocates nothing: global operator new is counted while
+// steps run.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "engine/diagram.hpp"
+#include "engine/simulation.hpp"
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocs{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace arfds;
+
+TEST_CASE("no heap allocation after load, on any pass or scheme", "[alloc]") {
+  auto d = Diagram::load_string(R"(
+parameters:
+  DT: {value: 0.08, unit: s, doc: sample period}
+blocks:
+  - {name: clock, type: test_clock}
+  - {name: fb, type: test_gain, inputs: {u: ode}, params: {k: -1.0}}
+  - {name: ode, type: test_ode, inputs: {u: fb}, params: {problem: 2}}
+  - {name: s, type: test_probe, inputs: {u: clock}, rate: {sampled: DT}}
+  - {name: p, type: test_probe, inputs: {u: ode}, rate: step}
+)");
+  for (Scheme sc : {Scheme::RK2, Scheme::RK4, Scheme::AM2, Scheme::AM4}) {
+    Simulation sim(d);
+    sim.options().scheme = sc;
+    sim.start();
+    sim.override_signal(*d->find_signal("fb.y"), 0.5);  // overrides are set up before counting
+    sim.step();
+    g_allocs = 0;
+    g_counting = true;
+    for (int i = 0; i < 500; ++i) sim.step();
+    sim.evaluate();
+    g_counting = false;
+    CHECK(g_allocs.load() == 0);
+  }
+}

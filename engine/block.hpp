@@ -80,6 +80,12 @@ class Block {
   double* x(Context& c) const { return c.x.data() + cstate_offset_; }
   double* xdot(Context& c) const { return c.xdot.data() + cstate_offset_; }
   double param(const Context& c, std::uint32_t p) const { return c.params[p]; }
+  // The block's per-run object (declared with BlockSetup::per_run_object()).
+  template <class T>
+  T* object(const Context& c) const {
+    return static_cast<T*>(c.objects[object_slot_].get());
+  }
+  void set_object(Context& c, std::shared_ptr<void> obj) const { c.objects[object_slot_] = std::move(obj); }
 
  private:
   friend class BlockSetup;
@@ -89,6 +95,7 @@ class Block {
   std::size_t cstate_offset_ = 0;
   std::size_t n_cstate_ = 0;
   std::size_t work_offset_ = 0;
+  std::size_t object_slot_ = static_cast<std::size_t>(-1);
   bool has_update_ = false;
 };
 

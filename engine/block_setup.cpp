@@ -207,6 +207,7 @@ void BlockSetup::finish(Block& block) {
     }
   }
   builder_.reserve_state(n_cstate_, work_bytes_, work_align_, block);
+  if (per_run_object_) builder_.reserve_object(block);
 }
 
 }  // namespace arfds

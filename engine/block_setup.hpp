@@ -83,6 +83,8 @@ class BlockSetup {
     reserve_work(sizeof(T), alignof(T));
   }
   void uses_update() { uses_update_ = true; }
+  // The block keeps one per-run object (Block::set_object in init(), Block::object<T>()).
+  void per_run_object() { per_run_object_ = true; }
 
   // Throw a LoadError about this block, at the block's YAML location (or
   // at `where` when given).
@@ -113,6 +115,7 @@ class BlockSetup {
   std::size_t work_align_ = 1;
   bool uses_update_ = false;
   bool raw_params_ = false;
+  bool per_run_object_ = false;
   std::size_t next_list_index_ = 0;
   std::vector<std::string> declared_ports_;
   std::vector<std::string> used_params_;

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace arfds {
@@ -35,6 +36,9 @@ struct Context {
   std::vector<double> x;       // continuous state (stage value during a pass)
   std::vector<double> xdot;    // derivatives written by blocks during a pass
   AlignedBytes work;           // blocks' discrete state and per-run constants
+  // Per-run objects that cannot live in the work area (a compiled expression
+  // parser bound to this run's signal addresses); created in Block::init().
+  std::vector<std::shared_ptr<void>> objects;
 };
 
 }  // namespace arfds

@@ -51,6 +51,7 @@ class Diagram {
   const ParamTable& params() const { return params_; }
   std::size_t n_cstate() const { return n_cstate_; }
   std::size_t work_bytes() const { return work_bytes_; }
+  std::size_t n_objects() const { return n_objects_; }
   const std::string& name() const { return name_; }
   const std::string& file() const { return file_; }
 
@@ -81,6 +82,7 @@ class Diagram {
   std::vector<Edge> edges_;
   std::size_t n_cstate_ = 0;
   std::size_t work_bytes_ = 0;
+  std::size_t n_objects_ = 0;
 };
 
 }  // namespace arfds

@@ -17,8 +17,8 @@ namespace {
 constexpr int kMaxIncludeDepth = 32;
 constexpr std::uintmax_t kMaxFileBytes = 64u << 20;  // a diagram file larger than this is refused
 
-const std::set<std::string> kDiagramKeys = {"diagram",    "doc",     "parameters", "inputs",
-                                            "blocks",     "outputs", "subsystems", "rate"};
+const std::set<std::string> kDiagramKeys = {"diagram", "doc",     "parameters", "parameters_from", "inputs",
+                                            "blocks",  "outputs", "subsystems", "rate"};
 const std::set<std::string> kBlockKeys = {"name", "type", "inputs", "params", "rate", "doc"};
 const std::set<std::string> kSubsystemKeys = {"name", "file", "inputs", "rate", "doc"};
 
@@ -86,7 +86,7 @@ void DiagramBuilder::run(const YAML::Node& root, const std::string& file) {
     rates_.clear();
     block_where_.clear();
     inputs_.clear();
-    n_cstate_ = work_bytes_ = 0;
+    n_cstate_ = work_bytes_ = n_objects_ = 0;
     if (m == Mode::Build) {
       // Declared run parameters first, in discovery order, so their ids are stable.
       for (const auto& dp : declared_params_) d_->params_.declare(dp.info);
@@ -194,6 +194,23 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
   }
   const std::string prefix = scopes_[scope].prefix;
   declare_parameters(doc["parameters"], file);
+  // Run parameters kept in a data file (the vehicle file): sections of it,
+  // each entry NAME: {value, unit[, doc]}.
+  if (const YAML::Node& pf = doc["parameters_from"]) {
+    if (!pf.IsSequence()) fail(pf, file, "", "'parameters_from' must be a list of {file, sections}");
+    for (const auto& e : pf) {
+      if (!e.IsMap() || !e["file"] || !e["file"].IsScalar() || !e["sections"] || !e["sections"].IsSequence())
+        fail(e, file, "", "a parameters_from entry is {file: path, sections: [name, ...]}");
+      const auto path = (std::filesystem::path(file).parent_path() / e["file"].Scalar()).lexically_normal();
+      const YAML::Node data = parse_yaml_file(path);
+      for (const auto& sec : e["sections"]) {
+        if (!sec.IsScalar()) fail(sec, file, "", "a section is a name");
+        const YAML::Node part = data.IsMap() ? data[sec.Scalar()] : YAML::Node();
+        if (!part) fail(sec, file, "", "no section '" + sec.Scalar() + "' in " + path.string());
+        declare_parameters(part, path.string());
+      }
+    }
+  }
   if (doc["rate"] && !scopes_[scope].default_rate) scopes_[scope].default_rate = parse_rate(doc["rate"], file);
 
   std::set<std::string> names;  // block, subsystem and input names in this scope
@@ -447,6 +464,8 @@ void DiagramBuilder::reserve_state(std::size_t n_cstate, std::size_t work_bytes,
   work_bytes_ += work_bytes;
 }
 
+void DiagramBuilder::reserve_object(Block& b) { b.object_slot_ = n_objects_++; }
+
 void DiagramBuilder::sort_and_finish() {
   const std::size_t n = blocks_.size();
   // Dependency edges through feedthrough inputs.
@@ -525,6 +544,7 @@ void DiagramBuilder::sort_and_finish() {
   }
   d_->n_cstate_ = n_cstate_;
   d_->work_bytes_ = work_bytes_;
+  d_->n_objects_ = n_objects_;
 }
 
 // ---- Diagram ---------------------------------------------------------------

@@ -42,6 +42,7 @@ class DiagramBuilder {
                             const std::string& meaning);
   void reserve_state(std::size_t n_cstate, std::size_t work_bytes, std::size_t work_align,
                      Block& b);
+  void reserve_object(Block& b);
   SourceLocation location(const YAML::Node& n, const std::string& file) const;
 
  private:
@@ -99,6 +100,7 @@ class DiagramBuilder {
   std::vector<PendingInput> inputs_;
   std::size_t n_cstate_ = 0;
   std::size_t work_bytes_ = 0;
+  std::size_t n_objects_ = 0;
 };
 
 }  // namespace arfds

@@ -95,13 +95,20 @@ void ScenarioRun::record(const std::vector<std::string>& signals, std::optional<
   if (every_s && (!(*every_s >= 0.0) || !std::isfinite(*every_s)))
     throw RunError("record every must be >= 0 s");
   recorded_.clear();
-  for (const auto& s : signals) recorded_.push_back(signal_id(s));
+  recorded_names_.clear();
+  for (const auto& s : signals) {
+    recorded_.push_back(signal_id(s));
+    recorded_names_.push_back(s);
+  }
   every_s_ = every_s;
 }
 
 void ScenarioRun::report(const std::vector<std::string>& signals) {
   if (sim_.started()) throw RunError("report{} is declared before the run starts");
-  for (const auto& s : signals) reported_.push_back(signal_id(s));
+  for (const auto& s : signals) {
+    reported_.push_back(signal_id(s));
+    reported_names_.push_back(s);
+  }
 }
 
 // ---- commands -------------------------------------------------------------------
@@ -145,6 +152,7 @@ void ScenarioRun::stop_when_signal(const std::string& name, const std::string& s
   Stop s;
   s.name = name;
   s.signal = signal_id(signal);
+  s.signal_name = signal;
   s.dir = dir;
   s.threshold = threshold;
   stops_.push_back(std::move(s));
@@ -226,7 +234,8 @@ void ScenarioRun::open_outputs() {
   pending_.clear();
   if (!recorded_.empty()) {
     std::vector<CsvRecorder::Column> cols;
-    for (auto id : recorded_) cols.push_back({diagram().signals()[id].name, diagram().signals()[id].unit});
+    for (std::size_t i = 0; i < recorded_.size(); ++i)
+      cols.push_back({recorded_names_[i], diagram().signals()[recorded_[i]].unit});
     csv_.open(out_dir_ / "record.csv", std::move(cols));
   }
 }
@@ -294,7 +303,7 @@ bool ScenarioRun::check_stops(RunResult& r) {
     tmp_[i] = best_interp ? prev_[i] + best_f * (cur_[i] - prev_[i]) : cur_[i];
   if (csv_.is_open() && (csv_.rows() == 0 || csv_.last_time() < best_t)) csv_.row(best_t, tmp_.data());
   for (std::size_t i = 0; i < chosen_.size(); ++i)
-    r.values.emplace_back(diagram().signals()[chosen_[i]].name, tmp_[i]);
+    r.values.emplace_back(chosen_names_[i], tmp_[i]);
   return true;
 }
 
@@ -306,12 +315,15 @@ RunResult ScenarioRun::go(double t_max) {
   t_max_s_ = t_max;
   // Chosen signals: recorded first (the CSV columns), then reported, then stop signals.
   chosen_ = recorded_;
-  auto add = [&](std::uint32_t id) {
-    if (std::find(chosen_.begin(), chosen_.end(), id) == chosen_.end()) chosen_.push_back(id);
+  chosen_names_ = recorded_names_;
+  auto add = [&](std::uint32_t id, const std::string& nm) {
+    if (std::find(chosen_names_.begin(), chosen_names_.end(), nm) != chosen_names_.end()) return;
+    chosen_.push_back(id);
+    chosen_names_.push_back(nm);
   };
-  for (auto id : reported_) add(id);
+  for (std::size_t i = 0; i < reported_.size(); ++i) add(reported_[i], reported_names_[i]);
   for (const auto& s : stops_)
-    if (s.signal) add(*s.signal);
+    if (s.signal) add(*s.signal, s.signal_name);
   cur_.assign(chosen_.size(), 0.0);
   prev_.assign(chosen_.size(), 0.0);
   tmp_.assign(chosen_.size(), 0.0);
@@ -362,7 +374,7 @@ RunResult ScenarioRun::go(double t_max) {
         r.stop_reason = stop_requested_ ? stop_reason_ : (hooks_ && hooks_->check_only) ? "check" : "t_max";
         r.t_s = t;
         for (std::size_t i = 0; i < chosen_.size(); ++i)
-          r.values.emplace_back(diagram().signals()[chosen_[i]].name, cur_[i]);
+          r.values.emplace_back(chosen_names_[i], cur_[i]);
         if (csv_.is_open() && (csv_.rows() == 0 || csv_.last_time() < t)) csv_.row(t, cur_.data());
         break;
       }
@@ -419,7 +431,7 @@ void ScenarioRun::finish_files(const RunResult& r) {
                {"realtime", hooks_ && hooks_->realtime ? "true" : "false"},
                {"single_step", hooks_ && hooks_->single_step ? "true" : "false"},
                {"check_finite", o.check_finite ? "true" : "false"}};
-  for (auto id : recorded_) m.recorded_signals.push_back(diagram().signals()[id].name);
+  m.recorded_signals = recorded_names_;
   m.result_json = r.to_json();
   write_manifest(out_dir_ / "manifest.json", m);
 }

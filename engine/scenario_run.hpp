@@ -110,6 +110,7 @@ class ScenarioRun {
     std::string name;
     std::function<double()> distance;  // script condition, or
     std::optional<std::uint32_t> signal;
+    std::string signal_name;
     Crossing dir = Crossing::Below;
     double threshold = 0.0;
     double prev = 0.0;
@@ -147,6 +148,7 @@ class ScenarioRun {
   std::filesystem::path out_dir_;
   std::string scenario_file_;
   std::vector<std::uint32_t> recorded_, reported_, chosen_;  // chosen = recorded + reported + stop signals
+  std::vector<std::string> recorded_names_, reported_names_, chosen_names_;  // as the scenario wrote them
   RecordSchedule schedule_;
   std::optional<double> every_s_;
   CsvRecorder csv_;

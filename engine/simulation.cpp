@@ -127,6 +127,7 @@ void Simulation::start() {
   ctx_.x.assign(nx, 0.0);
   ctx_.xdot.assign(nx, 0.0);
   ctx_.work.resize(diagram_->work_bytes());
+  ctx_.objects.assign(diagram_->n_objects(), nullptr);
   x0_.assign(nx, 0.0);
   k1_.assign(nx, 0.0);
   k2_.assign(nx, 0.0);

@@ -174,3 +174,22 @@ subsystems:
     CHECK_THROWS_WITH(Diagram::load(t.p / "nope.yaml"), Contains("nope.yaml") && Contains("no such file"));
   }
 }
+
+TEST_CASE("run parameters can come from sections of a data file", "[loader]") {
+  TempDir t;
+  t.write("vehicle.yaml", "mass:\n  WEIGHT: {value: 182986.0, unit: lb}\nother:\n  X: {value: 1, unit: ft}\n");
+  const auto top = t.write("top.yaml", R"(
+parameters_from:
+  - {file: vehicle.yaml, sections: [mass]}
+blocks:
+  - {name: c, type: test_clock}
+  - {name: g, type: test_gain, inputs: {u: c}, params: {k: WEIGHT}}
+)");
+  auto d = Diagram::load(top);
+  REQUIRE(d->find_param("WEIGHT"));
+  CHECK(d->params().info(*d->find_param("WEIGHT")).default_value == 182986.0);
+  CHECK(d->params().info(*d->find_param("WEIGHT")).unit == "lb");
+  CHECK_FALSE(d->find_param("X"));
+  const auto bad = t.write("bad.yaml", "parameters_from:\n  - {file: vehicle.yaml, sections: [nosuch]}\n");
+  CHECK_THROWS_WITH(Diagram::load(bad), Contains("bad.yaml:2:") && Contains("no section 'nosuch'"));
+}

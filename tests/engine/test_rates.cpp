@@ -84,3 +84,22 @@ TEST_CASE("a sampling period that is not a multiple of the step is refused", "[r
   sim.options().steps_per_second = 25;
   CHECK_THROWS_WITH(sim.start(), Catch::Contains("sampled") && Catch::Contains("not a whole multiple"));
 }
+
+TEST_CASE("a NaN stops the run naming the signal, its block and the time", "[faults]") {
+  // dx/dt = -lambda x with lambda = NaN from t = 0: the first evaluation is fine
+  // (x0 = 1), the state turns NaN after the first step.
+  auto d = Diagram::load_string(R"(
+blocks:
+  - {name: ode, type: test_ode, params: {problem: 0, lambda: 1.0, x0: 1.0}}
+)");
+  Simulation sim(d);
+  sim.set_param("ode.lambda", std::nan(""));
+  sim.options().steps_per_second = 10;
+  try {
+    sim.run_until(1.0);
+    FAIL("no error");
+  } catch (const RunError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("t = 0.1 s") && Catch::Contains("'ode.y'") &&
+                             Catch::Contains("block 'ode' (test_ode)"));
+  }
+}

@@ -1,0 +1,291 @@
+#include "engine/lua_sandbox.hpp"
+
+#include <lua.hpp>
+
+#include <cctype>
+#include <cstring>
+#include <string>
+
+#include "engine/error.hpp"
+
+namespace arfds {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool is_inside(const fs::path& base, const fs::path& p) {
+  auto b = base.begin(), q = p.begin();
+  for (; b != base.end(); ++b, ++q)
+    if (q == p.end() || *b != *q) return false;
+  return true;
+}
+
+const SandboxPaths& paths_of(lua_State* L) {
+  return *static_cast<const SandboxPaths*>(lua_touserdata(L, lua_upvalueindex(1)));
+}
+
+// Resolve argument `arg` (a string) for reading or writing and replace it on
+// the stack with the resolved absolute path. Returns false with an error
+// message pushed. No Lua error is raised in here (C++ locals unwind normally).
+bool replace_path_arg(lua_State* L, int arg, bool write) {
+  bool ok = true;
+  try {
+    const std::string in = lua_tostring(L, arg);
+    const fs::path r = write ? sandbox_write_path(paths_of(L), in) : sandbox_read_path(paths_of(L), in);
+    lua_pushstring(L, r.c_str());
+    lua_replace(L, arg);
+  } catch (const std::exception& e) {
+    lua_pushstring(L, e.what());
+    ok = false;
+  }
+  return ok;
+}
+
+// Call the original function (upvalue 2) with the current arguments.
+int call_original(lua_State* L) {
+  const int n = lua_gettop(L);
+  lua_pushvalue(L, lua_upvalueindex(2));
+  lua_insert(L, 1);
+  lua_call(L, n, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
+int safe_io_open(lua_State* L) {
+  luaL_checkstring(L, 1);
+  const char* mode = luaL_optstring(L, 2, "r");
+  const bool write = std::strpbrk(mode, "wa+") != nullptr;
+  if (!replace_path_arg(L, 1, write)) return lua_error(L);
+  return call_original(L);
+}
+
+int safe_io_lines(lua_State* L) {
+  if (!lua_isnoneornil(L, 1)) {
+    luaL_checkstring(L, 1);
+    if (!replace_path_arg(L, 1, false)) return lua_error(L);
+  }
+  return call_original(L);
+}
+
+int safe_io_input(lua_State* L) {
+  if (lua_type(L, 1) == LUA_TSTRING && !replace_path_arg(L, 1, false)) return lua_error(L);
+  return call_original(L);
+}
+
+int safe_io_output(lua_State* L) {
+  if (lua_type(L, 1) == LUA_TSTRING && !replace_path_arg(L, 1, true)) return lua_error(L);
+  return call_original(L);
+}
+
+int safe_os_remove(lua_State* L) {
+  luaL_checkstring(L, 1);
+  if (!replace_path_arg(L, 1, true)) return lua_error(L);
+  return call_original(L);
+}
+
+int safe_os_rename(lua_State* L) {
+  luaL_checkstring(L, 1);
+  luaL_checkstring(L, 2);
+  if (!replace_path_arg(L, 1, true) || !replace_path_arg(L, 2, true)) return lua_error(L);
+  return call_original(L);
+}
+
+int no_exit(lua_State* L) {
+  return luaL_error(L, "os.exit is not available in a scenario (use error() to fail, or return results)");
+}
+
+// load(chunk [, chunkname [, mode [, env]]]): text chunks only.
+int safe_load(lua_State* L) {
+  const char* mode = luaL_optstring(L, 3, "t");
+  if (std::strcmp(mode, "t") != 0)
+    return luaL_error(L, "load: only text chunks (mode \"t\") are allowed in a scenario");
+  if (lua_gettop(L) < 3) lua_settop(L, 3);
+  lua_pushstring(L, "t");
+  lua_replace(L, 3);
+  return call_original(L);
+}
+
+int load_text_file(lua_State* L, const char* path) {
+  // Leaves the chunk (or an error message) on the stack.
+  return luaL_loadfilex(L, path, "t");
+}
+
+int safe_loadfile(lua_State* L) {
+  luaL_checkstring(L, 1);
+  const char* mode = luaL_optstring(L, 2, "t");
+  if (std::strcmp(mode, "t") != 0) return luaL_error(L, "loadfile: only text chunks are allowed in a scenario");
+  const bool has_env = !lua_isnone(L, 3);
+  if (!replace_path_arg(L, 1, false)) return lua_error(L);
+  if (load_text_file(L, lua_tostring(L, 1)) != LUA_OK) {
+    lua_pushnil(L);
+    lua_insert(L, -2);
+    return 2;
+  }
+  if (has_env) {
+    lua_pushvalue(L, 3);
+    if (!lua_setupvalue(L, -2, 1)) lua_pop(L, 1);
+  }
+  return 1;
+}
+
+int safe_dofile(lua_State* L) {
+  luaL_checkstring(L, 1);
+  lua_settop(L, 1);
+  if (!replace_path_arg(L, 1, false)) return lua_error(L);
+  if (load_text_file(L, lua_tostring(L, 1)) != LUA_OK) return lua_error(L);
+  lua_call(L, 0, LUA_MULTRET);
+  return lua_gettop(L) - 1;
+}
+
+bool valid_module_name(const char* s) {
+  // name(.name)*, each name an identifier: no "..", no "/", no absolute paths.
+  bool start = true;
+  for (const char* c = s; *c; ++c) {
+    if (*c == '.') {
+      if (start) return false;
+      start = true;
+    } else if (std::isalpha(static_cast<unsigned char>(*c)) || *c == '_' ||
+               (!start && std::isdigit(static_cast<unsigned char>(*c)))) {
+      start = false;
+    } else {
+      return false;
+    }
+  }
+  return !start;
+}
+
+// Pushes the module's file path and returns true, or pushes a "no file" note.
+bool find_module(lua_State* L, const char* name) {
+  bool ok = false;
+  try {
+    std::string rel = name;
+    for (char& c : rel)
+      if (c == '.') c = '/';
+    rel += ".lua";
+    const fs::path f = fs::weakly_canonical(paths_of(L).script_dir / rel);
+    ok = fs::is_regular_file(f) && is_inside(paths_of(L).script_dir, f);
+    if (ok)
+      lua_pushstring(L, f.c_str());
+    else
+      lua_pushfstring(L, "\n\tno file '%s' under the scenario's folder", rel.c_str());
+  } catch (const std::exception& e) {
+    lua_pushfstring(L, "\n\t%s", e.what());
+  }
+  return ok;
+}
+
+// package.searchers entry: `require "a.b"` loads <scenario folder>/a/b.lua.
+int scenario_searcher(lua_State* L) {
+  const char* name = luaL_checkstring(L, 1);
+  if (!valid_module_name(name)) {
+    lua_pushfstring(L, "\n\tmodule name '%s' is not allowed (letters, digits, _ and dots only)", name);
+    return 1;
+  }
+  if (!find_module(L, name)) return 1;
+  if (luaL_loadfilex(L, lua_tostring(L, -1), "t") != LUA_OK) return lua_error(L);
+  lua_insert(L, -2);  // loader, file name
+  return 2;
+}
+
+void wrap(lua_State* L, int table, const char* name, lua_CFunction f, const SandboxPaths* p) {
+  lua_pushlightuserdata(L, const_cast<SandboxPaths*>(p));
+  lua_getfield(L, table, name);
+  lua_pushcclosure(L, f, 2);
+  lua_setfield(L, table, name);
+}
+
+void remove_field(lua_State* L, int table, const char* name) {
+  lua_pushnil(L);
+  lua_setfield(L, table, name);
+}
+
+}  // namespace
+
+fs::path sandbox_read_path(const SandboxPaths& p, const std::string& path) {
+  fs::path q(path);
+  if (q.is_relative()) q = p.script_dir / q;
+  return q.lexically_normal();
+}
+
+fs::path sandbox_write_path(const SandboxPaths& p, const std::string& path) {
+  fs::path q(path);
+  if (q.is_relative()) q = p.out_dir / q;
+  std::error_code ec;
+  const fs::path r = fs::weakly_canonical(q, ec);
+  if (ec || !is_inside(p.out_dir, r) || r == p.out_dir)
+    throw RunError("scenario sandbox: writing '" + path +
+                   "' is not allowed (a scenario writes only inside its output directory)");
+  return r;
+}
+
+int lua_traceback_handler(lua_State* L) {
+  const char* msg = lua_tostring(L, 1);
+  if (!msg) msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+  if (std::strstr(msg, "stack traceback:")) return 1;  // a nested run already added one
+  luaL_traceback(L, L, msg, 1);
+  return 1;
+}
+
+lua_State* new_sandboxed_state(const SandboxPaths& paths) {
+  lua_State* L = luaL_newstate();
+  if (!L) throw RunError("cannot create a Lua state (out of memory)");
+  static const luaL_Reg libs[] = {{LUA_GNAME, luaopen_base},          {LUA_LOADLIBNAME, luaopen_package},
+                                  {LUA_COLIBNAME, luaopen_coroutine}, {LUA_TABLIBNAME, luaopen_table},
+                                  {LUA_IOLIBNAME, luaopen_io},        {LUA_OSLIBNAME, luaopen_os},
+                                  {LUA_STRLIBNAME, luaopen_string},   {LUA_MATHLIBNAME, luaopen_math},
+                                  {LUA_UTF8LIBNAME, luaopen_utf8},    {nullptr, nullptr}};
+  for (const luaL_Reg* l = libs; l->func; ++l) {
+    luaL_requiref(L, l->name, l->func, 1);
+    lua_pop(L, 1);
+  }
+  const SandboxPaths* p = &paths;
+
+  lua_pushglobaltable(L);
+  const int G = lua_gettop(L);
+  wrap(L, G, "load", safe_load, p);
+  lua_pushlightuserdata(L, const_cast<SandboxPaths*>(p));
+  lua_pushcclosure(L, safe_loadfile, 1);
+  lua_setfield(L, G, "loadfile");
+  lua_pushlightuserdata(L, const_cast<SandboxPaths*>(p));
+  lua_pushcclosure(L, safe_dofile, 1);
+  lua_setfield(L, G, "dofile");
+
+  lua_getglobal(L, "io");
+  const int IO = lua_gettop(L);
+  remove_field(L, IO, "popen");
+  remove_field(L, IO, "tmpfile");
+  wrap(L, IO, "open", safe_io_open, p);
+  wrap(L, IO, "lines", safe_io_lines, p);
+  wrap(L, IO, "input", safe_io_input, p);
+  wrap(L, IO, "output", safe_io_output, p);
+
+  lua_getglobal(L, "os");
+  const int OS = lua_gettop(L);
+  for (const char* f : {"execute", "tmpname", "getenv", "setlocale"}) remove_field(L, OS, f);
+  lua_pushcfunction(L, no_exit);
+  lua_setfield(L, OS, "exit");
+  wrap(L, OS, "remove", safe_os_remove, p);
+  wrap(L, OS, "rename", safe_os_rename, p);
+
+  lua_getglobal(L, "package");
+  const int PKG = lua_gettop(L);
+  remove_field(L, PKG, "loadlib");
+  lua_pushstring(L, "");
+  lua_setfield(L, PKG, "cpath");
+  lua_pushstring(L, "");
+  lua_setfield(L, PKG, "path");
+  lua_getfield(L, PKG, "searchers");
+  lua_rawgeti(L, -1, 1);  // keep the preload searcher
+  lua_newtable(L);
+  lua_insert(L, -2);
+  lua_rawseti(L, -2, 1);
+  lua_pushlightuserdata(L, const_cast<SandboxPaths*>(p));
+  lua_pushcclosure(L, scenario_searcher, 1);
+  lua_rawseti(L, -2, 2);
+  lua_setfield(L, PKG, "searchers");
+  lua_pop(L, 1);  // old searchers
+  lua_settop(L, 0);
+  return L;
+}
+
+}  // namespace arfds

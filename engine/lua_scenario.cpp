@@ -1,0 +1,723 @@
+#include "engine/lua_scenario.hpp"
+
+#include <lua.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace arfds {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kModelMeta = "arfds.Model";
+constexpr const char* kRunMeta = "arfds.Run";
+constexpr const char* kHostKey = "arfds.host";
+
+LuaHost* host_of(lua_State* L) {
+  lua_getfield(L, LUA_REGISTRYINDEX, kHostKey);
+  auto* h = static_cast<LuaHost*>(lua_touserdata(L, -1));
+  lua_pop(L, 1);
+  return h;
+}
+
+struct ModelUd {
+  std::shared_ptr<const Diagram> diagram;
+};
+
+// A run as the script holds it: the C++ run plus the registry references of
+// the script functions it will call.
+struct LuaRun {
+  std::unique_ptr<ScenarioRun> run;
+  std::vector<int> refs;
+  lua_State* active = nullptr;  // the thread running go(); the run is its argument 1
+  fs::path final_dir;
+};
+struct RunUd {
+  LuaRun* r;
+};
+
+// Run f (C++ work that must not raise Lua errors); turn exceptions into a Lua
+// error at the caller's file:line after every C++ local has been destroyed.
+template <class F>
+int protect(lua_State* L, F&& f) {
+  int n = -1;
+  try {
+    n = f();
+  } catch (const ScriptError& e) {
+    lua_pushstring(L, e.what());
+  } catch (const LoadError& e) {
+    host_of(L)->input_error = true;
+    luaL_where(L, 1);
+    lua_pushstring(L, e.what());
+    lua_concat(L, 2);
+  } catch (const std::exception& e) {
+    luaL_where(L, 1);
+    lua_pushstring(L, e.what());
+    lua_concat(L, 2);
+  }
+  if (n >= 0) return n;
+  return lua_error(L);
+}
+
+// In `arfds check` a wrong name is noted and the script goes on, so one check
+// lists every problem; in a run it is an error.
+bool soft_fail(lua_State* L, const std::string& msg) {
+  LuaHost* h = host_of(L);
+  if (!h->check_only) throw RunError(msg);
+  luaL_where(L, 1);
+  h->problems.push_back(std::string(lua_tostring(L, -1)) + msg);
+  lua_pop(L, 1);
+  return false;
+}
+
+ModelUd* check_model(lua_State* L, int i) { return static_cast<ModelUd*>(luaL_checkudata(L, i, kModelMeta)); }
+LuaRun* check_run(lua_State* L, int i) {
+  LuaRun* r = static_cast<RunUd*>(luaL_checkudata(L, i, kRunMeta))->r;
+  if (!r) luaL_argerror(L, i, "this run was not created (model:run failed)");
+  return r;
+}
+
+bool has_signal(lua_State* L, const Diagram& d, const std::string& s) {
+  if (d.find_signal(s)) return true;
+  return soft_fail(L, "unknown signal '" + s + "' in model '" + d.name() + "'");
+}
+
+// ---- script callbacks ---------------------------------------------------------
+
+// Call the registry function `ref` with the run; leaves `nres` results.
+void call_script(LuaRun* lr, int ref, int nres) {
+  lua_State* L = lr->active;
+  if (!L) throw RunError("a scenario command ran outside run:go()");
+  lua_pushcfunction(L, lua_traceback_handler);
+  const int h = lua_gettop(L);
+  lua_rawgeti(L, LUA_REGISTRYINDEX, ref);
+  lua_pushvalue(L, 1);
+  if (lua_pcall(L, 1, nres, h) != LUA_OK) {
+    std::string msg = lua_tostring(L, -1) ? lua_tostring(L, -1) : "error in a scenario command";
+    lua_settop(L, h - 1);
+    throw ScriptError(msg);
+  }
+  lua_remove(L, h);
+}
+
+int ref_function(lua_State* L, LuaRun* lr, int i) {
+  luaL_checktype(L, i, LUA_TFUNCTION);
+  lua_pushvalue(L, i);
+  const int ref = luaL_ref(L, LUA_REGISTRYINDEX);
+  lr->refs.push_back(ref);
+  return ref;
+}
+
+ScenarioRun::Command command(LuaRun* lr, int ref) {
+  return [lr, ref] { call_script(lr, ref, 0); };
+}
+
+// ---- Lua <-> C++ helpers -------------------------------------------------------
+
+std::vector<std::string> string_list(lua_State* L, int idx, const char* what) {
+  std::vector<std::string> v;
+  if (lua_isnil(L, idx)) return v;
+  if (!lua_istable(L, idx)) throw RunError(std::string(what) + " must be a list of signal names");
+  const lua_Integer n = static_cast<lua_Integer>(lua_rawlen(L, idx));
+  for (lua_Integer i = 1; i <= n; ++i) {
+    lua_rawgeti(L, idx, i);
+    if (lua_type(L, -1) != LUA_TSTRING) {
+      lua_pop(L, 1);
+      throw RunError(std::string(what) + "[" + std::to_string(i) + "] must be a signal name");
+    }
+    v.emplace_back(lua_tostring(L, -1));
+    lua_pop(L, 1);
+  }
+  return v;
+}
+
+void push_result(lua_State* L, const ScenarioRunSummary& s) {
+  const RunResult& r = s.result;
+  lua_newtable(L);
+  lua_pushstring(L, s.name.c_str());
+  lua_setfield(L, -2, "name");
+  lua_pushstring(L, r.stop_reason.c_str());
+  lua_setfield(L, -2, "stop_reason");
+  lua_pushnumber(L, r.t_s);
+  lua_setfield(L, -2, "t");
+  lua_pushboolean(L, r.interpolated);
+  lua_setfield(L, -2, "interpolated");
+  lua_pushinteger(L, r.steps);
+  lua_setfield(L, -2, "steps");
+  lua_pushinteger(L, r.overruns);
+  lua_setfield(L, -2, "overruns");
+  lua_newtable(L);
+  for (const auto& [k, v] : r.values) {
+    lua_pushnumber(L, v);
+    lua_setfield(L, -2, k.c_str());
+  }
+  lua_setfield(L, -2, "values");
+  // Signals also at top level (result["h_ft"]) unless they collide with a field above.
+  for (const auto& [k, v] : r.values) {
+    lua_getfield(L, -1, k.c_str());
+    const bool taken = !lua_isnil(L, -1);
+    lua_pop(L, 1);
+    if (taken) continue;
+    lua_pushnumber(L, v);
+    lua_setfield(L, -2, k.c_str());
+  }
+}
+
+// ---- arfds.* -------------------------------------------------------------------
+
+int l_load(lua_State* L) {
+  const char* rel = luaL_checkstring(L, 1);
+  auto* ud = static_cast<ModelUd*>(lua_newuserdatauv(L, sizeof(ModelUd), 0));
+  new (ud) ModelUd{};
+  luaL_setmetatable(L, kModelMeta);
+  return protect(L, [&] {
+    LuaHost* h = host_of(L);
+    const fs::path p = sandbox_read_path(h->paths, rel);
+    std::error_code ec;
+    const fs::path key = fs::weakly_canonical(p, ec);
+    auto it = h->models.find(key.string());
+    if (it == h->models.end()) it = h->models.emplace(key.string(), Diagram::load(p)).first;
+    ud->diagram = it->second;
+    return 1;
+  });
+}
+
+// A list of {name, value, unit, meaning}: the model's defaults or a run's values.
+int l_params(lua_State* L) {
+  const Diagram* d = nullptr;
+  const Simulation* sim = nullptr;
+  if (auto* m = static_cast<ModelUd*>(luaL_testudata(L, 1, kModelMeta))) {
+    d = m->diagram.get();
+  } else {
+    LuaRun* r = check_run(L, 1);
+    d = &r->run->diagram();
+    sim = &r->run->sim();
+  }
+  const auto& ps = d->params().all();
+  lua_createtable(L, static_cast<int>(ps.size()), 0);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    lua_createtable(L, 0, 4);
+    lua_pushstring(L, ps[i].name.c_str());
+    lua_setfield(L, -2, "name");
+    lua_pushnumber(L, sim ? sim->param(static_cast<std::uint32_t>(i)) : ps[i].default_value);
+    lua_setfield(L, -2, "value");
+    lua_pushstring(L, ps[i].unit.c_str());
+    lua_setfield(L, -2, "unit");
+    lua_pushstring(L, ps[i].meaning.c_str());
+    lua_setfield(L, -2, "meaning");
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i + 1));
+  }
+  return 1;
+}
+
+int l_signals(lua_State* L) {
+  const Diagram& d = *check_model(L, 1)->diagram;
+  const auto& ss = d.signals();
+  lua_createtable(L, static_cast<int>(ss.size()), 0);
+  for (std::size_t i = 0; i < ss.size(); ++i) {
+    lua_createtable(L, 0, 4);
+    lua_pushstring(L, ss[i].name.c_str());
+    lua_setfield(L, -2, "name");
+    lua_pushstring(L, ss[i].unit.c_str());
+    lua_setfield(L, -2, "unit");
+    lua_pushstring(L, std::string(to_string(ss[i].type)).c_str());
+    lua_setfield(L, -2, "type");
+    lua_pushboolean(L, ss[i].producer < 0);
+    lua_setfield(L, -2, "free_input");
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i + 1));
+  }
+  return 1;
+}
+
+// ---- model:run{...} ------------------------------------------------------------
+
+Scheme scheme_from(lua_State* L, int idx) {
+  if (lua_type(L, idx) == LUA_TNUMBER) {
+    const lua_Number k = lua_tonumber(L, idx);
+    if (k == 1 || k == 2 || k == 3 || k == 4) return static_cast<Scheme>(static_cast<int>(k));
+  } else if (lua_type(L, idx) == LUA_TSTRING) {
+    const std::string s = lua_tostring(L, idx);
+    if (s == "RK2") return Scheme::RK2;
+    if (s == "RK4") return Scheme::RK4;
+    if (s == "AM2") return Scheme::AM2;
+    if (s == "AM4") return Scheme::AM4;
+  }
+  throw RunError("scheme must be \"RK2\", \"RK4\", \"AM2\" or \"AM4\" (or ISKEM 1-4)");
+}
+
+double number_field(lua_State* L, int idx, const std::string& what) {
+  if (lua_type(L, idx) != LUA_TNUMBER) throw RunError(what + " must be a number");
+  return lua_tonumber(L, idx);
+}
+
+bool valid_run_name(const std::string& s) {
+  if (s.empty() || s.size() > 100 || s == "." || s == "..") return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+  return true;
+}
+
+int l_model_run(lua_State* L) {
+  ModelUd* m = check_model(L, 1);
+  if (!lua_isnoneornil(L, 2)) luaL_checktype(L, 2, LUA_TTABLE);
+  lua_settop(L, 2);
+  auto* ud = static_cast<RunUd*>(lua_newuserdatauv(L, sizeof(RunUd), 0));
+  ud->r = nullptr;
+  luaL_setmetatable(L, kRunMeta);
+  const int opts = 2;
+  return protect(L, [&] {
+    LuaHost* h = host_of(L);
+    std::string name;
+    if (lua_istable(L, opts)) {
+      lua_getfield(L, opts, "name");
+      if (!lua_isnil(L, -1)) {
+        if (lua_type(L, -1) != LUA_TSTRING || !valid_run_name(lua_tostring(L, -1)))
+          throw RunError("run name must be letters, digits, '_', '-' or '.'");
+        name = lua_tostring(L, -1);
+      }
+      lua_pop(L, 1);
+    }
+    if (name.empty()) name = "run" + std::to_string(++h->run_counter);
+    if (!h->run_names.insert(name).second) throw RunError("two runs are named '" + name + "'");
+    auto lr = std::make_unique<LuaRun>();
+    lr->run = std::make_unique<ScenarioRun>(m->diagram, name);
+    ScenarioRun& run = *lr->run;
+    run.set_hooks(&h->hooks);
+    run.set_output(h->paths.out_dir / name, h->script.string());
+    lr->final_dir = h->final_out / name;
+    if (lua_istable(L, opts)) {
+      static const std::vector<std::string> known = {"name", "params", "steps_per_second", "scheme",
+                                                     "predictor_only", "t0"};
+      lua_pushnil(L);
+      while (lua_next(L, opts)) {
+        const std::string key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?";
+        if (std::find(known.begin(), known.end(), key) == known.end())
+          throw RunError("unknown run option '" + key +
+                         "' (known: name, params, steps_per_second, scheme, predictor_only, t0)");
+        const int v = lua_gettop(L);
+        if (key == "steps_per_second") run.set_steps_per_second(number_field(L, v, key));
+        if (key == "scheme") run.set_scheme(scheme_from(L, v));
+        if (key == "predictor_only") run.set_predictor_only(lua_toboolean(L, v));
+        if (key == "t0") run.set_t0(number_field(L, v, key));
+        if (key == "params") {
+          if (!lua_istable(L, v)) throw RunError("params must be a table {NAME = value}");
+          lua_pushnil(L);
+          while (lua_next(L, v)) {
+            if (lua_type(L, -2) != LUA_TSTRING) throw RunError("params keys must be parameter names");
+            const std::string pn = lua_tostring(L, -2);
+            const double pv = lua_type(L, -1) == LUA_TBOOLEAN ? (lua_toboolean(L, -1) ? 1.0 : 0.0)
+                                                              : number_field(L, -1, "params." + pn);
+            if (run.diagram().find_param(pn) || run.diagram().find_signal(pn))
+              run.set(pn, pv);
+            else
+              soft_fail(L, "unknown parameter '" + pn + "' in model '" + run.diagram().name() + "'");
+            lua_pop(L, 1);
+          }
+        }
+        lua_pop(L, 1);
+      }
+    }
+    ud->r = lr.release();
+    return 1;
+  });
+}
+
+// ---- run methods -----------------------------------------------------------------
+
+int l_run_set(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  const char* n = luaL_checkstring(L, 2);
+  const double v = lua_isboolean(L, 3) ? (lua_toboolean(L, 3) ? 1.0 : 0.0) : luaL_checknumber(L, 3);
+  return protect(L, [&] {
+    const Diagram& d = r->run->diagram();
+    if (d.find_param(n) || d.find_signal(n))
+      r->run->set(n, v);
+    else
+      soft_fail(L, std::string("unknown parameter or input '") + n + "' in model '" + d.name() + "'");
+    return 0;
+  });
+}
+
+int l_run_get(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  const char* n = luaL_checkstring(L, 2);
+  return protect(L, [&] {
+    const Diagram& d = r->run->diagram();
+    if (d.find_signal(n) || d.find_param(n)) {
+      lua_pushnumber(L, r->run->get(n));
+    } else {
+      soft_fail(L, std::string("unknown signal or parameter '") + n + "' in model '" + d.name() + "'");
+      lua_pushnumber(L, 0.0);
+    }
+    return 1;
+  });
+}
+
+int l_run_at(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  const double t = luaL_checknumber(L, 2);
+  const int ref = ref_function(L, r, 3);
+  return protect(L, [&] {
+    r->run->at(t, command(r, ref));
+    return 0;
+  });
+}
+
+int l_run_every(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  const double dt = luaL_checknumber(L, 2);
+  const int ref = ref_function(L, r, 3);
+  return protect(L, [&] {
+    r->run->every(dt, command(r, ref));
+    return 0;
+  });
+}
+
+int l_run_when(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  const int cref = ref_function(L, r, 2);
+  const int ref = ref_function(L, r, 3);
+  return protect(L, [&] {
+    r->run->when(
+        [r, cref] {
+          call_script(r, cref, 1);
+          const bool v = lua_toboolean(r->active, -1);
+          lua_pop(r->active, 1);
+          return v;
+        },
+        command(r, ref));
+    return 0;
+  });
+}
+
+int l_run_override(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  const char* n = luaL_checkstring(L, 2);
+  const double v = luaL_checknumber(L, 3);
+  return protect(L, [&] {
+    if (has_signal(L, r->run->diagram(), n)) r->run->override_signal(n, v);
+    return 0;
+  });
+}
+
+int l_run_release(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  const char* n = luaL_checkstring(L, 2);
+  return protect(L, [&] {
+    if (has_signal(L, r->run->diagram(), n)) r->run->release_signal(n);
+    return 0;
+  });
+}
+
+// stop_when(name, fn): fn(run) returns true to stop, or a number whose
+// crossing to <= 0 is located by interpolation. stop_when(name, {signal =
+// "h_ft", below = 70000}) / {signal = ..., above = ...}: a signal threshold.
+int l_run_stop_when(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  const char* name = luaL_checkstring(L, 2);
+  if (lua_isfunction(L, 3)) {
+    const int ref = ref_function(L, r, 3);
+    return protect(L, [&] {
+      const std::string nm = name;
+      r->run->stop_when(nm, [r, ref, nm] {
+        call_script(r, ref, 1);
+        lua_State* A = r->active;
+        double g;
+        if (lua_isboolean(A, -1)) {
+          g = lua_toboolean(A, -1) ? 0.0 : 1.0;
+        } else if (lua_type(A, -1) == LUA_TNUMBER) {
+          g = lua_tonumber(A, -1);
+        } else {
+          lua_pop(A, 1);
+          throw RunError("stop condition '" + nm + "' must return a boolean or a number");
+        }
+        lua_pop(A, 1);
+        return g;
+      });
+      return 0;
+    });
+  }
+  luaL_checktype(L, 3, LUA_TTABLE);
+  lua_getfield(L, 3, "signal");
+  lua_getfield(L, 3, "below");
+  lua_getfield(L, 3, "above");
+  return protect(L, [&] {
+    const std::string nm = name;
+    if (lua_type(L, -3) != LUA_TSTRING) throw RunError("stop_when '" + nm + "': {signal = NAME, below|above = value}");
+    const std::string sig = lua_tostring(L, -3);
+    const bool below = !lua_isnil(L, -2), above = !lua_isnil(L, -1);
+    if (below == above) throw RunError("stop_when '" + nm + "': give exactly one of below, above");
+    const double thr = number_field(L, below ? -2 : -1, "stop_when '" + nm + "' threshold");
+    if (has_signal(L, r->run->diagram(), sig))
+      r->run->stop_when_signal(nm, sig, below ? ScenarioRun::Crossing::Below : ScenarioRun::Crossing::Above, thr);
+    return 0;
+  });
+}
+
+int l_run_stop(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  const char* why = luaL_optstring(L, 2, "stop");
+  return protect(L, [&] {
+    r->run->stop(why);
+    return 0;
+  });
+}
+
+int l_run_record(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  lua_settop(L, 2);
+  lua_getfield(L, 2, "signals");
+  lua_getfield(L, 2, "every");
+  return protect(L, [&] {
+    lua_pushnil(L);
+    while (lua_next(L, 2)) {
+      const std::string key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?";
+      lua_pop(L, 1);
+      if (key != "signals" && key != "every")
+        throw RunError("unknown record option '" + key + "' (known: signals, every)");
+    }
+    std::vector<std::string> sigs;
+    for (auto& s : string_list(L, 3, "record signals"))
+      if (has_signal(L, r->run->diagram(), s)) sigs.push_back(s);
+    std::optional<double> every;
+    if (!lua_isnil(L, 4)) every = number_field(L, 4, "record every");
+    r->run->record(sigs, every);
+    return 0;
+  });
+}
+
+int l_run_report(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  return protect(L, [&] {
+    std::vector<std::string> sigs;
+    for (auto& s : string_list(L, 2, "report"))
+      if (has_signal(L, r->run->diagram(), s)) sigs.push_back(s);
+    r->run->report(sigs);
+    return 0;
+  });
+}
+
+int l_run_log(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  const char* text = luaL_checkstring(L, 2);
+  if (!lua_isnoneornil(L, 3)) luaL_checktype(L, 3, LUA_TTABLE);
+  lua_settop(L, 3);
+  return protect(L, [&] {
+    std::vector<std::pair<std::string, double>> vals;
+    if (lua_istable(L, 3)) {
+      lua_pushnil(L);
+      while (lua_next(L, 3)) {
+        if (lua_type(L, -2) == LUA_TSTRING && lua_type(L, -1) == LUA_TNUMBER)
+          vals.emplace_back(lua_tostring(L, -2), lua_tonumber(L, -1));
+        lua_pop(L, 1);
+      }
+      std::sort(vals.begin(), vals.end());
+    }
+    r->run->log("script", text, vals);
+    return 0;
+  });
+}
+
+int l_run_reset(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  return protect(L, [&] {
+    r->run->reset();
+    return 0;
+  });
+}
+
+int l_run_hold(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  return protect(L, [&] {
+    r->run->hold();
+    return 0;
+  });
+}
+
+int l_run_time(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  lua_pushnumber(L, r->run->time());
+  return 1;
+}
+
+int l_run_name(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  lua_pushstring(L, r->run->name().c_str());
+  return 1;
+}
+
+int l_run_go(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  const double t_max = luaL_optnumber(L, 2, HUGE_VAL);
+  lua_settop(L, 1);
+  return protect(L, [&] {
+    lua_State* prev = r->active;
+    r->active = L;
+    struct Restore {
+      LuaRun* r;
+      lua_State* prev;
+      ~Restore() { r->active = prev; }
+    } restore{r, prev};
+    ScenarioRunSummary s{r->run->name(), r->run->go(t_max), r->final_dir};
+    LuaHost* h = host_of(L);
+    h->run_params.emplace_back(s.name, r->run->changed_params());
+    h->runs.push_back(s);
+    push_result(L, s);
+    return 1;
+  });
+}
+
+int l_run_gc(lua_State* L) {
+  auto* ud = static_cast<RunUd*>(luaL_checkudata(L, 1, kRunMeta));
+  if (ud->r) {
+    for (int ref : ud->r->refs) luaL_unref(L, LUA_REGISTRYINDEX, ref);
+    delete ud->r;
+    ud->r = nullptr;
+  }
+  return 0;
+}
+
+int l_model_gc(lua_State* L) {
+  static_cast<ModelUd*>(luaL_checkudata(L, 1, kModelMeta))->~ModelUd();
+  return 0;
+}
+
+int l_model_tostring(lua_State* L) {
+  ModelUd* m = check_model(L, 1);
+  lua_pushfstring(L, "arfds model '%s'", m->diagram ? m->diagram->name().c_str() : "?");
+  return 1;
+}
+
+int l_run_tostring(lua_State* L) {
+  LuaRun* r = static_cast<RunUd*>(luaL_checkudata(L, 1, kRunMeta))->r;
+  lua_pushfstring(L, "arfds run '%s'", r ? r->run->name().c_str() : "?");
+  return 1;
+}
+
+int l_model_name(lua_State* L) {
+  lua_pushstring(L, check_model(L, 1)->diagram->name().c_str());
+  return 1;
+}
+
+void json_value(lua_State* L, int idx, std::string& out, int depth);
+
+void json_table(lua_State* L, int idx, std::string& out, int depth) {
+  if (depth > 32) throw RunError("result table nested too deeply (or a cycle) for JSON");
+  idx = lua_absindex(L, idx);
+  const lua_Unsigned n = lua_rawlen(L, idx);
+  std::size_t count = 0;
+  std::vector<std::string> keys;
+  lua_pushnil(L);
+  while (lua_next(L, idx)) {
+    ++count;
+    if (lua_type(L, -2) == LUA_TSTRING) {
+      keys.emplace_back(lua_tostring(L, -2));
+    } else if (lua_type(L, -2) == LUA_TNUMBER) {
+      lua_pushvalue(L, -2);
+      keys.emplace_back(lua_tostring(L, -1));
+      lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+  }
+  if (n > 0 && count == n) {
+    out += '[';
+    for (lua_Unsigned i = 1; i <= n; ++i) {
+      if (i > 1) out += ", ";
+      lua_rawgeti(L, idx, static_cast<lua_Integer>(i));
+      json_value(L, -1, out, depth + 1);
+      lua_pop(L, 1);
+    }
+    out += ']';
+    return;
+  }
+  std::sort(keys.begin(), keys.end());
+  out += '{';
+  bool first = true;
+  for (const auto& k : keys) {
+    lua_pushstring(L, k.c_str());
+    lua_rawget(L, idx);
+    if (lua_isnil(L, -1)) {  // a numeric key: look it up as a number
+      lua_pop(L, 1);
+      lua_pushnumber(L, std::strtod(k.c_str(), nullptr));
+      lua_rawget(L, idx);
+    }
+    out += first ? "" : ", ";
+    first = false;
+    out += json::quote(k) + ": ";
+    json_value(L, -1, out, depth + 1);
+    lua_pop(L, 1);
+  }
+  out += '}';
+}
+
+void json_value(lua_State* L, int idx, std::string& out, int depth) {
+  switch (lua_type(L, idx)) {
+    case LUA_TNIL: out += "null"; break;
+    case LUA_TBOOLEAN: out += lua_toboolean(L, idx) ? "true" : "false"; break;
+    case LUA_TNUMBER:
+      if (lua_isinteger(L, idx))
+        out += std::to_string(lua_tointeger(L, idx));
+      else
+        out += json::number(lua_tonumber(L, idx));
+      break;
+    case LUA_TSTRING: out += json::quote(lua_tostring(L, idx)); break;
+    case LUA_TTABLE: json_table(L, idx, out, depth); break;
+    default: out += json::quote(std::string("<") + luaL_typename(L, idx) + ">"); break;
+  }
+}
+
+}  // namespace
+
+std::string lua_to_json(lua_State* L, int index) {
+  std::string s;
+  json_value(L, lua_absindex(L, index), s, 0);
+  return s;
+}
+
+void open_arfds_api(lua_State* L, LuaHost* host) {
+  lua_pushlightuserdata(L, host);
+  lua_setfield(L, LUA_REGISTRYINDEX, kHostKey);
+
+  static const luaL_Reg model_methods[] = {{"run", l_model_run}, {"params", l_params},
+                                           {"signals", l_signals}, {"name", l_model_name},
+                                           {nullptr, nullptr}};
+  luaL_newmetatable(L, kModelMeta);
+  luaL_newlib(L, model_methods);
+  lua_setfield(L, -2, "__index");
+  lua_pushcfunction(L, l_model_gc);
+  lua_setfield(L, -2, "__gc");
+  lua_pushcfunction(L, l_model_tostring);
+  lua_setfield(L, -2, "__tostring");
+  lua_pop(L, 1);
+
+  static const luaL_Reg run_methods[] = {
+      {"set", l_run_set},         {"get", l_run_get},       {"at", l_run_at},
+      {"every", l_run_every},     {"when", l_run_when},     {"override", l_run_override},
+      {"release", l_run_release}, {"stop_when", l_run_stop_when}, {"stop", l_run_stop},
+      {"record", l_run_record},   {"report", l_run_report}, {"log", l_run_log},
+      {"reset", l_run_reset},     {"hold", l_run_hold},     {"go", l_run_go},
+      {"time", l_run_time},       {"name", l_run_name},     {"params", l_params},
+      {nullptr, nullptr}};
+  luaL_newmetatable(L, kRunMeta);
+  luaL_newlib(L, run_methods);
+  lua_setfield(L, -2, "__index");
+  lua_pushcfunction(L, l_run_gc);
+  lua_setfield(L, -2, "__gc");
+  lua_pushcfunction(L, l_run_tostring);
+  lua_setfield(L, -2, "__tostring");
+  lua_pop(L, 1);
+
+  static const luaL_Reg api[] = {{"load", l_load}, {"params", l_params}, {"signals", l_signals},
+                                 {nullptr, nullptr}};
+  luaL_newlib(L, api);
+  lua_pushstring(L, ARFDS_VERSION);
+  lua_setfield(L, -2, "version");
+  lua_setglobal(L, "arfds");
+}
+
+}  // namespace arfds

@@ -1,0 +1,57 @@
+// The `arfds` table a scenario script sees (docs/scenarios.md): arfds.load,
+// model:run{...}, the run methods (set, get, at, when, every, override,
+// release, stop_when, record, go...), arfds.params, arfds.signals.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "engine/diagram.hpp"
+#include "engine/lua_sandbox.hpp"
+#include "engine/scenario_run.hpp"
+
+struct lua_State;
+
+namespace arfds {
+
+// An error raised by a script function that a run called (a command or a stop
+// condition); its message already carries file:line and a traceback.
+class ScriptError : public RunError {
+ public:
+  using RunError::RunError;
+};
+
+struct ScenarioRunSummary {
+  std::string name;
+  RunResult result;
+  std::filesystem::path out_dir;  // final location of the run's files
+};
+
+// What one scenario script has access to, and what it leaves behind.
+struct LuaHost {
+  SandboxPaths paths;
+  std::filesystem::path script;     // absolute
+  std::filesystem::path final_out;  // where the staged output will be moved
+  RunHooks hooks;
+  bool check_only = false;  // `arfds check`: collect problems, integrate nothing
+  bool input_error = false; // a diagram failed to load (exit code 3)
+  std::vector<std::string> problems;
+  std::vector<ScenarioRunSummary> runs;
+  std::map<std::string, std::shared_ptr<const Diagram>> models;  // by canonical file
+  std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>> run_params;
+  std::set<std::string> run_names;
+  int run_counter = 0;
+};
+
+// Install the global `arfds` table; `host` must outlive the state.
+void open_arfds_api(lua_State* L, LuaHost* host);
+
+// A Lua value as JSON: tables with keys 1..n become arrays, other tables
+// objects with sorted keys; numbers %.17g; functions and userdata as strings.
+std::string lua_to_json(lua_State* L, int index);
+
+}  // namespace arfds

@@ -30,7 +30,15 @@ void BlockSetup::fail(const YAML::Node& where, const std::string& message) const
 
 std::uint32_t BlockSetup::connect(const std::string& port, const YAML::Node& ref, SigType type,
                                   bool feedthrough) {
-  return builder_.resolve_input(*this, port, ref, type, feedthrough);
+  return builder_.resolve_input(*this, port, ref, type, feedthrough, pending_unit_);
+}
+
+std::uint32_t BlockSetup::input_unit(const std::string& port, const std::string& unit, SigType type,
+                                     bool feedthrough) {
+  pending_unit_ = unit;
+  const auto id = input(port, type, feedthrough);
+  pending_unit_.clear();
+  return id;
 }
 
 std::optional<std::uint32_t> BlockSetup::optional_input(const std::string& port, SigType type,

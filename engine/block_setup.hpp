@@ -43,6 +43,10 @@ class BlockSetup {
   std::optional<std::uint32_t> optional_input(const std::string& port,
                                               SigType type = SigType::Real,
                                               bool feedthrough = true);
+  // An input whose signal must carry `unit` (when the signal declares one):
+  // connecting a deg signal to a rad port is a load error.
+  std::uint32_t input_unit(const std::string& port, const std::string& unit,
+                           SigType type = SigType::Real, bool feedthrough = true);
   // Variadic inputs (sum, product, logic): every entry of a list-form
   // `inputs:`, at least `min_count`.
   std::vector<std::uint32_t> input_list(std::size_t min_count, SigType type = SigType::Real,
@@ -116,6 +120,7 @@ class BlockSetup {
   bool uses_update_ = false;
   bool raw_params_ = false;
   bool per_run_object_ = false;
+  std::string pending_unit_;
   std::size_t next_list_index_ = 0;
   std::vector<std::string> declared_ports_;
   std::vector<std::string> used_params_;

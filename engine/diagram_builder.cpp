@@ -409,7 +409,8 @@ std::string DiagramBuilder::suggestions(int scope, const std::string& ref) const
 }
 
 std::uint32_t DiagramBuilder::resolve_input(const BlockSetup& s, const std::string& port,
-                                            const YAML::Node& ref, SigType type, bool feedthrough) {
+                                            const YAML::Node& ref, SigType type, bool feedthrough,
+                                            const std::string& unit) {
   if (mode_ == Mode::Discover) return 0;
   if (!ref.IsScalar()) throw LoadError(location(ref, s.file()), s.path(), "input '" + port + "' must name a signal");
   const auto id = resolve(current_scope_, ref.Scalar());
@@ -422,6 +423,9 @@ std::uint32_t DiagramBuilder::resolve_input(const BlockSetup& s, const std::stri
     throw LoadError(location(ref, s.file()), s.path(),
                     "input '" + port + "' wants a " + std::string(to_string(type)) + " signal but '" +
                         si.name + "' is " + std::string(to_string(si.type)));
+  if (!unit.empty() && !si.unit.empty() && unit != si.unit)
+    throw LoadError(location(ref, s.file()), s.path(),
+                    "input '" + port + "' wants a signal in " + unit + " but '" + si.name + "' is in " + si.unit);
   inputs_.push_back(PendingInput{current_block_, *id, feedthrough});
   return *id;
 }
@@ -432,7 +436,24 @@ std::uint32_t DiagramBuilder::block_param(const BlockSetup& s, const std::string
                                           const std::string& meaning) {
   if (mode_ == Mode::Discover) return 0;
   double v = default_value;
-  if (value) {
+  YAML::Node value_node = value;
+  if (value && value.IsMap()) {
+    // {value: 2.0, unit: deg}: the unit must be the one the block takes.
+    for (auto it = value.begin(); it != value.end(); ++it)
+      if (it->first.Scalar() != "value" && it->first.Scalar() != "unit")
+        throw LoadError(location(it->first, s.file()), s.path(),
+                        "parameter '" + key + "': unknown key '" + it->first.Scalar() + "' (value, unit)");
+    const YAML::Node u = value["unit"];
+    if (!u || !u.IsScalar())
+      throw LoadError(location(value, s.file()), s.path(), "parameter '" + key + "': a {value, unit} map needs a unit");
+    if (!unit.empty() && u.Scalar() != unit)
+      throw LoadError(location(u, s.file()), s.path(),
+                      "parameter '" + key + "' is given in " + u.Scalar() + " but the block takes " + unit);
+    value_node = value["value"];
+    if (!value_node)
+      throw LoadError(location(value, s.file()), s.path(), "parameter '" + key + "': a {value, unit} map needs a value");
+  }
+  if (const YAML::Node& value = value_node) {
     if (auto num = scalar_number(value)) {
       v = *num;
     } else if (value.IsScalar()) {

@@ -36,7 +36,7 @@ class DiagramBuilder {
   std::uint32_t declare_output(const BlockSetup& s, const std::string& port, SigType type,
                                const std::string& unit, const YAML::Node& where);
   std::uint32_t resolve_input(const BlockSetup& s, const std::string& port, const YAML::Node& ref,
-                              SigType type, bool feedthrough);
+                              SigType type, bool feedthrough, const std::string& unit = "");
   std::uint32_t block_param(const BlockSetup& s, const std::string& key, const YAML::Node& value,
                             double default_value, bool has_default, const std::string& unit,
                             const std::string& meaning);

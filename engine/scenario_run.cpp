@@ -165,7 +165,11 @@ void ScenarioRun::stop(const std::string& reason) {
 
 void ScenarioRun::log(const std::string& kind, const std::string& text,
                       const std::vector<std::pair<std::string, double>>& values) {
-  const double t = sim_.started() ? sim_.time() : t0_.value_or(0.0);
+  log_at(sim_.started() ? sim_.time() : t0_.value_or(0.0), kind, text, values);
+}
+
+void ScenarioRun::log_at(double t, const std::string& kind, const std::string& text,
+                         const std::vector<std::pair<std::string, double>>& values) {
   if (events_.is_open())
     events_.add(t, kind, text, values);
   else
@@ -393,8 +397,7 @@ RunResult ScenarioRun::go(double t_max) {
     }
     r.steps = sim_.steps_taken();
     std::vector<std::pair<std::string, double>> vals = r.values;
-    vals.emplace_back("t_stop", r.t_s);
-    log("stop", r.stop_reason, vals);
+    log_at(r.t_s, "stop", r.stop_reason, vals);
     finish_files(r);
   } catch (...) {
     in_go_ = false;

@@ -129,6 +129,8 @@ class ScenarioRun {
     bool was_true = false;
   };
 
+  void log_at(double t_s, const std::string& kind, const std::string& text,
+              const std::vector<std::pair<std::string, double>>& values);
   std::uint32_t signal_id(const std::string& name) const;
   void apply_switch_parameters();
   void open_outputs();

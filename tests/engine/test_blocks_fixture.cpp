@@ -10,3 +10,7 @@ namespace arfds::test {
 ARFDS_REGISTER_BLOCK(TestBoolSource, "test_bool_source", "y = true", {}, {}, {"y"})
 ARFDS_REGISTER_BLOCK(TestBoolSink, "test_bool_sink", "y = u", {}, {"u"}, {"y"})
 }  // namespace arfds::test
+namespace arfds::test {
+ARFDS_REGISTER_BLOCK(TestDegSource, "test_deg_source", "y = 10 deg", {}, {}, {"y"})
+ARFDS_REGISTER_BLOCK(TestRadSink, "test_rad_sink", "y = u (rad)", {}, {"angle_rad"}, {"y"})
+}  // namespace arfds::test

@@ -112,3 +112,23 @@ class TestBoolSink final : public Block {
   std::uint32_t u_, y_;
 };
 }  // namespace arfds::test
+
+namespace arfds::test {
+// Signals with units, for unit checks: a deg source and a rad sink.
+class TestDegSource final : public Block {
+ public:
+  explicit TestDegSource(BlockSetup& s) : y_(s.output("y", SigType::Real, "deg")) {}
+  void output(Context& c) const override { out(c, y_, 10.0); }
+
+ private:
+  std::uint32_t y_;
+};
+class TestRadSink final : public Block {
+ public:
+  explicit TestRadSink(BlockSetup& s) : u_(s.input_unit("angle_rad", "rad")), y_(s.output("y", SigType::Real, "rad")) {}
+  void output(Context& c) const override { out(c, y_, in(c, u_)); }
+
+ private:
+  std::uint32_t u_, y_;
+};
+}  // namespace arfds::test

@@ -79,6 +79,17 @@ TEST_CASE("every loader mistake names file:line:column and the block", "[loader]
     const auto m = load_error("blocks:\n  - {name: c, type: test_clock}\n  - {name: s, type: test_bool_sink, inputs: {u: c}}\n");
     CHECK_THAT(m, Contains("block 's'") && Contains("wants a boolean signal") && Contains("is real"));
   }
+  SECTION("wrong unit on a connection") {
+    const auto m = load_error("blocks:\n  - {name: d, type: test_deg_source}\n  - {name: r, type: test_rad_sink, inputs: {angle_rad: d}}\n");
+    CHECK_THAT(m, Contains("test.yaml:3:") && Contains("block 'r'") && Contains("wants a signal in rad but 'd.y' is in deg"));
+    // the same unit connects
+    CHECK_NOTHROW(Diagram::load_string("blocks:\n  - {name: d, type: test_rad_sink, inputs: {angle_rad: r}}\n  - {name: r, type: test_rad_sink, inputs: {angle_rad: x}}\n  - {name: x, type: test_ode, params: {problem: 1}}\n"));
+  }
+  SECTION("wrong unit on a parameter") {
+    const auto m = load_error("blocks:\n  - {name: o, type: test_ode, params: {lambda: {value: 2, unit: Hz}}}\n");
+    CHECK_THAT(m, Contains("test.yaml:2:") && Contains("block 'o'") && Contains("given in Hz but the block takes 1/s"));
+    CHECK_NOTHROW(Diagram::load_string("blocks:\n  - {name: o, type: test_ode, params: {lambda: {value: 2, unit: 1/s}}}\n"));
+  }
   SECTION("unknown key") {
     CHECK_THAT(load_error("blocs: []\n"), Contains("test.yaml:1:1") && Contains("unknown key 'blocs'"));
   }

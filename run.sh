@@ -2,6 +2,7 @@
 # One entry point for a fresh Debian 12 machine:
 #   ./run.sh nominal   install what is needed, build, fly the nominal entry (outputs in runs/nominal)
 #   ./run.sh test      install what is needed, build, run every test
+#   ./run.sh sanitize  the same tests built with ASan + UBSan (CI runs it after `test`)
 # Set ARFDS_NO_INSTALL=1 to skip the apt-get step (packages already there).
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -41,8 +42,15 @@ case "${1:-}" in
     build build
     (cd build && ctest --output-on-failure)
     ;;
+  sanitize)
+    # The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer.
+    install_packages
+    build build-asan -DARFDS_SANITIZE=ON -DARFDS_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+       ctest --output-on-failure)
+    ;;
   *)
-    echo "usage: ./run.sh nominal | test" >&2
+    echo "usage: ./run.sh nominal | test | sanitize" >&2
     exit 2
     ;;
 esac

@@ -1,2 +1,405 @@
+// arfds: the command line. Subcommands run, check, diagram, blocks, params.
+// Exit codes: 0 ok, 1 run failure, 2 usage, 3 input error.
+#include <getopt.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
-int main() { std::cout << "arfds\n"; return 0; }
+#include <string>
+
+#include "engine/diagram.hpp"
+#include "engine/registry.hpp"
+#include "engine/scenario_dot.hpp"
+#include "engine/scenario_host.hpp"
+#include "engine/scenario_run.hpp"
+
+namespace fs = std::filesystem;
+using namespace arfds;
+
+namespace {
+
+constexpr int kOk = 0, kRunFailure = 1, kUsage = 2, kInputError = 3;
+
+const char* kMainHelp =
+    "usage: arfds COMMAND [options]\n"
+    "\n"
+    "Automatic Reentry Flight Dynamics Simulator (NASA TM X-3496), version " ARFDS_VERSION "\n"
+    "\n"
+    "commands:\n"
+    "  run SCENARIO.lua      run a Lua scenario, write CSV/event/manifest files\n"
+    "  check FILE            validate a diagram (.yaml) or scenario (.lua); list every problem\n"
+    "  diagram FILE.yaml     draw a diagram as Graphviz DOT or SVG\n"
+    "  blocks                list every block type with its parameters and ports\n"
+    "  params FILE           list every named parameter with value, unit and meaning\n"
+    "\n"
+    "`arfds COMMAND --help` describes a command. Exit codes: 0 ok, 1 run failure,\n"
+    "2 usage error, 3 input error.\n";
+
+const char* kRunHelp =
+    "usage: arfds run SCENARIO.lua [--out DIR] [--quiet] [--realtime] [--single-step]\n"
+    "\n"
+    "Run a scenario script (docs/scenarios.md). Output goes to DIR (default\n"
+    "./out/<scenario name>): results.json and, per run, record.csv, events.jsonl\n"
+    "and manifest.json. A failed script leaves no output.\n"
+    "\n"
+    "  -o, --out DIR      output folder (replaced if it holds an earlier arfds output)\n"
+    "  -q, --quiet        no progress line, no summary, script print() silenced\n"
+    "  -r, --realtime     pace steps at the step rate; count overruns\n"
+    "  -s, --single-step  function switch 3: before every step print the chosen\n"
+    "                     signals and wait for Enter (c = continue, q = stop)\n"
+    "  -h, --help         this text\n";
+
+const char* kCheckHelp =
+    "usage: arfds check FILE.yaml|FILE.lua\n"
+    "\n"
+    "Validate a diagram (load it and resolve its rates at the default step) or a\n"
+    "scenario (compile it and run it without integrating, collecting unknown\n"
+    "parameters and signals). Prints every problem; exit 3 if there is one.\n";
+
+const char* kDiagramHelp =
+    "usage: arfds diagram FILE.yaml [--format dot|svg] [--output FILE]\n"
+    "\n"
+    "Print the block diagram as Graphviz DOT (default) or SVG (through `dot -Tsvg`).\n"
+    "Blocks are boxes (name and type), subsystems clusters, signals edges; a dashed\n"
+    "edge feeds a block that does not pass it straight through (state).\n"
+    "\n"
+    "  -f, --format dot|svg\n"
+    "  -o, --output FILE   write here instead of standard output\n";
+
+const char* kBlocksHelp =
+    "usage: arfds blocks [TYPE]\n"
+    "\n"
+    "List every registered block type (or one) with its summary, parameters\n"
+    "(name, unit, meaning, default) and input and output ports.\n";
+
+const char* kParamsHelp =
+    "usage: arfds params FILE.yaml|FILE.lua\n"
+    "\n"
+    "List every named parameter of a diagram with its default value, unit and\n"
+    "meaning; for a scenario, of every model it loads, and the values each run\n"
+    "changes.\n";
+
+bool wants_help(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) return true;
+  return false;
+}
+
+int usage(const char* help, const std::string& msg) {
+  std::cerr << "arfds: " << msg << "\n\n" << help;
+  return kUsage;
+}
+
+bool ends_with(const std::string& s, const std::string& e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+// ---- run ------------------------------------------------------------------------
+
+struct Progress {
+  std::chrono::steady_clock::time_point last{};
+  bool shown = false;
+  void operator()(const ScenarioRun& r) {
+    const auto now = std::chrono::steady_clock::now();
+    if (shown && now - last < std::chrono::milliseconds(200)) return;
+    last = now;
+    shown = true;
+    const Diagram& d = r.diagram();
+    std::string line = "\r" + r.name() + ": t = ";
+    char b[64];
+    std::snprintf(b, sizeof b, "%9.2f s", r.time());
+    line += b;
+    // Guidance phase, altitude and velocity when the model exports them.
+    if (auto id = d.find_signal("phase")) {
+      std::snprintf(b, sizeof b, "  phase %g", r.sim().signal(*id));
+      line += b;
+    }
+    if (auto id = d.find_signal("h_ft")) {
+      std::snprintf(b, sizeof b, "  h = %.0f ft", r.sim().signal(*id));
+      line += b;
+    }
+    if (auto id = d.find_signal("V_fps")) {
+      std::snprintf(b, sizeof b, "  V = %.0f ft/s", r.sim().signal(*id));
+      line += b;
+    }
+    std::fputs((line + "   ").c_str(), stdout);
+    std::fflush(stdout);
+  }
+  void clear() {
+    if (shown) std::fputs("\r\033[K", stdout);
+    shown = false;
+  }
+};
+
+struct SingleStep {
+  bool free_running = false;
+  bool operator()(const ScenarioRun& r) {
+    if (free_running) return true;
+    std::printf("[%s] t = %.17g s", r.name().c_str(), r.time());
+    for (auto id : r.chosen_signals())
+      std::printf("  %s = %.17g", r.diagram().signals()[id].name.c_str(), r.sim().signal(id));
+    std::printf("   (Enter: step, c: continue, q: stop) ");
+    std::fflush(stdout);
+    char buf[64];
+    if (!std::fgets(buf, sizeof buf, stdin)) {
+      free_running = true;  // no more input: run on
+      std::printf("\n");
+      return true;
+    }
+    if (buf[0] == 'q') return false;
+    if (buf[0] == 'c') free_running = true;
+    return true;
+  }
+};
+
+int cmd_run(int argc, char** argv) {
+  static const option longopts[] = {{"out", required_argument, nullptr, 'o'},
+                                    {"quiet", no_argument, nullptr, 'q'},
+                                    {"realtime", no_argument, nullptr, 'r'},
+                                    {"single-step", no_argument, nullptr, 's'},
+                                    {"help", no_argument, nullptr, 'h'},
+                                    {nullptr, 0, nullptr, 0}};
+  ScenarioOptions opts;
+  optind = 0;
+  opterr = 0;
+  for (int c; (c = getopt_long(argc, argv, "o:qrsh", longopts, nullptr)) != -1;) {
+    switch (c) {
+      case 'o': opts.out_dir = optarg; break;
+      case 'q': opts.quiet = true; break;
+      case 'r': opts.hooks.realtime = true; break;
+      case 's': opts.hooks.single_step = true; break;
+      case 'h': std::cout << kRunHelp; return kOk;
+      default: return usage(kRunHelp, std::string("run: unknown or incomplete option '") + argv[optind - 1] + "'");
+    }
+  }
+  if (optind != argc - 1) return usage(kRunHelp, "run: give exactly one scenario file");
+  Progress progress;
+  SingleStep stepper;
+  const bool tty = ::isatty(STDOUT_FILENO) != 0;
+  if (tty && !opts.quiet && !opts.hooks.single_step)
+    opts.hooks.progress = [&progress](const ScenarioRun& r) { progress(r); };
+  opts.hooks.prompt = [&stepper](const ScenarioRun& r) { return stepper(r); };
+  const ScenarioOutcome o = run_scenario(argv[optind], opts);
+  progress.clear();
+  if (o.exit_code != 0) {
+    std::cerr << o.error << "\n";
+    return o.exit_code;
+  }
+  if (!opts.quiet) {
+    for (const auto& r : o.runs) {
+      std::printf("%s: %s at t = %.17g s%s, %lld steps", r.name.c_str(), r.result.stop_reason.c_str(),
+                  r.result.t_s, r.result.interpolated ? " (interpolated crossing)" : "",
+                  static_cast<long long>(r.result.steps));
+      if (opts.hooks.realtime) std::printf(", %lld real-time overruns", static_cast<long long>(r.result.overruns));
+      std::printf("\n");
+    }
+    std::printf("output: %s\n", o.out_dir.c_str());
+  }
+  return kOk;
+}
+
+// ---- check ----------------------------------------------------------------------
+
+int check_diagram(const std::string& file) {
+  std::shared_ptr<const Diagram> d;
+  try {
+    d = Diagram::load(file);
+  } catch (const LoadError& e) {
+    std::cerr << e.what() << "\n";
+    return kInputError;
+  }
+  int problems = 0;
+  try {
+    ScenarioRun run(d, "check");
+    run.reset();  // resolves sampling periods against the step, calls every block's init
+    run.hold();
+  } catch (const std::exception& e) {
+    std::cerr << file << ": error: at run start with default parameters: " << e.what() << "\n";
+    ++problems;
+  }
+  for (const auto& p : d->params().all())
+    if (p.unit.empty()) {
+      std::cerr << p.where.str() << ": error: parameter '" << p.name << "' has no unit\n";
+      ++problems;
+    }
+  if (problems) return kInputError;
+  std::printf("%s: ok: %zu blocks, %zu signals, %zu parameters, %zu free inputs\n", file.c_str(),
+              d->blocks().size(), d->signals().size(), d->params().size(), d->free_inputs().size());
+  return kOk;
+}
+
+int cmd_check(int argc, char** argv) {
+  if (wants_help(argc, argv)) {
+    std::cout << kCheckHelp;
+    return kOk;
+  }
+  if (argc != 2) return usage(kCheckHelp, "check: give exactly one file");
+  const std::string file = argv[1];
+  if (!ends_with(file, ".lua")) return check_diagram(file);
+  ScenarioOptions opts;
+  opts.check_only = true;
+  opts.quiet = true;
+  const ScenarioOutcome o = run_scenario(file, opts);
+  for (const auto& p : o.problems) std::cerr << p << "\n";
+  if (o.exit_code != 0 && o.problems.empty()) std::cerr << o.error << "\n";
+  if (o.exit_code == 0) std::printf("%s: ok: %zu models, %zu runs\n", file.c_str(), o.models.size(), o.runs.size());
+  return o.exit_code == 0 ? kOk : kInputError;
+}
+
+// ---- diagram --------------------------------------------------------------------
+
+int cmd_diagram(int argc, char** argv) {
+  static const option longopts[] = {{"format", required_argument, nullptr, 'f'},
+                                    {"output", required_argument, nullptr, 'o'},
+                                    {"help", no_argument, nullptr, 'h'},
+                                    {nullptr, 0, nullptr, 0}};
+  std::string format = "dot", output;
+  optind = 0;
+  opterr = 0;
+  for (int c; (c = getopt_long(argc, argv, "f:o:h", longopts, nullptr)) != -1;) {
+    switch (c) {
+      case 'f': format = optarg; break;
+      case 'o': output = optarg; break;
+      case 'h': std::cout << kDiagramHelp; return kOk;
+      default: return usage(kDiagramHelp, std::string("diagram: unknown or incomplete option '") + argv[optind - 1] + "'");
+    }
+  }
+  if (format != "dot" && format != "svg") return usage(kDiagramHelp, "diagram: --format is dot or svg");
+  if (optind != argc - 1) return usage(kDiagramHelp, "diagram: give exactly one diagram file");
+  std::string dot;
+  try {
+    dot = diagram_to_dot(*Diagram::load(argv[optind]));
+  } catch (const LoadError& e) {
+    std::cerr << e.what() << "\n";
+    return kInputError;
+  }
+  std::string text = dot;
+  if (format == "svg") {
+    // Graphviz renders; the DOT goes through a temporary file to keep the pipe one-way.
+    const fs::path tmp = fs::temp_directory_path() / ("arfds-diagram-" + std::to_string(::getpid()) + ".dot");
+    if (FILE* f = std::fopen(tmp.c_str(), "wb")) {
+      std::fwrite(dot.data(), 1, dot.size(), f);
+      std::fclose(f);
+    }
+    const std::string cmd = "dot -Tsvg '" + tmp.string() + "'";
+    FILE* p = ::popen(cmd.c_str(), "r");
+    text.clear();
+    if (p) {
+      char buf[4096];
+      for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
+    }
+    const int rc = p ? ::pclose(p) : -1;
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    if (rc != 0 || text.empty()) {
+      std::cerr << "arfds: diagram: Graphviz `dot -Tsvg` failed (is Graphviz installed?)\n";
+      return kRunFailure;
+    }
+  }
+  if (output.empty()) {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return kOk;
+  }
+  AtomicFile f(output);
+  f.write(text);
+  f.commit();
+  return kOk;
+}
+
+// ---- blocks / params ------------------------------------------------------------
+
+int cmd_blocks(int argc, char** argv) {
+  if (wants_help(argc, argv)) {
+    std::cout << kBlocksHelp;
+    return kOk;
+  }
+  if (argc > 2) return usage(kBlocksHelp, "blocks: at most one block type");
+  const auto& all = BlockRegistry::instance().all();
+  if (argc == 2 && !all.count(argv[1])) {
+    std::cerr << "arfds: blocks: no block type '" << argv[1] << "'\n";
+    return kInputError;
+  }
+  for (const auto& [type, info] : all) {
+    if (argc == 2 && type != argv[1]) continue;
+    std::printf("%s\n  %s\n", type.c_str(), info.summary.c_str());
+    if (!info.params.empty()) std::printf("  parameters:\n");
+    for (const auto& p : info.params)
+      std::printf("    %-16s [%s]  %s%s%s\n", p.name.c_str(), p.unit.c_str(), p.meaning.c_str(),
+                  p.default_value.empty() ? "" : "  (default: ", p.default_value.empty() ? "" : (p.default_value + ")").c_str());
+    std::string ins, outs;
+    for (const auto& s : info.inputs) ins += " " + s;
+    for (const auto& s : info.outputs) outs += " " + s;
+    std::printf("  inputs: %s\n  outputs:%s\n\n", ins.empty() ? " (none)" : ins.c_str(), outs.empty() ? " (none)" : outs.c_str());
+  }
+  return kOk;
+}
+
+void print_params(const Diagram& d) {
+  std::printf("%s (%s): %zu parameters\n", d.name().c_str(), d.file().c_str(), d.params().size());
+  for (const auto& p : d.params().all())
+    std::printf("  %-32s = %-24.17g [%s]  %s\n", p.name.c_str(), p.default_value, p.unit.c_str(), p.meaning.c_str());
+}
+
+int cmd_params(int argc, char** argv) {
+  if (wants_help(argc, argv)) {
+    std::cout << kParamsHelp;
+    return kOk;
+  }
+  if (argc != 2) return usage(kParamsHelp, "params: give exactly one file");
+  const std::string file = argv[1];
+  if (!ends_with(file, ".lua")) {
+    try {
+      print_params(*Diagram::load(file));
+    } catch (const LoadError& e) {
+      std::cerr << e.what() << "\n";
+      return kInputError;
+    }
+    return kOk;
+  }
+  ScenarioOptions opts;
+  opts.check_only = true;
+  opts.quiet = true;
+  const ScenarioOutcome o = run_scenario(file, opts);
+  if (o.exit_code != 0) {
+    for (const auto& p : o.problems) std::cerr << p << "\n";
+    return kInputError;
+  }
+  for (const auto& [f, d] : o.models) print_params(*d);
+  for (const auto& [run, changed] : o.run_params) {
+    std::printf("run %s changes %zu parameters\n", run.c_str(), changed.size());
+    for (const auto& [n, v] : changed) std::printf("  %-32s = %.17g\n", n.c_str(), v);
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return usage(kMainHelp, "no command");
+  const std::string cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    std::cout << kMainHelp;
+    return kOk;
+  }
+  if (cmd == "--version") {
+    std::cout << "arfds " ARFDS_VERSION "\n";
+    return kOk;
+  }
+  try {
+    if (cmd == "run") return cmd_run(argc - 1, argv + 1);
+    if (cmd == "check") return cmd_check(argc - 1, argv + 1);
+    if (cmd == "diagram") return cmd_diagram(argc - 1, argv + 1);
+    if (cmd == "blocks") return cmd_blocks(argc - 1, argv + 1);
+    if (cmd == "params") return cmd_params(argc - 1, argv + 1);
+  } catch (const LoadError& e) {
+    std::cerr << e.what() << "\n";
+    return kInputError;
+  } catch (const std::exception& e) {
+    std::cerr << "arfds: " << e.what() << "\n";
+    return kRunFailure;
+  }
+  return usage(kMainHelp, "unknown command '" + cmd + "'");
+}

@@ -81,7 +81,10 @@ void DiagramBuilder::run(const YAML::Node& root, const std::string& file) {
     d_ = std::make_shared<Diagram>();
     d_->file_ = file;
     d_->name_ = root["diagram"] && root["diagram"].IsScalar() ? root["diagram"].Scalar() : "";
-    scopes_.clear();
+    // Scopes are numbered in walk order; the build walk reuses discovery's
+    // scopes so an alias may refer to a subsystem walked later.
+    if (m == Mode::Discover) scopes_.clear();
+    next_scope_ = 1;
     blocks_.clear();
     rates_.clear();
     block_where_.clear();
@@ -91,7 +94,7 @@ void DiagramBuilder::run(const YAML::Node& root, const std::string& file) {
       // Declared run parameters first, in discovery order, so their ids are stable.
       for (const auto& dp : declared_params_) d_->params_.declare(dp.info);
     }
-    scopes_.push_back(Scope{"", -1, file, std::nullopt});
+    if (m == Mode::Discover) scopes_.push_back(Scope{"", -1, file, std::nullopt});
     std::vector<std::string> stack{std::filesystem::weakly_canonical(file).string()};
     walk(root, file, 0, 0, stack);
   }
@@ -256,10 +259,11 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
         throw LoadError(e.where(), prefix + nm,
                         e.bare_message() + " (included from " + location(sn["file"], file).str() + ")");
       }
-      const int child = static_cast<int>(scopes_.size());
+      const int child = next_scope_++;
       Scope sc{prefix + nm + ".", scope, sub_path.string(), scopes_[scope].default_rate};
       if (sn["rate"]) sc.default_rate = parse_rate(sn["rate"], file);
-      scopes_.push_back(sc);
+      if (mode_ == Mode::Discover) scopes_.push_back(sc);
+      else scopes_[child] = sc;  // same walk order: same index (rates now resolved)
       // Bind the child's inputs to references in this scope.
       std::set<std::string> child_inputs;
       if (sub_doc.IsMap() && sub_doc["inputs"] && sub_doc["inputs"].IsSequence())

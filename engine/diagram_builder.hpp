@@ -81,6 +81,7 @@ class DiagramBuilder {
   std::shared_ptr<Diagram> d_;
   std::vector<Scope> scopes_;
   int current_scope_ = 0;
+  int next_scope_ = 1;
   std::size_t current_block_ = 0;
 
   // Symbol table (filled in discovery, kept for build).

@@ -225,6 +225,11 @@ void ScenarioRun::apply_switch_parameters() {
 
 void ScenarioRun::open_outputs() {
   if (every_s_) {
+    const double h = sim_.context().h;
+    const double k = *every_s_ / h;
+    if (*every_s_ > 0.0 && (k < 1.0 - 1e-9 || std::abs(k - std::round(k)) > 1e-6 * k))
+      throw RunError("record every " + format_double(*every_s_) + " s is not a whole number of steps (h = " +
+                     format_double(h) + " s)");
     schedule_ = RecordSchedule{-std::numeric_limits<double>::infinity(), *every_s_};
   } else {
     auto c = diagram().find_param("CNGRATE");
@@ -372,9 +377,10 @@ RunResult ScenarioRun::go(double t_max) {
           f();
         }
       }
-      const bool user_quit = !stop_requested_ && t < t_max - tol && single && !hooks_->prompt(*this);
+      const bool user_quit = !stop_requested_ && t + h <= t_max + tol && single && !hooks_->prompt(*this);
       if (user_quit) stop("user");
-      if (stop_requested_ || t >= t_max - tol || (hooks_ && hooks_->check_only)) {
+      // The run ends at the last step not after t_max.
+      if (stop_requested_ || t + h > t_max + tol || (hooks_ && hooks_->check_only)) {
         r.stop_reason = stop_requested_ ? stop_reason_ : (hooks_ && hooks_->check_only) ? "check" : "t_max";
         r.t_s = t;
         for (std::size_t i = 0; i < chosen_.size(); ++i)

@@ -11,7 +11,7 @@
 //   2. record a CSV row if due (RecordSchedule).
 //   3. commands: at(t), every(dt), when(cond) (edge-triggered), in the order
 //      they were declared; stop() from a command ends the run here.
-//   4. t_n >= t_max ends the run ("t_max").
+//   4. the last step not after t_max ends the run ("t_max").
 //   5. pacing (real time), single-step prompt, progress report; then step.
 #pragma once
 

@@ -204,3 +204,20 @@ blocks:
   const auto bad = t.write("bad.yaml", "parameters_from:\n  - {file: vehicle.yaml, sections: [nosuch]}\n");
   CHECK_THROWS_WITH(Diagram::load(bad), Contains("bad.yaml:2:") && Contains("no section 'nosuch'"));
 }
+
+TEST_CASE("a subsystem input may be bound to the export of a subsystem listed later", "[loader]") {
+  TempDir t;
+  t.write("k.yaml", "inputs: [u]\nblocks:\n  - {name: k, type: test_gain, inputs: {u: u}, params: {k: 2}}\noutputs:\n  out: k.y\n");
+  const auto top = t.write("top.yaml", R"(
+blocks:
+  - {name: c, type: test_clock}
+subsystems:
+  - {name: first, file: k.yaml, inputs: {u: second.out}}
+  - {name: second, file: k.yaml, inputs: {u: c}}
+)");
+  auto d = Diagram::load(top);
+  Simulation sim(d);
+  sim.options().steps_per_second = 10;
+  sim.run_until(1.0);
+  CHECK(sim.signal("first.out") == Approx(4.0));
+}

@@ -1,0 +1,16 @@
+// constant: y = value (a run parameter, so a scenario can set it).
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class Constant final : public Block {
+ public:
+  explicit Constant(BlockSetup& s) : y_(s.output("y")), v_(s.param("value", "-", "output value")) {}
+  void output(Context& c) const override { out(c, y_, param(c, v_)); }
+ private:
+  std::uint32_t y_, v_;
+};
+ARFDS_REGISTER_BLOCK(Constant, "constant", "y = value",
+    (std::vector<ParamDoc>{{"value", "-", "output value", "required"}}),
+    (std::vector<std::string>{}), (std::vector<std::string>{"y"}))
+}  // namespace arfds

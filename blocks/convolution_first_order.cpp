@@ -1,0 +1,93 @@
+// convolution_first_order: a table-DI transfer function integrated by convolution
+// (appendix D; PQ1 at init, CONVO1 per step as at 006166). The state x1(t_k) is formed at
+// the major pass of step k from x1(t_{k-1}) and the reconstructed input over
+// [t_{k-1}, t_k]: case a uses u(t_{k-1}) with NTERM Taylor terms (the listing), b uses
+// u(t_k), c the mean (b and c: NTERM 1, as appendix D defines them). The output equation
+// uses the input of the current pass.
+#include "blocks/convolution.hpp"
+#include "blocks/taylor_input.hpp"
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class ConvolutionFirstOrder final : public Block {
+ public:
+  struct State {
+    conv::FirstOrderPQ pq;
+    conv::TaylorInput in;
+    double x_base, x1, inv_h;
+  };
+  explicit ConvolutionFirstOrder(BlockSetup& s)
+      : u_(s.input("u")), ud_(s.optional_input("udot")), udd_(s.optional_input("uddot")),
+        y_(s.output("y")), x_(s.output("x")), xdot_(s.output("xdot")),
+        W_(s.param("W", "1/s", "negative of the root")),
+        K_(s.param("K", "-", "gain", 1.0)), A_(s.param("A", "s", "lead coefficient", 0.0)),
+        B_(s.param("B", "-", "constant numerator coefficient", 1.0)),
+        x0_(s.param("initial", "-", "state x1 at t0", 0.0)),
+        nterm_(static_cast<int>(s.constant("nterm", "-", 1.0))) {
+    try {
+      form_ = conv::parse_first_order_form(s.text("form", "K/(s+W)"));
+      rec_ = conv::parse_reconstruction(s.text("reconstruction", "a"));
+    } catch (const std::invalid_argument& e) {
+      s.fail(e.what());
+    }
+    if (nterm_ < 1 || nterm_ > 3) s.fail("nterm must be 1, 2 or 3");
+    if (rec_ != conv::Reconstruction::Start && nterm_ != 1)
+      s.fail("reconstructions b and c are defined with u' = u'' = 0 (appendix D): use nterm 1");
+    s.work<State>();
+    s.uses_update();
+  }
+  void init(Context& c, double period_s) const override {
+    auto& st = work<State>(c);
+    st = State{};
+    try {
+      st.pq = conv::pq1(param(c, W_), period_s);
+    } catch (const std::invalid_argument& e) {
+      throw RunError("block '" + path() + "': " + e.what());
+    }
+    st.inv_h = 1.0 / period_s;
+    st.x1 = st.x_base = param(c, x0_);
+  }
+  void output(Context& c) const override {
+    auto& st = work<State>(c);
+    const double u = in(c, u_);
+    if (c.major()) {
+      if (st.in.n_hist > 0)
+        st.x1 = conv::convo1(st.pq, nterm_, st.x_base,
+                             conv::reconstructed_input(rec_, st.in.u_base, u), st.in.ud_base,
+                             st.in.udd_base);
+      double ud = 0, udd = 0;
+      if (ud_) ud = in(c, *ud_);
+      if (udd_) udd = in(c, *udd_);
+      st.in.sample(u, ud_ ? &ud : nullptr, udd_ ? &udd : nullptr, st.inv_h);
+    }
+    const double W = st.pq.W;
+    out(c, y_, conv::first_order_output(form_, {param(c, K_), param(c, A_), param(c, B_)}, W, st.x1, u));
+    out(c, x_, st.x1);
+    out(c, xdot_, conv::first_order_xdot(W, st.x1, u));
+  }
+  void update(Context& c) const override {
+    auto& st = work<State>(c);
+    st.x_base = st.x1;
+    st.in.commit();
+  }
+ private:
+  std::uint32_t u_;
+  std::optional<std::uint32_t> ud_, udd_;
+  std::uint32_t y_, x_, xdot_, W_, K_, A_, B_, x0_;
+  int nterm_;
+  conv::FirstOrderForm form_ = conv::FirstOrderForm::Gain;
+  conv::Reconstruction rec_ = conv::Reconstruction::Start;
+};
+ARFDS_REGISTER_BLOCK(ConvolutionFirstOrder, "convolution_first_order",
+    "first-order transfer function by convolution (appendix D, table DI)",
+    (std::vector<ParamDoc>{{"form", "-", "1/(s+W) | K/(s+W) | Ks/(s+W) | K(As+B)/(s+W)", "K/(s+W)"},
+                           {"W", "1/s", "negative of the root", "required"},
+                           {"K", "-", "gain", "1"}, {"A", "s", "lead coefficient", "0"},
+                           {"B", "-", "constant numerator coefficient", "1"},
+                           {"nterm", "-", "Taylor terms 1|2|3", "1"},
+                           {"reconstruction", "-", "a (u(t_k)) | b (u(t_k+h)) | c (average)", "a"},
+                           {"initial", "-", "x1 at t0", "0"}}),
+    (std::vector<std::string>{"u", "udot (optional)", "uddot (optional)"}),
+    (std::vector<std::string>{"y", "x", "xdot"}))
+}  // namespace arfds

@@ -1,0 +1,92 @@
+// convolution_second_order: a table-DII transfer function integrated by convolution
+// (appendix D, second-order P and Q for complex, equal and unequal roots). Timing as
+// convolution_first_order.
+#include "blocks/convolution.hpp"
+#include "blocks/taylor_input.hpp"
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class ConvolutionSecondOrder final : public Block {
+ public:
+  struct State {
+    conv::SecondOrderPQ pq;
+    conv::TaylorInput in;
+    conv::Vec2 x_base, x;
+    double inv_h;
+  };
+  explicit ConvolutionSecondOrder(BlockSetup& s)
+      : u_(s.input("u")), ud_(s.optional_input("udot")), udd_(s.optional_input("uddot")),
+        y_(s.output("y")), x1_(s.output("x1")), x2_(s.output("x2")), x3_(s.output("x3")),
+        D_(s.param("D", "1/s", "coefficient of x' (s^2 + D s + E)")),
+        E_(s.param("E", "1/s^2", "coefficient of x")),
+        K_(s.param("K", "-", "gain", 1.0)), A_(s.param("A", "-", "numerator coefficient A", 0.0)),
+        B_(s.param("B", "-", "numerator coefficient B", 0.0)),
+        C_(s.param("C", "-", "numerator coefficient C", 0.0)),
+        nterm_(static_cast<int>(s.constant("nterm", "-", 1.0))) {
+    try {
+      form_ = conv::parse_second_order_form(s.text("form", "K/(s2+Ds+E)"));
+      rec_ = conv::parse_reconstruction(s.text("reconstruction", "a"));
+    } catch (const std::invalid_argument& e) {
+      s.fail(e.what());
+    }
+    if (nterm_ < 1 || nterm_ > 3) s.fail("nterm must be 1, 2 or 3");
+    if (rec_ != conv::Reconstruction::Start && nterm_ != 1)
+      s.fail("reconstructions b and c are defined with u' = u'' = 0 (appendix D): use nterm 1");
+    s.work<State>();
+    s.uses_update();
+  }
+  void init(Context& c, double period_s) const override {
+    auto& st = work<State>(c);
+    st = State{};
+    try {
+      st.pq = conv::pq2(param(c, D_), param(c, E_), period_s);
+    } catch (const std::invalid_argument& e) {
+      throw RunError("block '" + path() + "': " + e.what());
+    }
+    st.inv_h = 1.0 / period_s;
+  }
+  void output(Context& c) const override {
+    auto& st = work<State>(c);
+    const double u = in(c, u_);
+    if (c.major()) {
+      if (st.in.n_hist > 0)
+        st.x = conv::convo2(st.pq, nterm_, st.x_base, conv::reconstructed_input(rec_, st.in.u_base, u),
+                            st.in.ud_base, st.in.udd_base);
+      double ud = 0, udd = 0;
+      if (ud_) ud = in(c, *ud_);
+      if (udd_) udd = in(c, *udd_);
+      st.in.sample(u, ud_ ? &ud : nullptr, udd_ ? &udd : nullptr, st.inv_h);
+    }
+    const double D = st.pq.D, E = st.pq.E;
+    out(c, y_, conv::second_order_output(form_, {param(c, K_), param(c, A_), param(c, B_), param(c, C_)},
+                                         D, E, st.x, u));
+    out(c, x1_, st.x.x1);
+    out(c, x2_, st.x.x2);
+    out(c, x3_, conv::second_order_x3(D, E, st.x, u));
+  }
+  void update(Context& c) const override {
+    auto& st = work<State>(c);
+    st.x_base = st.x;
+    st.in.commit();
+  }
+ private:
+  std::uint32_t u_;
+  std::optional<std::uint32_t> ud_, udd_;
+  std::uint32_t y_, x1_, x2_, x3_, D_, E_, K_, A_, B_, C_;
+  int nterm_;
+  conv::SecondOrderForm form_ = conv::SecondOrderForm::Gain;
+  conv::Reconstruction rec_ = conv::Reconstruction::Start;
+};
+ARFDS_REGISTER_BLOCK(ConvolutionSecondOrder, "convolution_second_order",
+    "second-order transfer function by convolution (appendix D, table DII)",
+    (std::vector<ParamDoc>{{"form", "-", "1/(s2+Ds+E) | K/(s2+Ds+E) | Ks/(s2+Ds+E) | Ks2/(s2+Ds+E) | K(s+A)/(s2+Ds+E) | K(As2+Bs+C)/(s2+Ds+E)", "K/(s2+Ds+E)"},
+                           {"D", "1/s", "s coefficient of the denominator", "required"},
+                           {"E", "1/s^2", "constant of the denominator", "required"},
+                           {"K", "-", "gain", "1"}, {"A", "-", "numerator", "0"},
+                           {"B", "-", "numerator", "0"}, {"C", "-", "numerator", "0"},
+                           {"nterm", "-", "Taylor terms 1|2|3", "1"},
+                           {"reconstruction", "-", "a | b | c", "a"}}),
+    (std::vector<std::string>{"u", "udot (optional)", "uddot (optional)"}),
+    (std::vector<std::string>{"y", "x1", "x2", "x3"}))
+}  // namespace arfds

@@ -1,0 +1,18 @@
+// deadband: 0 for |u| <= width, else u - sign(u)*width (like ERPHLM = ABPHI - 3, 004315).
+#include "blocks/nonlinear.hpp"
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class Deadband final : public Block {
+ public:
+  explicit Deadband(BlockSetup& s)
+      : u_(s.input("u")), y_(s.output("y")), w_(s.param("width", "-", "half-width of the dead zone (units of u)")) {}
+  void output(Context& c) const override { out(c, y_, nl::deadband(in(c, u_), param(c, w_))); }
+ private:
+  std::uint32_t u_, y_, w_;
+};
+ARFDS_REGISTER_BLOCK(Deadband, "deadband", "y = 0 inside +-width, u -+ width outside",
+    (std::vector<ParamDoc>{{"width", "units of u", "half-width of the dead zone", "required"}}),
+    (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
+}  // namespace arfds

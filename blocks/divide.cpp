@@ -1,0 +1,24 @@
+// divide: y = a/b; |b| < eps is replaced by sign(b)*eps (sign(0) = +1) so no Inf appears.
+#include <cmath>
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class Divide final : public Block {
+ public:
+  explicit Divide(BlockSetup& s)
+      : a_(s.input("a")), b_(s.input("b")), y_(s.output("y")),
+        eps_(s.param("eps", "-", "smallest |b| used", 1e-12)) {}
+  void output(Context& c) const override {
+    double b = in(c, b_);
+    const double eps = param(c, eps_);
+    if (std::fabs(b) < eps) b = b < 0.0 ? -eps : eps;
+    out(c, y_, in(c, a_) / b);
+  }
+ private:
+  std::uint32_t a_, b_, y_, eps_;
+};
+ARFDS_REGISTER_BLOCK(Divide, "divide", "y = a/b, |b| floored at eps",
+    (std::vector<ParamDoc>{{"eps", "-", "smallest |b| used", "1e-12"}}),
+    (std::vector<std::string>{"a", "b"}), (std::vector<std::string>{"y"}))
+}  // namespace arfds

@@ -1,0 +1,16 @@
+// gain: y = k*u.
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class Gain final : public Block {
+ public:
+  explicit Gain(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")), k_(s.param("k", "-", "gain")) {}
+  void output(Context& c) const override { out(c, y_, param(c, k_) * in(c, u_)); }
+ private:
+  std::uint32_t u_, y_, k_;
+};
+ARFDS_REGISTER_BLOCK(Gain, "gain", "y = k*u",
+    (std::vector<ParamDoc>{{"k", "-", "gain", "required"}}),
+    (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
+}  // namespace arfds

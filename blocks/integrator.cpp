@@ -1,0 +1,22 @@
+// integrator: y = initial + integral of k*u, integrated by the run's scheme (continuous state).
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class Integrator final : public Block {
+ public:
+  explicit Integrator(BlockSetup& s)
+      : u_(s.input("u", SigType::Real, false)), y_(s.output("y")),
+        k_(s.param("k", "1/s", "gain", 1.0)), init_(s.param("initial", "-", "y at t0", 0.0)) {
+    s.continuous_states(1);
+  }
+  void init(Context& c, double) const override { x(c)[0] = param(c, init_); }
+  void output(Context& c) const override { out(c, y_, x(c)[0]); }
+  void derivatives(Context& c) const override { xdot(c)[0] = param(c, k_) * in(c, u_); }
+ private:
+  std::uint32_t u_, y_, k_, init_;
+};
+ARFDS_REGISTER_BLOCK(Integrator, "integrator", "y' = k*u (continuous state)",
+    (std::vector<ParamDoc>{{"k", "1/s", "gain", "1"}, {"initial", "-", "y at t0", "0"}}),
+    (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
+}  // namespace arfds

@@ -1,0 +1,25 @@
+// limiter: y = u clamped to [min, max] (appendix B sketch a; listing LIMIT, e.g. 005211).
+#include "blocks/nonlinear.hpp"
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class Limiter final : public Block {
+ public:
+  explicit Limiter(BlockSetup& s)
+      : u_(s.input("u")), y_(s.output("y")), lo_(s.param("min", "-", "lower limit (units of u)")),
+        hi_(s.param("max", "-", "upper limit (units of u)")) {}
+  void init(Context& c, double) const override {
+    if (!(param(c, lo_) <= param(c, hi_)))
+      throw RunError("block '" + path() + "': min " + std::to_string(param(c, lo_)) +
+                     " > max " + std::to_string(param(c, hi_)));
+  }
+  void output(Context& c) const override { out(c, y_, nl::limit(in(c, u_), param(c, lo_), param(c, hi_))); }
+ private:
+  std::uint32_t u_, y_, lo_, hi_;
+};
+ARFDS_REGISTER_BLOCK(Limiter, "limiter", "y = clamp(u, min, max)",
+    (std::vector<ParamDoc>{{"min", "units of u", "lower limit", "required"},
+                           {"max", "units of u", "upper limit", "required"}}),
+    (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
+}  // namespace arfds

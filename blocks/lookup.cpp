@@ -1,0 +1,73 @@
+// lookup: N-D multilinear table, clamped (blocks/table_nd.hpp). Inline
+//   params: {breakpoints: [[...], [...]], values: [...]}   (row-major, last axis fastest)
+// or params: {file: CL.csv} (long CSV format of reference/orbiter-aero/README.md).
+// Output out_of_range counts the major-pass lookups that were clamped.
+#include <memory>
+#include "blocks/table_nd.hpp"
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class Lookup final : public Block {
+ public:
+  struct State {
+    double clamped;
+  };
+  explicit Lookup(BlockSetup& s) {
+    if (s.has("file")) {
+      const auto file = s.resolve_path(s.text("file"));
+      table_ = std::make_shared<const TableND>(TableND::load_csv(file.string()));
+    } else {
+      const YAML::Node p = s.params_node();
+      const YAML::Node bp = p["breakpoints"];
+      if (!bp || !bp.IsSequence() || bp.size() == 0)
+        s.fail("give either file: <csv> or breakpoints: [[...], ...] and values: [...]");
+      std::vector<std::vector<double>> axes;
+      try {
+        for (const auto& a : bp) axes.push_back(a.as<std::vector<double>>());
+      } catch (const YAML::Exception&) {
+        s.fail(bp, "breakpoints must be a list of lists of numbers");
+      }
+      const auto values = s.reals("values");
+      try {
+        table_ = std::make_shared<const TableND>(TableND::from_grid({}, axes, values));
+      } catch (const std::invalid_argument& e) {
+        s.fail(e.what());
+      }
+    }
+    u_ = s.input_list(table_->dims());
+    if (u_.size() != table_->dims())
+      s.fail("table has " + std::to_string(table_->dims()) + " axes but " +
+             std::to_string(u_.size()) + " inputs are connected");
+    y_ = s.output("y");
+    n_out_ = s.output("out_of_range", SigType::Int);
+    s.work<State>();
+  }
+  void init(Context& c, double) const override { work<State>(c).clamped = 0.0; }
+  void output(Context& c) const override {
+    double xv[TableND::kMaxDims];
+    for (std::size_t i = 0; i < u_.size(); ++i) xv[i] = in(c, u_[i]);
+    auto& st = work<State>(c);
+    double y;
+    if (c.major()) {
+      std::uint64_t n = 0;
+      y = table_->eval_counted(xv, n);
+      st.clamped += static_cast<double>(n);
+    } else {
+      y = table_->eval(xv);
+    }
+    out(c, y_, y);
+    out(c, n_out_, st.clamped);
+  }
+ private:
+  std::shared_ptr<const TableND> table_;  // immutable, shared by all runs
+  std::vector<std::uint32_t> u_;
+  std::uint32_t y_ = 0, n_out_ = 0;
+};
+ARFDS_REGISTER_BLOCK(Lookup, "lookup", "N-D multilinear table, clamped",
+    (std::vector<ParamDoc>{{"file", "-", "long-format CSV (relative to the diagram)", "or breakpoints+values"},
+                           {"breakpoints", "units of inputs", "one increasing list per input", ""},
+                           {"values", "units of y", "grid values, last axis fastest", ""}}),
+    (std::vector<std::string>{"x1..xn (list, in table axis order)"}),
+    (std::vector<std::string>{"y", "out_of_range (int)"}))
+}  // namespace arfds

@@ -1,0 +1,78 @@
+// modlag: actuator with gain, rate and position limits (listing MODLAG; called at
+// 006166-006204 after each step, rate output as ELERL = (DELEL - X1)*HI at 006213).
+// u and the optional rate inputs are not feedthrough (y is the state); they are sampled at
+// the end of the major pass (blocks/major_sample.hpp) and used in update().
+// The first step has no past command: UPAST = u (no slope) -- the listing starts from 0.
+#include "blocks/major_sample.hpp"
+#include "blocks/modlag.hpp"
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class ModlagBlock final : public Block {
+ public:
+  struct State {
+    double y, rate, upast, u, rmin, rmax, h;
+    int started;
+  };
+  explicit ModlagBlock(BlockSetup& s)
+      : u_(s.input("u", SigType::Real, false)),
+        rmin_in_(s.optional_input("rate_min", SigType::Real, false)),
+        rmax_in_(s.optional_input("rate_max", SigType::Real, false)),
+        y_(s.output("y")), rate_(s.output("rate")),
+        gain_(s.param("gain", "1/s", "lag gain (10 elevons, 20 rudder)")),
+        rmin_(s.param("rate_min", "units/s", "lower rate limit if no input", -1e30)),
+        rmax_(s.param("rate_max", "units/s", "upper rate limit if no input", 1e30)),
+        pmin_(s.param("min", "units", "lower deflection limit", -1e30)),
+        pmax_(s.param("max", "units", "upper deflection limit", 1e30)),
+        init_(s.param("initial", "units", "deflection at t0", 0.0)) {
+    s.work<State>();
+    s.uses_update();
+    declare_major_sampler(s);
+  }
+  void init(Context& c, double period_s) const override {
+    if (!(param(c, pmin_) <= param(c, pmax_))) throw RunError("block '" + path() + "': min > max");
+    auto& st = work<State>(c);
+    st = State{};
+    st.y = nl_clamp(param(c, init_), param(c, pmin_), param(c, pmax_));
+    st.h = period_s;
+  }
+  void output(Context& c) const override {
+    const auto& st = work<State>(c);
+    out(c, y_, st.y);
+    out(c, rate_, st.rate);
+  }
+  void derivatives(Context& c) const override {
+    xdot(c)[0] = 0.0;
+    if (!c.major()) return;
+    auto& st = work<State>(c);
+    st.u = in(c, u_);
+    st.rmin = rmin_in_ ? in(c, *rmin_in_) : param(c, rmin_);
+    st.rmax = rmax_in_ ? in(c, *rmax_in_) : param(c, rmax_);
+  }
+  void update(Context& c) const override {
+    auto& st = work<State>(c);
+    if (!st.started) st.upast = st.u;
+    const ModlagLimits lim{st.rmin, st.rmax, param(c, pmin_), param(c, pmax_)};
+    const double y1 = modlag_step(st.u, st.y, param(c, gain_), lim, st.upast, st.y, st.h);
+    st.rate = (y1 - st.y) / st.h;  // 006213
+    st.y = y1;
+    st.upast = st.u;
+    st.started = 1;
+  }
+ private:
+  static double nl_clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+  std::uint32_t u_;
+  std::optional<std::uint32_t> rmin_in_, rmax_in_;
+  std::uint32_t y_, rate_, gain_, rmin_, rmax_, pmin_, pmax_, init_;
+};
+ARFDS_REGISTER_BLOCK(ModlagBlock, "modlag", "actuator lag with rate and position limits (MODLAG)",
+    (std::vector<ParamDoc>{{"gain", "1/s", "lag gain", "required"},
+                           {"rate_min", "units/s", "lower rate limit (or input rate_min)", "-1e30"},
+                           {"rate_max", "units/s", "upper rate limit (or input rate_max)", "1e30"},
+                           {"min", "units", "lower deflection limit", "-1e30"},
+                           {"max", "units", "upper deflection limit", "1e30"},
+                           {"initial", "units", "deflection at t0", "0"}}),
+    (std::vector<std::string>{"u", "rate_min (optional)", "rate_max (optional)"}),
+    (std::vector<std::string>{"y", "rate (units/s)"}))
+}  // namespace arfds

@@ -1,0 +1,31 @@
+// sample_hold: y = u while trigger is true, else the value held when it was last true.
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class SampleHold final : public Block {
+ public:
+  struct State {
+    double held, pending;
+  };
+  explicit SampleHold(BlockSetup& s)
+      : u_(s.input("u")), trig_(s.input("trigger", SigType::Bool)), y_(s.output("y")),
+        init_(s.param("initial", "-", "output before the first trigger", 0.0)) {
+    s.work<State>();
+    s.uses_update();
+  }
+  void init(Context& c, double) const override { work<State>(c) = {param(c, init_), param(c, init_)}; }
+  void output(Context& c) const override {
+    auto& st = work<State>(c);
+    const double y = in(c, trig_) != 0.0 ? in(c, u_) : st.held;
+    if (c.major()) st.pending = y;
+    out(c, y_, y);
+  }
+  void update(Context& c) const override { auto& st = work<State>(c); st.held = st.pending; }
+ private:
+  std::uint32_t u_, trig_, y_, init_;
+};
+ARFDS_REGISTER_BLOCK(SampleHold, "sample_hold", "y = u while trigger, else held",
+    (std::vector<ParamDoc>{{"initial", "-", "output before the first trigger", "0"}}),
+    (std::vector<std::string>{"u", "trigger (bool)"}), (std::vector<std::string>{"y"}))
+}  // namespace arfds

@@ -1,0 +1,43 @@
+// schedule: piecewise-linear y(u) through points [[x0,y0],[x1,y1],...], clamped at the ends
+// (GKAL vs V_R 004033-004051, C16/C17 vs drag).
+#include <memory>
+#include "blocks/table_nd.hpp"
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class Schedule final : public Block {
+ public:
+  explicit Schedule(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")) {
+    const YAML::Node pts = s.params_node()["points"];
+    if (!pts || !pts.IsSequence() || pts.size() == 0) s.fail("points: [[x0, y0], [x1, y1], ...] required");
+    std::vector<double> xs, ys;
+    for (const auto& p : pts) {
+      std::vector<double> xy;
+      try {
+        xy = p.as<std::vector<double>>();
+      } catch (const YAML::Exception&) {
+        s.fail(p, "each point must be [x, y]");
+      }
+      if (xy.size() != 2) s.fail(p, "each point must be [x, y]");
+      xs.push_back(xy[0]);
+      ys.push_back(xy[1]);
+    }
+    try {
+      table_ = std::make_shared<const TableND>(TableND::from_grid({"u"}, {xs}, ys));
+    } catch (const std::invalid_argument& e) {
+      s.fail(std::string("points: ") + e.what());
+    }
+  }
+  void output(Context& c) const override {
+    const double u = in(c, u_);
+    out(c, y_, table_->eval(&u));
+  }
+ private:
+  std::uint32_t u_, y_;
+  std::shared_ptr<const TableND> table_;
+};
+ARFDS_REGISTER_BLOCK(Schedule, "schedule", "piecewise-linear y(u), clamped",
+    (std::vector<ParamDoc>{{"points", "[units of u, units of y]", "[[x0,y0],[x1,y1],...], x increasing", "required"}}),
+    (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
+}  // namespace arfds

@@ -1,0 +1,16 @@
+// switch: y = cond ? a : b.
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class Switch final : public Block {
+ public:
+  explicit Switch(BlockSetup& s)
+      : cond_(s.input("cond", SigType::Bool)), a_(s.input("a")), b_(s.input("b")), y_(s.output("y")) {}
+  void output(Context& c) const override { out(c, y_, in(c, cond_) != 0.0 ? in(c, a_) : in(c, b_)); }
+ private:
+  std::uint32_t cond_, a_, b_, y_;
+};
+ARFDS_REGISTER_BLOCK(Switch, "switch", "y = cond ? a : b", (std::vector<ParamDoc>{}),
+    (std::vector<std::string>{"cond (bool)", "a", "b"}), (std::vector<std::string>{"y"}))
+}  // namespace arfds

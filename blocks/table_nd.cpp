@@ -1,0 +1,306 @@
+#include "blocks/table_nd.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <string_view>
+
+#include "engine/error.hpp"
+
+namespace arfds {
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
+  return s;
+}
+
+std::vector<std::string_view> split_commas(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t start = 0;
+  for (;;) {
+    std::size_t comma = line.find(',', start);
+    out.push_back(trim(line.substr(start, comma - start)));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+[[noreturn]] void fail_at(const std::string& file, int line, const std::string& msg) {
+  throw LoadError(SourceLocation{file, line, line > 0 ? 1 : 0}, "", msg);
+}
+
+// Locates x in increasing breakpoints b[0..n-1]: segment index i (b[i]..b[i+1])
+// and fraction f in [0,1], clamped at both ends. Returns true when clamped.
+inline bool locate(const double* b, std::size_t n, double x, std::size_t& i, double& f) {
+  if (n == 1) {
+    i = 0;
+    f = 0.0;
+    return x != b[0];
+  }
+  if (x <= b[0]) {
+    i = 0;
+    f = 0.0;
+    return x < b[0];
+  }
+  if (x >= b[n - 1]) {
+    i = n - 2;
+    f = 1.0;
+    return x > b[n - 1];
+  }
+  // Binary search on the interior; x is strictly inside (b[0], b[n-1]) or NaN.
+  std::size_t lo = 0, hi = n - 1;  // invariant b[lo] < x < b[hi] (for non-NaN x)
+  while (hi - lo > 1) {
+    std::size_t mid = (lo + hi) >> 1;
+    if (x < b[mid]) hi = mid;
+    else lo = mid;
+  }
+  i = lo;
+  f = (x - b[lo]) / (b[lo + 1] - b[lo]);  // NaN stays NaN
+  return false;
+}
+
+}  // namespace
+
+TableND TableND::from_grid(std::vector<std::string> names,
+                           std::vector<std::vector<double>> breakpoints,
+                           std::vector<double> values) {
+  TableND t;
+  t.bp_ = std::move(breakpoints);
+  t.values_ = std::move(values);
+  if (names.empty())
+    for (std::size_t k = 0; k < t.bp_.size(); ++k) names.push_back("x" + std::to_string(k));
+  t.names_ = std::move(names);
+  t.finish();
+  return t;
+}
+
+void TableND::finish() {
+  const std::size_t d = bp_.size();
+  if (d == 0) throw std::invalid_argument("table has no independent variable");
+  if (d > kMaxDims)
+    throw std::invalid_argument("table has " + std::to_string(d) + " dimensions; at most " +
+                                std::to_string(kMaxDims) + " are supported");
+  if (names_.size() != d)
+    throw std::invalid_argument("table has " + std::to_string(names_.size()) +
+                                " axis names for " + std::to_string(d) + " axes");
+  std::size_t count = 1;
+  for (std::size_t k = 0; k < d; ++k) {
+    const auto& b = bp_[k];
+    if (b.empty()) throw std::invalid_argument("axis '" + names_[k] + "' has no breakpoints");
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      if (!std::isfinite(b[i]))
+        throw std::invalid_argument("axis '" + names_[k] + "' has a non-finite breakpoint");
+      if (i > 0 && !(b[i] > b[i - 1]))
+        throw std::invalid_argument("axis '" + names_[k] +
+                                    "': breakpoints must be strictly increasing (" +
+                                    std::to_string(b[i - 1]) + " then " + std::to_string(b[i]) +
+                                    ")");
+    }
+    count *= b.size();
+  }
+  if (values_.size() != count)
+    throw std::invalid_argument("table has " + std::to_string(values_.size()) +
+                                " values; the grid needs " + std::to_string(count));
+  stride_.assign(d, 1);
+  for (std::size_t k = d - 1; k-- > 0;) stride_[k] = stride_[k + 1] * bp_[k + 1].size();
+}
+
+TableND TableND::load_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) fail_at(path, 0, "cannot open table file");
+  TableND t;
+  t.file_ = path;
+  std::string line;
+  int lineno = 0;
+  std::vector<std::vector<double>> rows;  // each row: d coordinates then value
+  std::vector<int> row_line;
+  std::size_t ncol = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    std::string_view sv = trim(line);
+    if (sv.empty()) continue;
+    if (sv.front() == '#') {
+      sv.remove_prefix(1);
+      sv = trim(sv);
+      auto meta = [&](std::string_view key, std::string& dst) {
+        if (sv.substr(0, key.size()) == key && dst.empty())
+          dst = std::string(trim(sv.substr(key.size())));
+      };
+      meta("name:", t.name_);
+      meta("units:", t.units_);
+      continue;
+    }
+    auto cells = split_commas(sv);
+    if (ncol == 0) {  // header
+      if (cells.size() < 2 || cells.back() != "value")
+        fail_at(path, lineno,
+                "header must name the independent variables and end with 'value'");
+      ncol = cells.size();
+      for (std::size_t k = 0; k + 1 < ncol; ++k) {
+        if (cells[k].empty()) fail_at(path, lineno, "empty column name in header");
+        t.names_.emplace_back(cells[k]);
+      }
+      continue;
+    }
+    if (cells.size() != ncol)
+      fail_at(path, lineno,
+              "row has " + std::to_string(cells.size()) + " fields, header has " +
+                  std::to_string(ncol));
+    std::vector<double> row(ncol);
+    for (std::size_t k = 0; k < ncol; ++k) {
+      const char* b = cells[k].data();
+      const char* e = b + cells[k].size();
+      if (b != e && *b == '+') ++b;
+      auto [p, ec] = std::from_chars(b, e, row[k]);
+      if (ec != std::errc() || p != e || !std::isfinite(row[k]))
+        fail_at(path, lineno, "field " + std::to_string(k + 1) + " ('" +
+                                  std::string(cells[k]) + "') is not a finite number");
+    }
+    rows.push_back(std::move(row));
+    row_line.push_back(lineno);
+  }
+  if (ncol == 0) fail_at(path, lineno, "no header row");
+  if (rows.empty()) fail_at(path, lineno, "no data rows");
+  const std::size_t d = ncol - 1;
+  if (d > kMaxDims) fail_at(path, 0, "too many independent variables");
+  // Breakpoints: the sorted distinct values of each column; then every row must
+  // be the grid point its position implies (full grid, lexicographic, last fastest).
+  t.bp_.resize(d);
+  std::size_t count = 1;
+  for (std::size_t k = 0; k < d; ++k) {
+    auto& b = t.bp_[k];
+    for (const auto& r : rows) b.push_back(r[k]);
+    std::sort(b.begin(), b.end());
+    b.erase(std::unique(b.begin(), b.end()), b.end());
+    count *= b.size();
+  }
+  if (rows.size() != count)
+    fail_at(path, row_line.back(),
+            "incomplete grid: " + std::to_string(rows.size()) + " rows, but the breakpoints "
+            "found need " + std::to_string(count) + " (every combination exactly once)");
+  t.values_.resize(count);
+  std::vector<std::size_t> idx(d, 0);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    for (std::size_t k = 0; k < d; ++k)
+      if (rows[r][k] != t.bp_[k][idx[k]])
+        fail_at(path, row_line[r],
+                "row out of grid order: column '" + t.names_[k] + "' should be " +
+                    std::to_string(t.bp_[k][idx[k]]) +
+                    " (rows in lexicographic order, last variable fastest)");
+    t.values_[r] = rows[r][d];
+    for (std::size_t k = d; k-- > 0;) {  // odometer increment, last axis fastest
+      if (++idx[k] < t.bp_[k].size()) break;
+      idx[k] = 0;
+    }
+  }
+  try {
+    t.finish();
+  } catch (const std::invalid_argument& e) {
+    fail_at(path, 0, e.what());
+  }
+  return t;
+}
+
+std::size_t TableND::axis(const std::string& name) const {
+  for (std::size_t k = 0; k < names_.size(); ++k)
+    if (names_[k] == name) return k;
+  std::string have;
+  for (const auto& n : names_) have += (have.empty() ? "" : ", ") + n;
+  throw std::out_of_range("table '" + (name_.empty() ? file_ : name_) + "' has no axis '" +
+                          name + "' (axes: " + have + ")");
+}
+
+template <bool kCount>
+double TableND::eval_impl(const double* x, std::uint64_t* out_of_range) const {
+  const std::size_t d = bp_.size();
+  const double* v = values_.data();
+  std::size_t i0, i1;
+  double f0, f1;
+  bool clamped;
+  // Specialised 1-D and 2-D paths: the aero tables are mostly (mach, alpha).
+  if (d == 1) {
+    clamped = locate(bp_[0].data(), bp_[0].size(), x[0], i0, f0);
+    if constexpr (kCount) *out_of_range += clamped;
+    if (bp_[0].size() == 1) return v[0];
+    return v[i0] + f0 * (v[i0 + 1] - v[i0]);
+  }
+  if (d == 2) {
+    const std::size_t n1 = bp_[1].size();
+    clamped = locate(bp_[0].data(), bp_[0].size(), x[0], i0, f0);
+    clamped |= locate(bp_[1].data(), n1, x[1], i1, f1);
+    if constexpr (kCount) *out_of_range += clamped;
+    const std::size_t s0 = bp_[0].size() > 1 ? n1 : 0;
+    const std::size_t s1 = n1 > 1 ? 1 : 0;
+    const double* p = v + i0 * n1 + i1;
+    const double a = p[0] + f1 * (p[s1] - p[0]);
+    const double b = p[s0] + f1 * (p[s0 + s1] - p[s0]);
+    return a + f0 * (b - a);
+  }
+  if (d == 3) {
+    std::size_t i2;
+    double f2;
+    const std::size_t n1 = bp_[1].size(), n2 = bp_[2].size();
+    clamped = locate(bp_[0].data(), bp_[0].size(), x[0], i0, f0);
+    clamped |= locate(bp_[1].data(), n1, x[1], i1, f1);
+    clamped |= locate(bp_[2].data(), n2, x[2], i2, f2);
+    if constexpr (kCount) *out_of_range += clamped;
+    const std::size_t s0 = bp_[0].size() > 1 ? stride_[0] : 0;
+    const std::size_t s1 = n1 > 1 ? n2 : 0;
+    const std::size_t s2 = n2 > 1 ? 1 : 0;
+    const double* p = v + i0 * stride_[0] + i1 * n2 + i2;
+    auto lerp2 = [&](const double* q) {
+      const double a = q[0] + f2 * (q[s2] - q[0]);
+      const double b = q[s1] + f2 * (q[s1 + s2] - q[s1]);
+      return a + f1 * (b - a);
+    };
+    const double a = lerp2(p), b = lerp2(p + s0);
+    return a + f0 * (b - a);
+  }
+  // General case: interpolate the 2^d corners, reducing one axis at a time
+  // (last axis first) in a fixed-size stack buffer.
+  std::size_t base = 0;
+  double frac[kMaxDims];
+  std::size_t step[kMaxDims];
+  clamped = false;
+  for (std::size_t k = 0; k < d; ++k) {
+    std::size_t i;
+    clamped |= locate(bp_[k].data(), bp_[k].size(), x[k], i, frac[k]);
+    base += i * stride_[k];
+    step[k] = bp_[k].size() > 1 ? stride_[k] : 0;
+  }
+  if constexpr (kCount) *out_of_range += clamped;
+  double corner[1u << kMaxDims];
+  const std::size_t nc = std::size_t{1} << d;
+  for (std::size_t c = 0; c < nc; ++c) {
+    std::size_t off = base;
+    for (std::size_t k = 0; k < d; ++k)
+      if (c & (std::size_t{1} << (d - 1 - k))) off += step[k];
+    corner[c] = v[off];
+  }
+  // Bit (d-1-k) of the corner index selects the upper point of axis k.
+  std::size_t n = nc;
+  for (std::size_t k = d; k-- > 0;) {
+    n >>= 1;
+    const double f = frac[k];
+    for (std::size_t c = 0; c < n; ++c) {
+      const double lo = corner[2 * c], hi = corner[2 * c + 1];
+      corner[c] = lo + f * (hi - lo);
+    }
+  }
+  return corner[0];
+}
+
+double TableND::eval(const double* x) const { return eval_impl<false>(x, nullptr); }
+
+double TableND::eval_counted(const double* x, std::uint64_t& out_of_range) const {
+  return eval_impl<true>(x, &out_of_range);
+}
+
+}  // namespace arfds

@@ -1,0 +1,89 @@
+// transfer_function: num(s)/den(s) (descending powers) split at load by partial fractions
+// into first- and second-order sections run in parallel by convolution (appendix D:
+// "break them down by partial fractions ... solve the resulting systems by parallel
+// programming"). Timing and input reconstruction as convolution_first_order.
+#include "blocks/convolution.hpp"
+#include "blocks/partial_fractions.hpp"
+#include "blocks/taylor_input.hpp"
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class TransferFunction final : public Block {
+ public:
+  static constexpr std::size_t kMax1 = 16, kMax2 = 8;
+  struct State {
+    conv::FirstOrderPQ pq1[kMax1];
+    conv::SecondOrderPQ pq2[kMax2];
+    double x1_base[kMax1], x1[kMax1];
+    conv::Vec2 x2_base[kMax2], x2[kMax2];
+    conv::TaylorInput in;
+    double inv_h;
+  };
+  explicit TransferFunction(BlockSetup& s)
+      : u_(s.input("u")), y_(s.output("y")), nterm_(static_cast<int>(s.constant("nterm", "-", 1.0))) {
+    try {
+      pf_ = conv::split_transfer_function(s.reals("num"), s.reals("den"));
+      rec_ = conv::parse_reconstruction(s.text("reconstruction", "a"));
+    } catch (const std::invalid_argument& e) {
+      s.fail(e.what());
+    }
+    if (pf_.first.size() > kMax1 || pf_.second.size() > kMax2)
+      s.fail("too many sections (at most 16 real roots and 8 complex pairs)");
+    if (nterm_ < 1 || nterm_ > 3) s.fail("nterm must be 1, 2 or 3");
+    if (rec_ != conv::Reconstruction::Start && nterm_ != 1)
+      s.fail("reconstructions b and c are defined with u' = u'' = 0 (appendix D): use nterm 1");
+    s.work<State>();
+    s.uses_update();
+  }
+  void init(Context& c, double period_s) const override {
+    auto& st = work<State>(c);
+    st = State{};
+    try {
+      for (std::size_t i = 0; i < pf_.first.size(); ++i) st.pq1[i] = conv::pq1(pf_.first[i].W, period_s);
+      for (std::size_t i = 0; i < pf_.second.size(); ++i)
+        st.pq2[i] = conv::pq2(pf_.second[i].D, pf_.second[i].E, period_s);
+    } catch (const std::invalid_argument& e) {
+      throw RunError("block '" + path() + "': " + e.what());
+    }
+    st.inv_h = 1.0 / period_s;
+  }
+  void output(Context& c) const override {
+    auto& st = work<State>(c);
+    const double u = in(c, u_);
+    const std::size_t n1 = pf_.first.size(), n2 = pf_.second.size();
+    if (c.major()) {
+      if (st.in.n_hist > 0) {
+        const double ur = conv::reconstructed_input(rec_, st.in.u_base, u);
+        for (std::size_t i = 0; i < n1; ++i)
+          st.x1[i] = conv::convo1(st.pq1[i], nterm_, st.x1_base[i], ur, st.in.ud_base, st.in.udd_base);
+        for (std::size_t i = 0; i < n2; ++i)
+          st.x2[i] = conv::convo2(st.pq2[i], nterm_, st.x2_base[i], ur, st.in.ud_base, st.in.udd_base);
+      }
+      st.in.sample(u, nullptr, nullptr, st.inv_h);
+    }
+    double y = pf_.direct * u;
+    for (std::size_t i = 0; i < n1; ++i) y += pf_.first[i].K * st.x1[i];
+    for (std::size_t i = 0; i < n2; ++i) y += pf_.second[i].b1 * st.x2[i].x2 + pf_.second[i].b0 * st.x2[i].x1;
+    out(c, y_, y);
+  }
+  void update(Context& c) const override {
+    auto& st = work<State>(c);
+    for (std::size_t i = 0; i < pf_.first.size(); ++i) st.x1_base[i] = st.x1[i];
+    for (std::size_t i = 0; i < pf_.second.size(); ++i) st.x2_base[i] = st.x2[i];
+    st.in.commit();
+  }
+ private:
+  std::uint32_t u_, y_;
+  int nterm_;
+  conv::PartialFractions pf_;  // load-time realisation, immutable
+  conv::Reconstruction rec_ = conv::Reconstruction::Start;
+};
+ARFDS_REGISTER_BLOCK(TransferFunction, "transfer_function",
+    "num(s)/den(s) by partial fractions into convolution sections",
+    (std::vector<ParamDoc>{{"num", "-", "numerator, descending powers of s", "required"},
+                           {"den", "-", "denominator, descending powers of s", "required"},
+                           {"nterm", "-", "Taylor terms 1|2|3", "1"},
+                           {"reconstruction", "-", "a | b | c", "a"}}),
+    (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
+}  // namespace arfds

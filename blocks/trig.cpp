@@ -1,0 +1,50 @@
+// trig: y = fn(u) in radians, or atan2(a, b).
+#include <cmath>
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class Trig final : public Block {
+ public:
+  enum class Fn { Sin, Cos, Tan, Asin, Acos, Atan, Atan2 };
+  explicit Trig(BlockSetup& s) : fn_(parse(s, s.text("fn"))) {
+    if (fn_ == Fn::Atan2) {
+      a_ = s.input("a");
+      b_ = s.input("b");
+    } else {
+      a_ = s.input("u");
+    }
+    y_ = s.output("y");
+  }
+  void output(Context& c) const override {
+    const double u = in(c, a_);
+    double y = 0.0;
+    switch (fn_) {
+      case Fn::Sin: y = std::sin(u); break;
+      case Fn::Cos: y = std::cos(u); break;
+      case Fn::Tan: y = std::tan(u); break;
+      case Fn::Asin: y = std::asin(u); break;
+      case Fn::Acos: y = std::acos(u); break;
+      case Fn::Atan: y = std::atan(u); break;
+      case Fn::Atan2: y = std::atan2(u, in(c, b_)); break;
+    }
+    out(c, y_, y);
+  }
+ private:
+  static Fn parse(BlockSetup& s, const std::string& f) {
+    if (f == "sin") return Fn::Sin;
+    if (f == "cos") return Fn::Cos;
+    if (f == "tan") return Fn::Tan;
+    if (f == "asin") return Fn::Asin;
+    if (f == "acos") return Fn::Acos;
+    if (f == "atan") return Fn::Atan;
+    if (f == "atan2") return Fn::Atan2;
+    s.fail("fn must be sin, cos, tan, asin, acos, atan or atan2, not '" + f + "'");
+  }
+  Fn fn_;
+  std::uint32_t a_ = 0, b_ = 0, y_ = 0;
+};
+ARFDS_REGISTER_BLOCK(Trig, "trig", "y = fn(u) (radians) or atan2(a, b)",
+    (std::vector<ParamDoc>{{"fn", "-", "sin|cos|tan|asin|acos|atan|atan2", "required"}}),
+    (std::vector<std::string>{"u (or a, b for atan2)"}), (std::vector<std::string>{"y (rad for inverses)"}))
+}  // namespace arfds

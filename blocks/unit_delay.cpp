@@ -1,0 +1,33 @@
+// unit_delay: y(t_n) = u(t_{n-1}) (the major-pass value of the previous step); initial at t_0.
+// u is not feedthrough, so the block breaks algebraic loops.
+#include "blocks/major_sample.hpp"
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class UnitDelay final : public Block {
+ public:
+  struct State {
+    double y, pending;
+  };
+  explicit UnitDelay(BlockSetup& s)
+      : u_(s.input("u", SigType::Real, false)), y_(s.output("y")),
+        init_(s.param("initial", "-", "output during the first step", 0.0)) {
+    s.work<State>();
+    s.uses_update();
+    declare_major_sampler(s);
+  }
+  void init(Context& c, double) const override { work<State>(c) = {param(c, init_), param(c, init_)}; }
+  void output(Context& c) const override { out(c, y_, work<State>(c).y); }
+  void derivatives(Context& c) const override {
+    xdot(c)[0] = 0.0;
+    if (c.major()) work<State>(c).pending = in(c, u_);
+  }
+  void update(Context& c) const override { auto& st = work<State>(c); st.y = st.pending; }
+ private:
+  std::uint32_t u_, y_, init_;
+};
+ARFDS_REGISTER_BLOCK(UnitDelay, "unit_delay", "y = u of the previous step",
+    (std::vector<ParamDoc>{{"initial", "-", "output during the first step", "0"}}),
+    (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
+}  // namespace arfds

@@ -1,0 +1,64 @@
+# Figure B10 - actuators: (a) elevon panels, (b) rudder (MODLAG, once per step after the step).
+# Listing 005275-005351 (elevon hinge moments and rate limits DEMXR/DEMXL), 006007-006016 (commands
+# stored at the major pass), 006166-006226 (CALL MODLAG, rates ELERL/ELERR/RUDR), 000552-000555
+# (position limits), 001023-001035 (initial positions).
+# Scan decisions: 005324 "RLIMITR(1)==DEMXR" = RLIMITR(1)=-DEMXR; 001035 "X3=DELRL" = X3=DELR.
+# The rudder rate limit +-DRMX comes from figure B6 (b6_rudder.yaml).
+diagram: actuators
+doc: "Figure B10 - elevon and rudder actuators with hinge-moment rate limits; listing 005275-005351, 006166-006226"
+parameters:
+  DELEIC: {value: 1.0, unit: deg, doc: "initial elevator setting (listing 000466)"}
+  DELRIC: {value: 0.0, unit: deg, doc: "initial rudder deflection (listing 000465)"}
+  GCHE: {value: 1.0, unit: "-", doc: "gain on the elevon hinge-moment coefficient (listing 000514)"}
+inputs: [dlecl_deg, dlecr_deg, delrc_deg, qbar_psf, cher, chel, rudder_rate_min_deg_s,
+         rudder_rate_max_deg_s]
+blocks:
+  # HMEC = 19047*QB*GCHE; HMER = HMEC*CHER; HMEL = HMEC*CHEL (005275-005302)
+  - {name: gche, type: constant, params: {value: GCHE}}
+  - name: hmer
+    type: expression
+    inputs: {qb: qbar_psf, g: gche, ch: cher}
+    params: {expr: "19047*qb*g*ch"}
+  - name: hmel
+    type: expression
+    inputs: {qb: qbar_psf, g: gche, ch: chel}
+    params: {expr: "19047*qb*g*ch"}
+  # DEMX = 0 if |HM| >= 1.17E6, else min(32*SQRT(1 - HM/1.17E6), 20) (005304-005351)
+  - name: demxr
+    type: expression
+    inputs: {h: hmer}
+    params: {expr: "abs(h) >= 1.17e6 ? 0 : min(32*sqrt(1 - h/1.17e6), 20)"}
+  - name: demxl
+    type: expression
+    inputs: {h: hmel}
+    params: {expr: "abs(h) >= 1.17e6 ? 0 : min(32*sqrt(1 - h/1.17e6), 20)"}
+  - {name: demxr_neg, type: gain, inputs: {u: demxr}, params: {k: -1.0}}
+  - {name: demxl_neg, type: gain, inputs: {u: demxl}, params: {k: -1.0}}
+  # CALL MODLAG(PASTL,DELEL,10.,RLIMITL,OLIMITE,U1,X1) etc. (006166-006204). Initial panels
+  # DELEL = DELER = DELEIC (001027-001031 with DELAIC = 0, see docs/autopilot.md).
+  - name: left_elevon
+    type: modlag
+    inputs: {u: dlecl_deg, rate_min: demxl_neg, rate_max: demxl}
+    params: {gain: 10.0, min: -35.0, max: 20.0, initial: DELEIC}
+  - name: right_elevon
+    type: modlag
+    inputs: {u: dlecr_deg, rate_min: demxr_neg, rate_max: demxr}
+    params: {gain: 10.0, min: -35.0, max: 20.0, initial: DELEIC}
+  - name: rudder
+    type: modlag
+    inputs: {u: delrc_deg, rate_min: rudder_rate_min_deg_s, rate_max: rudder_rate_max_deg_s}
+    params: {gain: 20.0, min: -22.8, max: 22.8, initial: DELRIC}
+  # DELE = .5*(DELER + DELEL), DELA = .5*(DELEL - DELER) (003762-003765)
+  - {name: dele, type: expression, inputs: {l: left_elevon, r: right_elevon}, params: {expr: "0.5*(r + l)"}}
+  - {name: dela, type: expression, inputs: {l: left_elevon, r: right_elevon}, params: {expr: "0.5*(l - r)"}}
+outputs:
+  delel_deg: left_elevon.y
+  deler_deg: right_elevon.y
+  delr_deg: rudder.y
+  elerl_deg_s: left_elevon.rate
+  elerr_deg_s: right_elevon.rate
+  rudr_deg_s: rudder.rate
+  dele_deg: dele.y
+  dela_deg: dela.y
+  demxl_deg_s: demxl.y
+  demxr_deg_s: demxr.y

@@ -1,0 +1,67 @@
+# Figure B6 - rudder command delta_r,c = DELRC and rudder rate limit DRMX.
+# Listing 005024-005122 (inside the q-bar >= 2, alpha <= 18 deg, M <= 5 branch 004771-004777).
+# EY5I = int(EY5) is DERINT row 15. Outside the branch DELRC, EY5 and RLIMITD keep their last
+# values (reset 0: 000726, 000740, 000745): sample-and-holds on the branch condition.
+# Scan decisions: 005024 "IF(VR -2000.)1554,554,555" and 005030 "IF(VR -2500.)1519,518,518":
+# "1554", "1519" are ")554", ")519"; 005041 "CON1(2.6)" = CON1(2,6); 3.4 kept as read;
+# 005071 "HMR=QB*7331.*((CHR*DELR +CHB*BETDG)" has one "(" too many: HMR = QB*7331*(CHR*DELR +
+# CHB*BETDG) (GCHR, GCHB are referenced only where they are set, 000515-000516).
+# RATLIMR = H*10 (000620) deg per step: a parameter until the engine offers h as a signal.
+diagram: rudder
+doc: "Figure B6 - rudder command and hinge-moment rate limit; listing 005024-005122"
+parameters:
+  RATLIMR_deg: {value: 0.4, unit: deg, doc: "rudder command change per step = 10 deg/s * h (listing 000620, h = 0.04 s)"}
+inputs: [qbar_psf, alpha_deg, mach, vr_ft_s, beta_dot_deg_s, ay_lag_ft_s, delr_deg, beta_deg,
+         chr_per_deg, chb_per_deg]
+blocks:
+  - {name: two_psf, type: constant, params: {value: 2.0}}
+  - {name: alpha_18, type: constant, params: {value: 18.0}}
+  - {name: mach_5, type: constant, params: {value: 5.0}}
+  - {name: qbar_ge_2, type: compare, inputs: {a: qbar_psf, b: two_psf}, params: {op: ge}}
+  - {name: alpha_le_18, type: compare, inputs: {a: alpha_deg, b: alpha_18}, params: {op: le}}
+  - {name: mach_le_5, type: compare, inputs: {a: mach, b: mach_5}, params: {op: le}}
+  - {name: active, type: logic, inputs: [qbar_ge_2, alpha_le_18, mach_le_5], params: {op: and}}
+  # K_delta_r = GKR(VR): 2 up to 2000 ft/s, 4 from 2500, linear between (005024-005035)
+  - name: k_delta_r
+    type: schedule
+    inputs: {u: vr_ft_s}
+    params: {points: [[2000, 2], [2500, 4]]}
+  # EY5 = GKR*(3.4*BATADT - 4.*CON1(2,6)) (005041)
+  - name: ey5_now
+    type: expression
+    inputs: {k: k_delta_r, bd: beta_dot_deg_s, x6: ay_lag_ft_s}
+    params: {expr: "k*(3.4*bd - 4*x6)"}
+  - {name: ey5, type: sample_hold, inputs: {u: ey5_now, trigger: active}, params: {initial: 0.0}}
+  - {name: ey5i, type: integrator, inputs: {u: ey5}, params: {k: 1.0, initial: 0.0}}
+  # DELRC = -EY5 - .05*EY5I (005046)
+  - name: delrc_law
+    type: expression
+    inputs: {e: ey5, ei: ey5i}
+    params: {expr: "-e - 0.05*ei"}
+  # within RATLIMR of the rudder position DELR (005051-005056), then LIMIT +-22.8 (005062-005066)
+  - {name: ratlimr, type: constant, params: {value: RATLIMR_deg}}
+  - {name: change, type: sum, inputs: [delrc_law, delr_deg], params: {signs: "+-"}}
+  - {name: change_limited, type: variable_limiter, inputs: {u: change, limit: ratlimr}}
+  - {name: rate_limited, type: sum, inputs: [delr_deg, change_limited]}
+  - {name: delrc_limited, type: limiter, inputs: {u: rate_limited}, params: {min: -22.8, max: 22.8}}
+  - {name: delrc, type: sample_hold, inputs: {u: delrc_limited, trigger: active}, params: {initial: 0.0}}
+  # HMR = QB*7331*(CHR*DELR + CHB*BETDG) (005071); DRMX = 0 if |HMR| >= 9.9E5, else
+  # min(21*SQRT(1 - HMR/9.9E5), 10) (005077-005115); RLIMITD = +-DRMX (005117-005121)
+  - name: hmr
+    type: expression
+    inputs: {qb: qbar_psf, chr: chr_per_deg, chb: chb_per_deg, dr: delr_deg, b: beta_deg}
+    params: {expr: "qb*7331*(chr*dr + chb*b)"}
+  - name: drmx_now
+    type: expression
+    inputs: {h: hmr}
+    params: {expr: "abs(h) >= 9.9e5 ? 0 : min(21*sqrt(1 - h/9.9e5), 10)"}
+  - {name: drmx, type: sample_hold, inputs: {u: drmx_now, trigger: active}, params: {initial: 0.0}}
+  - {name: drmn, type: gain, inputs: {u: drmx}, params: {k: -1.0}}
+outputs:
+  delrc_deg: delrc.y
+  rudder_rate_max_deg_s: drmx.y
+  rudder_rate_min_deg_s: drmn.y
+  hmr_lbf_ft: hmr.y
+  ey5_deg_s: ey5.y
+  ey5i_deg: ey5i.y
+  gkr: k_delta_r.y

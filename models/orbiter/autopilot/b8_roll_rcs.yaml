@@ -1,0 +1,29 @@
+# Figure B8 - roll RCS error signal and jets (once per step, INT <= 1 block 004104-004771).
+# Listing 004107-004216. Operative for q-bar <= 10 psf (004107); otherwise off, LATROL released
+# (the quantiser's enable input).
+# Scan decisions: 004112 "ERI" = ER1 (cross-reference ER1 004115, 004121); 004134
+# "ROLN=ROLPL=0." = ROLN=ROLP=0. (ROLP is referenced at 004134, ROLPL is not).
+diagram: roll_rcs
+doc: "Figure B8 - roll RCS error E_R = ERROLL and jet count; listing 004107-004216"
+rate: step
+inputs: [beta_washout_deg, alpha_deg, r_prime_deg_s, p_deg_s, qbar_psf]
+blocks:
+  # ER1 = (BETDG - .05*CON1(2,1))*SINALP; ER2 = RPRI/TANALP - PDG; ERROLL = ER2 - ER1 (004112-004121)
+  - name: erroll
+    type: expression
+    inputs: {bw: beta_washout_deg, a: alpha_deg, r: r_prime_deg_s, p: p_deg_s}
+    params: {expr: "(r/tan(a*_pi/180) - p) - bw*sin(a*_pi/180)"}
+  - {name: ten_psf, type: constant, params: {value: 10.0}}
+  - {name: qbar_le_10, type: compare, inputs: {a: qbar_psf, b: ten_psf}, params: {op: le}}
+  # |E| <= .05 off; .05-.2 latch band (2 jets); .2-1 two jets; > 1 four jets (004124-004216)
+  - name: jets
+    type: quantizer_hysteresis
+    inputs: {u: erroll, enable: qbar_le_10}
+    params: {thresholds: [0.05, 0.2, 1.0], levels: [2, 4]}
+  - {name: neg_jets, type: expression, inputs: {j: jets}, params: {expr: "max(-j, 0)"}}
+  - {name: pos_jets, type: expression, inputs: {j: jets}, params: {expr: "max(j, 0)"}}
+outputs:
+  roll_jets: jets.y
+  roln: neg_jets.y
+  rolp: pos_jets.y
+  erroll_deg_s: erroll.y

@@ -1,0 +1,492 @@
+// Transcription of the guidance code, listing 002100-003646. The FORTRAN's
+// arithmetic IFs `IF(x) a,b,c` (x<0 -> a, x==0 -> b, x>0 -> c) are written as the
+// comparisons they make, with the IF quoted; the phase logic's GO TOs are kept as
+// a small label machine (enum Label) so each case reads against its listing block.
+// Decisions on garbled scan text are commented where they apply (docs/guidance.md
+// lists them all).
+#include "models/orbiter/entry_guidance.hpp"
+
+#include <cmath>
+
+namespace arfds::guidance {
+namespace {
+
+// FORTRAN SIGN(A,B): |A| with the sign of B (B = 0 gives +|A|).
+double fsign(double a, double b) { return b >= 0.0 ? std::fabs(a) : -std::fabs(a); }
+
+void set_lights(Lights& l, bool l61, bool l62, bool l63, bool l64, bool l65, bool l46, bool l47,
+                bool l48, bool l109) {
+  l.ldiso61 = l61;
+  l.ldiso62 = l62;
+  l.ldiso63 = l63;
+  l.ldiso64 = l64;
+  l.ldiso65 = l65;
+  l.ldiso46 = l46;
+  l.ldiso47 = l47;
+  l.ldiso48 = l48;
+  l.ldiso109 = l109;
+}
+
+// y = m*x for 3x3 m (MULT31). Takes x by value so y may alias x (002277 calls
+// MULT31(REC1,TA,TA) in place).
+void mult31(const double m[3][3], const double x_in[3], double y[3]) {
+  const double x[3] = {x_in[0], x_in[1], x_in[2]};
+  for (int i = 0; i < 3; ++i) y[i] = m[i][0] * x[0] + m[i][1] * x[1] + m[i][2] * x[2];
+}
+
+void unvec(const double v[3], double u[3]) {
+  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  for (int i = 0; i < 3; ++i) u[i] = v[i] / n;
+}
+
+// Listing labels of the phase logic (002541-003515).
+enum class Label {
+  L366, L367, L370, L371, L372, L380, L382, L383, L421, L440, L445, L450, L390, L400,
+  L405, L410
+};
+
+}  // namespace
+
+void reset(const Constants& k, State& s, int islecic, int nstrt) {
+  s = State{};               // program-load zeros (the listing never clears the rest)
+  s.islect = islecic;        // 000575 ISLECT=ISLECIC
+  s.istrt = nstrt;           // 000577 ISTRT=NSTRT
+  s.istart = 0;              // 000600
+  s.ift = 0;                 // 000601
+  s.idfg2 = s.idfg3 = 0;     // 000602
+  s.istp = 0;                // 000605
+  s.ba1 = k.ba1_reset;       // 000606 BAI=0. -- BAI is BA1 (map: BA1 referenced at 000606)
+  s.vbb = k.vbb_reset;       // 000607 VBB=20500.
+  s.yb = k.yb_reset;         // 000610 YB=.3054326191
+}
+
+bool sample_due(const Constants& k, double t_s, double guiddt_s, int int_pass) {
+  // 002067 IF(INT-1)314,314,510
+  if (int_pass > 1) return false;
+  // 002072 `IF(AMODIT +.0025,GUIDDT) -.005)309,309,510` is IF(AMOD(T+.0025,GUIDDT)-.005):
+  // the map lists T and GUIDDT referenced at 002072/002073; AMOD truncates like fmod.
+  return std::fmod(t_s + k.sample_offset_s, guiddt_s) - k.sample_window_s <= 0.0;
+}
+
+void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
+  const double V = in.v_fps;
+  const double VS = V * V;             // 001640
+  const double VI = 1.0 / V;           // 001636
+  const double VSOVS = VS / k.vsats;   // 001641
+  const double GS = k.gs;
+  const double singcl = std::sin(in.gclat_rad), cosgcl = std::cos(in.gclat_rad);
+  const double sinlon = std::sin(in.rlon_rad), coslon = std::cos(in.rlon_rad);
+
+  // ---- 002100-002121: total acceleration, L/D, drag ----
+  const double XLFAC =
+      in.qso_fps2 * std::sqrt(in.ccl1 * in.ccl1 + in.ccd1 * in.ccd1 + in.cy_side * in.cy_side);
+  double XLOD = in.ccl1 / in.ccd1;
+  if (XLOD < k.xlod_min) XLOD = k.xlod_min;  // IF(XLOD-.5)300,301,301
+  const double XLODS = XLOD * XLOD;
+  const double DRAG = XLFAC / std::sqrt(1.0 + XLODS);
+
+  // ---- 002126-002151: scale height HS(V) ----
+  double HS;
+  if (V < k.hs_v_low || V > k.hs_v_high) {   // IF(V-15000.)303,307,302 / IF(V-22000.)307,307,304
+    HS = V < k.hs_v_low ? k.hs_low_a + k.hs_low_b * V      // 303
+                        : k.hs_high_a - k.hs_high_b * V;   // 304
+    if (HS < k.hs_min) HS = k.hs_min;                      // 305 IF(HS-20500.)306,308,308
+  } else {
+    HS = k.hs_mid;                                         // 307
+  }
+
+  // ---- 002151-002265: targeting to the heading-alignment circle ----
+  const double XYZE[3] = {in.reh_ft * coslon * cosgcl, in.reh_ft * sinlon * cosgcl,
+                          in.reh_ft * singcl};
+  double RG[3], RGP[3];
+  mult31(k.rec, XYZE, RG);
+  RG[2] += k.rte;                                   // 002162: relative to the runway
+  RGP[0] = RG[0] + k.dbar;                          // 002164: relative to circle centre
+  RGP[1] = RG[1] - fsign(k.rturn, RG[1]);
+  RGP[2] = RG[2];
+  const double DT =
+      std::sqrt(std::fmax(0.0, RGP[0] * RGP[0] + RGP[1] * RGP[1] - k.rturn * k.rturn));
+  const double DTH = std::atan2(k.rturn, DT);
+  const double DVHEAD = std::atan2(-RGP[1], -RGP[0]) - fsign(DTH, RG[1]);
+  double U = std::fabs(DVHEAD);
+  // IF(RGP(1))312,312,310 ; 310 IF(ABS(RG(2))-RTURN)311,312,312
+  if (RGP[0] > 0.0 && std::fabs(RG[1]) < k.rturn) U = k.tpi - U;  // 311
+  const double ARC = k.rturn * U;
+  RGP[0] = -DT * std::cos(DVHEAD);                  // 002236: vehicle from tangency point
+  RGP[1] = -DT * std::sin(DVHEAD);
+  RG[2] -= k.rte;                                   // 002246: back to Earth-centred
+  double TARE[3], UXYZE[3], UTARE[3];
+  for (int j = 0; j < 3; ++j) TARE[j] = RG[j] - RGP[j];   // 315
+  unvec(RG, UXYZE);
+  unvec(TARE, UTARE);
+  const double CTH = UXYZE[0] * UTARE[0] + UXYZE[1] * UTARE[1] + UXYZE[2] * UTARE[2];
+  const double TRANGE = k.atk * std::acos(CTH) + ARC * k.cnmfs;  // 002265, nmi
+
+  // ---- 002272-002356: heading to the tangency point and azimuth error ----
+  double TA[3] = {-RGP[0], -RGP[1], -RGP[2]};       // 316
+  mult31(k.rec1, TA, TA);                           // 002277 to Earth-fixed axes
+  // 002302-002315 CIGAR: Earth-fixed -> local north, east, down.
+  const double CIGAR[3][3] = {{-singcl * coslon, -singcl * sinlon, cosgcl},
+                              {-sinlon, coslon, 0.0},
+                              {-cosgcl * coslon, -cosgcl * sinlon, -singcl}};
+  double TAP[3];
+  mult31(CIGAR, TA, TAP);                           // 002316 (MULT3I = MULT31)
+  for (int j = 0; j < 2; ++j)                       // 002321-002333
+    if (std::fabs(TAP[j]) <= k.tap_min) TAP[j] = fsign(k.tap_min, TAP[j]);
+  const double PSIET = std::atan2(TAP[1], TAP[0]);
+  double DELAZ = in.psie_rad - PSIET;
+  // IF(PSIE*PSIET)325,325,328 ; 325 IF(ABS(PSIE)-HPI)328,328,326 ; 326 ... IF(PSIE)327,328,328
+  if (in.psie_rad * PSIET <= 0.0 && std::fabs(in.psie_rad) > k.hpi) {
+    DELAZ -= k.tpi;                                           // 326 (`TPI.` = TPI)
+    if (in.psie_rad < 0.0) DELAZ += 2.0 * k.tpi;              // 327
+  }
+  // 002356 IF(ISTART-1)330,331,330. 002360 `RK2RQL` is RK2ROL (map: RK2ROL at 002363).
+  if (s.istart != 1) s.rk2rol = -fsign(1.0, DELAZ);
+  s.istart = 1;                                     // 331
+
+  // ---- 002365-002421: lateral deadband YB(V) and |L/D_v| limit LMN ----
+  // IF(YB -.0890117918)345,335,335: once YB has reached its 5 deg floor, YB and LMN
+  // are no longer updated (LMN keeps its last value).
+  if (!(s.yb < k.yb_freeze)) {
+    s.yb = k.yb_a + k.yb_b * V;                     // 335
+    if (s.yb > k.yb_max) s.yb = k.yb_max;           // IF(YB-.3054326191)336,339,337 ; 337
+    else if (s.yb < k.yb_min) s.yb = k.yb_min;      // 336 IF(YB-.0872664626)338,339,339 ; 338
+    s.lmn = k.almn2 * XLOD;                          // 339
+    if (std::fabs(DELAZ) > s.yb - k.lmn_margin) s.lmn = k.almn1 * XLOD;  // 340
+    if (V < k.v_lmn_low) s.lmn = k.almn_low * XLOD;  // 341 IF(V-3500.)342,345,345 ; 342
+  }
+
+  // ---- 002423-002462: controller gains C16, C17 (recomputed every pass) ----
+  double C17 = k.c17_a - k.c17_b * DRAG;            // 345
+  double C16;
+  if (DRAG > k.drag_high) {                         // IF(DRAG-40.)351,351,350
+    C16 = k.c16_high;
+  } else if (DRAG > k.drag_mid) {                   // 351 IF(DRAG-20.)353,353,352
+    C16 = k.c16_mid_a - k.c16_mid_b * DRAG;
+  } else if (DRAG > k.drag_low) {                   // 353 IF(DRAG-7.5)355,355,354
+    C16 = k.c16_low_a - k.c16_low_b * DRAG;
+  } else {                                          // 355
+    C16 = k.c16_min_a - k.c16_min_b * DRAG;
+    C17 = k.c17_min_a - k.c17_min_b * DRAG;
+  }
+  if (C17 < k.c17_floor) C17 = k.c17_floor;         // 360 IF(C17-.003)361,362,362
+
+  // ---- 002464-002527: altitude-rate bias C4 + C5*V ----
+  int seg = Constants::kRdotSegments - 1;           // 909
+  for (int i = 0; i < Constants::kRdotSegments - 1; ++i)
+    if (V > k.rdot_v_break[i]) {                    // IF(V-13600.)901,901,900 ...
+      seg = i;
+      break;
+    }
+  const double C4 = k.c4[seg], C5 = k.c5[seg];
+
+  // ---- 002527-002533 ----
+  const double T1 = (in.vinert_fps * in.vinert_fps / k.vsats - 1.0) * GS;
+  const double T2 = k.cnmfs * (VS - k.vq * k.vq) / (2.0 * (TRANGE - k.rpt));
+
+  // ---- phase logic 002541-003515 ----
+  double LOD1 = 0.0;
+  // Locals of the equilibrium-glide iteration; TT11/TT22 start at 0 because 435
+  // reads them even when 426-430 did not run this pass (RFF is then zeroed at 437
+  // or not used).
+  double BA = 0.0, COSBA = 0.0, TEMP = 0.0, VCG = 0.0, VBBS = 0.0, TT11 = 0.0, TT22 = 0.0;
+  double RFF = 0.0, REQ = 0.0, RCG = 0.0, R11 = 0.0, R12 = 0.0, BA2 = 0.0;
+  Lights& lt = s.lights;
+
+  Label next;
+  if (s.istrt != 0) {                               // IF(ISTRT)365,366,365
+    switch (s.islect) {                             // 365 GO TO(370,380,390,400)ISLECT
+      case 1: next = Label::L370; break;
+      case 2: next = Label::L380; break;
+      case 3: next = Label::L390; break;
+      case 4: next = Label::L400; break;
+      // An index out of range continues with the next statement (366); this happens
+      // only if ISTRT is set (NSTRT) while ISLECT is 0.
+      default: next = Label::L366; break;
+    }
+  } else {
+    next = Label::L366;
+  }
+
+  bool done = false;
+  while (!done) {
+    switch (next) {
+      case Label::L366:  // IF(XLFAC-(GSTART*GS))367,370,370
+        next = XLFAC < k.gstart * GS ? Label::L367 : Label::L370;
+        break;
+
+      case Label::L367:  // constant-attitude phase. `LMNI` is LMN (map: LMN at 002556).
+        LOD1 = std::fabs(s.lmn);
+        set_lights(lt, true, false, false, false, false, false, false, false, true);
+        next = Label::L410;
+        break;
+
+      case Label::L370:  // constant heat rate: IF(V-20500.)380,382,382
+        s.istrt = 1;
+        next = V < k.v_eq_glide ? Label::L380 : Label::L382;
+        break;
+
+      case Label::L371:  // 002577 heat-rate drag profile; IF(DREFP-T2)372,372,390
+        s.drefp = s.c21 + s.c22 * V + s.c23 * VS;
+        next = s.drefp <= T2 ? Label::L372 : Label::L390;
+        break;
+
+      case Label::L372:
+        // 002607 `2.*C21*VI +C22`: VI = 1/V (001636); this is hdot = HS*(dD/dV - 2D/V).
+        s.rdtref = -HS * (2.0 * s.c21 * VI + s.c22) + C4 + C5 * V;
+        s.aldref = -T1 / s.drefp;
+        s.islect = 1;
+        set_lights(lt, false, true, false, false, false, true, false, false, false);
+        next = Label::L405;
+        break;
+
+      case Label::L380:  // equilibrium glide ranging: IF(V-9000.)400,381,381
+        s.islect = 2;
+        set_lights(lt, false, false, true, false, false, false, true, false, false);
+        if (V < k.v_transition) {
+          next = Label::L400;
+        } else {  // 381 IF(DREFP-(T2-2.))382,382,450
+          next = s.drefp <= T2 - k.drag_margin ? Label::L382 : Label::L450;
+        }
+        break;
+
+      case Label::L382:
+        s.istp = 1;
+        next = Label::L383;
+        break;
+
+      case Label::L383:  // `BA=BAL*DTR` is BA1 (map: BA1 referenced at 002661)
+        BA = s.ba1 * k.dtr;
+        if (s.ift == 0) {                           // IF(IFT)385,384,385 ; 384
+          BA = k.ba_start * k.dtr;
+          s.ba1 = k.ba_start;
+        }
+        s.vbb = V;                                  // 385
+        if (V > k.v_eq_glide) s.vbb = k.v_eq_glide; // IF(V-20500.)421,421,420 ; 420
+        next = Label::L421;
+        break;
+
+      case Label::L421: {  // range prediction for bank BA
+        COSBA = std::cos(BA);
+        TEMP = k.lod_eq * k.vsats * COSBA / GS;
+        // IF((ALFM*TEMP)-VSATS)422,423,423 ; 422 ... IF(VCG-VQ)423,425,425
+        if (k.alfm * TEMP < k.vsats) {
+          VCG = std::sqrt(k.vsats - k.alfm * TEMP);
+          if (VCG < k.vq) VCG = k.vq;
+        } else {
+          VCG = k.vq;                               // 423
+        }
+        if (V >= k.v_eq_glide) {                    // 425 IF(V-20500.)435,426,426
+          VBBS = s.vbb * s.vbb;                     // 426
+          const double D23 = -GS * (VBBS / k.vsats - 1.0) / (COSBA * k.lod_eq);
+          const double AK = -k.ak_factor * D23 / s.vbb;
+          s.c23 = -AK / k.c23_scale;
+          s.c22 = k.c22_factor * s.c23;
+          s.c21 = D23 - s.c22 * s.vbb - s.c23 * VBBS;
+          TT11 = -0.5 / s.c23 *
+                 std::log((s.c21 + s.c22 * s.vbb + s.c23 * VBBS) / (s.c21 + s.c22 * V + s.c23 * VS));
+          const double SQ = 4.0 * s.c23 * s.c21 - s.c22 * s.c22;
+          if (SQ >= 0.0) {                          // IF(SQ)430,429,429 ; 429
+            const double SQQ = std::sqrt(SQ);
+            TT22 = s.c22 / (s.c23 * SQQ) *
+                   (std::atan((2.0 * s.c23 * s.vbb + s.c22) / SQQ) -
+                    std::atan((2.0 * s.c23 * V + s.c22) / SQQ));
+          } else {                                  // 430
+            const double SQQ = std::sqrt(-SQ);
+            const double E1 = (2.0 * s.c23 * s.vbb + s.c22 - SQQ) / (2.0 * s.c23 * s.vbb + s.c22 + SQQ);
+            const double E2 = (2.0 * s.c23 * V + s.c22 - SQQ) / (2.0 * s.c23 * V + s.c22 + SQQ);
+            TT22 = (s.c22 / (s.c23 * 2.0 * SQQ)) * std::log(E1 / E2);
+          }
+        }
+        VBBS = s.vbb * s.vbb;                       // 435
+        RFF = (TT11 + TT22) * k.cnmfs;
+        if (VCG > V) {                              // IF(VCG-V)436,436,450
+          next = Label::L450;
+          break;
+        }
+        if (V < k.v_eq_glide) RFF = 0.0;            // 436 IF(V-20500.)437,438,438 ; 437
+        // 438 equilibrium-glide range VBB -> VCG and constant-drag range VCG -> VQ, nmi
+        REQ = 0.5 * TEMP * k.cnmfs * std::log((VCG * VCG - k.vsats) / (VBBS - k.vsats));
+        RCG = k.cnmfs * (VCG * VCG - k.vq * k.vq) / (2.0 * k.alfm);
+        // GO TO (440,445,450)ISTP
+        next = s.istp == 1 ? Label::L440 : (s.istp == 2 ? Label::L445 : Label::L450);
+        break;
+      }
+
+      case Label::L440: {
+        R11 = REQ + RCG + RFF;
+        double DBB = -k.dbb;                        // IF(BA1-35.)442,442,441 ; 441 DBB=5.
+        if (s.ba1 > k.ba_dbb_switch) DBB = k.dbb;
+        BA2 = s.ba1 - DBB;                          // 442
+        BA = BA2 * k.dtr;
+        s.istp = 2;
+        next = Label::L421;
+        break;
+      }
+
+      case Label::L445:  // secant step on range vs bank
+        R12 = REQ + RCG + RFF;
+        s.bad = s.ba1 + ((TRANGE - R11 - k.rpt) / ((R11 - R12) / (s.ba1 - BA2)));
+        if (s.bad < k.bad_min) s.bad = k.bad_min;        // IF(BAD)446,449,447 ; 446
+        else if (s.bad > k.bad_max) s.bad = k.bad_max;   // 447 IF(BAD-85.)449,449,448 ; 448
+        s.ba1 = s.bad;                              // 449
+        s.ift = 1;
+        s.istp = 3;
+        next = Label::L383;
+        break;
+
+      case Label::L450: {  // equilibrium-glide drag and altitude-rate references
+        const double TDREF = (VSOVS - 1.0) * GS;
+        const double COSBADD = k.lod_eq * std::cos(s.bad * k.dtr);
+        s.drefp = -TDREF / COSBADD;
+        // 003171 `RDREF=` is RDTREF (no RDREF in the map; RDTREF referenced at 003203).
+        s.rdtref = -2.0 * HS * s.drefp * VI - 2.0 * HS * GS * V / (COSBADD * k.vsats) + C4 + C5 * V;
+        s.vold = V;
+        s.rdtold = s.rdtref;
+        s.aldref = -T1 / s.drefp + 2.0 * HS * GS / (COSBADD * k.vsats) + 2.0 * HS * s.drefp / VS;
+        if (V > k.v_eq_glide) {                     // IF(V-20500.)457,457,371
+          next = Label::L371;
+        } else {                                    // 457 IF(DREFP-T2)405,390,390
+          next = s.drefp < T2 ? Label::L405 : Label::L390;
+        }
+        break;
+      }
+
+      case Label::L390:  // constant drag: IF(V-9000.)400,391,391
+        s.islect = 3;
+        set_lights(lt, false, false, false, true, false, false, false, true, false);
+        if (V < k.v_transition) {
+          next = Label::L400;
+          break;
+        }
+        s.drefp = T2;                               // 391
+        s.rdtref = -2.0 * HS * s.drefp * VI + C4 + C5 * V;   // 003246 `RDREF` = RDTREF
+        if (s.idfg2 <= 0) {                         // IF(IDFG2)392,392,393 ; 392
+          s.v1old = s.vold - k.blend_dv;
+          s.rdc = k.blend_rate * (s.rdtref - s.rdtold);
+          s.idfg2 = 1;
+        }
+        // 393 IF(V-V1OLD)395,395,394 ; 394 `RDREF=RDTREF-RDC*(V-V1OLD)` stores RDTREF
+        if (V > s.v1old) s.rdtref = s.rdtref - s.rdc * (V - s.v1old);
+        s.vold2 = V;                                // 395
+        s.rdtol2 = s.rdtref;
+        s.aldref = -T1 / T2 + 2.0 * HS * s.drefp / VS;
+        next = Label::L405;
+        break;
+
+      case Label::L400: {  // transition
+        s.islect = 4;
+        set_lights(lt, false, false, false, false, true, false, false, false, false);
+        const double EEF = GS * in.ha_ft + 0.5 * VS;
+        double C11 = 0.0, RER1 = 0.0, R11t = 0.0;
+        for (int ITR = 1;; ++ITR) {
+          // 460 IF(DREFP-(DF+.01))396,398,398 ; 396 IF(DREFP-(DF-.01))398,398,397 ; 397
+          if (s.drefp < k.df + k.drefp_band && s.drefp > k.df - k.drefp_band)
+            s.drefp = k.df + fsign(k.drefp_band, s.drefp - k.df);
+          if (s.drefp < k.drefp_floor) s.drefp = k.drefp_floor;  // 398 ; 399
+          C11 = (s.drefp - k.df) / (EEF - k.eef4);               // 401
+          RER1 = -k.cnmfs / C11 * std::log(k.df / s.drefp);      // range to DF, nmi
+          if (ITR == 1) {                                        // GO TO(465,470)ITR ; 465
+            R11t = RER1;
+            s.drefp = s.drefp + k.secant_step;
+            continue;
+          }
+          const double R12t = RER1;                              // 470
+          s.drefp = s.drefp - ((TRANGE - R11t - k.rpt1) / (R11t - R12t)) - k.secant_step;
+          break;
+        }
+        if (s.drefp < k.drefp_floor) s.drefp = k.drefp_floor;   // IF(DREFP-.01)466,467,467
+        const double DLIM = k.dlim_g * GS / std::sqrt(1.0 + XLODS);   // 467
+        if (s.drefp > DLIM) {                       // IF(DREFP-DLIM)472,472,471 ; 471
+          s.drefp = DLIM;
+          C11 = 0.0;  // 003422 `CLL=0.` is C11 (map: C11 referenced at 003422; no CLL)
+        }
+        if (V < k.v_gain) {                         // 472 IF(V-7600.)473,475,475 ; 473
+          C16 = k.c16_factor * C16;
+          C17 = k.c17_factor * C17;
+        }
+        const double CAGI = 1.0 / (VS + 2.0 * GS * HS);   // 475
+        const double VC = VS * V;
+        // 003440 `RDREF=` is RDTREF (map: RDTREF referenced at 003451)
+        s.rdtref = (-HS * (2.0 * s.drefp * V - C11 * VC) + C4 * VS + C5 * VC) * CAGI;
+        if (s.idfg3 <= 0) {                         // IF(IDFG3)476,476,477 ; 476
+          s.v2old = s.vold2 - k.blend_dv;
+          s.rdc = (s.rdtref - s.rdtol2) * k.blend_rate;
+          s.idfg3 = 1;
+        }
+        if (V > s.v2old) s.rdtref = s.rdtref - s.rdc * (V - s.v2old);  // 477 ; 478
+        const double RD = s.rdtref;                 // 479
+        s.aldref = GS * (1.0 - VSOVS) / s.drefp + 2.0 * V * RD * CAGI +
+                   2.0 * RD * RD * GS * CAGI / s.drefp + 2.0 * s.drefp * HS * CAGI +
+                   2.0 * GS * RD * HS * VI * CAGI + RD * VI + GS * RD * RD / (s.drefp * VS);
+        next = Label::L405;
+        break;
+      }
+
+      case Label::L405: {  // controller
+        // 003515 HDSER; 003521 `HDSE*CSGAM*CDSPSIE` is HDSER*COSGAM*COSPSIE (map:
+        // HDSER stored at 003520 (`HOSEN`), COSGAM at 003522, COSPSIE at 003523).
+        const double HDSER = V * in.reh_ft * in.reh_ft * singcl * cosgcl;
+        s.rdtref = s.rdtref - k.oblate_k * HDSER * std::cos(in.gamma_rad) * std::cos(in.psie_rad);
+        LOD1 = s.aldref + C16 * (DRAG - s.drefp) - C17 * (in.hadot_fps - s.rdtref);
+        if (std::fabs(LOD1) > XLOD) LOD1 = fsign(XLOD, LOD1);  // IF(ABS(LOD1)-XLOD)410,410,407
+        next = Label::L410;
+        break;
+      }
+
+      case Label::L410:  // lateral logic
+        // IF(ABS(LOD1)-LMN)413,411,411 ; 411 IF(DELAZ*RK2ROL)412,412,413 ; 412
+        if (std::fabs(LOD1) >= s.lmn && DELAZ * s.rk2rol <= 0.0) {
+          LOD1 = fsign(s.lmn, LOD1);
+        } else if (std::fabs(DELAZ) >= s.yb && DELAZ * s.rk2rol > 0.0) {
+          s.rk2rol = -s.rk2rol;  // 413 IF(ABS(DELAZ)-YB)480,415,415 ; 415 ...480,480,416 ; 416
+        }
+        done = true;
+        break;
+    }
+  }
+
+  // ---- 003567-003646: roll and angle-of-attack commands ----
+  double ARG = LOD1 / XLOD;                         // 480
+  if (std::fabs(ARG) >= 1.0) ARG = fsign(1.0, LOD1);  // IF(ABS(ARG)-1.)482,481,481 ; 481
+  double ROLLC = s.rk2rol * std::acos(ARG);         // 482
+  double ALPCMD;
+  if (V > k.v_alpha_high) {                         // IF(V-13600.)484,484,483 ; 483
+    ALPCMD = k.alpha_high;
+  } else if (V > k.v_alpha_mid) {                   // 484 IF(V-9000.)486,486,485 ; 485
+    ALPCMD = k.alpha_mid_a + k.alpha_mid_b * V;
+  } else {
+    bool low = false;                               // 486 IF(V-8000.)487,490,490
+    if (V < k.v_roll_limit) {
+      // 487 IF(ABS(ROLLC)-1.22173)489,489,488 ; 488
+      if (std::fabs(ROLLC) > k.roll_limit) ROLLC = fsign(k.roll_limit, ROLLC);
+      low = V <= k.v_alpha_low;                     // 489 IF(V-5000.)491,491,490
+    }
+    ALPCMD = low ? k.alpha_low_a + k.alpha_low_b * V                              // 491
+                 : k.alpha_quad_a + k.alpha_quad_b * V + k.alpha_quad_c * VS;      // 490
+  }
+
+  o.alphac_deg = ALPCMD;                            // 492
+  o.phicm_deg = k.rtd * ROLLC;                      // 003646
+  o.rollc_rad = ROLLC;
+  o.islect = s.islect;
+  o.drag_fps2 = DRAG;
+  o.drefp_fps2 = s.drefp;
+  o.rdtref_fps = s.rdtref;
+  o.aldref = s.aldref;
+  o.lod1 = LOD1;
+  o.xlod = XLOD;
+  o.xlfac_fps2 = XLFAC;
+  o.trange_nmi = TRANGE;
+  o.arc_ft = ARC;
+  o.delaz_rad = DELAZ;
+  o.psiet_rad = PSIET;
+  o.yb_rad = s.yb;
+  o.hs_ft = HS;
+  o.t2_fps2 = T2;
+  o.c16 = C16;
+  o.c17 = C17;
+  o.lights = s.lights;
+}
+
+}  // namespace arfds::guidance

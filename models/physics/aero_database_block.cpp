@@ -1,0 +1,77 @@
+// Block `aero_database`: the DATAFUN lookups (listing 001725) as a block. Inputs
+// are the DRIVER-common variables, outputs one signal per coefficient, named as
+// the listing names it (CL, CD, ..., CHER, CHEL; see aero_coefficients.hpp).
+#include <array>
+#include <memory>
+
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+#include "models/physics/aero_block_util.hpp"
+#include "models/physics/aero_database.hpp"
+
+namespace arfds {
+
+namespace {
+
+// Units of a coefficient as the data base defines them (README of the aero folder).
+const char* coef_unit(AeroCoef c) {
+  switch (c) {
+    case AeroCoef::CYB: case AeroCoef::CNB: case AeroCoef::CLB:
+    case AeroCoef::CYBSB: case AeroCoef::CNBSB: case AeroCoef::CLBSB: return "1/deg beta";
+    case AeroCoef::CYDR: case AeroCoef::CLDR: case AeroCoef::CNDR: case AeroCoef::CHR: return "1/deg rudder";
+    case AeroCoef::CYDA: case AeroCoef::CLDA: case AeroCoef::CNDA: return "1/deg aileron";
+    case AeroCoef::CHB: return "1/deg beta";
+    case AeroCoef::CLP: case AeroCoef::CNP: return "1/rad (pb/2V)";
+    case AeroCoef::CLR: case AeroCoef::CNR: return "1/rad (rb/2V)";
+    case AeroCoef::CMQ: case AeroCoef::CHQ: return "1/rad (qc/2V)";
+    default: return "-";
+  }
+}
+
+std::vector<std::string> output_names() {
+  std::vector<std::string> v;
+  for (auto n : kAeroCoefNames) v.emplace_back(n);
+  return v;
+}
+std::vector<std::string> input_names() {
+  std::vector<std::string> v;
+  for (auto n : kFlightVarNames) v.emplace_back(n);
+  return v;
+}
+
+}  // namespace
+
+class AeroDatabaseBlock final : public Block {
+ public:
+  explicit AeroDatabaseBlock(BlockSetup& s) {
+    const std::string file = aero_vehicle_path(s);
+    db_ = aero_load_for_block(s, [&] { return std::make_shared<const AeroDatabase>(AeroDatabase::load(file)); });
+    for (std::size_t v = 0; v < kFlightVarCount; ++v) in_[v] = s.input(std::string(kFlightVarNames[v]));
+    for (std::size_t c = 0; c < kAeroCoefCount; ++c)
+      out_[c] = s.output(std::string(kAeroCoefNames[c]), SigType::Real,
+                         coef_unit(static_cast<AeroCoef>(c)));
+  }
+
+  void output(Context& ctx) const override {
+    FlightCondition fc;
+    for (std::size_t v = 0; v < kFlightVarCount; ++v) fc.v[v] = in(ctx, in_[v]);
+    AeroCoefficients c;
+    db_->evaluate(fc, c);
+    for (std::size_t k = 0; k < kAeroCoefCount; ++k) out(ctx, out_[k], c.v[k]);
+  }
+
+ private:
+  std::shared_ptr<const AeroDatabase> db_;
+  std::array<std::uint32_t, kFlightVarCount> in_{};
+  std::array<std::uint32_t, kAeroCoefCount> out_{};
+};
+
+ARFDS_REGISTER_BLOCK(AeroDatabaseBlock, "aero_database",
+    "orbiter aerodynamic data base (DATAFUN): every coefficient of the vehicle file's aero: "
+    "section at (mach, alpha_deg, de_deg, dsb_deg, dbf_deg, del_deg, der_deg); clamped "
+    "multilinear tables; CHER reads der_deg, CHEL del_deg",
+    (std::vector<ParamDoc>{{"vehicle", "path", "vehicle YAML file (relative to the diagram)", "required"}}),
+    input_names(), output_names())
+
+}  // namespace arfds

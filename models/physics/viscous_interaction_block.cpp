@@ -1,0 +1,86 @@
+// Block `viscous_interaction`: hypersonic viscous increments CLV, CDV, CMV and the
+// stagnation heating rate SHR (viscous_interaction.hpp; listing 001705, 001733-002063).
+// GCL and GCD scale CL and CD before the axial-force increment is formed (001727-001731);
+// wire them to the same run parameters as aero_forces' GCL/GCD.
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+#include "models/physics/aero_block_util.hpp"
+#include "models/physics/aero_vehicle.hpp"
+#include "models/physics/aero_yaml.hpp"
+#include "models/physics/viscous_interaction.hpp"
+
+namespace arfds {
+
+class ViscousInteractionBlock final : public Block {
+ public:
+  explicit ViscousInteractionBlock(BlockSetup& s) {
+    const std::string file = aero_vehicle_path(s);
+    aero_load_for_block(s, [&] {
+      const YAML::Node root = aero_yaml::load_file(file);
+      k_ = ViscousConstants::from_node(root, file);
+      rnref_ft_ = AeroVehicle::from_node(root, file).rnref_ft;
+      return 0;
+    });
+    mach_ = s.input("mach");
+    v_ = s.input("V_fps");
+    rho_ = s.input("rho_slugft3");
+    tamb_ = s.input("T_amb_R");
+    mu_ = s.input("mu_slugfts");
+    alpha_ = s.input("alpha_rad");
+    cl_ = s.input("CL");
+    cd_ = s.input("CD");
+    gcl_ = s.param("GCL", "-", "gain on CL", 1.0);
+    gcd_ = s.param("GCD", "-", "gain on CD", 1.0);
+    bypass_ = s.param("LOGIC1", "bool", "true (1) bypasses the viscous interaction (LOGIC(1))", 0.0);
+    clv_ = s.output("CLV", SigType::Real, "-");
+    cdv_ = s.output("CDV", SigType::Real, "-");
+    cmv_ = s.output("CMV", SigType::Real, "-");
+    shr_ = s.output("SHR", SigType::Real, "Btu/ft^2-s");
+    tw_ = s.output("TW", SigType::Real, "degR");
+    vbar_ = s.output("VBAR", SigType::Real, "-");
+    rn_ = s.output("RN", SigType::Real, "-");
+  }
+
+  void output(Context& ctx) const override {
+    ViscousInputs vi;
+    vi.mach = in(ctx, mach_);
+    vi.v_fps = in(ctx, v_);
+    vi.rho_slugft3 = in(ctx, rho_);
+    vi.t_amb_degR = in(ctx, tamb_);
+    const double mu = in(ctx, mu_);
+    // 001705 RN=RHO*V*RNREF/RMU
+    vi.reynolds = mu > 0.0 ? vi.rho_slugft3 * vi.v_fps * rnref_ft_ / mu : 0.0;
+    vi.alpha_rad = in(ctx, alpha_);
+    vi.ccl = param(ctx, gcl_) * in(ctx, cl_);
+    vi.ccd = param(ctx, gcd_) * in(ctx, cd_);
+    const ViscousResult r = viscous_interaction(k_, vi, param(ctx, bypass_) != 0.0);
+    out(ctx, clv_, r.clv);
+    out(ctx, cdv_, r.cdv);
+    out(ctx, cmv_, r.cmv);
+    out(ctx, shr_, r.shr_btu_ft2s);
+    out(ctx, tw_, r.tw_degR);
+    out(ctx, vbar_, r.vbar);
+    out(ctx, rn_, vi.reynolds);
+  }
+
+ private:
+  ViscousConstants k_;
+  double rnref_ft_ = 0.0;
+  std::uint32_t mach_ = 0, v_ = 0, rho_ = 0, tamb_ = 0, mu_ = 0, alpha_ = 0, cl_ = 0, cd_ = 0;
+  std::uint32_t gcl_ = 0, gcd_ = 0, bypass_ = 0;
+  std::uint32_t clv_ = 0, cdv_ = 0, cmv_ = 0, shr_ = 0, tw_ = 0, vbar_ = 0, rn_ = 0;
+};
+
+ARFDS_REGISTER_BLOCK(ViscousInteractionBlock, "viscous_interaction",
+    "hypersonic viscous interaction (appendix C): CLV, CDV, CMV from vbar = M sqrt(C'/Re), "
+    "radiative-equilibrium wall temperature TW [degR], stagnation heating SHR [Btu/ft^2-s]; "
+    "bypassed below Mach 4 or with LOGIC1",
+    (std::vector<ParamDoc>{{"vehicle", "path", "vehicle YAML file (viscous:, RNREF)", "required"},
+                           {"GCL", "-", "gain on CL", "1"},
+                           {"GCD", "-", "gain on CD", "1"},
+                           {"LOGIC1", "bool", "1 bypasses the model (listing LOGIC(1))", "0"}}),
+    (std::vector<std::string>{"mach", "V_fps", "rho_slugft3", "T_amb_R", "mu_slugfts", "alpha_rad", "CL", "CD"}),
+    (std::vector<std::string>{"CLV", "CDV", "CMV", "SHR [Btu/ft^2-s]", "TW [degR]", "VBAR", "RN"}))
+
+}  // namespace arfds

@@ -1,0 +1,185 @@
+// TableND against hand interpolation and the orbiter-aero CSV files.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include "blocks/table_nd.hpp"
+#include "engine/error.hpp"
+
+using arfds::TableND;
+using Catch::Detail::Approx;
+
+namespace {
+std::string aero(const std::string& n) {
+  return std::string(ARFDS_SHARED_DIR) + "/reference/orbiter-aero/" + n + ".csv";
+}
+std::string write_tmp(const std::string& name, const std::string& text) {
+  std::string p = std::string("/tmp/arfds_test_blocks_") + name;
+  std::ofstream(p) << text;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("TableND 1-D interpolates linearly and clamps", "[table]") {
+  auto t = TableND::from_grid({"x"}, {{0.0, 1.0, 3.0}}, {10.0, 20.0, 0.0});
+  double x = 0.5;
+  CHECK(t.eval(&x) == Approx(15.0));
+  x = 2.0;  // halfway between 20 and 0
+  CHECK(t.eval(&x) == Approx(10.0));
+  x = -5.0;
+  CHECK(t.eval(&x) == 10.0);
+  x = 99.0;
+  CHECK(t.eval(&x) == 0.0);
+  x = 1.0;
+  CHECK(t.eval(&x) == 20.0);
+  std::uint64_t n = 0;
+  x = -1;
+  t.eval_counted(&x, n);
+  x = 0.0;  // on the end breakpoint: not out of range
+  t.eval_counted(&x, n);
+  x = 3.5;
+  t.eval_counted(&x, n);
+  CHECK(n == 2);
+  x = std::numeric_limits<double>::quiet_NaN();
+  CHECK(std::isnan(t.eval(&x)));
+}
+
+TEST_CASE("TableND 2-D bilinear against hand calculation", "[table]") {
+  // f(x,y) on x in {0,2}, y in {0,10,20}; rows x-major (last axis fastest).
+  auto t = TableND::from_grid({"x", "y"}, {{0.0, 2.0}, {0.0, 10.0, 20.0}},
+                              {1.0, 2.0, 4.0,    // x=0
+                               3.0, 6.0, 8.0});  // x=2
+  double p[2] = {0.5, 15.0};
+  // x frac 0.25, y in [10,20] frac 0.5: at x=0: 3, at x=2: 7 -> 3 + 0.25*4 = 4
+  CHECK(t.eval(p) == Approx(4.0));
+  double q[2] = {3.0, -1.0};  // clamped to (2, 0)
+  CHECK(t.eval(q) == 3.0);
+  // A bilinear function is reproduced exactly: f = 1 + 2x + 0.1y + 0.05xy
+  std::vector<double> v;
+  std::vector<double> xs{-1, 0, 2.5, 4}, ys{0, 1, 3, 7, 8};
+  for (double xx : xs)
+    for (double yy : ys) v.push_back(1 + 2 * xx + 0.1 * yy + 0.05 * xx * yy);
+  auto b = TableND::from_grid({}, {xs, ys}, v);
+  for (double xx = -1; xx <= 4; xx += 0.37)
+    for (double yy = 0; yy <= 8; yy += 0.53) {
+      double pt[2] = {xx, yy};
+      CHECK(b.eval(pt) == Approx(1 + 2 * xx + 0.1 * yy + 0.05 * xx * yy).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("TableND 3-D and 4-D reproduce a multilinear function exactly", "[table]") {
+  auto f = [](const double* x) {
+    return 0.5 + x[0] - 2 * x[1] + 0.25 * x[2] + 0.1 * x[0] * x[1] * x[2] - 0.3 * x[1] * x[3] +
+           x[3];
+  };
+  std::vector<std::vector<double>> bp{{0, 1, 2}, {-1, 0.5, 3}, {0, 4}, {1, 2, 5, 6}};
+  std::vector<double> v;
+  double g[4];
+  for (double a : bp[0])
+    for (double b : bp[1])
+      for (double c : bp[2])
+        for (double d : bp[3]) {
+          g[0] = a; g[1] = b; g[2] = c; g[3] = d;
+          v.push_back(f(g));
+        }
+  auto t = TableND::from_grid({}, bp, v);
+  for (double a = 0; a <= 2; a += 0.3)
+    for (double b = -1; b <= 3; b += 0.7)
+      for (double c = 0; c <= 4; c += 1.1)
+        for (double d = 1; d <= 6; d += 0.9) {
+          double pt[4] = {a, b, c, d};
+          CHECK(t.eval(pt) == Approx(f(pt)).margin(1e-12));
+        }
+  // 3-D clamping at a corner
+  auto t3 = TableND::from_grid({}, {{0, 1}, {0, 1}, {0, 1}}, {0, 1, 2, 3, 4, 5, 6, 7});
+  double hi[3] = {9, 9, 9}, mid[3] = {0.5, 0.5, 0.5}, c[3] = {1, 0, 1};
+  CHECK(t3.eval(hi) == 7.0);
+  CHECK(t3.eval(mid) == Approx(3.5));
+  CHECK(t3.eval(c) == 5.0);  // index 1*4 + 0*2 + 1
+}
+
+TEST_CASE("TableND rejects bad grids", "[table]") {
+  CHECK_THROWS_AS(TableND::from_grid({}, {{0, 0}}, {1, 2}), std::invalid_argument);
+  CHECK_THROWS_AS(TableND::from_grid({}, {{0, 1}}, {1, 2, 3}), std::invalid_argument);
+  CHECK_THROWS_AS(TableND::from_grid({}, {}, {}), std::invalid_argument);
+}
+
+TEST_CASE("TableND loads orbiter CL.csv and matches its rows", "[table][csv]") {
+  auto t = TableND::load_csv(aero("CL"));
+  REQUIRE(t.dims() == 2);
+  CHECK(t.axis_names()[0] == "mach");
+  CHECK(t.axis_names()[1] == "alpha_deg");
+  CHECK(t.axis("alpha_deg") == 1);
+  CHECK_THROWS(t.axis("beta"));
+  CHECK(t.name() == "CL");
+  // Independent re-read of the file: every row is a grid point and evaluates to its value.
+  std::ifstream in(aero("CL"));
+  std::string line;
+  int rows = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) { header = true; continue; }
+    double m, a, v;
+    REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf", &m, &a, &v) == 3);
+    double p[2] = {m, a};
+    CHECK(t.eval(p) == v);
+    ++rows;
+  }
+  CHECK(rows == static_cast<int>(t.values().size()));
+  // First rows of CL.csv: mach 1.1, alpha -10 -> -0.64225, alpha -5 -> -0.35685.
+  double p[2] = {1.1, -7.5};
+  CHECK(t.eval(p) == Approx((-0.64225 + -0.35685) / 2));
+  double below[2] = {0.5, -20};  // clamped to the first cell
+  std::uint64_t n = 0;
+  CHECK(t.eval_counted(below, n) == -0.64225);
+  CHECK(n == 1);
+}
+
+TEST_CASE("TableND loads every orbiter aero table (3-D ones too)", "[table][csv]") {
+  const char* names[] = {"CD", "CDBF", "CDE", "CDSB", "CHB", "CHBF", "CHEL", "CHER", "CHQ",
+                         "CHR", "CHSB", "CL", "CLB", "CLBF", "CLBSB", "CLDA", "CLDR", "CLE",
+                         "CLP", "CLR", "CLSB", "CM", "CMBF", "CME", "CMQ", "CMSB", "CNB",
+                         "CNBSB", "CNDA", "CNDR", "CNP", "CNR", "CYB", "CYBSB", "CYDA", "CYDR"};
+  for (const char* n : names) {
+    INFO(n);
+    auto t = TableND::load_csv(aero(n));
+    CHECK(t.dims() >= 2);
+    CHECK(t.axis_names()[0] == "mach");
+  }
+  auto cle = TableND::load_csv(aero("CLE"));
+  REQUIRE(cle.dims() == 3);
+  CHECK(cle.axis_names()[2] == "de_deg");
+  // Grid point from the file's first rows: mach 1.1, alpha -10, de -40 -> -0.398; de -35 -> -0.377
+  double p[3] = {1.1, -10, -37.5};
+  CHECK(cle.eval(p) == Approx((-0.398 + -0.377) / 2));
+  // CLE is zero at de = 0 (README: "zero at 0 deg") at any mach/alpha inside the grid.
+  double z[3] = {7.3, 21.7, 0.0};
+  CHECK(cle.eval(z) == Approx(0.0).margin(1e-15));
+}
+
+TEST_CASE("TableND CSV errors name file and line", "[table][csv]") {
+  auto bad_num = write_tmp("bad_num.csv", "# c\nx,value\n0,1\n1,abc\n");
+  try {
+    TableND::load_csv(bad_num);
+    FAIL("no throw");
+  } catch (const arfds::LoadError& e) {
+    CHECK(e.where().line == 4);
+    CHECK(std::string(e.what()).find("bad_num.csv:4") != std::string::npos);
+  }
+  auto missing = write_tmp("missing.csv", "x,y,value\n0,0,1\n0,1,2\n1,0,3\n");
+  CHECK_THROWS_WITH(TableND::load_csv(missing), Catch::Contains("incomplete grid"));
+  auto order = write_tmp("order.csv", "x,y,value\n0,0,1\n1,0,3\n0,1,2\n1,1,4\n");
+  CHECK_THROWS_WITH(TableND::load_csv(order), Catch::Contains("order.csv:3"));
+  auto nohdr = write_tmp("nohdr.csv", "x,y\n0,0\n");
+  CHECK_THROWS_WITH(TableND::load_csv(nohdr), Catch::Contains("value"));
+  CHECK_THROWS_AS(TableND::load_csv("/nonexistent/file.csv"), arfds::LoadError);
+  auto ok = write_tmp("ok.csv", "# name: T\nx,y,value\n0,0,1\n0,1,2\n1,0,3\n1,1,4\n");
+  auto t = TableND::load_csv(ok);
+  double p[2] = {0.5, 0.5};
+  CHECK(t.eval(p) == Approx(2.5));
+}

@@ -1,0 +1,158 @@
+// The aero blocks wired in a diagram: aero_database -> viscous_interaction ->
+// aero_forces, with rcs_moments. Checks the wiring against the library functions,
+// a gain set by run-parameter name, and propellant integrated over time.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "engine/diagram.hpp"
+#include "engine/simulation.hpp"
+#include "models/physics/aero_database.hpp"
+#include "models/physics/aero_forces.hpp"
+
+using namespace arfds;
+
+namespace {
+
+const std::string kVehicle = std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/data/vehicle.yaml";
+
+std::string diagram_yaml() {
+  std::string coefs;
+  for (std::size_t c = 0; c + 1 < kAeroCoefCount; ++c) {  // all but CHQ
+    const std::string n(kAeroCoefNames[c]);
+    coefs += (c ? ", " : "") + n + ": db." + n;
+  }
+  return R"(
+inputs: [mach, alpha_deg, de_deg, dsb_deg, dbf_deg, del_deg, der_deg, qbar, V, alpha, beta,
+         p, q, r, da, dr, rho, T, mu, rolp, roln, pitp, pitn, yawp, yawn]
+parameters:
+  GCNB: {value: 1.0, unit: "-", doc: gain on Cn_beta}
+blocks:
+  - name: db
+    type: aero_database
+    inputs: {mach: mach, alpha_deg: alpha_deg, de_deg: de_deg, dsb_deg: dsb_deg, dbf_deg: dbf_deg,
+             del_deg: del_deg, der_deg: der_deg}
+    params: {vehicle: )" + kVehicle + R"(}
+  - name: visc
+    type: viscous_interaction
+    inputs: {mach: mach, V_fps: V, rho_slugft3: rho, T_amb_R: T, mu_slugfts: mu, alpha_rad: alpha,
+             CL: db.CL, CD: db.CD}
+    params: {vehicle: )" + kVehicle + R"(}
+  - name: rcs
+    type: rcs_moments
+    rate: step
+    inputs: {ROLP: rolp, ROLN: roln, PITP: pitp, PITN: pitn, YAWP: yawp, YAWN: yawn,
+             qbar_psf: qbar, mach: mach}
+    params: {vehicle: )" + kVehicle + R"(}
+  - name: f
+    type: aero_forces
+    inputs: {)" + coefs + R"(, qbar_psf: qbar, V_fps: V, alpha_rad: alpha, beta_rad: beta,
+             p_radps: p, q_radps: q, r_radps: r, delta_a_deg: da, delta_r_deg: dr,
+             CLV: visc.CLV, CDV: visc.CDV, CMV: visc.CMV, EMX: rcs.EMX, EMY: rcs.EMY, EMZ: rcs.EMZ}
+    params: {vehicle: )" + kVehicle + R"(, GCNB: GCNB}
+)";
+}
+
+void set_flight(Simulation& sim) {
+  const double alpha_deg = 34.0, beta_deg = 0.8;
+  const std::pair<const char*, double> v[] = {
+      {"mach", 20.0}, {"alpha_deg", alpha_deg}, {"de_deg", -3.0}, {"dsb_deg", 0.0},
+      {"dbf_deg", -11.7}, {"del_deg", -1.0}, {"der_deg", -5.0}, {"qbar", 12.0}, {"V", 20000.0},
+      {"alpha", alpha_deg * M_PI / 180.0}, {"beta", beta_deg * M_PI / 180.0}, {"p", 0.01},
+      {"q", 0.0}, {"r", -0.005}, {"da", 2.0}, {"dr", 0.0}, {"rho", 1.2e-7}, {"T", 420.0},
+      {"mu", 3.1e-7}, {"rolp", 0}, {"roln", 0}, {"pitp", 0}, {"pitn", 0}, {"yawp", 2}, {"yawn", 0}};
+  for (const auto& [name, value] : v) sim.set_input(*sim.diagram().find_signal(name), value);
+}
+
+}  // namespace
+
+TEST_CASE("aero blocks: diagram outputs equal the library functions", "[aero][blocks]") {
+  auto d = Diagram::load_string(diagram_yaml(), "aero_blocks.yaml");
+  Simulation sim(d);
+  sim.start();
+  set_flight(sim);
+  sim.evaluate();
+  // The same flight condition through the library directly.
+  const AeroDatabase db = AeroDatabase::load(kVehicle);
+  FlightCondition fc;
+  fc[FlightVar::Mach] = 20.0;
+  fc[FlightVar::AlphaDeg] = 34.0;
+  fc[FlightVar::DeDeg] = -3.0;
+  fc[FlightVar::DsbDeg] = 0.0;
+  fc[FlightVar::DbfDeg] = -11.7;
+  fc[FlightVar::DelDeg] = -1.0;
+  fc[FlightVar::DerDeg] = -5.0;
+  AeroCoefficients c;
+  db.evaluate(fc, c);
+  CHECK(sim.signal("db.CL") == c[AeroCoef::CL]);
+  CHECK(sim.signal("db.CHER") == c[AeroCoef::CHER]);
+  CHECK(sim.signal("db.CHEL") == c[AeroCoef::CHEL]);
+  // Viscous model active at this high-altitude point, and its increment reaches CLT.
+  CHECK(sim.signal("visc.VBAR") > 0.007);
+  CHECK(sim.signal("visc.CDV") != 0.0);
+  CHECK(sim.signal("f.CD1") == Approx(c[AeroCoef::CD] + sim.signal("visc.CDV")).epsilon(1e-14));
+  // Two positive yaw jets at 12 psf: EMZ = 28675.5 * 2 * K_N (1.02).
+  CHECK(sim.signal("rcs.EMZ") == Approx(28675.5 * 2 * 1.02).epsilon(1e-12));
+  // Yaw moment includes it, plus the default YOFF = 0.125 ft transfer -(XOFF*FY - YOFF*FX).
+  const double qsb = 12.0 * 2690.0 * 78.056666667;
+  const double cn = sim.signal("f.Cn");
+  CHECK(sim.signal("f.N") == Approx(qsb * cn + sim.signal("rcs.EMZ") + 0.125 * sim.signal("f.Fx")).epsilon(1e-12));
+  CHECK(sim.signal("f.ACCEL") > 0.0);
+}
+
+TEST_CASE("aero blocks: GCNB set by name doubles the Cn_beta contribution", "[aero][blocks]") {
+  auto d = Diagram::load_string(diagram_yaml(), "aero_blocks.yaml");
+  double n[3];
+  for (int k = 0; k < 3; ++k) {
+    Simulation sim(d);
+    sim.set_param("GCNB", double(k));
+    sim.start();
+    set_flight(sim);
+    sim.evaluate();
+    n[k] = sim.signal("f.N");
+  }
+  const AeroDatabase db = AeroDatabase::load(kVehicle);
+  FlightCondition fc;
+  fc[FlightVar::Mach] = 20.0;
+  fc[FlightVar::AlphaDeg] = 34.0;
+  const double cnb = db.evaluate(AeroCoef::CNB, fc);
+  const double term = 12.0 * 2690.0 * 78.056666667 * cnb * 0.8;  // qbar S b CNB beta_deg
+  CHECK(n[1] - n[0] == Approx(term).epsilon(1e-9));
+  CHECK(n[2] - n[0] == Approx(2.0 * term).epsilon(1e-9));
+}
+
+TEST_CASE("aero blocks: FUELUSE grows by TISPH x jets x time", "[rcs][blocks]") {
+  auto d = Diagram::load_string(diagram_yaml(), "aero_blocks.yaml");
+  Simulation sim(d);
+  sim.options().steps_per_second = 25.0;
+  sim.start();
+  set_flight(sim);
+  sim.run_until(1.0);
+  sim.evaluate();
+  const double f1 = sim.signal("rcs.FUELUSE");
+  sim.run_until(3.0);
+  sim.evaluate();
+  const double f3 = sim.signal("rcs.FUELUSE");
+  // Two jets for 2 s at 750 lbf / 242 s per jet.
+  CHECK(f3 - f1 == Approx(750.0 / 242.0 * 2.0 * 2.0).epsilon(1e-9));
+  CHECK(f1 > 0.0);
+}
+
+TEST_CASE("aero blocks: a missing vehicle file is a load error naming the block", "[aero][blocks]") {
+  const std::string yaml = R"(
+inputs: [u]
+blocks:
+  - {name: rcs, type: rcs_moments, inputs: {ROLP: u, ROLN: u, PITP: u, PITN: u, YAWP: u, YAWN: u, qbar_psf: u, mach: u},
+     params: {vehicle: /nonexistent/vehicle.yaml}}
+)";
+  try {
+    Diagram::load_string(yaml, "bad.yaml");
+    FAIL("no error");
+  } catch (const LoadError& e) {
+    const std::string m = e.what();
+    CHECK(m.find("bad.yaml:4") != std::string::npos);
+    CHECK(m.find("'rcs'") != std::string::npos);
+    CHECK(m.find("/nonexistent/vehicle.yaml") != std::string::npos);
+  }
+}

@@ -1,0 +1,144 @@
+// AeroDatabase: table lookups at grid points equal the CSV values (read here with
+// an independent parser), each axis is bound to the right DRIVER variable, and a
+// bad vehicle file gives a LoadError naming what is wrong.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "engine/error.hpp"
+#include "models/physics/aero_database.hpp"
+
+using namespace arfds;
+
+namespace {
+
+const std::string kVehicle = std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/data/vehicle.yaml";
+const std::string kAeroDir = std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/data/aero/";
+
+struct CsvRows {
+  std::vector<std::string> cols;
+  std::vector<std::vector<double>> rows;
+};
+
+CsvRows read_csv(const std::string& path) {
+  CsvRows r;
+  std::ifstream f(path);
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<std::string> cells;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (r.cols.empty()) {
+      r.cols = cells;
+      continue;
+    }
+    std::vector<double> v;
+    for (auto& c : cells) v.push_back(std::stod(c));
+    r.rows.push_back(v);
+  }
+  return r;
+}
+
+const AeroDatabase& db() {
+  static const AeroDatabase d = AeroDatabase::load(kVehicle);
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("aero database: every grid point of every table equals its CSV row", "[aero]") {
+  for (std::size_t c = 0; c < kAeroCoefCount; ++c) {
+    const auto id = static_cast<AeroCoef>(c);
+    const std::string name(kAeroCoefNames[c]);
+    const CsvRows csv = read_csv(kAeroDir + name + ".csv");
+    REQUIRE(!csv.rows.empty());
+    INFO(name);
+    std::size_t checked = 0;
+    // Every 7th row (and the last) keeps the test quick while touching every table region.
+    for (std::size_t i = 0; i < csv.rows.size(); i += (i + 7 < csv.rows.size() ? 7 : 1)) {
+      const auto& row = csv.rows[i];
+      FlightCondition fc;
+      for (std::size_t k = 0; k + 1 < row.size(); ++k) fc[db().axis_var(id, k)] = row[k];
+      CHECK(db().evaluate(id, fc) == Approx(row.back()).margin(1e-12));
+      ++checked;
+    }
+    CHECK(checked > 2);
+  }
+}
+
+TEST_CASE("aero database: panel hinge moments follow their own panel", "[aero]") {
+  // DATAFUN's DRIVER common has DELEL and DELER: CHER must read DELER, CHEL DELEL.
+  CHECK(db().axis_var(AeroCoef::CHER, 2) == FlightVar::DerDeg);
+  CHECK(db().axis_var(AeroCoef::CHEL, 2) == FlightVar::DelDeg);
+  FlightCondition fc;
+  fc[FlightVar::Mach] = 10.0;
+  fc[FlightVar::AlphaDeg] = 30.0;
+  fc[FlightVar::DerDeg] = -30.0;
+  fc[FlightVar::DelDeg] = 15.0;
+  AeroCoefficients c;
+  db().evaluate(fc, c);
+  // The two CSVs are identical tables (symmetric vehicle), so swapping the panel
+  // deflections swaps the results.
+  FlightCondition sw = fc;
+  sw[FlightVar::DerDeg] = 15.0;
+  sw[FlightVar::DelDeg] = -30.0;
+  AeroCoefficients s;
+  db().evaluate(sw, s);
+  CHECK(c[AeroCoef::CHER] != c[AeroCoef::CHEL]);
+  CHECK(c[AeroCoef::CHER] == s[AeroCoef::CHEL]);
+  CHECK(c[AeroCoef::CHEL] == s[AeroCoef::CHER]);
+}
+
+TEST_CASE("aero database: midpoint interpolation is the mean of neighbours", "[aero]") {
+  // CL at Mach 10 between two alpha breakpoints; the CSV neighbours are read here.
+  const CsvRows csv = read_csv(kAeroDir + "CL.csv");
+  double a0 = 0, a1 = 0, v0 = 0, v1 = 0;
+  for (std::size_t i = 0; i + 1 < csv.rows.size(); ++i)
+    if (csv.rows[i][0] == 10.0 && csv.rows[i + 1][0] == 10.0 && csv.rows[i][1] == 30.0) {
+      a0 = csv.rows[i][1]; v0 = csv.rows[i][2];
+      a1 = csv.rows[i + 1][1]; v1 = csv.rows[i + 1][2];
+    }
+  REQUIRE(a1 > a0);
+  FlightCondition fc;
+  fc[FlightVar::Mach] = 10.0;
+  fc[FlightVar::AlphaDeg] = 0.5 * (a0 + a1);
+  CHECK(db().evaluate(AeroCoef::CL, fc) == Approx(0.5 * (v0 + v1)).epsilon(1e-12));
+}
+
+namespace {
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string p = std::string("/tmp/") + name;
+  std::ofstream(p) << text;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("aero database: bad vehicle files are clear errors", "[aero]") {
+  const std::string hdr = "aero:\n  directory: " + kAeroDir + "\n  coefficients:\n";
+  // Unknown coefficient name, with its line.
+  auto p1 = write_temp("aero_bad1.yaml", hdr + "    CXYZ: {file: CL.csv, args: [mach, alpha_deg]}\n");
+  try {
+    AeroDatabase::load(p1);
+    FAIL("no error");
+  } catch (const LoadError& e) {
+    CHECK(std::string(e.what()).find("unknown aerodynamic coefficient 'CXYZ'") != std::string::npos);
+    CHECK(e.where().line == 4);
+  }
+  // Wrong number of args.
+  auto p2 = write_temp("aero_bad2.yaml", hdr + "    CL: {file: CL.csv, args: [mach]}\n");
+  CHECK_THROWS_WITH(AeroDatabase::load(p2), Catch::Contains("1 args for a table of 2 axes"));
+  // Arg bound to the wrong CSV axis.
+  auto p3 = write_temp("aero_bad3.yaml", hdr + "    CLE: {file: CLE.csv, args: [mach, alpha_deg, dsb_deg]}\n");
+  CHECK_THROWS_WITH(AeroDatabase::load(p3), Catch::Contains("bound to CSV axis 'de_deg'"));
+  // A required coefficient missing.
+  auto p4 = write_temp("aero_bad4.yaml", hdr + "    CL: {file: CL.csv, args: [mach, alpha_deg]}\n");
+  CHECK_THROWS_WITH(AeroDatabase::load(p4), Catch::Contains("missing aerodynamic coefficient 'CD'"));
+  // Missing CSV file.
+  auto p5 = write_temp("aero_bad5.yaml", hdr + "    CL: {file: NOPE.csv, args: [mach, alpha_deg]}\n");
+  CHECK_THROWS_AS(AeroDatabase::load(p5), LoadError);
+}

@@ -1,0 +1,80 @@
+// The recorder: the listing's record schedule, CSV with units, atomic files.
+#include <catch2/catch.hpp>
+
+#include "engine/recorder.hpp"
+#include "json_read.hpp"
+#include "scenario_test_util.hpp"
+
+using namespace arfds;
+using namespace arfds::scenario_test;
+
+TEST_CASE("record schedule follows listing 006113-006124", "[recorder]") {
+  // CNGRATE = 1 s, OFTEN = 2 s, h = 0.04 s: every step up to t = 1 s (steps
+  // 0..25, 26 rows), then t = 2, 4, 6 s only (AMOD(T+.0025, OFTEN) <= .005).
+  const RecordSchedule s{1.0, 2.0};
+  const double h = 0.04;
+  std::vector<double> due;
+  for (int n = 0; n <= 175; ++n)  // t up to 7 s
+    if (s.due(n * h, h)) due.push_back(n * h);
+  REQUIRE(due.size() == 26 + 3);
+  CHECK(due[25] == Approx(1.0));
+  CHECK(due[26] == Approx(2.0));
+  CHECK(due[27] == Approx(4.0));
+  CHECK(due[28] == Approx(6.0));
+  // OFTEN <= 0: every step.
+  CHECK(RecordSchedule{0.0, 0.0}.due(123.44, h));
+}
+
+TEST_CASE("an output file appears only when committed", "[recorder]") {
+  Workspace w;
+  const auto f = w.dir / "x.csv";
+  {
+    AtomicFile a(f);
+    a.write("half");
+    CHECK_FALSE(std::filesystem::exists(f));
+  }  // destroyed without commit
+  CHECK_FALSE(std::filesystem::exists(f));
+  CHECK_FALSE(std::filesystem::exists(w.dir / "x.csv.partial"));
+  AtomicFile b(f);
+  b.write("whole\n");
+  b.commit();
+  CHECK(slurp(f) == "whole\n");
+  CHECK_FALSE(std::filesystem::exists(w.dir / "x.csv.partial"));
+}
+
+TEST_CASE("CSV has units in the header and round-trips doubles", "[recorder]") {
+  Workspace w;
+  CsvRecorder c;
+  c.open(w.dir / "r.csv", {{"h_ft", "ft"}, {"q", ""}});
+  const double v1[] = {0.1, 1.0 / 3.0};
+  const double v2[] = {-1e300, 5e-324};
+  c.row(0.0, v1);
+  c.row(0.04, v2);
+  c.commit();
+  const auto l = lines(slurp(w.dir / "r.csv"));
+  REQUIRE(l.size() == 3);
+  CHECK(l[0] == "t [s],h_ft [ft],q [-]");
+  const auto r1 = split(l[1], ',');
+  CHECK(std::strtod(r1[1].c_str(), nullptr) == 0.1);
+  CHECK(std::strtod(r1[2].c_str(), nullptr) == 1.0 / 3.0);  // bit-exact with %.17g
+  const auto r2 = split(l[2], ',');
+  CHECK(std::strtod(r2[0].c_str(), nullptr) == 0.04);
+  CHECK(std::strtod(r2[2].c_str(), nullptr) == 5e-324);
+}
+
+TEST_CASE("event log lines are JSON objects with t, kind, text, values", "[recorder]") {
+  Workspace w;
+  EventLog e;
+  e.open(w.dir / "e.jsonl");
+  e.add(1.5, "override", "a \"quoted\"\nline", {{"x", 2.5}});
+  e.add(2.0, "stop", "done");
+  e.commit();
+  const auto l = lines(slurp(w.dir / "e.jsonl"));
+  REQUIRE(l.size() == 2);
+  const auto a = test_json::parse(l[0]);
+  CHECK(a["t"].num == 1.5);
+  CHECK(a["kind"].str == "override");
+  CHECK(a["text"].str == "a \"quoted\"\nline");
+  CHECK(a["values"]["x"].num == 2.5);
+  CHECK(test_json::parse(l[1])["values"].obj.empty());
+}

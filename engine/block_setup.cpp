@@ -48,8 +48,14 @@ std::optional<std::uint32_t> BlockSetup::optional_input(const std::string& port,
   if (!ins) return std::nullopt;
   if (ins.IsMap()) {
     const YAML::Node ref = ins[port];
-    if (!ref) return std::nullopt;
-    return connect(port, ref, type, feedthrough);
+    if (ref) return connect(port, ref, type, feedthrough);
+    // `"*": prefix` connects every port not named to the signal `prefix.port`
+    // when there is one (35 aerodynamic coefficients from one database block).
+    const YAML::Node wild = ins["*"];
+    if (!wild) return std::nullopt;
+    if (!wild.IsScalar()) fail(wild, "'*' must name a block or subsystem whose outputs feed ports of the same name");
+    if (!builder_.can_resolve(wild.Scalar() + "." + port)) return std::nullopt;
+    return connect(port, YAML::Node(wild.Scalar() + "." + port), type, feedthrough);
   }
   if (next_list_index_ < ins.size()) {
     const YAML::Node ref = ins[next_list_index_++];
@@ -202,6 +208,7 @@ void BlockSetup::finish(Block& block) {
     if (ins.IsMap()) {
       for (auto it = ins.begin(); it != ins.end(); ++it) {
         const std::string k = it->first.Scalar();
+        if (k == "*") continue;
         if (std::find(declared_ports_.begin(), declared_ports_.end(), k) == declared_ports_.end()) {
           std::string known;
           for (const auto& u : declared_ports_) known += (known.empty() ? "" : ", ") + u;

@@ -43,6 +43,11 @@ class DiagramBuilder {
   void reserve_state(std::size_t n_cstate, std::size_t work_bytes, std::size_t work_align,
                      Block& b);
   void reserve_object(Block& b);
+  // Whether a reference resolves in the current block's scope (always true
+  // while discovering, when nothing resolves yet).
+  bool can_resolve(const std::string& ref) const {
+    return mode_ == Mode::Discover || resolve(current_scope_, ref).has_value();
+  }
   SourceLocation location(const YAML::Node& n, const std::string& file) const;
 
  private:

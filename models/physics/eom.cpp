@@ -96,19 +96,25 @@ void compute_kinematics(const EarthModel& e, const RigidBodyState& x, double t,
   k.psi_dot = qs_rc / k.cos_theta;
 }
 
-void compute_derivatives(const MassProperties& mp, const RigidBodyState& x, const Kinematics& k,
-                         const BodyLoads& f, RigidBodyState& xd) {
+Vec3 angular_acceleration(const MassProperties& mp, double p, double q, double r, const BodyLoads& f) {
   // Rotation, 005676-005752.
-  const double p = x[kP], q = x[kQ], r = x[kR];
   const double rot1 = mp.ixx * p - mp.ixy * q - mp.ixz * r;
   const double rot2 = -mp.ixy * p + mp.iyy * q - mp.iyz * r;
   const double rot3 = -mp.ixz * p - mp.iyz * q + mp.izz * r;
   const double rotl = f.l_ftlbf - q * rot3 + r * rot2;
   const double rotm = f.m_ftlbf - r * rot1 + p * rot3;
   const double rotn = f.n_ftlbf - p * rot2 + q * rot1;
-  xd[kP] = mp.deti * (mp.terma * rotl + mp.termb * rotm + mp.termc * rotn);
-  xd[kQ] = mp.deti * (mp.termb * rotl + mp.termd * rotm + mp.terme * rotn);
-  xd[kR] = mp.deti * (mp.termc * rotl + mp.terme * rotm + mp.termf * rotn);
+  return Vec3{mp.deti * (mp.terma * rotl + mp.termb * rotm + mp.termc * rotn),
+              mp.deti * (mp.termb * rotl + mp.termd * rotm + mp.terme * rotn),
+              mp.deti * (mp.termc * rotl + mp.terme * rotm + mp.termf * rotn)};
+}
+
+void compute_derivatives(const MassProperties& mp, const RigidBodyState& x, const Kinematics& k,
+                         const BodyLoads& f, RigidBodyState& xd) {
+  const Vec3 w_dot = angular_acceleration(mp, x[kP], x[kQ], x[kR], f);
+  xd[kP] = w_dot.x;
+  xd[kQ] = w_dot.y;
+  xd[kR] = w_dot.z;
   xd[kPhi] = k.phi_dot;
   xd[kTheta] = k.theta_dot;
   xd[kPsi] = k.psi_dot;

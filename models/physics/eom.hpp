@@ -77,6 +77,9 @@ void compute_kinematics(const EarthModel& e, const RigidBodyState& x, double t_s
                         Kinematics& k);
 
 // xdot from the state, its kinematics and the loads.
+// pdot, qdot, rdot (rad/s^2) from the moments about the CG: [I]^-1 (M - w x [I] w).
+Vec3 angular_acceleration(const MassProperties& mp, double p, double q, double r, const BodyLoads& f);
+
 void compute_derivatives(const MassProperties& mp, const RigidBodyState& x, const Kinematics& k,
                          const BodyLoads& loads, RigidBodyState& xdot);
 

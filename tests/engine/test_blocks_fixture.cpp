@@ -14,3 +14,6 @@ namespace arfds::test {
 ARFDS_REGISTER_BLOCK(TestDegSource, "test_deg_source", "y = 10 deg", {}, {}, {"y"})
 ARFDS_REGISTER_BLOCK(TestRadSink, "test_rad_sink", "y = u (rad)", {}, {"angle_rad"}, {"y"})
 }  // namespace arfds::test
+namespace arfds::test {
+ARFDS_REGISTER_BLOCK(TestUSource, "test_u_source", "u = 3t, v = -1", {}, {}, (std::vector<std::string>{"u", "v"}))
+}  // namespace arfds::test

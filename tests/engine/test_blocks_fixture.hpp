@@ -132,3 +132,18 @@ class TestRadSink final : public Block {
   std::uint32_t u_, y_;
 };
 }  // namespace arfds::test
+
+namespace arfds::test {
+// Outputs named like test_gain's input, for '*' wiring: u = 3 t.
+class TestUSource final : public Block {
+ public:
+  explicit TestUSource(BlockSetup& s) : u_(s.output("u")), v_(s.output("v")) {}
+  void output(Context& c) const override {
+    out(c, u_, 3.0 * c.t);
+    out(c, v_, -1.0);
+  }
+
+ private:
+  std::uint32_t u_, v_;
+};
+}  // namespace arfds::test

@@ -221,3 +221,21 @@ subsystems:
   sim.run_until(1.0);
   CHECK(sim.signal("first.out") == Approx(4.0));
 }
+
+TEST_CASE("'*' connects every unnamed port to the same-named output of a block", "[loader]") {
+  auto d = Diagram::load_string(R"(
+blocks:
+  - {name: src, type: test_u_source}
+  - {name: g, type: test_gain, inputs: {"*": src}, params: {k: 2}}
+)");
+  Simulation sim(d);
+  sim.options().steps_per_second = 10;
+  sim.run_until(1.0);
+  CHECK(sim.signal("g") == Approx(6.0));  // g.u <- src.u = 3 t
+  // test_clock has no output `u`, so the wildcard leaves u unconnected.
+  CHECK_THROWS_WITH(Diagram::load_string(R"(
+blocks:
+  - {name: c, type: test_clock}
+  - {name: g, type: test_gain, inputs: {"*": c}}
+)"), Contains("input 'u' is connected to nothing"));
+}

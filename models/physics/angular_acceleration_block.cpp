@@ -1,0 +1,72 @@
+// angular_acceleration: pdot, qdot, rdot from the body moments about the CG and
+// the body rates (listing 005676-005752), as signals. The rigid body integrates
+// the same quantities internally; the autopilot's pitch-rate filter needs QDOT
+// as an input derivative (past-value storage CON1(4,2) = QDOT*RTD, 005770), and
+// taking it from the rigid body's outputs would make the moments feed through
+// the body (an algebraic loop).
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+#include "models/physics/eom.hpp"
+
+namespace arfds {
+namespace {
+
+class AngularAcceleration final : public Block {
+ public:
+  explicit AngularAcceleration(BlockSetup& s)
+      : p_(s.input_unit("p_rad_s", "rad/s")),
+        q_(s.input_unit("q_rad_s", "rad/s")),
+        r_(s.input_unit("r_rad_s", "rad/s")),
+        l_(s.input("L_ftlbf")),
+        m_(s.input("M_ftlbf")),
+        n_(s.input("N_ftlbf")),
+        weight_(s.param("WEIGHT", "lb", "vehicle weight (mass = WEIGHT/32.174 slug)")),
+        ex_(s.param("EX", "slug-ft^2", "Ixx")),
+        ey_(s.param("EY", "slug-ft^2", "Iyy")),
+        ez_(s.param("EZ", "slug-ft^2", "Izz")),
+        exy_(s.param("EXY", "slug-ft^2", "Ixy", 0.0)),
+        exz_(s.param("EXZ", "slug-ft^2", "Ixz", 0.0)),
+        eyz_(s.param("EYZ", "slug-ft^2", "Iyz", 0.0)),
+        pdot_(s.output("p_dot_rad_s2", SigType::Real, "rad/s^2")),
+        qdot_(s.output("q_dot_rad_s2", SigType::Real, "rad/s^2")),
+        rdot_(s.output("r_dot_rad_s2", SigType::Real, "rad/s^2")) {
+    s.work<physics::MassProperties>();
+  }
+  void init(Context& c, double) const override {
+    try {
+      work<physics::MassProperties>(c) = physics::MassProperties::from(
+          param(c, weight_) / physics::kLbmPerSlug, param(c, ex_), param(c, ey_), param(c, ez_),
+          param(c, exy_), param(c, exz_), param(c, eyz_));
+    } catch (const std::exception& e) {
+      throw RunError(path() + ": " + e.what());
+    }
+  }
+  void output(Context& c) const override {
+    const physics::BodyLoads f{0, 0, 0, in(c, l_), in(c, m_), in(c, n_)};
+    const auto w = physics::angular_acceleration(work<physics::MassProperties>(c), in(c, p_), in(c, q_),
+                                                 in(c, r_), f);
+    out(c, pdot_, w.x);
+    out(c, qdot_, w.y);
+    out(c, rdot_, w.z);
+  }
+
+ private:
+  std::uint32_t p_, q_, r_, l_, m_, n_, weight_, ex_, ey_, ez_, exy_, exz_, eyz_, pdot_, qdot_, rdot_;
+};
+
+}  // namespace
+
+ARFDS_REGISTER_BLOCK(AngularAcceleration, "angular_acceleration",
+                     "pdot, qdot, rdot = [I]^-1 (M - w x [I] w) (listing 005676-005752)",
+                     (std::vector<ParamDoc>{{"WEIGHT", "lb", "vehicle weight", "required"},
+                                            {"EX", "slug-ft^2", "Ixx", "required"},
+                                            {"EY", "slug-ft^2", "Iyy", "required"},
+                                            {"EZ", "slug-ft^2", "Izz", "required"},
+                                            {"EXY", "slug-ft^2", "Ixy", "0"},
+                                            {"EXZ", "slug-ft^2", "Ixz", "0"},
+                                            {"EYZ", "slug-ft^2", "Iyz", "0"}}),
+                     (std::vector<std::string>{"p_rad_s", "q_rad_s", "r_rad_s", "L_ftlbf", "M_ftlbf", "N_ftlbf"}),
+                     (std::vector<std::string>{"p_dot_rad_s2", "q_dot_rad_s2", "r_dot_rad_s2"}))
+
+}  // namespace arfds

@@ -4,12 +4,32 @@
 // [t_{k-1}, t_k]: case a uses u(t_{k-1}) with NTERM Taylor terms (the listing), b uses
 // u(t_k), c the mean (b and c: NTERM 1, as appendix D defines them). The output equation
 // uses the input of the current pass.
+// Direct feedthrough: only the forms with numerator dynamics (Ks/(s+W), K(As+B)/(s+W)),
+// reconstructions b and c, and the optional xdot output read the current input; the
+// 1/(s+W) and K/(s+W) forms with case a output the state alone and so break algebraic
+// loops (the listing's 1/(s+2) a_y filter, CON1(2,6), closes such a loop through the RCS).
+// The input terms for the next state are read in sample(), after every output().
 #include "blocks/convolution.hpp"
 #include "blocks/taylor_input.hpp"
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
 namespace arfds {
+namespace {
+// Whether the output at a pass reads that pass's input (see the file comment).
+bool first_order_feedthrough(BlockSetup& s) {
+  if (s.constant("derivative_output", "bool", 0.0) != 0.0) return true;
+  try {
+    const auto f = conv::parse_first_order_form(s.text("form", "K/(s+W)"));
+    const auto r = conv::parse_reconstruction(s.text("reconstruction", "a"));
+    return f == conv::FirstOrderForm::GainS || f == conv::FirstOrderForm::GainLead ||
+           r != conv::Reconstruction::Start;
+  } catch (const std::invalid_argument&) {
+    return true;  // reported by the constructor
+  }
+}
+}  // namespace
+
 class ConvolutionFirstOrder final : public Block {
  public:
   struct State {
@@ -18,8 +38,11 @@ class ConvolutionFirstOrder final : public Block {
     double x_base, x1, inv_h;
   };
   explicit ConvolutionFirstOrder(BlockSetup& s)
-      : u_(s.input("u")), ud_(s.optional_input("udot")), udd_(s.optional_input("uddot")),
-        y_(s.output("y")), x_(s.output("x")), xdot_(s.output("xdot")),
+      : feedthrough_(first_order_feedthrough(s)),
+        u_(s.input("u", SigType::Real, feedthrough_)),
+        ud_(s.optional_input("udot", SigType::Real, false)),
+        udd_(s.optional_input("uddot", SigType::Real, false)),
+        y_(s.output("y")), x_(s.output("x")),
         W_(s.param("W", "1/s", "negative of the root")),
         K_(s.param("K", "-", "gain", 1.0)), A_(s.param("A", "s", "lead coefficient", 0.0)),
         B_(s.param("B", "-", "constant numerator coefficient", 1.0)),
@@ -34,6 +57,7 @@ class ConvolutionFirstOrder final : public Block {
     if (nterm_ < 1 || nterm_ > 3) s.fail("nterm must be 1, 2 or 3");
     if (rec_ != conv::Reconstruction::Start && nterm_ != 1)
       s.fail("reconstructions b and c are defined with u' = u'' = 0 (appendix D): use nterm 1");
+    if (s.constant("derivative_output", "bool", 0.0) != 0.0) xdot_ = s.output("xdot");
     s.work<State>();
     s.uses_update();
   }
@@ -50,21 +74,21 @@ class ConvolutionFirstOrder final : public Block {
   }
   void output(Context& c) const override {
     auto& st = work<State>(c);
-    const double u = in(c, u_);
-    if (c.major()) {
-      if (st.in.n_hist > 0)
-        st.x1 = conv::convo1(st.pq, nterm_, st.x_base,
-                             conv::reconstructed_input(rec_, st.in.u_base, u), st.in.ud_base,
-                             st.in.udd_base);
-      double ud = 0, udd = 0;
-      if (ud_) ud = in(c, *ud_);
-      if (udd_) udd = in(c, *udd_);
-      st.in.sample(u, ud_ ? &ud : nullptr, udd_ ? &udd : nullptr, st.inv_h);
-    }
+    // Only read when the block feeds through (otherwise the value may be stale).
+    const double u = feedthrough_ ? in(c, u_) : 0.0;
+    if (c.major() && st.in.n_hist > 0)
+      st.x1 = conv::convo1(st.pq, nterm_, st.x_base, conv::reconstructed_input(rec_, st.in.u_base, u),
+                           st.in.ud_base, st.in.udd_base);
     const double W = st.pq.W;
     out(c, y_, conv::first_order_output(form_, {param(c, K_), param(c, A_), param(c, B_)}, W, st.x1, u));
     out(c, x_, st.x1);
-    out(c, xdot_, conv::first_order_xdot(W, st.x1, u));
+    if (xdot_) out(c, *xdot_, conv::first_order_xdot(W, st.x1, u));
+  }
+  void sample(Context& c) const override {
+    double ud = 0, udd = 0;
+    if (ud_) ud = in(c, *ud_);
+    if (udd_) udd = in(c, *udd_);
+    work<State>(c).in.sample(in(c, u_), ud_ ? &ud : nullptr, udd_ ? &udd : nullptr, work<State>(c).inv_h);
   }
   void update(Context& c) const override {
     auto& st = work<State>(c);
@@ -72,9 +96,12 @@ class ConvolutionFirstOrder final : public Block {
     st.in.commit();
   }
  private:
+  bool feedthrough_;
   std::uint32_t u_;
   std::optional<std::uint32_t> ud_, udd_;
-  std::uint32_t y_, x_, xdot_, W_, K_, A_, B_, x0_;
+  std::uint32_t y_, x_;
+  std::optional<std::uint32_t> xdot_;
+  std::uint32_t W_, K_, A_, B_, x0_;
   int nterm_;
   conv::FirstOrderForm form_ = conv::FirstOrderForm::Gain;
   conv::Reconstruction rec_ = conv::Reconstruction::Start;
@@ -87,7 +114,8 @@ ARFDS_REGISTER_BLOCK(ConvolutionFirstOrder, "convolution_first_order",
                            {"B", "-", "constant numerator coefficient", "1"},
                            {"nterm", "-", "Taylor terms 1|2|3", "1"},
                            {"reconstruction", "-", "a (u(t_k)) | b (u(t_k+h)) | c (average)", "a"},
-                           {"initial", "-", "x1 at t0", "0"}}),
+                           {"initial", "-", "x1 at t0", "0"},
+                           {"derivative_output", "bool", "1 adds the output xdot = u - W x (then u feeds through)", "0"}}),
     (std::vector<std::string>{"u", "udot (optional)", "uddot (optional)"}),
-    (std::vector<std::string>{"y", "x", "xdot"}))
+    (std::vector<std::string>{"y", "x", "xdot (derivative_output: 1)"}))
 }  // namespace arfds

@@ -7,6 +7,23 @@
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
 namespace arfds {
+namespace {
+// The output at a pass reads that pass's input only for Ks^2 and K(As^2+Bs+C) forms,
+// reconstructions b and c, and the optional x3 output; otherwise the block outputs its
+// state and breaks algebraic loops. Next-state input terms are read in sample().
+bool second_order_feedthrough(BlockSetup& s) {
+  if (s.constant("derivative_output", "bool", 0.0) != 0.0) return true;
+  try {
+    const auto f = conv::parse_second_order_form(s.text("form", "K/(s2+Ds+E)"));
+    const auto r = conv::parse_reconstruction(s.text("reconstruction", "a"));
+    return f == conv::SecondOrderForm::GainS2 || f == conv::SecondOrderForm::GainQuadratic ||
+           r != conv::Reconstruction::Start;
+  } catch (const std::invalid_argument&) {
+    return true;
+  }
+}
+}  // namespace
+
 class ConvolutionSecondOrder final : public Block {
  public:
   struct State {
@@ -16,8 +33,11 @@ class ConvolutionSecondOrder final : public Block {
     double inv_h;
   };
   explicit ConvolutionSecondOrder(BlockSetup& s)
-      : u_(s.input("u")), ud_(s.optional_input("udot")), udd_(s.optional_input("uddot")),
-        y_(s.output("y")), x1_(s.output("x1")), x2_(s.output("x2")), x3_(s.output("x3")),
+      : feedthrough_(second_order_feedthrough(s)),
+        u_(s.input("u", SigType::Real, feedthrough_)),
+        ud_(s.optional_input("udot", SigType::Real, false)),
+        udd_(s.optional_input("uddot", SigType::Real, false)),
+        y_(s.output("y")), x1_(s.output("x1")), x2_(s.output("x2")),
         D_(s.param("D", "1/s", "coefficient of x' (s^2 + D s + E)")),
         E_(s.param("E", "1/s^2", "coefficient of x")),
         K_(s.param("K", "-", "gain", 1.0)), A_(s.param("A", "-", "numerator coefficient A", 0.0)),
@@ -33,6 +53,7 @@ class ConvolutionSecondOrder final : public Block {
     if (nterm_ < 1 || nterm_ > 3) s.fail("nterm must be 1, 2 or 3");
     if (rec_ != conv::Reconstruction::Start && nterm_ != 1)
       s.fail("reconstructions b and c are defined with u' = u'' = 0 (appendix D): use nterm 1");
+    if (s.constant("derivative_output", "bool", 0.0) != 0.0) x3_ = s.output("x3");
     s.work<State>();
     s.uses_update();
   }
@@ -48,22 +69,22 @@ class ConvolutionSecondOrder final : public Block {
   }
   void output(Context& c) const override {
     auto& st = work<State>(c);
-    const double u = in(c, u_);
-    if (c.major()) {
-      if (st.in.n_hist > 0)
-        st.x = conv::convo2(st.pq, nterm_, st.x_base, conv::reconstructed_input(rec_, st.in.u_base, u),
-                            st.in.ud_base, st.in.udd_base);
-      double ud = 0, udd = 0;
-      if (ud_) ud = in(c, *ud_);
-      if (udd_) udd = in(c, *udd_);
-      st.in.sample(u, ud_ ? &ud : nullptr, udd_ ? &udd : nullptr, st.inv_h);
-    }
+    const double u = feedthrough_ ? in(c, u_) : 0.0;  // stale unless it feeds through
+    if (c.major() && st.in.n_hist > 0)
+      st.x = conv::convo2(st.pq, nterm_, st.x_base, conv::reconstructed_input(rec_, st.in.u_base, u),
+                          st.in.ud_base, st.in.udd_base);
     const double D = st.pq.D, E = st.pq.E;
     out(c, y_, conv::second_order_output(form_, {param(c, K_), param(c, A_), param(c, B_), param(c, C_)},
                                          D, E, st.x, u));
     out(c, x1_, st.x.x1);
     out(c, x2_, st.x.x2);
-    out(c, x3_, conv::second_order_x3(D, E, st.x, u));
+    if (x3_) out(c, *x3_, conv::second_order_x3(D, E, st.x, u));
+  }
+  void sample(Context& c) const override {
+    double ud = 0, udd = 0;
+    if (ud_) ud = in(c, *ud_);
+    if (udd_) udd = in(c, *udd_);
+    work<State>(c).in.sample(in(c, u_), ud_ ? &ud : nullptr, udd_ ? &udd : nullptr, work<State>(c).inv_h);
   }
   void update(Context& c) const override {
     auto& st = work<State>(c);
@@ -71,9 +92,12 @@ class ConvolutionSecondOrder final : public Block {
     st.in.commit();
   }
  private:
+  bool feedthrough_;
   std::uint32_t u_;
   std::optional<std::uint32_t> ud_, udd_;
-  std::uint32_t y_, x1_, x2_, x3_, D_, E_, K_, A_, B_, C_;
+  std::uint32_t y_, x1_, x2_;
+  std::optional<std::uint32_t> x3_;
+  std::uint32_t D_, E_, K_, A_, B_, C_;
   int nterm_;
   conv::SecondOrderForm form_ = conv::SecondOrderForm::Gain;
   conv::Reconstruction rec_ = conv::Reconstruction::Start;
@@ -86,7 +110,8 @@ ARFDS_REGISTER_BLOCK(ConvolutionSecondOrder, "convolution_second_order",
                            {"K", "-", "gain", "1"}, {"A", "-", "numerator", "0"},
                            {"B", "-", "numerator", "0"}, {"C", "-", "numerator", "0"},
                            {"nterm", "-", "Taylor terms 1|2|3", "1"},
-                           {"reconstruction", "-", "a | b | c", "a"}}),
+                           {"reconstruction", "-", "a | b | c", "a"},
+                           {"derivative_output", "bool", "1 adds the output x3 = u - D x2 - E x1 (then u feeds through)", "0"}}),
     (std::vector<std::string>{"u", "udot (optional)", "uddot (optional)"}),
-    (std::vector<std::string>{"y", "x1", "x2", "x3"}))
+    (std::vector<std::string>{"y", "x1", "x2", "x3 (derivative_output: 1)"}))
 }  // namespace arfds

@@ -1,9 +1,8 @@
 // modlag: actuator with gain, rate and position limits (listing MODLAG; called at
 // 006166-006204 after each step, rate output as ELERL = (DELEL - X1)*HI at 006213).
-// u and the optional rate inputs are not feedthrough (y is the state); they are sampled at
-// the end of the major pass (blocks/major_sample.hpp) and used in update().
+// u and the optional rate inputs are not feedthrough (y is the state); they are read in
+// sample(), at the end of the major pass, and used in update().
 // The first step has no past command: UPAST = u (no slope) -- the listing starts from 0.
-#include "blocks/major_sample.hpp"
 #include "blocks/modlag.hpp"
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
@@ -28,7 +27,6 @@ class ModlagBlock final : public Block {
         init_(s.param("initial", "units", "deflection at t0", 0.0)) {
     s.work<State>();
     s.uses_update();
-    declare_major_sampler(s);
   }
   void init(Context& c, double period_s) const override {
     if (!(param(c, pmin_) <= param(c, pmax_))) throw RunError("block '" + path() + "': min > max");
@@ -42,9 +40,7 @@ class ModlagBlock final : public Block {
     out(c, y_, st.y);
     out(c, rate_, st.rate);
   }
-  void derivatives(Context& c) const override {
-    xdot(c)[0] = 0.0;
-    if (!c.major()) return;
+  void sample(Context& c) const override {
     auto& st = work<State>(c);
     st.u = in(c, u_);
     st.rmin = rmin_in_ ? in(c, *rmin_in_) : param(c, rmin_);

@@ -66,6 +66,8 @@ inline HysteresisResult hysteresis(int type, double on, double off, double level
 // band sets the latch to the sign fired. Roll 004112-004216: t = {0.05, 0.2, 1.0},
 // levels = {2, 4}; pitch 004222-004264: t = {0.2, 0.25}, levels = {2}; yaw 004354-004590:
 // t = {0.05, 0.2, 0.5, 1.0, 1.5}, levels = {1, 2, 3, 4}.
+// Scan decision: 004134 prints "ROLN=ROLPL=0."; ROLPL is the previous-step copy (004100)
+// and label 601 is the all-jets-off exit, so it is read as ROLN=ROLP=0.
 struct QuantizerResult {
   double y;   // signed level
   int latch;  // -1, 0, +1

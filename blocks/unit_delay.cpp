@@ -1,6 +1,5 @@
 // unit_delay: y(t_n) = u(t_{n-1}) (the major-pass value of the previous step); initial at t_0.
 // u is not feedthrough, so the block breaks algebraic loops.
-#include "blocks/major_sample.hpp"
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
@@ -15,14 +14,10 @@ class UnitDelay final : public Block {
         init_(s.param("initial", "-", "output during the first step", 0.0)) {
     s.work<State>();
     s.uses_update();
-    declare_major_sampler(s);
   }
   void init(Context& c, double) const override { work<State>(c) = {param(c, init_), param(c, init_)}; }
   void output(Context& c) const override { out(c, y_, work<State>(c).y); }
-  void derivatives(Context& c) const override {
-    xdot(c)[0] = 0.0;
-    if (c.major()) work<State>(c).pending = in(c, u_);
-  }
+  void sample(Context& c) const override { work<State>(c).pending = in(c, u_); }
   void update(Context& c) const override { auto& st = work<State>(c); st.y = st.pending; }
  private:
   std::uint32_t u_, y_, init_;

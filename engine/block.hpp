@@ -51,6 +51,12 @@ class Block {
   // state offset. Called on every pass after all outputs are computed.
   virtual void derivatives(Context& /*ctx*/) const {}
 
+  // Discrete-state blocks (those declaring uses_update): capture the inputs
+  // update() will use. Called at the end of each major pass with a sample hit,
+  // after every block's output() -- so a non-feedthrough input (one output()
+  // does not read, which breaks algebraic loops) is read at its final value.
+  virtual void sample(Context& /*ctx*/) const {}
+
   // Discrete-state blocks: advance the discrete state by one period, after the
   // integration step in which this block had a sample hit. Uses what output()
   // saved in the work area at the major pass.

@@ -162,6 +162,8 @@ void Simulation::eval_major() {
     blocks[b]->output(ctx_);
     if (any_override && block_overridden_[b]) apply_overrides(b);
   }
+  for (auto b : update_list_)
+    if (hit_[b]) blocks[b]->sample(ctx_);
   derivatives();
 }
 

@@ -56,7 +56,13 @@ blocks:
              CLV: viscous.CLV, CDV: viscous.CDV, CMV: viscous.CMV, EMX: rcs.EMX, EMY: rcs.EMY, EMZ: rcs.EMZ}
     params: {vehicle: data/vehicle.yaml, WEIGHT: WEIGHT, S: S, CHORD: CHORD, SPAN: SPAN, XOFF: XOFF, YOFF: YOFF, ZOFF: ZOFF,
              GCLP: GCLP, GCLR: GCLR, GCLB: GCLB, GCLDA: GCLDA, GCLDR: GCLDR, GCM: GCM, GCMQ: GCMQ, GCME: GCME, GCNB: GCNB, GCNP: GCNP, GCNR: GCNR, GCNDR: GCNDR, GCNDA: GCNDA, GCL: GCL, GCD: GCD, GCLE: GCLE, GCDE: GCDE, GCYB: GCYB, GCYDR: GCYDR, GCYDA: GCYDA, GCLBF: GCLBF, GCDBF: GCDBF, GCMBF: GCMBF, GCHBF: GCHBF, GCLSB: GCLSB, GCDSB: GCDSB, GCMSB: GCMSB, GCYBSB: GCYBSB, GCNBSB: GCNBSB, GCLBSB: GCLBSB, GCHSB: GCHSB, GCHE: GCHE, GCHR: GCHR, GCHB: GCHB}
-  # ---- guidance inputs: the side-force term and q S / m (002100) ----
+  # ---- guidance inputs (002100): CCL1 = GCL*CL + CLV, CCD1 = GCD*CD + CDV (001727-002063),
+  # formed here rather than taken from `aero` so that the guidance does not depend on the RCS
+  # moments that `aero` also sums (it does not in the listing either) ----
+  - {name: gcl_cl, type: gain, inputs: {u: db.CL}, params: {k: GCL}}
+  - {name: ccl1, type: sum, inputs: [gcl_cl, viscous.CLV]}
+  - {name: gcd_cd, type: gain, inputs: {u: db.CD}, params: {k: GCD}}
+  - {name: ccd1, type: sum, inputs: [gcd_cd, viscous.CDV]}
   - {name: cy_beta, type: product, inputs: [db.CYB, body.beta_deg]}
   - {name: cy_side, type: gain, inputs: {u: cy_beta}, params: {k: GCYB}}
   - {name: ref_area, type: constant, params: {value: S}}
@@ -71,7 +77,7 @@ blocks:
     rate: {sampled: GUIDDT, when: FS1}
     inputs: {v_fps: body.V_ft_s, vinert_fps: body.VINERT_ft_s, ha_ft: body.altitude_ft, hadot_fps: body.altitude_rate_ft_s,
              reh_ft: body.radius_ft, gclat_rad: body.lat_gc_rad, rlon_rad: body.lon_rad, psie_rad: body.psie_rad,
-             gamma_rad: body.gamma_rad, cl_total: aero.CL1, cd_total: aero.CD1, cy_side: cy_side,
+             gamma_rad: body.gamma_rad, cl_total: ccl1, cd_total: ccd1, cy_side: cy_side,
              qs_over_mass_fps2: qs_over_mass}
     params: {constants: data/guidance.yaml, ISLECIC: ISLECIC, NSTRT: NSTRT}
 subsystems:

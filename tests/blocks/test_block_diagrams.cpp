@@ -98,7 +98,7 @@ TEST_CASE("convolution_first_order in a run: step and ramp responses", "[diagram
   auto d = load(R"Y(
   - {name: one, type: constant, params: {value: 1.0}}
   - {name: t, type: integrator, inputs: {u: one}}
-  - {name: c, type: convolution_first_order, inputs: {u: one}, params: {W: 4.0, K: 2.0}}
+  - {name: c, type: convolution_first_order, inputs: {u: one}, params: {W: 4.0, K: 2.0, derivative_output: 1}}
   - {name: r, type: convolution_first_order, inputs: {u: t.y, udot: one}, params: {W: 4.0, K: 2.0, form: "Ks/(s+W)", nterm: 2}}
   - {name: re, type: convolution_first_order, inputs: {u: t.y}, params: {W: 4.0, form: "1/(s+W)", nterm: 2}}
 )Y");
@@ -157,7 +157,7 @@ TEST_CASE("convolution_second_order and transfer_function in a run", "[diagram][
   // transfer_function 6/((s+1)(s+2)(s+3)) step: 1 - 3e^{-t} + 3e^{-2t} - e^{-3t}.
   auto d = load(R"Y(
   - {name: one, type: constant, params: {value: 1.0}}
-  - {name: c2, type: convolution_second_order, inputs: {u: one}, params: {D: 2.0, E: 26.0, K: 3.0}}
+  - {name: c2, type: convolution_second_order, inputs: {u: one}, params: {D: 2.0, E: 26.0, K: 3.0, derivative_output: 1}}
   - {name: tf, type: transfer_function, inputs: {u: one}, params: {num: [6], den: [1, 6, 11, 6]}}
 )Y");
   Simulation s(d);

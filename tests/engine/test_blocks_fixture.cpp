@@ -17,3 +17,6 @@ ARFDS_REGISTER_BLOCK(TestRadSink, "test_rad_sink", "y = u (rad)", {}, {"angle_ra
 namespace arfds::test {
 ARFDS_REGISTER_BLOCK(TestUSource, "test_u_source", "u = 3t, v = -1", {}, {}, (std::vector<std::string>{"u", "v"}))
 }  // namespace arfds::test
+namespace arfds::test {
+ARFDS_REGISTER_BLOCK(TestDelay, "test_delay", "y = u of the previous step (sampled at the end of the major pass)", {}, {"u"}, {"y"})
+}  // namespace arfds::test

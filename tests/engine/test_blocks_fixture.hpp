@@ -147,3 +147,25 @@ class TestUSource final : public Block {
   std::uint32_t u_, v_;
 };
 }  // namespace arfds::test
+
+namespace arfds::test {
+// A unit delay that reads its input only in sample(): non-feedthrough, so it
+// may be ordered before its producer.
+class TestDelay final : public Block {
+ public:
+  struct State {
+    double sampled, held;
+  };
+  explicit TestDelay(BlockSetup& s) : u_(s.input("u", SigType::Real, false)), y_(s.output("y")) {
+    s.work<State>();
+    s.uses_update();
+  }
+  void init(Context& c, double) const override { work<State>(c) = State{0, 0}; }
+  void output(Context& c) const override { out(c, y_, work<State>(c).held); }
+  void sample(Context& c) const override { work<State>(c).sampled = in(c, u_); }
+  void update(Context& c) const override { work<State>(c).held = work<State>(c).sampled; }
+
+ private:
+  std::uint32_t u_, y_;
+};
+}  // namespace arfds::test

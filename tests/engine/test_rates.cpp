@@ -103,3 +103,19 @@ blocks:
                              Catch::Contains("block 'ode' (test_ode)"));
   }
 }
+
+TEST_CASE("sample() reads a non-feedthrough input after its producer ran", "[rates]") {
+  // The delay feeds the gain that feeds it: the loop is broken by the delay, which the
+  // scheduler puts first; its sample() still sees this pass's gain output.
+  auto d = Diagram::load_string(R"(
+blocks:
+  - {name: delay, type: test_delay, inputs: {u: g}}
+  - {name: clock, type: test_clock}
+  - {name: g, type: test_gain, inputs: {u: clock}, params: {k: 1}}
+)");
+  REQUIRE(d->blocks().front()->path() == "delay");
+  Simulation sim(d);
+  sim.options().steps_per_second = 10;
+  sim.run_until(1.0);
+  CHECK(sim.signal("delay") == Approx(0.9));  // the clock one step earlier
+}

@@ -58,7 +58,8 @@ function(arfds_link_all target)
   target_link_libraries(${target} PRIVATE arfds_engine arfds_blocks arfds_physics arfds_orbiter)
 endfunction()
 
-add_executable(arfds apps/arfds.cpp)
+file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
+add_executable(arfds ${app_srcs})
 arfds_link_all(arfds)
 
 # Tests: one Catch2 program per folder of tests/, registered with CTest under that label.
@@ -106,3 +107,9 @@ if(ARFDS_FUZZ)
     target_link_options(${fn} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+
+# Feature areas keep their build rules in cmake/ (regression suite, run report, Monte Carlo,
+# fuzzing); each file is optional so an area can be added without touching this one.
+foreach(area regression report montecarlo fuzz)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${area}.cmake OPTIONAL)
+endforeach()

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <string>
 
+#include "apps/commands.hpp"
 #include "engine/diagram.hpp"
 #include "engine/registry.hpp"
 #include "engine/scenario_dot.hpp"
@@ -382,6 +383,10 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {
     std::cout << kMainHelp;
+    if (!app::commands().empty()) {
+      std::cout << "\nmore commands:\n";
+      for (const auto& [name, c] : app::commands()) std::printf("  %-20s  %s\n", name.c_str(), c.summary.c_str());
+    }
     return kOk;
   }
   if (cmd == "--version") {
@@ -394,6 +399,7 @@ int main(int argc, char** argv) {
     if (cmd == "diagram") return cmd_diagram(argc - 1, argv + 1);
     if (cmd == "blocks") return cmd_blocks(argc - 1, argv + 1);
     if (cmd == "params") return cmd_params(argc - 1, argv + 1);
+    if (auto it = app::commands().find(cmd); it != app::commands().end()) return it->second.fn(argc - 1, argv + 1);
   } catch (const LoadError& e) {
     std::cerr << e.what() << "\n";
     return kInputError;

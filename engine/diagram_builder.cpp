@@ -214,7 +214,8 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
       }
     }
   }
-  if (doc["rate"] && !scopes_[scope].default_rate) scopes_[scope].default_rate = parse_rate(doc["rate"], file);
+  // A file's own `rate:` wins over the rate its includer gives the subsystem.
+  if (doc["rate"]) scopes_[scope].default_rate = parse_rate(doc["rate"], file);
 
   std::set<std::string> names;  // block, subsystem and input names in this scope
   // Inputs: bound by the includer; at the root they are free signals a run may set.

@@ -43,7 +43,7 @@ blocks:
   # ---- RCS moments with aerodynamic interference (003650-003725, 004706-004762), once per step ----
   - name: rcs
     type: rcs_moments
-    rate: step
+    rate: {sampled: CONTROL_DT}
     inputs: {ROLP: autopilot.rolp, ROLN: autopilot.roln, PITP: autopilot.pitp, PITN: autopilot.pitn,
              YAWP: autopilot.yawp, YAWN: autopilot.yawn, qbar_psf: air.qbar_lbf_ft2, mach: air.mach}
     params: {vehicle: data/vehicle.yaml}
@@ -82,8 +82,12 @@ blocks:
     params: {constants: data/guidance.yaml, ISLECIC: ISLECIC, NSTRT: NSTRT}
 subsystems:
   # ---- entry digital autopilot (003650-006226), figures B1-B10 ----
+  # CONTROL_SAMPLED = 1 holds the whole control system at CONTROL_DT (e.g. 25 Hz while the
+  # equations of motion run at 50 or 100 Hz); 0 (default) is the listing: control laws every
+  # pass, RCS logic once per CONTROL_DT (= once per step at the default 25 steps/s).
   - name: autopilot
     file: autopilot/autopilot.yaml
+    rate: {sampled: CONTROL_DT, when: CONTROL_SAMPLED}
     inputs: {alpha_cmd_deg: guidance.alpha_cmd_deg, phi_cmd_deg: guidance.bank_cmd_deg,
              alpha_deg: body.alpha_deg, beta_deg: body.beta_deg, phi_deg: body.phi_deg, theta_deg: body.theta_deg,
              p_deg_s: body.p_deg_s, q_deg_s: body.q_deg_s, r_deg_s: body.r_deg_s, q_dot_rad_s2: body_accel.q_dot_rad_s2,

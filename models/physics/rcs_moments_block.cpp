@@ -15,6 +15,7 @@ class RcsMomentsBlock final : public Block {
   struct State {
     double jet_seconds;  // TROLN+TROLP+TPITN+TPITP+TYAWN+TYAWP, committed steps
     double pending;      // this step's jets x h, set at the major pass
+    double period_s;     // the block's update interval: h, or the control sample time
   };
 
   explicit RcsMomentsBlock(BlockSetup& s) {
@@ -32,7 +33,7 @@ class RcsMomentsBlock final : public Block {
     s.uses_update();
   }
 
-  void init(Context& ctx, double) const override { work<State>(ctx) = State{0.0, 0.0}; }
+  void init(Context& ctx, double period_s) const override { work<State>(ctx) = State{0.0, 0.0, period_s}; }
 
   void output(Context& ctx) const override {
     RcsJetCounts n{in(ctx, jets_[0]), in(ctx, jets_[1]), in(ctx, jets_[2]),
@@ -42,8 +43,9 @@ class RcsMomentsBlock final : public Block {
     out(ctx, emy_, m.emy_ftlbf);
     out(ctx, emz_, m.emz_ftlbf);
     State& st = work<State>(ctx);
-    // 004742-004762: T*** += jets*H at the major pass; FUELUSE includes this step.
-    if (ctx.major()) st.pending = n.total() * ctx.h;
+    // 004742-004762: T*** += jets*H at the major pass; FUELUSE includes this step. The jets
+    // stay on for the block's whole update interval (h, or the control sample time).
+    if (ctx.major()) st.pending = n.total() * st.period_s;
     out(ctx, fuel_, rcs_.fuel_per_jet_second_lbps() * (st.jet_seconds + st.pending));
   }
 

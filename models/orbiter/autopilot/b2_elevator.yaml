@@ -6,6 +6,7 @@
 diagram: elevator
 doc: "Figure B2 - elevator command delta_e,c = DLEC; listing 004014-004076"
 parameters:
+  CONTROL_DT: {value: 0.04, unit: s, doc: "control-system sample interval: RCS logic and once-per-cycle control code (listing: one integration step, 1/IDELT)"}
   DELEIC: {value: 1.0, unit: deg, doc: "initial elevator setting delta_e,t (listing 000466)"}
 inputs: [alpha_cmd_deg, alpha_deg, q_deg_s, vr_ft_s, mach, qbar_psf, delsb_deg]
 blocks:
@@ -47,15 +48,15 @@ blocks:
   - {name: deleic, type: constant, params: {value: DELEIC}}
   - {name: deleic_plus_sbterm, type: sum, inputs: [deleic, sbterm]}
   - {name: delet_sample, type: switch, inputs: {cond: qbar_lt_2, a: deleic, b: deleic_plus_sbterm}}
-  - {name: first_step_flag, type: unit_delay, inputs: {u: zero}, params: {initial: 1.0}, rate: step}
+  - {name: first_step_flag, type: unit_delay, inputs: {u: zero}, params: {initial: 1.0}, rate: {sampled: CONTROL_DT}}
   - {name: half, type: constant, params: {value: 0.5}}
-  - {name: first_step, type: compare, inputs: {a: first_step_flag, b: half}, params: {op: gt}, rate: step}
-  - {name: delet_trigger, type: logic, inputs: [first_step, qbar_lt_2], params: {op: or}, rate: step}
+  - {name: first_step, type: compare, inputs: {a: first_step_flag, b: half}, params: {op: gt}, rate: {sampled: CONTROL_DT}}
+  - {name: delet_trigger, type: logic, inputs: [first_step, qbar_lt_2], params: {op: or}, rate: {sampled: CONTROL_DT}}
   - name: delet
     type: sample_hold
     inputs: {u: delet_sample, trigger: delet_trigger}
     params: {initial: 0.0}
-    rate: step
+    rate: {sampled: CONTROL_DT}
   # DLEC = -ERRALPD - .1*ERALI + 6*QDG - SBTERM + DELET (004066); DELEIC when q-bar < 2 (004030)
   - name: dlec_law
     type: expression

@@ -8,7 +8,9 @@
 # DELANUD=DELNDIC is overwritten by 000732 DELANUD=0.
 diagram: up_down_counter
 doc: "Figure B4 - up-down counter delta_a,UD = DELANUD; listing 004076-004103, 004617-004706"
-rate: step
+rate: {sampled: CONTROL_DT}
+parameters:
+  CONTROL_DT: {value: 0.04, unit: s, doc: "control-system sample interval: RCS logic and once-per-cycle control code (listing: one integration step, 1/IDELT)"}
 inputs: [yaw_neg_jets, yaw_pos_jets, roll_neg_jets, roll_pos_jets, vr_ft_s, qbar_psf]
 blocks:
   - {name: yawn_prev, type: unit_delay, inputs: {u: yaw_neg_jets}, params: {initial: 0.0}}

@@ -3,7 +3,9 @@
 # released (615) - the quantiser's enable input.
 diagram: pitch_rcs
 doc: "Figure B7 - pitch RCS error E_P = PITERR and jet count; listing 004217-004264"
-rate: step
+rate: {sampled: CONTROL_DT}
+parameters:
+  CONTROL_DT: {value: 0.04, unit: s, doc: "control-system sample interval: RCS logic and once-per-cycle control code (listing: one integration step, 1/IDELT)"}
 inputs: [erralp_deg, q_washout_deg_s, qbar_psf]
 blocks:
   # EP1 = QDG - .05*CON1(2,2) (filter 2); PITERR = ERRALP - EP1 (004222-004225)

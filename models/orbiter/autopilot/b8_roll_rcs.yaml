@@ -5,7 +5,9 @@
 # "ROLN=ROLPL=0." = ROLN=ROLP=0. (ROLP is referenced at 004134, ROLPL is not).
 diagram: roll_rcs
 doc: "Figure B8 - roll RCS error E_R = ERROLL and jet count; listing 004107-004216"
-rate: step
+rate: {sampled: CONTROL_DT}
+parameters:
+  CONTROL_DT: {value: 0.04, unit: s, doc: "control-system sample interval: RCS logic and once-per-cycle control code (listing: one integration step, 1/IDELT)"}
 inputs: [beta_washout_deg, alpha_deg, r_prime_deg_s, p_deg_s, qbar_psf]
 blocks:
   # ER1 = (BETDG - .05*CON1(2,1))*SINALP; ER2 = RPRI/TANALP - PDG; ERROLL = ER2 - ER1 (004112-004121)

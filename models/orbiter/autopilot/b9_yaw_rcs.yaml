@@ -7,7 +7,9 @@
 # own, and the inactive one sees a zero input (a one-step difference at a regime change).
 diagram: yaw_rcs
 doc: "Figure B9 - yaw RCS error E_Y = ERRYAW and jet count, (a) and (b); listing 004265-004617"
-rate: step
+rate: {sampled: CONTROL_DT}
+parameters:
+  CONTROL_DT: {value: 0.04, unit: s, doc: "control-system sample interval: RCS logic and once-per-cycle control code (listing: one integration step, 1/IDELT)"}
 inputs: [alpha_deg, mach, qbar_psf, beta_dot_deg_s, ay_lag_ft_s, errphi_deg, r_prime_deg_s,
          r_prime_washout_deg_s, beta_washout_deg]
 blocks:

@@ -65,6 +65,8 @@ switches:
 integration:
   IDELT:   {value: 25, unit: 1/s, doc: "integration steps per second (INTEG(3), 000231)"}
   ISKEM:   {value: 1,  unit: "-", doc: "integration scheme: 1 RK2, 2 RK4, 3 AM2, 4 AM4 (INTEG(4), 000230)"}
+  CONTROL_DT: {value: 0.04, unit: s, doc: "control-system sample interval: RCS logic and once-per-cycle control code (listing: one integration step, 1/IDELT)"}
+  CONTROL_SAMPLED: {value: 0, unit: bool, doc: "1 samples the whole autopilot every CONTROL_DT (control held at 25 Hz while the EOM step is shorter); 0 = the listing"}
 
 recording:
   CNGRATE: {value: 0.0, unit: s, doc: "record every step until this time (TABLE(16), 000471)"}

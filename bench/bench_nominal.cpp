@@ -1,0 +1,48 @@
+// The nominal entry as a benchmark: 25 steps/s, RK2, ten signals recorded at 1 Hz into
+// memory, from the listing's initial conditions to the interface (h < 70,000 ft and
+// V < 1,500 ft/s). Run: ./build/bench_nominal
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "engine/diagram.hpp"
+#include "engine/simulation.hpp"
+
+namespace arfds {
+namespace {
+
+void BM_NominalEntry(benchmark::State& state) {
+  auto d = Diagram::load(std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/orbiter.yaml");
+  const char* names[] = {"h_ft", "V_fps", "phase", "range_nmi", "qbar_psf", "body.alpha_deg",
+                         "body.phi_deg", "body.beta_deg", "guidance.alpha_cmd_deg", "guidance.bank_cmd_deg"};
+  std::vector<std::uint32_t> rec;
+  for (auto n : names) rec.push_back(*d->find_signal(n));
+  const auto h = *d->find_signal("h_ft"), v = *d->find_signal("V_fps");
+  std::vector<double> samples;
+  samples.reserve(2000 * rec.size());
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    samples.clear();
+    Simulation sim(d);
+    sim.options().steps_per_second = 25;
+    sim.options().scheme = Scheme::RK2;
+    sim.start();
+    for (;;) {
+      sim.evaluate();
+      if (sim.context().step % 25 == 0)
+        for (auto id : rec) samples.push_back(sim.signal(id));
+      if ((sim.signal(h) < 70000 && sim.signal(v) < 1500) || sim.signal(h) <= 0) break;
+      sim.step();
+    }
+    steps += sim.steps_taken();
+    benchmark::DoNotOptimize(samples.data());
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["steps"] = static_cast<double>(steps) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_NominalEntry)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace arfds
+
+BENCHMARK_MAIN();

@@ -207,7 +207,10 @@ int cmd_run(int argc, char** argv) {
 int check_diagram(const std::string& file) {
   std::shared_ptr<const Diagram> d;
   try {
-    d = Diagram::load(file);
+    d = Diagram::check(file);  // every block-level problem, not just the first
+  } catch (const LoadErrors& e) {
+    std::cerr << e.what() << "\n" << file << ": " << e.all().size() << " problems\n";
+    return kInputError;
   } catch (const LoadError& e) {
     std::cerr << e.what() << "\n";
     return kInputError;

@@ -41,6 +41,10 @@ class Diagram {
  public:
   // Load a YAML diagram file (and the files it includes). Throws LoadError.
   static std::shared_ptr<const Diagram> load(const std::filesystem::path& file);
+  // Load, collecting every block-level problem instead of stopping at the first
+  // (`arfds check`): throws LoadErrors listing them all. A diagram-level mistake
+  // (syntax, unknown key, a missing subsystem file) still stops the load.
+  static std::shared_ptr<const Diagram> check(const std::filesystem::path& file);
   // Load from YAML text (tests, fuzzing); `name` labels messages.
   static std::shared_ptr<const Diagram> load_string(const std::string& yaml,
                                                     const std::string& name = "<string>");

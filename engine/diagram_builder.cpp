@@ -98,6 +98,7 @@ void DiagramBuilder::run(const YAML::Node& root, const std::string& file) {
     std::vector<std::string> stack{std::filesystem::weakly_canonical(file).string()};
     walk(root, file, 0, 0, stack);
   }
+  if (!errors_.empty()) throw LoadErrors(errors_);
   sort_and_finish();
 }
 
@@ -292,7 +293,16 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
   }
   if (const YAML::Node& blocks = doc["blocks"]) {
     if (!blocks.IsSequence()) fail(blocks, file, "", "'blocks' must be a list");
-    for (const auto& bn : blocks) build_block(bn, file, scope, names);
+    for (const auto& bn : blocks) {
+      try {
+        build_block(bn, file, scope, names);
+      } catch (const LoadError& e) {
+        if (!collect_) throw;
+        // Discovery meets the same errors as the build; count them once, in the build.
+        if (mode_ == Mode::Build) errors_.push_back(e);
+        if (bn.IsMap() && bn["name"] && bn["name"].IsScalar()) failed_blocks_.insert(prefix + bn["name"].Scalar());
+      }
+    }
   }
   if (const YAML::Node& outs = doc["outputs"]) {
     if (!outs.IsMap()) fail(outs, file, "", "'outputs' must be a map {export_name: signal}");
@@ -419,6 +429,8 @@ std::uint32_t DiagramBuilder::resolve_input(const BlockSetup& s, const std::stri
   if (mode_ == Mode::Discover) return 0;
   if (!ref.IsScalar()) throw LoadError(location(ref, s.file()), s.path(), "input '" + port + "' must name a signal");
   const auto id = resolve(current_scope_, ref.Scalar());
+  // A reference to a block that failed to load is that block's error, not a second one.
+  if (!id && collect_ && refers_to_failed(scopes_[current_scope_].prefix + ref.Scalar())) return 0;
   if (!id)
     throw LoadError(location(ref, s.file()), s.path(),
                     "input '" + port + "' is connected to unknown signal '" + ref.Scalar() + "'" +
@@ -490,6 +502,12 @@ void DiagramBuilder::reserve_state(std::size_t n_cstate, std::size_t work_bytes,
   work_bytes_ += work_bytes;
 }
 
+bool DiagramBuilder::refers_to_failed(const std::string& full) const {
+  for (const auto& f : failed_blocks_)
+    if (full == f || full.compare(0, f.size() + 1, f + ".") == 0) return true;
+  return false;
+}
+
 void DiagramBuilder::reserve_object(Block& b) { b.object_slot_ = n_objects_++; }
 
 void DiagramBuilder::sort_and_finish() {
@@ -520,28 +538,36 @@ void DiagramBuilder::sort_and_finish() {
       if (--indeg[s] == 0) ready.push(s);
   }
   if (order.size() != n) {
-    // Find one cycle among the blocks left, and name it.
-    std::vector<int> color(n, 0);  // 0 new, 1 on stack, 2 done
-    std::vector<std::size_t> stack;
+    // Find one cycle among the blocks left, and name it. Iterative depth-first
+    // search: a diagram may hold a loop of any length without exhausting the stack.
+    std::vector<int> color(n, 0);  // 0 new, 1 on the path, 2 done
+    std::vector<std::size_t> path;  // the current path
+    std::vector<std::size_t> next;  // per path entry: index of the next successor to try
     std::vector<std::size_t> cycle;
-    std::function<bool(std::size_t)> dfs = [&](std::size_t u) {
-      color[u] = 1;
-      stack.push_back(u);
-      for (auto v : succ[u]) {
-        if (indeg[v] == 0) continue;
-        if (color[v] == 1) {
-          auto it = std::find(stack.begin(), stack.end(), v);
-          cycle.assign(it, stack.end());
-          return true;
+    for (std::size_t i = 0; i < n && cycle.empty(); ++i) {
+      if (indeg[i] == 0 || color[i] != 0) continue;
+      path.assign(1, i);
+      next.assign(1, 0);
+      color[i] = 1;
+      while (!path.empty() && cycle.empty()) {
+        const std::size_t u = path.back();
+        if (next.back() == succ[u].size()) {
+          color[u] = 2;
+          path.pop_back();
+          next.pop_back();
+          continue;
         }
-        if (color[v] == 0 && dfs(v)) return true;
+        const std::size_t v = succ[u][next.back()++];
+        if (indeg[v] == 0) continue;  // sorted already: not in a cycle
+        if (color[v] == 1) {
+          cycle.assign(std::find(path.begin(), path.end(), v), path.end());
+        } else if (color[v] == 0) {
+          color[v] = 1;
+          path.push_back(v);
+          next.push_back(0);
+        }
       }
-      stack.pop_back();
-      color[u] = 2;
-      return false;
-    };
-    for (std::size_t i = 0; i < n && cycle.empty(); ++i)
-      if (indeg[i] > 0 && color[i] == 0) dfs(i);
+    }
     std::string msg = "algebraic loop: ";
     for (auto b : cycle) msg += blocks_[b]->path() + " -> ";
     msg += blocks_[cycle.front()]->path() +
@@ -577,6 +603,12 @@ void DiagramBuilder::sort_and_finish() {
 
 std::shared_ptr<const Diagram> Diagram::load(const std::filesystem::path& file) {
   DiagramBuilder b;
+  return b.build_file(file);
+}
+
+std::shared_ptr<const Diagram> Diagram::check(const std::filesystem::path& file) {
+  DiagramBuilder b;
+  b.collect_errors(true);
   return b.build_file(file);
 }
 

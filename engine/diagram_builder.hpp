@@ -29,6 +29,8 @@ class DiagramBuilder {
   enum class Mode { Discover, Build };
 
   std::shared_ptr<Diagram> build_file(const std::filesystem::path& file);
+  // Keep going after a block's error (collect them; throw LoadErrors at the end).
+  void collect_errors(bool on) { collect_ = on; }
   std::shared_ptr<Diagram> build_string(const std::string& yaml, const std::string& name);
 
   // ---- used by BlockSetup ------------------------------------------------
@@ -87,6 +89,10 @@ class DiagramBuilder {
   std::vector<Scope> scopes_;
   int current_scope_ = 0;
   int next_scope_ = 1;
+  bool collect_ = false;
+  std::vector<LoadError> errors_;
+  std::set<std::string> failed_blocks_;  // paths of blocks whose construction failed
+  bool refers_to_failed(const std::string& full) const;
   std::size_t current_block_ = 0;
 
   // Symbol table (filled in discovery, kept for build).

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace arfds {
 
@@ -42,6 +43,23 @@ class LoadError : public std::runtime_error {
   SourceLocation where_;
   std::string block_path_;
   std::string message_;
+};
+
+// Several problems found in one load (`Diagram::check`): what() lists them all,
+// one per line; the first is also this error's own location.
+class LoadErrors : public LoadError {
+ public:
+  explicit LoadErrors(std::vector<LoadError> all)
+      : LoadError(all.front().where(), all.front().block_path(), all.front().bare_message()),
+        all_(std::move(all)) {
+    for (const auto& e : all_) text_ += (text_.empty() ? "" : "\n") + std::string(e.what());
+  }
+  const char* what() const noexcept override { return text_.c_str(); }
+  const std::vector<LoadError>& all() const { return all_; }
+
+ private:
+  std::vector<LoadError> all_;
+  std::string text_;
 };
 
 // A run went wrong (NaN, bad parameter value at run start...).

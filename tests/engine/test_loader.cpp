@@ -239,3 +239,28 @@ blocks:
   - {name: g, type: test_gain, inputs: {"*": c}}
 )"), Contains("input 'u' is connected to nothing"));
 }
+
+TEST_CASE("check lists every block-level problem, not just the first", "[loader]") {
+  TempDir t;
+  const auto f = t.write("many.yaml", R"(
+blocks:
+  - {name: c, type: test_clock}
+  - {name: a, type: no_such_type}
+  - {name: b, type: test_gain, inputs: {u: c}, params: {kk: 1}}
+  - {name: d, type: test_gain, inputs: {u: a}}
+  - {name: e, type: test_gain, inputs: {u: nowhere}}
+)");
+  try {
+    Diagram::check(f);
+    FAIL("no error");
+  } catch (const LoadErrors& e) {
+    // a (unknown type), b (unknown parameter), e (unknown signal); d's input names the
+    // failed block a, which is a's problem, not a fourth one.
+    REQUIRE(e.all().size() == 3);
+    CHECK_THAT(e.all()[0].what(), Contains("many.yaml:4:") && Contains("unknown block type"));
+    CHECK_THAT(e.all()[1].what(), Contains("many.yaml:5:") && Contains("unknown parameter 'kk'"));
+    CHECK_THAT(e.all()[2].what(), Contains("many.yaml:7:") && Contains("unknown signal 'nowhere'"));
+  }
+  // load() still stops at the first.
+  CHECK_THROWS_WITH(Diagram::load(f), Contains("unknown block type") && !Contains("kk"));
+}

@@ -1,0 +1,25 @@
+-- Expected metrics of regression case crosswind (scenarios/regression/crosswind.lua).
+-- Written by tools/rebaseline: review the diff before committing. Tolerances are in
+-- scenarios/regression/lib/tolerances.lua (docs/regression.md).
+-- Engine arfds 0.1.0.
+return {
+  ["interface.V_fps"] = 1500,
+  ["interface.delanud_deg"] = -0.8142600073443008,
+  ["interface.h_ft"] = 67262.29876021616,
+  ["interface.range_nmi"] = 24.339978859222473,
+  ["interface.t_s"] = 1875.553665993469,
+  ["peak.abs_beta_deg"] = 0.9043419377899965,
+  ["peak.qbar_psf"] = 227.6772754148576,
+  ["peak.shr_btu_ft2_s"] = 90.79136666887833,
+  ["phase.sequence"] = "0,1,2,3,4",
+  ["phase.t_change.1"] = 350.96,
+  ["phase.t_change.2"] = 991.72,
+  ["phase.t_change.3"] = 1121.48,
+  ["phase.t_change.4"] = 1495.44,
+  ["rcs_fuel_lb"] = 486.9421487603397,
+  ["saturation.any_s"] = 12.519999999999909,
+  ["saturation.left_elevon_s"] = 10.319999999999956,
+  ["saturation.right_elevon_s"] = 10.919999999999943,
+  ["saturation.rudder_s"] = 1.4400000000000006,
+  ["stop_reason"] = "interface",
+}

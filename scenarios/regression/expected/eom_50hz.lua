@@ -1,0 +1,25 @@
+-- Expected metrics of regression case eom_50hz (scenarios/regression/eom_50hz.lua).
+-- Written by tools/rebaseline: review the diff before committing. Tolerances are in
+-- scenarios/regression/lib/tolerances.lua (docs/regression.md).
+-- Engine arfds 0.1.0.
+return {
+  ["interface.V_fps"] = 1500,
+  ["interface.delanud_deg"] = -0.9108380014191247,
+  ["interface.h_ft"] = 67358.87357039799,
+  ["interface.range_nmi"] = 24.428336387488017,
+  ["interface.t_s"] = 1877.7204703825894,
+  ["peak.abs_beta_deg"] = 0.8449387943780956,
+  ["peak.qbar_psf"] = 226.89399750558806,
+  ["peak.shr_btu_ft2_s"] = 90.304306999661,
+  ["phase.sequence"] = "0,1,2,3,4",
+  ["phase.t_change.1"] = 351.44,
+  ["phase.t_change.2"] = 991.28,
+  ["phase.t_change.3"] = 1125.58,
+  ["phase.t_change.4"] = 1495.72,
+  ["rcs_fuel_lb"] = 458.0578512396853,
+  ["saturation.any_s"] = 10.23999999999987,
+  ["saturation.left_elevon_s"] = 8.519999999999907,
+  ["saturation.right_elevon_s"] = 8.8799999999999,
+  ["saturation.rudder_s"] = 1.2800000000000007,
+  ["stop_reason"] = "interface",
+}

@@ -1,0 +1,25 @@
+-- Expected metrics of regression case nominal (scenarios/regression/nominal.lua).
+-- Written by tools/rebaseline: review the diff before committing. Tolerances are in
+-- scenarios/regression/lib/tolerances.lua (docs/regression.md).
+-- Engine arfds 0.1.0.
+return {
+  ["interface.V_fps"] = 1500,
+  ["interface.delanud_deg"] = -0.8087523712775596,
+  ["interface.h_ft"] = 67386.68970174434,
+  ["interface.range_nmi"] = 24.435481407530908,
+  ["interface.t_s"] = 1877.593141262536,
+  ["peak.abs_beta_deg"] = 0.8695363151251674,
+  ["peak.qbar_psf"] = 227.24718219884682,
+  ["peak.shr_btu_ft2_s"] = 90.49592923561251,
+  ["phase.sequence"] = "0,1,2,3,4",
+  ["phase.t_change.1"] = 351.44,
+  ["phase.t_change.2"] = 991.64,
+  ["phase.t_change.3"] = 1133.6000000000001,
+  ["phase.t_change.4"] = 1496.2,
+  ["rcs_fuel_lb"] = 477.1487603305903,
+  ["saturation.any_s"] = 11.55999999999993,
+  ["saturation.left_elevon_s"] = 9.67999999999997,
+  ["saturation.right_elevon_s"] = 9.839999999999966,
+  ["saturation.rudder_s"] = 1.3200000000000005,
+  ["stop_reason"] = "interface",
+}

@@ -1,0 +1,25 @@
+-- Expected metrics of regression case rk4 (scenarios/regression/rk4.lua).
+-- Written by tools/rebaseline: review the diff before committing. Tolerances are in
+-- scenarios/regression/lib/tolerances.lua (docs/regression.md).
+-- Engine arfds 0.1.0.
+return {
+  ["interface.V_fps"] = 1500,
+  ["interface.delanud_deg"] = -1.009195059101235,
+  ["interface.h_ft"] = 67353.70805677134,
+  ["interface.range_nmi"] = 24.42646190358595,
+  ["interface.t_s"] = 1877.919491775484,
+  ["peak.abs_beta_deg"] = 0.9542428888570831,
+  ["peak.qbar_psf"] = 227.16190688395216,
+  ["peak.shr_btu_ft2_s"] = 90.16375854099581,
+  ["phase.sequence"] = "0,1,2,3,4",
+  ["phase.t_change.1"] = 351.44,
+  ["phase.t_change.2"] = 991.64,
+  ["phase.t_change.3"] = 1124.08,
+  ["phase.t_change.4"] = 1496.08,
+  ["rcs_fuel_lb"] = 485.33057851240613,
+  ["saturation.any_s"] = 12.43999999999991,
+  ["saturation.left_elevon_s"] = 10.799999999999946,
+  ["saturation.right_elevon_s"] = 10.799999999999946,
+  ["saturation.rudder_s"] = 1.2400000000000004,
+  ["stop_reason"] = "interface",
+}

@@ -1,0 +1,53 @@
+-- Tolerances, |actual - expected| <= abs + rel*|expected| (docs/regression.md justifies each).
+local M = {}
+
+-- A case against its own baseline. Measured round-off sensitivity of the nominal (8 runs with
+-- initial conditions moved by ~1e-11 relative, scenarios/regression/_roundoff_ensemble.lua):
+-- t 0.37 s, h 9.2 ft, range 0.0023 nmi, fuel 4.7 lb, peak q-bar 0.39 psf, last phase change
+-- 0.36 s, saturation 0.12 s; peak heating and |beta| 4e-9 relative. About 3x those, so a
+-- different compiler or libm passes and a real change fails.
+M.baseline = {
+  ["interface.t_s"] = {abs = 1.0},
+  ["interface.h_ft"] = {abs = 30},
+  ["interface.V_fps"] = {abs = 0.01},
+  ["interface.range_nmi"] = {abs = 0.01},
+  ["rcs_fuel_lb"] = {abs = 5, rel = 0.02},
+  ["peak.qbar_psf"] = {rel = 0.005},
+  ["peak.shr_btu_ft2_s"] = {rel = 1e-5},
+  ["peak.abs_beta_deg"] = {abs = 0.005},
+  ["phase.t_change.*"] = {abs = 1.0},
+  ["saturation.*"] = {abs = 0.5},
+  ["interface.delanud_deg"] = {abs = 0.25},   -- DELANUD moves in GNUD = 0.1 deg counts
+  ["trim.*"] = {abs = 0.25},            -- up-down counter aileron trim, deg (0.1 deg counts)
+  ["step.overshoot_pct"] = {abs = 1.0}, -- percentage points
+  ["step.settling_s"] = {abs = 0.5},
+  ["step.*"] = {abs = 0.01},            -- other step-response numbers, deg
+}
+
+-- The step-size study: a run with another scheme or step against RK2 at 25 Hz. What the
+-- trajectory must keep (the report: RK2 at 1/25 s "provided accurate results").
+M.study = {
+  ["interface.t_s"] = {abs = 3.0},
+  ["interface.h_ft"] = {abs = 1000},
+  ["interface.V_fps"] = {abs = 0.01},
+  ["interface.range_nmi"] = {abs = 0.5},
+  ["rcs_fuel_lb"] = {rel = 0.10},
+  ["peak.qbar_psf"] = {rel = 0.02},
+  ["peak.shr_btu_ft2_s"] = {rel = 0.01},
+  ["peak.abs_beta_deg"] = {abs = 0.25},
+  ["phase.t_change.1"] = {abs = 1.0},
+  ["phase.t_change.2"] = {abs = 2.0},
+  ["phase.t_change.3"] = {abs = 30.0},  -- a near-tangent crossing of DREFP and T2 (doc)
+  ["phase.t_change.4"] = {abs = 2.0},
+  ["saturation.left_elevon_s"] = {abs = 5.0},
+  ["saturation.right_elevon_s"] = {abs = 5.0},
+  ["saturation.any_s"] = {abs = 5.0},
+  ["saturation.rudder_s"] = {abs = 1.0},
+}
+M.STUDY_METRICS = {"stop_reason", "interface.t_s", "interface.h_ft", "interface.V_fps",
+  "interface.range_nmi", "rcs_fuel_lb", "peak.qbar_psf", "peak.shr_btu_ft2_s",
+  "peak.abs_beta_deg", "phase.sequence", "phase.t_change.1", "phase.t_change.2",
+  "phase.t_change.3", "phase.t_change.4", "saturation.left_elevon_s",
+  "saturation.right_elevon_s", "saturation.rudder_s", "saturation.any_s"}
+
+return M

@@ -1,0 +1,3 @@
+-- Regression case: the nominal entry (RK2, 25 steps/s, listing defaults), as
+-- scenarios/nominal_entry.lua flies it. Baseline: expected/nominal.lua (docs/regression.md).
+return require("lib.entry").case("nominal", {{name = "nominal", scheme = "RK2", steps_per_second = 25}})

@@ -132,6 +132,17 @@ std::vector<std::string> string_list(lua_State* L, int idx, const char* what) {
     v.emplace_back(lua_tostring(L, -1));
     lua_pop(L, 1);
   }
+  // A key that is not 1..n would be ignored silently: refuse it.
+  const int t = lua_absindex(L, idx);
+  lua_pushnil(L);
+  while (lua_next(L, t) != 0) {
+    lua_pop(L, 1);  // value
+    if (!lua_isinteger(L, -1) || lua_tointeger(L, -1) < 1 || lua_tointeger(L, -1) > n) {
+      const std::string key = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : luaL_typename(L, -1);
+      lua_pop(L, 1);
+      throw RunError(std::string(what) + " must be a list of signal names, not a table with key '" + key + "'");
+    }
+  }
   return v;
 }
 
@@ -496,7 +507,21 @@ int l_run_report(lua_State* L) {
   luaL_checktype(L, 2, LUA_TTABLE);
   return protect(L, [&] {
     std::vector<std::string> sigs;
-    for (auto& s : string_list(L, 2, "report"))
+    // report{"a", "b"} or report{signals = {"a", "b"}}, like record{signals = ...}
+    int list = 2;
+    lua_getfield(L, 2, "signals");
+    if (!lua_isnil(L, -1)) {
+      list = lua_gettop(L);
+      lua_pushnil(L);
+      while (lua_next(L, 2) != 0) {
+        lua_pop(L, 1);
+        if (lua_type(L, -1) != LUA_TSTRING || std::string(lua_tostring(L, -1)) != "signals") {
+          lua_pop(L, 1);
+          throw RunError("report: give {signals = {...}} or a plain list, not both");
+        }
+      }
+    }
+    for (auto& s : string_list(L, list, "report"))
       if (has_signal(L, r->run->diagram(), s)) sigs.push_back(s);
     r->run->report(sigs);
     return 0;

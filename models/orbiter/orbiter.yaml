@@ -14,7 +14,7 @@ blocks:
   - name: body
     type: rigid_body_6dof
     inputs: {Fx_lbf: aero.Fx, Fy_lbf: aero.Fy, Fz_lbf: aero.Fz, L_ftlbf: aero.L, M_ftlbf: aero.M, N_ftlbf: aero.N}
-    params: {earth: arfds_oblate, WEIGHT: WEIGHT, EX: EX, EY: EY, EZ: EZ, EXY: EXY, EXZ: EXZ, EYZ: EYZ, TIC: TIC, HAIC: HAIC, GCLDGIC: GCLDGIC, RLONDIC: RLONDIC, VIC: VIC, GAMDGIC: GAMDGIC, PSIEDIC: PSIEDIC, ALPDGIC: ALPDGIC, BETDGIC: BETDGIC, PHIDGIC: PHIDGIC, PDGIC: PDGIC, QDGIC: QDGIC, RDGIC: RDGIC, WXRG: WXRG, WYRG: WYRG, WZRG: WZRG}
+    params: {earth: arfds_oblate, LOGIC2: LOGIC2, WEIGHT: WEIGHT, EX: EX, EY: EY, EZ: EZ, EXY: EXY, EXZ: EXZ, EYZ: EYZ, TIC: TIC, HAIC: HAIC, GCLDGIC: GCLDGIC, RLONDIC: RLONDIC, VIC: VIC, GAMDGIC: GAMDGIC, PSIEDIC: PSIEDIC, ALPDGIC: ALPDGIC, BETDGIC: BETDGIC, PHIDGIC: PHIDGIC, PDGIC: PDGIC, QDGIC: QDGIC, RDGIC: RDGIC, WXRG: WXRG, WYRG: WYRG, WZRG: WZRG}
   - name: body_accel
     type: angular_acceleration
     inputs: {p_rad_s: body.p_rad_s, q_rad_s: body.q_rad_s, r_rad_s: body.r_rad_s,

@@ -100,7 +100,8 @@ class RigidBody6Dof final : public Block {
         ez_(s.param("EZ", "slug ft^2", "Izz")),
         exy_(s.param("EXY", "slug ft^2", "Ixy (product of inertia)", 0.0)),
         exz_(s.param("EXZ", "slug ft^2", "Ixz (product of inertia)", 0.0)),
-        eyz_(s.param("EYZ", "slug ft^2", "Iyz (product of inertia)", 0.0)) {
+        eyz_(s.param("EYZ", "slug ft^2", "Iyz (product of inertia)", 0.0)),
+        spherical_(s.param("LOGIC2", "bool", "1 replaces the Earth by the listing's spherical one (LOGIC(2), 000750)", 0.0)) {
     for (std::size_t i = 0; i < kIcParams.size(); ++i)
       ic_[i] = s.param(kIcParams[i].name, kIcParams[i].unit, kIcParams[i].meaning,
                        kIcParams[i].default_value);
@@ -113,6 +114,7 @@ class RigidBody6Dof final : public Block {
       } else {
         earth_ = physics::earth_preset(s.text("earth", "arfds_oblate"));
       }
+      earth_spherical_ = physics::earth_preset("arfds_spherical");
       const auto h = s.reals("wind_altitude_ft", {});
       if (!h.empty())
         profile_ = physics::WindProfile(h, s.reals("wind_x_ft_s"), s.reals("wind_y_ft_s"),
@@ -129,6 +131,7 @@ class RigidBody6Dof final : public Block {
 
   void init(Context& c, double) const override {
     Work& w = work<Work>(c);
+    w.spherical = param(c, spherical_) != 0.0;
     try {
       w.mass = physics::MassProperties::from(param(c, weight_) / physics::kLbmPerSlug,
                                              param(c, ex_), param(c, ey_), param(c, ez_),
@@ -148,7 +151,7 @@ class RigidBody6Dof final : public Block {
       ic.q_deg_s = param(c, ic_[11]);
       ic.r_deg_s = param(c, ic_[12]);
       ic.wind_rg_ft_s = {param(c, ic_[13]), param(c, ic_[14]), param(c, ic_[15])};
-      const physics::RigidBodyState x0 = physics::state_from_listing_ic(earth_, ic);
+      const physics::RigidBodyState x0 = physics::state_from_listing_ic(earth(c), ic);
       double* x = this->x(c);
       for (std::size_t i = 0; i < x0.size(); ++i) x[i] = x0[i];
     } catch (const std::invalid_argument& e) {
@@ -159,8 +162,8 @@ class RigidBody6Dof final : public Block {
   void output(Context& c) const override {
     const physics::RigidBodyState s = state(c);
     physics::Kinematics k;
-    physics::compute_kinematics(earth_, s, c.t, wind(c), profile_ptr(), k);
-    const physics::GeodeticOutputs g = physics::compute_geodetic(earth_, s, c.t, k);
+    physics::compute_kinematics(earth(c), s, c.t, wind(c), profile_ptr(), k);
+    const physics::GeodeticOutputs g = physics::compute_geodetic(earth(c), s, c.t, k);
     const auto& d = k.dcm;
     const std::array<double, kOutputs.size()> v{
         s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8], s[9], s[10], s[11],
@@ -186,7 +189,7 @@ class RigidBody6Dof final : public Block {
   void derivatives(Context& c) const override {
     const physics::RigidBodyState s = state(c);
     physics::Kinematics k;
-    physics::compute_kinematics(earth_, s, c.t, wind(c), profile_ptr(), k);
+    physics::compute_kinematics(earth(c), s, c.t, wind(c), profile_ptr(), k);
     const physics::BodyLoads loads{in(c, fx_), in(c, fy_), in(c, fz_),
                                    in(c, l_),  in(c, m_),  in(c, n_)};
     physics::RigidBodyState xd;
@@ -210,7 +213,13 @@ class RigidBody6Dof final : public Block {
  private:
   struct Work {
     physics::MassProperties mass;
+    bool spherical;  // LOGIC(2) for this run
   };
+  // The run's Earth: the diagram's, or the listing's sphere with LOGIC2 = 1 (000750-000756:
+  // RE = RP = 20,902,910 ft, mu = 1.407662686e16, J = 0).
+  const physics::EarthModel& earth(const Context& c) const {
+    return work<Work>(c).spherical ? earth_spherical_ : earth_;
+  }
   physics::RigidBodyState state(Context& c) const {
     physics::RigidBodyState s;
     const double* x = this->x(c);
@@ -223,10 +232,10 @@ class RigidBody6Dof final : public Block {
   const physics::WindProfile* profile_ptr() const { return profile_.empty() ? nullptr : &profile_; }
 
   std::uint32_t fx_, fy_, fz_, l_, m_, n_;
-  std::uint32_t weight_, ex_, ey_, ez_, exy_, exz_, eyz_;
+  std::uint32_t weight_, ex_, ey_, ez_, exy_, exz_, eyz_, spherical_;
   std::array<std::uint32_t, kIcParams.size()> ic_{};
   std::array<std::uint32_t, kOutputs.size()> y_{};
-  physics::EarthModel earth_;
+  physics::EarthModel earth_, earth_spherical_;
   physics::WindProfile profile_;
 };
 
@@ -242,6 +251,7 @@ std::vector<ParamDoc> param_docs() {
   };
   for (const auto& p : kIcParams) v.push_back({p.name, p.unit, p.meaning, std::to_string(p.default_value)});
   v.push_back({"earth", "-", "Earth preset: arfds_oblate, arfds_spherical, wgs84, nesc_round_nonrotating, nesc_round_rotating (load-time)", "arfds_oblate"});
+  v.push_back({"LOGIC2", "bool", "1: the listing's spherical Earth for this run, whatever `earth` says (LOGIC(2))", "0"});
   v.push_back({"earth_file", "-", "YAML file with an Earth mapping (preset + overrides), instead of earth", "none"});
   v.push_back({"wind_altitude_ft, wind_x_ft_s, wind_y_ft_s, wind_z_ft_s", "ft, ft/s", "wind profile vs listing altitude, added to WXRG/WYRG/WZRG (load-time lists)", "none"});
   return v;

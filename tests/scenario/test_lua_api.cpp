@@ -308,3 +308,31 @@ return r:go(10)
   CHECK(slurp(w.dir / "a/run1/events.jsonl") == slurp(w.dir / "b/run1/events.jsonl"));
   CHECK(slurp(w.dir / "a/results.json") == slurp(w.dir / "b/results.json"));
 }
+
+TEST_CASE("report takes a list or {signals = ...}; a table with other keys is an error", "[api][report]") {
+  // A table with named keys used to be ignored silently (the regression suite lost values).
+  Workspace w;
+  const auto ok = w.run("rep.lua", R"(
+local m = arfds.load("fall.yaml")
+local a = m:run{name = "a"}
+a:set("cmd", 1)
+a:report{"V_fps"}
+local ra = a:go(1.0)
+local b = m:run{name = "b"}
+b:set("cmd", 1)
+b:report{signals = {"V_fps"}}
+local rb = b:go(1.0)
+return {a = ra.V_fps, b = rb.V_fps}
+)");
+  REQUIRE(ok.exit_code == 0);
+  const auto j = test_json::parse(ok.results_json);
+  CHECK(j["a"].num == Approx(2.0));  // fall.yaml: V = 2 t with cmd = 1, at t = 1 s
+  CHECK(j["b"].num == Approx(2.0));
+  const auto bad = w.run("rep_bad.lua", R"(
+local m = arfds.load("fall.yaml")
+local r = m:run{}
+r:report{sig = {"V_fps"}}
+)");
+  CHECK(bad.exit_code != 0);
+  CHECK_THAT(bad.error, Contains("report") && Contains("key 'sig'"));
+}

@@ -58,6 +58,7 @@ initial_conditions:   # TABLE(15)-TABLE(38), set at 000443-000470 and used at 00
 
 switches:
   LOGIC1:  {value: 0, unit: bool, doc: "LOGIC(1): 1 bypasses the viscous interaction (001733)"}
+  LOGIC2:  {value: 0, unit: bool, doc: "LOGIC(2): 1 replaces the oblate Earth by a sphere, RE = RP = 20,902,910 ft, J = 0 (000750)"}
   FS1:     {value: 0, unit: bool, doc: "function switch 1: 1 = guidance only every GUIDDT (002065)"}
   FS2:     {value: 0, unit: bool, doc: "function switch 2: Adams-Moulton predictor only"}
   FS3:     {value: 0, unit: bool, doc: "function switch 3: single step"}

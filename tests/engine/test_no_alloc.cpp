@@ -6,21 +6,12 @@
 #include <cstdlib>
 #include <new>
 
+#include "../common/alloc_counter.hpp"
 #include "engine/diagram.hpp"
 #include "engine/simulation.hpp"
 
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocs{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+using arfds::test::g_allocs;
+using arfds::test::g_counting;
 
 using namespace arfds;
 

@@ -16,6 +16,9 @@ option(ARFDS_BENCH "Build the Google Benchmark programs" ON)
 option(ARFDS_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)  # GCC 12 false positives inside std::string concatenation
+endif()
 if(ARFDS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -16,6 +16,7 @@
 #include "engine/scenario_dot.hpp"
 #include "engine/scenario_host.hpp"
 #include "engine/scenario_run.hpp"
+#include "tools/report/report.hpp"
 
 namespace fs = std::filesystem;
 using namespace arfds;
@@ -51,6 +52,7 @@ const char* kRunHelp =
     "  -r, --realtime     pace steps at the step rate; count overruns\n"
     "  -s, --single-step  function switch 3: before every step print the chosen\n"
     "                     signals and wait for Enter (c = continue, q = stop)\n"
+    "  -P, --no-plot      no run report (report.html, strip-chart images; `arfds plot`)\n"
     "  -h, --help         this text\n";
 
 const char* kCheckHelp =
@@ -161,17 +163,20 @@ int cmd_run(int argc, char** argv) {
                                     {"quiet", no_argument, nullptr, 'q'},
                                     {"realtime", no_argument, nullptr, 'r'},
                                     {"single-step", no_argument, nullptr, 's'},
+                                    {"no-plot", no_argument, nullptr, 'P'},
                                     {"help", no_argument, nullptr, 'h'},
                                     {nullptr, 0, nullptr, 0}};
   ScenarioOptions opts;
+  bool no_plot = false;
   optind = 0;
   opterr = 0;
-  for (int c; (c = getopt_long(argc, argv, "o:qrsh", longopts, nullptr)) != -1;) {
+  for (int c; (c = getopt_long(argc, argv, "o:qrsPh", longopts, nullptr)) != -1;) {
     switch (c) {
       case 'o': opts.out_dir = optarg; break;
       case 'q': opts.quiet = true; break;
       case 'r': opts.hooks.realtime = true; break;
       case 's': opts.hooks.single_step = true; break;
+      case 'P': no_plot = true; break;
       case 'h': std::cout << kRunHelp; return kOk;
       default: return usage(kRunHelp, std::string("run: unknown or incomplete option '") + argv[optind - 1] + "'");
     }
@@ -199,6 +204,9 @@ int cmd_run(int argc, char** argv) {
     }
     std::printf("output: %s\n", o.out_dir.c_str());
   }
+  // The run report (docs/report.md): report.html and strip-chart images per run.
+  if (!no_plot)
+    for (const auto& r : o.runs) report::write_run_report(o.out_dir / r.name, opts.quiet);
   return kOk;
 }
 

@@ -4,6 +4,8 @@
 #include <string>
 
 #include "blocks/convolution.hpp"
+#include "engine/diagram.hpp"
+#include "engine/simulation.hpp"
 #include "blocks/modlag.hpp"
 #include "blocks/table_nd.hpp"
 
@@ -81,6 +83,27 @@ void BM_Modlag(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_Modlag);
+
+// Whole engine step (RK4, 4 passes) of a diagram of the three block wrappers above, for
+// the per-block cost including the engine's dispatch.
+void BM_SimulationStep_ConvModlagLookup(benchmark::State& st) {
+  const std::string cl = std::string(ARFDS_SOURCE_DIR) + "/../shared/reference/orbiter-aero/CL.csv";
+  auto d = arfds::Diagram::load_string(R"Y(
+blocks:
+  - {name: one, type: constant, params: {value: 1.0}}
+  - {name: t, type: integrator, inputs: {u: one}}
+  - {name: c, type: convolution_first_order, inputs: {u: t}, params: {W: 2.0, nterm: 2}}
+  - {name: m, type: modlag, inputs: {u: c}, params: {gain: 10, rate_min: -5, rate_max: 5, min: -35, max: 20}}
+  - {name: a, type: constant, params: {value: 5.0}}
+  - {name: l, type: lookup, inputs: [a, m], params: {file: )Y" + cl + R"Y(}}
+)Y");
+  arfds::Simulation sim(d);
+  sim.options().scheme = arfds::Scheme::RK4;
+  sim.start();
+  for (auto _ : st) sim.step();
+  benchmark::DoNotOptimize(sim.signal("l.y"));
+}
+BENCHMARK(BM_SimulationStep_ConvModlagLookup);
 
 }  // namespace
 

@@ -11,7 +11,7 @@ if(CMAKE_SCRIPT_MODE_FILE)
     endif()
   endforeach()
   file(REMOVE_RECURSE "${OUT_DIR}")
-  execute_process(COMMAND "${ARFDS}" run "${CASE_FILE}" --out "${OUT_DIR}"
+  execute_process(COMMAND "${ARFDS}" run "${CASE_FILE}" --out "${OUT_DIR}" --no-plot
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   message("${out}${err}")
   if(NOT rc EQUAL 0)

@@ -108,7 +108,7 @@ void DiagramBuilder::declare_parameters(const YAML::Node& params, const std::str
   for (auto it = params.begin(); it != params.end(); ++it) {
     const std::string name = it->first.Scalar();
     if (!is_identifier(name)) fail(it->first, file, "", "bad parameter name '" + name + "'");
-    const YAML::Node& spec = it->second;
+    const YAML::Node spec = it->second;  // a copy: it-> yields a proxy that dies at the ;
     if (!spec.IsMap())
       fail(spec, file, "",
            "parameter '" + name + "' must be a map {value: ..., unit: ..., doc: ...}");

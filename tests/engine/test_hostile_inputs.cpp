@@ -74,6 +74,19 @@ std::string ring_of_gains(int n) {
 
 }  // namespace
 
+TEST_CASE("a diagram with parameters loads them (fuzz_diagram finding)", "[hostile][regression]") {
+  // fuzz_diagram's first seed: AddressSanitizer stack-use-after-scope in
+  // DiagramBuilder::declare_parameters, which held `const YAML::Node& spec =
+  // it->second` (a member of the iterator's temporary proxy) across statements.
+  // Fixed by copying the node handle; the sanitizer build (run.sh sanitize)
+  // reports a regression here.
+  const auto d = Diagram::load_string(kValid, "seed.yaml");
+  const auto k = d->find_param("K");
+  REQUIRE(k);
+  CHECK(d->params().all()[*k].default_value == 2.0);
+  CHECK(d->params().all()[*k].unit == "-");
+}
+
 TEST_CASE("an algebraic loop is refused naming the blocks of the cycle in order", "[hostile][cycle]") {
   try {
     Diagram::load_string(ring_of_gains(3), "ring.yaml");

@@ -1,0 +1,47 @@
+// A dispersion study as its scenario script declares it (docs/montecarlo.md):
+// the script returns a table
+//   { dispersions = {NAME = dist, ...},          -- montecarlo.normal(...) etc.
+//     metrics = {final = {...}, peak = {...}, peak_abs = {...},
+//                time_outside = {label = {signal = S, min = a, max = b}}},
+//     success = {"interface", ...},              -- stop reasons that are not failures
+//     case = function(c) ... return run:go(t_max) end }
+// and this is what the engine takes from it. Knows nothing about any vehicle.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/montecarlo/distribution.hpp"
+
+struct lua_State;
+
+namespace arfds::mc {
+
+struct OutsideMetric {
+  std::string label, signal;
+  double min = 0.0, max = 0.0;  // "saturated" while signal <= min or >= max
+};
+
+struct StudySpec {
+  std::vector<Dispersion> dispersions;  // sorted by name (the column order)
+  std::vector<std::string> final_signals;  // values at the stop (the run's result)
+  std::vector<std::string> peak, peak_abs;
+  std::vector<OutsideMetric> outside;
+  std::vector<std::string> success;  // stop reasons counted as success
+
+  // Metric columns after the inputs, in a fixed order.
+  std::vector<std::string> metric_columns() const;
+  std::vector<std::string> input_columns() const;
+  std::string to_json() const;  // the declaration, for study.json
+};
+
+// Read the study table at `idx` (throws RunError naming the field at fault).
+// Leaves the stack as it found it.
+StudySpec read_study(lua_State* L, int idx);
+
+// Install the global `montecarlo` table (normal, uniform, truncated_normal,
+// choice, constant), each returning a plain table {dist = ..., ...}.
+void open_montecarlo_api(lua_State* L);
+
+}  // namespace arfds::mc

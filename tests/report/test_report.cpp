@@ -1,0 +1,300 @@
+// The report generator on small synthetic run folders written here: the page
+// carries every channel's data exactly as the CSV had it (read back with the
+// tests' own JSON reader), channels not recorded are named, events are
+// classed, labels name what differs between runs, gnuplot images are real
+// PNG/SVG files of the requested size, and bad input gives file:line and no
+// report.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/scenario/json_read.hpp"
+#include "tools/report/layout.hpp"
+#include "tools/report/report.hpp"
+
+namespace fs = std::filesystem;
+using namespace arfds;
+namespace tj = arfds::test_json;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("arfds_test_report_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Channel k's value at time t: a different, exactly printable function each.
+double value(std::size_t k, double t) { return static_cast<double>(k) * 100.0 + std::sin(0.3 * t + k) * 7.25; }
+
+// A run folder: the layout's signals minus `omit`, rows t = 0, 0.5, ... 10 s.
+void write_run(const fs::path& dir, const std::string& name, const std::string& scheme, double gcnb,
+               const std::set<std::string>& omit, std::vector<std::string>* written = nullptr) {
+  const auto sigs = report::entry_layout().signals();
+  std::ofstream csv(dir / "record.csv");
+  csv << "t [s]";
+  std::vector<std::size_t> cols;
+  for (std::size_t k = 0; k < sigs.size(); ++k) {
+    if (omit.count(sigs[k])) continue;
+    cols.push_back(k);
+    csv << "," << sigs[k] << " [u" << k << "]";
+    if (written) written->push_back(sigs[k]);
+  }
+  csv << "\n";
+  char buf[64];
+  for (int i = 0; i <= 20; ++i) {
+    const double t = 0.5 * i;
+    std::snprintf(buf, sizeof buf, "%.17g", t);
+    csv << buf;
+    for (std::size_t k : cols) {
+      std::snprintf(buf, sizeof buf, "%.17g", value(k, t));
+      csv << "," << buf;
+    }
+    csv << "\n";
+  }
+  std::ofstream ev(dir / "events.jsonl");
+  ev << "{\"t\":0,\"kind\":\"reset\",\"text\":\"initial conditions computed\",\"values\":{}}\n"
+        "{\"t\":0,\"kind\":\"script\",\"text\":\"guidance phase 0 (constant attitude)\",\"values\":{}}\n"
+        "{\"t\":2.5,\"kind\":\"script\",\"text\":\"RCS rolp 2 jets\",\"values\":{\"jets\":2}}\n"
+        "{\"t\":3,\"kind\":\"script\",\"text\":\"RCS rolp 0 jets\",\"values\":{\"jets\":0}}\n"
+        "{\"t\":4,\"kind\":\"script\",\"text\":\"guidance phase 1 (constant heat rate)\",\"values\":{}}\n"
+        "{\"t\":6,\"kind\":\"script\",\"text\":\"RCS yawn 1 jets\",\"values\":{\"jets\":1}}\n"
+        "{\"t\":9,\"kind\":\"script\",\"text\":\"LDISO 111: h < 70,000 ft </script>\",\"values\":{}}\n"
+        "{\"t\":10,\"kind\":\"stop\",\"text\":\"interface\",\"values\":{}}\n";
+  std::ofstream m(dir / "manifest.json");
+  m << "{\n  \"run_name\": \"" << name << "\",\n  \"scenario_file\": \"synthetic.lua\",\n"
+    << "  \"options\": {\"steps_per_second\": 25, \"scheme\": \"" << scheme << "\"},\n"
+    << "  \"parameters\": [\n"
+    << "    {\"name\": \"GCNB\", \"value\": " << gcnb << ", \"unit\": \"1\", \"changed\": " << (gcnb != 1 ? "true" : "false")
+    << ", \"meaning\": \"gain\"},\n"
+    << "    {\"name\": \"HAIC\", \"value\": 400000, \"unit\": \"ft\", \"changed\": false, \"meaning\": \"h0\"}\n  ]\n}\n";
+}
+
+// The page's data block, parsed by the tests' JSON reader.
+tj::Value page_data(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" id=\"arfds-data\">";
+  const auto a = html.find(open);
+  REQUIRE(a != std::string::npos);
+  const auto b = html.find("</script>", a + open.size());
+  REQUIRE(b != std::string::npos);
+  return tj::parse(html.substr(a + open.size(), b - a - open.size()));
+}
+
+struct Png {
+  bool ok = false;
+  unsigned w = 0, h = 0;
+};
+Png read_png(const fs::path& p) {
+  const std::string s = slurp(p);
+  Png r;
+  if (s.size() < 24 || s.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || s.compare(12, 4, "IHDR") != 0) return r;
+  auto be = [&](std::size_t o) {
+    return (unsigned(static_cast<unsigned char>(s[o])) << 24) | (unsigned(static_cast<unsigned char>(s[o + 1])) << 16) |
+           (unsigned(static_cast<unsigned char>(s[o + 2])) << 8) | unsigned(static_cast<unsigned char>(s[o + 3]));
+  };
+  r.ok = true;
+  r.w = be(16);
+  r.h = be(20);
+  return r;
+}
+
+bool have_gnuplot() { return std::system("gnuplot --version > /dev/null 2>&1") == 0; }
+
+}  // namespace
+
+TEST_CASE("report: the page carries every channel's data as recorded, and names the missing ones") {
+  const fs::path dir = fresh_dir("one");
+  const std::set<std::string> omit{"body.beta_deg", "guidance.drag_ref_fps2"};
+  std::vector<std::string> written;
+  write_run(dir, "nominal", "RK2", 1.2, omit, &written);
+  report::ReportOptions opt;
+  opt.images = false;
+  opt.quiet = true;
+  const auto files = report::write_report({dir}, opt);
+  REQUIRE(files.html == dir / "report.html");
+  const std::string html = slurp(files.html);
+
+  // Self-contained: the charting library and the page script are inlined, nothing is fetched.
+  CHECK(html.find("Dygraph.synchronize = synchronize") != std::string::npos);
+  CHECK(html.find("src=\"http") == std::string::npos);
+  CHECK(html.find("<link") == std::string::npos);
+
+  const tj::Value d = page_data(html);
+  const tj::Value& run = d["runs"][0];
+  // The layout: the 16 DAC channels in the listing's order.
+  REQUIRE(d["layout"]["strip"].arr.size() == 16);
+  CHECK(d["layout"]["strip"][0]["sig"].str == "h_ft");
+  CHECK(d["layout"]["strip"][15]["sig"].str == "body.gamma_deg");
+  CHECK(d["layout"]["runway"]["lat"].num == 34.55577617);
+  CHECK(d["layout"]["runway"]["lon"].num == -120.5338);
+
+  const auto sigs = report::entry_layout().signals();
+  REQUIRE(run["t"].arr.size() == 21);
+  for (int i = 0; i <= 20; ++i) CHECK(run["t"][i].num == 0.5 * i);
+  for (std::size_t k = 0; k < sigs.size(); ++k) {
+    INFO(sigs[k]);
+    if (omit.count(sigs[k])) {
+      CHECK_FALSE(run["cols"].has(sigs[k]));
+      continue;
+    }
+    const tj::Value& c = run["cols"][sigs[k]];
+    CHECK(c["unit"].str == "u" + std::to_string(k));
+    REQUIRE(c["v"].arr.size() == 21);
+    for (int i = 0; i <= 20; ++i) CHECK(c["v"][i].num == value(k, 0.5 * i));  // exact: round-trip printing
+  }
+  std::set<std::string> missing;
+  for (const auto& m : run["missing"].arr) missing.insert(m.str);
+  CHECK(missing == omit);
+
+  // Events: classed for the markers; text that would close a <script> stays data.
+  std::map<std::string, int> cls;
+  for (const auto& e : run["events"].arr) ++cls[e["cls"].str];
+  CHECK(cls["phase"] == 2);
+  CHECK(cls["rcs"] == 3);
+  CHECK(cls["interface"] == 2);
+  CHECK(cls["other"] == 1);
+  CHECK(run["events"][6]["text"].str == "LDISO 111: h < 70,000 ft </script>");
+  // Jet steps from the event log: rolp on with 2 jets at 2.5 s, off at 3 s.
+  const tj::Value& rolp = run["jets"]["autopilot.rolp"];
+  REQUIRE(rolp.arr.size() == 2);
+  CHECK(rolp[0][0].num == 2.5);
+  CHECK(rolp[0][1].num == 2);
+  CHECK(rolp[1][1].num == 0);
+  CHECK_FALSE(run["jets"].has("autopilot.pitp"));
+  // One run: its label names the parameters it changed from the defaults.
+  CHECK(run["label"].str == "nominal (GCNB = 1.2)");
+}
+
+TEST_CASE("report: two runs overlay, labelled by what differs between them") {
+  const fs::path a = fresh_dir("a"), b = fresh_dir("b");
+  write_run(a, "nominal", "RK2", 1.0, {});
+  write_run(b, "rk4_gcnb", "RK4", 1.2, {"h_ft"});
+  report::ReportOptions opt;
+  opt.images = false;
+  opt.quiet = true;
+  report::write_report({a, b}, opt);
+  CHECK_FALSE(fs::exists(b / "report.html"));  // written into the first folder only
+  const tj::Value d = page_data(slurp(a / "report.html"));
+  REQUIRE(d["runs"].arr.size() == 2);
+  CHECK(d["runs"][0]["label"].str == "nominal (scheme = RK2, GCNB = 1)");
+  CHECK(d["runs"][1]["label"].str == "rk4_gcnb (scheme = RK4, GCNB = 1.2)");
+  CHECK(d["runs"][0]["cols"].has("h_ft"));
+  CHECK_FALSE(d["runs"][1]["cols"].has("h_ft"));
+  CHECK(d["runs"][1]["missing"][0].str == "h_ft");
+}
+
+TEST_CASE("report: gnuplot draws PNG and SVG images of the requested size") {
+  if (!have_gnuplot()) {
+    WARN("gnuplot not installed (apt-get install gnuplot-nox): image test not run");
+    FAIL("gnuplot is needed for the report images");
+  }
+  const fs::path dir = fresh_dir("img");
+  write_run(dir, "nominal", "RK2", 1.0, {"body.beta_deg"});
+  report::ReportOptions opt;
+  opt.quiet = true;
+  const auto files = report::write_report({dir}, opt);
+  CHECK(files.warnings.empty());
+  CHECK(files.images.size() == 2 * (1 + report::entry_layout().panels.size()));
+  const Png strip = read_png(dir / "plots" / "strip.png");
+  REQUIRE(strip.ok);
+  CHECK(strip.w == 1000);
+  CHECK(strip.h == 110 * 16 + 80);
+  for (const auto& p : report::entry_layout().panels) {
+    INFO(p.id);
+    const Png png = read_png(dir / "plots" / (p.id + ".png"));
+    CHECK(png.ok);
+    CHECK(png.w == 900);
+    CHECK(png.h == 560);
+    const std::string svg = slurp(dir / "plots" / (p.id + ".svg"));
+    CHECK(svg.find("<svg") != std::string::npos);
+    CHECK(svg.find("<path") != std::string::npos);
+  }
+  // The strip chart's SVG says which channel was not recorded.
+  CHECK(slurp(dir / "plots" / "strip.svg").find("not recorded") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "plots.partial"));
+}
+
+TEST_CASE("report: bad run files give file:line and write no report") {
+  const fs::path dir = fresh_dir("bad");
+  write_run(dir, "nominal", "RK2", 1.0, {});
+  report::ReportOptions opt;
+  opt.images = false;
+  opt.quiet = true;
+  {
+    std::ofstream csv(dir / "record.csv", std::ios::app);
+    csv << "10.5,oops\n";
+  }
+  try {
+    report::write_report({dir}, opt);
+    FAIL("no error");
+  } catch (const report::ReportError& e) {
+    CHECK(std::string(e.what()).find((dir / "record.csv").string() + ":23: ") == 0);
+  }
+  CHECK_FALSE(fs::exists(dir / "report.html"));
+
+  write_run(dir, "nominal", "RK2", 1.0, {});
+  {
+    std::ofstream ev(dir / "events.jsonl", std::ios::app);
+    ev << "{\"t\": 11, \"kind\": \"script\", \"text\": \"unterminated}\n";
+  }
+  try {
+    report::write_report({dir}, opt);
+    FAIL("no error");
+  } catch (const report::ReportError& e) {
+    CHECK(std::string(e.what()).find((dir / "events.jsonl").string() + ":9: ") == 0);
+  }
+  CHECK_FALSE(fs::exists(dir / "report.html"));
+
+  try {
+    report::write_report({dir / "nowhere"}, opt);
+    FAIL("no error");
+  } catch (const report::ReportError& e) {
+    CHECK(std::string(e.what()).find("not a run folder") != std::string::npos);
+  }
+}
+
+TEST_CASE("report: a run folder without events or manifest still plots, with notes") {
+  const fs::path dir = fresh_dir("bare");
+  write_run(dir, "x", "RK2", 1.0, {});
+  fs::remove(dir / "events.jsonl");
+  fs::remove(dir / "manifest.json");
+  report::ReportOptions opt;
+  opt.images = false;
+  opt.quiet = true;
+  report::write_report({dir}, opt);
+  const tj::Value d = page_data(slurp(dir / "report.html"));
+  CHECK(d["runs"][0]["name"].str == "bare");  // the folder's name
+  CHECK(d["runs"][0]["notes"].arr.size() == 2);
+  CHECK(d["runs"][0]["events"].arr.empty());
+}
+
+TEST_CASE("report: `arfds plot` exit codes") {
+  const fs::path dir = fresh_dir("cli");
+  write_run(dir, "nominal", "RK2", 1.0, {});
+  auto run = [](const std::string& args) {
+    const int st = std::system((std::string(ARFDS_BINARY) + " " + args + " > /dev/null 2>&1").c_str());
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  };
+  CHECK(run("plot") == 2);
+  CHECK(run("plot --bogus " + dir.string()) == 2);
+  CHECK(run("plot " + (dir / "nowhere").string()) == 3);
+  CHECK(run("plot --no-images --quiet " + dir.string()) == 0);
+  CHECK(fs::exists(dir / "report.html"));
+}

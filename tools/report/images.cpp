@@ -1,0 +1,288 @@
+// gnuplot draws the document images: one script, one whitespace-separated data
+// file per run (the layout's signals in a fixed column order, NaN where a
+// channel was not recorded, which gnuplot skips) and one of RCS jet steps.
+#include "tools/report/images.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+
+namespace arfds::report {
+
+namespace {
+
+const char* kJets[] = {"rolp", "roln", "pitp", "pitn", "yawp", "yawn"};
+const char* kColors[] = {"#1f4e9c", "#c0392b", "#2e8b57", "#8e44ad", "#d35400", "#16a085"};
+
+std::string num(double v) {
+  if (v != v) return "NaN";
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// A gnuplot string literal (single quotes: no escapes but '' for ').
+std::string gq(const std::string& s) {
+  std::string o = "'";
+  for (char c : s) o += (c == '\'') ? std::string("''") : std::string(1, c);
+  return o + "'";
+}
+
+// A gnuplot string with escapes (double quotes), for two-line labels.
+std::string gdq(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (c == '\n') {
+      o += "\\n";
+      continue;
+    }
+    o += c;
+  }
+  return o + "\"";
+}
+
+std::string unit_of(const std::vector<RunData>& runs, const std::string& sig) {
+  for (const auto& r : runs)
+    if (const Channel* c = r.channel(sig)) return c->unit;
+  return "";
+}
+
+std::string with_unit(const std::string& label, const std::string& unit) {
+  return unit.empty() ? label : label + " [" + unit + "]";
+}
+
+bool recorded(const std::vector<RunData>& runs, const std::string& sig) {
+  for (const auto& r : runs)
+    if (r.channel(sig)) return true;
+  return false;
+}
+
+void write_data(const RunData& r, const Layout& layout, const fs::path& file) {
+  std::ofstream o(file, std::ios::binary);
+  const auto sigs = layout.signals();
+  std::vector<const Channel*> cols;
+  for (const auto& s : sigs) cols.push_back(r.channel(s));
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    o << num(r.t_s[i]);
+    for (const Channel* c : cols) o << ' ' << (c ? num(c->v[i]) : "NaN");
+    o << '\n';
+  }
+  if (!o) throw ReportError(file.string() + ": error: cannot write plot data");
+}
+
+// Jet counts after each RCS event (steps), from t0 to the run's end.
+bool write_jets(const RunData& r, const fs::path& file) {
+  std::map<std::string, int> n;
+  std::ofstream o(file, std::ios::binary);
+  auto row = [&](double t) {
+    o << num(t);
+    for (const char* j : kJets) o << ' ' << n[j];
+    o << '\n';
+  };
+  if (r.t_s.empty()) return false;
+  row(r.t_s.front());
+  bool any = false;
+  for (const auto& e : r.events) {
+    if (e.cls != EventClass::Rcs) continue;
+    std::istringstream ss(e.text);
+    std::string rcs, jet;
+    int k = 0;
+    if (!(ss >> rcs >> jet >> k)) continue;
+    n[jet] = k;
+    row(e.t_s);
+    any = true;
+  }
+  row(r.t_s.back());
+  return any;
+}
+
+}  // namespace
+
+std::string gnuplot_script(const std::vector<RunData>& runs, const Layout& layout,
+                           const std::vector<fs::path>& data_files, const fs::path& out_dir) {
+  const auto sigs = layout.signals();
+  auto col = [&](const std::string& s) {
+    for (std::size_t i = 0; i < sigs.size(); ++i)
+      if (sigs[i] == s) return std::to_string(i + 2);
+    return std::string("1");
+  };
+  auto color = [](std::size_t i) { return std::string(kColors[i % 6]); };
+  auto dash = [](std::size_t i) { return i == 0 ? std::string("1") : std::string("2"); };
+  const auto labels = run_labels(runs);
+  std::ostringstream g;
+  g << "# arfds plot: gnuplot script for the report images\n"
+       "set encoding utf8\nset datafile missing 'NaN'\nset grid lc rgb '#dddddd'\n"
+       "set key top right font ',9' opaque\n";
+  // Event markers: phase changes (blue) and the interface (red), first run solid.
+  std::string arrows;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    for (const auto& e : runs[i].events) {
+      if (e.cls != EventClass::Phase && e.cls != EventClass::Interface) continue;
+      arrows += "set arrow from " + num(e.t_s) + ", graph 0 to " + num(e.t_s) + ", graph 1 nohead lc rgb '" +
+                (e.cls == EventClass::Phase ? "#2a6fdb" : "#d62728") + "' dt " + dash(i) + " lw 1\n";
+    }
+  const std::string terms[2][2] = {{"pngcairo size %W,%H font 'DejaVu Sans,9' noenhanced", "png"},
+                                   {"svg size %W,%H font 'DejaVu Sans,9' dynamic noenhanced", "svg"}};
+  auto term = [&](int k, int w, int h, const std::string& stem) {
+    std::string t = terms[k][0];
+    t.replace(t.find("%W"), 2, std::to_string(w));
+    t.replace(t.find("%H"), 2, std::to_string(h));
+    g << "set terminal " << t << "\nset output " << gq((out_dir / (stem + "." + terms[k][1])).string()) << "\n";
+  };
+  for (int k = 0; k < 2; ++k) {
+    // The strip chart: the 16 channels stacked on one time axis.
+    const int n = static_cast<int>(layout.strip.size());
+    term(k, 1000, 110 * n + 80, "strip");
+    g << "set multiplot layout " << n << ",1 title " << gq("arfds strip chart: " + labels[0] + (runs.size() > 1 ? " and others" : "")) << "\n";
+    double t0 = 1e300, t1 = -1e300;  // one time axis for every row, recorded or not
+    for (const auto& r : runs)
+      if (!r.t_s.empty()) {
+        t0 = std::min(t0, r.t_s.front());
+        t1 = std::max(t1, r.t_s.back());
+      }
+    if (!(t1 > t0)) t1 = t0 + 1.0;
+    g << "set lmargin 14\nset rmargin 3\nunset key\nset xrange [" << num(t0) << ":" << num(t1) << "]\n" << arrows;
+    for (int c = 0; c < n; ++c) {
+      const auto& ch = layout.strip[c];
+      const bool last = c == n - 1;
+      g << "set tmargin " << (c == 0 ? "1.5" : "0.3") << "\nset bmargin " << (last ? "2.5" : "0.3") << "\n";
+      g << (last ? "set format x '%g'\nset xlabel 'time [s]'\n" : "set format x ''\nunset xlabel\n");
+      g << "set ylabel " << gdq(ch.label + "\n[" + unit_of(runs, ch.signal) + "]") << " font ',8'\n";
+      if (c == 0 && runs.size() > 1) g << "set key top right font ',8'\n";
+      if (!recorded(runs, ch.signal)) {
+        g << "set label 99 'not recorded' at graph 0.5, graph 0.5 center\nset yrange [0:1]\n"
+             "plot NaN notitle\nunset label 99\nset autoscale y\n";
+      } else {
+        g << "plot ";
+        for (std::size_t i = 0; i < runs.size(); ++i)
+          g << (i ? ", " : "") << gq(data_files[i].string()) << " using 1:" << col(ch.signal) << " with lines lw 1.2 lc rgb '"
+            << color(i) << "' dt " << dash(i) << " title " << gq(labels[i]);
+        g << "\n";
+      }
+      if (c == 0) g << "unset key\n";
+    }
+    g << "unset multiplot\nunset arrow\nset format x '%g'\nset tmargin\nset bmargin\nset lmargin\nset rmargin\n"
+         "set key top right font ',9'\nset xrange [*:*]\nset autoscale xfix\n";
+    // The cross-plots, one image each.
+    for (const auto& p : layout.panels) {
+      term(k, 900, 560, p.id);
+      const bool time_x = p.x == "t";
+      g << "set title " << gq(p.title) << "\nset xlabel " << gq(with_unit(p.x_label, time_x ? "s" : unit_of(runs, p.x)))
+        << "\nset ylabel " << gq(with_unit(p.y_label, unit_of(runs, p.ys[0]))) << "\n";
+      if (time_x) g << arrows;
+      std::vector<std::string> plots;
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        for (std::size_t y = 0; y < p.ys.size(); ++y) {
+          const std::string& s = p.ys[y];
+          const std::string short_name = s.substr(s.rfind('.') == std::string::npos ? 0 : s.rfind('.') + 1);
+          std::string title = (runs.size() > 1 ? runs[i].name + ": " : "") + (p.ys.size() > 1 ? short_name : p.y_label);
+          const std::string lc = p.ys.size() > 1 ? color(y + i * p.ys.size()) : color(i);
+          const fs::path jets = data_files[i].string() + ".jets";
+          if (p.id == "jets" && fs::exists(jets)) {
+            plots.push_back(gq(jets.string()) + " using 1:" + std::to_string(y + 2) + " with steps lw 1.2 lc rgb '" + lc +
+                            "' dt " + dash(i) + " title " + gq(title));
+          } else if (runs[i].channel(s) && (time_x || runs[i].channel(p.x))) {
+            plots.push_back(gq(data_files[i].string()) + " using " + (time_x ? std::string("1") : col(p.x)) + ":" + col(s) +
+                            " with lines lw 1.4 lc rgb '" + lc + "' dt " + dash(i) + " title " + gq(title));
+          }
+        }
+      }
+      if (p.id == "track")
+        g << "set label 98 'runway' at " << num(layout.runway_lon_deg) << "," << num(layout.runway_lat_deg)
+          << " point pt 7 ps 1.5 lc rgb 'black' offset 1,0.5\n";
+      if (plots.empty()) {
+        g << "set label 99 'not recorded' at graph 0.5, graph 0.5 center\nplot [0:1][0:1] NaN notitle\nunset label 99\n";
+      } else {
+        g << "plot ";
+        for (std::size_t i = 0; i < plots.size(); ++i) g << (i ? ", " : "") << plots[i];
+        g << "\n";
+      }
+      g << "unset label 98\nunset arrow\nunset title\n";
+    }
+  }
+  g << "unset output\n";
+  return g.str();
+}
+
+std::vector<fs::path> write_images(const std::vector<RunData>& runs, const Layout& layout, const fs::path& out_dir,
+                                   const std::string& gnuplot, bool& missing) {
+  missing = false;
+  const fs::path tmp = out_dir.string() + ".partial";
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp);
+  struct Cleanup {
+    fs::path p;
+    ~Cleanup() {
+      std::error_code e;
+      fs::remove_all(p, e);
+    }
+  } cleanup{tmp};
+  std::vector<fs::path> data;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    data.push_back(tmp / ("run" + std::to_string(i) + ".dat"));
+    write_data(runs[i], layout, data.back());
+    if (!write_jets(runs[i], data.back().string() + ".jets")) fs::remove(data.back().string() + ".jets");
+  }
+  const fs::path script = tmp / "report.gp", log = tmp / "gnuplot.log";
+  {
+    std::ofstream o(script, std::ios::binary);
+    o << gnuplot_script(runs, layout, data, tmp);
+    if (!o) throw ReportError(script.string() + ": error: cannot write the gnuplot script");
+  }
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  std::string prog = gnuplot, arg = script.string();
+  char* argv[] = {prog.data(), arg.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, prog.c_str(), &fa, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc == ENOENT) {
+    missing = true;
+    return {};
+  }
+  if (rc != 0) throw ReportError("arfds plot: error: cannot start " + gnuplot + ": " + std::strerror(rc));
+  int st = 0;
+  while (waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+    std::ifstream in(log);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    if (WIFEXITED(st) && WEXITSTATUS(st) == 127) {
+      missing = true;
+      return {};
+    }
+    throw ReportError("arfds plot: error: gnuplot failed on the report images:\n" + ss.str());
+  }
+  std::vector<fs::path> out;
+  fs::create_directories(out_dir);
+  std::vector<std::string> stems{"strip"};
+  for (const auto& p : layout.panels) stems.push_back(p.id);
+  for (const auto& s : stems)
+    for (const char* ext : {".png", ".svg"}) {
+      const fs::path from = tmp / (s + ext), to = out_dir / (s + ext);
+      if (!fs::exists(from)) throw ReportError("arfds plot: error: gnuplot did not write " + from.filename().string());
+      fs::rename(from, to);
+      out.push_back(to);
+    }
+  return out;
+}
+
+}  // namespace arfds::report

@@ -1,0 +1,27 @@
+// PNG and SVG images of the report for documents, drawn by gnuplot (Debian
+// gnuplot-nox): the strip chart, and one image per cross-plot.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tools/report/layout.hpp"
+#include "tools/report/run_data.hpp"
+
+namespace arfds::report {
+
+// The gnuplot script that draws every image into `out_dir` from the data files
+// it names (written by write_images). Exposed for the tests.
+std::string gnuplot_script(const std::vector<RunData>& runs, const Layout& layout,
+                           const std::vector<std::filesystem::path>& data_files,
+                           const std::filesystem::path& out_dir);
+
+// Draws the images into out_dir (files renamed into place only when gnuplot
+// succeeded). Returns the files written; throws ReportError when gnuplot fails
+// and sets `missing` (no throw) when the program is not found.
+std::vector<std::filesystem::path> write_images(const std::vector<RunData>& runs, const Layout& layout,
+                                                const std::filesystem::path& out_dir,
+                                                const std::string& gnuplot, bool& missing);
+
+}  // namespace arfds::report

@@ -1,0 +1,58 @@
+#include "tools/report/report.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include "engine/recorder.hpp"
+#include "tools/report/images.hpp"
+
+namespace fs = std::filesystem;
+
+namespace arfds::report {
+
+ReportFiles write_report(const std::vector<fs::path>& run_dirs, const ReportOptions& opt) {
+  if (run_dirs.empty()) throw ReportError("arfds plot: error: no run folder given");
+  std::vector<RunData> runs;
+  for (const auto& d : run_dirs) runs.push_back(load_run(d));
+  const Layout& layout = entry_layout();
+  ReportFiles files;
+  // Render everything before writing anything: a bad run leaves no report.
+  const std::string html = render_html(runs, layout);
+  if (opt.images) {
+    bool missing = false;
+    files.images = write_images(runs, layout, run_dirs.front() / "plots", opt.gnuplot, missing);
+    if (missing)
+      files.warnings.push_back("arfds plot: warning: " + opt.gnuplot +
+                               " not found (Debian package gnuplot-nox): PNG/SVG images not written");
+  }
+  files.html = run_dirs.front() / "report.html";
+  try {
+    AtomicFile f(files.html);
+    f.write(html);
+    f.commit();
+  } catch (const std::exception& e) {
+    throw ReportError(files.html.string() + ": error: " + e.what());
+  }
+  for (const auto& w : files.warnings) std::cerr << w << "\n";
+  if (!opt.quiet) {
+    std::printf("report: %s\n", files.html.c_str());
+    if (!files.images.empty())
+      std::printf("images: %s/{strip,...}.png and .svg (%zu files)\n", (run_dirs.front() / "plots").c_str(),
+                  files.images.size());
+  }
+  return files;
+}
+
+int write_run_report(const fs::path& run_dir, bool quiet) {
+  try {
+    ReportOptions o;
+    o.quiet = quiet;
+    write_report({run_dir}, o);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 3;
+  }
+}
+
+}  // namespace arfds::report

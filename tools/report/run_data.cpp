@@ -1,0 +1,270 @@
+#include "tools/report/run_data.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "tools/report/json_lite.hpp"
+
+namespace fs = std::filesystem;
+
+namespace arfds::report {
+
+const char* event_class_name(EventClass c) {
+  switch (c) {
+    case EventClass::Phase: return "phase";
+    case EventClass::Rcs: return "rcs";
+    case EventClass::Interface: return "interface";
+    case EventClass::Other: break;
+  }
+  return "other";
+}
+
+const Channel* RunData::channel(const std::string& n) const {
+  for (const auto& c : channels)
+    if (c.name == n) return &c;
+  return nullptr;
+}
+
+EventClass classify_event(const std::string& kind, const std::string& text) {
+  auto starts = [&](const char* p) { return text.rfind(p, 0) == 0; };
+  if (kind == "stop" || starts("LDISO 11")) return EventClass::Interface;
+  if (starts("guidance phase")) return EventClass::Phase;
+  if (starts("RCS ")) return EventClass::Rcs;
+  return EventClass::Other;
+}
+
+namespace {
+
+[[noreturn]] void fail(const fs::path& file, long line, const std::string& msg) {
+  throw ReportError(file.string() + ":" + std::to_string(line) + ": " + msg);
+}
+
+bool read_file(const fs::path& p, std::string& out) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return false;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  out = ss.str();
+  return true;
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> v;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      v.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  v.push_back(cur);
+  return v;
+}
+
+// "name [unit]" -> name, unit ("" when there are no brackets).
+void split_header(const std::string& h, std::string& name, std::string& unit) {
+  const auto open = h.rfind(" [");
+  if (open != std::string::npos && !h.empty() && h.back() == ']') {
+    name = h.substr(0, open);
+    unit = h.substr(open + 2, h.size() - open - 3);
+  } else {
+    name = h;
+    unit.clear();
+  }
+}
+
+bool parse_number(const std::string& s, double& v) {
+  if (s == "nan" || s == "-nan") {
+    v = std::nan("");
+    return true;
+  }
+  if (s == "inf" || s == "-inf") {
+    v = s[0] == '-' ? -INFINITY : INFINITY;
+    return true;
+  }
+  const char* b = s.data();
+  const char* e = b + s.size();
+  auto r = std::from_chars(b, e, v);
+  return r.ec == std::errc() && r.ptr == e && b != e;
+}
+
+void load_csv(const fs::path& file, RunData& run) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ReportError(file.string() + ": error: cannot read the run's time history");
+  std::string line;
+  if (!std::getline(in, line)) fail(file, 1, "empty file: no header line");
+  const auto head = split_csv(line);
+  std::string n0, u0;
+  split_header(head[0], n0, u0);
+  if (n0 != "t") fail(file, 1, "the first column is '" + head[0] + "', expected 't [s]'");
+  std::set<std::string> seen;
+  for (std::size_t i = 1; i < head.size(); ++i) {
+    Channel c;
+    split_header(head[i], c.name, c.unit);
+    if (c.name.empty()) fail(file, 1, "column " + std::to_string(i + 1) + " has no name");
+    if (!seen.insert(c.name).second) fail(file, 1, "column '" + c.name + "' appears twice");
+    run.channels.push_back(std::move(c));
+  }
+  long lineno = 1;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line == "\r") continue;
+    const auto cells = split_csv(line);
+    if (cells.size() != head.size())
+      fail(file, lineno, std::to_string(cells.size()) + " values, the header has " + std::to_string(head.size()));
+    double v;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (!parse_number(cells[i], v))
+        fail(file, lineno, "'" + cells[i] + "' in column " + std::to_string(i + 1) + " is not a number");
+      if (i == 0) run.t_s.push_back(v);
+      else run.channels[i - 1].v.push_back(v);
+    }
+  }
+}
+
+void load_events(const fs::path& file, RunData& run) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    run.notes.push_back("no events.jsonl: no event markers");
+    return;
+  }
+  std::string line;
+  long lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line == "\r") continue;
+    Json j;
+    try {
+      j = parse_json(line);
+    } catch (const JsonError& e) {
+      fail(file, lineno, "column " + std::to_string(e.col) + ": " + e.what());
+    }
+    const Json* t = j.find("t");
+    if (!t || t->kind != Json::Number) fail(file, lineno, "event without a number 't'");
+    Event ev;
+    ev.t_s = t->num;
+    ev.kind = j.get_string("kind");
+    ev.text = j.get_string("text");
+    ev.cls = classify_event(ev.kind, ev.text);
+    run.events.push_back(std::move(ev));
+  }
+}
+
+std::string value_text(const Json& v) {
+  switch (v.kind) {
+    case Json::Null: return "null";
+    case Json::Bool: return v.b ? "true" : "false";
+    case Json::Number: {
+      char buf[32];
+      auto r = std::to_chars(buf, buf + sizeof buf, v.num);
+      return std::string(buf, r.ptr);
+    }
+    case Json::String: return v.str;
+    default: return v.kind == Json::Array ? "[...]" : "{...}";
+  }
+}
+
+void load_manifest(const fs::path& file, RunData& run) {
+  std::string text;
+  if (!read_file(file, text)) {
+    run.notes.push_back("no manifest.json: run name from the folder, no parameters");
+    return;
+  }
+  Json m;
+  try {
+    m = parse_json(text);
+  } catch (const JsonError& e) {
+    fail(file, e.line, "column " + std::to_string(e.col) + ": " + e.what());
+  }
+  if (m.kind != Json::Object) fail(file, 1, "the manifest is not a JSON object");
+  const std::string name = m.get_string("run_name");
+  if (!name.empty()) run.name = name;
+  run.scenario_file = m.get_string("scenario_file");
+  if (const Json* o = m.find("options"); o && o->kind == Json::Object)
+    for (const auto& [k, v] : o->obj) run.options.emplace_back(k, value_text(v));
+  if (const Json* ps = m.find("parameters"); ps && ps->kind == Json::Array)
+    for (const auto& p : ps->arr) {
+      RunParam rp;
+      rp.name = p.get_string("name");
+      rp.unit = p.get_string("unit");
+      rp.value = p.get_number("value", std::nan(""));
+      const Json* c = p.find("changed");
+      rp.changed = c && c->kind == Json::Bool && c->b;
+      if (!rp.name.empty()) run.params.push_back(std::move(rp));
+    }
+}
+
+std::string param_text(const RunParam& p) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, p.value);
+  return p.name + " = " + std::string(buf, r.ptr) + (p.unit.empty() || p.unit == "-" || p.unit == "1" ? "" : " " + p.unit);
+}
+
+}  // namespace
+
+RunData load_run(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw ReportError(dir.string() + ": error: not a run folder");
+  RunData run;
+  run.dir = dir;
+  run.name = fs::absolute(dir).lexically_normal().filename().string();
+  if (run.name.empty()) run.name = fs::absolute(dir).lexically_normal().parent_path().filename().string();
+  load_csv(dir / "record.csv", run);
+  load_events(dir / "events.jsonl", run);
+  load_manifest(dir / "manifest.json", run);
+  return run;
+}
+
+std::vector<std::string> run_labels(const std::vector<RunData>& runs) {
+  std::vector<std::string> labels;
+  std::map<std::string, int> name_count;
+  for (const auto& r : runs) ++name_count[r.name];
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RunData& r = runs[i];
+    std::vector<std::string> what;
+    if (runs.size() == 1) {
+      for (const auto& p : r.params)
+        if (p.changed) what.push_back(param_text(p));
+    } else {
+      // What differs from the other runs: an option or a parameter whose value
+      // is not the same in every run (or missing from one).
+      for (const auto& [k, v] : r.options) {
+        bool same = true;
+        for (const auto& o : runs) {
+          bool found = false;
+          for (const auto& [k2, v2] : o.options)
+            if (k2 == k) found = (v2 == v);
+          same = same && found;
+        }
+        if (!same) what.push_back(k + " = " + v);
+      }
+      for (const auto& p : r.params) {
+        bool same = true;
+        for (const auto& o : runs) {
+          bool found = false;
+          for (const auto& q : o.params)
+            if (q.name == p.name) found = (q.value == p.value || (std::isnan(q.value) && std::isnan(p.value)));
+          same = same && found;
+        }
+        if (!same) what.push_back(param_text(p));
+      }
+    }
+    std::string l = r.name;
+    if (name_count[r.name] > 1) l += " [" + r.dir.string() + "]";
+    if (!what.empty()) {
+      l += " (";
+      for (std::size_t k = 0; k < what.size(); ++k) l += (k ? ", " : "") + what[k];
+      l += ")";
+    }
+    labels.push_back(l);
+  }
+  return labels;
+}
+
+}  // namespace arfds::report

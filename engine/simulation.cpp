@@ -113,6 +113,10 @@ void Simulation::resolve_rates() {
     if (blocks[b]->has_derivatives()) deriv_list_.push_back(static_cast<std::uint32_t>(b));
     if (blocks[b]->has_update()) update_list_.push_back(static_cast<std::uint32_t>(b));
   }
+  all_ptrs_.clear();
+  for (const auto& b : blocks) all_ptrs_.push_back(b.get());
+  minor_ptrs_.clear();
+  for (auto b : minor_list_) minor_ptrs_.push_back(blocks[b].get());
 }
 
 void Simulation::start() {
@@ -152,14 +156,15 @@ void Simulation::eval_major() {
   ctx_.t = time();
   const auto& blocks = diagram_->blocks();
   const bool any_override = !override_sig_.empty();
-  const std::size_t n = blocks.size();
+  const std::size_t n = all_ptrs_.size();
+  const Block* const* ptrs = all_ptrs_.data();
   for (std::size_t b = 0; b < n; ++b) {
     if (stride_[b] != 1) {  // only sampled blocks pay for the modulo
       const bool h = (ctx_.step % stride_[b]) == 0;
       hit_[b] = h;
       if (!h) continue;
     }
-    blocks[b]->output(ctx_);
+    ptrs[b]->output(ctx_);
     if (any_override && block_overridden_[b]) apply_overrides(b);
   }
   for (auto b : update_list_)
@@ -170,11 +175,12 @@ void Simulation::eval_major() {
 void Simulation::eval_minor(double t, const double* x) {
   ctx_.t = t;
   std::copy(x, x + ctx_.x.size(), ctx_.x.begin());
-  const auto& blocks = diagram_->blocks();
   const bool any_override = !override_sig_.empty();
-  for (auto b : minor_list_) {
-    blocks[b]->output(ctx_);
-    if (any_override && block_overridden_[b]) apply_overrides(b);
+  const std::size_t n = minor_ptrs_.size();
+  const Block* const* ptrs = minor_ptrs_.data();
+  for (std::size_t k = 0; k < n; ++k) {
+    ptrs[k]->output(ctx_);
+    if (any_override && block_overridden_[minor_list_[k]]) apply_overrides(minor_list_[k]);
   }
   derivatives();
 }

@@ -95,6 +95,7 @@ class Simulation {
   // Per-run schedule, built at start().
   std::vector<std::uint32_t> stride_;       // per block: hit every stride steps
   std::vector<std::uint32_t> minor_list_;   // Continuous-rate blocks, in order
+  std::vector<const Block*> all_ptrs_, minor_ptrs_;  // the same, as pointers (no indirection per pass)
   std::vector<std::uint32_t> deriv_list_;   // blocks with continuous state
   std::vector<std::uint32_t> update_list_;  // blocks with update()
   std::vector<unsigned char> hit_;          // per block, at this step's major pass

@@ -46,9 +46,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     double lo[arfds::TableND::kMaxDims], hi[arfds::TableND::kMaxDims], mid[arfds::TableND::kMaxDims];
     for (std::size_t k = 0; k < t.dims(); ++k) {
       const auto& b = t.breakpoints(k);
-      lo[k] = b.front() - 1.0;
-      hi[k] = b.back() + 1.0;
-      mid[k] = 0.5 * (b.front() + b.back());
+      // The next doubles beyond the ends (b - 1 == b for |b| > 2^53) and an
+      // overflow-free midpoint.
+      lo[k] = std::nextafter(b.front(), -HUGE_VAL);
+      hi[k] = std::nextafter(b.back(), HUGE_VAL);
+      mid[k] = 0.5 * b.front() + 0.5 * b.back();
     }
     std::uint64_t n = 0;
     const double v[3] = {t.eval_counted(lo, n), t.eval_counted(hi, n), t.eval(mid)};

@@ -26,6 +26,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The small stack for the deep-structure cases: AddressSanitizer's frames are
+// several times larger, so the sanitizer build gets more (still far below the
+// 8 MiB a recursive cycle search needed for 10^5 blocks).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::size_t kSmallStack = 1024 * 1024;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr std::size_t kSmallStack = 1024 * 1024;
+#else
+constexpr std::size_t kSmallStack = 256 * 1024;
+#endif
+#else
+constexpr std::size_t kSmallStack = 256 * 1024;
+#endif
+
 struct TempDir {
   fs::path dir;
   TempDir() {
@@ -106,7 +121,7 @@ TEST_CASE("a long algebraic loop is refused without exhausting the stack", "[hos
   // without a loop loads fine on the same stack, see the next case). At 8 MiB
   // (the main thread's default) the recursive search crashes at a few 10^5 blocks.
   const std::string text = ring_of_gains(10000);
-  const Isolated r = run_isolated([&] { Diagram::load_string(text, "ring.yaml"); }, 120, 256 * 1024);
+  const Isolated r = run_isolated([&] { Diagram::load_string(text, "ring.yaml"); }, 120, kSmallStack);
   INFO(r.describe());
   REQUIRE(r.how == Isolated::How::LoadError);
   CHECK_THAT(r.message, Contains("algebraic loop: "));
@@ -126,7 +141,7 @@ TEST_CASE("a long chain without a loop loads on a small stack", "[hostile][cycle
         auto d = Diagram::load_string(text, "chain.yaml");
         if (d->blocks().size() != n + 1u) throw std::runtime_error("wrong block count");
       },
-      120, 256 * 1024);
+      120, kSmallStack);
   INFO(r.describe());
   CHECK(r.how == Isolated::How::Ok);
 }

@@ -17,6 +17,10 @@ using arfds::test::g_counting;
 using namespace arfds;
 
 TEST_CASE("block library allocates nothing per step", "[alloc]") {
+  if (!arfds::test::kAllocCounting) {
+    WARN("SKIPPED: allocation counting is off under AddressSanitizer (the normal build checks it)");
+    return;
+  }
   const std::string cl = std::string(ARFDS_SHARED_DIR) + "/reference/orbiter-aero/CLE.csv";
   auto d = Diagram::load_string(R"Y(
 blocks:

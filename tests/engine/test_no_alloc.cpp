@@ -16,6 +16,10 @@ using arfds::test::g_counting;
 using namespace arfds;
 
 TEST_CASE("no heap allocation after load, on any pass or scheme", "[alloc]") {
+  if (!arfds::test::kAllocCounting) {
+    WARN("SKIPPED: allocation counting is off under AddressSanitizer (the normal build checks it)");
+    return;
+  }
   auto d = Diagram::load_string(R"(
 parameters:
   DT: {value: 0.08, unit: s, doc: sample period}

@@ -174,7 +174,10 @@ TEST_CASE("montecarlo: 1 thread, 2 threads and 2 MPI ranks give identical files"
     return;
   }
   std::string o;
-  const int rc = sh(mpirun + " --allow-run-as-root --oversubscribe -n 2 " +
+  // -x ASAN_OPTIONS=detect_leaks=0: under the sanitizer build, LeakSanitizer reports
+  // OpenMPI's own allocations (in plugins it has unloaded) at exit; ours are checked
+  // by every other test.
+  const int rc = sh(mpirun + " --allow-run-as-root --oversubscribe -x ASAN_OPTIONS=detect_leaks=0 -n 2 " +
                     mc_cmd(d.p / "s.lua", args + (d.p / "mpi").string() + " --jobs 1"), &o);
   INFO(o);
   REQUIRE(rc == 0);

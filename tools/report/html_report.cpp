@@ -1,5 +1,6 @@
 // report.html: the page template (report/report.html) with the dygraphs
 // library, the page script and the runs' data (JSON) inlined.
+#include "engine/recorder.hpp"
 #include <charconv>
 #include <cmath>
 
@@ -10,31 +11,17 @@ namespace arfds::report {
 
 namespace {
 
-// JSON text safe inside <script>: "</" and "<!--" cannot close or open anything.
+// JSON text safe inside <script>: the recorder's JSON quoting, with <, > and & also
+// escaped so "</" and "<!--" cannot close or open anything.
 void put_string(std::string& o, const std::string& s) {
-  o += '"';
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
+  for (char c : json::quote(s)) {
     switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\r': o += "\\r"; break;
-      case '\t': o += "\\t"; break;
       case '<': o += "\\u003c"; break;
       case '>': o += "\\u003e"; break;
       case '&': o += "\\u0026"; break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          o += buf;
-        } else {
-          o += static_cast<char>(c);
-        }
+      default: o += c;
     }
   }
-  o += '"';
 }
 
 // Shortest text that reads back as the same double; null for NaN and infinities.

@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -42,10 +44,12 @@ const char* kMainHelp =
 
 const char* kRunHelp =
     "usage: arfds run SCENARIO.lua [--out DIR] [--quiet] [--realtime] [--single-step]\n"
+    "                 [--time-limit S] [--instruction-limit N] [--memory-limit MB]\n"
     "\n"
     "Run a scenario script (docs/scenarios.md). Output goes to DIR (default\n"
     "./out/<scenario name>): results.json and, per run, record.csv, events.jsonl\n"
-    "and manifest.json. A failed script leaves no output.\n"
+    "and manifest.json. A failed script leaves no output, except one stopped by a\n"
+    "run's NaN/Inf: its files up to the last finite state are kept (exit 1).\n"
     "\n"
     "  -o, --out DIR      output folder (replaced if it holds an earlier arfds output)\n"
     "  -q, --quiet        no progress line, no summary, script print() silenced\n"
@@ -53,6 +57,12 @@ const char* kRunHelp =
     "  -s, --single-step  function switch 3: before every step print the chosen\n"
     "                     signals and wait for Enter (c = continue, q = stop)\n"
     "  -P, --no-plot      no run report (report.html, strip-chart images; `arfds plot`)\n"
+    "  -t, --time-limit S wall-clock limit for the whole script, in seconds (default: none)\n"
+    "  -I, --instruction-limit N\n"
+    "                     Lua instructions the script may execute (default 1e9; 0 = none);\n"
+    "                     integration inside run:go is not counted\n"
+    "  -M, --memory-limit MB\n"
+    "                     memory the script's Lua state may hold (default 1024; 0 = none)\n"
     "  -h, --help         this text\n";
 
 const char* kCheckHelp =
@@ -164,14 +174,38 @@ int cmd_run(int argc, char** argv) {
                                     {"realtime", no_argument, nullptr, 'r'},
                                     {"single-step", no_argument, nullptr, 's'},
                                     {"no-plot", no_argument, nullptr, 'P'},
+                                    {"time-limit", required_argument, nullptr, 't'},
+                                    {"instruction-limit", required_argument, nullptr, 'I'},
+                                    {"memory-limit", required_argument, nullptr, 'M'},
                                     {"help", no_argument, nullptr, 'h'},
                                     {nullptr, 0, nullptr, 0}};
   ScenarioOptions opts;
   bool no_plot = false;
   optind = 0;
   opterr = 0;
-  for (int c; (c = getopt_long(argc, argv, "o:qrsPh", longopts, nullptr)) != -1;) {
+  // A non-negative number (integers for -I and -M), all of optarg.
+  auto number = [](const char* s, double& v) {
+    char* end = nullptr;
+    v = std::strtod(s, &end);
+    return *s && !*end && std::isfinite(v) && v >= 0.0;
+  };
+  double v = 0.0;
+  for (int c; (c = getopt_long(argc, argv, "o:qrsPt:I:M:h", longopts, nullptr)) != -1;) {
     switch (c) {
+      case 't':
+        if (!number(optarg, v) || v <= 0.0) return usage(kRunHelp, "run: --time-limit takes seconds > 0");
+        opts.time_limit_s = v;
+        break;
+      case 'I':
+        if (!number(optarg, v) || v != std::floor(v) || v > 1.8e19)
+          return usage(kRunHelp, "run: --instruction-limit takes a whole number >= 0");
+        opts.limits.instructions = static_cast<std::uint64_t>(v);
+        break;
+      case 'M':
+        if (!number(optarg, v) || v != std::floor(v) || v > 1.6e13)
+          return usage(kRunHelp, "run: --memory-limit takes a whole number of MB >= 0");
+        opts.limits.memory_bytes = static_cast<std::size_t>(v) << 20;
+        break;
       case 'o': opts.out_dir = optarg; break;
       case 'q': opts.quiet = true; break;
       case 'r': opts.hooks.realtime = true; break;
@@ -192,6 +226,10 @@ int cmd_run(int argc, char** argv) {
   progress.clear();
   if (o.exit_code != 0) {
     std::cerr << o.error << "\n";
+    if (o.partial_output)
+      std::cerr << "output (incomplete: a run stopped on a numerical fault; its files end at the last finite "
+                   "state): "
+                << o.out_dir.string() << "\n";
     return o.exit_code;
   }
   if (!opts.quiet) {
@@ -201,6 +239,7 @@ int cmd_run(int argc, char** argv) {
                   static_cast<long long>(r.result.steps));
       if (opts.hooks.realtime) std::printf(", %lld real-time overruns", static_cast<long long>(r.result.overruns));
       std::printf("\n");
+      for (const auto& f : r.result.table_clamps) std::printf("%s: table clamped: %s\n", r.name.c_str(), describe_finding(f).c_str());
     }
     std::printf("output: %s\n", o.out_dir.c_str());
   }

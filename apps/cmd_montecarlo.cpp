@@ -13,6 +13,7 @@
 #include "apps/commands.hpp"
 #include "engine/montecarlo/distributed.hpp"
 #include "engine/montecarlo/driver.hpp"
+#include "tools/report/study_report.hpp"
 
 namespace fs = std::filesystem;
 using namespace arfds;
@@ -24,6 +25,7 @@ constexpr int kUsage = 2;
 const char* kHelp =
     "usage: arfds montecarlo SCENARIO.lua --runs N --seed S [--jobs J] [--only K,...]\n"
     "                        [--shard i/N] [--keep-history K,...] [--out DIR] [--quiet]\n"
+    "                        [--no-plot | --no-images]\n"
     "\n"
     "Run a dispersion study (docs/montecarlo.md): the scenario returns a study table\n"
     "with its dispersions, metrics, success stop reasons and a case function. Run K's\n"
@@ -39,18 +41,23 @@ const char* kHelp =
     "  -o, --out DIR          study folder (default ./out/<scenario>-mc); an interrupted\n"
     "                         study resumes there without redoing finished runs\n"
     "  -q, --quiet            no progress line; the script's print() silenced\n"
+    "  -P, --no-plot          no study report (report.html, plots/, the kept runs' reports)\n"
+    "      --no-images        the study report without its gnuplot images (plots/)\n"
     "\n"
     "Under `mpirun -n K arfds montecarlo ...` the runs are spread over the ranks and\n"
     "rank 0 writes the same files. Output: runs.csv, runs.json, summary.json,\n"
-    "histograms.csv, study.json, journal/. Failed runs are rows, not errors: exit 0\n"
+    "histograms.csv, study.json, journal/, and the study report: report.html\n"
+    "(statistics, failures, histograms, scatter plots, correlations) and\n"
+    "plots/*.png, *.svg. Failed runs are rows, not errors: exit 0\n"
     "unless the study itself cannot run (1) or its input is wrong (3); 2 usage.\n";
 
 const char* kMergeHelp =
-    "usage: arfds montecarlo-merge DIR... [--out OUT]\n"
+    "usage: arfds montecarlo-merge DIR... [--out OUT] [--no-plot | --no-images] [--quiet]\n"
     "\n"
     "Merge the rows of one study's shards (folders written by `arfds montecarlo\n"
     "--shard i/N`, or one folder they shared) into runs.csv, runs.json, summary.json\n"
-    "and histograms.csv in OUT (default: the first DIR).\n";
+    "and histograms.csv in OUT (default: the first DIR), and write the study report\n"
+    "there (report.html, plots/; --no-plot: none, --no-images: no plots/).\n";
 
 bool parse_u64(const char* s, std::uint64_t& v) {
   if (!s || !*s || *s == '-') return false;
@@ -79,22 +86,39 @@ int usage(const std::string& msg, const char* help) {
   return kUsage;
 }
 
-int report(const mc::StudyOutcome& r, bool print, int rank) {
+struct PlotOptions {
+  bool plot = true, images = true, quiet = false;
+};
+
+int finish(const mc::StudyOutcome& r, const fs::path& dir, const PlotOptions& p, int rank) {
   if (r.exit_code != 0) {
     if (rank == 0) std::fprintf(stderr, "%s\n", r.error.c_str());
     return r.exit_code;
   }
-  (void)print;
-  if (rank == 0)
-    std::printf("montecarlo: %llu rows (%s), %llu failed; ran %llu now, %llu from the journal; %.2f s\n",
-                static_cast<unsigned long long>(r.rows), r.complete ? "complete" : "incomplete",
-                static_cast<unsigned long long>(r.failures), static_cast<unsigned long long>(r.ran),
-                static_cast<unsigned long long>(r.resumed), r.wall_s);
+  if (rank != 0) return 0;
+  std::printf("montecarlo: %llu rows (%s), %llu failed; ran %llu now, %llu from the journal; %.2f s\n",
+              static_cast<unsigned long long>(r.rows), r.complete ? "complete" : "incomplete",
+              static_cast<unsigned long long>(r.failures), static_cast<unsigned long long>(r.ran),
+              static_cast<unsigned long long>(r.resumed), r.wall_s);
+  std::fflush(stdout);
+  // The study report (docs/montecarlo.md), as `arfds run` writes each run's: a
+  // report that cannot be written is said on stderr; the study's results stand.
+  if (p.plot) {
+    try {
+      arfds::report::StudyReportOptions ro;
+      ro.images = p.images;
+      ro.quiet = p.quiet;
+      arfds::report::write_study_report(dir, ro);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+    }
+  }
   return 0;
 }
 
 int cmd_montecarlo(int argc, char** argv) {
   mc::StudyOptions o;
+  PlotOptions plot;
   bool have_runs = false, have_seed = false;
   std::vector<std::string> pos;
   for (int i = 1; i < argc; ++i) {
@@ -137,6 +161,11 @@ int cmd_montecarlo(int argc, char** argv) {
       o.out_dir = v;
     } else if (a == "-q" || a == "--quiet") {
       o.quiet = true;
+      plot.quiet = true;
+    } else if (a == "-P" || a == "--no-plot") {
+      plot.plot = false;
+    } else if (a == "--no-images") {
+      plot.images = false;
     } else if (!a.empty() && a[0] == '-') {
       return usage("unknown option '" + a + "'", kHelp);
     } else {
@@ -167,12 +196,13 @@ int cmd_montecarlo(int argc, char** argv) {
     if (dist->rank() != 0) o.progress = false;
   }
   const auto r = mc::run_study(o, dist.get());
-  return report(r, !o.quiet, dist ? dist->rank() : 0);
+  return finish(r, fs::absolute(o.out_dir).lexically_normal(), plot, dist ? dist->rank() : 0);
 }
 
 int cmd_merge(int argc, char** argv) {
   std::vector<fs::path> dirs;
   fs::path out;
+  PlotOptions plot;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "-h" || a == "--help") {
@@ -181,6 +211,12 @@ int cmd_merge(int argc, char** argv) {
     } else if (a == "-o" || a == "--out") {
       if (i + 1 >= argc) return usage("--out takes a folder", kMergeHelp);
       out = argv[++i];
+    } else if (a == "-P" || a == "--no-plot") {
+      plot.plot = false;
+    } else if (a == "--no-images") {
+      plot.images = false;
+    } else if (a == "-q" || a == "--quiet") {
+      plot.quiet = true;
     } else if (!a.empty() && a[0] == '-') {
       return usage("unknown option '" + a + "'", kMergeHelp);
     } else {
@@ -189,7 +225,7 @@ int cmd_merge(int argc, char** argv) {
   }
   if (dirs.empty()) return usage("give at least one study folder", kMergeHelp);
   if (out.empty()) out = dirs[0];
-  return report(mc::merge_studies(dirs, out), true, 0);
+  return finish(mc::merge_studies(dirs, out), out, plot, 0);
 }
 
 const app::CommandRegistrar reg_mc{"montecarlo", "run a dispersion study (threads, MPI ranks or shards)",

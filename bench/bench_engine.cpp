@@ -45,6 +45,30 @@ void BM_Scheduler1000Blocks(benchmark::State& state) {
 }
 BENCHMARK(BM_Scheduler1000Blocks)->Unit(benchmark::kMicrosecond);
 
+// The same 1,000 blocks side by side, each reading the diagram input: no block waits for
+// the one before it, so this is the scheduler's own cost per block (dispatch and the
+// block's few loads and stores) without the chain's store-to-load latency.
+std::string fan_yaml(int n) {
+  std::ostringstream y;
+  y << "inputs: [u0]\nblocks:\n";
+  for (int i = 0; i < n; ++i) y << "  - {name: b" << i << ", type: bench_affine, inputs: {u: u0}}\n";
+  return y.str();
+}
+
+void BM_Scheduler1000IndependentBlocks(benchmark::State& state) {
+  const int n = 1000;
+  auto d = Diagram::load_string(fan_yaml(n));
+  Simulation sim(d);
+  sim.options().scheme = Scheme::RK2;
+  sim.start();
+  for (auto _ : state) sim.step();
+  const double passes = static_cast<double>(state.iterations()) * sim.passes_per_step();
+  state.counters["ns_per_block_pass"] =
+      benchmark::Counter(passes * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  benchmark::DoNotOptimize(sim.signal("b999"));
+}
+BENCHMARK(BM_Scheduler1000IndependentBlocks)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace arfds
 

@@ -11,7 +11,9 @@ namespace arfds {
 class Lookup final : public Block {
  public:
   struct State {
-    double clamped;
+    double clamped;  // major-pass lookups clamped
+    double first_t;  // time of the first
+    double below[TableND::kMaxDims], above[TableND::kMaxDims];  // largest excess per axis
   };
   explicit Lookup(BlockSetup& s) {
     if (s.has("file")) {
@@ -43,7 +45,7 @@ class Lookup final : public Block {
     n_out_ = s.output("out_of_range", SigType::Int);
     s.work<State>();
   }
-  void init(Context& c, double) const override { work<State>(c).clamped = 0.0; }
+  void init(Context& c, double) const override { work<State>(c) = State{}; }
   void output(Context& c) const override {
     double xv[TableND::kMaxDims];
     for (std::size_t i = 0; i < u_.size(); ++i) xv[i] = in(c, u_[i]);
@@ -51,13 +53,37 @@ class Lookup final : public Block {
     double y;
     if (c.major()) {
       std::uint64_t n = 0;
-      y = table_->eval_counted(xv, n);
+      y = table_->eval_counted_excess(xv, n, st.below, st.above);
+      if (n && st.clamped == 0.0) st.first_t = c.t;
       st.clamped += static_cast<double>(n);
     } else {
       y = table_->eval(xv);
     }
     out(c, y_, y);
     out(c, n_out_, st.clamped);
+  }
+  void summarize(const Context& c, std::vector<Finding>& out) const override {
+    const auto& st = work<State>(c);
+    if (st.clamped == 0.0) return;
+    Finding f;
+    f.block = path();
+    f.what = "table";
+    if (!table_->name().empty()) f.what += " '" + table_->name() + "'";
+    f.what += table_->source_file().empty() ? std::string(" (inline)") : " (" + table_->source_file() + ")";
+    f.count = static_cast<std::int64_t>(st.clamped);
+    f.first_t_s = st.first_t;
+    for (std::size_t k = 0; k < u_.size(); ++k) {
+      Finding::Axis a;
+      a.name = k < table_->axis_names().size() && !table_->axis_names()[k].empty() ? table_->axis_names()[k]
+                                                                                 : "x" + std::to_string(k + 1);
+      a.signal = u_[k];
+      a.min = table_->breakpoints(k).front();
+      a.max = table_->breakpoints(k).back();
+      a.below = st.below[k];
+      a.above = st.above[k];
+      f.axes.push_back(std::move(a));
+    }
+    out.push_back(std::move(f));
   }
  private:
   std::shared_ptr<const TableND> table_;  // immutable, shared by all runs

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string_view>
@@ -34,36 +35,6 @@ std::vector<std::string_view> split_commas(std::string_view line) {
 
 [[noreturn]] void fail_at(const std::string& file, int line, const std::string& msg) {
   throw LoadError(SourceLocation{file, line, line > 0 ? 1 : 0}, "", msg);
-}
-
-// Locates x in increasing breakpoints b[0..n-1]: segment index i (b[i]..b[i+1])
-// and fraction f in [0,1], clamped at both ends. Returns true when clamped.
-inline bool locate(const double* b, std::size_t n, double x, std::size_t& i, double& f) {
-  if (n == 1) {
-    i = 0;
-    f = 0.0;
-    return x != b[0];
-  }
-  if (x <= b[0]) {
-    i = 0;
-    f = 0.0;
-    return x < b[0];
-  }
-  if (x >= b[n - 1]) {
-    i = n - 2;
-    f = 1.0;
-    return x > b[n - 1];
-  }
-  // Binary search on the interior; x is strictly inside (b[0], b[n-1]) or NaN.
-  std::size_t lo = 0, hi = n - 1;  // invariant b[lo] < x < b[hi] (for non-NaN x)
-  while (hi - lo > 1) {
-    std::size_t mid = (lo + hi) >> 1;
-    if (x < b[mid]) hi = mid;
-    else lo = mid;
-  }
-  i = lo;
-  f = (x - b[lo]) / (b[lo + 1] - b[lo]);  // NaN stays NaN
-  return false;
 }
 
 }  // namespace
@@ -108,18 +79,29 @@ void TableND::finish() {
   if (values_.size() != count)
     throw std::invalid_argument("table has " + std::to_string(values_.size()) +
                                 " values; the grid needs " + std::to_string(count));
-  stride_.assign(d, 1);
+  dims_ = d;
+  stride_[d - 1] = 1;
   for (std::size_t k = d - 1; k-- > 0;) stride_[k] = stride_[k + 1] * bp_[k + 1].size();
+  for (std::size_t k = 0; k < d; ++k) step_[k] = bp_[k].size() > 1 ? stride_[k] : 0;
 }
 
 TableND TableND::load_csv(const std::string& path) {
+  {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxInputFileBytes)
+      fail_at(path, 0, "table file is " + std::to_string(size) + " bytes; the limit is " +
+                           std::to_string(kMaxInputFileBytes));
+  }
   std::ifstream in(path);
   if (!in) fail_at(path, 0, "cannot open table file");
   TableND t;
   t.file_ = path;
   std::string line;
   int lineno = 0;
-  std::vector<std::vector<double>> rows;  // each row: d coordinates then value
+  // Rows stored flat, ncol numbers each (d coordinates then the value): 8 ncol
+  // bytes a row, where a vector per row cost ~76 (docs/hardening.md).
+  std::vector<double> rows;
   std::vector<int> row_line;
   std::size_t ncol = 0;
   while (std::getline(in, line)) {
@@ -153,7 +135,9 @@ TableND TableND::load_csv(const std::string& path) {
       fail_at(path, lineno,
               "row has " + std::to_string(cells.size()) + " fields, header has " +
                   std::to_string(ncol));
-    std::vector<double> row(ncol);
+    const std::size_t at = rows.size();
+    rows.resize(at + ncol);
+    double* row = rows.data() + at;
     for (std::size_t k = 0; k < ncol; ++k) {
       const char* b = cells[k].data();
       const char* e = b + cells[k].size();
@@ -163,38 +147,45 @@ TableND TableND::load_csv(const std::string& path) {
         fail_at(path, lineno, "field " + std::to_string(k + 1) + " ('" +
                                   std::string(cells[k]) + "') is not a finite number");
     }
-    rows.push_back(std::move(row));
     row_line.push_back(lineno);
   }
   if (ncol == 0) fail_at(path, lineno, "no header row");
   if (rows.empty()) fail_at(path, lineno, "no data rows");
+  const std::size_t nrows = rows.size() / ncol;
   const std::size_t d = ncol - 1;
   if (d > kMaxDims) fail_at(path, 0, "too many independent variables");
   // Breakpoints: the sorted distinct values of each column; then every row must
   // be the grid point its position implies (full grid, lexicographic, last fastest).
   t.bp_.resize(d);
   std::size_t count = 1;
+  std::vector<double> column;  // one scratch buffer for every axis
+  column.reserve(nrows);
   for (std::size_t k = 0; k < d; ++k) {
-    auto& b = t.bp_[k];
-    for (const auto& r : rows) b.push_back(r[k]);
-    std::sort(b.begin(), b.end());
-    b.erase(std::unique(b.begin(), b.end()), b.end());
-    count *= b.size();
+    column.clear();
+    for (std::size_t r = 0; r < nrows; ++r) column.push_back(rows[r * ncol + k]);
+    std::sort(column.begin(), column.end());
+    column.erase(std::unique(column.begin(), column.end()), column.end());
+    t.bp_[k].assign(column.begin(), column.end());
+    count *= t.bp_[k].size();
+    if (count > nrows) break;  // already more grid points than rows
   }
-  if (rows.size() != count)
+  std::vector<double>().swap(column);
+  if (nrows != count)
     fail_at(path, row_line.back(),
-            "incomplete grid: " + std::to_string(rows.size()) + " rows, but the breakpoints "
-            "found need " + std::to_string(count) + " (every combination exactly once)");
+            "incomplete grid: " + std::to_string(nrows) + " rows, but the breakpoints "
+            "found need " + (count > nrows ? "more" : std::to_string(count)) +
+            " (every combination exactly once)");
   t.values_.resize(count);
   std::vector<std::size_t> idx(d, 0);
-  for (std::size_t r = 0; r < rows.size(); ++r) {
+  for (std::size_t r = 0; r < nrows; ++r) {
+    const double* row = rows.data() + r * ncol;
     for (std::size_t k = 0; k < d; ++k)
-      if (rows[r][k] != t.bp_[k][idx[k]])
+      if (row[k] != t.bp_[k][idx[k]])
         fail_at(path, row_line[r],
                 "row out of grid order: column '" + t.names_[k] + "' should be " +
                     std::to_string(t.bp_[k][idx[k]]) +
                     " (rows in lexicographic order, last variable fastest)");
-    t.values_[r] = rows[r][d];
+    t.values_[r] = row[d];
     for (std::size_t k = d; k-- > 0;) {  // odometer increment, last axis fastest
       if (++idx[k] < t.bp_[k].size()) break;
       idx[k] = 0;
@@ -217,78 +208,52 @@ std::size_t TableND::axis(const std::string& name) const {
                           name + "' (axes: " + have + ")");
 }
 
-template <bool kCount>
-double TableND::eval_impl(const double* x, std::uint64_t* out_of_range) const {
-  const std::size_t d = bp_.size();
+double TableND::eval_located(const AxisPoint* at) const {
+  const std::size_t d = dims_;
   const double* v = values_.data();
-  std::size_t i0, i1;
-  double f0, f1;
-  bool clamped;
-  // Specialised 1-D and 2-D paths: the aero tables are mostly (mach, alpha).
+  // Specialised 1-, 2- and 3-D paths: the aero tables are (mach, alpha[, deflection]).
+  // step_[k] is 0 on a one-breakpoint axis, so its "upper" corner is the lower one.
   if (d == 1) {
-    clamped = locate(bp_[0].data(), bp_[0].size(), x[0], i0, f0);
-    if constexpr (kCount) *out_of_range += clamped;
-    if (bp_[0].size() == 1) return v[0];
-    return v[i0] + f0 * (v[i0 + 1] - v[i0]);
+    const double* p = v + at[0].index;
+    return p[0] + at[0].frac * (p[step_[0]] - p[0]);
   }
   if (d == 2) {
-    const std::size_t n1 = bp_[1].size();
-    clamped = locate(bp_[0].data(), bp_[0].size(), x[0], i0, f0);
-    clamped |= locate(bp_[1].data(), n1, x[1], i1, f1);
-    if constexpr (kCount) *out_of_range += clamped;
-    const std::size_t s0 = bp_[0].size() > 1 ? n1 : 0;
-    const std::size_t s1 = n1 > 1 ? 1 : 0;
-    const double* p = v + i0 * n1 + i1;
+    const std::size_t s0 = step_[0], s1 = step_[1];
+    const double f1 = at[1].frac;
+    const double* p = v + at[0].index * stride_[0] + at[1].index;
     const double a = p[0] + f1 * (p[s1] - p[0]);
     const double b = p[s0] + f1 * (p[s0 + s1] - p[s0]);
-    return a + f0 * (b - a);
+    return a + at[0].frac * (b - a);
   }
   if (d == 3) {
-    std::size_t i2;
-    double f2;
-    const std::size_t n1 = bp_[1].size(), n2 = bp_[2].size();
-    clamped = locate(bp_[0].data(), bp_[0].size(), x[0], i0, f0);
-    clamped |= locate(bp_[1].data(), n1, x[1], i1, f1);
-    clamped |= locate(bp_[2].data(), n2, x[2], i2, f2);
-    if constexpr (kCount) *out_of_range += clamped;
-    const std::size_t s0 = bp_[0].size() > 1 ? stride_[0] : 0;
-    const std::size_t s1 = n1 > 1 ? n2 : 0;
-    const std::size_t s2 = n2 > 1 ? 1 : 0;
-    const double* p = v + i0 * stride_[0] + i1 * n2 + i2;
+    const std::size_t s0 = step_[0], s1 = step_[1], s2 = step_[2];
+    const double f1 = at[1].frac, f2 = at[2].frac;
+    const double* p = v + at[0].index * stride_[0] + at[1].index * stride_[1] + at[2].index;
     auto lerp2 = [&](const double* q) {
       const double a = q[0] + f2 * (q[s2] - q[0]);
       const double b = q[s1] + f2 * (q[s1 + s2] - q[s1]);
       return a + f1 * (b - a);
     };
     const double a = lerp2(p), b = lerp2(p + s0);
-    return a + f0 * (b - a);
+    return a + at[0].frac * (b - a);
   }
   // General case: interpolate the 2^d corners, reducing one axis at a time
   // (last axis first) in a fixed-size stack buffer.
   std::size_t base = 0;
-  double frac[kMaxDims];
-  std::size_t step[kMaxDims];
-  clamped = false;
-  for (std::size_t k = 0; k < d; ++k) {
-    std::size_t i;
-    clamped |= locate(bp_[k].data(), bp_[k].size(), x[k], i, frac[k]);
-    base += i * stride_[k];
-    step[k] = bp_[k].size() > 1 ? stride_[k] : 0;
-  }
-  if constexpr (kCount) *out_of_range += clamped;
+  for (std::size_t k = 0; k < d; ++k) base += at[k].index * stride_[k];
   double corner[1u << kMaxDims];
   const std::size_t nc = std::size_t{1} << d;
   for (std::size_t c = 0; c < nc; ++c) {
     std::size_t off = base;
     for (std::size_t k = 0; k < d; ++k)
-      if (c & (std::size_t{1} << (d - 1 - k))) off += step[k];
+      if (c & (std::size_t{1} << (d - 1 - k))) off += step_[k];
     corner[c] = v[off];
   }
   // Bit (d-1-k) of the corner index selects the upper point of axis k.
   std::size_t n = nc;
   for (std::size_t k = d; k-- > 0;) {
     n >>= 1;
-    const double f = frac[k];
+    const double f = at[k].frac;
     for (std::size_t c = 0; c < n; ++c) {
       const double lo = corner[2 * c], hi = corner[2 * c + 1];
       corner[c] = lo + f * (hi - lo);
@@ -297,10 +262,42 @@ double TableND::eval_impl(const double* x, std::uint64_t* out_of_range) const {
   return corner[0];
 }
 
+template <bool kCount>
+double TableND::eval_impl(const double* x, std::uint64_t* out_of_range) const {
+  const std::size_t d = dims_;
+  AxisPoint at[kMaxDims];
+  bool clamped = false;
+  for (std::size_t k = 0; k < d; ++k)
+    clamped |= locate(bp_[k], x[k], at[k]);
+  if constexpr (kCount) *out_of_range += clamped;
+  return eval_located(at);
+}
+
 double TableND::eval(const double* x) const { return eval_impl<false>(x, nullptr); }
 
 double TableND::eval_counted(const double* x, std::uint64_t& out_of_range) const {
   return eval_impl<true>(x, &out_of_range);
+}
+
+// Appended for the end-of-run clamp summary (Block::summarize); the same
+// locate + eval_located as eval_impl, so the value is eval()'s.
+double TableND::eval_counted_excess(const double* x, std::uint64_t& out_of_range, double* below,
+                                    double* above) const {
+  AxisPoint at[kMaxDims];
+  bool clamped = false;
+  for (std::size_t k = 0; k < dims(); ++k) {
+    const std::vector<double>& b = bp_[k];
+    if (locate(b, x[k], at[k])) {
+      clamped = true;
+      if (x[k] < b.front()) {
+        if (b.front() - x[k] > below[k]) below[k] = b.front() - x[k];
+      } else if (x[k] - b.back() > above[k]) {
+        above[k] = x[k] - b.back();
+      }
+    }
+  }
+  out_of_range += clamped;
+  return eval_located(at);
 }
 
 }  // namespace arfds

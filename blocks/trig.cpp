@@ -1,4 +1,7 @@
-// trig: y = fn(u) in radians, or atan2(a, b).
+// trig: y = fn(u), or atan2(a, b). The angle (the input of sin, cos, tan; the
+// output of the inverses) is in radians, or in degrees with angle_unit: deg, so
+// SINALP = SIN(ALPDG*DTR) of the autopilot (003770) is one block.
+#include <numbers>
 #include <cmath>
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
@@ -8,6 +11,12 @@ class Trig final : public Block {
  public:
   enum class Fn { Sin, Cos, Tan, Asin, Acos, Atan, Atan2 };
   explicit Trig(BlockSetup& s) : fn_(parse(s, s.text("fn"))) {
+    const std::string unit = s.text("angle_unit", "rad");
+    if (unit != "rad" && unit != "deg") s.fail("angle_unit must be rad or deg, not '" + unit + "'");
+    const bool deg = unit == "deg";
+    const bool forward = fn_ == Fn::Sin || fn_ == Fn::Cos || fn_ == Fn::Tan;
+    in_scale_ = deg && forward ? std::numbers::pi / 180.0 : 1.0;
+    out_scale_ = deg && !forward ? 180.0 / std::numbers::pi : 1.0;
     if (fn_ == Fn::Atan2) {
       a_ = s.input("a");
       b_ = s.input("b");
@@ -17,7 +26,7 @@ class Trig final : public Block {
     y_ = s.output("y");
   }
   void output(Context& c) const override {
-    const double u = in(c, a_);
+    const double u = in(c, a_) * in_scale_;
     double y = 0.0;
     switch (fn_) {
       case Fn::Sin: y = std::sin(u); break;
@@ -28,7 +37,7 @@ class Trig final : public Block {
       case Fn::Atan: y = std::atan(u); break;
       case Fn::Atan2: y = std::atan2(u, in(c, b_)); break;
     }
-    out(c, y_, y);
+    out(c, y_, y * out_scale_);
   }
  private:
   static Fn parse(BlockSetup& s, const std::string& f) {
@@ -42,9 +51,11 @@ class Trig final : public Block {
     s.fail("fn must be sin, cos, tan, asin, acos, atan or atan2, not '" + f + "'");
   }
   Fn fn_;
+  double in_scale_ = 1.0, out_scale_ = 1.0;
   std::uint32_t a_ = 0, b_ = 0, y_ = 0;
 };
-ARFDS_REGISTER_BLOCK(Trig, "trig", "y = fn(u) (radians) or atan2(a, b)",
-    (std::vector<ParamDoc>{{"fn", "-", "sin|cos|tan|asin|acos|atan|atan2", "required"}}),
-    (std::vector<std::string>{"u (or a, b for atan2)"}), (std::vector<std::string>{"y (rad for inverses)"}))
+ARFDS_REGISTER_BLOCK(Trig, "trig", "y = fn(u) or atan2(a, b); angles in radians or degrees",
+    (std::vector<ParamDoc>{{"fn", "-", "sin|cos|tan|asin|acos|atan|atan2", "required"},
+                           {"angle_unit", "-", "rad|deg: unit of the input of sin/cos/tan, of the output of the inverses", "rad"}}),
+    (std::vector<std::string>{"u (or a, b for atan2)"}), (std::vector<std::string>{"y (angle_unit for inverses)"}))
 }  // namespace arfds

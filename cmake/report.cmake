@@ -20,8 +20,10 @@ set(_report_dir ${CMAKE_CURRENT_SOURCE_DIR}/report)
 set(_assets
     "dygraph.min.js=${ARFDS_DYGRAPH_JS}" "dygraph.css=${ARFDS_DYGRAPH_CSS}" "synchronizer.js=${ARFDS_DYGRAPH_SYNC}"
     "report.html=${_report_dir}/report.html" "report.js=${_report_dir}/report.js"
-    "report.css=${_report_dir}/report.css")
+    "report.css=${_report_dir}/report.css"
+    "study.html=${_report_dir}/study.html" "study.js=${_report_dir}/study.js" "study.css=${_report_dir}/study.css")
 set(_deps ${_report_dir}/report.html ${_report_dir}/report.js ${_report_dir}/report.css
+          ${_report_dir}/study.html ${_report_dir}/study.js ${_report_dir}/study.css
           ${CMAKE_CURRENT_SOURCE_DIR}/cmake/report_embed.cmake)
 foreach(f ${ARFDS_DYGRAPH_JS} ${ARFDS_DYGRAPH_CSS} ${ARFDS_DYGRAPH_SYNC})
   list(APPEND _deps ${f})
@@ -64,4 +66,14 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/report/browser_check.cpp)
   add_test(NAME report_browser COMMAND report_browser_check ${CMAKE_BINARY_DIR}/report/browser)
   # 77: chromium is not installed; CTest prints the test as skipped.
   set_tests_properties(report_browser PROPERTIES LABELS report TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()
+# The dispersion study's report page in chromium (docs/montecarlo.md).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/report/study_browser_check.cpp)
+  add_executable(study_browser_check ${CMAKE_CURRENT_SOURCE_DIR}/tests/report/study_browser_check.cpp)
+  target_compile_definitions(study_browser_check PRIVATE
+    ARFDS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    ARFDS_BINARY="$<TARGET_FILE:arfds>")
+  add_dependencies(study_browser_check arfds)
+  add_test(NAME study_report_browser COMMAND study_browser_check ${CMAKE_BINARY_DIR}/report/study_browser)
+  set_tests_properties(study_report_browser PROPERTIES LABELS "report;montecarlo" TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()

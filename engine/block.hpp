@@ -26,6 +26,24 @@ namespace arfds {
 
 class BlockSetup;
 
+// Something a block noticed during a run and reports once at its end
+// (Block::summarize): table lookups clamped at the breakpoints.
+struct Finding {
+  std::string block;  // block path
+  std::string what;   // e.g. "table 'CL' (models/orbiter/data/aero/CL.csv)"
+  std::int64_t count = 0;  // major-pass lookups that were clamped
+  double first_t_s = 0.0;  // simulated time of the first
+  struct Axis {
+    std::string name;          // the table's axis name
+    std::string unit;          // "" = the unit of `signal` (the run fills it in)
+    std::int64_t signal = -1;  // the input signal of this axis, or -1
+    double min = 0.0, max = 0.0;  // the breakpoint range
+    double below = 0.0;  // largest distance below min seen (0 = never below)
+    double above = 0.0;  // largest distance above max seen
+  };
+  std::vector<Axis> axes;
+};
+
 // How often a block's output() runs.
 //  Continuous: on every pass (aerodynamics, control laws in the listing).
 //  Step:       on the major pass of every step only (the listing's INT<=1 code:
@@ -61,6 +79,12 @@ class Block {
   // integration step in which this block had a sample hit. Uses what output()
   // saved in the work area at the major pass.
   virtual void update(Context& /*ctx*/) const {}
+
+  // At the end of a run (ScenarioRun::finish_files, also after a fault):
+  // append what this block wants reported -- one Finding per table that was
+  // looked up outside its breakpoints. Keep the counts in the work area during
+  // the major pass (no allocation per step); allocate only here.
+  virtual void summarize(const Context& /*ctx*/, std::vector<Finding>& /*out*/) const {}
 
   // Identification, for messages: the block's full path ("autopilot.elevator.kalpha").
   const std::string& path() const { return path_; }

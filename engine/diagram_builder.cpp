@@ -9,18 +9,23 @@
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
 #include "engine/yaml_util.hpp"
+#include <yaml-cpp/depthguard.h>
 
 namespace arfds {
 
 namespace {
 
 constexpr int kMaxIncludeDepth = 32;
-constexpr std::uintmax_t kMaxFileBytes = 64u << 20;  // a diagram file larger than this is refused
+constexpr std::uintmax_t kMaxFileBytes = kMaxInputFileBytes;  // a diagram file larger than this is refused
 
 const std::set<std::string> kDiagramKeys = {"diagram", "doc",     "parameters", "parameters_from", "inputs",
                                             "blocks",  "outputs", "subsystems", "rate"};
 const std::set<std::string> kBlockKeys = {"name", "type", "inputs", "params", "rate", "doc"};
 const std::set<std::string> kSubsystemKeys = {"name", "file", "inputs", "rate", "doc"};
+
+std::string nesting_message(const YAML::DeepRecursion& e) {
+  return "YAML nesting deeper than " + std::to_string(e.depth()) + " levels (lists or maps inside each other)";
+}
 
 YAML::Node parse_yaml_file(const std::filesystem::path& file) {
   std::error_code ec;
@@ -38,6 +43,8 @@ YAML::Node parse_yaml_file(const std::filesystem::path& file) {
   ss << in.rdbuf();
   try {
     return YAML::Load(ss.str());
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is "bad file"
+    throw LoadError({file.string(), e.mark.line + 1, e.mark.column + 1}, "", nesting_message(e));
   } catch (const YAML::Exception& e) {
     throw LoadError({file.string(), e.mark.line + 1, e.mark.column + 1}, "",
                     "YAML syntax: " + e.msg);
@@ -67,6 +74,8 @@ std::shared_ptr<Diagram> DiagramBuilder::build_string(const std::string& yaml,
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
+  } catch (const YAML::DeepRecursion& e) {
+    throw LoadError({name, e.mark.line + 1, e.mark.column + 1}, "", nesting_message(e));
   } catch (const YAML::Exception& e) {
     throw LoadError({name, e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax: " + e.msg);
   }

@@ -2,11 +2,17 @@
 // problem is and the block path it concerns.
 #pragma once
 
+#include <cstdint>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace arfds {
+
+// The largest input file (diagram, table) a loader reads; larger ones are
+// refused with a LoadError before anything is read.
+inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{64} << 20;
 
 struct SourceLocation {
   std::string file;
@@ -67,5 +73,23 @@ class RunError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// A signal or state became NaN or infinite (Simulation::check_finite). Every
+// value before it was finite: a run keeps its files up to the last finite state.
+class NumericalFault : public RunError {
+ public:
+  using RunError::RunError;
+};
+
+// The wall-clock limit (`arfds run --time-limit S`) was reached.
+class TimeLimitError : public RunError {
+ public:
+  using RunError::RunError;
+};
+inline std::string time_limit_message(double seconds) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", seconds);
+  return std::string("time limit of ") + b + " s reached";
+}
 
 }  // namespace arfds

@@ -3,6 +3,8 @@
 #include <lua.hpp>
 
 #include <cctype>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -199,7 +201,75 @@ void remove_field(lua_State* L, int table, const char* name) {
   lua_setfield(L, table, name);
 }
 
+// ---- limits ------------------------------------------------------------------
+
+constexpr int kHookEvery = 10000;  // instructions between hook calls
+
+// lua_Alloc with a cap: growth past limits.memory_bytes is refused (returns
+// NULL), which Lua turns into its "not enough memory" error. Shrinking and
+// freeing always succeed, as Lua requires.
+void* capped_alloc(void* ud, void* ptr, std::size_t osize, std::size_t nsize) {
+  auto* p = static_cast<SandboxPaths*>(ud);
+  if (ptr == nullptr) osize = 0;  // osize is a type tag then
+  if (nsize == 0) {
+    std::free(ptr);
+    p->usage.bytes -= osize;
+    return nullptr;
+  }
+  const std::size_t cap = p->limits.memory_bytes;
+  if (nsize > osize && cap > 0 && (nsize - osize > cap || p->usage.bytes > cap - (nsize - osize))) return nullptr;
+  void* q = std::realloc(ptr, nsize);
+  if (q) {
+    p->usage.bytes = p->usage.bytes - osize + nsize;
+    if (p->usage.bytes > p->usage.peak_bytes) p->usage.peak_bytes = p->usage.bytes;
+  }
+  return q;
+}
+
+SandboxPaths& sandbox_of(lua_State* L) {
+  void* ud = nullptr;
+  lua_getallocf(L, &ud);
+  return *static_cast<SandboxPaths*>(ud);
+}
+
+void budget_hook(lua_State* L, lua_Debug*) {
+  SandboxPaths& p = sandbox_of(L);
+  p.usage.instructions += kHookEvery;
+  char what[256];
+  {
+    std::string m;  // destroyed before lua_error's longjmp
+    if (p.limits.instructions > 0 && p.usage.instructions > p.limits.instructions)
+      m = instruction_budget_message(p.limits.instructions);
+    else if (p.limits.deadline && std::chrono::steady_clock::now() > *p.limits.deadline)
+      m = time_limit_message(p.limits.time_limit_s);
+    if (m.empty()) return;
+    std::snprintf(what, sizeof what, "%s", m.c_str());
+  }
+  // From now on at every instruction, so that pcall() cannot swallow it for long.
+  lua_sethook(L, budget_hook, LUA_MASKCOUNT, 1);
+  luaL_where(L, 0);  // in a hook, level 0 is the Lua function being run
+  lua_pushstring(L, what);
+  lua_concat(L, 2);
+  lua_error(L);
+}
+
+int panic(lua_State* L) {
+  const char* m = lua_tostring(L, -1);
+  std::fprintf(stderr, "arfds: unprotected error in Lua: %s\n", m ? m : "(not a string)");
+  return 0;  // Lua aborts
+}
+
 }  // namespace
+
+std::string instruction_budget_message(std::uint64_t limit) {
+  return "scenario exceeded its instruction budget of " + std::to_string(limit) +
+         " instructions (raise it with arfds run --instruction-limit N)";
+}
+
+void sandbox_reset_budget(lua_State* L) {
+  sandbox_of(L).usage.instructions = 0;
+  lua_sethook(L, budget_hook, LUA_MASKCOUNT, kHookEvery);
+}
 
 fs::path sandbox_read_path(const SandboxPaths& p, const std::string& path) {
   fs::path q(path);
@@ -226,9 +296,12 @@ int lua_traceback_handler(lua_State* L) {
   return 1;
 }
 
-lua_State* new_sandboxed_state(const SandboxPaths& paths) {
-  lua_State* L = luaL_newstate();
+lua_State* new_sandboxed_state(SandboxPaths& paths) {
+  paths.usage = SandboxUsage{};
+  lua_State* L = lua_newstate(capped_alloc, &paths);
   if (!L) throw RunError("cannot create a Lua state (out of memory)");
+  lua_atpanic(L, panic);
+  lua_sethook(L, budget_hook, LUA_MASKCOUNT, kHookEvery);
   static const luaL_Reg libs[] = {{LUA_GNAME, luaopen_base},          {LUA_LOADLIBNAME, luaopen_package},
                                   {LUA_COLIBNAME, luaopen_coroutine}, {LUA_TABLIBNAME, luaopen_table},
                                   {LUA_IOLIBNAME, luaopen_io},        {LUA_OSLIBNAME, luaopen_os},

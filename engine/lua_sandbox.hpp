@@ -8,25 +8,67 @@
 //     writing, os.remove and os.rename accept only paths inside it (checked
 //     after resolving "..", symbolic links included); io.tmpfile, os.tmpname,
 //     os.getenv and os.setlocale (which would change number formatting) removed;
-//   - no debug library.
+//   - no debug library;
+//   - bounded: a capped allocator (SandboxLimits::memory_bytes; past it Lua
+//     raises "not enough memory") and an instruction-count hook that raises
+//     "scenario exceeded its instruction budget of N instructions" past
+//     SandboxLimits::instructions, and "time limit of S s reached" past the
+//     wall-clock deadline. Both errors repeat at every instruction once
+//     tripped, so a script that pcall()s them cannot keep running.
 // Relative paths for reading resolve against the scenario's folder; relative
 // paths for writing resolve against the output directory.
 #pragma once
 
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 struct lua_State;
 
 namespace arfds {
 
+// Resource limits of one Lua state. 0 = no limit.
+struct SandboxLimits {
+  static constexpr std::size_t kDefaultMemoryBytes = std::size_t{1} << 30;  // 1 GiB
+  // Lua VM instructions (not engine work: run:go's integration is not counted).
+  // The real scenarios use at most 5e7 (docs/hardening.md); 1e9 is about 7 s
+  // of a tight Lua loop on the (shared) development machine.
+  static constexpr std::uint64_t kDefaultInstructions = 1'000'000'000;
+  std::size_t memory_bytes = kDefaultMemoryBytes;
+  std::uint64_t instructions = kDefaultInstructions;
+  // Wall clock: past it the hook raises "time limit of <time_limit_s> s reached".
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  double time_limit_s = 0.0;
+};
+
+// What a state has used so far (the allocator and the hook keep it).
+struct SandboxUsage {
+  std::size_t bytes = 0;
+  std::uint64_t instructions = 0;  // counted in steps of the hook interval
+  std::size_t peak_bytes = 0;
+};
+
 struct SandboxPaths {
   std::filesystem::path script_dir;  // absolute, canonical
   std::filesystem::path out_dir;     // absolute, canonical; created before the script runs
+  SandboxLimits limits;
+  SandboxUsage usage;
 };
 
-// A new state with the safe libraries; `paths` must outlive it.
-lua_State* new_sandboxed_state(const SandboxPaths& paths);
+// A new state with the safe libraries and the limits of `paths.limits`;
+// `paths` must outlive it (the allocator and the hook keep their counts in it).
+lua_State* new_sandboxed_state(SandboxPaths& paths);
+
+// Zero the instruction count and re-arm the hook (a Monte Carlo worker's state
+// runs many cases: the budget is per case).
+void sandbox_reset_budget(lua_State* L);
+
+// The message the hook raises past the budget (the time limit's is
+// time_limit_message, engine/error.hpp).
+std::string instruction_budget_message(std::uint64_t limit);
 
 // A pcall message handler that appends a traceback (once).
 int lua_traceback_handler(lua_State* L);

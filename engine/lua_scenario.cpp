@@ -35,6 +35,16 @@ struct LuaRun {
   std::vector<int> refs;
   lua_State* active = nullptr;  // the thread running go(); the run is its argument 1
   fs::path final_dir;
+  // r:get(name) resolved once per name: a stop condition calls it every step, and two
+  // hash lookups of a std::string made from the Lua string cost more than the step's
+  // guidance. A short list searched by length and bytes (scripts read a few names).
+  struct NameRef {
+    std::string name;
+    bool is_param;
+    std::uint32_t id;
+  };
+  std::vector<NameRef> names;
+  static constexpr std::size_t kMaxNames = 32;
 };
 struct RunUd {
   LuaRun* r;
@@ -355,10 +365,21 @@ int l_run_set(lua_State* L) {
 
 int l_run_get(lua_State* L) {
   LuaRun* r = check_run(L, 1);
-  const char* n = luaL_checkstring(L, 2);
+  std::size_t len = 0;
+  const char* n = luaL_checklstring(L, 2, &len);
+  for (const auto& ref : r->names)
+    if (ref.name.size() == len && std::memcmp(ref.name.data(), n, len) == 0) {
+      const Simulation& sim = r->run->sim();
+      lua_pushnumber(L, ref.is_param ? sim.param(ref.id) : sim.signal(ref.id));
+      return 1;
+    }
   return protect(L, [&] {
     const Diagram& d = r->run->diagram();
     if (d.find_signal(n) || d.find_param(n)) {
+      if (r->names.size() < LuaRun::kMaxNames) {
+        const auto sig = d.find_signal(n);
+        r->names.push_back({std::string(n, len), !sig, sig ? *sig : *d.find_param(n)});
+      }
       lua_pushnumber(L, r->run->get(n));
     } else {
       soft_fail(L, std::string("unknown signal or parameter '") + n + "' in model '" + d.name() + "'");
@@ -482,22 +503,38 @@ int l_run_record(lua_State* L) {
   LuaRun* r = check_run(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
   lua_settop(L, 2);
-  lua_getfield(L, 2, "signals");
-  lua_getfield(L, 2, "every");
+  lua_getfield(L, 2, "signals");      // 3
+  lua_getfield(L, 2, "every");        // 4
+  lua_getfield(L, 2, "columns");      // 5
+  lua_getfield(L, 2, "time_column");  // 6
   return protect(L, [&] {
     lua_pushnil(L);
     while (lua_next(L, 2)) {
       const std::string key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?";
       lua_pop(L, 1);
-      if (key != "signals" && key != "every")
-        throw RunError("unknown record option '" + key + "' (known: signals, every)");
+      if (key != "signals" && key != "every" && key != "columns" && key != "time_column")
+        throw RunError("unknown record option '" + key + "' (known: signals, every, columns, time_column)");
     }
-    std::vector<std::string> sigs;
-    for (auto& s : string_list(L, 3, "record signals"))
-      if (has_signal(L, r->run->diagram(), s)) sigs.push_back(s);
+    const std::vector<std::string> listed = string_list(L, 3, "record signals");
     std::optional<double> every;
     if (!lua_isnil(L, 4)) every = number_field(L, 4, "record every");
-    r->run->record(sigs, every);
+    // columns = {...}: CSV header per signal (aliases); time_column = "...": the time header.
+    const std::vector<std::string> names = string_list(L, 5, "record columns");
+    if (!lua_isnil(L, 5) && names.size() != listed.size())
+      throw RunError("record columns: " + std::to_string(names.size()) + " names for " +
+                     std::to_string(listed.size()) + " signals (one per signal)");
+    std::string time_column;
+    if (!lua_isnil(L, 6)) {
+      if (lua_type(L, 6) != LUA_TSTRING) throw RunError("record time_column must be a string");
+      time_column = lua_tostring(L, 6);
+    }
+    std::vector<std::string> sigs, columns;
+    for (std::size_t i = 0; i < listed.size(); ++i)
+      if (has_signal(L, r->run->diagram(), listed[i])) {  // check mode: unknown ones are listed, skipped
+        sigs.push_back(listed[i]);
+        if (!names.empty()) columns.push_back(names[i]);
+      }
+    r->run->record(sigs, every, columns, time_column);
     return 0;
   });
 }
@@ -589,8 +626,17 @@ int l_run_go(lua_State* L) {
       lua_State* prev;
       ~Restore() { r->active = prev; }
     } restore{r, prev};
-    ScenarioRunSummary s{r->run->name(), r->run->go(t_max), r->final_dir};
     LuaHost* h = host_of(L);
+    RunResult res;
+    try {
+      res = r->run->go(t_max);
+    } catch (const NumericalFault& e) {
+      luaL_where(L, 1);  // the message protect() will raise
+      h->fault_error = std::string(lua_tostring(L, -1)) + e.what();
+      lua_pop(L, 1);
+      throw;
+    }
+    ScenarioRunSummary s{r->run->name(), std::move(res), r->final_dir};
     h->run_params.emplace_back(s.name, r->run->changed_params());
     h->runs.push_back(s);
     push_result(L, s);

@@ -39,6 +39,9 @@ struct LuaHost {
   RunHooks hooks;
   bool check_only = false;  // `arfds check`: collect problems, integrate nothing
   bool input_error = false; // a diagram failed to load (exit code 3)
+  // The last NumericalFault a run's go() raised (as the script saw it): when
+  // the script fails with it, the host keeps the output (scenario_host.hpp).
+  std::string fault_error;
   std::vector<std::string> problems;
   std::vector<ScenarioRunSummary> runs;
   std::map<std::string, std::shared_ptr<const Diagram>> models;  // by canonical file

@@ -111,13 +111,18 @@ bool RecordSchedule::due(double t, double h) const {
 
 // ---- CsvRecorder --------------------------------------------------------------
 
-void CsvRecorder::open(const std::filesystem::path& file, std::vector<Column> columns) {
+void CsvRecorder::open(const std::filesystem::path& file, std::vector<Column> columns,
+                       const std::string& time_header) {
   file_ = AtomicFile(file);
   n_ = columns.size();
   rows_ = 0;
-  std::string h = "t [s]";
+  std::string h = time_header;
   for (const auto& c : columns) {
     h += ',';
+    if (!c.header.empty()) {
+      h += c.header;
+      continue;
+    }
     h += c.name;
     h += " [";
     h += c.unit.empty() ? "-" : c.unit;
@@ -214,7 +219,14 @@ void write_manifest(const std::filesystem::path& file, const Manifest& m) {
   s += "},\n  \"recorded_signals\": [";
   for (std::size_t i = 0; i < m.recorded_signals.size(); ++i)
     s += std::string(i ? ", " : "") + quote(m.recorded_signals[i]);
-  s += "],\n  \"parameters\": [\n";
+  s += "],\n";
+  if (!m.recorded_columns.empty() || !m.recorded_time_column.empty()) {
+    s += "  \"recorded_columns\": [";
+    for (std::size_t i = 0; i < m.recorded_columns.size(); ++i)
+      s += std::string(i ? ", " : "") + quote(m.recorded_columns[i]);
+    s += "],\n  \"recorded_time_column\": " + quote(m.recorded_time_column) + ",\n";
+  }
+  s += "  \"parameters\": [\n";
   for (std::size_t i = 0; i < m.params.size(); ++i) {
     const auto& p = m.params[i];
     s += "    {\"name\": " + quote(p.name) + ", \"value\": " + json::number(p.value) +
@@ -223,6 +235,8 @@ void write_manifest(const std::filesystem::path& file, const Manifest& m) {
   }
   s += "  ]";
   if (!m.result_json.empty()) s += ",\n  \"result\": " + m.result_json;
+  if (!m.fault.empty()) s += ",\n  \"fault\": " + quote(m.fault);
+  if (!m.table_clamps_json.empty()) s += ",\n  \"table_clamps\": " + m.table_clamps_json;
   s += "\n}\n";
   AtomicFile f(file);
   f.write(s);

@@ -61,13 +61,17 @@ struct RecordSchedule {
 };
 
 // The CSV time history. Header: `t [s],name [unit],...`; one row per due
-// step, doubles as %.17g.
+// step, doubles as %.17g. A column with a `header` has that text as its
+// header instead (an alias, written verbatim: e.g. another tool's column
+// names), and `time_header` replaces `t [s]`.
 class CsvRecorder {
  public:
   struct Column {
     std::string name, unit;
+    std::string header;  // "" = `name [unit]`
   };
-  void open(const std::filesystem::path& file, std::vector<Column> columns);
+  void open(const std::filesystem::path& file, std::vector<Column> columns,
+            const std::string& time_header = "t [s]");
   bool is_open() const { return file_.is_open(); }
   void row(double t_s, const double* values);  // values.size() == columns
   void commit() { file_.commit(); }
@@ -116,7 +120,11 @@ struct Manifest {
   std::vector<Param> params;
   std::vector<std::pair<std::string, std::string>> options;  // run options, as JSON values
   std::vector<std::string> recorded_signals;
+  std::vector<std::string> recorded_columns;  // record{columns=}: CSV headers ("" = none given)
+  std::string recorded_time_column;           // record{time_column=} ("" = none given)
   std::string result_json;  // the run's result, a JSON object ("" = none)
+  std::string fault;        // the NumericalFault that stopped the run ("" = none)
+  std::string table_clamps_json;  // a JSON array of Findings ("" = none found)
 };
 // Writes `manifest.json` atomically; adds engine version, UTC date, platform.
 void write_manifest(const std::filesystem::path& file, const Manifest& m);

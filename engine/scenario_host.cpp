@@ -1,9 +1,16 @@
 #include "engine/scenario_host.hpp"
 
 #include <lua.hpp>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <condition_variable>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
 
 #include "engine/recorder.hpp"
 
@@ -34,6 +41,78 @@ struct LuaCloser {
   }
 };
 
+// Ends the process when the script is still running `grace` after its time
+// limit: the Lua hook and run:go stop it at the limit, so this only fires for
+// C code that never returns (string.find backtracking on a long subject).
+// Before _exit it removes the staging folder, so that nothing is left but the
+// message; `commit` is held while the output is moved into place, so the
+// watchdog never interrupts that.
+class Watchdog {
+ public:
+  std::mutex commit;
+  Watchdog() = default;
+  Watchdog(const Watchdog&) = delete;
+  Watchdog& operator=(const Watchdog&) = delete;
+  void start(std::chrono::steady_clock::time_point at, std::string message, fs::path staging) {
+    message_ = std::move(message);
+    staging_ = std::move(staging);
+    thread_ = std::thread([this, at] { watch(at); });
+  }
+  // Called with `commit` held: from then on the watchdog does nothing.
+  void disarm() {
+    std::lock_guard<std::mutex> lk(m_);
+    done_ = true;
+  }
+  void stop() {
+    {
+      std::lock_guard<std::mutex> lk(m_);
+      done_ = true;
+    }
+    cv_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+  ~Watchdog() { stop(); }
+
+ private:
+  void watch(std::chrono::steady_clock::time_point at) {
+    std::unique_lock<std::mutex> lk(m_);
+    if (cv_.wait_until(lk, at, [this] { return done_; })) return;
+    lk.unlock();
+    std::lock_guard<std::mutex> c(commit);  // not while the output is being moved
+    {
+      std::lock_guard<std::mutex> again(m_);
+      if (done_) return;
+    }
+    std::error_code ec;
+    if (!staging_.empty()) fs::remove_all(staging_, ec);
+    const std::string m = message_ + "\n";
+    [[maybe_unused]] const auto n = ::write(STDERR_FILENO, m.data(), m.size());
+    ::_exit(1);
+  }
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool done_ = false;
+  std::string message_;
+  fs::path staging_;
+  std::thread thread_;
+};
+
+// Staging folders "<prefix><pid>-<n>" in `dir` whose process is gone (it was
+// killed before it could clean up) are removed.
+void remove_stale_staging(const fs::path& dir, const std::string& prefix) {
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    if (n.compare(0, prefix.size(), prefix) != 0) continue;
+    char* end = nullptr;
+    const long pid = std::strtol(n.c_str() + prefix.size(), &end, 10);
+    if (pid <= 0 || *end != '-' || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
+    std::error_code rc;
+    fs::remove_all(it->path(), rc);
+  }
+}
+
 // An existing output folder is replaced only if it is empty or an earlier
 // arfds output (it has results.json): never a user's unrelated folder.
 bool replaceable(const fs::path& dir) {
@@ -62,9 +141,20 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
     host.check_only = opts.check_only;
     host.hooks = opts.hooks;
     host.hooks.check_only = opts.check_only;
+    host.paths.limits = opts.limits;
+    if (opts.time_limit_s > 0.0) {
+      const auto deadline = std::chrono::steady_clock::now() +
+                            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                std::chrono::duration<double>(opts.time_limit_s));
+      host.hooks.deadline = deadline;
+      host.hooks.time_limit_s = opts.time_limit_s;
+      host.paths.limits.deadline = deadline;
+      host.paths.limits.time_limit_s = opts.time_limit_s;
+    }
     static std::atomic<int> counter{0};
     const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(++counter);
     if (opts.check_only) {
+      remove_stale_staging(fs::temp_directory_path(), "arfds-check-");
       staging.path = fs::temp_directory_path() / ("arfds-check-" + tag);
     } else {
       host.final_out = fs::weakly_canonical(
@@ -77,6 +167,7 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
         return out;
       }
       fs::create_directories(host.final_out.parent_path());
+      remove_stale_staging(host.final_out.parent_path(), "." + host.final_out.filename().string() + ".partial-");
       staging.path = host.final_out.parent_path() / ("." + host.final_out.filename().string() + ".partial-" + tag);
     }
     fs::remove_all(staging.path);
@@ -87,6 +178,15 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
     out.error = std::string("error: cannot prepare the output folder: ") + e.what();
     return out;
   }
+
+  Watchdog watchdog;
+  if (host.hooks.deadline)
+    watchdog.start(*host.hooks.deadline + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                              std::chrono::duration<double>(kWatchdogGraceSeconds)),
+                   host.script.string() + ": error: " + time_limit_message(opts.time_limit_s) +
+                       "; the script was still running " + std::to_string(static_cast<int>(kWatchdogGraceSeconds)) +
+                       " s later in code that does not return to Lua (a pattern match?): process ended, no output",
+                   staging.path);
 
   LuaCloser lua{nullptr};
   try {
@@ -132,15 +232,21 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
     if (!out.problems.empty() && out.exit_code == 0) out.exit_code = 3;
     return out;
   }
-  if (out.exit_code != 0) return out;
+  // A script ended by a run's numerical fault keeps its (complete) files.
+  const bool keep_fault = out.exit_code == 1 && !host.fault_error.empty() &&
+                          out.error.find(host.fault_error) != std::string::npos;
+  if (out.exit_code != 0 && !keep_fault) return out;
+  std::lock_guard<std::mutex> committing(watchdog.commit);
+  watchdog.disarm();
   try {
     AtomicFile r(staging.path / "results.json");
-    r.write(out.results_json + "\n");
+    r.write((keep_fault ? "{\"error\": " + json::quote(out.error) + "}" : out.results_json) + "\n");
     r.commit();
     if (fs::exists(host.final_out)) fs::remove_all(host.final_out);
     fs::rename(staging.path, host.final_out);
     staging.keep = true;
     out.out_dir = host.final_out;
+    out.partial_output = keep_fault;
   } catch (const std::exception& e) {
     out.exit_code = 1;
     out.error = std::string("error: cannot move the output into place: ") + e.what();

@@ -1,7 +1,21 @@
 // Runs one scenario script in the sandbox, all or nothing: every output goes
 // to a staging folder beside the final one, which replaces the final folder
 // only when the script finishes without error. A failed script leaves no
-// output at all (not even the runs that finished before the error).
+// output at all (not even the runs that finished before the error), with one
+// exception: when the error that ended the script is a run's numerical fault
+// (a NaN/Inf, NumericalFault), the output is moved into place anyway -- every
+// run that finished, the faulted run's files up to its last finite state
+// (manifest stop_reason "fault", "fault": message) -- with results.json
+// {"error": message}; exit code 1 and ScenarioOutcome::partial_output set.
+// Every file there is complete: nothing is half-written.
+//
+// Limits (ScenarioOptions): the Lua state's memory and instruction budget
+// (SandboxLimits) and a wall-clock limit for the whole script, checked by the
+// Lua hook and every 1024 steps by run:go. A watchdog thread ends the process
+// (_exit(1), after removing the staging folder) when the script is still
+// running 5 s past the limit in code that never returns to Lua (a
+// backtracking string.find). A staging folder left by a process that was
+// killed (SIGKILL) is removed by the next run into the same place.
 //
 // Output layout (DIR = --out, default ./out/<scenario name>):
 //   DIR/results.json          the script's return value, as JSON
@@ -23,7 +37,12 @@ struct ScenarioOptions {
   RunHooks hooks;
   bool check_only = false;  // validate: collect problems, integrate nothing, write nothing
   bool quiet = false;       // the script's print() prints nothing
+  SandboxLimits limits;     // memory and instruction budget (deadline: from time_limit_s)
+  double time_limit_s = 0.0;  // wall clock for the whole script; 0 = none
 };
+
+// Seconds past the time limit after which the watchdog ends the process.
+constexpr double kWatchdogGraceSeconds = 5.0;
 
 struct ScenarioOutcome {
   int exit_code = 0;  // 0 ok, 1 run failure, 3 input error
@@ -31,6 +50,7 @@ struct ScenarioOutcome {
   std::vector<std::string> problems;  // check mode: every problem found
   std::string results_json;           // the script's return value
   std::filesystem::path out_dir;      // where the output went ("" = none)
+  bool partial_output = false;        // exit_code 1, but a fault's output was kept in out_dir
   std::vector<ScenarioRunSummary> runs;
   std::vector<std::pair<std::string, std::shared_ptr<const Diagram>>> models;  // file, diagram
   std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>> run_params;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <thread>
 
@@ -27,6 +28,42 @@ std::string RunResult::to_json() const {
   for (std::size_t i = 0; i < values.size(); ++i)
     s += std::string(i ? ", " : "") + json::quote(values[i].first) + ": " + json::number(values[i].second);
   return s + "}}";
+}
+
+std::string describe_finding(const Finding& f) {
+  std::string s = "block '" + f.block + "': " + f.what + ": " + std::to_string(f.count) + " lookup" +
+                  (f.count == 1 ? "" : "s") + " clamped, first at t = " + format_double(f.first_t_s) + " s";
+  char b[160];
+  for (const auto& a : f.axes) {
+    const std::string u = a.unit.empty() ? "" : " " + a.unit;
+    if (a.below > 0.0) {
+      std::snprintf(b, sizeof b, "; %s below %.6g by up to %.6g%s", a.name.c_str(), a.min, a.below, u.c_str());
+      s += b;
+    }
+    if (a.above > 0.0) {
+      std::snprintf(b, sizeof b, "; %s above %.6g by up to %.6g%s", a.name.c_str(), a.max, a.above, u.c_str());
+      s += b;
+    }
+  }
+  return s;
+}
+
+std::string findings_json(const std::vector<Finding>& fs) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < fs.size(); ++i) {
+    const Finding& f = fs[i];
+    s += std::string(i ? ",\n    " : "\n    ") + "{\"block\": " + json::quote(f.block) + ", \"what\": " +
+         json::quote(f.what) + ", \"count\": " + std::to_string(f.count) +
+         ", \"first_t\": " + json::number(f.first_t_s) + ", \"axes\": [";
+    for (std::size_t k = 0; k < f.axes.size(); ++k) {
+      const auto& a = f.axes[k];
+      s += std::string(k ? ", " : "") + "{\"name\": " + json::quote(a.name) + ", \"unit\": " + json::quote(a.unit) +
+           ", \"min\": " + json::number(a.min) + ", \"max\": " + json::number(a.max) +
+           ", \"below\": " + json::number(a.below) + ", \"above\": " + json::number(a.above) + "}";
+    }
+    s += "]}";
+  }
+  return s + (fs.empty() ? "]" : "\n  ]");
 }
 
 ScenarioRun::ScenarioRun(std::shared_ptr<const Diagram> diagram, std::string name)
@@ -90,10 +127,21 @@ void ScenarioRun::set_output(std::filesystem::path dir, std::string scenario_fil
   scenario_file_ = std::move(scenario_file);
 }
 
-void ScenarioRun::record(const std::vector<std::string>& signals, std::optional<double> every_s) {
+void ScenarioRun::record(const std::vector<std::string>& signals, std::optional<double> every_s,
+                         const std::vector<std::string>& columns, const std::string& time_column) {
   if (sim_.started()) throw RunError("record{} is declared before the run starts");
   if (every_s && (!(*every_s >= 0.0) || !std::isfinite(*every_s)))
     throw RunError("record every must be >= 0 s");
+  if (!columns.empty() && columns.size() != signals.size())
+    throw RunError("record columns: " + std::to_string(columns.size()) + " names for " +
+                   std::to_string(signals.size()) + " signals (one per signal)");
+  for (const auto& h : columns)
+    if (h.empty() || h.find_first_of(",\"\r\n") != std::string::npos)
+      throw RunError("record column name '" + h + "' must be non-empty, without commas, quotes or line breaks");
+  if (time_column.find_first_of(",\"\r\n") != std::string::npos)
+    throw RunError("record time_column '" + time_column + "' must not contain commas, quotes or line breaks");
+  record_columns_ = columns;
+  record_time_column_ = time_column;
   recorded_.clear();
   recorded_names_.clear();
   for (const auto& s : signals) {
@@ -244,8 +292,10 @@ void ScenarioRun::open_outputs() {
   if (!recorded_.empty()) {
     std::vector<CsvRecorder::Column> cols;
     for (std::size_t i = 0; i < recorded_.size(); ++i)
-      cols.push_back({recorded_names_[i], diagram().signals()[recorded_[i]].unit});
-    csv_.open(out_dir_ / "record.csv", std::move(cols));
+      cols.push_back({recorded_names_[i], diagram().signals()[recorded_[i]].unit,
+                      record_columns_.empty() ? std::string() : record_columns_[i]});
+    csv_.open(out_dir_ / "record.csv", std::move(cols),
+              record_time_column_.empty() ? "t [s]" : record_time_column_);
   }
 }
 
@@ -338,6 +388,8 @@ RunResult ScenarioRun::go(double t_max) {
   tmp_.assign(chosen_.size(), 0.0);
 
   RunResult r;
+  bool have_good = false;  // prev_ holds the chosen signals at t_good (a finite state)
+  double t_good = 0.0;
   try {
     if (!sim_.started()) reset();
     sim_.evaluate();
@@ -390,8 +442,13 @@ RunResult ScenarioRun::go(double t_max) {
       }
       if (hooks_ && hooks_->progress) hooks_->progress(*this);
       std::swap(prev_, cur_);
+      have_good = true;
+      t_good = t;
       sim_.step();
       sim_.evaluate();
+      if (hooks_ && hooks_->deadline && (sim_.steps_taken() - n0) % 1024 == 0 &&
+          std::chrono::steady_clock::now() > *hooks_->deadline)
+        throw TimeLimitError(time_limit_message(hooks_->time_limit_s));
       if (hooks_ && hooks_->realtime) {
         const auto deadline = wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                           std::chrono::duration<double>(h * static_cast<double>(sim_.steps_taken() - n0)));
@@ -404,7 +461,29 @@ RunResult ScenarioRun::go(double t_max) {
     r.steps = sim_.steps_taken();
     std::vector<std::pair<std::string, double>> vals = r.values;
     log_at(r.t_s, "stop", r.stop_reason, vals);
+    r.table_clamps = collect_findings();
     finish_files(r);
+  } catch (const NumericalFault& e) {
+    // Every row written so far is finite (the check runs before each row):
+    // keep them, add the last finite state, and say what happened.
+    in_go_ = false;
+    finished_ = true;
+    try {
+      RunResult f;
+      f.stop_reason = "fault";
+      f.t_s = have_good ? t_good : sim_.time();
+      f.steps = sim_.steps_taken();
+      if (have_good) {
+        for (std::size_t i = 0; i < chosen_.size(); ++i) f.values.emplace_back(chosen_names_[i], prev_[i]);
+        if (csv_.is_open() && (csv_.rows() == 0 || csv_.last_time() < t_good)) csv_.row(t_good, prev_.data());
+      }
+      log_at(sim_.time(), "fault", e.what(), f.values);
+      f.table_clamps = collect_findings();
+      finish_files(f, e.what());
+    } catch (...) {
+      abandon_files();
+    }
+    throw;
   } catch (...) {
     in_go_ = false;
     finished_ = true;
@@ -416,8 +495,29 @@ RunResult ScenarioRun::go(double t_max) {
   return r;
 }
 
-void ScenarioRun::finish_files(const RunResult& r) {
+std::vector<Finding> ScenarioRun::collect_findings() const {
+  std::vector<Finding> f;
+  if (!sim_.started()) return f;
+  for (const auto& b : diagram().blocks()) b->summarize(sim_.context(), f);
+  const auto& sigs = diagram().signals();
+  for (auto& x : f)
+    for (auto& a : x.axes)
+      if (a.unit.empty() && a.signal >= 0 && static_cast<std::size_t>(a.signal) < sigs.size())
+        a.unit = sigs[static_cast<std::size_t>(a.signal)].unit;
+  return f;
+}
+
+void ScenarioRun::finish_files(const RunResult& r, const std::string& fault) {
   if (out_dir_.empty() || (hooks_ && hooks_->check_only)) return;
+  // One `table_clamped` event per table, at the end of the run (a summary).
+  for (const Finding& f : r.table_clamps) {
+    std::vector<std::pair<std::string, double>> v{{"count", static_cast<double>(f.count)}, {"first_t", f.first_t_s}};
+    for (const auto& a : f.axes) {
+      if (a.below > 0.0) v.emplace_back(a.name + ".below", a.below);
+      if (a.above > 0.0) v.emplace_back(a.name + ".above", a.above);
+    }
+    log_at(r.t_s, "table_clamped", describe_finding(f), v);
+  }
   csv_.commit();
   events_.commit();
   Manifest m;
@@ -441,7 +541,11 @@ void ScenarioRun::finish_files(const RunResult& r) {
                {"single_step", hooks_ && hooks_->single_step ? "true" : "false"},
                {"check_finite", o.check_finite ? "true" : "false"}};
   m.recorded_signals = recorded_names_;
+  m.recorded_columns = record_columns_;
+  m.recorded_time_column = record_time_column_;
   m.result_json = r.to_json();
+  m.fault = fault;
+  if (!r.table_clamps.empty()) m.table_clamps_json = findings_json(r.table_clamps);
   write_manifest(out_dir_ / "manifest.json", m);
 }
 

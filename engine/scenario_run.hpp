@@ -41,17 +41,31 @@ struct RunHooks {
   // Called between steps (throttle it yourself).
   std::function<void(const ScenarioRun&)> progress;
   bool check_only = false;  // `arfds check`: start and hold only, no integration
+  // Wall-clock limit (`arfds run --time-limit S`): go() checks it every 1024
+  // steps and throws TimeLimitError(time_limit_message(time_limit_s)).
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  double time_limit_s = 0.0;
 };
 
 struct RunResult {
-  std::string stop_reason;  // a stop condition's name, "t_max", "user", or stop()'s reason
+  // A stop condition's name, "t_max", "user", stop()'s reason, or "fault" (a
+  // NaN/Inf: go() wrote the files up to the last finite state, then rethrew).
+  std::string stop_reason;
   double t_s = 0.0;         // stop time (the crossing's, for a stop condition)
   bool interpolated = false;
   std::int64_t steps = 0;
   std::int64_t overruns = 0;  // real-time steps that finished after their deadline
   std::vector<std::pair<std::string, double>> values;  // chosen signals at t_s
+  // Tables looked up outside their breakpoints (Block::summarize of every block).
+  std::vector<Finding> table_clamps;
   std::string to_json() const;
 };
+
+// One line for a Finding: "block 'aero.cl': table 'CL' (CL.csv): 12 lookups
+// clamped, first at t = 3 s; mach [-] above 30 by up to 2.5".
+std::string describe_finding(const Finding& f);
+// The manifest's "table_clamps" array.
+std::string findings_json(const std::vector<Finding>& f);
 
 class ScenarioRun {
  public:
@@ -77,7 +91,10 @@ class ScenarioRun {
   void set_hooks(const RunHooks* hooks) { hooks_ = hooks; }
   // Record these signals; every_s: nullopt = CNGRATE/OFTEN when the model
   // has them (else every step), 0 = every step, > 0 = at multiples of every_s.
-  void record(const std::vector<std::string>& signals, std::optional<double> every_s);
+  // columns: CSV headers, one per signal, in place of `name [unit]` (empty = none);
+  // time_column: header of the time column in place of `t [s]` (empty = default).
+  void record(const std::vector<std::string>& signals, std::optional<double> every_s,
+              const std::vector<std::string>& columns = {}, const std::string& time_column = {});
   // Report these signals in the result (besides the recorded ones).
   void report(const std::vector<std::string>& signals);
 
@@ -98,7 +115,10 @@ class ScenarioRun {
   // ---- modes ---------------------------------------------------------------------
   void reset();  // start: initial conditions computed, nothing integrated
   void hold();   // evaluate outputs at the current state, nothing integrated
-  RunResult go(double t_max_s);  // operate until a stop; commits the output files
+  // Operate until a stop; commits the output files. On a NumericalFault the
+  // files are committed too (rows up to the last finite state, a `fault`
+  // event, manifest stop_reason "fault" and "fault": message), then it rethrows.
+  RunResult go(double t_max_s);
   bool finished() const { return finished_; }
   double time() const { return sim_.time(); }
   const std::vector<std::uint32_t>& chosen_signals() const { return chosen_; }
@@ -137,7 +157,8 @@ class ScenarioRun {
   void gather(std::vector<double>& into) const;
   double distance(Stop& s) const;
   bool check_stops(RunResult& r);
-  void finish_files(const RunResult& r);
+  void finish_files(const RunResult& r, const std::string& fault = "");
+  std::vector<Finding> collect_findings() const;
   void abandon_files();
 
   std::string name_;
@@ -151,6 +172,8 @@ class ScenarioRun {
   std::string scenario_file_;
   std::vector<std::uint32_t> recorded_, reported_, chosen_;  // chosen = recorded + reported + stop signals
   std::vector<std::string> recorded_names_, reported_names_, chosen_names_;  // as the scenario wrote them
+  std::vector<std::string> record_columns_;  // record{columns=}, empty = `name [unit]`
+  std::string record_time_column_;           // record{time_column=}, empty = `t [s]`
   RecordSchedule schedule_;
   std::optional<double> every_s_;
   CsvRecorder csv_;

@@ -1,5 +1,8 @@
 #include "engine/simulation.hpp"
 
+#include <cstdint>
+#include <cstring>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -190,13 +193,28 @@ void Simulation::derivatives() {
   for (auto b : deriv_list_) blocks[b]->derivatives(ctx_);
 }
 
+namespace {
+// Bit 63 of the result is set when any of v[0..n) is NaN or infinite (see check_finite).
+std::uint64_t exponent_carry(const double* v, std::size_t n) {
+  constexpr std::uint64_t kExp = 0x7ff0000000000000ull, kOne = 1ull << 52;
+  std::uint64_t carry = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t u;
+    std::memcpy(&u, v + i, sizeof u);
+    carry |= (u & kExp) + kOne;
+  }
+  return carry;
+}
+}  // namespace
+
 void Simulation::check_finite() const {
-  // Fast path: v*0 is 0 for finite v and NaN otherwise, so one vectorisable
-  // sum tells whether anything is wrong; only then look for what.
-  double acc = 0.0;
-  for (double v : ctx_.sig) acc += v * 0.0;
-  for (double v : ctx_.x) acc += v * 0.0;
-  if (acc == 0.0) return;
+  // Fast path on the bits: a double is NaN or infinite exactly when its exponent
+  // field is all ones; adding 1 to that field then carries into bit 63. AND, ADD and
+  // OR on 64-bit integers vectorise without reassociating floating point, so one
+  // pass over the store tells whether anything is wrong; only then look for what.
+  const std::uint64_t carry = exponent_carry(ctx_.sig.data(), ctx_.sig.size()) |
+                              exponent_carry(ctx_.x.data(), ctx_.x.size());
+  if ((carry >> 63) == 0) return;
   const auto& sigs = diagram_->signals();
   for (std::size_t i = 0; i < ctx_.sig.size(); ++i) {
     if (std::isfinite(ctx_.sig[i])) continue;
@@ -205,7 +223,7 @@ void Simulation::check_finite() const {
     if (sigs[i].producer >= 0)
       m << ", produced by block '" << diagram_->blocks()[sigs[i].producer]->path() << "' ("
         << diagram_->blocks()[sigs[i].producer]->type() << ")";
-    throw RunError(m.str());
+    throw NumericalFault(m.str());
   }
   for (std::size_t i = 0; i < ctx_.x.size(); ++i) {
     if (std::isfinite(ctx_.x[i])) continue;
@@ -214,7 +232,7 @@ void Simulation::check_finite() const {
     for (const auto& b : diagram_->blocks())
       if (b->has_derivatives() && i >= b->cstate_offset() && i < b->cstate_offset() + b->n_cstate())
         m << " (state " << i - b->cstate_offset() << " of block '" << b->path() << "')";
-    throw RunError(m.str());
+    throw NumericalFault(m.str());
   }
 }
 

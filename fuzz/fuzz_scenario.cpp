@@ -9,12 +9,10 @@
 //     checked against the output area, and the script folder's listing and a
 //     canary file are compared after each run.
 //
-// The engine's sandbox has no instruction or memory limit yet (see
-// docs/hardening.md): `while true do end` and string.rep(s, 1e12) would be
-// reported as a timeout / out-of-memory on the first try and stop the fuzzer.
-// The harness therefore supplies its own luaL_newstate (the engine calls it
-// from lua_sandbox.cpp; this definition wins at link time) with the limits the
-// engine should adopt: an instruction-count hook and a capped allocator.
+// Runaway scripts (`while true do end`, string.rep(s, 1e12)) end on the
+// engine's own limits (engine/lua_sandbox.hpp SandboxLimits), set tighter here
+// through ScenarioOptions::limits; they used to be this harness's own
+// luaL_newstate.
 #include <dlfcn.h>
 #include <fcntl.h>
 #include <spawn.h>
@@ -78,39 +76,10 @@ F real(const char* name) {
   return r;
 }
 
-// ---- the limits the engine's sandbox should have (see docs/hardening.md) ----
-constexpr std::size_t kLuaMemLimit = std::size_t{64} << 20;  // bytes per script (ASan is slow to free more)
-constexpr int kHookEvery = 10000;                              // instructions
-constexpr long kMaxHookCalls = 200;                            // 2e6 instructions
-
-struct LuaBudget {
-  std::size_t used = 0;
-  long hooks = 0;
-};
-LuaBudget g_budget;
-
-void* limited_alloc(void* ud, void* ptr, std::size_t osize, std::size_t nsize) {
-  auto* b = static_cast<LuaBudget*>(ud);
-  if (ptr == nullptr) osize = 0;  // osize is a type tag then
-  if (nsize == 0) {
-    std::free(ptr);
-    b->used -= osize;
-    return nullptr;
-  }
-  if (nsize > osize && b->used + (nsize - osize) > kLuaMemLimit) return nullptr;  // Lua raises "not enough memory"
-  void* q = std::realloc(ptr, nsize);
-  if (q) b->used += nsize - osize;
-  return q;
-}
-
-void count_hook(lua_State* L, lua_Debug*) {
-  if (++g_budget.hooks > kMaxHookCalls) luaL_error(L, "scenario exceeded its instruction budget");
-}
-
-int panic(lua_State* L) {
-  std::fprintf(stderr, "PANIC: unprotected error in Lua: %s\n", lua_tostring(L, -1));
-  std::abort();
-}
+// The engine's sandbox limits (SandboxLimits), tighter than the defaults: the
+// fuzzer runs thousands of scripts a second, and ASan is slow to free memory.
+constexpr std::size_t kLuaMemLimit = std::size_t{64} << 20;  // bytes per script
+constexpr std::uint64_t kInstructionBudget = 2'000'000;      // Lua instructions per script
 
 const char* kToyDiagram = R"(diagram: toy
 parameters:
@@ -164,15 +133,6 @@ struct Workspace {
 }  // namespace
 
 extern "C" {
-
-lua_State* luaL_newstate(void) {
-  g_budget = LuaBudget{};
-  lua_State* L = lua_newstate(limited_alloc, &g_budget);
-  if (!L) return nullptr;
-  lua_atpanic(L, panic);
-  lua_sethook(L, count_hook, LUA_MASKCOUNT, kHookEvery);
-  return L;
-}
 
 // ---- tripwires: programs ----
 int system(const char* cmd) {
@@ -266,6 +226,8 @@ int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   arfds::ScenarioOptions o;
   o.out_dir = w.out;
   o.quiet = true;
+  o.limits.memory_bytes = kLuaMemLimit;
+  o.limits.instructions = kInstructionBudget;
   g_in_script = true;
   const arfds::ScenarioOutcome r = arfds::run_scenario(w.scen / "fuzz.lua", o);
   g_in_script = false;

@@ -182,6 +182,8 @@ Row CaseRunner::run(const StudySpec& spec, std::uint64_t seed, std::uint64_t k, 
   h.run_names.clear();
   h.run_counter = 0;
 
+  sandbox_reset_budget(L);  // the instruction budget is per case
+
   Row row;
   row.run = k;
   row.values = draw_inputs(spec.dispersions, seed, k);
@@ -265,17 +267,20 @@ Row CaseRunner::run(const StudySpec& spec, std::uint64_t seed, std::uint64_t k, 
 
   // Free the case's runs (each holds a Simulation) so memory stays flat, then
   // keep or drop their files.
-  std::vector<std::string> names;
-  for (const auto& r : h.runs) names.push_back(r.name);
   h.runs.clear();
   h.run_params.clear();
   lua_gc(L, LUA_GCCOLLECT);
   std::error_code ec;
   if (history) {
-    for (const auto& n : names) {
+    // Every run folder the case left, also that of a run that raised an error
+    // (it is not in h.runs, and its history is the one most wanted).
+    std::vector<std::string> left;
+    for (const auto& e : fs::directory_iterator(h.paths.out_dir, ec))
+      if (e.is_directory(ec)) left.push_back(e.path().filename().string());
+    std::sort(left.begin(), left.end());
+    for (const auto& n : left) {
       const fs::path from = h.paths.out_dir / n;
-      if (!fs::exists(from, ec)) continue;
-      const fs::path to = names.size() == 1 ? history_dir : history_dir / n;
+      const fs::path to = left.size() == 1 ? history_dir : history_dir / n;
       fs::create_directories(to.parent_path());
       fs::remove_all(to, ec);
       fs::rename(from, to);

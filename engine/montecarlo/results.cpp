@@ -192,6 +192,43 @@ Stats stats_of(std::vector<double> v) {
   return s;
 }
 
+Histogram histogram_of(const std::vector<double>& v) {
+  Histogram h;
+  const Stats s = stats_of(v);
+  if (s.n == 0) return h;
+  const int nb = s.max > s.min ? 20 : 1;
+  h.count.assign(static_cast<std::size_t>(nb), 0);
+  for (double x : v) {
+    if (std::isnan(x)) continue;
+    int b = nb == 1 ? 0 : static_cast<int>((x - s.min) / (s.max - s.min) * nb);
+    h.count[static_cast<std::size_t>(std::clamp(b, 0, nb - 1))]++;
+  }
+  for (int b = 0; b <= nb; ++b) h.edges.push_back(b == nb ? s.max : s.min + (s.max - s.min) * b / nb);
+  return h;
+}
+
+double pearson(const std::vector<double>& x, const std::vector<double>& y) {
+  std::vector<std::pair<double, double>> p;
+  for (std::size_t i = 0; i < x.size() && i < y.size(); ++i)
+    if (std::isfinite(x[i]) && std::isfinite(y[i])) p.emplace_back(x[i], y[i]);
+  if (p.size() < 3) return std::nan("");
+  double mx = 0, my = 0;
+  for (const auto& [a, b] : p) {
+    mx += a;
+    my += b;
+  }
+  mx /= static_cast<double>(p.size());
+  my /= static_cast<double>(p.size());
+  double sxy = 0, sxx = 0, syy = 0;
+  for (const auto& [a, b] : p) {
+    sxy += (a - mx) * (b - my);
+    sxx += (a - mx) * (a - mx);
+    syy += (b - my) * (b - my);
+  }
+  if (!(sxx > 0) || !(syy > 0)) return std::nan("");
+  return std::clamp(sxy / std::sqrt(sxx * syy), -1.0, 1.0);
+}
+
 void write_results(const fs::path& dir, const Columns& cols, const std::vector<Row>& rows,
                    std::uint64_t runs_total, std::uint64_t seed) {
   std::vector<std::string> names = cols.inputs;
@@ -257,20 +294,10 @@ void write_results(const fs::path& dir, const Columns& cols, const std::vector<R
           json::number(s.p01) + ", \"p05\": " + json::number(s.p05) + ", \"p50\": " + json::number(s.p50) +
           ", \"p95\": " + json::number(s.p95) + ", \"p99\": " + json::number(s.p99) + ", \"max\": " +
           json::number(s.max) + "}";
-    // Histogram: 20 equal bins over [min, max] (one bin for a constant column).
-    if (s.n == 0) continue;
-    const int nb = s.max > s.min ? 20 : 1;
-    std::vector<std::size_t> count(static_cast<std::size_t>(nb), 0);
-    for (double x : v) {
-      if (std::isnan(x)) continue;
-      int b = nb == 1 ? 0 : static_cast<int>((x - s.min) / (s.max - s.min) * nb);
-      count[static_cast<std::size_t>(std::clamp(b, 0, nb - 1))]++;
-    }
-    for (int b = 0; b < nb; ++b) {
-      const double lo = s.min + (s.max - s.min) * b / nb, hi = b + 1 == nb ? s.max : s.min + (s.max - s.min) * (b + 1) / nb;
-      hist += csv_field(names[c]) + "," + std::to_string(b) + "," + num(lo) + "," + num(hi) + "," +
-              std::to_string(count[static_cast<std::size_t>(b)]) + "\n";
-    }
+    const Histogram h = histogram_of(v);
+    for (std::size_t b = 0; b < h.count.size(); ++b)
+      hist += csv_field(names[c]) + "," + std::to_string(b) + "," + num(h.edges[b]) + "," + num(h.edges[b + 1]) + "," +
+              std::to_string(h.count[b]) + "\n";
   }
   write_file(dir / "summary.json", sm + "\n}}\n");
   write_file(dir / "histograms.csv", hist);

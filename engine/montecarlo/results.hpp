@@ -67,4 +67,18 @@ struct Stats {
 Stats stats_of(std::vector<double> v);
 double percentile_sorted(const std::vector<double>& sorted, double p);  // p in [0, 1]
 
+// The histograms of histograms.csv and the study report: 20 equal bins over
+// [min, max] of the sample (NaNs left out), the last bin closed; one bin for a
+// constant sample, none for an empty one.
+struct Histogram {
+  std::vector<double> edges;         // bins + 1 edges, edges.front() = min, edges.back() = max
+  std::vector<std::size_t> count;    // per bin
+};
+Histogram histogram_of(const std::vector<double>& v);
+
+// Pearson's correlation coefficient over the pairs where both are finite
+// (two-pass: means, then sums of products); NaN for fewer than 3 pairs or a
+// constant side.
+double pearson(const std::vector<double>& x, const std::vector<double>& y);
+
 }  // namespace arfds::mc

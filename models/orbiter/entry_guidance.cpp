@@ -14,6 +14,11 @@ namespace {
 // FORTRAN SIGN(A,B): |A| with the sign of B (B = 0 gives +|A|).
 double fsign(double a, double b) { return b >= 0.0 ? std::fabs(a) : -std::fabs(a); }
 
+// A divisor kept at least `m` in magnitude, with its sign (division guards,
+// docs/hardening.md "Division audit"; the listing's own TAP guard at 002321 is
+// this with m = 1e-10). Identity whenever |d| >= m.
+double floor_mag(double d, double m) { return fsign(std::fmax(std::fabs(d), m), d); }
+
 void set_lights(Lights& l, bool l61, bool l62, bool l63, bool l64, bool l65, bool l46, bool l47,
                 bool l48, bool l109) {
   l.ldiso61 = l61;
@@ -34,10 +39,6 @@ void mult31(const double m[3][3], const double x_in[3], double y[3]) {
   for (int i = 0; i < 3; ++i) y[i] = m[i][0] * x[0] + m[i][1] * x[1] + m[i][2] * x[2];
 }
 
-void unvec(const double v[3], double u[3]) {
-  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  for (int i = 0; i < 3; ++i) u[i] = v[i] / n;
-}
 
 // Listing labels of the phase logic (002541-003515).
 enum class Label {
@@ -46,6 +47,12 @@ enum class Label {
 };
 
 }  // namespace
+
+void unvec(const double v[3], double u[3]) {
+  double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (n < 0.00001) n = 0.00001;  // the listing's UNVEC: IF(AMAG.LT..00001) AMAG=.00001
+  for (int i = 0; i < 3; ++i) u[i] = v[i] / n;
+}
 
 void reset(const Constants& k, State& s, int islecic, int nstrt) {
   s = State{};               // program-load zeros (the listing never clears the rest)
@@ -71,7 +78,10 @@ bool sample_due(const Constants& k, double t_s, double guiddt_s, int int_pass) {
 void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
   const double V = in.v_fps;
   const double VS = V * V;             // 001640
-  const double VI = 1.0 / V;           // 001636
+  // 001636. Guard (not in the listing): V >= 1 ft/s, far below the entry range,
+  // so that a stopped or initial-state evaluation (V = 0) stays finite.
+  const double VI = 1.0 / std::fmax(V, 1.0);
+  const double VSd = std::fmax(VS, 1.0);  // V^2 as a divisor, the same guard
   const double VSOVS = VS / k.vsats;   // 001641
   const double GS = k.gs;
   const double singcl = std::sin(in.gclat_rad), cosgcl = std::cos(in.gclat_rad);
@@ -80,7 +90,9 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
   // ---- 002100-002121: total acceleration, L/D, drag ----
   const double XLFAC =
       in.qso_fps2 * std::sqrt(in.ccl1 * in.ccl1 + in.ccd1 * in.ccd1 + in.cy_side * in.cy_side);
-  double XLOD = in.ccl1 / in.ccd1;
+  // Guard: CD = 0 (no atmosphere, or a table) gives XLOD_MIN instead of 0/0 = NaN,
+  // which would pass the `XLOD < xlod_min` test below.
+  double XLOD = in.ccd1 > 1e-10 ? in.ccl1 / in.ccd1 : k.xlod_min;
   if (XLOD < k.xlod_min) XLOD = k.xlod_min;  // IF(XLOD-.5)300,301,301
   const double XLODS = XLOD * XLOD;
   const double DRAG = XLFAC / std::sqrt(1.0 + XLODS);
@@ -182,7 +194,8 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
 
   // ---- 002527-002533 ----
   const double T1 = (in.vinert_fps * in.vinert_fps / k.vsats - 1.0) * GS;
-  const double T2 = k.cnmfs * (VS - k.vq * k.vq) / (2.0 * (TRANGE - k.rpt));
+  // Guard: range to go = RPT kept 1e-10 nmi from zero (as TAP at 002321).
+  const double T2 = k.cnmfs * (VS - k.vq * k.vq) / (2.0 * floor_mag(TRANGE - k.rpt, 1e-10));
 
   // ---- phase logic 002541-003515 ----
   double LOD1 = 0.0;
@@ -234,7 +247,7 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
       case Label::L372:
         // 002607 `2.*C21*VI +C22`: VI = 1/V (001636); this is hdot = HS*(dD/dV - 2D/V).
         s.rdtref = -HS * (2.0 * s.c21 * VI + s.c22) + C4 + C5 * V;
-        s.aldref = -T1 / s.drefp;
+        s.aldref = -T1 / floor_mag(s.drefp, k.drefp_floor);  // guard: DREFP = 0
         s.islect = 1;
         set_lights(lt, false, true, false, false, false, true, false, false, false);
         next = Label::L405;
@@ -278,24 +291,33 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
         }
         if (V >= k.v_eq_glide) {                    // 425 IF(V-20500.)435,426,426
           VBBS = s.vbb * s.vbb;                     // 426
-          const double D23 = -GS * (VBBS / k.vsats - 1.0) / (COSBA * k.lod_eq);
-          const double AK = -k.ak_factor * D23 / s.vbb;
+          // Guard: bank 90 deg (COSBA = 0).
+          const double D23 = -GS * (VBBS / k.vsats - 1.0) / (floor_mag(COSBA, 1e-10) * k.lod_eq);
+          const double AK = -k.ak_factor * D23 / s.vbb;  // VBB >= V_EQ_GLIDE here (V >= 20500 ft/s)
           s.c23 = -AK / k.c23_scale;
           s.c22 = k.c22_factor * s.c23;
           s.c21 = D23 - s.c22 * s.vbb - s.c23 * VBBS;
-          TT11 = -0.5 / s.c23 *
-                 std::log((s.c21 + s.c22 * s.vbb + s.c23 * VBBS) / (s.c21 + s.c22 * V + s.c23 * VS));
-          const double SQ = 4.0 * s.c23 * s.c21 - s.c22 * s.c22;
-          if (SQ >= 0.0) {                          // IF(SQ)430,429,429 ; 429
-            const double SQQ = std::sqrt(SQ);
-            TT22 = s.c22 / (s.c23 * SQQ) *
-                   (std::atan((2.0 * s.c23 * s.vbb + s.c22) / SQQ) -
-                    std::atan((2.0 * s.c23 * V + s.c22) / SQQ));
-          } else {                                  // 430
-            const double SQQ = std::sqrt(-SQ);
-            const double E1 = (2.0 * s.c23 * s.vbb + s.c22 - SQQ) / (2.0 * s.c23 * s.vbb + s.c22 + SQQ);
-            const double E2 = (2.0 * s.c23 * V + s.c22 - SQQ) / (2.0 * s.c23 * V + s.c22 + SQQ);
-            TT22 = (s.c22 / (s.c23 * 2.0 * SQQ)) * std::log(E1 / E2);
+          // Guard: C23 = 0 (VBB^2 = VSATS: the profile is identically zero) gives
+          // no heat-rate range instead of 0/0.
+          if (std::fabs(s.c23) >= 1e-20) {
+            TT11 = -0.5 / s.c23 *
+                   std::log((s.c21 + s.c22 * s.vbb + s.c23 * VBBS) / (s.c21 + s.c22 * V + s.c23 * VS));
+            const double SQ = 4.0 * s.c23 * s.c21 - s.c22 * s.c22;
+            if (std::fabs(SQ) <= 1e-12 * s.c22 * s.c22) {
+              // Guard: SQ = 0 makes both closed forms 0/0 (atan(x/0), log(1)/0);
+              // their common limit is C22/C23 (1/(2 C23 V + C22) - 1/(2 C23 VBB + C22)).
+              TT22 = s.c22 / s.c23 * (1.0 / (2.0 * s.c23 * V + s.c22) - 1.0 / (2.0 * s.c23 * s.vbb + s.c22));
+            } else if (SQ >= 0.0) {                   // IF(SQ)430,429,429 ; 429
+              const double SQQ = std::sqrt(SQ);
+              TT22 = s.c22 / (s.c23 * SQQ) *
+                     (std::atan((2.0 * s.c23 * s.vbb + s.c22) / SQQ) -
+                      std::atan((2.0 * s.c23 * V + s.c22) / SQQ));
+            } else {                                  // 430
+              const double SQQ = std::sqrt(-SQ);
+              const double E1 = (2.0 * s.c23 * s.vbb + s.c22 - SQQ) / (2.0 * s.c23 * s.vbb + s.c22 + SQQ);
+              const double E2 = (2.0 * s.c23 * V + s.c22 - SQQ) / (2.0 * s.c23 * V + s.c22 + SQQ);
+              TT22 = (s.c22 / (s.c23 * 2.0 * SQQ)) * std::log(E1 / E2);
+            }
           }
         }
         VBBS = s.vbb * s.vbb;                       // 435
@@ -306,7 +328,10 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
         }
         if (V < k.v_eq_glide) RFF = 0.0;            // 436 IF(V-20500.)437,438,438 ; 437
         // 438 equilibrium-glide range VBB -> VCG and constant-drag range VCG -> VQ, nmi
-        REQ = 0.5 * TEMP * k.cnmfs * std::log((VCG * VCG - k.vsats) / (VBBS - k.vsats));
+        // Guard: VBB^2 = VSATS (log of x/0): no equilibrium-glide range.
+        REQ = std::fabs(VBBS - k.vsats) < 1.0
+                  ? 0.0
+                  : 0.5 * TEMP * k.cnmfs * std::log((VCG * VCG - k.vsats) / (VBBS - k.vsats));
         RCG = k.cnmfs * (VCG * VCG - k.vq * k.vq) / (2.0 * k.alfm);
         // GO TO (440,445,450)ISTP
         next = s.istp == 1 ? Label::L440 : (s.istp == 2 ? Label::L445 : Label::L450);
@@ -326,7 +351,9 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
 
       case Label::L445:  // secant step on range vs bank
         R12 = REQ + RCG + RFF;
-        s.bad = s.ba1 + ((TRANGE - R11 - k.rpt) / ((R11 - R12) / (s.ba1 - BA2)));
+        // Guard: range flat in bank (R11 = R12): keep BAD = BA1.
+        s.bad = std::fabs(R11 - R12) < 1e-10 ? s.ba1
+                                             : s.ba1 + ((TRANGE - R11 - k.rpt) / ((R11 - R12) / (s.ba1 - BA2)));
         if (s.bad < k.bad_min) s.bad = k.bad_min;        // IF(BAD)446,449,447 ; 446
         else if (s.bad > k.bad_max) s.bad = k.bad_max;   // 447 IF(BAD-85.)449,449,448 ; 448
         s.ba1 = s.bad;                              // 449
@@ -338,12 +365,13 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
       case Label::L450: {  // equilibrium-glide drag and altitude-rate references
         const double TDREF = (VSOVS - 1.0) * GS;
         const double COSBADD = k.lod_eq * std::cos(s.bad * k.dtr);
-        s.drefp = -TDREF / COSBADD;
+        s.drefp = -TDREF / COSBADD;  // COSBADD: BAD <= BAD_MAX (85 deg), safe
+        const double DREFPd = floor_mag(s.drefp, k.drefp_floor);  // guard: V^2 = VSATS
         // 003171 `RDREF=` is RDTREF (no RDREF in the map; RDTREF referenced at 003203).
         s.rdtref = -2.0 * HS * s.drefp * VI - 2.0 * HS * GS * V / (COSBADD * k.vsats) + C4 + C5 * V;
         s.vold = V;
         s.rdtold = s.rdtref;
-        s.aldref = -T1 / s.drefp + 2.0 * HS * GS / (COSBADD * k.vsats) + 2.0 * HS * s.drefp / VS;
+        s.aldref = -T1 / DREFPd + 2.0 * HS * GS / (COSBADD * k.vsats) + 2.0 * HS * s.drefp / VSd;
         if (V > k.v_eq_glide) {                     // IF(V-20500.)457,457,371
           next = Label::L371;
         } else {                                    // 457 IF(DREFP-T2)405,390,390
@@ -370,7 +398,7 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
         if (V > s.v1old) s.rdtref = s.rdtref - s.rdc * (V - s.v1old);
         s.vold2 = V;                                // 395
         s.rdtol2 = s.rdtref;
-        s.aldref = -T1 / T2 + 2.0 * HS * s.drefp / VS;
+        s.aldref = -T1 / floor_mag(T2, k.drefp_floor) + 2.0 * HS * s.drefp / VSd;  // guard: T2 = 0 at V = VQ
         next = Label::L405;
         break;
 
@@ -384,7 +412,7 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
           if (s.drefp < k.df + k.drefp_band && s.drefp > k.df - k.drefp_band)
             s.drefp = k.df + fsign(k.drefp_band, s.drefp - k.df);
           if (s.drefp < k.drefp_floor) s.drefp = k.drefp_floor;  // 398 ; 399
-          C11 = (s.drefp - k.df) / (EEF - k.eef4);               // 401
+          C11 = (s.drefp - k.df) / floor_mag(EEF - k.eef4, 1.0);  // 401 (guard: EEF = EEF4)
           RER1 = -k.cnmfs / C11 * std::log(k.df / s.drefp);      // range to DF, nmi
           if (ITR == 1) {                                        // GO TO(465,470)ITR ; 465
             R11t = RER1;
@@ -392,7 +420,10 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
             continue;
           }
           const double R12t = RER1;                              // 470
-          s.drefp = s.drefp - ((TRANGE - R11t - k.rpt1) / (R11t - R12t)) - k.secant_step;
+          // Guard: a flat secant (R11 = R12) keeps DREFP (before the trial step).
+          s.drefp = std::fabs(R11t - R12t) < 1e-10
+                        ? s.drefp - k.secant_step
+                        : s.drefp - ((TRANGE - R11t - k.rpt1) / (R11t - R12t)) - k.secant_step;
           break;
         }
         if (s.drefp < k.drefp_floor) s.drefp = k.drefp_floor;   // IF(DREFP-.01)466,467,467
@@ -418,7 +449,7 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
         const double RD = s.rdtref;                 // 479
         s.aldref = GS * (1.0 - VSOVS) / s.drefp + 2.0 * V * RD * CAGI +
                    2.0 * RD * RD * GS * CAGI / s.drefp + 2.0 * s.drefp * HS * CAGI +
-                   2.0 * GS * RD * HS * VI * CAGI + RD * VI + GS * RD * RD / (s.drefp * VS);
+                   2.0 * GS * RD * HS * VI * CAGI + RD * VI + GS * RD * RD / (s.drefp * VSd);
         next = Label::L405;
         break;
       }

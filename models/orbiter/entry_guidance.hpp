@@ -98,6 +98,10 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& out);
 // pass with INT <= 1 whose time satisfies AMOD(T+.0025,GUIDDT)-.005 <= 0.
 bool sample_due(const Constants& k, double t_s, double guiddt_s, int int_pass);
 
+// UNVEC: v / |v|, with |v| floored at 1e-5 as the listing does (a zero vector
+// gives a zero vector, not NaN).
+void unvec(const double v[3], double u[3]);
+
 // Convenience owner of constants and state (tests, tools).
 class EntryGuidance {
  public:

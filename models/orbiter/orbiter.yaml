@@ -14,7 +14,8 @@ blocks:
   - name: body
     type: rigid_body_6dof
     inputs: {Fx_lbf: aero.Fx, Fy_lbf: aero.Fy, Fz_lbf: aero.Fz, L_ftlbf: aero.L, M_ftlbf: aero.M, N_ftlbf: aero.N}
-    params: {earth: arfds_oblate, LOGIC2: LOGIC2, WEIGHT: WEIGHT, EX: EX, EY: EY, EZ: EZ, EXY: EXY, EXZ: EXZ, EYZ: EYZ, TIC: TIC, HAIC: HAIC, GCLDGIC: GCLDGIC, RLONDIC: RLONDIC, VIC: VIC, GAMDGIC: GAMDGIC, PSIEDIC: PSIEDIC, ALPDGIC: ALPDGIC, BETDGIC: BETDGIC, PHIDGIC: PHIDGIC, PDGIC: PDGIC, QDGIC: QDGIC, RDGIC: RDGIC, WXRG: WXRG, WYRG: WYRG, WZRG: WZRG}
+    # geodetic_outputs: false - the listing works in geocentric terms; the NESC geodetic set is not needed here
+    params: {earth: arfds_oblate, geodetic_outputs: false, LOGIC2: LOGIC2, WEIGHT: WEIGHT, EX: EX, EY: EY, EZ: EZ, EXY: EXY, EXZ: EXZ, EYZ: EYZ, TIC: TIC, HAIC: HAIC, GCLDGIC: GCLDGIC, RLONDIC: RLONDIC, VIC: VIC, GAMDGIC: GAMDGIC, PSIEDIC: PSIEDIC, ALPDGIC: ALPDGIC, BETDGIC: BETDGIC, PHIDGIC: PHIDGIC, PDGIC: PDGIC, QDGIC: QDGIC, RDGIC: RDGIC, WXRG: WXRG, WYRG: WYRG, WZRG: WZRG}
   - name: body_accel
     type: angular_acceleration
     inputs: {p_rad_s: body.p_rad_s, q_rad_s: body.q_rad_s, r_rad_s: body.r_rad_s,
@@ -67,10 +68,8 @@ blocks:
   - {name: cy_side, type: gain, inputs: {u: cy_beta}, params: {k: GCYB}}
   - {name: ref_area, type: constant, params: {value: S}}
   - {name: weight, type: constant, params: {value: WEIGHT}}
-  - name: qs_over_mass
-    type: expression
-    inputs: {qb: air.qbar_lbf_ft2, s: ref_area, w: weight}
-    params: {expr: "qb*s*32.174/w"}    # QSO = QB*S*OMASSI, OMASS = WEIGHT/32.174 (000667, 001703)
+  - {name: qs_lbf, type: product, inputs: [air.qbar_lbf_ft2, ref_area], params: {k: 32.174}}
+  - {name: qs_over_mass, type: divide, inputs: {a: qs_lbf, b: weight}}    # QSO = QB*S*OMASSI, OMASS = WEIGHT/32.174 (000667, 001703)
   # ---- entry guidance (002065-003646): every pass, or every GUIDDT with function switch 1 ----
   - name: guidance
     type: entry_guidance

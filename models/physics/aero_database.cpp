@@ -60,6 +60,14 @@ AeroDatabase AeroDatabase::from_node(const YAML::Node& aero, const std::string& 
         fail(args[k], file, "coefficient '" + name + "': arg '" + a + "' bound to CSV axis '" +
                                 csv_axis + "'");
       e.var[k] = static_cast<std::uint8_t>(*v);
+      // Share the axis with any earlier table on the same variable and breakpoints.
+      const std::vector<double>& bp = e.table.breakpoints(k);
+      std::size_t shared = 0;
+      while (shared < db.axes_.size() &&
+             !(db.axes_[shared].var == e.var[k] && db.axes_[shared].breakpoints == bp))
+        ++shared;
+      if (shared == db.axes_.size()) db.axes_.push_back({e.var[k], bp});
+      e.axis[k] = static_cast<std::uint16_t>(shared);
     }
   }
   for (std::size_t c = 0; c < kAeroCoefCount; ++c)

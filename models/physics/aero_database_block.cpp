@@ -1,7 +1,10 @@
 // Block `aero_database`: the DATAFUN lookups (listing 001725) as a block. Inputs
 // are the DRIVER-common variables, outputs one signal per coefficient, named as
 // the listing names it (CL, CD, ..., CHER, CHEL; see aero_coefficients.hpp).
+#include <algorithm>
 #include <array>
+#include <cstdint>
+#include <vector>
 #include <memory>
 
 #include "engine/block.hpp"
@@ -51,17 +54,78 @@ class AeroDatabaseBlock final : public Block {
     for (std::size_t c = 0; c < kAeroCoefCount; ++c)
       out_[c] = s.output(std::string(kAeroCoefNames[c]), SigType::Real,
                          coef_unit(static_cast<AeroCoef>(c)));
+    s.work<Clamps>();
   }
+
+  void init(Context& ctx, double) const override { work<Clamps>(ctx) = Clamps{}; }
 
   void output(Context& ctx) const override {
     FlightCondition fc;
     for (std::size_t v = 0; v < kFlightVarCount; ++v) fc.v[v] = in(ctx, in_[v]);
     AeroCoefficients c;
-    db_->evaluate(fc, c);
+    if (!ctx.major()) {
+      db_->evaluate(fc, c);
+    } else {
+      // Clamped lookups are counted on the major pass only, as the lookup block does.
+      bool clamped[AeroDatabase::kMaxSharedAxes];
+      if (db_->evaluate(fc, c, clamped)) record_clamps(ctx, fc, clamped);
+    }
     for (std::size_t k = 0; k < kAeroCoefCount; ++k) out(ctx, out_[k], c.v[k]);
   }
 
+  // One finding per table that was clamped: how often, from when, how far per axis.
+  void summarize(const Context& ctx, std::vector<Finding>& found) const override {
+    const Clamps& st = work<Clamps>(ctx);
+    for (std::size_t k = 0; k < kAeroCoefCount; ++k) {
+      if (st.count[k] == 0) continue;
+      const auto id = static_cast<AeroCoef>(k);
+      const TableND& t = db_->table(id);
+      Finding f;
+      f.block = path();
+      f.what = "table '" + std::string(kAeroCoefNames[k]) + "' (" + t.source_file() + ")";
+      f.count = st.count[k];
+      f.first_t_s = st.first_t[k];
+      for (std::size_t a = 0; a < t.dims(); ++a) {
+        Finding::Axis ax;
+        ax.name = t.axis_names()[a];
+        ax.signal = in_[static_cast<std::size_t>(db_->axis_var(id, a))];
+        ax.min = t.breakpoints(a).front();
+        ax.max = t.breakpoints(a).back();
+        ax.below = st.below[k][a];
+        ax.above = st.above[k][a];
+        f.axes.push_back(std::move(ax));
+      }
+      found.push_back(std::move(f));
+    }
+  }
+
  private:
+  // Per run: clamped major-pass lookups of each table (no allocation per step).
+  struct Clamps {
+    std::int64_t count[kAeroCoefCount];
+    double first_t[kAeroCoefCount];
+    double below[kAeroCoefCount][TableND::kMaxDims], above[kAeroCoefCount][TableND::kMaxDims];
+  };
+  void record_clamps(Context& ctx, const FlightCondition& fc, const bool* clamped) const {
+    Clamps& st = work<Clamps>(ctx);
+    for (std::size_t k = 0; k < kAeroCoefCount; ++k) {
+      const auto id = static_cast<AeroCoef>(k);
+      const TableND& t = db_->table(id);
+      bool hit = false;
+      for (std::size_t a = 0; a < t.dims(); ++a) {
+        if (!clamped[db_->shared_axis(id, a)]) continue;
+        hit = true;
+        const double x = fc.v[static_cast<std::size_t>(db_->axis_var(id, a))];
+        const auto& b = t.breakpoints(a);
+        if (x < b.front()) st.below[k][a] = std::max(st.below[k][a], b.front() - x);
+        if (x > b.back()) st.above[k][a] = std::max(st.above[k][a], x - b.back());
+      }
+      if (!hit) continue;
+      if (st.count[k] == 0) st.first_t[k] = ctx.t;
+      ++st.count[k];
+    }
+  }
+
   std::shared_ptr<const AeroDatabase> db_;
   std::array<std::uint32_t, kFlightVarCount> in_{};
   std::array<std::uint32_t, kAeroCoefCount> out_{};

@@ -41,7 +41,10 @@ void compute_kinematics(const EarthModel& e, const RigidBodyState& x, double t,
   k.cos_phi = std::cos(phi);
   k.sin_theta = std::sin(the);
   k.cos_theta = std::cos(the);
-  k.tan_theta = k.sin_theta / k.cos_theta;
+  // Guard (docs/hardening.md): theta = 90 deg, the Euler singularity, keeps
+  // |cos theta| >= 1e-10 as a divisor so the run stays finite.
+  const double cos_theta_d = k.cos_theta >= 0.0 ? std::fmax(k.cos_theta, 1e-10) : std::fmin(k.cos_theta, -1e-10);
+  k.tan_theta = k.sin_theta / cos_theta_d;
   k.dcm = dcm_from_euler(phi, the, psi);
 
   const Vec3 r{x[kX], x[kY], x[kZ]};
@@ -81,7 +84,8 @@ void compute_kinematics(const EarthModel& e, const RigidBodyState& x, double t,
   // angular velocity of the RG axes is ((thecdot) cos lat, -latdot, -(thecdot) sin lat)
   // in RG axes, with thecdot the inertial longitude rate.
   const double rehi = 1.0 / k.radius_ft;
-  k.lon_rate_inertial_rad_s = vr.y * rehi / cosgcl + e.omega_rad_s;
+  // Guard: a polar pass (latitude 90 deg) keeps cos(lat) >= 1e-10 as a divisor.
+  k.lon_rate_inertial_rad_s = vr.y * rehi / std::fmax(cosgcl, 1e-10) + e.omega_rad_s;
   k.lat_rate_rad_s = vr.x * rehi;
   const double t1 = k.lon_rate_inertial_rad_s * cosgcl;
   const double t2 = -k.lat_rate_rad_s;
@@ -93,7 +97,7 @@ void compute_kinematics(const EarthModel& e, const RigidBodyState& x, double t,
   const double qs_rc = k.q_rel * k.sin_phi + k.r_rel * k.cos_phi;
   k.phi_dot = k.p_rel + k.tan_theta * qs_rc;
   k.theta_dot = k.q_rel * k.cos_phi - k.r_rel * k.sin_phi;
-  k.psi_dot = qs_rc / k.cos_theta;
+  k.psi_dot = qs_rc / cos_theta_d;
 }
 
 Vec3 angular_acceleration(const MassProperties& mp, double p, double q, double r, const BodyLoads& f) {

@@ -308,3 +308,45 @@ TEST_CASE("up_down_counter counts jets that came on", "[diagram][rcs]") {
   CHECK(step(4, 0, 4, 0) == 0);
   CHECK(s.signal("c.y") == Approx(0.3 - 0.2 + 0.4 - 0.1 + 0.0));
 }
+
+TEST_CASE("weighted sum, scaled product and trig in degrees", "[diagram]") {
+  auto d = load(R"Y(
+  - {name: a, type: constant, params: {value: 3.0}}
+  - {name: b, type: constant, params: {value: -4.0}}
+  - {name: ang, type: constant, params: {value: 30.0}}
+  - {name: ws, type: sum, inputs: [a, b], params: {signs: "+-", gains: [0.25, 6.0], bias: 21.25}}
+  - {name: kp, type: product, inputs: [a, b], params: {k: 19047.0}}
+  - {name: sd, type: trig, inputs: {u: ang}, params: {fn: sin, angle_unit: deg}}
+  - {name: cd, type: trig, inputs: {u: ang}, params: {fn: cos, angle_unit: deg}}
+  - {name: td, type: trig, inputs: {u: ang}, params: {fn: tan, angle_unit: deg}}
+  - {name: half, type: constant, params: {value: 0.5}}
+  - {name: asd, type: trig, inputs: {u: half}, params: {fn: asin, angle_unit: deg}}
+  - {name: a2d, type: trig, inputs: {a: a, b: a}, params: {fn: atan2, angle_unit: deg}}
+)Y");
+  Simulation s(d);
+  s.start();
+  s.evaluate();
+  CHECK(s.signal(sig(s, "ws")) == Approx(21.25 + 0.25 * 3.0 + 6.0 * 4.0));
+  CHECK(s.signal(sig(s, "kp")) == Approx(-12.0 * 19047.0));
+  CHECK(s.signal(sig(s, "sd")) == Approx(0.5));             // sin 30 deg
+  CHECK(s.signal(sig(s, "cd")) == Approx(std::sqrt(3.0) / 2));
+  CHECK(s.signal(sig(s, "td")) == Approx(1.0 / std::sqrt(3.0)));
+  CHECK(s.signal(sig(s, "asd")) == Approx(30.0));           // inverse gives degrees
+  CHECK(s.signal(sig(s, "a2d")) == Approx(45.0));
+  // A junction of 0.5 gains is exact: 0.5*(l + r) bit for bit (scaling by 2^-1 commutes
+  // with rounding), as the elevator/aileron mixing DELE, DELA (003762) needs.
+  auto e = load(R"Y(
+  - {name: l, type: constant, params: {value: 0.1}}
+  - {name: r, type: constant, params: {value: 0.7}}
+  - {name: m, type: sum, inputs: [l, r], params: {gains: [0.5, 0.5]}}
+)Y");
+  Simulation t(e);
+  t.start();
+  t.evaluate();
+  CHECK(t.signal(sig(t, "m")) == 0.5 * (0.7 + 0.1));
+
+  CHECK_THROWS_WITH(load("  - {name: s, type: sum, inputs: [x, y], params: {gains: [1]}}\n", "x, y"),
+                    Catch::Contains("gains"));
+  CHECK_THROWS_WITH(load("  - {name: t, type: trig, inputs: {u: x}, params: {fn: sin, angle_unit: grad}}\n", "x"),
+                    Catch::Contains("angle_unit"));
+}

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -182,4 +183,40 @@ TEST_CASE("TableND CSV errors name file and line", "[table][csv]") {
   auto t = TableND::load_csv(ok);
   double p[2] = {0.5, 0.5};
   CHECK(t.eval(p) == Approx(2.5));
+}
+
+TEST_CASE("TableND::eval_counted_excess gives eval's value and the largest excess per axis", "[table]") {
+  const auto t = TableND::from_grid({"a", "b"}, {{0.0, 1.0, 3.0}, {-2.0, 2.0}}, {1, 2, 3, 4, 5, 6});
+  double below[2] = {0, 0}, above[2] = {0, 0};
+  std::uint64_t n = 0;
+  // Inside, on an edge, then outside on each side of each axis.
+  const double pts[][2] = {{0.5, 0.0}, {3.0, -2.0}, {-0.5, 1.0}, {4.0, 5.0}, {-2.0, -2.5}, {3.5, 2.0}};
+  for (const auto& p : pts) CHECK(t.eval_counted_excess(p, n, below, above) == t.eval(p));
+  CHECK(n == 4);  // the last four lie outside
+  CHECK(below[0] == 2.0);   // 0 - (-2)
+  CHECK(above[0] == 1.0);   // 4 - 3
+  CHECK(below[1] == 0.5);   // -2 - (-2.5)
+  CHECK(above[1] == 3.0);   // 5 - 2
+  // A one-breakpoint axis: every other value is outside.
+  const auto one = TableND::from_grid({"k"}, {{7.0}}, {42.0});
+  double b1 = 0, a1 = 0;
+  std::uint64_t m = 0;
+  const double x1 = 7.0, x2 = 9.5, x3 = 6.0;
+  CHECK(one.eval_counted_excess(&x1, m, &b1, &a1) == 42.0);
+  CHECK(one.eval_counted_excess(&x2, m, &b1, &a1) == 42.0);
+  CHECK(one.eval_counted_excess(&x3, m, &b1, &a1) == 42.0);
+  CHECK(m == 2);
+  CHECK(a1 == 2.5);
+  CHECK(b1 == 1.0);
+}
+
+TEST_CASE("TableND::load_csv refuses a file over the input size limit before reading it", "[table][csv]") {
+  // A sparse file one byte over the 64 MiB limit shared with the diagram loader.
+  const std::string p = write_tmp("huge.csv", "x,value\n0,1\n");
+  std::filesystem::resize_file(p, arfds::kMaxInputFileBytes + 1);
+  CHECK(arfds::kMaxInputFileBytes == std::uintmax_t{64} << 20);
+  CHECK_THROWS_WITH(TableND::load_csv(p), Catch::Contains("huge.csv") && Catch::Contains("the limit is 67108864"));
+  std::filesystem::resize_file(p, 12);  // the same file within the limit loads
+  CHECK(TableND::load_csv(p).values().size() == 1);
+  std::filesystem::remove(p);
 }

@@ -181,6 +181,8 @@ TEST_CASE("YAML nested 100,000 levels deep is refused without a crash", "[hostil
     INFO(r.describe());
     REQUIRE(r.how == Isolated::How::LoadError);
     CHECK(has_location(r.message, "deep.yaml"));
+    // yaml-cpp's own depth (500 in Debian's 0.7 build), not its message "bad file".
+    CHECK_THAT(r.message, Contains("YAML nesting deeper than ") && Contains(" levels") && !Contains("bad file"));
     CHECK(r.seconds < 30);
   }
 }

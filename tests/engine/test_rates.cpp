@@ -3,6 +3,8 @@
 // their sample times, and update() after the step of each hit.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "engine/diagram.hpp"
@@ -118,4 +120,35 @@ blocks:
   sim.options().steps_per_second = 10;
   sim.run_until(1.0);
   CHECK(sim.signal("delay") == Approx(0.9));  // the clock one step earlier
+}
+
+TEST_CASE("every non-finite value stops the run, and no finite one does", "[faults]") {
+  // check_finite tests exponent bits; check it against std::isfinite on the values that
+  // sit at the edges: +-inf, NaNs of both signs and payloads, the largest finite, the
+  // smallest subnormal, -0.
+  const double values[] = {std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN(),
+                           -std::numeric_limits<double>::quiet_NaN(),
+                           std::numeric_limits<double>::signaling_NaN(),
+                           std::numeric_limits<double>::max(),
+                           -std::numeric_limits<double>::max(),
+                           std::numeric_limits<double>::denorm_min(),
+                           -0.0, 1.0};
+  for (double v : values) {
+    auto d = Diagram::load_string(R"(
+inputs: [u]
+blocks:
+  - {name: g, type: test_gain, inputs: {u: u}, params: {k: 1}}
+)");
+    Simulation sim(d);
+    sim.options().steps_per_second = 10;
+    sim.set_input(*d->find_signal("u"), v);
+    INFO("value " << v);
+    if (std::isfinite(v)) {
+      CHECK_NOTHROW(sim.run_until(0.3));
+    } else {
+      CHECK_THROWS_AS(sim.run_until(0.3), RunError);
+    }
+  }
 }

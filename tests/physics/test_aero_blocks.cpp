@@ -8,6 +8,7 @@
 
 #include "engine/diagram.hpp"
 #include "engine/simulation.hpp"
+#include "engine/block.hpp"
 #include "models/physics/aero_database.hpp"
 #include "models/physics/aero_forces.hpp"
 
@@ -155,4 +156,36 @@ blocks:
     CHECK(m.find("'rcs'") != std::string::npos);
     CHECK(m.find("/nonexistent/vehicle.yaml") != std::string::npos);
   }
+}
+
+TEST_CASE("aero blocks: clamped data-base lookups are summarized per table", "[aero][blocks][clamps]") {
+  auto d = Diagram::load_string(diagram_yaml(), "aero_blocks");
+  Simulation sim(d);
+  sim.options().steps_per_second = 10.0;
+  set_flight(sim);
+  // Mach 40 lies above every table's Mach range; alpha, the deflections inside.
+  sim.set_input(*d->find_signal("mach"), 40.0);
+  sim.start();
+  sim.run_until(0.5);  // major passes at t = 0, 0.1, ..., 0.5: 6
+  std::vector<Finding> found;
+  for (const auto& b : d->blocks()) b->summarize(sim.context(), found);
+  const AeroDatabase db = AeroDatabase::load(kVehicle);
+  std::size_t tables = 0;
+  for (const auto& f : found) {
+    INFO(f.what);
+    CHECK(f.block == "db");
+    CHECK(f.count == 6);
+    CHECK(f.first_t_s == 0.0);
+    REQUIRE(f.axes.size() >= 2);
+    CHECK(f.axes[0].name == "mach");
+    // The excess is 40 minus that table's own last Mach breakpoint, read from the table.
+    const std::string coef = f.what.substr(7, f.what.find('\'', 7) - 7);
+    const auto id = aero_coef_from_name(coef);
+    REQUIRE(id);
+    CHECK(f.axes[0].above == Approx(40.0 - db.table(*id).breakpoints(0).back()));
+    CHECK(f.axes[0].below == 0.0);
+    for (std::size_t a = 1; a < f.axes.size(); ++a) CHECK(f.axes[a].above + f.axes[a].below == 0.0);
+    ++tables;
+  }
+  CHECK(tables == kAeroCoefCount);  // every table has a Mach axis
 }

@@ -142,3 +142,34 @@ TEST_CASE("aero database: bad vehicle files are clear errors", "[aero]") {
   auto p5 = write_temp("aero_bad5.yaml", hdr + "    CL: {file: NOPE.csv, args: [mach, alpha_deg]}\n");
   CHECK_THROWS_AS(AeroDatabase::load(p5), LoadError);
 }
+
+TEST_CASE("aero database: shared axes give each table's own lookup exactly", "[aero]") {
+  // evaluate(fc, all) locates each distinct (variable, breakpoints) axis once and reuses it;
+  // evaluate(id, fc) is each TableND's own eval (its own search). They must agree bit for
+  // bit everywhere, inside and outside the breakpoints (clamped).
+  std::size_t axes = 0;
+  for (std::size_t c = 0; c < kAeroCoefCount; ++c) axes += db().table(static_cast<AeroCoef>(c)).dims();
+  CHECK(db().shared_axis_count() < axes / 4);  // 87 table axes, about 15 distinct
+  std::uint64_t seed = 12345;
+  auto uniform = [&](double lo, double hi) {  // a small LCG: reproducible, no <random> state
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * static_cast<double>(seed >> 11) / 9007199254740992.0;
+  };
+  for (int trial = 0; trial < 2000; ++trial) {
+    FlightCondition fc;
+    fc[FlightVar::Mach] = uniform(-1.0, 35.0);
+    fc[FlightVar::AlphaDeg] = uniform(-10.0, 60.0);
+    fc[FlightVar::DeDeg] = uniform(-45.0, 30.0);
+    fc[FlightVar::DsbDeg] = uniform(-10.0, 100.0);
+    fc[FlightVar::DbfDeg] = uniform(-30.0, 30.0);
+    fc[FlightVar::DelDeg] = uniform(-45.0, 30.0);
+    fc[FlightVar::DerDeg] = uniform(-45.0, 30.0);
+    AeroCoefficients all;
+    db().evaluate(fc, all);
+    for (std::size_t c = 0; c < kAeroCoefCount; ++c) {
+      const auto id = static_cast<AeroCoef>(c);
+      INFO(kAeroCoefNames[c] << " at trial " << trial);
+      REQUIRE(all[id] == db().evaluate(id, fc));
+    }
+  }
+}

@@ -152,46 +152,5 @@ TEST_CASE("Euler equations: torque-free body with products of inertia", "[physic
   CHECK(h1 / h0 - 1 == Approx(0).margin(1e-10));
 }
 
-TEST_CASE("Keplerian orbit, J = 0, no atmosphere: energy and angular momentum", "[physics][eom]") {
-  // Spherical listing Earth (J = 0). An eccentric orbit, perigee 200 nmi-ish, e = 0.1;
-  // period ~ 6500 s; RK4 at 10 s (~650 steps per orbit), a usual choice for orbit propagation.
-  EarthModel e = earth_preset("arfds_spherical");
-  arfds::test::Rk4Model m{e, MassProperties::from(5687, 759000, 5765000, 5912000, 0, 131000, 0),
-                          {}, nullptr, {}};
-  const double mu = e.mu_ft3_s2;
-  const double rp = e.equatorial_radius_ft + 1.2e6, ecc = 0.1;
-  const double a = rp / (1 - ecc);
-  const double vp = std::sqrt(mu * (1 + ecc) / rp);
-  RigidBodyState x{};
-  x[kX] = rp * std::cos(0.3);
-  x[kY] = 0;
-  x[kZ] = rp * std::sin(0.3);  // inclined plane through the Y axis
-  x[kVy] = vp;
-  x[kTheta] = 0.1;
-  const double period = 2 * std::numbers::pi * std::sqrt(a * a * a / mu);
-  auto invariants = [&](const RigidBodyState& s) {
-    const double r = std::sqrt(s[kX] * s[kX] + s[kY] * s[kY] + s[kZ] * s[kZ]);
-    const double en = 0.5 * (s[kVx] * s[kVx] + s[kVy] * s[kVy] + s[kVz] * s[kVz]) - mu / r;
-    const double hx = s[kY] * s[kVz] - s[kZ] * s[kVy];
-    const double hy = s[kZ] * s[kVx] - s[kX] * s[kVz];
-    const double hz = s[kX] * s[kVy] - s[kY] * s[kVx];
-    return std::array<double, 4>{en, hx, hy, hz};
-  };
-  const auto i0 = invariants(x);
-  const double h0 = std::sqrt(i0[1] * i0[1] + i0[2] * i0[2] + i0[3] * i0[3]);
-  const double dt = 10.0;
-  const int n = static_cast<int>(std::ceil(10 * period / dt));
-  double t = 0, max_de = 0, max_dh = 0;
-  for (int i = 0; i < n; ++i, t += dt) {
-    m.step(t, dt, x);
-    const auto iv = invariants(x);
-    max_de = std::max(max_de, std::abs(iv[0] / i0[0] - 1));
-    const double dh = std::sqrt(std::pow(iv[1] - i0[1], 2) + std::pow(iv[2] - i0[2], 2) +
-                                std::pow(iv[3] - i0[3], 2));
-    max_dh = std::max(max_dh, dh / h0);
-  }
-  std::printf("Kepler orbit, 10 orbits (%.0f s) RK4 dt=%.1f s: max |dE/E| = %.2e, max |dh|/|h| = %.2e\n",
-              10 * period, dt, max_de, max_dh);
-  CHECK(max_de < 1e-9);
-  CHECK(max_dh < 1e-9);
-}
+// The Kepler orbit (J = 0, no atmosphere, ten orbits, RK4 at 10 s) runs through the engine:
+// tests/physics/test_physics_blocks.cpp.

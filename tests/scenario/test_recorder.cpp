@@ -78,3 +78,32 @@ TEST_CASE("event log lines are JSON objects with t, kind, text, values", "[recor
   CHECK(a["values"]["x"].num == 2.5);
   CHECK(test_json::parse(l[1])["values"].obj.empty());
 }
+
+TEST_CASE("record{columns=, time_column=} writes the given headers verbatim", "[recorder]") {
+  Workspace w;
+  const auto o = w.run("alias.lua", R"(
+local m = arfds.load("fall.yaml")
+local r = m:run{name = "a", params = {cmd = 1}}
+r:record{signals = {"h_ft", "V_fps", "h_ft"}, columns = {"altitudeMsl_ft", "speed_ft_s", "again"},
+         time_column = "time", every = 0}
+r:go(0.08)
+local s = m:run{name = "b"}
+local ok, err = pcall(function() s:record{signals = {"h_ft"}, columns = {"x", "y"}} end)
+assert(not ok and err:find("2 names for 1 signals"), err)
+ok, err = pcall(function() s:record{signals = {"h_ft"}, columns = {"x,y"}} end)
+assert(not ok and err:find("without commas"), err)
+return {}
+)");
+  INFO(o.error);
+  REQUIRE(o.exit_code == 0);
+  const auto l = lines(slurp(o.out_dir / "a" / "record.csv"));
+  REQUIRE(l.size() == 4);  // header, t = 0, 0.04, 0.08
+  CHECK(l[0] == "time,altitudeMsl_ft,speed_ft_s,again");
+  const auto r = split(l[2], ',');
+  CHECK(std::strtod(r[0].c_str(), nullptr) == Approx(0.04));
+  CHECK(std::strtod(r[1].c_str(), nullptr) == Approx(1000 - 30 * 0.04));
+  CHECK(r[1] == r[3]);
+  const auto m = test_json::parse(slurp(o.out_dir / "a" / "manifest.json"));
+  CHECK(m["recorded_columns"].arr.size() == 3);
+  CHECK(m["recorded_time_column"].str == "time");
+}

@@ -5,44 +5,12 @@
 #include <cmath>
 
 #include "tools/report/assets.hpp"
+#include "tools/report/html_util.hpp"
 #include "tools/report/report.hpp"
 
 namespace arfds::report {
 
 namespace {
-
-// JSON text safe inside <script>: the recorder's JSON quoting, with <, > and & also
-// escaped so "</" and "<!--" cannot close or open anything.
-void put_string(std::string& o, const std::string& s) {
-  for (char c : json::quote(s)) {
-    switch (c) {
-      case '<': o += "\\u003c"; break;
-      case '>': o += "\\u003e"; break;
-      case '&': o += "\\u0026"; break;
-      default: o += c;
-    }
-  }
-}
-
-// Shortest text that reads back as the same double; null for NaN and infinities.
-void put_number(std::string& o, double v) {
-  if (!std::isfinite(v)) {
-    o += "null";
-    return;
-  }
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  o.append(buf, r.ptr);
-}
-
-void put_numbers(std::string& o, const std::vector<double>& v) {
-  o += '[';
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (i) o += ',';
-    put_number(o, v[i]);
-  }
-  o += ']';
-}
 
 // Jet counts as steps from the RCS events ("RCS rolp 2 jets"): the exact
 // on/off times, where the recorded columns have only every OFTEN sample.
@@ -165,25 +133,6 @@ std::string data_json(const std::vector<RunData>& runs, const Layout& layout) {
   return o;
 }
 
-// A script without its source-map comment (the map is not shipped).
-std::string script(std::string_view js) {
-  std::string s(js);
-  const auto p = s.rfind("//# sourceMappingURL=");
-  if (p != std::string::npos) s.erase(p, s.find('\n', p) == std::string::npos ? std::string::npos : s.find('\n', p) - p);
-  return s;
-}
-
-std::string html_text(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
-  }
-  return o;
-}
-
 }  // namespace
 
 std::string render_html(const std::vector<RunData>& runs, const Layout& layout) {
@@ -198,27 +147,16 @@ std::string render_html(const std::vector<RunData>& runs, const Layout& layout) 
   std::string title = "arfds run report: ";
   for (std::size_t i = 0; i < runs.size(); ++i) title += (i ? " vs " : "") + runs[i].name;
 
-  std::string out;
-  std::size_t pos = 0;
-  for (;;) {
-    const std::size_t a = tpl.find("@@", pos);
-    if (a == std::string_view::npos) break;
-    const std::size_t b = tpl.find("@@", a + 2);
-    if (b == std::string_view::npos) break;
-    out.append(tpl.substr(pos, a - pos));
-    const std::string_view key = tpl.substr(a + 2, b - a - 2);
-    if (key == "TITLE") out += html_text(title);
-    else if (key == "DYGRAPH_CSS") out += asset("dygraph.css");
-    else if (key == "REPORT_CSS") out += asset("report.css");
-    else if (key == "DYGRAPH_JS") out += script(dyg);
-    else if (key == "SYNC_JS") out += script(sync);
-    else if (key == "REPORT_JS") out += asset("report.js");
-    else if (key == "DATA") out += data_json(runs, layout);
-    else throw ReportError("report/report.html: unknown placeholder @@" + std::string(key) + "@@");
-    pos = b + 2;
-  }
-  out.append(tpl.substr(pos));
-  return out;
+  return fill_template(tpl, "report/report.html", [&](std::string_view key) -> std::optional<std::string> {
+    if (key == "TITLE") return html_text(title);
+    if (key == "DYGRAPH_CSS") return std::string(asset("dygraph.css"));
+    if (key == "REPORT_CSS") return std::string(asset("report.css"));
+    if (key == "DYGRAPH_JS") return script_text(dyg);
+    if (key == "SYNC_JS") return script_text(sync);
+    if (key == "REPORT_JS") return std::string(asset("report.js"));
+    if (key == "DATA") return data_json(runs, layout);
+    return std::nullopt;
+  });
 }
 
 }  // namespace arfds::report

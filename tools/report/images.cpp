@@ -217,6 +217,38 @@ std::string gnuplot_script(const std::vector<RunData>& runs, const Layout& layou
   return g.str();
 }
 
+void run_gnuplot(const std::string& gnuplot, const fs::path& script, const fs::path& log, bool& missing) {
+  missing = false;
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  std::string prog = gnuplot, arg = script.string();
+  char* argv[] = {prog.data(), arg.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, prog.c_str(), &fa, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc == ENOENT) {
+    missing = true;
+    return;
+  }
+  if (rc != 0) throw ReportError("arfds plot: error: cannot start " + gnuplot + ": " + std::strerror(rc));
+  int st = 0;
+  while (waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+    std::ifstream in(log);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    if (WIFEXITED(st) && WEXITSTATUS(st) == 127) {
+      missing = true;
+      return;
+    }
+    throw ReportError("arfds plot: error: gnuplot failed on the report images:\n" + ss.str());
+  }
+}
+
 std::vector<fs::path> write_images(const std::vector<RunData>& runs, const Layout& layout, const fs::path& out_dir,
                                    const std::string& gnuplot, bool& missing) {
   missing = false;
@@ -243,34 +275,8 @@ std::vector<fs::path> write_images(const std::vector<RunData>& runs, const Layou
     o << gnuplot_script(runs, layout, data, tmp);
     if (!o) throw ReportError(script.string() + ": error: cannot write the gnuplot script");
   }
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  std::string prog = gnuplot, arg = script.string();
-  char* argv[] = {prog.data(), arg.data(), nullptr};
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, prog.c_str(), &fa, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc == ENOENT) {
-    missing = true;
-    return {};
-  }
-  if (rc != 0) throw ReportError("arfds plot: error: cannot start " + gnuplot + ": " + std::strerror(rc));
-  int st = 0;
-  while (waitpid(pid, &st, 0) < 0 && errno == EINTR) {
-  }
-  if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
-    std::ifstream in(log);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    if (WIFEXITED(st) && WEXITSTATUS(st) == 127) {
-      missing = true;
-      return {};
-    }
-    throw ReportError("arfds plot: error: gnuplot failed on the report images:\n" + ss.str());
-  }
+  run_gnuplot(gnuplot, script, log, missing);
+  if (missing) return {};
   std::vector<fs::path> out;
   fs::create_directories(out_dir);
   std::vector<std::string> stems{"strip"};

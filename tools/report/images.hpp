@@ -24,4 +24,10 @@ std::vector<std::filesystem::path> write_images(const std::vector<RunData>& runs
                                                 const std::filesystem::path& out_dir,
                                                 const std::string& gnuplot, bool& missing);
 
+// Runs `gnuplot script` (stdin /dev/null, stdout and stderr into `log`). Sets
+// `missing` when the program is not found; throws ReportError with gnuplot's
+// output when it fails.
+void run_gnuplot(const std::string& gnuplot, const std::filesystem::path& script, const std::filesystem::path& log,
+                 bool& missing);
+
 }  // namespace arfds::report

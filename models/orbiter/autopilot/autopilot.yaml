@@ -9,15 +9,17 @@ inputs: [alpha_cmd_deg, phi_cmd_deg, alpha_deg, beta_deg, phi_deg, theta_deg, p_
          chb_per_deg, cher, chel]
 blocks:
   # FGV = RTD*GE*SINPHI*COSTHE*VI, GE = 32.217 ft/s^2, VI = 1/V; RPRI = RDG - FGV (004002-004006)
-  - name: r_prime
-    type: expression
-    inputs: {r: r_deg_s, phi: phi_deg, th: theta_deg, v: v_ft_s}
-    params: {expr: "r - (180/_pi)*32.217*sin(phi*_pi/180)*cos(th*_pi/180)/v"}
+  - {name: sin_phi, type: trig, inputs: {u: phi_deg}, params: {fn: sin, angle_unit: deg}}
+  - {name: cos_theta, type: trig, inputs: {u: theta_deg}, params: {fn: cos, angle_unit: deg}}
+  - {name: fgv_v, type: product, inputs: [sin_phi, cos_theta], params: {k: 1845.898128572973}}  # RTD*GE = (180/pi)*32.217 deg ft/s^2
+  - {name: fgv, type: divide, inputs: {a: fgv_v, b: v_ft_s}}
+  - {name: r_prime, type: sum, inputs: [r_deg_s, fgv], params: {signs: "+-"}}
   # BATADT = PDG*SINALP - RPRI*COSALP (004010)
-  - name: beta_dot
-    type: expression
-    inputs: {p: p_deg_s, rp: r_prime, a: alpha_deg}
-    params: {expr: "p*sin(a*_pi/180) - rp*cos(a*_pi/180)"}
+  - {name: sin_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: sin, angle_unit: deg}}
+  - {name: cos_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: cos, angle_unit: deg}}
+  - {name: p_sin_alpha, type: product, inputs: [p_deg_s, sin_alpha]}
+  - {name: rp_cos_alpha, type: product, inputs: [r_prime, cos_alpha]}
+  - {name: beta_dot, type: sum, inputs: [p_sin_alpha, rp_cos_alpha], params: {signs: "+-"}}
   # ERRPHI = PHICM - PHIDG (003776), used by B3(a) and B9(b)
   - {name: errphi, type: sum, inputs: [phi_cmd_deg, phi_deg], params: {signs: "+-"}}
   # QDOT*RTD (005770)

@@ -15,14 +15,8 @@ inputs: [dlecl_deg, dlecr_deg, delrc_deg, qbar_psf, cher, chel, rudder_rate_min_
 blocks:
   # HMEC = 19047*QB*GCHE; HMER = HMEC*CHER; HMEL = HMEC*CHEL (005275-005302)
   - {name: gche, type: constant, params: {value: GCHE}}
-  - name: hmer
-    type: expression
-    inputs: {qb: qbar_psf, g: gche, ch: cher}
-    params: {expr: "19047*qb*g*ch"}
-  - name: hmel
-    type: expression
-    inputs: {qb: qbar_psf, g: gche, ch: chel}
-    params: {expr: "19047*qb*g*ch"}
+  - {name: hmer, type: product, inputs: [qbar_psf, gche, cher], params: {k: 19047.0}}
+  - {name: hmel, type: product, inputs: [qbar_psf, gche, chel], params: {k: 19047.0}}
   # DEMX = 0 if |HM| >= 1.17E6, else min(32*SQRT(1 - HM/1.17E6), 20) (005304-005351)
   - name: demxr
     type: expression
@@ -49,8 +43,8 @@ blocks:
     inputs: {u: delrc_deg, rate_min: rudder_rate_min_deg_s, rate_max: rudder_rate_max_deg_s}
     params: {gain: 20.0, min: -22.8, max: 22.8, initial: DELRIC}
   # DELE = .5*(DELER + DELEL), DELA = .5*(DELEL - DELER) (003762-003765)
-  - {name: dele, type: expression, inputs: {l: left_elevon, r: right_elevon}, params: {expr: "0.5*(r + l)"}}
-  - {name: dela, type: expression, inputs: {l: left_elevon, r: right_elevon}, params: {expr: "0.5*(l - r)"}}
+  - {name: dele, type: sum, inputs: [left_elevon, right_elevon], params: {gains: [0.5, 0.5]}}
+  - {name: dela, type: sum, inputs: [left_elevon, right_elevon], params: {signs: "+-", gains: [0.5, 0.5]}}
 outputs:
   delel_deg: left_elevon.y
   deler_deg: right_elevon.y

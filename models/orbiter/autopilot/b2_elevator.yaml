@@ -37,10 +37,10 @@ blocks:
   # SBTERM = 0 for M > 7, else .25*(85 - DELSB) (004053-004060)
   - {name: mach_7, type: constant, params: {value: 7.0}}
   - {name: mach_gt_7, type: compare, inputs: {a: mach, b: mach_7}, params: {op: gt}}
-  - name: sbterm_low_mach
-    type: expression
-    inputs: {dsb: delsb_deg}
-    params: {expr: "0.25*(85 - dsb)"}
+  - name: sbterm_low_mach     # .25*(85 - DELSB) = 21.25 - .25*DELSB
+    type: sum
+    inputs: [delsb_deg]
+    params: {signs: "-", gains: [0.25], bias: 21.25}
   - {name: zero, type: constant, params: {value: 0.0}}
   - {name: sbterm, type: switch, inputs: {cond: mach_gt_7, a: zero, b: sbterm_low_mach}}
   # DELET: DELEIC + SBTERM at the initial-condition pass (INT = 0, 004063-004064), DELEIC
@@ -59,9 +59,9 @@ blocks:
     rate: {sampled: CONTROL_DT}
   # DLEC = -ERRALPD - .1*ERALI + 6*QDG - SBTERM + DELET (004066); DELEIC when q-bar < 2 (004030)
   - name: dlec_law
-    type: expression
-    inputs: {erralpd: erralpd, erali: erali, q: q_deg_s, sbterm: sbterm, delet: delet}
-    params: {expr: "-erralpd - 0.1*erali + 6*q - sbterm + delet"}
+    type: sum
+    inputs: [erralpd, erali, q_deg_s, sbterm, delet]
+    params: {signs: "--+-+", gains: [1, 0.1, 6, 1, 1]}
   - {name: dlec, type: switch, inputs: {cond: qbar_lt_2, a: deleic, b: dlec_law}}
 outputs:
   dlec_deg: dlec.y

@@ -27,10 +27,12 @@ blocks:
   # ERRPHI = PHICM - PHIDG (003776, autopilot.yaml); ERRPHI2 = LIMIT(ERRPHI, +-20) (005002-005012)
   - {name: errphi2, type: limiter, inputs: {u: errphi_deg}, params: {min: -20.0, max: 20.0}}
   # EA2 = .25*ERRPHI2 - PDG*COSALP - RPRI*SINALP (005012)
-  - name: ea2_now
-    type: expression
-    inputs: {e2: errphi2, p: p_deg_s, r: r_prime_deg_s, a: alpha_deg}
-    params: {expr: "0.25*e2 - p*cos(a*_pi/180) - r*sin(a*_pi/180)"}
+  - {name: sin_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: sin, angle_unit: deg}}
+  - {name: cos_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: cos, angle_unit: deg}}
+  - {name: tan_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: tan, angle_unit: deg}}
+  - {name: p_cos_alpha, type: product, inputs: [p_deg_s, cos_alpha]}
+  - {name: r_sin_alpha, type: product, inputs: [r_prime_deg_s, sin_alpha]}
+  - {name: ea2_now, type: sum, inputs: [errphi2, p_cos_alpha, r_sin_alpha], params: {signs: "+--", gains: [0.25, 1.0, 1.0]}}
   # EA2 is only computed in regime (a) with q-bar >= 2; elsewhere it keeps its last value
   # (reset 0, 000745) and IGRATE1 keeps integrating that value.
   - name: ea2
@@ -42,19 +44,15 @@ blocks:
     inputs: {u: ea2}
     params: {k: 1.0, initial: 0.0}
   # DELAC2 = EA2 + .1*EA2I (005020)
-  - name: delac2
-    type: expression
-    inputs: {ea2: ea2, ea2i: ea2i}
-    params: {expr: "ea2 + 0.1*ea2i"}
+  - {name: delac2, type: sum, inputs: [ea2, ea2i], params: {gains: [1.0, 0.1]}}
   # ---- B3(b): turn coordination ----
   # EDELA1 = BETDG - .05*CON1(2,5) for q-bar <= 20, else 0 (005122-005127)
   - {name: qbar_le_20, type: compare, inputs: {a: qbar_psf, b: twenty_psf}, params: {op: le}}
   - {name: edela1, type: switch, inputs: {cond: qbar_le_20, a: beta_washout_deg, b: zero}}
   # EDELA2 = RPRI/TANALP - PDG - EDELA1*SINALP (005132)
-  - name: edela2
-    type: expression
-    inputs: {r: r_prime_deg_s, p: p_deg_s, e1: edela1, a: alpha_deg}
-    params: {expr: "r/tan(a*_pi/180) - p - e1*sin(a*_pi/180)"}
+  - {name: r_over_tan_alpha, type: divide, inputs: {a: r_prime_deg_s, b: tan_alpha}}
+  - {name: edela1_sin_alpha, type: product, inputs: [edela1, sin_alpha]}
+  - {name: edela2, type: sum, inputs: [r_over_tan_alpha, p_deg_s, edela1_sin_alpha], params: {signs: "+--"}}
   # The listing evaluates the hysteresis (LATDLA) only in regime (b) with q-bar >= 2; a zero
   # input elsewhere keeps its latch released, as it is when (b) is first entered.
   - {name: edela2_active, type: switch, inputs: {cond: active_b, a: edela2, b: zero}}
@@ -69,10 +67,8 @@ blocks:
     inputs: {u: qbar_psf}
     params: {points: [[10, 10], [30, 2.5]]}
   # DELAC1 = GKDA*ERMP + DELANUD (005203)
-  - name: delac1
-    type: expression
-    inputs: {k: k_p, e: ermp, nud: delanud_deg}
-    params: {expr: "k*e + nud"}
+  - {name: k_p_ermp, type: product, inputs: [k_p, ermp]}
+  - {name: delac1, type: sum, inputs: [k_p_ermp, delanud_deg]}
   # DELAC = DELAC1 + DELAC2 with the other one zero (005023, 005206, 005207)
   - {name: delac, type: switch, inputs: {cond: roll_attitude_regime, a: delac2, b: delac1}}
 outputs:

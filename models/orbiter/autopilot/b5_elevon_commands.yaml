@@ -16,8 +16,8 @@ blocks:
   - {name: dlec_limited, type: limiter, inputs: {u: dlec_deg}, params: {min: -35.0, max: 20.0}}
   - {name: dlec_used, type: switch, inputs: {cond: qbar_ge_2, a: dlec_limited, b: dlec_deg}}
   # DELE = .5*(DELER + DELEL), DELA = .5*(DELEL - DELER) (003762-003765)
-  - {name: dele, type: expression, inputs: {l: delel_deg, r: deler_deg}, params: {expr: "0.5*(r + l)"}}
-  - {name: dela, type: expression, inputs: {l: delel_deg, r: deler_deg}, params: {expr: "0.5*(l - r)"}}
+  - {name: dele, type: sum, inputs: [delel_deg, deler_deg], params: {gains: [0.5, 0.5]}}
+  - {name: dela, type: sum, inputs: [delel_deg, deler_deg], params: {signs: "+-", gains: [0.5, 0.5]}}
   # f(delta_e) = ABDA: 20 - DELE above 5, 35 + DELE below -20, 15 between (005214-005232);
   # the schedule equals it on DELE in [-35, 20], the panels' position limits.
   - name: abda

@@ -27,17 +27,12 @@ blocks:
     inputs: {u: vr_ft_s}
     params: {points: [[2000, 2], [2500, 4]]}
   # EY5 = GKR*(3.4*BATADT - 4.*CON1(2,6)) (005041)
-  - name: ey5_now
-    type: expression
-    inputs: {k: k_delta_r, bd: beta_dot_deg_s, x6: ay_lag_ft_s}
-    params: {expr: "k*(3.4*bd - 4*x6)"}
+  - {name: ey5_error, type: sum, inputs: [beta_dot_deg_s, ay_lag_ft_s], params: {signs: "+-", gains: [3.4, 4.0]}}
+  - {name: ey5_now, type: product, inputs: [k_delta_r, ey5_error]}
   - {name: ey5, type: sample_hold, inputs: {u: ey5_now, trigger: active}, params: {initial: 0.0}}
   - {name: ey5i, type: integrator, inputs: {u: ey5}, params: {k: 1.0, initial: 0.0}}
   # DELRC = -EY5 - .05*EY5I (005046)
-  - name: delrc_law
-    type: expression
-    inputs: {e: ey5, ei: ey5i}
-    params: {expr: "-e - 0.05*ei"}
+  - {name: delrc_law, type: sum, inputs: [ey5, ey5i], params: {signs: "--", gains: [1.0, 0.05]}}
   # within RATLIMR of the rudder position DELR (005051-005056), then LIMIT +-22.8 (005062-005066)
   - {name: ratlimr, type: constant, params: {value: RATLIMR_deg}}
   - {name: change, type: sum, inputs: [delrc_law, delr_deg], params: {signs: "+-"}}
@@ -47,10 +42,10 @@ blocks:
   - {name: delrc, type: sample_hold, inputs: {u: delrc_limited, trigger: active}, params: {initial: 0.0}}
   # HMR = QB*7331*(CHR*DELR + CHB*BETDG) (005071); DRMX = 0 if |HMR| >= 9.9E5, else
   # min(21*SQRT(1 - HMR/9.9E5), 10) (005077-005115); RLIMITD = +-DRMX (005117-005121)
-  - name: hmr
-    type: expression
-    inputs: {qb: qbar_psf, chr: chr_per_deg, chb: chb_per_deg, dr: delr_deg, b: beta_deg}
-    params: {expr: "qb*7331*(chr*dr + chb*b)"}
+  - {name: chr_delr, type: product, inputs: [chr_per_deg, delr_deg]}
+  - {name: chb_beta, type: product, inputs: [chb_per_deg, beta_deg]}
+  - {name: ch_rudder, type: sum, inputs: [chr_delr, chb_beta]}
+  - {name: hmr, type: product, inputs: [qbar_psf, ch_rudder], params: {k: 7331.0}}
   - name: drmx_now
     type: expression
     inputs: {h: hmr}

@@ -11,10 +11,11 @@ parameters:
 inputs: [beta_washout_deg, alpha_deg, r_prime_deg_s, p_deg_s, qbar_psf]
 blocks:
   # ER1 = (BETDG - .05*CON1(2,1))*SINALP; ER2 = RPRI/TANALP - PDG; ERROLL = ER2 - ER1 (004112-004121)
-  - name: erroll
-    type: expression
-    inputs: {bw: beta_washout_deg, a: alpha_deg, r: r_prime_deg_s, p: p_deg_s}
-    params: {expr: "(r/tan(a*_pi/180) - p) - bw*sin(a*_pi/180)"}
+  - {name: sin_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: sin, angle_unit: deg}}
+  - {name: tan_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: tan, angle_unit: deg}}
+  - {name: r_over_tan_alpha, type: divide, inputs: {a: r_prime_deg_s, b: tan_alpha}}
+  - {name: er1, type: product, inputs: [beta_washout_deg, sin_alpha]}
+  - {name: erroll, type: sum, inputs: [r_over_tan_alpha, p_deg_s, er1], params: {signs: "+--"}}
   - {name: ten_psf, type: constant, params: {value: 10.0}}
   - {name: qbar_le_10, type: compare, inputs: {a: qbar_psf, b: ten_psf}, params: {op: le}}
   # |E| <= .05 off; .05-.2 latch band (2 jets); .2-1 two jets; > 1 four jets (004124-004216)
@@ -22,8 +23,11 @@ blocks:
     type: quantizer_hysteresis
     inputs: {u: erroll, enable: qbar_le_10}
     params: {thresholds: [0.05, 0.2, 1.0], levels: [2, 4]}
-  - {name: neg_jets, type: expression, inputs: {j: jets}, params: {expr: "max(-j, 0)"}}
-  - {name: pos_jets, type: expression, inputs: {j: jets}, params: {expr: "max(j, 0)"}}
+  # jets on each side: the positive and negative parts of the signed count
+  - {name: no_jets, type: constant, params: {value: 0.0}}
+  - {name: minus_jets, type: gain, inputs: {u: jets}, params: {k: -1.0}}
+  - {name: neg_jets, type: max, inputs: [minus_jets, no_jets]}
+  - {name: pos_jets, type: max, inputs: [jets, no_jets]}
 outputs:
   roll_jets: jets.y
   roln: neg_jets.y

@@ -25,10 +25,7 @@ blocks:
   - {name: alpha_ge_10, type: compare, inputs: {a: alpha_deg, b: alpha_10}, params: {op: ge}}
   - {name: active_a, type: logic, inputs: [regime_a, alpha_ge_10], params: {op: and}}
   # ---- B9(a): EY4 = 3*BATADT - 4*CON1(2,6) (004301); alpha < 10: ERRYAW = 0 (004276) ----
-  - name: ey4
-    type: expression
-    inputs: {bd: beta_dot_deg_s, x6: ay_lag_ft_s}
-    params: {expr: "3*bd - 4*x6"}
+  - {name: ey4, type: sum, inputs: [beta_dot_deg_s, ay_lag_ft_s], params: {signs: "+-", gains: [3.0, 4.0]}}
   - {name: erryaw_a, type: switch, inputs: {cond: active_a, a: ey4, b: zero}}
   # |E| <= .5 off; .5-1 latch band; 1-1.5: 1 jet; 1.5-2: 2; 2-2.5: 3; > 2.5: 4 (004600-004614)
   - name: jets_a
@@ -40,22 +37,20 @@ blocks:
   - {name: errphi_dead, type: deadband, inputs: {u: errphi_deg}, params: {width: 3.0}}
   - {name: erphlm, type: limiter, inputs: {u: errphi_dead}, params: {min: -10.0, max: 10.0}}
   # EY2 = 2*RPRI + FQBAR*RLL, FQBAR = 28.8/(QB+10) (001676), RLL = RPRI - CON1(2,3) (004327-004331)
-  - name: ey2
-    type: expression
-    inputs: {r: r_prime_deg_s, rw: r_prime_washout_deg_s, qb: qbar_psf}
-    params: {expr: "2*r + 28.8/(qb + 10)*rw"}
+  - {name: qbar_plus_10, type: sum, inputs: [qbar_psf], params: {bias: 10.0}}
+  - {name: c28_8, type: constant, params: {value: 28.8}}
+  - {name: fqbar, type: divide, inputs: {a: c28_8, b: qbar_plus_10}}
+  - {name: rll_term, type: product, inputs: [fqbar, r_prime_washout_deg_s]}
+  - {name: ey2, type: sum, inputs: [r_prime_deg_s, rll_term], params: {gains: [2.0, 1.0]}}
   # BLL = COSALP*(BETDG - .05*CON1(2,4)) for q-bar <= 20, else 0 (004335-004342)
-  - name: bll_now
-    type: expression
-    inputs: {bw: beta_washout_deg, a: alpha_deg}
-    params: {expr: "cos(a*_pi/180)*bw"}
+  - {name: sin_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: sin, angle_unit: deg}}
+  - {name: cos_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: cos, angle_unit: deg}}
+  - {name: bll_now, type: product, inputs: [cos_alpha, beta_washout_deg]}
   - {name: qbar_le_20, type: compare, inputs: {a: qbar_psf, b: twenty_psf}, params: {op: le}}
   - {name: bll, type: switch, inputs: {cond: qbar_le_20, a: bll_now, b: zero}}
   # ERRYAW = ERPHLM*SINALP - EY2 + BLL (004346)
-  - name: erryaw_b_now
-    type: expression
-    inputs: {e: erphlm, a: alpha_deg, ey2: ey2, bll: bll}
-    params: {expr: "e*sin(a*_pi/180) - ey2 + bll"}
+  - {name: erphlm_sin_alpha, type: product, inputs: [erphlm, sin_alpha]}
+  - {name: erryaw_b_now, type: sum, inputs: [erphlm_sin_alpha, ey2, bll], params: {signs: "+-+"}}
   - {name: erryaw_b, type: switch, inputs: {cond: regime_b, a: erryaw_b_now, b: zero}}
   # |E| <= .05 off; .05-.2 latch band; .2-.5: 1 jet; .5-1: 2; 1-1.5: 3; > 1.5: 4 (004354-004451)
   - name: jets_b_full
@@ -68,8 +63,11 @@ blocks:
   - {name: jets_b, type: switch, inputs: {cond: qbar_lt_20, a: jets_b_two, b: jets_b_full}}
   - {name: jets, type: switch, inputs: {cond: regime_a, a: jets_a, b: jets_b}}
   - {name: erryaw_selected, type: switch, inputs: {cond: regime_a, a: erryaw_a, b: erryaw_b}}
-  - {name: neg_jets, type: expression, inputs: {j: jets}, params: {expr: "max(-j, 0)"}}
-  - {name: pos_jets, type: expression, inputs: {j: jets}, params: {expr: "max(j, 0)"}}
+  # jets on each side: the positive and negative parts of the signed count
+  - {name: no_jets, type: constant, params: {value: 0.0}}
+  - {name: minus_jets, type: gain, inputs: {u: jets}, params: {k: -1.0}}
+  - {name: neg_jets, type: max, inputs: [minus_jets, no_jets]}
+  - {name: pos_jets, type: max, inputs: [jets, no_jets]}
 outputs:
   yaw_jets: jets.y
   yawn: neg_jets.y

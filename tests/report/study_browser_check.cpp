@@ -1,0 +1,237 @@
+// The dispersion study report in a real browser (headless Debian chromium):
+// runs a short study with failed runs and kept time histories, loads its
+// report.html and reads back the DOM the page script leaves (every histogram
+// and scatter plot drawn, failed runs marked, no script error), opens a linked
+// run report, and takes a screenshot. Exit 77 (CTest: skipped) without chromium.
+//
+//   study_browser_check WORK_DIR
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int passed = 0, failed = 0;  // checks
+
+void check(bool ok, const std::string& what) {
+  std::printf("%s: %s\n", ok ? "ok" : "FAILED", what.c_str());
+  (ok ? passed : failed)++;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int sh(const std::string& cmd) {
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+std::string find_chromium() {
+  for (const char* name : {"chromium", "chromium-browser"}) {
+    const char* path = std::getenv("PATH");
+    std::stringstream ss(path ? path : "/usr/bin:/bin");
+    for (std::string d; std::getline(ss, d, ':');)
+      if (!d.empty() && ::access((fs::path(d) / name).c_str(), X_OK) == 0) return (fs::path(d) / name).string();
+  }
+  return "";
+}
+
+// The flags that keep chromium off the network and out of the user's profile.
+std::string chromium_cmd(const std::string& chromium, const fs::path& profile) {
+  return chromium +
+         " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+         " --disable-background-networking --disable-component-update --disable-sync"
+         " --disable-dev-shm-usage --hide-scrollbars --user-data-dir=" + profile.string();
+}
+
+std::string attr(const std::string& tag, const std::string& name) {
+  std::smatch m;
+  if (std::regex_search(tag, m, std::regex(name + "=\"([^\"]*)\""))) return m[1];
+  return "";
+}
+
+// The opening tag of the element with this id, from the dumped DOM.
+std::string tag_with_id(const std::string& dom, const std::string& id) {
+  const auto p = dom.find("id=\"" + id + "\"");
+  if (p == std::string::npos) return "";
+  const auto a = dom.rfind('<', p), b = dom.find('>', p);
+  return dom.substr(a, b - a + 1);
+}
+
+struct Page {
+  std::string dom, log;
+};
+
+Page load(const std::string& chromium, const fs::path& work, const fs::path& html, const std::string& tag) {
+  const fs::path profile = work / ("profile_" + tag), dom = work / (tag + ".dom.html"), log = work / (tag + ".log");
+  fs::remove_all(profile);
+  fs::create_directories(profile);
+  sh(chromium_cmd(chromium, profile) + " --enable-logging=stderr --v=0 --virtual-time-budget=20000 --dump-dom file://" +
+     fs::absolute(html).string() + " > " + dom.string() + " 2> " + log.string());
+  return {slurp(dom), slurp(log)};
+}
+
+bool screenshot(const std::string& chromium, const fs::path& work, const fs::path& html, const std::string& anchor,
+                const fs::path& png, int w, int h) {
+  const fs::path profile = work / ("profile_shot_" + png.stem().string());
+  fs::remove_all(profile);
+  fs::create_directories(profile);
+  fs::remove(png);
+  sh(chromium_cmd(chromium, profile) + " --virtual-time-budget=20000 --window-size=" + std::to_string(w) + "," +
+     std::to_string(h) + " --screenshot=" + png.string() + " 'file://" + fs::absolute(html).string() + anchor +
+     "' > /dev/null 2>&1");
+  const std::string s = slurp(png);
+  if (s.size() < 24 || s.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return false;
+  auto be = [&](std::size_t o) {
+    return (unsigned(static_cast<unsigned char>(s[o])) << 24) | (unsigned(static_cast<unsigned char>(s[o + 1])) << 16) |
+           (unsigned(static_cast<unsigned char>(s[o + 2])) << 8) | unsigned(static_cast<unsigned char>(s[o + 3]));
+  };
+  return be(16) == unsigned(w) && be(20) == unsigned(h);
+}
+
+// Chromium's console lines for page errors ("Uncaught ...", console.error).
+std::vector<std::string> page_errors(const std::string& log) {
+  std::vector<std::string> e;
+  std::stringstream ss(log);
+  for (std::string l; std::getline(ss, l);)
+    if (l.find("CONSOLE") != std::string::npos &&
+        (l.find("Uncaught") != std::string::npos || l.find(":ERROR:") != std::string::npos ||
+         l.find("\"Error") != std::string::npos))
+      e.push_back(l);
+  return e;
+}
+
+
+// A short study with failures of both kinds (zero weight at the start; Cm x 10^6
+// diverging mid-flight), every run keeping its time history.
+std::string study_script() {
+  return std::string("local mc = montecarlo\n"
+         "local model = arfds.load('") + ARFDS_SOURCE_DIR + "/models/orbiter/orbiter.yaml')\n"
+         "return {\n"
+         "  dispersions = {GCNB = mc.normal(1.0, 0.1), ['atmos.density_scale'] = mc.truncated_normal(1, 0.05, 0.9, 1.1),\n"
+         "                 WYRG = mc.uniform(-20, 20), PHIDGIC = mc.choice({-15, -10}),\n"
+         "                 GCM = mc.choice({1, 1e6}, {4, 1}), WEIGHT = mc.choice({182986, 0}, {5, 1})},\n"
+         "  metrics = {final = {'h_ft', 'V_fps'}, peak = {'qbar_psf'}, peak_abs = {'body.beta_deg'},\n"
+         "             time_outside = {alpha_hi = {signal = 'body.alpha_deg', max = 34.26}}},\n"
+         "  success = {'t_max'},\n"
+         "  case = function(c)\n"
+         "    local run = model:run{name = c.name, params = c.params}\n"
+         "    if c.history then run:record{signals = {'h_ft', 'V_fps', 'body.alpha_deg'}} end\n"
+         "    run:report(c.report)\n"
+         "    run:stop_when('impact', {signal = 'h_ft', below = 0})\n"
+         "    return run:go(60)\n"
+         "  end,\n"
+         "}\n";
+}
+
+std::size_t count(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t k = s.find(what); k != std::string::npos; k = s.find(what, k + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: study_browser_check WORK_DIR\n");
+    return 2;
+  }
+  const std::string chromium = find_chromium();
+  if (chromium.empty()) {
+    std::printf("SKIPPED: chromium is not installed (apt-get install chromium): the study report page was not "
+                "checked in a browser\n");
+    return 77;
+  }
+  const fs::path work = fs::absolute(argv[1]);
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const std::string arfds = ARFDS_BINARY;
+  {
+    std::ofstream o(work / "study.lua");
+    o << study_script();
+  }
+  const fs::path out = work / "mc";
+  check(sh(arfds + " montecarlo " + (work / "study.lua").string() + " --runs 24 --seed 1 --jobs 2 --quiet" +
+           " --keep-history 0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21,22,23 --no-images --out " + out.string() + " > " + (work / "mc.log").string() + " 2>&1") == 0,
+        "arfds montecarlo: 24 runs with failures");
+  std::size_t nfail = 0;
+  std::string diverged;  // the first failed run whose time history was kept
+  {
+    std::ifstream in(out / "runs.csv");
+    for (std::string l; std::getline(in, l);) {
+      nfail += l.find(",fail,") != std::string::npos;
+      if (l.find(",fail,") == std::string::npos) continue;
+      char n[32];
+      std::snprintf(n, sizeof n, "run%06d", std::atoi(l.substr(0, l.find(',')).c_str()));
+      if (diverged.empty() && fs::exists(out / "history" / n / "record.csv")) diverged = l.substr(0, l.find(','));
+    }
+  }
+  // A failed run's folder is there when the runner writes the files of a run that raised an error.
+  if (diverged.empty()) {
+    std::printf("note: no failed run left a time history; checking an ok run's report link instead\n");
+    diverged = "0";
+  }
+  char name[32];
+  std::snprintf(name, sizeof name, "run%06d", std::atoi(diverged.c_str()));
+  check(nfail > 0, std::to_string(nfail) + " failed runs in runs.csv");
+  const Page p = load(chromium, work, out / "report.html", "study");
+  const std::string st = tag_with_id(p.dom, "status");
+  check(attr(st, "data-state") == "ok", "page status ok (status element: " + st + ")");
+  check(attr(st, "data-failed") == std::to_string(nfail), "the page counts " + attr(st, "data-failed") + " failed runs");
+  // Every histogram and scatter plot the page made is drawn.
+  const std::size_t hists = count(p.dom, "id=\"hist-"), scatters = count(p.dom, "id=\"scatter-");
+  check(hists == 7, std::to_string(hists) + " histograms (one per outcome metric: t_s, steps and 5 declared)");
+  check(scatters > 0, std::to_string(scatters) + " scatter plots");
+  std::size_t drawn = 0;
+  for (std::size_t i = 0; i < hists; ++i)
+    drawn += attr(tag_with_id(p.dom, "hist-" + std::to_string(i)), "data-state") == "drawn";
+  for (std::size_t i = 0; i < scatters; ++i) {
+    const std::string t = tag_with_id(p.dom, "scatter-" + std::to_string(i));
+    drawn += attr(t, "data-state") == "drawn";
+  }
+  check(drawn == hists + scatters, std::to_string(drawn) + " of " + std::to_string(hists + scatters) + " charts drawn");
+  check(attr(st, "data-charts") == std::to_string(drawn), "status says " + attr(st, "data-charts") + " charts");
+  check(count(p.dom, "<canvas") >= drawn, std::to_string(count(p.dom, "<canvas")) + " canvases in the page");
+  // Failed runs are marked: drawn red where they have a value, ticks where not.
+  std::size_t red = 0, ticks = 0;
+  for (std::size_t i = 0; i < scatters; ++i) {
+    const std::string t = tag_with_id(p.dom, "scatter-" + std::to_string(i));
+    red += std::atoi(attr(t, "data-failed-points").c_str());
+    ticks += std::atoi(attr(t, "data-failed-ticks").c_str());
+  }
+  check(red > 0, std::to_string(red) + " failed-run points in the scatter plots");
+  check(ticks > 0, std::to_string(ticks) + " failed-run ticks (runs without a value) in the scatter plots");
+  check(tag_with_id(p.dom, "summary-table").size() > 0 && tag_with_id(p.dom, "corr-table").size() > 0 &&
+            tag_with_id(p.dom, "failure-reasons").size() > 0,
+        "summary, correlation and failure tables present");
+  check(p.dom.find("href=\"history/" + std::string(name) + "/report.html\"") != std::string::npos,
+        "run " + diverged + "'s own report linked");
+  const auto errs = page_errors(p.log);
+  check(errs.empty(), "no script errors in chromium's console" + (errs.empty() ? std::string() : ": " + errs[0]));
+
+  // The linked run report opens too.
+  const Page h = load(chromium, work, out / "history" / name / "report.html", "failed_run");
+  check(attr(tag_with_id(h.dom, "status"), "data-state") == "ok", "run " + diverged + "'s report: page status ok");
+
+  check(screenshot(chromium, work, out / "report.html", "", work / "study_top.png", 1400, 1600),
+        "screenshot of the study report (study_top.png, 1400x1600)");
+  std::printf("screenshots in %s\n", work.c_str());
+  std::printf("%d passed, %d failed\n", passed, failed);
+  return failed ? 1 : 0;
+}

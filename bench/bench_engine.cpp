@@ -31,9 +31,9 @@ std::string chain_yaml(int n) {
   return y.str();
 }
 
-void BM_Scheduler1000Blocks(benchmark::State& state) {
-  const int n = 1000;
-  auto d = Diagram::load_string(chain_yaml(n));
+// Steps an n-block diagram with RK2 and reports CPU time per block per pass.
+void run_scheduler(benchmark::State& state, const std::string& yaml, int n) {
+  auto d = Diagram::load_string(yaml);
   Simulation sim(d);
   sim.options().scheme = Scheme::RK2;
   sim.start();
@@ -41,8 +41,10 @@ void BM_Scheduler1000Blocks(benchmark::State& state) {
   const double passes = static_cast<double>(state.iterations()) * sim.passes_per_step();
   state.counters["ns_per_block_pass"] =
       benchmark::Counter(passes * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  benchmark::DoNotOptimize(sim.signal("b999"));
+  benchmark::DoNotOptimize(sim.signal("b" + std::to_string(n - 1)));
 }
+
+void BM_Scheduler1000Blocks(benchmark::State& state) { run_scheduler(state, chain_yaml(1000), 1000); }
 BENCHMARK(BM_Scheduler1000Blocks)->Unit(benchmark::kMicrosecond);
 
 // The same 1,000 blocks side by side, each reading the diagram input: no block waits for
@@ -56,16 +58,7 @@ std::string fan_yaml(int n) {
 }
 
 void BM_Scheduler1000IndependentBlocks(benchmark::State& state) {
-  const int n = 1000;
-  auto d = Diagram::load_string(fan_yaml(n));
-  Simulation sim(d);
-  sim.options().scheme = Scheme::RK2;
-  sim.start();
-  for (auto _ : state) sim.step();
-  const double passes = static_cast<double>(state.iterations()) * sim.passes_per_step();
-  state.counters["ns_per_block_pass"] =
-      benchmark::Counter(passes * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  benchmark::DoNotOptimize(sim.signal("b999"));
+  run_scheduler(state, fan_yaml(1000), 1000);
 }
 BENCHMARK(BM_Scheduler1000IndependentBlocks)->Unit(benchmark::kMicrosecond);
 

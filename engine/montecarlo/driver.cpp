@@ -65,24 +65,12 @@ bool read_columns(const fs::path& dir, Identity& id) {
   std::ifstream in(dir / "study.columns");
   std::string l1, l2, l3;
   if (!std::getline(in, l1) || !std::getline(in, l2) || !std::getline(in, l3)) return false;
-  auto split = [](const std::string& s) {
-    std::vector<std::string> v;
-    if (s.empty()) return v;
-    std::size_t a = 0;
-    for (;;) {
-      const std::size_t b = s.find('\t', a);
-      v.push_back(s.substr(a, b == std::string::npos ? std::string::npos : b - a));
-      if (b == std::string::npos) break;
-      a = b + 1;
-    }
-    return v;
-  };
-  const auto f = split(l1);
+  const auto f = split_tabs(l1);
   if (f.size() != 2) return false;
   id.seed = std::stoull(f[0]);
   id.runs = std::stoull(f[1]);
-  id.cols.inputs = split(l2);
-  id.cols.metrics = split(l3);
+  id.cols.inputs = split_tabs(l2);
+  id.cols.metrics = split_tabs(l3);
   id.json = slurp(dir / "study.json");
   return true;
 }

@@ -43,17 +43,6 @@ std::string unescape(const std::string& s) {
   return o;
 }
 
-std::vector<std::string> split_tabs(const std::string& s) {
-  std::vector<std::string> v;
-  std::size_t a = 0;
-  for (;;) {
-    const std::size_t b = s.find('\t', a);
-    v.push_back(s.substr(a, b == std::string::npos ? std::string::npos : b - a));
-    if (b == std::string::npos) break;
-    a = b + 1;
-  }
-  return v;
-}
 
 std::string num(double v) { return std::isnan(v) ? "nan" : format_double(v); }
 
@@ -71,6 +60,19 @@ void write_file(const fs::path& p, const std::string& text) {
 }
 
 }  // namespace
+
+std::vector<std::string> split_tabs(const std::string& s) {
+  std::vector<std::string> v;
+  if (s.empty()) return v;
+  std::size_t a = 0;
+  for (;;) {
+    const std::size_t b = s.find('\t', a);
+    v.push_back(s.substr(a, b == std::string::npos ? std::string::npos : b - a));
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  return v;
+}
 
 std::string row_to_line(const Row& r) {
   std::string s = "R\t" + std::to_string(r.run) + "\t" + (r.ok ? "ok" : "fail") + "\t" + escape(r.reason) + "\t" +

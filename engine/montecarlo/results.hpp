@@ -28,6 +28,9 @@ struct Row {
   std::vector<double> values;  // inputs, then metrics (the study's columns)
 };
 
+// The tab-separated fields of a line (no fields for an empty one): journal lines and
+// study.columns.
+std::vector<std::string> split_tabs(const std::string& s);
 std::string row_to_line(const Row& r);  // one journal line, with its '\n'
 // Parse one journal line (without '\n'); false for a torn or foreign line.
 bool line_to_row(const std::string& line, std::size_t ncols, Row& out);

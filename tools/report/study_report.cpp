@@ -32,18 +32,6 @@ std::string slurp(const fs::path& p, bool& ok) {
   return ss.str();
 }
 
-std::vector<std::string> split_tabs(const std::string& s) {
-  std::vector<std::string> v;
-  if (s.empty()) return v;
-  std::size_t a = 0;
-  for (;;) {
-    const std::size_t b = s.find('\t', a);
-    v.push_back(s.substr(a, b == std::string::npos ? std::string::npos : b - a));
-    if (b == std::string::npos) break;
-    a = b + 1;
-  }
-  return v;
-}
 
 // RFC 4180 records (a quoted field may hold commas, quotes and newlines), each
 // with the line it starts on.
@@ -127,12 +115,12 @@ StudyData load_study(const fs::path& dir) {
     std::string l1, l2, l3;
     if (!std::getline(in, l1) || !std::getline(in, l2) || !std::getline(in, l3))
       throw ReportError(colf.string() + ":1: error: expected 3 lines (seed, runs; inputs; metrics)");
-    const auto f = split_tabs(l1);
+    const auto f = mc::split_tabs(l1);
     if (f.size() != 2) throw ReportError(colf.string() + ":1: error: expected seed <tab> runs");
     s.seed = std::strtoull(f[0].c_str(), nullptr, 10);
     s.runs_total = std::strtoull(f[1].c_str(), nullptr, 10);
-    s.inputs = split_tabs(l2);
-    s.metrics = split_tabs(l3);
+    s.inputs = mc::split_tabs(l2);
+    s.metrics = mc::split_tabs(l3);
   }
   const std::string sj = slurp(dir / "study.json", ok);
   if (ok) {

@@ -285,6 +285,28 @@ TEST_CASE("report: a run folder without events or manifest still plots, with not
   CHECK(d["runs"][0]["events"].arr.empty());
 }
 
+TEST_CASE("report: a record with the NESC time column plots; any other first column is refused") {
+  const fs::path dir = fresh_dir("nesc_time");
+  {
+    std::ofstream csv(dir / "record.csv");
+    csv << "time,altitudeMsl_ft\n0,30000\n0.5,29996\n1,29984\n";
+  }
+  report::ReportOptions opt;
+  opt.images = false;
+  opt.quiet = true;
+  report::write_report({dir}, opt);
+  const tj::Value d = page_data(slurp(dir / "report.html"));
+  REQUIRE(d["runs"][0]["t"].arr.size() == 3);
+  CHECK(d["runs"][0]["t"].arr[2].num == 1.0);
+  fs::remove(dir / "report.html");
+  {
+    std::ofstream csv(dir / "record.csv");
+    csv << "x,altitudeMsl_ft\n0,30000\n";
+  }
+  CHECK_THROWS_WITH(report::write_report({dir}, opt), Catch::Contains("expected 't [s]' or 'time'"));
+  CHECK_FALSE(fs::exists(dir / "report.html"));
+}
+
 TEST_CASE("report: `arfds plot` exit codes") {
   const fs::path dir = fresh_dir("cli");
   write_run(dir, "nominal", "RK2", 1.0, {});

@@ -102,7 +102,10 @@ void load_csv(const fs::path& file, RunData& run) {
   const auto head = split_csv(line);
   std::string n0, u0;
   split_header(head[0], n0, u0);
-  if (n0 != "t") fail(file, 1, "the first column is '" + head[0] + "', expected 't [s]'");
+  // The recorder writes time first: `t [s]`, or the name a scenario chose with
+  // run:record{time_column = ...} (the NESC check cases' `time`, in seconds).
+  if (n0 != "t" && n0 != "time")
+    fail(file, 1, "the first column is '" + head[0] + "', expected 't [s]' or 'time'");
   std::set<std::string> seen;
   for (std::size_t i = 1; i < head.size(); ++i) {
     Channel c;

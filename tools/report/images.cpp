@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -26,19 +27,8 @@ namespace {
 const char* kJets[] = {"rolp", "roln", "pitp", "pitn", "yawp", "yawn"};
 const char* kColors[] = {"#1f4e9c", "#c0392b", "#2e8b57", "#8e44ad", "#d35400", "#16a085"};
 
-std::string num(double v) {
-  if (v != v) return "NaN";
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-// A gnuplot string literal (single quotes: no escapes but '' for ').
-std::string gq(const std::string& s) {
-  std::string o = "'";
-  for (char c : s) o += (c == '\'') ? std::string("''") : std::string(1, c);
-  return o + "'";
-}
+std::string num(double v) { return gnuplot_number(v); }
+std::string gq(const std::string& s) { return gnuplot_quote(s); }
 
 // A gnuplot string with escapes (double quotes), for two-line labels.
 std::string gdq(const std::string& s) {
@@ -252,17 +242,8 @@ void run_gnuplot(const std::string& gnuplot, const fs::path& script, const fs::p
 std::vector<fs::path> write_images(const std::vector<RunData>& runs, const Layout& layout, const fs::path& out_dir,
                                    const std::string& gnuplot, bool& missing) {
   missing = false;
-  const fs::path tmp = out_dir.string() + ".partial";
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
-  fs::create_directories(tmp);
-  struct Cleanup {
-    fs::path p;
-    ~Cleanup() {
-      std::error_code e;
-      fs::remove_all(p, e);
-    }
-  } cleanup{tmp};
+  const ImageStaging staging(out_dir);
+  const fs::path& tmp = staging.path();
   std::vector<fs::path> data;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     data.push_back(tmp / ("run" + std::to_string(i) + ".dat"));
@@ -289,6 +270,30 @@ std::vector<fs::path> write_images(const std::vector<RunData>& runs, const Layou
       out.push_back(to);
     }
   return out;
+}
+
+std::string gnuplot_number(double v) {
+  if (!std::isfinite(v)) return "NaN";
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string gnuplot_quote(const std::string& s) {
+  std::string o = "'";
+  for (char c : s) o += (c == '\'') ? std::string("''") : std::string(1, c);
+  return o + "'";
+}
+
+ImageStaging::ImageStaging(const fs::path& out_dir) : path_(out_dir.string() + ".partial") {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+  fs::create_directories(path_);
+}
+
+ImageStaging::~ImageStaging() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
 }
 
 }  // namespace arfds::report

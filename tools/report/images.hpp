@@ -30,4 +30,24 @@ std::vector<std::filesystem::path> write_images(const std::vector<RunData>& runs
 void run_gnuplot(const std::string& gnuplot, const std::filesystem::path& script, const std::filesystem::path& log,
                  bool& missing);
 
+// Text for gnuplot scripts and data files, shared by the run and study images: the
+// shortest round-trip form of a number ("NaN" for a non-finite one), and a string
+// literal (single quotes: no escapes but '' for ').
+std::string gnuplot_number(double v);
+std::string gnuplot_quote(const std::string& s);
+
+// A staging folder `<out_dir>.partial` for images, emptied when made and removed when
+// the guard ends (whatever was not renamed into place goes with it).
+class ImageStaging {
+ public:
+  explicit ImageStaging(const std::filesystem::path& out_dir);
+  ~ImageStaging();
+  ImageStaging(const ImageStaging&) = delete;
+  ImageStaging& operator=(const ImageStaging&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 }  // namespace arfds::report

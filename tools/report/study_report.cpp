@@ -359,18 +359,9 @@ std::string render_study_html(const StudyData& s, const std::vector<HistoryRun>&
 
 namespace {
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "NaN";
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string num(double v) { return gnuplot_number(v); }
 
-std::string gq(const std::string& s) {
-  std::string o = "'";
-  for (char c : s) o += (c == '\'') ? std::string("''") : std::string(1, c);
-  return o + "'";
-}
+std::string gq(const std::string& s) { return gnuplot_quote(s); }
 
 std::string r_text(double r) {
   if (std::isnan(r)) return "r undefined";
@@ -400,17 +391,8 @@ std::vector<std::string> metric_stems(const StudyData& s) {
 std::vector<fs::path> write_study_images(const StudyData& s, std::size_t per_metric, const fs::path& out_dir,
                                          const std::string& gnuplot, bool& missing) {
   missing = false;
-  const fs::path tmp = out_dir.string() + ".partial";
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
-  fs::create_directories(tmp);
-  struct Cleanup {
-    fs::path p;
-    ~Cleanup() {
-      std::error_code e;
-      fs::remove_all(p, e);
-    }
-  } cleanup{tmp};
+  const ImageStaging staging(out_dir);
+  const fs::path& tmp = staging.path();
   // One data file: run, ok (1/0), then every column (NaN where absent).
   const fs::path data = tmp / "runs.dat";
   {
@@ -505,6 +487,7 @@ std::vector<fs::path> write_study_images(const StudyData& s, std::size_t per_met
   if (missing) return {};
   // The new images replace the folder's old ones (a metric may have gone).
   const fs::path fresh = out_dir.string() + ".new";
+  std::error_code ec;
   fs::remove_all(fresh, ec);
   fs::create_directories(fresh);
   std::vector<fs::path> out;

@@ -177,6 +177,7 @@ class RigidBody6Dof final : public Block {
   void init(Context& c, double) const override {
     Work& w = work<Work>(c);
     w.spherical = param(c, spherical_) != 0.0;
+    w.cached = false;  // a restarted run may have new parameters (winds) at the same (t, state)
     try {
       w.mass = physics::MassProperties::from(param(c, weight_) / physics::kLbmPerSlug,
                                              param(c, ex_), param(c, ey_), param(c, ez_),

@@ -34,19 +34,9 @@ const char* kPanels[] = {"h_v", "drag_v", "track", "jets", "fuel"};
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: report_browser_check WORK_DIR\n");
-    return 2;
-  }
-  const std::string chromium = find_chromium();
-  if (chromium.empty()) {
-    std::printf("SKIPPED: chromium is not installed (apt-get install chromium): the report page was not "
-                "checked in a browser\n");
-    return 77;
-  }
-  const fs::path work = fs::absolute(argv[1]);
-  fs::remove_all(work);
-  fs::create_directories(work);
+  std::string chromium;
+  fs::path work;
+  if (const int rc = start(argc, argv, "report_browser_check", "report page", chromium, work); rc >= 0) return rc;
   const std::string arfds = ARFDS_BINARY;
 
   // The nominal entry and its report.

@@ -113,4 +113,24 @@ inline std::vector<std::string> page_errors(const std::string& log) {
   return e;
 }
 
+// The start of every check: one argument (the work folder, emptied), chromium on the PATH.
+// Returns -1 to go on, else the exit status (2 usage, 77 = CTest "skipped").
+inline int start(int argc, char** argv, const char* program, const char* page, std::string& chromium,
+                 fs::path& work) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s WORK_DIR\n", program);
+    return 2;
+  }
+  chromium = find_chromium();
+  if (chromium.empty()) {
+    std::printf("SKIPPED: chromium is not installed (apt-get install chromium): the %s was not "
+                "checked in a browser\n", page);
+    return 77;
+  }
+  work = fs::absolute(argv[1]);
+  fs::remove_all(work);
+  fs::create_directories(work);
+  return -1;
+}
+
 }  // namespace browser_check

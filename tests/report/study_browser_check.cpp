@@ -58,19 +58,9 @@ std::size_t count(const std::string& s, const std::string& what) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: study_browser_check WORK_DIR\n");
-    return 2;
-  }
-  const std::string chromium = find_chromium();
-  if (chromium.empty()) {
-    std::printf("SKIPPED: chromium is not installed (apt-get install chromium): the study report page was not "
-                "checked in a browser\n");
-    return 77;
-  }
-  const fs::path work = fs::absolute(argv[1]);
-  fs::remove_all(work);
-  fs::create_directories(work);
+  std::string chromium;
+  fs::path work;
+  if (const int rc = start(argc, argv, "study_browser_check", "study report page", chromium, work); rc >= 0) return rc;
   const std::string arfds = ARFDS_BINARY;
   {
     std::ofstream o(work / "study.lua");

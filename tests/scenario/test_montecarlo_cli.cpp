@@ -16,11 +16,13 @@
 #include "engine/diagram.hpp"
 #include "engine/montecarlo/distribution.hpp"
 #include "engine/scenario_run.hpp"
+#include "montecarlo_test_util.hpp"
 #include "scenario_test_util.hpp"
 
 namespace fs = std::filesystem;
 using namespace arfds;
 using namespace arfds::scenario_test;
+using namespace arfds::montecarlo_test;
 
 #ifndef ARFDS_MPIEXEC
 #define ARFDS_MPIEXEC ""
@@ -48,32 +50,6 @@ std::string study(double t_max, const std::string& success = "t_max", const std:
          "    return run:go(" + std::to_string(t_max) + ")\n"
          "  end,\n"
          "}\n";
-}
-
-struct Dir {
-  fs::path p;
-  Dir() {
-    static int n = 0;
-    p = fs::temp_directory_path() / ("arfds_mc_test_" + std::to_string(::getpid()) + "_" + std::to_string(++n));
-    fs::remove_all(p);
-    fs::create_directories(p);
-  }
-  ~Dir() { fs::remove_all(p); }
-};
-
-int sh(const std::string& cmd, std::string* out = nullptr) {
-  const std::string full = cmd + " > /tmp/arfds_mc_out_" + std::to_string(::getpid()) + " 2>&1";
-  const int st = std::system(full.c_str());
-  if (out) *out = slurp("/tmp/arfds_mc_out_" + std::to_string(::getpid()));
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-std::string mc_cmd(const fs::path& script, const std::string& args) {
-  return std::string(ARFDS_BINARY) + " montecarlo " + script.string() + " " + args;
-}
-
-void write(const fs::path& p, const std::string& s) {
-  std::ofstream(p, std::ios::binary) << s;
 }
 
 // A CSV line's fields (RFC 4180 quoting: the failure reasons hold commas).

@@ -17,11 +17,13 @@
 #include <map>
 
 #include "json_read.hpp"
+#include "montecarlo_test_util.hpp"
 #include "scenario_test_util.hpp"
 
 namespace fs = std::filesystem;
 using namespace arfds;
 using namespace arfds::scenario_test;
+using namespace arfds::montecarlo_test;
 namespace tj = arfds::test_json;
 
 namespace {
@@ -48,30 +50,6 @@ std::string study() {
          "    return run:go(60)\n"
          "  end,\n"
          "}\n";
-}
-
-struct Dir {
-  fs::path p;
-  Dir() {
-    static int n = 0;
-    p = fs::temp_directory_path() / ("arfds_mcr_test_" + std::to_string(::getpid()) + "_" + std::to_string(++n));
-    fs::remove_all(p);
-    fs::create_directories(p);
-  }
-  ~Dir() { fs::remove_all(p); }
-};
-
-int sh(const std::string& cmd, std::string* out = nullptr) {
-  const std::string log = "/tmp/arfds_mcr_out_" + std::to_string(::getpid());
-  const int st = std::system((cmd + " > " + log + " 2>&1").c_str());
-  if (out) *out = slurp(log);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-void write(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
-
-std::string mc(const fs::path& script, const std::string& args) {
-  return std::string(ARFDS_BINARY) + " montecarlo " + script.string() + " " + args;
 }
 
 // RFC 4180 records of a CSV text (quoted fields may hold commas and newlines).
@@ -118,7 +96,7 @@ TEST_CASE("montecarlo report: histograms and scatter data equal runs.csv; failur
   std::string keep = "0";
   for (int k = 1; k < 24; ++k) keep += "," + std::to_string(k);
   std::string o;
-  REQUIRE(sh(mc(d.p / "s.lua", "--runs 24 --seed 1 --jobs 2 --quiet --keep-history " + keep + " --out " + out.string()), &o) == 0);
+  REQUIRE(sh(mc_cmd(d.p / "s.lua", "--runs 24 --seed 1 --jobs 2 --quiet --keep-history " + keep + " --out " + out.string()), &o) == 0);
   INFO(o);
   REQUIRE(fs::exists(out / "report.html"));
   const auto rows = csv(slurp(out / "runs.csv"));
@@ -214,15 +192,15 @@ TEST_CASE("montecarlo report: the same page for 1 or 2 threads and for merged sh
   Dir d;
   write(d.p / "s.lua", study());
   const std::string args = "--runs 12 --seed 4 --quiet --out ";
-  REQUIRE(sh(mc(d.p / "s.lua", args + (d.p / "j1").string() + " --jobs 1 --no-images")) == 0);
-  REQUIRE(sh(mc(d.p / "s.lua", args + (d.p / "j2").string() + " --jobs 2 --no-images")) == 0);
+  REQUIRE(sh(mc_cmd(d.p / "s.lua", args + (d.p / "j1").string() + " --jobs 1 --no-images")) == 0);
+  REQUIRE(sh(mc_cmd(d.p / "s.lua", args + (d.p / "j2").string() + " --jobs 2 --no-images")) == 0);
   const std::string page = slurp(d.p / "j1/report.html");
   REQUIRE(!page.empty());
   CHECK(page == slurp(d.p / "j2/report.html"));
   CHECK(!fs::exists(d.p / "j1/plots"));  // --no-images: the page alone
 
-  REQUIRE(sh(mc(d.p / "s.lua", args + (d.p / "a").string() + " --shard 1/2 --no-plot")) == 0);
-  REQUIRE(sh(mc(d.p / "s.lua", args + (d.p / "b").string() + " --shard 2/2 --no-plot")) == 0);
+  REQUIRE(sh(mc_cmd(d.p / "s.lua", args + (d.p / "a").string() + " --shard 1/2 --no-plot")) == 0);
+  REQUIRE(sh(mc_cmd(d.p / "s.lua", args + (d.p / "b").string() + " --shard 2/2 --no-plot")) == 0);
   CHECK(!fs::exists(d.p / "a/report.html"));  // --no-plot: no report
   CHECK(!fs::exists(d.p / "a/plots"));
   REQUIRE(sh(std::string(ARFDS_BINARY) + " montecarlo-merge " + (d.p / "a").string() + " " + (d.p / "b").string() +

@@ -3,6 +3,7 @@
 // coefficient, force and moment equations.
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -85,6 +86,28 @@ void BM_AeroDatabaseOnly(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AeroDatabaseOnly);
+
+// The aero_database block's per-pass path: searches from the last pass's
+// segments, each coefficient written straight to its signal slot.
+void BM_AeroDatabasePerPass(benchmark::State& state) {
+  using namespace arfds;
+  const AeroDatabase db = AeroDatabase::load(kVehicle);
+  FlightCondition fc;
+  fc[FlightVar::Mach] = 18.3;
+  fc[FlightVar::DbfDeg] = -11.7;
+  AeroDatabase::Located located{};
+  std::uint32_t slot[AeroDatabase::kMaxLanes];
+  for (std::size_t i = 0; i < db.lane_count(); ++i) slot[i] = static_cast<std::uint32_t>(db.lane_coef(i));
+  AeroCoefficients c;
+  double alpha = 34.1;
+  for (auto _ : state) {
+    alpha += 1e-9;
+    fc[FlightVar::AlphaDeg] = alpha;
+    db.evaluate(fc, located, c.v.data(), slot, nullptr);
+    benchmark::DoNotOptimize(c);
+  }
+}
+BENCHMARK(BM_AeroDatabasePerPass);
 
 }  // namespace
 

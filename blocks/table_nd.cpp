@@ -300,4 +300,84 @@ double TableND::eval_counted_excess(const double* x, std::uint64_t& out_of_range
   return eval_located(at);
 }
 
+TableGroup TableGroup::build(const std::vector<const TableND*>& tables,
+                             const std::vector<std::uint32_t>& axis) {
+  if (tables.empty()) throw std::invalid_argument("table group has no table");
+  const TableND& first = *tables.front();
+  const std::size_t d = first.dims();
+  if ((d != 2 && d != 3) || axis.size() != d)
+    throw std::invalid_argument("table group: '" + first.name() +
+                                "' must have 2 or 3 axes, one number for each");
+  for (const TableND* t : tables) {
+    bool same = t->dims() == d;
+    for (std::size_t a = 0; same && a < d; ++a) same = t->breakpoints(a) == first.breakpoints(a);
+    if (!same)
+      throw std::invalid_argument("table group: '" + t->name() + "' is not on the grid of '" +
+                                  first.name() + "'");
+  }
+  TableGroup g;
+  g.k_ = tables.size();
+  g.dims_ = d;
+  for (std::size_t a = 0; a < d; ++a) g.axis_[a] = axis[a];
+  std::size_t n[3] = {1, 1, 1};
+  for (std::size_t a = 0; a < d; ++a) n[a] = first.breakpoints(a).size();
+  const std::size_t n_last = n[d - 1];
+  // Table t's value at TableND index i, and the last-axis difference eval_located
+  // forms there: to the next breakpoint (itself on a one-breakpoint axis); at the
+  // last breakpoint, never a lower corner, 0.
+  auto value = [&](std::size_t t, std::size_t i) { return tables[t]->values()[i]; };
+  auto diff = [&](std::size_t t, std::size_t i) {
+    if (n_last == 1) return value(t, i) - value(t, i);
+    return i % n_last + 1 < n_last ? value(t, i + 1) - value(t, i) : 0.0;
+  };
+  if (d == 2) {
+    g.lanes_ = (g.k_ + 1) / 2 * 2;
+    g.stride_[1] = 2 * g.lanes_;  // lanes_ / 2 units of 4 numbers
+    g.stride_[0] = n[1] * g.stride_[1];
+    g.step_[0] = n[0] > 1 ? g.stride_[0] : 0;
+    g.values_.resize(n[0] * g.stride_[0]);
+    for (std::size_t i0 = 0; i0 < n[0]; ++i0)
+      for (std::size_t i1 = 0; i1 < n[1]; ++i1)
+        for (std::size_t l = 0; l < g.lanes_; ++l) {
+          const std::size_t t = std::min(l, g.k_ - 1);  // the padding lane: the last again
+          const std::size_t i = i0 * n[1] + i1;         // TableND's index
+          double* u = g.values_.data() + i0 * g.stride_[0] + i1 * g.stride_[1] + l / 2 * 4 + l % 2;
+          u[0] = value(t, i);
+          u[2] = diff(t, i);
+        }
+    return g;
+  }
+  g.lanes_ = g.k_;
+  const std::size_t m0 = n[0] > 1 ? n[0] - 1 : 1;  // rows i0 that can be lower corners
+  const std::size_t up = n[0] > 1 ? n[1] * n[2] : 0;  // TableND's step along axis 0
+  g.stride_[0] = 4 * g.k_;
+  g.stride_[2] = m0 * g.stride_[0];
+  g.stride_[1] = n[2] * g.stride_[2];
+  g.step_[1] = n[1] > 1 ? g.stride_[1] : 0;
+  g.values_.resize(n[1] * g.stride_[1]);
+  for (std::size_t i1 = 0; i1 < n[1]; ++i1)
+    for (std::size_t i2 = 0; i2 < n[2]; ++i2)
+      for (std::size_t i0 = 0; i0 < m0; ++i0)
+        for (std::size_t t = 0; t < g.k_; ++t) {
+          const std::size_t i = (i0 * n[1] + i1) * n[2] + i2;  // TableND's index
+          double* u = g.values_.data() + i0 * g.stride_[0] + i1 * g.stride_[1] +
+                      i2 * g.stride_[2] + 4 * t;
+          u[0] = value(t, i);
+          u[1] = value(t, i + up);
+          u[2] = diff(t, i);
+          u[3] = diff(t, i + up);
+        }
+  return g;
+}
+
+void TableGroup::eval_located(const std::uint32_t* index, const double* frac, double* out) const {
+  if (dims_ == 2)
+    run_2d(index, frac, [out](std::size_t l, V2 r) {
+      out[l] = r[0];
+      out[l + 1] = r[1];
+    });
+  else
+    run_3d(index, frac, [out](std::size_t l, double r) { out[l] = r; });
+}
+
 }  // namespace arfds

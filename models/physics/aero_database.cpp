@@ -1,5 +1,6 @@
 #include "models/physics/aero_database.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "engine/error.hpp"
@@ -63,17 +64,60 @@ AeroDatabase AeroDatabase::from_node(const YAML::Node& aero, const std::string& 
       // Share the axis with any earlier table on the same variable and breakpoints.
       const std::vector<double>& bp = e.table.breakpoints(k);
       std::size_t shared = 0;
-      while (shared < db.axes_.size() &&
-             !(db.axes_[shared].var == e.var[k] && db.axes_[shared].breakpoints == bp))
-        ++shared;
-      if (shared == db.axes_.size()) db.axes_.push_back({e.var[k], bp});
+      auto same = [&](const SharedAxis& s) {
+        return s.var == e.var[k] && s.n == bp.size() &&
+               std::equal(bp.begin(), bp.end(), db.axis_bp_.begin() + s.offset);
+      };
+      while (shared < db.axes_.size() && !same(db.axes_[shared])) ++shared;
+      if (shared == db.axes_.size()) {
+        db.axes_.push_back({e.var[k], static_cast<std::uint32_t>(bp.size()),
+                            static_cast<std::uint32_t>(db.axis_bp_.size())});
+        db.axis_bp_.insert(db.axis_bp_.end(), bp.begin(), bp.end());
+      }
       e.axis[k] = static_cast<std::uint16_t>(shared);
     }
   }
   for (std::size_t c = 0; c < kAeroCoefCount; ++c)
     if (!seen[c])
       fail(coefs, file, "missing aerodynamic coefficient '" + std::string(kAeroCoefNames[c]) + "'");
+  db.group_tables();
   return db;
+}
+
+// 2-D and 3-D tables whose every axis is the same shared axis form one TableGroup
+// (a shared axis is one breakpoint list, so they are on one grid). Groups in order
+// of their first coefficient, lanes group after group; the other tables last, one
+// lane each.
+void AeroDatabase::group_tables() {
+  std::vector<std::vector<std::size_t>> members;  // coefficients of each group
+  for (std::size_t c = 0; c < kAeroCoefCount; ++c) {
+    const Entry& e = entries_[c];
+    if (e.dims != 2 && e.dims != 3) {
+      other_.push_back(c);
+      continue;
+    }
+    std::size_t g = 0;
+    while (g < members.size() && !(entries_[members[g][0]].dims == e.dims &&
+                                   entries_[members[g][0]].axis == e.axis))
+      ++g;
+    if (g == members.size()) members.emplace_back();
+    members[g].push_back(c);
+  }
+  std::size_t lane = 0;
+  for (const auto& m : members) {
+    std::vector<const TableND*> tables;
+    for (std::size_t c : m) tables.push_back(&entries_[c].table);
+    const Entry& e = entries_[m[0]];
+    Group g;
+    g.tables = TableGroup::build(tables, std::vector<std::uint32_t>(e.axis.begin(), e.axis.begin() + e.dims));
+    g.first = lane;
+    for (std::size_t k = 0; k < g.tables.lanes(); ++k)  // the padding lane: the last again
+      lane_coef_[lane++] = static_cast<std::uint32_t>(m[std::min(k, m.size() - 1)]);
+    (e.dims == 2 ? groups2_ : groups3_).push_back(std::move(g));
+  }
+  other_first_ = lane;
+  for (std::size_t c : other_) lane_coef_[lane++] = static_cast<std::uint32_t>(c);
+  lane_count_ = lane;
 }
 
 }  // namespace arfds

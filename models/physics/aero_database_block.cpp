@@ -54,28 +54,32 @@ class AeroDatabaseBlock final : public Block {
     for (std::size_t c = 0; c < kAeroCoefCount; ++c)
       out_[c] = s.output(std::string(kAeroCoefNames[c]), SigType::Real,
                          coef_unit(static_cast<AeroCoef>(c)));
-    s.work<Clamps>();
+    // The data base computes in its lane order and writes each lane's signal directly.
+    for (std::size_t i = 0; i < db_->lane_count(); ++i)
+      lane_out_[i] = out_[static_cast<std::size_t>(db_->lane_coef(i))];
+    s.work<Work>();
   }
 
-  void init(Context& ctx, double) const override { work<Clamps>(ctx) = Clamps{}; }
+  void init(Context& ctx, double) const override { work<Work>(ctx) = Work{}; }
 
   void output(Context& ctx) const override {
     FlightCondition fc;
     for (std::size_t v = 0; v < kFlightVarCount; ++v) fc.v[v] = in(ctx, in_[v]);
-    AeroCoefficients c;
+    Work& w = work<Work>(ctx);
+    double* sig = ctx.sig.data();
     if (!ctx.major()) {
-      db_->evaluate(fc, c);
+      db_->evaluate(fc, w.located, sig, lane_out_.data(), nullptr);
     } else {
       // Clamped lookups are counted on the major pass only, as the lookup block does.
       bool clamped[AeroDatabase::kMaxSharedAxes];
-      if (db_->evaluate(fc, c, clamped)) record_clamps(ctx, fc, clamped);
+      if (db_->evaluate(fc, w.located, sig, lane_out_.data(), clamped))
+        record_clamps(ctx, fc, clamped);
     }
-    for (std::size_t k = 0; k < kAeroCoefCount; ++k) out(ctx, out_[k], c.v[k]);
   }
 
   // One finding per table that was clamped: how often, from when, how far per axis.
   void summarize(const Context& ctx, std::vector<Finding>& found) const override {
-    const Clamps& st = work<Clamps>(ctx);
+    const Clamps& st = work<Work>(ctx).clamps;
     for (std::size_t k = 0; k < kAeroCoefCount; ++k) {
       if (st.count[k] == 0) continue;
       const auto id = static_cast<AeroCoef>(k);
@@ -106,8 +110,12 @@ class AeroDatabaseBlock final : public Block {
     double first_t[kAeroCoefCount];
     double below[kAeroCoefCount][TableND::kMaxDims], above[kAeroCoefCount][TableND::kMaxDims];
   };
+  struct Work {
+    Clamps clamps;
+    AeroDatabase::Located located;  // each shared axis's last segment: the next search's hint
+  };
   void record_clamps(Context& ctx, const FlightCondition& fc, const bool* clamped) const {
-    Clamps& st = work<Clamps>(ctx);
+    Clamps& st = work<Work>(ctx).clamps;
     for (std::size_t k = 0; k < kAeroCoefCount; ++k) {
       const auto id = static_cast<AeroCoef>(k);
       const TableND& t = db_->table(id);
@@ -129,6 +137,7 @@ class AeroDatabaseBlock final : public Block {
   std::shared_ptr<const AeroDatabase> db_;
   std::array<std::uint32_t, kFlightVarCount> in_{};
   std::array<std::uint32_t, kAeroCoefCount> out_{};
+  std::array<std::uint32_t, AeroDatabase::kMaxLanes> lane_out_{};  // out_ in the data base's lane order
 };
 
 ARFDS_REGISTER_BLOCK(AeroDatabaseBlock, "aero_database",

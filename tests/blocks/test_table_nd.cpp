@@ -1,12 +1,16 @@
-// TableND against hand interpolation and the orbiter-aero CSV files.
+// TableND against hand interpolation and the orbiter-aero CSV files; its hinted
+// search against the plain one, and TableGroup against each table's own eval.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "blocks/table_nd.hpp"
 #include "engine/error.hpp"
@@ -219,4 +223,154 @@ TEST_CASE("TableND::load_csv refuses a file over the input size limit before rea
   std::filesystem::resize_file(p, 12);  // the same file within the limit loads
   CHECK(TableND::load_csv(p).values().size() == 1);
   std::filesystem::remove(p);
+}
+
+namespace {
+// Bit patterns: locate_hinted and TableGroup promise the reference's bits (the
+// sign of a zero, a NaN), not merely equal values.
+std::uint64_t bits(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+struct Lcg {  // reproducible, no <random> distribution differences between libraries
+  std::uint64_t s;
+  double uniform(double lo, double hi) {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * static_cast<double>(s >> 11) / 9007199254740992.0;
+  }
+  std::size_t below(std::size_t n) { return static_cast<std::size_t>(uniform(0.0, 1.0) * n) % n; }
+};
+// Strictly increasing breakpoints, n of them, some of them 0.0.
+std::vector<double> breakpoints(Lcg& r, std::size_t n) {
+  std::vector<double> b;
+  double x = r.uniform(-3.0, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double whole = std::round(x);
+    b.push_back(r.below(4) == 0 && (b.empty() || whole > b.back()) ? whole : x);
+    x = b.back() + r.uniform(0.1, 2.0);
+  }
+  return b;
+}
+}  // namespace
+
+TEST_CASE("TableND::locate_hinted gives locate's segment, fraction and clamp bit for bit", "[table]") {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Lcg r{7};
+  std::size_t hint_right = 0;
+  for (std::size_t n : {1, 2, 3, 5, 13, 19}) {
+    for (int set = 0; set < 20; ++set) {
+      std::vector<double> b = breakpoints(r, n);
+      // A breakpoint +0.0 met by x = -0.0: first (locate's frac is +0.0), or interior.
+      if (set < 2 && set < static_cast<int>(n)) {
+        const double z = b[set];
+        for (double& p : b) p -= z;
+        b[set] = 0.0;
+      }
+      // Adversarial values: every breakpoint, its neighbours one ulp away, signed
+      // zeros, both infinities, NaN, far outside; then a slow walk and random jumps.
+      std::vector<double> xs;
+      for (double p : b)
+        for (double x : {p, std::nextafter(p, -inf), std::nextafter(p, inf), -p})
+          xs.push_back(x);
+      for (double x : {0.0, -0.0, inf, -inf, nan, -nan, b.front() - 100.0, b.back() + 100.0})
+        xs.push_back(x);
+      double w = b.front() - 1.0;
+      while (w < b.back() + 1.0) xs.push_back(w += r.uniform(0.0, 0.3));
+      for (int j = 0; j < 200; ++j)
+        xs.push_back(r.below(10) == 0 ? b[r.below(n)] : r.uniform(b.front() - 2.0, b.back() + 2.0));
+      std::uint32_t hint = 0;
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        const double x = xs[i];
+        if (i % 17 == 0) hint = static_cast<std::uint32_t>(r.below(n + 3));  // any hint is safe
+        if (i % 29 == 0) hint = 0xFFFFFFFFu;
+        const std::uint32_t before = hint;
+        TableND::AxisPoint want{}, got{};
+        const bool cw = TableND::locate(b, x, want);
+        const bool cg = TableND::locate_hinted(b.data(), b.size(), x, hint, got);
+        INFO("n " << n << " x " << x << " hint " << before);
+        REQUIRE(cg == cw);
+        REQUIRE(got.index == want.index);
+        REQUIRE(bits(got.frac) == bits(want.frac));
+        REQUIRE(hint == want.index);  // the next hint
+        hint_right += before == want.index;
+      }
+    }
+  }
+  CHECK(hint_right > 5000);  // so the two-comparison path was taken, and checked, often
+}
+
+TEST_CASE("TableGroup evaluates every table of a grid as its own eval does, bit for bit", "[table]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Lcg r{11};
+  int groups = 0;
+  for (std::size_t dims : {2, 3})
+    for (std::size_t count : {1, 2, 3, 6})
+      for (int shape = 0; shape < 4; ++shape) {
+        // shape 1: one breakpoint on axis 0; 2: on the last axis; 3: on axis 1.
+        std::vector<std::vector<double>> bp;
+        for (std::size_t a = 0; a < dims; ++a) {
+          const bool one = (shape == 1 && a == 0) || (shape == 2 && a == dims - 1) ||
+                           (shape == 3 && a == 1);
+          bp.push_back(breakpoints(r, one ? 1 : 2 + r.below(6)));
+        }
+        std::size_t points = 1;
+        for (const auto& b : bp) points *= b.size();
+        std::vector<TableND> tables;
+        for (std::size_t k = 0; k < count; ++k) {
+          std::vector<double> v;
+          for (std::size_t i = 0; i < points; ++i)
+            v.push_back(r.below(8) == 0 ? -0.0 : r.uniform(-5.0, 5.0));
+          tables.push_back(TableND::from_grid({}, bp, v));
+        }
+        std::vector<const TableND*> ptrs;
+        for (const auto& t : tables) ptrs.push_back(&t);
+        // The caller's axis numbers need not be 0, 1, 2.
+        std::vector<std::uint32_t> ids{4, 1, 6};
+        ids.resize(dims);
+        const arfds::TableGroup g = arfds::TableGroup::build(ptrs, ids);
+        REQUIRE(g.size() == count);
+        REQUIRE(g.lanes() == (dims == 2 ? (count + 1) / 2 * 2 : count));
+        ++groups;
+        for (int trial = 0; trial < 300; ++trial) {
+          double x[3];
+          std::uint32_t index[8] = {};
+          double frac[8] = {};
+          for (std::size_t a = 0; a < dims; ++a) {
+            const auto& b = bp[a];
+            const int kind = static_cast<int>(r.below(6));
+            x[a] = kind == 0   ? b[r.below(b.size())]                         // on a breakpoint
+                   : kind == 1 ? (r.below(2) ? b.front() - 1.5 : b.back() + 1.5)  // outside
+                   : kind == 2 && trial % 50 == 0 ? nan
+                               : r.uniform(b.front(), b.back());
+            TableND::AxisPoint at{};
+            TableND::locate(b, x[a], at);
+            index[ids[a]] = static_cast<std::uint32_t>(at.index);
+            frac[ids[a]] = at.frac;
+          }
+          double out[8];
+          g.eval_located(index, frac, out);
+          // The scattered form, as the aero data base uses it: lane l to dst[slot[l]].
+          double dst[16];
+          std::uint32_t slot[8];
+          for (std::size_t l = 0; l < g.lanes(); ++l) slot[l] = static_cast<std::uint32_t>(15 - 2 * l);
+          g.eval_located(index, frac, dst, slot);
+          for (std::size_t l = 0; l < g.lanes(); ++l) {
+            const double want = tables[std::min(l, count - 1)].eval(x);  // padding: the last
+            INFO("dims " << dims << " count " << count << " shape " << shape << " lane " << l);
+            REQUIRE(bits(out[l]) == bits(want));
+            REQUIRE(bits(dst[slot[l]]) == bits(want));
+          }
+        }
+      }
+  CHECK(groups == 32);
+  // Tables on different grids, or of other dimensions, are refused.
+  const auto a = TableND::from_grid({}, {{0, 1}, {0, 1}}, {1, 2, 3, 4});
+  const auto b = TableND::from_grid({}, {{0, 2}, {0, 1}}, {1, 2, 3, 4});
+  const auto c = TableND::from_grid({}, {{0, 1}}, {1, 2});
+  CHECK_THROWS_AS(arfds::TableGroup::build({&a, &b}, {0, 1}), std::invalid_argument);
+  CHECK_THROWS_AS(arfds::TableGroup::build({&c}, {0}), std::invalid_argument);
+  CHECK_THROWS_AS(arfds::TableGroup::build({&a}, {0}), std::invalid_argument);
+  CHECK_THROWS_AS(arfds::TableGroup::build({}, {0, 1}), std::invalid_argument);
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "../common/alloc_counter.hpp"  // the one file of test_physics that counts operator new
 #include "engine/diagram.hpp"
 #include "engine/simulation.hpp"
 #include "engine/block.hpp"
@@ -188,4 +189,39 @@ TEST_CASE("aero blocks: clamped data-base lookups are summarized per table", "[a
     ++tables;
   }
   CHECK(tables == kAeroCoefCount);  // every table has a Mach axis
+}
+
+TEST_CASE("aero blocks: the data base allocates nothing per step, clamped or not", "[aero][blocks][alloc]") {
+  if (!arfds::test::kAllocCounting) {
+    WARN("SKIPPED: allocation counting is off under AddressSanitizer (the normal build checks it)");
+    return;
+  }
+  const std::string yaml = R"(
+inputs: [mach, alpha_deg, de_deg, dsb_deg, dbf_deg, del_deg, der_deg]
+blocks:
+  - name: db
+    type: aero_database
+    inputs: {mach: mach, alpha_deg: alpha_deg, de_deg: de_deg, dsb_deg: dsb_deg, dbf_deg: dbf_deg,
+             del_deg: del_deg, der_deg: der_deg}
+    params: {vehicle: )" + kVehicle + R"(}
+)";
+  auto d = Diagram::load_string(yaml, "aero_alloc.yaml");
+  for (double mach : {20.0, 40.0}) {  // inside; above every table (the clamp records)
+    Simulation sim(d);
+    sim.options().scheme = Scheme::RK4;  // minor passes too
+    sim.start();
+    sim.set_input(*d->find_signal("mach"), mach);
+    sim.set_input(*d->find_signal("alpha_deg"), 34.0);
+    sim.step();
+    const std::uint32_t de = *d->find_signal("de_deg");
+    arfds::test::g_allocs = 0;
+    arfds::test::g_counting = true;
+    for (int i = 0; i < 50; ++i) {
+      sim.set_input(de, -3.0 + 0.1 * i);  // a moving input
+      sim.step();
+    }
+    arfds::test::g_counting = false;
+    CHECK(arfds::test::g_allocs.load() == 0);
+    CHECK(sim.signal("db.CL") != 0.0);
+  }
 }

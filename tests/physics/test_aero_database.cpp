@@ -3,6 +3,8 @@
 // bad vehicle file gives a LoadError naming what is wrong.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -172,4 +174,64 @@ TEST_CASE("aero database: shared axes give each table's own lookup exactly", "[a
       REQUIRE(all[id] == db().evaluate(id, fc));
     }
   }
+}
+
+TEST_CASE("aero database: the per-pass path (hints, lanes) gives each table's own lookup exactly", "[aero]") {
+  // evaluate(fc, located, dst, slot, clamped), the block's path: axes located from
+  // the last pass's segments, coefficients written lane by lane through `slot`.
+  // Along a slow walk with jumps, outside the tables and onto breakpoints it must
+  // equal each table's own eval bit for bit, and the clamped flags the plain search's.
+  std::vector<int> lanes_of(kAeroCoefCount, 0);
+  for (std::size_t i = 0; i < db().lane_count(); ++i) ++lanes_of[static_cast<std::size_t>(db().lane_coef(i))];
+  for (std::size_t c = 0; c < kAeroCoefCount; ++c) CHECK((lanes_of[c] == 1 || lanes_of[c] == 2));
+  CHECK(db().lane_count() <= AeroDatabase::kMaxLanes);
+  CHECK(db().group_count() == 12);  // the orbiter's grids (with CHER and CHEL on two variables)
+  // Coefficient c of lane i goes to sig[3 * c + 1]: the slots need not be in order.
+  std::uint32_t slot[AeroDatabase::kMaxLanes];
+  for (std::size_t i = 0; i < db().lane_count(); ++i)
+    slot[i] = static_cast<std::uint32_t>(3 * static_cast<std::size_t>(db().lane_coef(i)) + 1);
+  AeroDatabase::Located located;
+  std::memset(&located, 0, sizeof located);
+  std::uint64_t seed = 99;
+  auto uniform = [&](double lo, double hi) {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * static_cast<double>(seed >> 11) / 9007199254740992.0;
+  };
+  FlightCondition fc;
+  fc[FlightVar::Mach] = 29.0;
+  fc[FlightVar::AlphaDeg] = 40.0;
+  fc[FlightVar::DbfDeg] = -11.7;  // on the first breakpoint, as in the nominal entry
+  const double lo[kFlightVarCount] = {-1.0, -15.0, -45.0, -10.0, -20.0, -45.0, -45.0};
+  const double hi[kFlightVarCount] = {35.0, 60.0, 30.0, 100.0, 30.0, 30.0, 30.0};
+  std::size_t clamped_seen = 0;
+  for (int pass = 0; pass < 20000; ++pass) {
+    for (std::size_t v = 0; v < kFlightVarCount; ++v) {
+      const double r = uniform(0.0, 1.0);
+      if (r < 0.002) fc.v[v] = uniform(lo[v], hi[v]);  // a jump
+      else if (r < 0.004) fc.v[v] = db().table(AeroCoef::CL).breakpoints(v == 0 ? 0 : 1)[3];  // a breakpoint
+      else fc.v[v] += uniform(-0.02, 0.02) * (hi[v] - lo[v]) * 0.05;  // a slow walk
+    }
+    double sig[3 * kAeroCoefCount + 2];
+    bool clamped[AeroDatabase::kMaxSharedAxes], want_clamped[AeroDatabase::kMaxSharedAxes];
+    const bool major = pass % 2 == 0;
+    const bool any = db().evaluate(fc, located, sig, slot, major ? clamped : nullptr);
+    AeroCoefficients plain;
+    const bool want_any = db().evaluate(fc, plain, want_clamped);
+    INFO("pass " << pass);
+    if (major) {
+      REQUIRE(any == want_any);
+      for (std::size_t a = 0; a < db().shared_axis_count(); ++a) REQUIRE(clamped[a] == want_clamped[a]);
+      clamped_seen += any;
+    } else {
+      REQUIRE(!any);
+    }
+    for (std::size_t c = 0; c < kAeroCoefCount; ++c) {
+      const auto id = static_cast<AeroCoef>(c);
+      INFO(kAeroCoefNames[c]);
+      const double own = db().evaluate(id, fc);
+      REQUIRE(std::memcmp(&sig[3 * c + 1], &own, sizeof own) == 0);
+      REQUIRE(std::memcmp(&plain[id], &own, sizeof own) == 0);
+    }
+  }
+  CHECK(clamped_seen > 100);  // the walk left the tables now and then
 }

@@ -124,8 +124,25 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
   // IF(RGP(1))312,312,310 ; 310 IF(ABS(RG(2))-RTURN)311,312,312
   if (RGP[0] > 0.0 && std::fabs(RG[1]) < k.rturn) U = k.tpi - U;  // 311
   const double ARC = k.rturn * U;
-  RGP[0] = -DT * std::cos(DVHEAD);                  // 002236: vehicle from tangency point
-  RGP[1] = -DT * std::sin(DVHEAD);
+  // 002236-002242 COS/SIN(DVHEAD) from the two ATAN2s' arguments: DVHEAD = A - C with
+  // cos A = -RGP(1)/|RGP(1..2)|, sin A = -RGP(2)/|..|, cos C = DT/|(RTURN, DT)|, sin C =
+  // SIGN(RTURN,RG(2))/|(RTURN, DT)|, and cos(A-C), sin(A-C) by the sum formulas -- the same
+  // values but for rounding, without two libm calls. A zero vector (undefined
+  // direction) keeps COS/SIN of the angle.
+  const double hA = std::sqrt(RGP[0] * RGP[0] + RGP[1] * RGP[1]);
+  const double hC = std::sqrt(k.rturn * k.rturn + DT * DT);
+  double COSDV, SINDV;
+  if (hA > 0.0 && hC > 0.0) {
+    const double ca = -RGP[0] / hA, sa = -RGP[1] / hA;
+    const double cc = DT / hC, sc = fsign(k.rturn, RG[1]) / hC;
+    COSDV = ca * cc + sa * sc;
+    SINDV = sa * cc - ca * sc;
+  } else {
+    COSDV = std::cos(DVHEAD);
+    SINDV = std::sin(DVHEAD);
+  }
+  RGP[0] = -DT * COSDV;                             // 002236: vehicle from tangency point
+  RGP[1] = -DT * SINDV;                             // 002242
   RG[2] -= k.rte;                                   // 002246: back to Earth-centred
   double TARE[3], UXYZE[3], UTARE[3];
   for (int j = 0; j < 3; ++j) TARE[j] = RG[j] - RGP[j];   // 315
@@ -203,6 +220,7 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
   // reads them even when 426-430 did not run this pass (RFF is then zeroed at 437
   // or not used).
   double BA = 0.0, COSBA = 0.0, TEMP = 0.0, VCG = 0.0, VBBS = 0.0, TT11 = 0.0, TT22 = 0.0;
+  double COSBA_OF = std::nan("");  // the BA that COSBA is the cosine of (450 reuses it)
   double RFF = 0.0, REQ = 0.0, RCG = 0.0, R11 = 0.0, R12 = 0.0, BA2 = 0.0;
   Lights& lt = s.lights;
 
@@ -281,6 +299,10 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
 
       case Label::L421: {  // range prediction for bank BA
         COSBA = std::cos(BA);
+        COSBA_OF = BA;
+        // With ISTP = 3 the GO TO below goes to 450, which reads none of the ranges
+        // TT11, TT22, RFF, REQ, RCG; only C21-C23 and COSBA are needed then.
+        const bool ranges = s.istp != 3;
         TEMP = k.lod_eq * k.vsats * COSBA / GS;
         // IF((ALFM*TEMP)-VSATS)422,423,423 ; 422 ... IF(VCG-VQ)423,425,425
         if (k.alfm * TEMP < k.vsats) {
@@ -299,7 +321,7 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
           s.c21 = D23 - s.c22 * s.vbb - s.c23 * VBBS;
           // Guard: C23 = 0 (VBB^2 = VSATS: the profile is identically zero) gives
           // no heat-rate range instead of 0/0.
-          if (std::fabs(s.c23) >= 1e-20) {
+          if (ranges && std::fabs(s.c23) >= 1e-20) {
             TT11 = -0.5 / s.c23 *
                    std::log((s.c21 + s.c22 * s.vbb + s.c23 * VBBS) / (s.c21 + s.c22 * V + s.c23 * VS));
             const double SQ = 4.0 * s.c23 * s.c21 - s.c22 * s.c22;
@@ -329,10 +351,12 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
         if (V < k.v_eq_glide) RFF = 0.0;            // 436 IF(V-20500.)437,438,438 ; 437
         // 438 equilibrium-glide range VBB -> VCG and constant-drag range VCG -> VQ, nmi
         // Guard: VBB^2 = VSATS (log of x/0): no equilibrium-glide range.
-        REQ = std::fabs(VBBS - k.vsats) < 1.0
-                  ? 0.0
-                  : 0.5 * TEMP * k.cnmfs * std::log((VCG * VCG - k.vsats) / (VBBS - k.vsats));
-        RCG = k.cnmfs * (VCG * VCG - k.vq * k.vq) / (2.0 * k.alfm);
+        if (ranges) {
+          REQ = std::fabs(VBBS - k.vsats) < 1.0
+                    ? 0.0
+                    : 0.5 * TEMP * k.cnmfs * std::log((VCG * VCG - k.vsats) / (VBBS - k.vsats));
+          RCG = k.cnmfs * (VCG * VCG - k.vq * k.vq) / (2.0 * k.alfm);
+        }
         // GO TO (440,445,450)ISTP
         next = s.istp == 1 ? Label::L440 : (s.istp == 2 ? Label::L445 : Label::L450);
         break;
@@ -364,7 +388,9 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
 
       case Label::L450: {  // equilibrium-glide drag and altitude-rate references
         const double TDREF = (VSOVS - 1.0) * GS;
-        const double COSBADD = k.lod_eq * std::cos(s.bad * k.dtr);
+        // After 445 -> 383 -> 421, BA = BA1*DTR = BAD*DTR: COSBA is already its cosine.
+        const double BADR = s.bad * k.dtr;
+        const double COSBADD = k.lod_eq * (BADR == COSBA_OF ? COSBA : std::cos(BADR));
         s.drefp = -TDREF / COSBADD;  // COSBADD: BAD <= BAD_MAX (85 deg), safe
         const double DREFPd = floor_mag(s.drefp, k.drefp_floor);  // guard: V^2 = VSATS
         // 003171 `RDREF=` is RDTREF (no RDREF in the map; RDTREF referenced at 003203).

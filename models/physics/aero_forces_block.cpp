@@ -79,20 +79,18 @@ class AeroForcesBlock final : public Block {
     for (std::size_t i = 0; i < kAeroGainCount; ++i)
       gain_[i] = s.param(std::string(kAeroGainNames[i]), "-", "gain on a stability/control parameter", 1.0);
     for (std::size_t i = 0; i < kNumOutputs; ++i) out_[i] = s.output(kOutputs[i], SigType::Real, kOutputUnits[i]);
+    s.work<Work>();
   }
 
   void init(Context& ctx, double) const override {
     if (!(param(ctx, weight_) > 0.0) || !(param(ctx, s_) > 0.0) || !(param(ctx, chord_) > 0.0) ||
         !(param(ctx, span_) > 0.0))
       throw RunError(path() + ": WEIGHT, S, CHORD and SPAN must be positive");
-  }
-
-  void output(Context& ctx) const override {
-    AeroCoefficients c;
-    for (std::size_t k = 0; k < kUsedCoefs; ++k) c.v[k] = in(ctx, coef_in_[k]);
-    AeroGains g;
-    for (std::size_t i = 0; i < kAeroGainCount; ++i) g.g[i] = param(ctx, gain_[i]);
-    AeroForceConstants k;
+    // Gains and geometry are parameters, fixed for the run (Simulation::set_param refuses
+    // a started run): gathered here once, not on every pass.
+    Work& w = work<Work>(ctx);
+    for (std::size_t i = 0; i < kAeroGainCount; ++i) w.gains.g[i] = param(ctx, gain_[i]);
+    AeroForceConstants& k = w.k;
     k.s_ft2 = param(ctx, s_);
     k.chord_ft = param(ctx, chord_);
     k.span_ft = param(ctx, span_);
@@ -103,6 +101,14 @@ class AeroForcesBlock final : public Block {
     k.zoff_ft = param(ctx, zoff_);
     k.elevon_hinge_ref_ft2in = elevon_ref_;
     k.rudder_hinge_ref_ft2in = rudder_ref_;
+  }
+
+  void output(Context& ctx) const override {
+    AeroCoefficients c;
+    for (std::size_t k = 0; k < kUsedCoefs; ++k) c.v[k] = in(ctx, coef_in_[k]);
+    const Work& w = work<Work>(ctx);
+    const AeroGains& g = w.gains;
+    const AeroForceConstants& k = w.k;
     AeroForceInputs fi;
     fi.qbar_psf = in(ctx, flight_in_[0]);
     fi.v_fps = in(ctx, flight_in_[1]);
@@ -130,6 +136,11 @@ class AeroForcesBlock final : public Block {
 
  private:
   double opt(const Context& ctx, std::size_t i) const { return opt_in_[i] ? in(ctx, *opt_in_[i]) : 0.0; }
+
+  struct Work {  // per-run, from the parameters (init)
+    AeroGains gains;
+    AeroForceConstants k;
+  };
 
   double g0_ = 32.174, elevon_ref_ = 0.0, rudder_ref_ = 0.0;
   std::array<std::uint32_t, kUsedCoefs> coef_in_{};

@@ -58,22 +58,30 @@ double ln_p_ratio_z(double tm_base, double lapse, double z_base, double z) {
                  gravity_integral(tm_base, lapse, z_base, z_base));
 }
 
-// Base-level ln(p) for every layer, chained up from sea level once.
+// Base-level ln(p) for every layer, chained up from sea level once; with each layer's
+// lapse rate and the gravity integral at its base, which us1962() would otherwise
+// recompute (the same expressions, so the same values) on every call.
 struct Bases {
   std::array<double, 9> hb{};
   std::array<double, 9> ln_p_h{};
   std::array<double, 14> ln_p_z{};
+  std::array<double, 8> lapse_h{};    // layer i: hb[i] .. hb[i+1]
+  std::array<double, 13> lapse_z{};   // layer i: kZb[i] .. kZb[i+1]
+  std::array<double, 13> gi_base_z{}; // gravity_integral at kZb[i]
   Bases() {
     hb = kHb;
     hb[8] = geopotential_m(z_90_m);
     ln_p_h[0] = std::log(p0_Pa);
     for (std::size_t i = 1; i < hb.size(); ++i) {
       const double lapse = (kTMh[i] - kTMh[i - 1]) / (hb[i] - hb[i - 1]);
+      lapse_h[i - 1] = lapse;
       ln_p_h[i] = ln_p_h[i - 1] + ln_p_ratio_h(kTMh[i - 1], lapse, hb[i] - hb[i - 1]);
     }
     ln_p_z[0] = ln_p_h[8];  // the 79 km'-90 km layer is isothermal at 180.65 K
     for (std::size_t i = 1; i < kZb.size(); ++i) {
       const double lapse = (kTMz[i] - kTMz[i - 1]) / (kZb[i] - kZb[i - 1]);
+      lapse_z[i - 1] = lapse;
+      gi_base_z[i - 1] = gravity_integral(kTMz[i - 1], lapse, kZb[i - 1], kZb[i - 1]);
       ln_p_z[i] = ln_p_z[i - 1] + ln_p_ratio_z(kTMz[i - 1], lapse, kZb[i - 1], kZb[i]);
     }
   }
@@ -142,7 +150,7 @@ AtmosphereSI us1962(double z) {
     const double h = geopotential_m(z);
     std::size_t i = 0;
     while (i + 2 < b.hb.size() && h >= b.hb[i + 1]) ++i;
-    const double lapse = (kTMh[i + 1] - kTMh[i]) / (b.hb[i + 1] - b.hb[i]);
+    const double lapse = b.lapse_h[i];
     const double dh = h - b.hb[i];
     const double tm = kTMh[i] + lapse * dh;
     fill_common(a, z, tm, std::exp(b.ln_p_h[i] + ln_p_ratio_h(kTMh[i], lapse, dh)),
@@ -151,10 +159,11 @@ AtmosphereSI us1962(double z) {
   }
   std::size_t i = 0;
   while (i + 2 < kZb.size() && z >= kZb[i + 1]) ++i;
-  const double lapse = (kTMz[i + 1] - kTMz[i]) / (kZb[i + 1] - kZb[i]);
+  const double lapse = b.lapse_z[i];
   const double tm = kTMz[i] + lapse * (z - kZb[i]);
-  fill_common(a, z, tm, std::exp(b.ln_p_z[i] + ln_p_ratio_z(kTMz[i], lapse, kZb[i], z)),
-              gravity_exact(z));
+  // ln_p_ratio_z with the base-level integral from the table.
+  const double ln_ratio = -kMR * (gravity_integral(kTMz[i], lapse, kZb[i], z) - b.gi_base_z[i]);
+  fill_common(a, z, tm, std::exp(b.ln_p_z[i] + ln_ratio), gravity_exact(z));
   return a;
 }
 

@@ -45,19 +45,22 @@ void compute_kinematics(const EarthModel& e, const RigidBodyState& x, double t,
   // |cos theta| >= 1e-10 as a divisor so the run stays finite.
   const double cos_theta_d = k.cos_theta >= 0.0 ? std::fmax(k.cos_theta, 1e-10) : std::fmin(k.cos_theta, -1e-10);
   k.tan_theta = k.sin_theta / cos_theta_d;
-  k.dcm = dcm_from_euler(phi, the, psi);
+  k.dcm = dcm_from_euler_trig(k.sin_phi, k.cos_phi, k.sin_theta, k.cos_theta, std::sin(psi),
+                              std::cos(psi));  // 001475-001517
 
   const Vec3 r{x[kX], x[kY], x[kZ]};
-  const Geocentric gc = geocentric_from_inertial(r);           // 001342-001416
+  // 001342-001416. sin/cos of GCLAT and RLONI come from the position vector (z/REH, ...),
+  // not from the angles: equal but for rounding, four libm calls fewer.
+  const Geocentric gc = geocentric_from_inertial(r, k.lat_lon_trig);
   k.radius_ft = gc.radius_ft;
   k.lat_gc_rad = gc.lat_gc_rad;
   k.lon_inertial_rad = gc.lon_inertial_rad;
   k.lon_rad = wrap_pi(gc.lon_inertial_rad - e.omega_rad_s * t);  // 001425
-  k.altitude_ft = listing_altitude_ft(e, gc.radius_ft, gc.lat_gc_rad);  // 001436-001445
+  const double cosgcl = k.lat_lon_trig.cos_lat, singcl = k.lat_lon_trig.sin_lat;
+  k.altitude_ft = gc.radius_ft - surface_radius_from_sin_ft(e, singcl);  // 001436-001445
   k.gravity = gravity_inertial(e, r.x, r.y, r.z);
 
-  const double cosgcl = std::cos(k.lat_gc_rad), singcl = std::sin(k.lat_gc_rad);
-  const Vec3 vig = inertial_to_rg(k.lat_gc_rad, k.lon_inertial_rad, {x[kVx], x[kVy], x[kVz]});
+  const Vec3 vig = inertial_to_rg(k.lat_lon_trig, {x[kVx], x[kVy], x[kVz]});
   k.v_rg_ft_s = {vig.x, vig.y - k.radius_ft * e.omega_rad_s * cosgcl, vig.z};  // 001466-001474
 
   k.wind_rg_ft_s = wind_const;
@@ -75,7 +78,8 @@ void compute_kinematics(const EarthModel& e, const RigidBodyState& x, double t,
   k.v_inertial_ft_s = std::sqrt(x[kVx] * x[kVx] + x[kVy] * x[kVy] + x[kVz] * x[kVz]);
   k.alpha_rad = std::atan2(b.z, b.x);                                       // 001565
   k.beta_rad = k.airspeed_ft_s > 0 ? std::asin(b.y / k.airspeed_ft_s) : 0.0;  // 001600
-  k.gamma_rad = std::atan2(-vr.z, std::hypot(vr.x, vr.y));                   // 001613
+  // |(VXRG, VYRG)| by sqrt: no overflow or underflow to guard against at these magnitudes.
+  k.gamma_rad = std::atan2(-vr.z, std::sqrt(vr.x * vr.x + vr.y * vr.y));     // 001613
   // 001625 prints ATAN2(VYRG,VXIG); VXIG = VXRG (001466).
   k.psi_e_rad = std::atan2(vr.y, vr.x);
   k.altitude_rate_ft_s = -vr.z;                                             // 001713
@@ -125,7 +129,7 @@ void compute_derivatives(const MassProperties& mp, const RigidBodyState& x, cons
   // Translation, 005515-005556 (the scan's first "VZDOT=" at 005536 is VXDOT).
   const double mi = 1.0 / mp.mass_slug;
   const Vec3 a_rg = body_to_rg(k.dcm, {f.fx_lbf * mi, f.fy_lbf * mi, f.fz_lbf * mi});
-  const Vec3 a_i = rg_to_inertial(k.lat_gc_rad, k.lon_inertial_rad, a_rg);
+  const Vec3 a_i = rg_to_inertial(k.lat_lon_trig, a_rg);
   xd[kVx] = a_i.x + k.gravity.gx_ft_s2;
   xd[kVy] = a_i.y + k.gravity.gy_ft_s2;
   xd[kVz] = a_i.z + k.gravity.gz_ft_s2;

@@ -52,6 +52,7 @@ struct Kinematics {
   double radius_ft;                              // REH
   double lat_gc_rad;                             // GCLAT (geocentric)
   double lon_inertial_rad;                       // RLONI
+  LatLonTrig lat_lon_trig;                       // sin, cos of GCLAT and RLONI (from x, y, z)
   double lon_rad;                                // RLON = RLONI - omega t, wrapped to [-pi, pi]
   double altitude_ft;                            // HA = REH - R_s (listing altitude)
   GravityInertial gravity;                       // GXI, GYI, GZI

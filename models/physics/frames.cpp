@@ -6,9 +6,11 @@
 namespace arfds::physics {
 
 Dcm dcm_from_euler(double phi, double theta, double psi) {
-  const double sf = std::sin(phi), cf = std::cos(phi);
-  const double st = std::sin(theta), ct = std::cos(theta);
-  const double ss = std::sin(psi), cs = std::cos(psi);
+  return dcm_from_euler_trig(std::sin(phi), std::cos(phi), std::sin(theta), std::cos(theta),
+                             std::sin(psi), std::cos(psi));
+}
+
+Dcm dcm_from_euler_trig(double sf, double cf, double st, double ct, double ss, double cs) {
   Dcm c;
   c.l1 = cs * ct;
   c.l2 = ss * ct;
@@ -37,12 +39,18 @@ Euler euler_from_dcm(const Dcm& c) {
 }
 
 Vec3 inertial_to_rg(double lat, double lon, const Vec3& v) {
-  const double sl = std::sin(lat), cl = std::cos(lat), so = std::sin(lon), co = std::cos(lon);
+  return inertial_to_rg({std::sin(lat), std::cos(lat), std::sin(lon), std::cos(lon)}, v);
+}
+Vec3 rg_to_inertial(double lat, double lon, const Vec3& v) {
+  return rg_to_inertial({std::sin(lat), std::cos(lat), std::sin(lon), std::cos(lon)}, v);
+}
+Vec3 inertial_to_rg(const LatLonTrig& t, const Vec3& v) {
+  const double sl = t.sin_lat, cl = t.cos_lat, so = t.sin_lon, co = t.cos_lon;
   return {-v.x * sl * co - v.y * sl * so + v.z * cl, -v.x * so + v.y * co,
           -v.x * cl * co - v.y * cl * so - v.z * sl};
 }
-Vec3 rg_to_inertial(double lat, double lon, const Vec3& v) {
-  const double sl = std::sin(lat), cl = std::cos(lat), so = std::sin(lon), co = std::cos(lon);
+Vec3 rg_to_inertial(const LatLonTrig& t, const Vec3& v) {
+  const double sl = t.sin_lat, cl = t.cos_lat, so = t.sin_lon, co = t.cos_lon;
   return {-v.x * sl * co - v.y * so - v.z * cl * co, -v.x * sl * so + v.y * co - v.z * cl * so,
           v.x * cl - v.z * sl};
 }
@@ -51,9 +59,26 @@ Geocentric geocentric_from_inertial(const Vec3& r) {
   const double reh = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
   return {reh, std::asin(r.z / reh), std::atan2(r.y, r.x)};
 }
+Geocentric geocentric_from_inertial(const Vec3& r, LatLonTrig& t) {
+  const double reh = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
+  const double rho = std::sqrt(r.x * r.x + r.y * r.y);
+  t.sin_lat = r.z / reh;  // the asin argument itself
+  t.cos_lat = rho / reh;
+  const Geocentric g{reh, std::asin(t.sin_lat), std::atan2(r.y, r.x)};
+  if (rho > 0.0) {
+    t.sin_lon = r.y / rho;
+    t.cos_lon = r.x / rho;
+  } else {  // on the polar axis: atan2's answer (0, or pi for x = -0)
+    t.sin_lon = std::sin(g.lon_inertial_rad);
+    t.cos_lon = std::cos(g.lon_inertial_rad);
+  }
+  return g;
+}
 
 double surface_radius_ft(const EarthModel& e, double lat_gc) {
-  const double s = std::sin(lat_gc);
+  return surface_radius_from_sin_ft(e, std::sin(lat_gc));
+}
+double surface_radius_from_sin_ft(const EarthModel& e, double s) {
   return e.equatorial_radius_ft / std::sqrt(1.0 + e.rerpmi() * s * s);
 }
 double listing_altitude_ft(const EarthModel& e, double radius_ft, double lat_gc) {

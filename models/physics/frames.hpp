@@ -22,6 +22,10 @@ struct Dcm {
   double l1, l2, l3, m1, m2, m3, n1, n2, n3;
 };
 Dcm dcm_from_euler(double phi_rad, double theta_rad, double psi_rad);
+// The same from sines and cosines the caller already has (the equations of motion need
+// those of phi and theta for the Euler rates too).
+Dcm dcm_from_euler_trig(double sin_phi, double cos_phi, double sin_theta, double cos_theta,
+                        double sin_psi, double cos_psi);
 Vec3 rg_to_body(const Dcm& c, const Vec3& v);  // u_b = V.l, v_b = V.m, w_b = V.n
 Vec3 body_to_rg(const Dcm& c, const Vec3& v);
 struct Euler {
@@ -33,16 +37,27 @@ Euler euler_from_dcm(const Dcm& c);  // 3-2-1, theta in [-pi/2, pi/2]
 // (001447-001461 and their inverse 001131-001146).
 Vec3 inertial_to_rg(double lat_gc_rad, double lon_inertial_rad, const Vec3& v);
 Vec3 rg_to_inertial(double lat_gc_rad, double lon_inertial_rad, const Vec3& v);
+// The same from the sines and cosines of the latitude and longitude.
+struct LatLonTrig {
+  double sin_lat, cos_lat, sin_lon, cos_lon;
+};
+Vec3 inertial_to_rg(const LatLonTrig& t, const Vec3& v);
+Vec3 rg_to_inertial(const LatLonTrig& t, const Vec3& v);
 
 // Geocentric position from inertial coordinates (001342, 001404, 001416).
 struct Geocentric {
   double radius_ft, lat_gc_rad, lon_inertial_rad;
 };
 Geocentric geocentric_from_inertial(const Vec3& r_ft);
+// Also the sines and cosines of lat_gc and lon_i, taken from the position vector (sin lat =
+// z/r, cos lat = rho/r, sin lon = y/rho, cos lon = x/rho with rho = |(x, y)|): the same
+// values as sin/cos of the angles but for rounding, without four more libm calls.
+Geocentric geocentric_from_inertial(const Vec3& r_ft, LatLonTrig& trig);
 
 // Radius of the ellipsoid at geocentric latitude (R_s, 001436) and the listing's altitude
 // HA = REH - R_s, measured along the geocentric radius (001445).
 double surface_radius_ft(const EarthModel& e, double lat_gc_rad);
+double surface_radius_from_sin_ft(const EarthModel& e, double sin_lat_gc);
 double listing_altitude_ft(const EarthModel& e, double radius_ft, double lat_gc_rad);
 
 // Geodetic latitude and height above the ellipsoid from Earth-fixed coordinates (exact to

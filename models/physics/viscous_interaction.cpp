@@ -29,8 +29,13 @@ ViscousConstants ViscousConstants::from_node(const YAML::Node& root, const std::
   return k;
 }
 
+namespace {
+// x^0.25 as two square roots: a tenth of pow's cost, within an ulp or two of it (x >= 0).
+double fourth_root(double x) { return std::sqrt(std::sqrt(x)); }
+}  // namespace
+
 double viscous_wall_residual_degR(double tw, double shr, double ho) {
-  return -tw + kC1 * std::pow(shr * (1.0 - kCp * tw / ho), 0.25);
+  return -tw + kC1 * fourth_root(shr * (1.0 - kCp * tw / ho));
 }
 
 ViscousResult viscous_interaction(const ViscousConstants& k, const ViscousInputs& in,
@@ -56,9 +61,13 @@ ViscousResult viscous_interaction(const ViscousConstants& k, const ViscousInputs
   double tw = std::min(k.tw_start_degR, tw_max);
   double tw1 = tw;
   for (int i = 0; i < k.max_iterations; ++i) {
-    const double shrtwho = shr * (1.0 - kCp * tw / ho);
-    const double f = -tw + kC1 * std::pow(shrtwho, 0.25);
-    const double fp = -1.0 - 0.25 * kCp * kC1 * shr / (ho * std::pow(shrtwho, 0.75));
+    const double shrtwho = shr * (1.0 - kCp * tw / ho);  // 001755; > 0 (shr > 0, tw <= tw_max)
+    const double q = fourth_root(shrtwho);               // SHRTWHO**.25
+    const double f = -tw + kC1 * q;                      // 001762
+    // 001767 with SHRTWHO**.75 = SHRTWHO/SHRTWHO**.25: no second pow. (q = 0 only if the
+    // product underflows; 0**.75 = 0 then, as pow gave.)
+    const double p75 = q > 0.0 ? shrtwho / q : 0.0;
+    const double fp = -1.0 - 0.25 * kCp * kC1 * shr / (ho * p75);
     tw1 = std::clamp(tw - f / fp, 1.0, tw_max);
     r.iterations = i + 1;
     if (std::abs(tw1 - tw) <= k.tw_tol_degR) break;

@@ -591,3 +591,64 @@ TEST_CASE("oblate-Earth term turns the altitude-rate reference into a radius rat
   CHECK(term < -40.0);  // tens of ft/s: not negligible
   CHECK(listing_term == Approx(term).epsilon(0.02));
 }
+
+TEST_CASE("targeting: the tangency point by the angle-sum identity is the listing's COS/SIN(DVHEAD)",
+          "[guidance]") {
+  // guidance::step forms COS(DVHEAD), SIN(DVHEAD) (002236-002242) from the ATAN2 arguments;
+  // here 002151-002333 are written out as printed, with cos and sin of the angle, and TRANGE,
+  // ARC and PSIET must agree to rounding. Points on both sides of the runway, inside and
+  // outside the alignment circle, near and far.
+  const Constants& k = consts();
+  auto mult = [](const double m[3][3], const double x[3], double y[3]) {
+    const double t[3] = {x[0], x[1], x[2]};
+    for (int i = 0; i < 3; ++i) y[i] = m[i][0] * t[0] + m[i][1] * t[1] + m[i][2] * t[2];
+  };
+  auto sgn = [](double a, double b) { return b >= 0.0 ? std::fabs(a) : -std::fabs(a); };
+  const double lat0 = kRunwayLatDeg, lon0 = kRunwayLonDeg;
+  const double points[][2] = {{47.84, 17.2},       {30.0, -90.0},        {lat0 + 0.3, lon0 - 0.2},
+                              {lat0 - 0.4, lon0 + 0.5}, {lat0 + 0.02, lon0 + 0.03},
+                              {lat0 - 0.03, lon0 - 0.01}, {lat0 + 0.001, lon0}, {-20.0, 150.0}};
+  for (const auto& p : points) {
+    Inputs in = inputs_at(p[0], p[1], 20000.0, 0.3);
+    EntryGuidance g(k);
+    const Outputs& o = g.step(in);
+    // The listing as printed.
+    const double sl = std::sin(in.gclat_rad), cl = std::cos(in.gclat_rad);
+    const double so = std::sin(in.rlon_rad), co = std::cos(in.rlon_rad);
+    const double xyze[3] = {in.reh_ft * co * cl, in.reh_ft * so * cl, in.reh_ft * sl};
+    double rg[3], rgp[3];
+    mult(k.rec, xyze, rg);
+    rg[2] += k.rte;
+    rgp[0] = rg[0] + k.dbar;
+    rgp[1] = rg[1] - sgn(k.rturn, rg[1]);
+    rgp[2] = rg[2];
+    const double dt = std::sqrt(std::fmax(0.0, rgp[0] * rgp[0] + rgp[1] * rgp[1] - k.rturn * k.rturn));
+    const double dvhead = std::atan2(-rgp[1], -rgp[0]) - sgn(std::atan2(k.rturn, dt), rg[1]);
+    double u = std::fabs(dvhead);
+    if (rgp[0] > 0.0 && std::fabs(rg[1]) < k.rturn) u = k.tpi - u;
+    const double arc = k.rturn * u;
+    rgp[0] = -dt * std::cos(dvhead);
+    rgp[1] = -dt * std::sin(dvhead);
+    rg[2] -= k.rte;
+    const double n1 = std::sqrt(rg[0] * rg[0] + rg[1] * rg[1] + rg[2] * rg[2]);
+    const double tare[3] = {rg[0] - rgp[0], rg[1] - rgp[1], rg[2] - rgp[2]};
+    const double n2 = std::sqrt(tare[0] * tare[0] + tare[1] * tare[1] + tare[2] * tare[2]);
+    double cth = 0.0;  // DOT of the UNVEC results, as 002256-002262
+    for (int j = 0; j < 3; ++j) cth += (rg[j] / n1) * (tare[j] / n2);
+    const double trange = k.atk * std::acos(cth) + arc * k.cnmfs;
+    double ta[3] = {-rgp[0], -rgp[1], -rgp[2]};
+    mult(k.rec1, ta, ta);
+    const double cigar[3][3] = {{-sl * co, -sl * so, cl}, {-so, co, 0.0}, {-cl * co, -cl * so, -sl}};
+    double tap[3];
+    mult(cigar, ta, tap);
+    for (int j = 0; j < 2; ++j)
+      if (std::fabs(tap[j]) <= k.tap_min) tap[j] = sgn(k.tap_min, tap[j]);
+    const double psiet = std::atan2(tap[1], tap[0]);
+    INFO("lat " << p[0] << " lon " << p[1] << ": TRANGE " << trange << " nmi, DT " << dt << " ft");
+    CHECK(o.arc_ft == arc);  // the same ATAN2s: bit for bit
+    // Rounding of the tangency point (~1e-9 ft at 2e7 ft) through ACOS: well under 1e-6 nmi
+    // at these ranges (ACOS amplifies it only where the vehicle is at the tangency point).
+    CHECK(o.trange_nmi == Approx(trange).margin(1e-6));
+    CHECK(o.psiet_rad == Approx(psiet).margin(1e-9));
+  }
+}

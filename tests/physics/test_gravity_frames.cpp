@@ -170,3 +170,58 @@ TEST_CASE("inertial, RG, Earth-fixed and geodetic conversions", "[physics][frame
   CHECK(wrap_pi(3 * kPi + 0.1) == Approx(-kPi + 0.1));
   CHECK(wrap_pi(-0.5) == -0.5);
 }
+
+TEST_CASE("latitude and longitude trigonometry from the position vector", "[physics][frames]") {
+  // The sines and cosines geocentric_from_inertial takes from x, y, z agree with sin/cos of
+  // the angles it returns, to rounding (a few 1e-16), at every octant and on the polar axis.
+  constexpr double kUlps = 4e-16;
+  for (double lat : {-90.0, -89.999, -47.84, -1e-9, 0.0, 12.0, 47.84, 89.9999, 90.0}) {
+    for (double lon : {-180.0, -135.0, -90.0, -17.2, 0.0, 17.2, 90.0, 120.5, 179.99}) {
+      const double r = 21.0e6;
+      const Vec3 p{r * std::cos(lat * kDeg) * std::cos(lon * kDeg),
+                   r * std::cos(lat * kDeg) * std::sin(lon * kDeg), r * std::sin(lat * kDeg)};
+      LatLonTrig t{};
+      const Geocentric g = geocentric_from_inertial(p, t);
+      const Geocentric g0 = geocentric_from_inertial(p);
+      INFO("lat " << lat << " lon " << lon);
+      // The angles themselves are those of the plain overload, bit for bit.
+      CHECK(g.radius_ft == g0.radius_ft);
+      CHECK(g.lat_gc_rad == g0.lat_gc_rad);
+      CHECK(g.lon_inertial_rad == g0.lon_inertial_rad);
+      CHECK(t.sin_lat == Approx(std::sin(g.lat_gc_rad)).margin(kUlps));
+      CHECK(t.cos_lat == Approx(std::cos(g.lat_gc_rad)).margin(kUlps));
+      CHECK(t.sin_lon == Approx(std::sin(g.lon_inertial_rad)).margin(kUlps));
+      CHECK(t.cos_lon == Approx(std::cos(g.lon_inertial_rad)).margin(kUlps));
+      // The conversions with the trigonometry given agree with those from the angles.
+      const Vec3 v{7000.0, -2500.0, 300.0};
+      const Vec3 a = inertial_to_rg(t, v), b = inertial_to_rg(g.lat_gc_rad, g.lon_inertial_rad, v);
+      const Vec3 c = rg_to_inertial(t, v), d = rg_to_inertial(g.lat_gc_rad, g.lon_inertial_rad, v);
+      constexpr double kFt = 1e-11;  // a few ulps of |v| = 7.4e3 ft/s
+      CHECK(a.x == Approx(b.x).margin(kFt));
+      CHECK(a.y == Approx(b.y).margin(kFt));
+      CHECK(a.z == Approx(b.z).margin(kFt));
+      CHECK(c.x == Approx(d.x).margin(kFt));
+      CHECK(c.y == Approx(d.y).margin(kFt));
+      CHECK(c.z == Approx(d.z).margin(kFt));
+    }
+  }
+  // On the polar axis the longitude is atan2's: 0 for x = +0.
+  LatLonTrig t{};
+  geocentric_from_inertial({0.0, 0.0, 2.0e7}, t);
+  CHECK(t.sin_lat == 1.0);
+  CHECK(t.cos_lat == 0.0);
+  CHECK(t.sin_lon == 0.0);
+  CHECK(t.cos_lon == 1.0);
+  // The surface radius from sin(lat) is the one from the angle (same sine, same value).
+  const EarthModel o = earth_preset("arfds_oblate");
+  CHECK(surface_radius_from_sin_ft(o, std::sin(60 * kDeg)) == surface_radius_ft(o, 60 * kDeg));
+  // The direction cosines from given sines and cosines are those of dcm_from_euler.
+  const double f = -15 * kDeg, th = 40 * kDeg, ps = 156 * kDeg;
+  const Dcm x = dcm_from_euler(f, th, ps);
+  const Dcm y = dcm_from_euler_trig(std::sin(f), std::cos(f), std::sin(th), std::cos(th),
+                                    std::sin(ps), std::cos(ps));
+  CHECK(x.l1 == y.l1);
+  CHECK(x.m2 == y.m2);
+  CHECK(x.n1 == y.n1);
+  CHECK(x.n3 == y.n3);
+}

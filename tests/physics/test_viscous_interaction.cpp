@@ -122,3 +122,15 @@ TEST_CASE("viscous: Mach < 4 and LOGIC(1) bypass the model", "[viscous]") {
   CHECK(low.cdv == 0.0);
   CHECK(low.tw_degR == 0.0);  // no iteration was run
 }
+
+TEST_CASE("viscous: F(TW) by square roots is appendix C's power 0.25", "[viscous]") {
+  // viscous_wall_residual_degR takes the fourth root as sqrt(sqrt(x)); the printed
+  // **.25 by pow agrees to rounding: a few ulps of C1 Q^0.25 (~1e3..1e4 degR).
+  for (double shr : {0.5, 7.0, 40.0, 90.5, 300.0}) {
+    for (double tw : {1.0, 500.0, 1000.0, 2500.0}) {
+      const double ho = 12000.0;
+      const double by_pow = -tw + 1272.992266 * std::pow(shr * (1.0 - 0.24 * tw / ho), 0.25);
+      CHECK(viscous_wall_residual_degR(tw, shr, ho) == Approx(by_pow).margin(1e-11));
+    }
+  }
+}

@@ -225,9 +225,10 @@ TEST_CASE("montecarlo: an interrupted study resumes without redoing finished run
 
 TEST_CASE("montecarlo: failures are recorded with their reason and do not stop the study", "[montecarlo]") {
   Dir d;
-  // Cm scaled by 10^6: the pitch loop diverges mid-flight (a NaN, caught as a RunError
+  // Cm scaled by 10^8: the pitch loop diverges within a second (10^6 tumbles for tens of
+  // seconds and reaches NaN or not depending on rounding) (a NaN, caught as a RunError
   // naming the block); zero weight is refused at run start. Both are rows, not the end.
-  write(d.p / "nan.lua", study(60, "t_max", ", GCM = mc.choice({1, 1e6}), WEIGHT = mc.choice({182986, 182986, 0})"));
+  write(d.p / "nan.lua", study(60, "t_max", ", GCM = mc.choice({1, 1e8}), WEIGHT = mc.choice({182986, 182986, 0})"));
   REQUIRE(sh(mc_cmd(d.p / "nan.lua", "--runs 10 --seed 1 --quiet --out " + (d.p / "nan").string())) == 0);
   const auto rows = lines(slurp(d.p / "nan/runs.csv"));
   REQUIRE(rows.size() == 11);
@@ -239,7 +240,7 @@ TEST_CASE("montecarlo: failures are recorded with their reason and do not stop t
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto c = csv_fields(rows[i]);
     REQUIRE(c.size() == head.size());
-    const bool zero = c[col("WEIGHT")] == "0", big = c[col("GCM")] == "1000000";
+    const bool zero = c[col("WEIGHT")] == "0", big = c[col("GCM")] == "100000000";
     CHECK(c[1] == (zero || big ? "fail" : "ok"));
     if (zero) {
       ++massless;

@@ -30,7 +30,7 @@ namespace {
 
 const std::string kModel = std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/orbiter.yaml";
 
-// 60 s of entry; Cm x 10^6 diverges mid-flight (a failure with its peaks kept),
+// 60 s of entry; Cm x 10^8 diverges within a second (a failure with its peaks kept),
 // zero weight fails at the start (no metric at all).
 std::string study() {
   return "local mc = montecarlo\n"
@@ -38,7 +38,7 @@ std::string study() {
          "return {\n"
          "  dispersions = {GCNB = mc.normal(1.0, 0.1), ['atmos.density_scale'] = mc.truncated_normal(1, 0.05, 0.9, 1.1),\n"
          "                 WYRG = mc.uniform(-20, 20), PHIDGIC = mc.choice({-15, -10}),\n"
-         "                 GCM = mc.choice({1, 1e6}, {4, 1}), WEIGHT = mc.choice({182986, 0}, {5, 1})},\n"
+         "                 GCM = mc.choice({1, 1e8}, {4, 1}), WEIGHT = mc.choice({182986, 0}, {5, 1})},\n"
          "  metrics = {final = {'h_ft', 'V_fps'}, peak = {'qbar_psf'}, peak_abs = {'body.beta_deg'},\n"
          "             time_outside = {alpha_hi = {signal = 'body.alpha_deg', max = 34.26}}},\n"
          "  success = {'t_max'},\n"

@@ -35,6 +35,11 @@ void BM_NominalEntry(benchmark::State& state) {
       sim.step();
     }
     steps += sim.steps_taken();
+    const auto plan = sim.plan_stats();
+    state.counters["fixed"] = static_cast<double>(plan.fixed);
+    state.counters["copies"] = static_cast<double>(plan.copies);
+    state.counters["major"] = static_cast<double>(plan.major);
+    state.counters["minor"] = static_cast<double>(plan.minor);
     benchmark::DoNotOptimize(samples.data());
   }
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);

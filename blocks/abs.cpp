@@ -6,7 +6,7 @@
 namespace arfds {
 class Abs final : public Block {
  public:
-  explicit Abs(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")) {}
+  explicit Abs(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, std::fabs(in(c, u_))); }
  private:
   std::uint32_t u_, y_;

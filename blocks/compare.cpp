@@ -7,7 +7,7 @@ class Compare final : public Block {
  public:
   enum class Op { Lt, Le, Gt, Ge, Eq, Ne };
   explicit Compare(BlockSetup& s)
-      : a_(s.input("a")), b_(s.input("b")), y_(s.output("y", SigType::Bool)), op_(parse(s, s.text("op"))) {}
+      : a_(s.input("a")), b_(s.input("b")), y_(s.output("y", SigType::Bool)), op_(parse(s, s.text("op"))) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override {
     const double a = in(c, a_), b = in(c, b_);
     bool r = false;

@@ -5,7 +5,7 @@
 namespace arfds {
 class Constant final : public Block {
  public:
-  explicit Constant(BlockSetup& s) : y_(s.output("y")), v_(s.param("value", "-", "output value")) {}
+  explicit Constant(BlockSetup& s) : y_(s.output("y")), v_(s.param("value", "-", "output value")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, param(c, v_)); }
  private:
   std::uint32_t y_, v_;

@@ -48,6 +48,7 @@ class ConvolutionFirstOrder final : public Block {
         B_(s.param("B", "-", "constant numerator coefficient", 1.0)),
         x0_(s.param("initial", "-", "state x1 at t0", 0.0)),
         nterm_(static_cast<int>(s.constant("nterm", "-", 1.0))) {
+    s.output_depends_on(OutputDependence::DiscreteState);
     try {
       form_ = conv::parse_first_order_form(s.text("form", "K/(s+W)"));
       rec_ = conv::parse_reconstruction(s.text("reconstruction", "a"));

@@ -44,6 +44,7 @@ class ConvolutionSecondOrder final : public Block {
         B_(s.param("B", "-", "numerator coefficient B", 0.0)),
         C_(s.param("C", "-", "numerator coefficient C", 0.0)),
         nterm_(static_cast<int>(s.constant("nterm", "-", 1.0))) {
+    s.output_depends_on(OutputDependence::DiscreteState);
     try {
       form_ = conv::parse_second_order_form(s.text("form", "K/(s2+Ds+E)"));
       rec_ = conv::parse_reconstruction(s.text("reconstruction", "a"));

@@ -7,7 +7,7 @@ namespace arfds {
 class Deadband final : public Block {
  public:
   explicit Deadband(BlockSetup& s)
-      : u_(s.input("u")), y_(s.output("y")), w_(s.param("width", "-", "half-width of the dead zone (units of u)")) {}
+      : u_(s.input("u")), y_(s.output("y")), w_(s.param("width", "-", "half-width of the dead zone (units of u)")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, nl::deadband(in(c, u_), param(c, w_))); }
  private:
   std::uint32_t u_, y_, w_;

@@ -11,6 +11,7 @@ class DerivativeEstimate final : public Block {
     int have_past;
   };
   explicit DerivativeEstimate(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")) {
+    s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
     s.uses_update();
   }

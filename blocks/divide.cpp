@@ -8,7 +8,7 @@ class Divide final : public Block {
  public:
   explicit Divide(BlockSetup& s)
       : a_(s.input("a")), b_(s.input("b")), y_(s.output("y")),
-        eps_(s.param("eps", "-", "smallest |b| used", 1e-12)) {}
+        eps_(s.param("eps", "-", "smallest |b| used", 1e-12)) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override {
     double b = in(c, b_);
     const double eps = param(c, eps_);

@@ -15,6 +15,7 @@ class Expression final : public Block {
     std::vector<double> vars;
   };
   explicit Expression(BlockSetup& s) : expr_(s.text("expr")) {
+    s.output_depends_on(OutputDependence::InputsOnly);
     const YAML::Node ins = s.node()["inputs"];
     if (ins && !ins.IsMap()) s.fail(ins, "expression inputs must be a map {variable: signal}");
     if (ins)

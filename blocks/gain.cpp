@@ -5,7 +5,7 @@
 namespace arfds {
 class Gain final : public Block {
  public:
-  explicit Gain(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")), k_(s.param("k", "-", "gain")) {}
+  explicit Gain(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")), k_(s.param("k", "-", "gain")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, param(c, k_) * in(c, u_)); }
  private:
   std::uint32_t u_, y_, k_;

@@ -14,6 +14,7 @@ class Hysteresis final : public Block {
         on_(s.param("on", "units of u", "point b: |u| at which the output engages")),
         off_(s.param("off", "units of u", "point a: |u| at which it releases")),
         level_(s.param("level", "units of y", "type 1 output magnitude", 1.0)) {
+    s.output_depends_on(OutputDependence::DiscreteState);
     if (type_ != 1 && type_ != 2) s.fail("type must be 1 (constant level) or 2 (y = u)");
     s.work<State>();
     s.uses_update();

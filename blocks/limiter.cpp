@@ -8,7 +8,7 @@ class Limiter final : public Block {
  public:
   explicit Limiter(BlockSetup& s)
       : u_(s.input("u")), y_(s.output("y")), lo_(s.param("min", "-", "lower limit (units of u)")),
-        hi_(s.param("max", "-", "upper limit (units of u)")) {}
+        hi_(s.param("max", "-", "upper limit (units of u)")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void init(Context& c, double) const override {
     if (!(param(c, lo_) <= param(c, hi_)))
       throw RunError("block '" + path() + "': min " + std::to_string(param(c, lo_)) +

@@ -7,6 +7,7 @@ class Logic final : public Block {
  public:
   enum class Op { And, Or, Not, Xor };
   explicit Logic(BlockSetup& s) : op_(parse(s, s.text("op"))) {
+    s.output_depends_on(OutputDependence::InputsOnly);
     u_ = s.input_list(1, SigType::Bool);
     if (op_ == Op::Not && u_.size() != 1) s.fail("op 'not' takes exactly one input");
     y_ = s.output("y", SigType::Bool);

@@ -16,6 +16,7 @@ class Lookup final : public Block {
     double below[TableND::kMaxDims], above[TableND::kMaxDims];  // largest excess per axis
   };
   explicit Lookup(BlockSetup& s) {
+    s.output_depends_on(OutputDependence::DiscreteState);
     if (s.has("file")) {
       const auto file = s.resolve_path(s.text("file"));
       table_ = std::make_shared<const TableND>(TableND::load_csv(file.string()));

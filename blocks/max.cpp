@@ -5,7 +5,7 @@
 namespace arfds {
 class Max final : public Block {
  public:
-  explicit Max(BlockSetup& s) : u_(s.input_list(1)), y_(s.output("y")) {}
+  explicit Max(BlockSetup& s) : u_(s.input_list(1)), y_(s.output("y")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override {
     double v = in(c, u_[0]);
     for (std::size_t i = 1; i < u_.size(); ++i) {

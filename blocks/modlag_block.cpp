@@ -25,6 +25,7 @@ class ModlagBlock final : public Block {
         pmin_(s.param("min", "units", "lower deflection limit", -1e30)),
         pmax_(s.param("max", "units", "upper deflection limit", 1e30)),
         init_(s.param("initial", "units", "deflection at t0", 0.0)) {
+    s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
     s.uses_update();
   }

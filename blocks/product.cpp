@@ -6,7 +6,7 @@
 namespace arfds {
 class Product final : public Block {
  public:
-  explicit Product(BlockSetup& s) : u_(s.input_list(1)), y_(s.output("y")), k_(s.constant("k", "-", 1.0)) {}
+  explicit Product(BlockSetup& s) : u_(s.input_list(1)), y_(s.output("y")), k_(s.constant("k", "-", 1.0)) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override {
     double acc = k_;
     for (auto u : u_) acc *= in(c, u);

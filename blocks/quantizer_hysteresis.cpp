@@ -17,6 +17,7 @@ class QuantizerHysteresis final : public Block {
   explicit QuantizerHysteresis(BlockSetup& s)
       : u_(s.input("u")), enable_(s.optional_input("enable", SigType::Bool)),
         y_(s.output("y")), latch_out_(s.output("latch", SigType::Int)) {
+    s.output_depends_on(OutputDependence::DiscreteState);
     const auto t = s.reals("thresholds");
     const auto l = s.reals("levels");
     if (l.empty() || l.size() > kMaxLevels)

@@ -12,6 +12,7 @@ class RateLimiter final : public Block {
   };
   explicit RateLimiter(BlockSetup& s)
       : u_(s.input("u")), y_(s.output("y")), rate_(s.param("rate", "units/s", "largest |dy/dt|")) {
+    s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
     s.uses_update();
   }

@@ -11,6 +11,7 @@ class SampleHold final : public Block {
   explicit SampleHold(BlockSetup& s)
       : u_(s.input("u")), trig_(s.input("trigger", SigType::Bool)), y_(s.output("y")),
         init_(s.param("initial", "-", "output before the first trigger", 0.0)) {
+    s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
     s.uses_update();
   }

@@ -9,6 +9,7 @@ namespace arfds {
 class Schedule final : public Block {
  public:
   explicit Schedule(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")) {
+    s.output_depends_on(OutputDependence::InputsOnly);
     const YAML::Node pts = s.params_node()["points"];
     if (!pts || !pts.IsSequence() || pts.size() == 0) s.fail("points: [[x0, y0], [x1, y1], ...] required");
     std::vector<double> xs, ys;

@@ -5,7 +5,7 @@
 namespace arfds {
 class Sign final : public Block {
  public:
-  explicit Sign(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")) {}
+  explicit Sign(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, in(c, u_) < 0.0 ? -1.0 : 1.0); }
  private:
   std::uint32_t u_, y_;

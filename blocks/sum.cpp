@@ -8,6 +8,7 @@ namespace arfds {
 class Sum final : public Block {
  public:
   explicit Sum(BlockSetup& s) : u_(s.input_list(1)), y_(s.output("y")) {
+    s.output_depends_on(OutputDependence::InputsOnly);
     const std::string signs = s.text("signs", std::string(u_.size(), '+'));
     if (signs.size() != u_.size())
       s.fail("signs '" + signs + "' has " + std::to_string(signs.size()) + " characters for " +

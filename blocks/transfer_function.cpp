@@ -22,6 +22,7 @@ class TransferFunction final : public Block {
   };
   explicit TransferFunction(BlockSetup& s)
       : u_(s.input("u")), y_(s.output("y")), nterm_(static_cast<int>(s.constant("nterm", "-", 1.0))) {
+    s.output_depends_on(OutputDependence::DiscreteState);
     try {
       pf_ = conv::split_transfer_function(s.reals("num"), s.reals("den"));
       rec_ = conv::parse_reconstruction(s.text("reconstruction", "a"));

@@ -11,6 +11,7 @@ class Trig final : public Block {
  public:
   enum class Fn { Sin, Cos, Tan, Asin, Acos, Atan, Atan2 };
   explicit Trig(BlockSetup& s) : fn_(parse(s, s.text("fn"))) {
+    s.output_depends_on(OutputDependence::InputsOnly);
     const std::string unit = s.text("angle_unit", "rad");
     if (unit != "rad" && unit != "deg") s.fail("angle_unit must be rad or deg, not '" + unit + "'");
     const bool deg = unit == "deg";

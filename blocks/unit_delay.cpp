@@ -12,6 +12,7 @@ class UnitDelay final : public Block {
   explicit UnitDelay(BlockSetup& s)
       : u_(s.input("u", SigType::Real, false)), y_(s.output("y")),
         init_(s.param("initial", "-", "output during the first step", 0.0)) {
+    s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
     s.uses_update();
   }

@@ -32,6 +32,7 @@ class UpDownCounter final : public Block {
         ysign_(s.param("yaw_sign", "-", "sign of a yaw jet count (see the scan decision)", -1.0)),
         rsign_(s.param("roll_sign", "-", "sign of a roll jet count", 1.0)),
         init_(s.param("initial", "deg", "DELANUD at t0", 0.0)) {
+    s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
     s.uses_update();
   }

@@ -52,6 +52,18 @@ struct Finding {
 //              period (guidance every GUIDDT with function switch 1 set).
 enum class RateKind : std::uint8_t { Continuous, Step, Sampled };
 
+// What a block's output() reads besides its feedthrough inputs and parameters. The
+// scheduler uses it to skip work that cannot change a value (Simulation::start):
+//  Anything:      time, continuous state, or state that output() itself changes on
+//                 every pass (the guidance's listing state). Always evaluated.
+//  DiscreteState: also discrete state that only init(), update() and the major pass
+//                 change (filters, latches, delays). On a minor pass the block is
+//                 skipped when none of its feedthrough inputs changed since the major pass.
+//  InputsOnly:    nothing else: output is a function of inputs and parameters (gain,
+//                 sum, switch...). Skipped on minor passes the same way; and when every
+//                 feedthrough input is itself fixed for the run, evaluated once at start.
+enum class OutputDependence : std::uint8_t { Anything, DiscreteState, InputsOnly };
+
 class Block {
  public:
   virtual ~Block() = default;
@@ -92,6 +104,7 @@ class Block {
 
   bool has_derivatives() const { return n_cstate_ > 0; }
   bool has_update() const { return has_update_; }
+  OutputDependence output_dependence() const { return dependence_; }
   std::size_t cstate_offset() const { return cstate_offset_; }
   std::size_t n_cstate() const { return n_cstate_; }
 
@@ -127,6 +140,7 @@ class Block {
   std::size_t work_offset_ = 0;
   std::size_t object_slot_ = static_cast<std::size_t>(-1);
   bool has_update_ = false;
+  OutputDependence dependence_ = OutputDependence::Anything;
 };
 
 }  // namespace arfds

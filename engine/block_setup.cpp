@@ -100,13 +100,15 @@ YAML::Node BlockSetup::lookup_param(const std::string& key) const {
 std::uint32_t BlockSetup::param(const std::string& key, const std::string& unit,
                                 const std::string& meaning) {
   used_params_.push_back(key);
-  return builder_.block_param(*this, key, lookup_param(key), 0.0, false, unit, meaning);
+  param_ids_.push_back(builder_.block_param(*this, key, lookup_param(key), 0.0, false, unit, meaning));
+  return param_ids_.back();
 }
 
 std::uint32_t BlockSetup::param(const std::string& key, const std::string& unit,
                                 const std::string& meaning, double default_value) {
   used_params_.push_back(key);
-  return builder_.block_param(*this, key, lookup_param(key), default_value, true, unit, meaning);
+  param_ids_.push_back(builder_.block_param(*this, key, lookup_param(key), default_value, true, unit, meaning));
+  return param_ids_.back();
 }
 
 double BlockSetup::constant(const std::string& key, const std::string& unit) {
@@ -192,6 +194,8 @@ void BlockSetup::finish(Block& block) {
   block.path_ = path_;
   block.type_ = type_;
   block.has_update_ = uses_update_;
+  // A block with continuous state reads the stage state in output(): never skipped.
+  block.dependence_ = n_cstate_ > 0 ? OutputDependence::Anything : dependence_;
   // Parameters the YAML gives but the block never asked for are mistakes.
   if (const YAML::Node ps = node_["params"]; ps && !raw_params_) {
     for (auto it = ps.begin(); it != ps.end(); ++it) {

@@ -19,6 +19,7 @@
 
 #include <type_traits>
 
+#include "engine/block.hpp"
 #include "engine/error.hpp"
 #include "engine/signal.hpp"
 
@@ -87,6 +88,9 @@ class BlockSetup {
     reserve_work(sizeof(T), alignof(T));
   }
   void uses_update() { uses_update_ = true; }
+  // What output() reads besides inputs and parameters (engine/block.hpp); the
+  // default, Anything, is always safe. Blocks with continuous state stay Anything.
+  void output_depends_on(OutputDependence d) { dependence_ = d; }
   // The block keeps one per-run object (Block::set_object in init(), Block::object<T>()).
   void per_run_object() { per_run_object_ = true; }
 
@@ -102,6 +106,9 @@ class BlockSetup {
 
   // Called by the builder after construction.
   void finish(Block& block);
+  // The run parameters the block asked for, in order (the builder keeps them for
+  // Simulation's common-subexpression check).
+  const std::vector<std::uint32_t>& param_ids() const { return param_ids_; }
 
  private:
   void reserve_work(std::size_t bytes, std::size_t align);
@@ -117,7 +124,9 @@ class BlockSetup {
   std::size_t n_cstate_ = 0;
   std::size_t work_bytes_ = 0;
   std::size_t work_align_ = 1;
+  std::vector<std::uint32_t> param_ids_;
   bool uses_update_ = false;
+  OutputDependence dependence_ = OutputDependence::Anything;
   bool raw_params_ = false;
   bool per_run_object_ = false;
   std::string pending_unit_;

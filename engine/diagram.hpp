@@ -73,6 +73,17 @@ class Diagram {
     bool feedthrough;
   };
   const std::vector<Edge>& edges() const { return edges_; }
+  // Whether block `b`'s output() reads a signal no block produces (a free input a
+  // run may set between steps): such a block's output is not fixed for the run.
+  bool reads_free_input(std::size_t b) const { return reads_free_input_[b] != 0; }
+  // For the scheduler's common-subexpression check (Simulation::plan_passes): an
+  // InputsOnly block's type and configuration ("" for other blocks), the signals its
+  // output() reads (feedthrough inputs, in port order), the run parameters it uses,
+  // and its output signals (in port order).
+  const std::string& config_key(std::size_t b) const { return config_keys_[b]; }
+  const std::vector<std::uint32_t>& block_inputs(std::size_t b) const { return block_inputs_[b]; }
+  const std::vector<std::uint32_t>& block_params(std::size_t b) const { return block_params_[b]; }
+  const std::vector<std::uint32_t>& block_outputs(std::size_t b) const { return block_outputs_[b]; }
 
  private:
   friend class DiagramBuilder;
@@ -84,6 +95,9 @@ class Diagram {
   std::unordered_map<std::string, std::size_t> block_index_;
   ParamTable params_;
   std::vector<Edge> edges_;
+  std::vector<unsigned char> reads_free_input_;  // per block
+  std::vector<std::string> config_keys_;
+  std::vector<std::vector<std::uint32_t>> block_inputs_, block_params_, block_outputs_;
   std::size_t n_cstate_ = 0;
   std::size_t work_bytes_ = 0;
   std::size_t n_objects_ = 0;

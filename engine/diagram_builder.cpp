@@ -369,9 +369,20 @@ void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, 
   setup.finish(*block);
   RateSpec rate = scopes_[scope].default_rate.value_or(RateSpec{});
   if (bn["rate"]) rate = parse_rate(bn["rate"], file);
+  // What makes two InputsOnly blocks compute the same function (besides their inputs
+  // and the values of their run parameters, compared per run): the type and everything
+  // under params: as written. The folder is part of it because a block may name a file
+  // relative to its diagram.
+  std::string key;
+  if (block->output_dependence() == OutputDependence::InputsOnly) {
+    key = type + "\n" + std::filesystem::path(file).parent_path().string() + "\n";
+    if (const YAML::Node ps = bn["params"]) key += YAML::Dump(ps);
+  }
   blocks_.push_back(std::move(block));
   rates_.push_back(rate);
   block_where_.push_back(location(bn, file));
+  block_keys_.push_back(std::move(key));
+  block_params_.push_back(setup.param_ids());
 }
 
 std::uint32_t DiagramBuilder::declare_output(const BlockSetup& s, const std::string& port,
@@ -525,9 +536,13 @@ void DiagramBuilder::sort_and_finish() {
   std::vector<std::vector<std::size_t>> succ(n);
   std::vector<int> indeg(n, 0);
   std::vector<Diagram::Edge> edges;
+  std::vector<unsigned char> free_fed(n, 0);  // reads a free input in output()
   for (const auto& pi : inputs_) {
     const int p = signals_[pi.signal].producer;
-    if (p < 0) continue;
+    if (p < 0) {
+      if (pi.feedthrough) free_fed[pi.block] = 1;
+      continue;
+    }
     edges.push_back({static_cast<std::size_t>(p), pi.block, pi.signal, pi.feedthrough});
     if (!pi.feedthrough) continue;
     succ[p].push_back(pi.block);
@@ -588,6 +603,9 @@ void DiagramBuilder::sort_and_finish() {
   for (std::size_t k = 0; k < n; ++k) {
     d_->blocks_.push_back(std::move(blocks_[order[k]]));
     d_->rates_.push_back(rates_[order[k]]);
+    d_->reads_free_input_.push_back(free_fed[order[k]]);
+    d_->config_keys_.push_back(std::move(block_keys_[order[k]]));
+    d_->block_params_.push_back(std::move(block_params_[order[k]]));
     d_->block_index_.emplace(d_->blocks_.back()->path(), k);
   }
   for (auto& e : edges) {
@@ -595,6 +613,12 @@ void DiagramBuilder::sort_and_finish() {
     e.to = new_index[e.to];
   }
   d_->edges_ = std::move(edges);
+  d_->block_inputs_.assign(n, {});
+  for (const auto& pi : inputs_)
+    if (pi.feedthrough) d_->block_inputs_[new_index[pi.block]].push_back(pi.signal);
+  d_->block_outputs_.assign(n, {});
+  for (std::uint32_t i = 0; i < signals_.size(); ++i)
+    if (signals_[i].producer >= 0) d_->block_outputs_[new_index[signals_[i].producer]].push_back(i);
   for (auto& si : signals_)
     if (si.producer >= 0) si.producer = static_cast<int>(new_index[si.producer]);
   d_->signals_ = signals_;

@@ -109,6 +109,8 @@ class DiagramBuilder {
   std::vector<std::unique_ptr<Block>> blocks_;
   std::vector<RateSpec> rates_;
   std::vector<SourceLocation> block_where_;
+  std::vector<std::string> block_keys_;                 // per block: Diagram::config_key
+  std::vector<std::vector<std::uint32_t>> block_params_;  // per block: run parameters used
   std::vector<PendingInput> inputs_;
   std::size_t n_cstate_ = 0;
   std::size_t work_bytes_ = 0;

@@ -447,7 +447,9 @@ int l_run_release(lua_State* L) {
 
 // stop_when(name, fn): fn(run) returns true to stop, or a number whose
 // crossing to <= 0 is located by interpolation. stop_when(name, {signal =
-// "h_ft", below = 70000}) / {signal = ..., above = ...}: a signal threshold.
+// "h_ft", below = 70000}) / {signal = ..., above = ...}: a signal threshold;
+// {all = {{...}, {..., scale = 47}}}: every threshold crossed (distance = the
+// largest scaled term), evaluated without calling the script.
 int l_run_stop_when(lua_State* L) {
   LuaRun* r = check_run(L, 1);
   const char* name = luaL_checkstring(L, 2);
@@ -474,18 +476,48 @@ int l_run_stop_when(lua_State* L) {
     });
   }
   luaL_checktype(L, 3, LUA_TTABLE);
-  lua_getfield(L, 3, "signal");
-  lua_getfield(L, 3, "below");
-  lua_getfield(L, 3, "above");
   return protect(L, [&] {
     const std::string nm = name;
-    if (lua_type(L, -3) != LUA_TSTRING) throw RunError("stop_when '" + nm + "': {signal = NAME, below|above = value}");
-    const std::string sig = lua_tostring(L, -3);
-    const bool below = !lua_isnil(L, -2), above = !lua_isnil(L, -1);
-    if (below == above) throw RunError("stop_when '" + nm + "': give exactly one of below, above");
-    const double thr = number_field(L, below ? -2 : -1, "stop_when '" + nm + "' threshold");
-    if (has_signal(L, r->run->diagram(), sig))
-      r->run->stop_when_signal(nm, sig, below ? ScenarioRun::Crossing::Below : ScenarioRun::Crossing::Above, thr);
+    // One threshold {signal = NAME, below|above = value [, scale = k]} at the table's
+    // index `at` (absolute); thrown messages name the condition.
+    auto term = [&](int at, const std::string& where) {
+      lua_getfield(L, at, "signal");
+      lua_getfield(L, at, "below");
+      lua_getfield(L, at, "above");
+      lua_getfield(L, at, "scale");
+      if (lua_type(L, -4) != LUA_TSTRING)
+        throw RunError("stop_when '" + nm + "'" + where + ": {signal = NAME, below|above = value}");
+      ScenarioRun::StopTerm t;
+      t.signal = lua_tostring(L, -4);
+      const bool below = !lua_isnil(L, -3), above = !lua_isnil(L, -2);
+      if (below == above) throw RunError("stop_when '" + nm + "'" + where + ": give exactly one of below, above");
+      t.dir = below ? ScenarioRun::Crossing::Below : ScenarioRun::Crossing::Above;
+      t.threshold = number_field(L, below ? -3 : -2, "stop_when '" + nm + "'" + where + " threshold");
+      if (!lua_isnil(L, -1)) t.scale = number_field(L, -1, "stop_when '" + nm + "'" + where + " scale");
+      lua_pop(L, 4);
+      return t;
+    };
+    std::vector<ScenarioRun::StopTerm> terms;
+    lua_getfield(L, 3, "all");
+    if (lua_isnil(L, -1)) {
+      lua_pop(L, 1);
+      terms.push_back(term(3, ""));
+    } else {
+      if (!lua_istable(L, -1)) throw RunError("stop_when '" + nm + "': all = {{signal = ..., below|above = ...}, ...}");
+      const int list = lua_gettop(L);
+      const auto n = static_cast<int>(lua_rawlen(L, list));
+      if (n == 0) throw RunError("stop_when '" + nm + "': all = {} has no thresholds");
+      for (int i = 1; i <= n; ++i) {
+        lua_rawgeti(L, list, i);
+        if (!lua_istable(L, -1)) throw RunError("stop_when '" + nm + "': all[" + std::to_string(i) + "] must be a table");
+        terms.push_back(term(lua_gettop(L), " all[" + std::to_string(i) + "]"));
+        lua_pop(L, 1);
+      }
+      lua_pop(L, 1);
+    }
+    bool known = true;
+    for (const auto& t : terms) known = has_signal(L, r->run->diagram(), t.signal) && known;
+    if (known) r->run->stop_when_all(nm, terms);
     return 0;
   });
 }

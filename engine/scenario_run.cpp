@@ -196,13 +196,19 @@ void ScenarioRun::stop_when(const std::string& name, std::function<double()> dis
 
 void ScenarioRun::stop_when_signal(const std::string& name, const std::string& signal,
                                    Crossing dir, double threshold) {
-  if (!std::isfinite(threshold)) throw RunError("stop_when '" + name + "': threshold must be finite");
+  stop_when_all(name, {StopTerm{signal, dir, threshold, 1.0}});
+}
+
+void ScenarioRun::stop_when_all(const std::string& name, const std::vector<StopTerm>& terms) {
+  if (terms.empty()) throw RunError("stop_when '" + name + "': no signal thresholds");
   Stop s;
   s.name = name;
-  s.signal = signal_id(signal);
-  s.signal_name = signal;
-  s.dir = dir;
-  s.threshold = threshold;
+  for (const auto& t : terms) {
+    if (!std::isfinite(t.threshold)) throw RunError("stop_when '" + name + "': threshold must be finite");
+    if (!(t.scale > 0.0) || !std::isfinite(t.scale))
+      throw RunError("stop_when '" + name + "': scale must be a positive number");
+    s.terms.push_back(Stop::Term{signal_id(t.signal), t.signal, t.dir, t.threshold, t.scale});
+  }
   stops_.push_back(std::move(s));
 }
 
@@ -317,11 +323,15 @@ void ScenarioRun::gather(std::vector<double>& into) const {
 }
 
 double ScenarioRun::distance(Stop& s) const {
-  if (s.signal) {
-    const double v = sim_.signal(*s.signal);
-    return s.dir == Crossing::Below ? v - s.threshold : s.threshold - v;
+  if (s.terms.empty()) return s.distance();
+  double g = -std::numeric_limits<double>::infinity();
+  for (const auto& t : s.terms) {
+    const double v = sim_.signal(t.signal);
+    const double d = t.scale * (t.dir == Crossing::Below ? v - t.threshold : t.threshold - v);
+    if (std::isnan(d)) return d;  // never a crossing
+    g = std::max(g, d);
   }
-  return s.distance();
+  return g;
 }
 
 // Stop conditions at t_n. The earliest crossing wins; ties go to the first declared.
@@ -382,7 +392,7 @@ RunResult ScenarioRun::go(double t_max) {
   };
   for (std::size_t i = 0; i < reported_.size(); ++i) add(reported_[i], reported_names_[i]);
   for (const auto& s : stops_)
-    if (s.signal) add(*s.signal, s.signal_name);
+    for (const auto& t : s.terms) add(t.signal, t.signal_name);
   cur_.assign(chosen_.size(), 0.0);
   prev_.assign(chosen_.size(), 0.0);
   tmp_.assign(chosen_.size(), 0.0);

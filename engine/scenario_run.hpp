@@ -106,8 +106,19 @@ class ScenarioRun {
   void release_signal(const std::string& name);
   void stop_when(const std::string& name, std::function<double()> distance);
   enum class Crossing { Below, Above };
+  // One threshold of a signal stop: distance = scale * (v - threshold) for Below,
+  // scale * (threshold - v) for Above (scale > 0 weighs terms of a conjunction).
+  struct StopTerm {
+    std::string signal;
+    Crossing dir = Crossing::Below;
+    double threshold = 0.0;
+    double scale = 1.0;
+  };
   void stop_when_signal(const std::string& name, const std::string& signal, Crossing dir,
                         double threshold);
+  // Stop when every term has crossed: the distance is the largest term's (no script
+  // call per step), e.g. h < 70,000 ft and V < 1,500 ft/s.
+  void stop_when_all(const std::string& name, const std::vector<StopTerm>& terms);
   void stop(const std::string& reason);  // from a command: end the run at this check
   void log(const std::string& kind, const std::string& text,
            const std::vector<std::pair<std::string, double>>& values = {});
@@ -128,11 +139,15 @@ class ScenarioRun {
  private:
   struct Stop {
     std::string name;
-    std::function<double()> distance;  // script condition, or
-    std::optional<std::uint32_t> signal;
-    std::string signal_name;
-    Crossing dir = Crossing::Below;
-    double threshold = 0.0;
+    std::function<double()> distance;  // script condition, or signal terms (all must cross)
+    struct Term {
+      std::uint32_t signal = 0;
+      std::string signal_name;
+      Crossing dir = Crossing::Below;
+      double threshold = 0.0;
+      double scale = 1.0;
+    };
+    std::vector<Term> terms;
     double prev = 0.0;
     bool has_prev = false;
   };

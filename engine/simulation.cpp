@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <unordered_map>
 
 namespace arfds {
 
@@ -49,12 +51,16 @@ void Simulation::override_signal(std::uint32_t id, double value) {
   if (signal_overridden_[id]) {
     for (std::size_t k = 0; k < override_sig_.size(); ++k)
       if (override_sig_[k] == id) override_val_[k] = value;
+    if (started_ && (fixed_[producer] || cse_member_[producer])) replan_ = true;
     return;
   }
   signal_overridden_[id] = 1;
   override_sig_.push_back(id);
   override_val_.push_back(value);
   block_overridden_[producer] = 1;
+  // A block fixed for the run is not evaluated per pass, and a common subexpression
+  // stands for another: plan the passes again at the next major pass.
+  if (started_ && (fixed_[producer] || cse_member_[producer])) replan_ = true;
 }
 
 void Simulation::release_signal(std::uint32_t id) {
@@ -70,6 +76,7 @@ void Simulation::release_signal(std::uint32_t id) {
   bool still = false;
   for (auto s : override_sig_) still |= diagram_->signals()[s].producer == producer;
   block_overridden_[producer] = still;
+  if (started_ && (fixed_[producer] || cse_member_[producer])) replan_ = true;  // back to the computed value
 }
 
 void Simulation::apply_overrides(std::size_t block) {
@@ -93,10 +100,10 @@ void Simulation::resolve_rates() {
   const auto& rates = diagram_->rates();
   const std::size_t n = blocks.size();
   stride_.assign(n, 1);
-  minor_list_.clear();
   deriv_list_.clear();
   update_list_.clear();
   hit_.assign(n, 1);  // blocks with stride 1 hit every step
+  continuous_.assign(n, 0);
   for (std::size_t b = 0; b < n; ++b) {
     RateSpec r = rates[b];
     if (r.when_param && ctx_.params[*r.when_param] == 0.0) r.kind = RateKind::Continuous;
@@ -112,14 +119,135 @@ void Simulation::resolve_rates() {
       }
       stride_[b] = static_cast<std::uint32_t>(k);
     }
-    if (r.kind == RateKind::Continuous) minor_list_.push_back(static_cast<std::uint32_t>(b));
+    continuous_[b] = r.kind == RateKind::Continuous;
     if (blocks[b]->has_derivatives()) deriv_list_.push_back(static_cast<std::uint32_t>(b));
     if (blocks[b]->has_update()) update_list_.push_back(static_cast<std::uint32_t>(b));
   }
-  all_ptrs_.clear();
-  for (const auto& b : blocks) all_ptrs_.push_back(b.get());
+}
+
+namespace {
+// Stands in for a block whose outputs equal an earlier block's on every pass (a common
+// subexpression, Simulation::plan_passes): copies that block's outputs into its own.
+class CopyOutputs final : public Block {
+ public:
+  CopyOutputs(std::vector<std::uint32_t> from, std::vector<std::uint32_t> to)
+      : from_(std::move(from)), to_(std::move(to)) {}
+  void output(Context& c) const override {
+    for (std::size_t i = 0; i < to_.size(); ++i) c.sig[to_[i]] = c.sig[from_[i]];
+  }
+ private:
+  std::vector<std::uint32_t> from_, to_;
+};
+}  // namespace
+
+void Simulation::plan_passes() {
+  // Which outputs can change when. Blocks are in evaluation order, so every
+  // feedthrough producer of a block comes before it: one forward sweep decides.
+  //  fixed_:  an InputsOnly block whose feedthrough inputs are all fixed (a constant,
+  //           a gain on a constant...): its output is the same for the whole run, so
+  //           it runs once here (and again when an override touches it).
+  //  moves:   a Continuous-rate block whose output may differ on a minor pass: it
+  //           reads time, stage state or its own changing state (Anything), or a
+  //           feedthrough input that moves. Only these run on minor passes; the others
+  //           hold their major-pass values, which is what they would compute again.
+  //  copy_of: a later InputsOnly block of the same type and configuration as an earlier
+  //           one, with the same inputs (the same signals, or fixed signals of equal
+  //           value) and parameter values, computes the same outputs: it copies them
+  //           (the figures' own SIN(ALPHA), q-bar >= 2 psf tests...).
+  const auto& blocks = diagram_->blocks();
+  const std::size_t n = blocks.size();
+  std::vector<std::vector<std::uint32_t>> producers(n);
+  for (const auto& e : diagram_->edges())
+    if (e.feedthrough) producers[e.to].push_back(static_cast<std::uint32_t>(e.from));
+  fixed_.assign(n, 0);
+  std::vector<unsigned char> moves(n, 0);
+  for (std::size_t b = 0; b < n; ++b) {
+    const OutputDependence dep = blocks[b]->output_dependence();
+    bool all_fixed = dep == OutputDependence::InputsOnly && !diagram_->reads_free_input(b);
+    bool moved = dep == OutputDependence::Anything;
+    for (auto p : producers[b]) {
+      all_fixed = all_fixed && fixed_[p];
+      moved = moved || moves[p];
+    }
+    if (!opts_.plan_passes) all_fixed = false, moved = true;  // evaluate as drawn
+    fixed_[b] = all_fixed;
+    moves[b] = !all_fixed && continuous_[b] && moved;
+  }
+  fixed_list_.clear();
+  for (std::size_t b = 0; b < n; ++b)
+    if (fixed_[b]) fixed_list_.push_back(static_cast<std::uint32_t>(b));
+  run_fixed();  // the values the common-subexpression keys below compare
+
+  auto forced = [&](std::size_t b) { return !block_overridden_.empty() && block_overridden_[b]; };
+  // copy_major[b] / copy_minor[b]: the block b copies on the major / minor passes (-1: none).
+  // On the major pass any earlier match that ran at this step will do (a hits whenever b
+  // hits); on minor passes only a match that runs on them too (Continuous rate).
+  std::vector<int> copy_major(n, -1), copy_minor(n, -1);
+  cse_member_.assign(n, 0);
+  std::unordered_map<std::string, std::vector<std::uint32_t>> seen;
+  for (std::size_t b = 0; b < n; ++b) {
+    if (!opts_.plan_passes || fixed_[b] || diagram_->config_key(b).empty() || forced(b)) continue;
+    std::string key = diagram_->config_key(b);
+    for (auto sig : diagram_->block_inputs(b)) {
+      const int p = diagram_->signals()[sig].producer;
+      std::uint64_t bits;
+      std::memcpy(&bits, &ctx_.sig[sig], sizeof bits);
+      key += p >= 0 && fixed_[p] ? " v" + std::to_string(bits) : " s" + std::to_string(sig);
+    }
+    auto& candidates = seen[key];
+    const auto& pb = diagram_->block_params(b);
+    for (auto a : candidates) {
+      if (stride_[b] % stride_[a] != 0) continue;
+      const auto& pa = diagram_->block_params(a);
+      bool same = pa.size() == pb.size();
+      for (std::size_t i = 0; same && i < pa.size(); ++i)
+        same = std::memcmp(&ctx_.params[pa[i]], &ctx_.params[pb[i]], sizeof(double)) == 0;
+      if (!same) continue;
+      if (copy_major[b] < 0) copy_major[b] = static_cast<int>(a);
+      if (!moves[b] || continuous_[a]) {
+        copy_major[b] = copy_minor[b] = static_cast<int>(a);
+        break;
+      }
+    }
+    if (copy_major[b] >= 0) cse_member_[b] = cse_member_[copy_major[b]] = 1;
+    if (copy_minor[b] >= 0) cse_member_[copy_minor[b]] = 1;
+    // Not a full copy: b computes on some pass and may serve later matches.
+    if (copy_minor[b] < 0 || copy_major[b] < 0) candidates.push_back(static_cast<std::uint32_t>(b));
+  }
+
+  major_list_.clear();
+  minor_list_.clear();
+  major_ptrs_.clear();
   minor_ptrs_.clear();
-  for (auto b : minor_list_) minor_ptrs_.push_back(blocks[b].get());
+  copies_.clear();
+  strided_ = false;
+  auto copy_from = [&](int a, std::size_t b) {
+    copies_.push_back(std::make_unique<CopyOutputs>(diagram_->block_outputs(a), diagram_->block_outputs(b)));
+    return static_cast<const Block*>(copies_.back().get());
+  };
+  copied_blocks_ = 0;
+  for (std::size_t b = 0; b < n; ++b) {
+    if (fixed_[b]) continue;
+    const auto id = static_cast<std::uint32_t>(b);
+    copied_blocks_ += copy_major[b] >= 0;
+    major_list_.push_back(id);
+    major_ptrs_.push_back(copy_major[b] >= 0 ? copy_from(copy_major[b], b) : blocks[b].get());
+    strided_ = strided_ || stride_[b] != 1;
+    if (moves[b]) {
+      minor_list_.push_back(id);
+      minor_ptrs_.push_back(copy_minor[b] >= 0 ? copy_from(copy_minor[b], b) : blocks[b].get());
+    }
+  }
+  replan_ = false;
+}
+
+void Simulation::run_fixed() {
+  const auto& blocks = diagram_->blocks();
+  const bool any_override = !override_sig_.empty();
+  for (auto b : fixed_list_) {
+    blocks[b]->output(ctx_);
+    if (any_override && block_overridden_[b]) apply_overrides(b);
+  }
 }
 
 void Simulation::start() {
@@ -150,6 +278,7 @@ void Simulation::start() {
                          !(r.when_param && ctx_.params[*r.when_param] == 0.0);
     blocks[b]->init(ctx_, sampled ? ctx_.h * stride_[b] : ctx_.h);
   }
+  plan_passes();  // after init(): the fixed blocks run here
   started_ = true;
   major_done_ = false;
 }
@@ -157,33 +286,47 @@ void Simulation::start() {
 void Simulation::eval_major() {
   ctx_.pass = 0;
   ctx_.t = time();
+  if (replan_) plan_passes();
   const auto& blocks = diagram_->blocks();
-  const bool any_override = !override_sig_.empty();
-  const std::size_t n = all_ptrs_.size();
-  const Block* const* ptrs = all_ptrs_.data();
-  for (std::size_t b = 0; b < n; ++b) {
-    if (stride_[b] != 1) {  // only sampled blocks pay for the modulo
-      const bool h = (ctx_.step % stride_[b]) == 0;
-      hit_[b] = h;
-      if (!h) continue;
+  const std::size_t n = major_ptrs_.size();
+  const Block* const* ptrs = major_ptrs_.data();
+  Context& ctx = ctx_;
+  if (!strided_ && override_sig_.empty()) {
+    // The common case: every block hits, nothing forced. One indirect call per block.
+    for (std::size_t k = 0; k < n; ++k) ptrs[k]->output(ctx);
+  } else {
+    const std::uint32_t* ids = major_list_.data();
+    const bool any_override = !override_sig_.empty();
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t b = ids[k];
+      if (stride_[b] != 1) {  // only sampled blocks pay for the modulo
+        const bool h = (ctx.step % stride_[b]) == 0;
+        hit_[b] = h;
+        if (!h) continue;
+      }
+      ptrs[k]->output(ctx);
+      if (any_override && block_overridden_[b]) apply_overrides(b);
     }
-    ptrs[b]->output(ctx_);
-    if (any_override && block_overridden_[b]) apply_overrides(b);
   }
   for (auto b : update_list_)
-    if (hit_[b]) blocks[b]->sample(ctx_);
+    if (hit_[b]) blocks[b]->sample(ctx);
   derivatives();
 }
 
 void Simulation::eval_minor(double t, const double* x) {
   ctx_.t = t;
   std::copy(x, x + ctx_.x.size(), ctx_.x.begin());
-  const bool any_override = !override_sig_.empty();
   const std::size_t n = minor_ptrs_.size();
   const Block* const* ptrs = minor_ptrs_.data();
-  for (std::size_t k = 0; k < n; ++k) {
-    ptrs[k]->output(ctx_);
-    if (any_override && block_overridden_[minor_list_[k]]) apply_overrides(minor_list_[k]);
+  Context& ctx = ctx_;
+  if (override_sig_.empty()) {
+    for (std::size_t k = 0; k < n; ++k) ptrs[k]->output(ctx);
+  } else {
+    const std::uint32_t* ids = minor_list_.data();
+    for (std::size_t k = 0; k < n; ++k) {
+      ptrs[k]->output(ctx);
+      if (block_overridden_[ids[k]]) apply_overrides(ids[k]);
+    }
   }
   derivatives();
 }

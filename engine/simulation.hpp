@@ -11,6 +11,8 @@
 // (AB2 predictor, trapezoidal corrector), 4 Adams-Moulton 4th order (AB4 /
 // AM4), the AM schemes self-starting with RK steps of their order;
 // predictor_only (function switch 2) drops the corrector pass.
+// What each pass evaluates is planned per run (plan_passes in simulation.cpp, from
+// each block's OutputDependence): fixed blocks, minor-pass skips, common subexpressions.
 #pragma once
 
 #include <cstdint>
@@ -31,6 +33,11 @@ struct RunOptions {
   Scheme scheme = Scheme::RK2;     // ISKEM
   bool predictor_only = false;     // function switch 2 (Adams-Moulton only)
   bool check_finite = true;        // stop with the producing block on NaN/Inf
+  // Skip work that cannot change a value (plan_passes): blocks fixed for the run run
+  // once, minor passes run only blocks whose output can move, and a repeated block
+  // copies its twin. false evaluates every block on every pass as drawn; the results
+  // are the same bit for bit (tests/engine/test_pass_plan.cpp).
+  bool plan_passes = true;
   double t0_s = 0.0;               // TIC
 };
 
@@ -75,9 +82,19 @@ class Simulation {
   Context& context() { return ctx_; }
   std::int64_t steps_taken() const { return ctx_.step; }
   int passes_per_step() const;
+  // What the pass plan decided for this run (after start()): blocks fixed for the run,
+  // blocks that copy a twin, blocks evaluated on a major and on a minor pass.
+  struct PlanStats {
+    std::size_t fixed = 0, copies = 0, major = 0, minor = 0;
+  };
+  PlanStats plan_stats() const {
+    return {fixed_list_.size(), copied_blocks_, major_list_.size(), minor_list_.size()};
+  }
 
  private:
   void resolve_rates();
+  void plan_passes();
+  void run_fixed();
   void eval_major();
   void eval_minor(double t, const double* x);
   void derivatives();
@@ -92,10 +109,19 @@ class Simulation {
   bool started_ = false;
   bool major_done_ = false;
 
-  // Per-run schedule, built at start().
+  // Per-run schedule, built at start() (plan_passes).
   std::vector<std::uint32_t> stride_;       // per block: hit every stride steps
-  std::vector<std::uint32_t> minor_list_;   // Continuous-rate blocks, in order
-  std::vector<const Block*> all_ptrs_, minor_ptrs_;  // the same, as pointers (no indirection per pass)
+  std::vector<unsigned char> fixed_;        // per block: output fixed for the run
+  std::vector<std::uint32_t> fixed_list_;   // those blocks, in order (run once, run_fixed)
+  std::vector<std::uint32_t> major_list_;   // the other blocks, in order
+  std::vector<std::uint32_t> minor_list_;   // Continuous-rate blocks whose output may move
+  std::vector<const Block*> major_ptrs_, minor_ptrs_;  // the same, as pointers (no indirection per pass)
+  std::vector<unsigned char> continuous_;   // per block: Continuous rate in this run
+  std::vector<unsigned char> cse_member_;   // per block: copies, or is copied by, another
+  std::vector<std::unique_ptr<Block>> copies_;  // CopyOutputs standing in for copies
+  std::size_t copied_blocks_ = 0;           // blocks that copy a twin on the major pass
+  bool strided_ = false;                    // some block of major_list_ is sampled
+  bool replan_ = false;                     // plan_passes() before the next major pass
   std::vector<std::uint32_t> deriv_list_;   // blocks with continuous state
   std::vector<std::uint32_t> update_list_;  // blocks with update()
   std::vector<unsigned char> hit_;          // per block, at this step's major pass

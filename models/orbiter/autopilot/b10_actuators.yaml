@@ -17,15 +17,31 @@ blocks:
   - {name: gche, type: constant, params: {value: GCHE}}
   - {name: hmer, type: product, inputs: [qbar_psf, gche, cher], params: {k: 19047.0}}
   - {name: hmel, type: product, inputs: [qbar_psf, gche, chel], params: {k: 19047.0}}
-  # DEMX = 0 if |HM| >= 1.17E6, else min(32*SQRT(1 - HM/1.17E6), 20) (005304-005351)
-  - name: demxr
-    type: expression
-    inputs: {h: hmer}
-    params: {expr: "abs(h) >= 1.17e6 ? 0 : min(32*sqrt(1 - h/1.17e6), 20)"}
-  - name: demxl
-    type: expression
-    inputs: {h: hmel}
-    params: {expr: "abs(h) >= 1.17e6 ? 0 : min(32*sqrt(1 - h/1.17e6), 20)"}
+  # DEMX, per panel (005304-005351): 005304 IF(ABS(HMER)-1.17E6)893,892,892 -- at or above
+  # 1.17E6: 892 DEMXR=0.; below: 893 DEMXR=32.*SQRT(1.-HMER/1.17E6), then 005320
+  # IF(DEMXR-20.)876,876,875 / 875 DEMXR=20. (a cap at 20 deg/s). The [0, 2] limiter before
+  # the square root changes nothing on the branch taken (|HM| < 1.17E6 puts 1 - HM/1.17E6 in
+  # (0, 2)); it keeps the branch not taken finite.
+  - {name: hm_max_elevon, type: constant, params: {value: 1.17e6}}  # units of HMER
+  - {name: zero, type: constant, params: {value: 0.0}}
+  - {name: hmer_abs, type: abs, inputs: {u: hmer}}
+  - {name: hmer_stalled, type: compare, inputs: {a: hmer_abs, b: hm_max_elevon}, params: {op: ge}}
+  - {name: hmer_ratio, type: divide, inputs: {a: hmer, b: hm_max_elevon}}
+  - {name: hmer_margin, type: sum, inputs: [hmer_ratio], params: {signs: "-", bias: 1.0}}
+  - {name: hmer_margin_real, type: limiter, inputs: {u: hmer_margin}, params: {min: 0.0, max: 2.0}}
+  - {name: hmer_root, type: math_function, inputs: {u: hmer_margin_real}, params: {fn: sqrt}}
+  - {name: demxr_law, type: gain, inputs: {u: hmer_root}, params: {k: 32.0}}
+  - {name: demxr_capped, type: limiter, inputs: {u: demxr_law}, params: {min: 0.0, max: 20.0}}
+  - {name: demxr, type: switch, inputs: {cond: hmer_stalled, a: zero, b: demxr_capped}}
+  - {name: hmel_abs, type: abs, inputs: {u: hmel}}
+  - {name: hmel_stalled, type: compare, inputs: {a: hmel_abs, b: hm_max_elevon}, params: {op: ge}}
+  - {name: hmel_ratio, type: divide, inputs: {a: hmel, b: hm_max_elevon}}
+  - {name: hmel_margin, type: sum, inputs: [hmel_ratio], params: {signs: "-", bias: 1.0}}
+  - {name: hmel_margin_real, type: limiter, inputs: {u: hmel_margin}, params: {min: 0.0, max: 2.0}}
+  - {name: hmel_root, type: math_function, inputs: {u: hmel_margin_real}, params: {fn: sqrt}}
+  - {name: demxl_law, type: gain, inputs: {u: hmel_root}, params: {k: 32.0}}
+  - {name: demxl_capped, type: limiter, inputs: {u: demxl_law}, params: {min: 0.0, max: 20.0}}
+  - {name: demxl, type: switch, inputs: {cond: hmel_stalled, a: zero, b: demxl_capped}}
   - {name: demxr_neg, type: gain, inputs: {u: demxr}, params: {k: -1.0}}
   - {name: demxl_neg, type: gain, inputs: {u: demxl}, params: {k: -1.0}}
   # CALL MODLAG(PASTL,DELEL,10.,RLIMITL,OLIMITE,U1,X1) etc. (006166-006204). Initial panels

@@ -4,7 +4,7 @@
 # IF(YAWN-YAWNL-.1); 004624 "NUDCTR=YAWN-YAWN+.1" is YAWN-YAWNL+.1 (the +-.1 guards the integer
 # truncation and has the sign of the difference, as at 832, 834, 836); 004672 "GNUD=RQ8" is
 # GNUD=ROQB = 2/(QB+10) (001701; ROQB is referenced at 004672, no RQ8 exists). Counts are whole
-# numbers, so truncating d +- .1 gives d: the expression uses d. Initial DELANUD = 0: 000604
+# numbers, so truncating d +- .1 gives d. Initial DELANUD = 0: 000604
 # DELANUD=DELNDIC is overwritten by 000732 DELANUD=0.
 diagram: up_down_counter
 doc: "Figure B4 - up-down counter delta_a,UD = DELANUD; listing 004076-004103, 004617-004706"
@@ -13,31 +13,26 @@ parameters:
   CONTROL_DT: {value: 0.04, unit: s, doc: "control-system sample interval: RCS logic and once-per-cycle control code (listing: one integration step, 1/IDELT)"}
 inputs: [yaw_neg_jets, yaw_pos_jets, roll_neg_jets, roll_pos_jets, vr_ft_s, qbar_psf]
 blocks:
-  - {name: yawn_prev, type: unit_delay, inputs: {u: yaw_neg_jets}, params: {initial: 0.0}}
-  - {name: yawp_prev, type: unit_delay, inputs: {u: yaw_pos_jets}, params: {initial: 0.0}}
-  - {name: roln_prev, type: unit_delay, inputs: {u: roll_neg_jets}, params: {initial: 0.0}}
-  - {name: rolp_prev, type: unit_delay, inputs: {u: roll_pos_jets}, params: {initial: 0.0}}
-  # NUDCTR: + new negative yaw jets, - new positive yaw jets, - new negative roll jets,
-  # + new positive roll jets (only rises count; one yaw and one roll term at most)
-  - name: nud_count
-    type: expression
-    inputs: {yn: yaw_neg_jets, ynl: yawn_prev, yp: yaw_pos_jets, ypl: yawp_prev,
-             rn: roll_neg_jets, rnl: roln_prev, rp: roll_pos_jets, rpl: rolp_prev}
-    params:
-      expr: "(yn - ynl > 0.1 ? yn - ynl : (yp - ypl > 0.1 ? ypl - yp : 0)) + (rn - rnl > 0.1 ? rnl - rn : (rp - rpl > 0.1 ? rp - rpl : 0))"
-  # GNUD = .1 for VR <= 10000 ft/s, else ROQB = 2/(QB+10) (004665-004672)
-  - name: gnud
-    type: expression
-    inputs: {vr: vr_ft_s, qb: qbar_psf}
-    params: {expr: "vr <= 10000 ? 0.1 : 2/(qb + 10)"}
-  # DELANUD = LIMIT(DELANUD + GNUD*NUDCTR, +-5) (004674-004703)
-  - {name: delanud_prev, type: unit_delay, inputs: {u: delanud}, params: {initial: 0.0}}
-  - name: delanud_sum
-    type: expression
-    inputs: {prev: delanud_prev, g: gnud, n: nud_count}
-    params: {expr: "prev + g*n"}
-  - {name: delanud, type: limiter, inputs: {u: delanud_sum}, params: {min: -5.0, max: 5.0}}
+  # GNUD = .1 for VR <= 10000 ft/s, else ROQB = 2/(QB+10) (004665-004672, 001701)
+  - {name: vr_gnud_low, type: constant, params: {value: 10000.0}}  # ft/s
+  - {name: slow, type: compare, inputs: {a: vr_ft_s, b: vr_gnud_low}, params: {op: le}}
+  - {name: qb_plus_10, type: sum, inputs: [qbar_psf], params: {bias: 10.0}}
+  - {name: two, type: constant, params: {value: 2.0}}
+  - {name: roqb, type: divide, inputs: {a: two, b: qb_plus_10}}
+  - {name: gnud_slow, type: constant, params: {value: 0.1}}  # deg/count
+  - {name: gnud, type: switch, inputs: {cond: slow, a: gnud_slow, b: roqb}}
+  # NUDCTR and DELANUD = LIMIT(DELANUD + GNUD*NUDCTR, +-5) (004617-004706): the catalogue
+  # up_down_counter keeps the previous jet counts YAWNL ... ROLPL (004076-004103) and the
+  # accumulator. Yaw sign -1, roll sign +1: + new negative yaw jets, - new positive yaw jets,
+  # - new negative roll jets, + new positive roll jets (only rises count; one yaw and one roll
+  # term at most). It truncates d +- .1 to an integer as the listing does; counts are whole
+  # numbers, so that is d.
+  - name: delanud
+    type: up_down_counter
+    inputs: {yaw_neg: yaw_neg_jets, yaw_pos: yaw_pos_jets, roll_neg: roll_neg_jets,
+             roll_pos: roll_pos_jets, gain: gnud}
+    params: {limit: 5.0, yaw_sign: -1.0, roll_sign: 1.0, initial: 0.0}
 outputs:
   delanud_deg: delanud.y
-  nudctr: nud_count.y
+  nudctr: delanud.count
   gnud_deg: gnud.y

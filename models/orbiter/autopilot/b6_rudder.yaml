@@ -46,10 +46,20 @@ blocks:
   - {name: chb_beta, type: product, inputs: [chb_per_deg, beta_deg]}
   - {name: ch_rudder, type: sum, inputs: [chr_delr, chb_beta]}
   - {name: hmr, type: product, inputs: [qbar_psf, ch_rudder], params: {k: 7331.0}}
-  - name: drmx_now
-    type: expression
-    inputs: {h: hmr}
-    params: {expr: "abs(h) >= 9.9e5 ? 0 : min(21*sqrt(1 - h/9.9e5), 10)"}
+  # 005077 IF(ABS(HMR)-9.9E5): at or above, DRMX = 0; below, 21.*SQRT(1.-HMR/9.9E5) capped
+  # at 10 (the pattern of DEMX, b10_actuators.yaml; the [0, 2] limiter only keeps the
+  # branch not taken finite).
+  - {name: hm_max_rudder, type: constant, params: {value: 9.9e5}}  # units of HMR
+  - {name: drmx_zero, type: constant, params: {value: 0.0}}
+  - {name: hmr_abs, type: abs, inputs: {u: hmr}}
+  - {name: hmr_stalled, type: compare, inputs: {a: hmr_abs, b: hm_max_rudder}, params: {op: ge}}
+  - {name: hmr_ratio, type: divide, inputs: {a: hmr, b: hm_max_rudder}}
+  - {name: hmr_margin, type: sum, inputs: [hmr_ratio], params: {signs: "-", bias: 1.0}}
+  - {name: hmr_margin_real, type: limiter, inputs: {u: hmr_margin}, params: {min: 0.0, max: 2.0}}
+  - {name: hmr_root, type: math_function, inputs: {u: hmr_margin_real}, params: {fn: sqrt}}
+  - {name: drmx_law, type: gain, inputs: {u: hmr_root}, params: {k: 21.0}}
+  - {name: drmx_capped, type: limiter, inputs: {u: drmx_law}, params: {min: 0.0, max: 10.0}}
+  - {name: drmx_now, type: switch, inputs: {cond: hmr_stalled, a: drmx_zero, b: drmx_capped}}
   - {name: drmx, type: sample_hold, inputs: {u: drmx_now, trigger: active}, params: {initial: 0.0}}
   - {name: drmn, type: gain, inputs: {u: drmx}, params: {k: -1.0}}
 outputs:

@@ -1,0 +1,45 @@
+// The whole orbiter (guidance, the autopilot figures, aerodynamics, equations of motion)
+// flown with the pass plan (fixed blocks once, minor-pass skips, common subexpressions:
+// engine/simulation.cpp plan_passes) and as drawn (every block on every pass): every
+// signal and state agrees bit for bit at every step, under RK2 and RK4. The first 400 s
+// cover the constant-attitude, heat-rate and equilibrium-glide phases and the first
+// bank reversal.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <vector>
+
+#include "entry_fixture.hpp"
+
+using namespace arfds;
+
+namespace {
+std::vector<double> fly(bool plan, Scheme scheme, double t_end_s, std::size_t& steps) {
+  Simulation sim(arfds::test::orbiter());
+  sim.options().steps_per_second = 25;
+  sim.options().scheme = scheme;
+  sim.options().plan_passes = plan;
+  std::vector<double> all;
+  sim.start();
+  while (sim.time() < t_end_s) {
+    sim.evaluate();
+    all.insert(all.end(), sim.context().sig.begin(), sim.context().sig.end());
+    all.insert(all.end(), sim.context().x.begin(), sim.context().x.end());
+    sim.step();
+  }
+  steps = static_cast<std::size_t>(sim.steps_taken());
+  return all;
+}
+}  // namespace
+
+TEST_CASE("the orbiter flies the same bit for bit with and without the pass plan", "[plan][orbiter]") {
+  for (Scheme scheme : {Scheme::RK2, Scheme::RK4}) {
+    std::size_t n_plan = 0, n_drawn = 0;
+    const auto planned = fly(true, scheme, 400.0, n_plan);
+    const auto drawn = fly(false, scheme, 400.0, n_drawn);
+    INFO("scheme " << static_cast<int>(scheme));
+    REQUIRE(n_plan == 10000);
+    REQUIRE(planned.size() == drawn.size());
+    CHECK(std::memcmp(planned.data(), drawn.data(), planned.size() * sizeof(double)) == 0);
+  }
+}

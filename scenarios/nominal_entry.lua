@@ -104,10 +104,11 @@ run:when(function(r) return r:get("h_ft") < 70000 end,
 run:when(function(r) return r:get("V_fps") < 1500 end,
          function(r) r:log("LDISO 112: V < 1,500 ft/s", {h_ft = r:get("h_ft")}) end)
 
--- Stop at the interface: the later of the two crossings (both distances <= 0).
-run:stop_when("interface", function(r)
-  return math.max(r:get("h_ft") - 70000, 47 * (r:get("V_fps") - 1500))
-end)
+-- Stop at the interface: the later of the two crossings (both distances <= 0); the
+-- distance is the larger term (47 ft per ft/s weighs V like h near the interface, for
+-- the crossing interpolation). Evaluated natively, without a script call per step.
+run:stop_when("interface", {all = {{signal = "h_ft", below = 70000},
+                                   {signal = "V_fps", below = 1500, scale = 47}}})
 run:stop_when("impact", {signal = "h_ft", below = 0})   -- LDISO 113
 
 local result = run:go(3000)

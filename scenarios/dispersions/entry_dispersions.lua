@@ -6,7 +6,9 @@
 --
 -- Each case flies to the terminal-area interface (h < 70,000 ft and V < 1,500 ft/s)
 -- or stops on impact or at 3,000 s; only "interface" counts as a success.
--- The 1-sigma values are illustrative, not a certified dispersion set.
+-- The 1-sigma values are illustrative, not a certified dispersion set. Every case flies
+-- the nominal's RK2 at 25 steps/s: the integration scheme is a solver setting, not an
+-- uncertainty of the vehicle or its environment (scenarios/regression/rk4.lua checks it).
 
 local mc = montecarlo
 local model = arfds.load("../../models/orbiter/orbiter.yaml")
@@ -34,8 +36,6 @@ local dispersions = {
   HAIC = mc.normal(400000, 500),               -- ft
   VIC = mc.normal(26046, 10),                  -- ft/s
   GAMDGIC = mc.truncated_normal(-0.84, 0.02, -0.90, -0.78),  -- deg
-  -- integration scheme: a discrete choice (RK2 three times as often as RK4)
-  ISKEM = mc.choice({1, 2}, {3, 1}),
 }
 
 local history_signals = {"h_ft", "V_fps", "range_nmi", "qbar_psf", "phase", "body.alpha_deg",
@@ -59,9 +59,10 @@ return {
     local run = model:run{name = c.name, params = c.params}
     if c.history then run:record{signals = history_signals} end
     run:report(c.report)
-    run:stop_when("interface", function(r)
-      return math.max(r:get("h_ft") - 70000, 47 * (r:get("V_fps") - 1500))
-    end)
+    -- Both thresholds crossed; the distance is the larger term (47 ft per ft/s weighs V
+    -- like h near the interface, for the crossing interpolation). Native: no script call.
+    run:stop_when("interface", {all = {{signal = "h_ft", below = 70000},
+                                       {signal = "V_fps", below = 1500, scale = 47}}})
     run:stop_when("impact", {signal = "h_ft", below = 0})
     return run:go(3000)
   end,

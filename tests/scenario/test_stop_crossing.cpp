@@ -98,3 +98,59 @@ return results
   }
   CHECK(test_json::parse(slurp(w.out() / "results.json")).arr.size() == 3);
 }
+
+TEST_CASE("an 'all' stop waits for every threshold and interpolates the later crossing", "[stop]") {
+  Workspace w;
+  // h = 1000 - 30 t crosses 700 at t = 10 s and 400 at t = 20 s; V = 2 t crosses 30 at 15 s.
+  const auto o = w.run("all.lua", R"(
+local m = arfds.load("fall.yaml")
+local function fly(name, h_below, how)
+  local r = m:run{name = name}
+  r:set("cmd", 1)
+  r:report{"h_ft", "V_fps"}
+  if how == "native" then
+    r:stop_when("both", {all = {{signal = "h_ft", below = h_below},
+                                {signal = "V_fps", above = 30, scale = 15}}})
+  else  -- the same distance written as a script function
+    r:stop_when("both", function(run)
+      return math.max(run:get("h_ft") - h_below, 15 * (30 - run:get("V_fps"))) end)
+  end
+  return r:go(100)
+end
+return {fly("v_later", 700, "native"), fly("h_later", 400, "native"),
+        fly("v_later_fn", 700, "function"), fly("h_later_fn", 400, "function")}
+)");
+  REQUIRE(o.exit_code == 0);
+  REQUIRE(o.runs.size() == 4);
+  const RunResult& v_later = o.runs[0].result;
+  const RunResult& h_later = o.runs[1].result;
+  CHECK(v_later.stop_reason == "both");
+  CHECK(v_later.t_s == Approx(15.0).epsilon(1e-12));
+  CHECK(value(v_later, "V_fps") == Approx(30.0).epsilon(1e-12));
+  CHECK(value(v_later, "h_ft") == Approx(550.0).epsilon(1e-12));
+  CHECK(h_later.t_s == Approx(20.0).epsilon(1e-12));
+  CHECK(value(h_later, "h_ft") == Approx(400.0).epsilon(1e-12));
+  // The native conjunction computes the script's distance exactly: the same stop, bit for bit.
+  CHECK(o.runs[2].result.t_s == v_later.t_s);
+  CHECK(o.runs[3].result.t_s == h_later.t_s);
+  CHECK(o.runs[2].result.steps == v_later.steps);
+}
+
+TEST_CASE("a malformed 'all' stop is one clear error", "[stop]") {
+  Workspace w;
+  const char* bad[][2] = {
+      {"{all = {}}", "has no thresholds"},
+      {"{all = {{signal = 'h_ft'}}}", "all[1]: give exactly one of below, above"},
+      {"{all = {{signal = 'h_ft', below = 1}, 3}}", "all[2] must be a table"},
+      {"{all = {{signal = 'h_ft', below = 1, scale = 0}}}", "scale must be a positive number"},
+      {"{all = {{signal = 'h_ft', below = 1, scale = 'x'}}}", "scale must be a number"},
+      {"{all = 'h_ft'}", "all = {{signal"},
+  };
+  for (const auto& [cond, msg] : bad) {
+    const auto o = w.run("bad.lua", std::string("local r = arfds.load('fall.yaml'):run{}\nr:stop_when('s', ") +
+                                        cond + ")\nreturn r:go(1)\n");
+    INFO(cond);
+    CHECK(o.exit_code != 0);
+    CHECK_THAT(o.error, Catch::Matchers::Contains(msg));
+  }
+}

@@ -39,9 +39,10 @@ M.REPORTED = {"h_ft", "V_fps", "range_nmi", "rcs.FUELUSE", "mach", "qbar_psf",
 function M.entry_run(model, opts)
   local run = model:run(opts)
   run:report(M.REPORTED)   -- a plain list (a {signals = ...} table is silently ignored)
-  run:stop_when("interface", function(r)
-    return math.max(r:get("h_ft") - 70000, 47 * (r:get("V_fps") - 1500))
-  end)
+  -- Both thresholds crossed; the distance is the larger term (47 ft per ft/s weighs V
+  -- like h near the interface, for the crossing interpolation). Native: no script call.
+  run:stop_when("interface", {all = {{signal = "h_ft", below = 70000},
+                                     {signal = "V_fps", below = 1500, scale = 47}}})
   run:stop_when("impact", {signal = "h_ft", below = 0})
   return run
 end

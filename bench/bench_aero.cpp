@@ -18,6 +18,14 @@ namespace {
 
 const std::string kVehicle = std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/data/vehicle.yaml";
 
+// The data base benchmarks' flight condition: Mach 18.3, body flap -11.7 deg (alpha is swept).
+arfds::FlightCondition hypersonic() {
+  arfds::FlightCondition fc;
+  fc[arfds::FlightVar::Mach] = 18.3;
+  fc[arfds::FlightVar::DbfDeg] = -11.7;
+  return fc;
+}
+
 void BM_AeroFullEvaluation(benchmark::State& state) {
   using namespace arfds;
   const AeroDatabase db = AeroDatabase::load(kVehicle);
@@ -73,9 +81,7 @@ BENCHMARK(BM_AeroFullEvaluation);
 void BM_AeroDatabaseOnly(benchmark::State& state) {
   using namespace arfds;
   const AeroDatabase db = AeroDatabase::load(kVehicle);
-  FlightCondition fc;
-  fc[FlightVar::Mach] = 18.3;
-  fc[FlightVar::DbfDeg] = -11.7;
+  FlightCondition fc = hypersonic();
   AeroCoefficients c;
   double alpha = 34.1;
   for (auto _ : state) {
@@ -92,9 +98,7 @@ BENCHMARK(BM_AeroDatabaseOnly);
 void BM_AeroDatabasePerPass(benchmark::State& state) {
   using namespace arfds;
   const AeroDatabase db = AeroDatabase::load(kVehicle);
-  FlightCondition fc;
-  fc[FlightVar::Mach] = 18.3;
-  fc[FlightVar::DbfDeg] = -11.7;
+  FlightCondition fc = hypersonic();
   AeroDatabase::Located located{};
   std::uint32_t slot[AeroDatabase::kMaxLanes];
   for (std::size_t i = 0; i < db.lane_count(); ++i) slot[i] = static_cast<std::uint32_t>(db.lane_coef(i));

@@ -19,6 +19,16 @@ namespace {
 
 const std::string kVehicle = std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/data/vehicle.yaml";
 
+// The aero_database block `db` on the diagram inputs of the same names (YAML list entry).
+std::string db_block() {
+  return R"(  - name: db
+    type: aero_database
+    inputs: {mach: mach, alpha_deg: alpha_deg, de_deg: de_deg, dsb_deg: dsb_deg, dbf_deg: dbf_deg,
+             del_deg: del_deg, der_deg: der_deg}
+    params: {vehicle: )" + kVehicle + R"(}
+)";
+}
+
 std::string diagram_yaml() {
   std::string coefs;
   for (std::size_t c = 0; c + 1 < kAeroCoefCount; ++c) {  // all but CHQ
@@ -31,12 +41,7 @@ inputs: [mach, alpha_deg, de_deg, dsb_deg, dbf_deg, del_deg, der_deg, qbar, V, a
 parameters:
   GCNB: {value: 1.0, unit: "-", doc: gain on Cn_beta}
 blocks:
-  - name: db
-    type: aero_database
-    inputs: {mach: mach, alpha_deg: alpha_deg, de_deg: de_deg, dsb_deg: dsb_deg, dbf_deg: dbf_deg,
-             del_deg: del_deg, der_deg: der_deg}
-    params: {vehicle: )" + kVehicle + R"(}
-  - name: visc
+)" + db_block() + R"(  - name: visc
     type: viscous_interaction
     inputs: {mach: mach, V_fps: V, rho_slugft3: rho, T_amb_R: T, mu_slugfts: mu, alpha_rad: alpha,
              CL: db.CL, CD: db.CD}
@@ -199,12 +204,7 @@ TEST_CASE("aero blocks: the data base allocates nothing per step, clamped or not
   const std::string yaml = R"(
 inputs: [mach, alpha_deg, de_deg, dsb_deg, dbf_deg, del_deg, der_deg]
 blocks:
-  - name: db
-    type: aero_database
-    inputs: {mach: mach, alpha_deg: alpha_deg, de_deg: de_deg, dsb_deg: dsb_deg, dbf_deg: dbf_deg,
-             del_deg: del_deg, der_deg: der_deg}
-    params: {vehicle: )" + kVehicle + R"(}
-)";
+)" + db_block() + R"()";
   auto d = Diagram::load_string(yaml, "aero_alloc.yaml");
   for (double mach : {20.0, 40.0}) {  // inside; above every table (the clamp records)
     Simulation sim(d);

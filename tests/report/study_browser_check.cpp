@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "browser_util.hpp"
+#include "../scenario/failing_study.hpp"
 
 namespace fs = std::filesystem;
 using namespace browser_check;
@@ -27,27 +28,7 @@ namespace {
 
 
 
-// A short study with failures of both kinds (zero weight at the start; Cm x 10^6
-// diverging mid-flight), every run keeping its time history.
-std::string study_script() {
-  return std::string("local mc = montecarlo\n"
-         "local model = arfds.load('") + ARFDS_SOURCE_DIR + "/models/orbiter/orbiter.yaml')\n"
-         "return {\n"
-         "  dispersions = {GCNB = mc.normal(1.0, 0.1), ['atmos.density_scale'] = mc.truncated_normal(1, 0.05, 0.9, 1.1),\n"
-         "                 WYRG = mc.uniform(-20, 20), PHIDGIC = mc.choice({-15, -10}),\n"
-         "                 GCM = mc.choice({1, 1e6}, {4, 1}), WEIGHT = mc.choice({182986, 0}, {5, 1})},\n"
-         "  metrics = {final = {'h_ft', 'V_fps'}, peak = {'qbar_psf'}, peak_abs = {'body.beta_deg'},\n"
-         "             time_outside = {alpha_hi = {signal = 'body.alpha_deg', max = 34.26}}},\n"
-         "  success = {'t_max'},\n"
-         "  case = function(c)\n"
-         "    local run = model:run{name = c.name, params = c.params}\n"
-         "    if c.history then run:record{signals = {'h_ft', 'V_fps', 'body.alpha_deg'}} end\n"
-         "    run:report(c.report)\n"
-         "    run:stop_when('impact', {signal = 'h_ft', below = 0})\n"
-         "    return run:go(60)\n"
-         "  end,\n"
-         "}\n";
-}
+using arfds::montecarlo_test::failing_study_script;
 
 std::size_t count(const std::string& s, const std::string& what) {
   std::size_t n = 0;
@@ -64,7 +45,7 @@ int main(int argc, char** argv) {
   const std::string arfds = ARFDS_BINARY;
   {
     std::ofstream o(work / "study.lua");
-    o << study_script();
+    o << failing_study_script();
   }
   const fs::path out = work / "mc";
   check(sh(arfds + " montecarlo " + (work / "study.lua").string() + " --runs 24 --seed 1 --jobs 2 --quiet" +

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/report/report_test_util.hpp"
 #include "tests/scenario/json_read.hpp"
 #include "tools/report/layout.hpp"
 #include "tools/report/report.hpp"
@@ -27,19 +28,8 @@ namespace tj = arfds::test_json;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("arfds_test_report_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using report_test::slurp;
+fs::path fresh_dir(const std::string& name) { return report_test::fresh_dir("arfds_test_report", name); }
 
 // Channel k's value at time t: a different, exactly printable function each.
 double value(std::size_t k, double t) { return static_cast<double>(k) * 100.0 + std::sin(0.3 * t + k) * 7.25; }

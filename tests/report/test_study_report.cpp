@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/report/report_test_util.hpp"
 #include "tests/scenario/json_read.hpp"
 #include "tools/report/study_report.hpp"
 
@@ -26,19 +27,8 @@ namespace tj = arfds::test_json;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("arfds_test_study_report_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using report_test::slurp;
+fs::path fresh_dir(const std::string& name) { return report_test::fresh_dir("arfds_test_study_report", name); }
 
 // Anscombe's quartet (F. J. Anscombe, "Graphs in Statistical Analysis", The
 // American Statistician 27 (1973) 17-21): four (x, y) sets with the same

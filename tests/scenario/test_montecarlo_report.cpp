@@ -17,6 +17,7 @@
 #include <map>
 
 #include "json_read.hpp"
+#include "failing_study.hpp"
 #include "montecarlo_test_util.hpp"
 #include "scenario_test_util.hpp"
 
@@ -28,29 +29,6 @@ namespace tj = arfds::test_json;
 
 namespace {
 
-const std::string kModel = std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/orbiter.yaml";
-
-// 60 s of entry; Cm x 10^8 diverges within a second (a failure with its peaks kept),
-// zero weight fails at the start (no metric at all).
-std::string study() {
-  return "local mc = montecarlo\n"
-         "local model = arfds.load('" + kModel + "')\n"
-         "return {\n"
-         "  dispersions = {GCNB = mc.normal(1.0, 0.1), ['atmos.density_scale'] = mc.truncated_normal(1, 0.05, 0.9, 1.1),\n"
-         "                 WYRG = mc.uniform(-20, 20), PHIDGIC = mc.choice({-15, -10}),\n"
-         "                 GCM = mc.choice({1, 1e8}, {4, 1}), WEIGHT = mc.choice({182986, 0}, {5, 1})},\n"
-         "  metrics = {final = {'h_ft', 'V_fps'}, peak = {'qbar_psf'}, peak_abs = {'body.beta_deg'},\n"
-         "             time_outside = {alpha_hi = {signal = 'body.alpha_deg', max = 34.26}}},\n"
-         "  success = {'t_max'},\n"
-         "  case = function(c)\n"
-         "    local run = model:run{name = c.name, params = c.params}\n"
-         "    if c.history then run:record{signals = {'h_ft', 'V_fps', 'body.alpha_deg'}} end\n"
-         "    run:report(c.report)\n"
-         "    run:stop_when('impact', {signal = 'h_ft', below = 0})\n"
-         "    return run:go(60)\n"
-         "  end,\n"
-         "}\n";
-}
 
 // RFC 4180 records of a CSV text (quoted fields may hold commas and newlines).
 std::vector<std::vector<std::string>> csv(const std::string& t) {
@@ -90,7 +68,7 @@ tj::Value page_data(const fs::path& html) {
 TEST_CASE("montecarlo report: histograms and scatter data equal runs.csv; failures marked; histories linked",
           "[montecarlo][study_report]") {
   Dir d;
-  write(d.p / "s.lua", study());
+  write(d.p / "s.lua", failing_study_script());
   const fs::path out = d.p / "mc";
   // Every run keeps its time history (3 signals, 60 s: small).
   std::string keep = "0";
@@ -190,7 +168,7 @@ TEST_CASE("montecarlo report: histograms and scatter data equal runs.csv; failur
 TEST_CASE("montecarlo report: the same page for 1 or 2 threads and for merged shards; --no-plot, --no-images",
           "[montecarlo][study_report]") {
   Dir d;
-  write(d.p / "s.lua", study());
+  write(d.p / "s.lua", failing_study_script());
   const std::string args = "--runs 12 --seed 4 --quiet --out ";
   REQUIRE(sh(mc_cmd(d.p / "s.lua", args + (d.p / "j1").string() + " --jobs 1 --no-images")) == 0);
   REQUIRE(sh(mc_cmd(d.p / "s.lua", args + (d.p / "j2").string() + " --jobs 2 --no-images")) == 0);

@@ -76,4 +76,14 @@ std::string fill_template(std::string_view tpl, const std::string& template_name
   return out;
 }
 
+void write_page(const std::filesystem::path& file, const std::string& html) {
+  try {
+    AtomicFile f(file);
+    f.write(html);
+    f.commit();
+  } catch (const std::exception& e) {
+    throw ReportError(file.string() + ": error: " + e.what());
+  }
+}
+
 }  // namespace arfds::report

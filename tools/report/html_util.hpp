@@ -3,6 +3,7 @@
 // shortest-round-trip, and the @@KEY@@ page templates of report/.
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -26,5 +27,9 @@ std::string html_text(const std::string& s);
 // not know (nullopt) throws ReportError naming `template_name`.
 std::string fill_template(std::string_view tpl, const std::string& template_name,
                           const std::function<std::optional<std::string>(std::string_view)>& value);
+
+// Writes a report page whole or not at all (AtomicFile); a failure is a ReportError
+// naming the file.
+void write_page(const std::filesystem::path& file, const std::string& html);
 
 }  // namespace arfds::report

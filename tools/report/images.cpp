@@ -124,13 +124,8 @@ std::string gnuplot_script(const std::vector<RunData>& runs, const Layout& layou
       arrows += "set arrow from " + num(e.t_s) + ", graph 0 to " + num(e.t_s) + ", graph 1 nohead lc rgb '" +
                 (e.cls == EventClass::Phase ? "#2a6fdb" : "#d62728") + "' dt " + dash(i) + " lw 1\n";
     }
-  const std::string terms[2][2] = {{"pngcairo size %W,%H font 'DejaVu Sans,9' noenhanced", "png"},
-                                   {"svg size %W,%H font 'DejaVu Sans,9' dynamic noenhanced", "svg"}};
   auto term = [&](int k, int w, int h, const std::string& stem) {
-    std::string t = terms[k][0];
-    t.replace(t.find("%W"), 2, std::to_string(w));
-    t.replace(t.find("%H"), 2, std::to_string(h));
-    g << "set terminal " << t << "\nset output " << gq((out_dir / (stem + "." + terms[k][1])).string()) << "\n";
+    g << gnuplot_terminal(k, w, h, out_dir / (stem + "." + gnuplot_extension(k)));
   };
   for (int k = 0; k < 2; ++k) {
     // The strip chart: the 16 channels stacked on one time axis.
@@ -277,6 +272,14 @@ std::string gnuplot_number(double v) {
   char buf[32];
   auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
+}
+
+const char* gnuplot_extension(int kind) { return kind == 0 ? "png" : "svg"; }
+
+std::string gnuplot_terminal(int kind, int w, int h, const fs::path& file) {
+  const std::string size = " size " + std::to_string(w) + "," + std::to_string(h) + " font 'DejaVu Sans,9'";
+  return "set terminal " + std::string(kind == 0 ? "pngcairo" + size + " noenhanced" : "svg" + size + " dynamic noenhanced") +
+         "\nset output " + gnuplot_quote(file.string()) + "\n";
 }
 
 std::string gnuplot_quote(const std::string& s) {

@@ -35,6 +35,10 @@ void run_gnuplot(const std::string& gnuplot, const std::filesystem::path& script
 // literal (single quotes: no escapes but '' for ').
 std::string gnuplot_number(double v);
 std::string gnuplot_quote(const std::string& s);
+// The report images' two gnuplot outputs: kind 0 PNG, 1 SVG, w x h pixels. The
+// extension ("png"/"svg"), and the `set terminal` + `set output` lines for `file`.
+const char* gnuplot_extension(int kind);
+std::string gnuplot_terminal(int kind, int w, int h, const std::filesystem::path& file);
 
 // A staging folder `<out_dir>.partial` for images, emptied when made and removed when
 // the guard ends (whatever was not renamed into place goes with it).

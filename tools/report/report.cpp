@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "engine/recorder.hpp"
+#include "tools/report/html_util.hpp"
 #include "tools/report/images.hpp"
 
 namespace fs = std::filesystem;
@@ -26,13 +27,7 @@ ReportFiles write_report(const std::vector<fs::path>& run_dirs, const ReportOpti
                                " not found (Debian package gnuplot-nox): PNG/SVG images not written");
   }
   files.html = run_dirs.front() / "report.html";
-  try {
-    AtomicFile f(files.html);
-    f.write(html);
-    f.commit();
-  } catch (const std::exception& e) {
-    throw ReportError(files.html.string() + ": error: " + e.what());
-  }
+  write_page(files.html, html);
   for (const auto& w : files.warnings) std::cerr << w << "\n";
   if (!opt.quiet) {
     std::printf("report: %s\n", files.html.c_str());

@@ -413,13 +413,8 @@ std::vector<fs::path> write_study_images(const StudyData& s, std::size_t per_met
   g << "# arfds montecarlo: gnuplot script for the study report images\n"
        "set encoding utf8\nset datafile missing 'NaN'\nset grid lc rgb '#dddddd'\nset key top right font ',8' opaque\n";
   std::vector<std::string> made;
-  const std::string terms[2][2] = {{"pngcairo size %W,%H font 'DejaVu Sans,9' noenhanced", "png"},
-                                   {"svg size %W,%H font 'DejaVu Sans,9' dynamic noenhanced", "svg"}};
   auto term = [&](int k, int w, int h, const std::string& stem) {
-    std::string t = terms[k][0];
-    t.replace(t.find("%W"), 2, std::to_string(w));
-    t.replace(t.find("%H"), 2, std::to_string(h));
-    g << "set terminal " << t << "\nset output " << gq((tmp / (stem + "." + terms[k][1])).string()) << "\n";
+    g << gnuplot_terminal(k, w, h, tmp / (stem + "." + gnuplot_extension(k)));
     if (k == 0) made.push_back(stem);
   };
   for (std::size_t m = 0; m < s.metrics.size(); ++m) {
@@ -534,13 +529,7 @@ ReportFiles write_study_report(const fs::path& dir, const StudyReportOptions& op
                                " not found (Debian package gnuplot-nox): PNG/SVG images not written");
   }
   files.html = dir / "report.html";
-  try {
-    AtomicFile f(files.html);
-    f.write(html);
-    f.commit();
-  } catch (const std::exception& e) {
-    throw ReportError(files.html.string() + ": error: " + e.what());
-  }
+  write_page(files.html, html);
   // Warnings once each (every kept run would repeat a missing gnuplot).
   std::set<std::string> said;
   for (const auto& w : files.warnings)

@@ -215,6 +215,34 @@ void Simulation::plan_passes() {
     if (copy_minor[b] < 0 || copy_major[b] < 0) candidates.push_back(static_cast<std::uint32_t>(b));
   }
 
+  // needed: what a minor pass must compute. A minor pass exists only to give the
+  // integrator its stage derivatives, and a DiscreteState or InputsOnly block changes
+  // nothing but its outputs there (its pending state is set on the major pass only).
+  // So a moving block runs on minor passes only when a derivatives() call reads its
+  // output through some chain, or when it is an Anything block (whose output() may
+  // advance its own state on every pass, like the guidance's): the rest of the
+  // autopilot, whose minor-pass values no one reads, is skipped. The major pass after
+  // the step recomputes everything, so every value anyone sees is unchanged.
+  std::vector<unsigned char> needed(n, opts_.plan_passes ? 0 : 1);
+  for (std::size_t b = 0; b < n; ++b)
+    if (blocks[b]->output_dependence() == OutputDependence::Anything || blocks[b]->has_derivatives())
+      needed[b] = 1;
+  std::vector<std::vector<std::uint32_t>> deriv_producers(n);
+  for (const auto& e : diagram_->edges())
+    if (blocks[e.to]->has_derivatives()) deriv_producers[e.to].push_back(static_cast<std::uint32_t>(e.from));
+  // Mark producers backwards from the consumers; a derivatives() input fed back from a
+  // later block (through a state, no feedthrough) takes another sweep.
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t b = n; b-- > 0;) {
+      if (!needed[b]) continue;
+      auto mark = [&](std::uint32_t p) { if (!needed[p]) needed[p] = 1, grew = true; };
+      for (auto p : producers[b]) mark(p);
+      for (auto p : deriv_producers[b]) mark(p);
+      if (copy_minor[b] >= 0) mark(static_cast<std::uint32_t>(copy_minor[b]));
+    }
+  }
+
   major_list_.clear();
   minor_list_.clear();
   major_ptrs_.clear();
@@ -233,7 +261,7 @@ void Simulation::plan_passes() {
     major_list_.push_back(id);
     major_ptrs_.push_back(copy_major[b] >= 0 ? copy_from(copy_major[b], b) : blocks[b].get());
     strided_ = strided_ || stride_[b] != 1;
-    if (moves[b]) {
+    if (moves[b] && needed[b]) {
       minor_list_.push_back(id);
       minor_ptrs_.push_back(copy_minor[b] >= 0 ? copy_from(copy_minor[b], b) : blocks[b].get());
     }
@@ -338,6 +366,11 @@ void Simulation::derivatives() {
 
 namespace {
 // Bit 63 of the result is set when any of v[0..n) is NaN or infinite (see check_finite).
+// Integer AND/ADD/OR only, so the AVX2 clone (picked at load time where the CPU has it)
+// gives the same answer as the SSE2 one, four doubles at a time.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 std::uint64_t exponent_carry(const double* v, std::size_t n) {
   constexpr std::uint64_t kExp = 0x7ff0000000000000ull, kOne = 1ull << 52;
   std::uint64_t carry = 0;

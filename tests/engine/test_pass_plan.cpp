@@ -6,6 +6,7 @@
 // signals mid-run.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <functional>
 #include <map>
@@ -43,6 +44,21 @@ class TestCountedGain final : public Block {
   std::uint32_t u_, y_, k_;
 };
 ARFDS_REGISTER_BLOCK(TestCountedGain, "test_counted_gain", "y = k u, counting calls", {}, {"u"}, {"y"})
+
+// y = t with the default dependence (Anything: its output() might change its own state
+// on any pass), counting its output() calls.
+class TestCountedTime final : public Block {
+ public:
+  explicit TestCountedTime(BlockSetup& s) : y_(s.output("y")) {}
+  void output(Context& c) const override {
+    ++calls()[path()];
+    out(c, y_, c.t);
+  }
+
+ private:
+  std::uint32_t y_;
+};
+ARFDS_REGISTER_BLOCK(TestCountedTime, "test_counted_time", "y = t, counting calls", {}, {}, {"y"})
 }  // namespace arfds::test
 
 using namespace arfds;
@@ -162,4 +178,61 @@ TEST_CASE("planned and as-drawn runs agree bit for bit, with overrides of fixed 
   CHECK(planned[35][fg] == 6.0);
   CHECK(planned[22][mv] == -1.0);
   CHECK(planned[22][tw] == Approx(2.0 * 2.2).margin(1e-12));  // its own K t at t = 2.2 s
+}
+
+namespace {
+// A minor pass only feeds the integrator its stage derivatives: blocks whose outputs
+// no derivatives() call reads (directly or through a chain) are skipped there.
+const char* kMinorCone = R"(
+diagram: cone
+blocks:
+  - {name: clock, type: test_clock}
+  - {name: decay, type: integrator, inputs: {u: minus_decay}, params: {initial: 1.0}}
+  - {name: minus_decay, type: test_counted_gain, inputs: {u: decay}, params: {k: -1.0}}
+  - {name: rate, type: test_counted_gain, inputs: {u: clock}, params: {k: 2.0}}
+  - {name: ramp, type: integrator, inputs: {u: rate}}
+  - {name: unread, type: test_counted_gain, inputs: {u: clock}, params: {k: 3.0}}
+  - {name: unread_chain, type: test_counted_gain, inputs: {u: unread}, params: {k: 1.0}}
+  - {name: held, type: unit_delay, inputs: {u: unread_chain}}
+  - {name: side_effects, type: test_counted_time}
+)";
+}  // namespace
+
+TEST_CASE("minor passes run only what the stage derivatives read, and Anything blocks", "[plan]") {
+  arfds::test::calls().clear();
+  auto d = Diagram::load_string(kMinorCone);
+  Simulation sim(d);
+  sim.options().steps_per_second = 10;
+  sim.options().scheme = Scheme::RK4;
+  sim.start();
+  for (int k = 0; k < 10; ++k) sim.step();
+  sim.evaluate();
+  // 41 passes, 11 major (see above).
+  CHECK(count("rate") == 41);          // the ramp integrator's input
+  CHECK(count("minus_decay") == 41);   // drawn after the integrator it feeds (no feedthrough)
+  CHECK(count("unread") == 11);        // moves, but only a unit delay reads it, at pass 0
+  CHECK(count("unread_chain") == 11);
+  CHECK(count("side_effects") == 41);  // Anything: kept on every pass
+  // The integrals are still right: x' = -x from 1 (RK4, h = 0.1) and x' = 2t.
+  CHECK(sim.signal("decay.y") == Approx(std::exp(-1.0)).epsilon(1e-6));
+  CHECK(sim.signal("ramp.y") == Approx(1.0).epsilon(1e-12));
+  // The delay sampled the major-pass value: 3 t at the previous step, t = 0.9 s.
+  CHECK(sim.signal("held.y") == Approx(2.7).epsilon(1e-15));
+
+  auto drawn_history = [&](bool plan) {
+    Simulation s(d);
+    s.options().steps_per_second = 10;
+    s.options().scheme = Scheme::RK4;
+    s.options().plan_passes = plan;
+    std::vector<std::vector<double>> h;
+    s.start();
+    for (int k = 0; k < 30; ++k) {
+      s.evaluate();
+      h.push_back(s.context().sig);
+      h.back().insert(h.back().end(), s.context().x.begin(), s.context().x.end());
+      s.step();
+    }
+    return h;
+  };
+  CHECK(bit_equal(drawn_history(true), drawn_history(false)));
 }

@@ -14,6 +14,24 @@ endif()
 option(ARFDS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARFDS_BENCH "Build the Google Benchmark programs" ON)
 option(ARFDS_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
+option(ARFDS_LTO "Link-time optimisation of Release builds" ON)
+# The per-pass path crosses files (a block's output() calls its model's function in another
+# file: aero forces, kinematics, atmosphere); link-time inlining removes those calls. On the
+# nominal entry it saves 8% of the instructions with the same results bit for bit (SSE2
+# arithmetic either way: no FMA contraction is enabled).
+if(ARFDS_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT ARFDS_SANITIZE AND NOT ARFDS_FUZZ)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT arfds_ipo_ok OUTPUT arfds_ipo_msg LANGUAGES CXX)
+  if(arfds_ipo_ok)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      # GCC 12 false positive at link time inside std::string's char_traits copy.
+      add_link_options(-Wno-stringop-overflow)
+    endif()
+  else()
+    message(STATUS "arfds: no link-time optimisation (${arfds_ipo_msg})")
+  endif()
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -45,7 +45,7 @@ TEST_CASE("an output file appears only when committed", "[recorder]") {
 TEST_CASE("CSV has units in the header and round-trips doubles", "[recorder]") {
   Workspace w;
   CsvRecorder c;
-  c.open(w.dir / "r.csv", {{"h_ft", "ft"}, {"q", ""}});
+  c.open(w.dir / "r.csv", {{"h_ft", "ft", ""}, {"q", "", ""}});
   const double v1[] = {0.1, 1.0 / 3.0};
   const double v2[] = {-1e300, 5e-324};
   c.row(0.0, v1);

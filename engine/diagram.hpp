@@ -60,6 +60,9 @@ class Diagram {
   const std::string& file() const { return file_; }
 
   std::optional<std::uint32_t> find_signal(const std::string& name) const;
+  // Every name find_signal() knows (block ports, first-output short names, exports,
+  // subsystem inputs), sorted.
+  std::vector<std::string> signal_names() const;
   std::optional<std::uint32_t> find_param(const std::string& name) const {
     return params_.find(name);
   }

@@ -20,7 +20,7 @@ constexpr std::uintmax_t kMaxFileBytes = kMaxInputFileBytes;  // a diagram file 
 
 const std::set<std::string> kDiagramKeys = {"diagram", "doc",     "parameters", "parameters_from", "inputs",
                                             "blocks",  "outputs", "subsystems", "rate"};
-const std::set<std::string> kBlockKeys = {"name", "type", "inputs", "params", "rate", "doc"};
+const std::set<std::string> kBlockKeys = {"name", "type", "inputs", "params", "rate", "units", "doc"};
 const std::set<std::string> kSubsystemKeys = {"name", "file", "inputs", "rate", "doc"};
 
 std::string nesting_message(const YAML::DeepRecursion& e) {
@@ -337,7 +337,7 @@ void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, 
   for (auto it = bn.begin(); it != bn.end(); ++it)
     if (!kBlockKeys.count(it->first.Scalar()))
       fail(it->first, file, bn["name"] && bn["name"].IsScalar() ? prefix + bn["name"].Scalar() : "",
-           "unknown key '" + it->first.Scalar() + "' (a block has name, type, inputs, params, rate, doc)");
+           "unknown key '" + it->first.Scalar() + "' (a block has name, type, inputs, params, rate, units, doc)");
   if (!bn["name"] || !bn["name"].IsScalar() || !is_identifier(bn["name"].Scalar()))
     fail(bn, file, "", "a block needs a 'name' (letters, digits, _)");
   const std::string name = bn["name"].Scalar();
@@ -367,6 +367,7 @@ void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, 
     fail(bn, file, path, e.what());
   }
   setup.finish(*block);
+  if (mode_ == Mode::Discover && bn["units"]) label_units(bn["units"], file, path);
   RateSpec rate = scopes_[scope].default_rate.value_or(RateSpec{});
   if (bn["rate"]) rate = parse_rate(bn["rate"], file);
   // What makes two InputsOnly blocks compute the same function (besides their inputs
@@ -383,6 +384,31 @@ void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, 
   block_where_.push_back(location(bn, file));
   block_keys_.push_back(std::move(key));
   block_params_.push_back(setup.param_ids());
+}
+
+// `units: {port: unit}` on a block: the unit of an output a generic block cannot know
+// (a gain or a limiter passes degrees through as well as feet). A block that declares its
+// output's unit itself must agree.
+void DiagramBuilder::label_units(const YAML::Node& units, const std::string& file, const std::string& path) {
+  if (!units.IsMap()) fail(units, file, path, "'units' must be a map {output: unit}, e.g. {y: deg}");
+  for (auto it = units.begin(); it != units.end(); ++it) {
+    const std::string port = it->first.Scalar();
+    const auto id = produced_.find(path + "." + port);
+    if (id == produced_.end()) {
+      std::string ports;
+      for (const auto& sig : signals_)
+        if (sig.producer == static_cast<int>(current_block_))
+          ports += (ports.empty() ? "" : ", ") + sig.name.substr(path.size() + 1);
+      fail(it->first, file, path, "units: the block has no output '" + port + "' (outputs: " + ports + ")");
+    }
+    if (!it->second.IsScalar() || it->second.Scalar().empty())
+      fail(it->second, file, path, "units: output '" + port + "' needs a unit name (use \"-\" for none)");
+    SignalInfo& si = signals_[id->second];
+    const std::string unit = it->second.Scalar();
+    if (!si.unit.empty() && si.unit != unit)
+      fail(it->second, file, path, "units: output '" + port + "' is in " + si.unit + ", not " + unit);
+    si.unit = unit;
+  }
 }
 
 std::uint32_t DiagramBuilder::declare_output(const BlockSetup& s, const std::string& port,
@@ -648,6 +674,14 @@ std::shared_ptr<const Diagram> Diagram::check(const std::filesystem::path& file)
 std::shared_ptr<const Diagram> Diagram::load_string(const std::string& yaml, const std::string& name) {
   DiagramBuilder b;
   return b.build_string(yaml, name);
+}
+
+std::vector<std::string> Diagram::signal_names() const {
+  std::vector<std::string> names;
+  names.reserve(signal_index_.size());
+  for (const auto& [n, _] : signal_index_) names.push_back(n);
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 std::optional<std::uint32_t> Diagram::find_signal(const std::string& name) const {

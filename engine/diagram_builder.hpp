@@ -77,6 +77,7 @@ class DiagramBuilder {
   void build_block(const YAML::Node& bn, const std::string& file, int scope,
                    std::set<std::string>& names);
   RateSpec parse_rate(const YAML::Node& n, const std::string& file) const;
+  void label_units(const YAML::Node& units, const std::string& file, const std::string& path);
   std::optional<std::uint32_t> lookup(const std::string& full, int depth) const;
   std::optional<std::uint32_t> resolve(int scope, const std::string& ref, int depth = 0) const;
   std::string suggestions(int scope, const std::string& ref) const;

@@ -85,6 +85,24 @@ TEST_CASE("every loader mistake names file:line:column and the block", "[loader]
     // the same unit connects
     CHECK_NOTHROW(Diagram::load_string("blocks:\n  - {name: d, type: test_rad_sink, inputs: {angle_rad: r}}\n  - {name: r, type: test_rad_sink, inputs: {angle_rad: x}}\n  - {name: x, type: test_ode, params: {problem: 1}}\n"));
   }
+  SECTION("units: labels a generic block's output, and is checked like a declared unit") {
+    // A gain passes degrees through: labelled, its output is in deg, and a radian input
+    // fed from it is refused at the line of the connection.
+    auto d = Diagram::load_string("blocks:\n  - {name: c, type: test_clock}\n  - {name: g, type: gain, inputs: {u: c}, params: {k: 2}, units: {y: deg}}\n");
+    CHECK(d->signals()[*d->find_signal("g.y")].unit == "deg");
+    CHECK(d->signals()[*d->find_signal("c.y")].unit.empty());
+    const auto m = load_error("blocks:\n  - {name: c, type: test_clock}\n  - {name: g, type: gain, inputs: {u: c}, params: {k: 2}, units: {y: deg}}\n  - {name: r, type: test_rad_sink, inputs: {angle_rad: g}}\n");
+    CHECK_THAT(m, Contains("test.yaml:4:") && Contains("wants a signal in rad but 'g.y' is in deg"));
+    // A port the block does not have, a unit that contradicts the block's own, no unit.
+    CHECK_THAT(load_error("blocks:\n  - {name: c, type: test_clock}\n  - {name: g, type: gain, inputs: {u: c}, params: {k: 2}, units: {z: deg}}\n"),
+               Contains("test.yaml:3:") && Contains("block 'g'") && Contains("no output 'z' (outputs: y)"));
+    CHECK_THAT(load_error("blocks:\n  - {name: d, type: test_deg_source, units: {y: rad}}\n"),
+               Contains("test.yaml:2:") && Contains("output 'y' is in deg, not rad"));
+    CHECK_THAT(load_error("blocks:\n  - {name: c, type: test_clock, units: [deg]}\n"),
+               Contains("test.yaml:2:") && Contains("'units' must be a map"));
+    CHECK_THAT(load_error("blocks:\n  - {name: c, type: test_clock, units: {y: ''}}\n"),
+               Contains("test.yaml:2:") && Contains("needs a unit name"));
+  }
   SECTION("wrong unit on a parameter") {
     const auto m = load_error("blocks:\n  - {name: o, type: test_ode, params: {lambda: {value: 2, unit: Hz}}}\n");
     CHECK_THAT(m, Contains("test.yaml:2:") && Contains("block 'o'") && Contains("given in Hz but the block takes 1/s"));

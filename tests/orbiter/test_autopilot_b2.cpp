@@ -41,7 +41,7 @@ TEST_CASE("B2 below 2 psf the elevator command is DELEIC", "[autopilot][b2]") {
   CHECK(f.get("erralp_deg") == Approx(2.0));
   f.step();
   f.evaluate();
-  CHECK(f.get("erali_deg_s") == Approx(0.0).margin(1e-15));  // 004027: the integral stays 0
+  CHECK(f.get("erali_deg_x_s") == Approx(0.0).margin(1e-15));  // 004027: the integral stays 0
 }
 
 TEST_CASE("B2 above 2 psf: GKAL, SBTERM, DELET latched at the initial pass, ERALI integral",
@@ -71,7 +71,7 @@ TEST_CASE("B2 above 2 psf: GKAL, SBTERM, DELET latched at the initial pass, ERAL
   const double erralpd1 = gkal_listing(in1.vr) * erralp_listing(in1.alphac, in1.alpdg);
   const double sbterm1 = sbterm_listing(in1.mach, in1.delsb);  // M > 7: 0
   CHECK(sbterm1 == 0.0);
-  CHECK(f.get("erali_deg_s") == Approx(erali));
+  CHECK(f.get("erali_deg_x_s") == Approx(erali));
   CHECK(f.get("delet_deg") == Approx(delet));
   CHECK(f.get("dlec_deg") == Approx(dlec_listing(erralpd1, erali, in1.qdg, sbterm1, delet)));
 }

@@ -13,24 +13,24 @@ blocks:
   - {name: cos_theta, type: trig, inputs: {u: theta_deg}, params: {fn: cos, angle_unit: deg}}
   - {name: fgv_v, type: product, inputs: [sin_phi, cos_theta], params: {k: 1845.898128572973}}  # RTD*GE = (180/pi)*32.217 deg ft/s^2
   - {name: fgv, type: divide, inputs: {a: fgv_v, b: v_ft_s}}
-  - {name: r_prime, type: sum, inputs: [r_deg_s, fgv], params: {signs: "+-"}}
+  - {name: r_prime, type: sum, inputs: [r_deg_s, fgv], params: {signs: "+-"}, units: {y: deg/s}}
   # BATADT = PDG*SINALP - RPRI*COSALP (004010)
   - {name: sin_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: sin, angle_unit: deg}}
   - {name: cos_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: cos, angle_unit: deg}}
   - {name: p_sin_alpha, type: product, inputs: [p_deg_s, sin_alpha]}
   - {name: rp_cos_alpha, type: product, inputs: [r_prime, cos_alpha]}
-  - {name: beta_dot, type: sum, inputs: [p_sin_alpha, rp_cos_alpha], params: {signs: "+-"}}
+  - {name: beta_dot, type: sum, inputs: [p_sin_alpha, rp_cos_alpha], params: {signs: "+-"}, units: {y: deg/s}}
   # ERRPHI = PHICM - PHIDG (003776), used by B3(a) and B9(b)
-  - {name: errphi, type: sum, inputs: [phi_cmd_deg, phi_deg], params: {signs: "+-"}}
+  - {name: errphi, type: sum, inputs: [phi_cmd_deg, phi_deg], params: {signs: "+-"}, units: {y: deg}}
   # QDOT*RTD (005770)
-  - {name: q_dot_deg, type: gain, inputs: {u: q_dot_rad_s2}, params: {k: 57.29577951308232}}
+  - {name: q_dot_deg_s2, type: gain, inputs: {u: q_dot_rad_s2}, params: {k: 57.29577951308232}, units: {y: deg/s^2}}
 subsystems:
   # Ordered so that every subsystem export is declared before it is used; the three feedback
   # edges from the actuators (MODLAG outputs are states) name the blocks' ports directly.
   - name: filters
     file: filters.yaml
     inputs: {beta_deg: beta_deg, beta_dot_deg_s: beta_dot, q_deg_s: q_deg_s,
-             q_dot_deg_s2: q_dot_deg, r_prime_deg_s: r_prime, ay_ft_s2: ay_ft_s2}
+             q_dot_deg_s2: q_dot_deg_s2, r_prime_deg_s: r_prime, ay_ft_s2: ay_ft_s2}
   - name: speedbrake_bodyflap
     file: b1_speedbrake_bodyflap.yaml
     inputs: {vr_ft_s: vr_ft_s}

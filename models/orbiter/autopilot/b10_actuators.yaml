@@ -32,7 +32,7 @@ blocks:
   - {name: hmer_root, type: math_function, inputs: {u: hmer_margin_real}, params: {fn: sqrt}}
   - {name: demxr_law, type: gain, inputs: {u: hmer_root}, params: {k: 32.0}}
   - {name: demxr_capped, type: limiter, inputs: {u: demxr_law}, params: {min: 0.0, max: 20.0}}
-  - {name: demxr, type: switch, inputs: {cond: hmer_stalled, a: zero, b: demxr_capped}}
+  - {name: demxr, type: switch, inputs: {cond: hmer_stalled, a: zero, b: demxr_capped}, units: {y: deg/s}}
   - {name: hmel_abs, type: abs, inputs: {u: hmel}}
   - {name: hmel_stalled, type: compare, inputs: {a: hmel_abs, b: hm_max_elevon}, params: {op: ge}}
   - {name: hmel_ratio, type: divide, inputs: {a: hmel, b: hm_max_elevon}}
@@ -41,26 +41,29 @@ blocks:
   - {name: hmel_root, type: math_function, inputs: {u: hmel_margin_real}, params: {fn: sqrt}}
   - {name: demxl_law, type: gain, inputs: {u: hmel_root}, params: {k: 32.0}}
   - {name: demxl_capped, type: limiter, inputs: {u: demxl_law}, params: {min: 0.0, max: 20.0}}
-  - {name: demxl, type: switch, inputs: {cond: hmel_stalled, a: zero, b: demxl_capped}}
+  - {name: demxl, type: switch, inputs: {cond: hmel_stalled, a: zero, b: demxl_capped}, units: {y: deg/s}}
   - {name: demxr_neg, type: gain, inputs: {u: demxr}, params: {k: -1.0}}
   - {name: demxl_neg, type: gain, inputs: {u: demxl}, params: {k: -1.0}}
   # CALL MODLAG(PASTL,DELEL,10.,RLIMITL,OLIMITE,U1,X1) etc. (006166-006204). Initial panels
   # DELEL = DELER = DELEIC (001027-001031 with DELAIC = 0, see docs/autopilot.md).
   - name: left_elevon
+    units: {y: deg, rate: deg/s}
     type: modlag
     inputs: {u: dlecl_deg, rate_min: demxl_neg, rate_max: demxl}
     params: {gain: 10.0, min: -35.0, max: 20.0, initial: DELEIC}
   - name: right_elevon
+    units: {y: deg, rate: deg/s}
     type: modlag
     inputs: {u: dlecr_deg, rate_min: demxr_neg, rate_max: demxr}
     params: {gain: 10.0, min: -35.0, max: 20.0, initial: DELEIC}
   - name: rudder
+    units: {y: deg, rate: deg/s}
     type: modlag
     inputs: {u: delrc_deg, rate_min: rudder_rate_min_deg_s, rate_max: rudder_rate_max_deg_s}
     params: {gain: 20.0, min: -22.8, max: 22.8, initial: DELRIC}
   # DELE = .5*(DELER + DELEL), DELA = .5*(DELEL - DELER) (003762-003765)
-  - {name: dele, type: sum, inputs: [left_elevon, right_elevon], params: {gains: [0.5, 0.5]}}
-  - {name: dela, type: sum, inputs: [left_elevon, right_elevon], params: {signs: "+-", gains: [0.5, 0.5]}}
+  - {name: dele, type: sum, inputs: [left_elevon, right_elevon], params: {gains: [0.5, 0.5]}, units: {y: deg}}
+  - {name: dela, type: sum, inputs: [left_elevon, right_elevon], params: {signs: "+-", gains: [0.5, 0.5]}, units: {y: deg}}
 outputs:
   delel_deg: left_elevon.y
   deler_deg: right_elevon.y

@@ -10,10 +10,12 @@ parameters:
 inputs: [vr_ft_s]
 blocks:
   - name: delsb
+    units: {y: deg}
     type: schedule
     inputs: {u: vr_ft_s}
     params: {points: [[4000, 55], [4500, 85], [8000, 85], [10000, 0]]}
   - name: delbf
+    units: {y: deg}
     type: constant
     params: {value: DELBF}
 outputs:

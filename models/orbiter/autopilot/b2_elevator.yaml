@@ -12,9 +12,9 @@ inputs: [alpha_cmd_deg, alpha_deg, q_deg_s, vr_ft_s, mach, qbar_psf, delsb_deg]
 blocks:
   # ERRALP = LIMIT(ALPHAC - ALPDG, +-2) (004014-004021)
   - {name: alpha_error, type: sum, inputs: [alpha_cmd_deg, alpha_deg], params: {signs: "+-"}}
-  - {name: erralp, type: limiter, inputs: {u: alpha_error}, params: {min: -2.0, max: 2.0}}
+  - {name: erralp, type: limiter, inputs: {u: alpha_error}, params: {min: -2.0, max: 2.0}, units: {y: deg}}
   # q-bar < 2 psf switch (004024)
-  - {name: two_psf, type: constant, params: {value: 2.0}}
+  - {name: two_psf, type: constant, params: {value: 2.0}, units: {y: lbf/ft^2}}
   - {name: qbar_lt_2, type: compare, inputs: {a: qbar_psf, b: two_psf}, params: {op: lt}}
   - {name: qbar_ge_2, type: logic, inputs: [qbar_lt_2], params: {op: not}}
   # K_alpha = GKAL(VR): 2 above 12000 ft/s, 6 below 10000, linear between (004033-004051)
@@ -25,12 +25,14 @@ blocks:
   - {name: erralpd_now, type: product, inputs: [k_alpha, erralp]}
   # ERRALPD is only computed with q-bar >= 2 and keeps its last value (reset 0) otherwise.
   - name: erralpd
+    units: {y: deg}
     type: sample_hold
     inputs: {u: erralpd_now, trigger: qbar_ge_2}
     params: {initial: 0.0}
   # ERALI (DERINT row 13). The listing also zeroes it on every pass with q-bar < 2 (004027);
   # the integrator has no reset, so it holds instead (only differs if q-bar falls back below 2).
   - name: erali
+    units: {y: deg*s}
     type: integrator
     inputs: {u: erralpd}
     params: {k: 1.0, initial: 0.0}
@@ -42,7 +44,7 @@ blocks:
     inputs: [delsb_deg]
     params: {signs: "-", gains: [0.25], bias: 21.25}
   - {name: zero, type: constant, params: {value: 0.0}}
-  - {name: sbterm, type: switch, inputs: {cond: mach_gt_7, a: zero, b: sbterm_low_mach}}
+  - {name: sbterm, type: switch, inputs: {cond: mach_gt_7, a: zero, b: sbterm_low_mach}, units: {y: deg}}
   # DELET: DELEIC + SBTERM at the initial-condition pass (INT = 0, 004063-004064), DELEIC
   # whenever q-bar < 2 (004030), else held: a latch sampled on (first step OR q-bar < 2).
   - {name: deleic, type: constant, params: {value: DELEIC}}
@@ -53,6 +55,7 @@ blocks:
   - {name: first_step, type: compare, inputs: {a: first_step_flag, b: half}, params: {op: gt}, rate: {sampled: CONTROL_DT}}
   - {name: delet_trigger, type: logic, inputs: [first_step, qbar_lt_2], params: {op: or}, rate: {sampled: CONTROL_DT}}
   - name: delet
+    units: {y: deg}
     type: sample_hold
     inputs: {u: delet_sample, trigger: delet_trigger}
     params: {initial: 0.0}
@@ -62,12 +65,12 @@ blocks:
     type: sum
     inputs: [erralpd, erali, q_deg_s, sbterm, delet]
     params: {signs: "--+-+", gains: [1, 0.1, 6, 1, 1]}
-  - {name: dlec, type: switch, inputs: {cond: qbar_lt_2, a: deleic, b: dlec_law}}
+  - {name: dlec, type: switch, inputs: {cond: qbar_lt_2, a: deleic, b: dlec_law}, units: {y: deg}}
 outputs:
   dlec_deg: dlec.y
   erralp_deg: erralp.y
   erralpd_deg: erralpd.y
-  erali_deg_s: erali.y
+  erali_deg_x_s: erali.y
   gkal: k_alpha.y
   sbterm_deg: sbterm.y
   delet_deg: delet.y

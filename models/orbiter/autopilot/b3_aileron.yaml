@@ -11,8 +11,8 @@ inputs: [qbar_psf, mach, alpha_deg, errphi_deg, p_deg_s, r_prime_deg_s,
          beta_washout_deg, delanud_deg]
 blocks:
   - {name: zero, type: constant, params: {value: 0.0}}
-  - {name: two_psf, type: constant, params: {value: 2.0}}
-  - {name: twenty_psf, type: constant, params: {value: 20.0}}
+  - {name: two_psf, type: constant, params: {value: 2.0}, units: {y: lbf/ft^2}}
+  - {name: twenty_psf, type: constant, params: {value: 20.0}, units: {y: lbf/ft^2}}
   - {name: alpha_18, type: constant, params: {value: 18.0}}
   - {name: mach_5, type: constant, params: {value: 5.0}}
   - {name: qbar_ge_2, type: compare, inputs: {a: qbar_psf, b: two_psf}, params: {op: ge}}
@@ -36,10 +36,12 @@ blocks:
   # EA2 is only computed in regime (a) with q-bar >= 2; elsewhere it keeps its last value
   # (reset 0, 000745) and IGRATE1 keeps integrating that value.
   - name: ea2
+    units: {y: deg/s}
     type: sample_hold
     inputs: {u: ea2_now, trigger: active_a}
     params: {initial: 0.0}
   - name: ea2i
+    units: {y: deg}
     type: integrator
     inputs: {u: ea2}
     params: {k: 1.0, initial: 0.0}
@@ -52,12 +54,13 @@ blocks:
   # EDELA2 = RPRI/TANALP - PDG - EDELA1*SINALP (005132)
   - {name: r_over_tan_alpha, type: divide, inputs: {a: r_prime_deg_s, b: tan_alpha}}
   - {name: edela1_sin_alpha, type: product, inputs: [edela1, sin_alpha]}
-  - {name: edela2, type: sum, inputs: [r_over_tan_alpha, p_deg_s, edela1_sin_alpha], params: {signs: "+--"}}
+  - {name: edela2, type: sum, inputs: [r_over_tan_alpha, p_deg_s, edela1_sin_alpha], params: {signs: "+--"}, units: {y: deg/s}}
   # The listing evaluates the hysteresis (LATDLA) only in regime (b) with q-bar >= 2; a zero
   # input elsewhere keeps its latch released, as it is when (b) is first entered.
   - {name: edela2_active, type: switch, inputs: {cond: active_b, a: edela2, b: zero}}
   # hysteresis filter type 2: off at .05 (point a), on at .2 (point b) (005137-005163)
   - name: ermp
+    units: {y: deg/s}
     type: hysteresis
     inputs: {u: edela2_active}
     params: {type: 2, on: 0.2, off: 0.05, level: 0.0}
@@ -70,7 +73,7 @@ blocks:
   - {name: k_p_ermp, type: product, inputs: [k_p, ermp]}
   - {name: delac1, type: sum, inputs: [k_p_ermp, delanud_deg]}
   # DELAC = DELAC1 + DELAC2 with the other one zero (005023, 005206, 005207)
-  - {name: delac, type: switch, inputs: {cond: roll_attitude_regime, a: delac2, b: delac1}}
+  - {name: delac, type: switch, inputs: {cond: roll_attitude_regime, a: delac2, b: delac1}, units: {y: deg}}
 outputs:
   delac_cmd_deg: delac.y
   ea2_deg_s: ea2.y

@@ -20,7 +20,7 @@ blocks:
   - {name: two, type: constant, params: {value: 2.0}}
   - {name: roqb, type: divide, inputs: {a: two, b: qb_plus_10}}
   - {name: gnud_slow, type: constant, params: {value: 0.1}}  # deg/count
-  - {name: gnud, type: switch, inputs: {cond: slow, a: gnud_slow, b: roqb}}
+  - {name: gnud, type: switch, inputs: {cond: slow, a: gnud_slow, b: roqb}, units: {y: deg}}
   # NUDCTR and DELANUD = LIMIT(DELANUD + GNUD*NUDCTR, +-5) (004617-004706): the catalogue
   # up_down_counter keeps the previous jet counts YAWNL ... ROLPL (004076-004103) and the
   # accumulator. Yaw sign -1, roll sign +1: + new negative yaw jets, - new positive yaw jets,
@@ -28,6 +28,7 @@ blocks:
   # term at most). It truncates d +- .1 to an integer as the listing does; counts are whole
   # numbers, so that is d.
   - name: delanud
+    units: {y: deg}
     type: up_down_counter
     inputs: {yaw_neg: yaw_neg_jets, yaw_pos: yaw_pos_jets, roll_neg: roll_neg_jets,
              roll_pos: roll_pos_jets, gain: gnud}

@@ -14,7 +14,7 @@ parameters:
 inputs: [qbar_psf, alpha_deg, mach, vr_ft_s, beta_dot_deg_s, ay_lag_ft_s, delr_deg, beta_deg,
          chr_per_deg, chb_per_deg]
 blocks:
-  - {name: two_psf, type: constant, params: {value: 2.0}}
+  - {name: two_psf, type: constant, params: {value: 2.0}, units: {y: lbf/ft^2}}
   - {name: alpha_18, type: constant, params: {value: 18.0}}
   - {name: mach_5, type: constant, params: {value: 5.0}}
   - {name: qbar_ge_2, type: compare, inputs: {a: qbar_psf, b: two_psf}, params: {op: ge}}
@@ -29,8 +29,8 @@ blocks:
   # EY5 = GKR*(3.4*BATADT - 4.*CON1(2,6)) (005041)
   - {name: ey5_error, type: sum, inputs: [beta_dot_deg_s, ay_lag_ft_s], params: {signs: "+-", gains: [3.4, 4.0]}}
   - {name: ey5_now, type: product, inputs: [k_delta_r, ey5_error]}
-  - {name: ey5, type: sample_hold, inputs: {u: ey5_now, trigger: active}, params: {initial: 0.0}}
-  - {name: ey5i, type: integrator, inputs: {u: ey5}, params: {k: 1.0, initial: 0.0}}
+  - {name: ey5, type: sample_hold, inputs: {u: ey5_now, trigger: active}, params: {initial: 0.0}, units: {y: deg/s}}
+  - {name: ey5i, type: integrator, inputs: {u: ey5}, params: {k: 1.0, initial: 0.0}, units: {y: deg}}
   # DELRC = -EY5 - .05*EY5I (005046)
   - {name: delrc_law, type: sum, inputs: [ey5, ey5i], params: {signs: "--", gains: [1.0, 0.05]}}
   # within RATLIMR of the rudder position DELR (005051-005056), then LIMIT +-22.8 (005062-005066)
@@ -39,13 +39,13 @@ blocks:
   - {name: change_limited, type: variable_limiter, inputs: {u: change, limit: ratlimr}}
   - {name: rate_limited, type: sum, inputs: [delr_deg, change_limited]}
   - {name: delrc_limited, type: limiter, inputs: {u: rate_limited}, params: {min: -22.8, max: 22.8}}
-  - {name: delrc, type: sample_hold, inputs: {u: delrc_limited, trigger: active}, params: {initial: 0.0}}
+  - {name: delrc, type: sample_hold, inputs: {u: delrc_limited, trigger: active}, params: {initial: 0.0}, units: {y: deg}}
   # HMR = QB*7331*(CHR*DELR + CHB*BETDG) (005071); DRMX = 0 if |HMR| >= 9.9E5, else
   # min(21*SQRT(1 - HMR/9.9E5), 10) (005077-005115); RLIMITD = +-DRMX (005117-005121)
   - {name: chr_delr, type: product, inputs: [chr_per_deg, delr_deg]}
   - {name: chb_beta, type: product, inputs: [chb_per_deg, beta_deg]}
   - {name: ch_rudder, type: sum, inputs: [chr_delr, chb_beta]}
-  - {name: hmr, type: product, inputs: [qbar_psf, ch_rudder], params: {k: 7331.0}}
+  - {name: hmr, type: product, inputs: [qbar_psf, ch_rudder], params: {k: 7331.0}, units: {y: ft-lbf}}
   # 005077 IF(ABS(HMR)-9.9E5): at or above, DRMX = 0; below, 21.*SQRT(1.-HMR/9.9E5) capped
   # at 10 (the pattern of DEMX, b10_actuators.yaml; the [0, 2] limiter only keeps the
   # branch not taken finite).
@@ -60,8 +60,8 @@ blocks:
   - {name: drmx_law, type: gain, inputs: {u: hmr_root}, params: {k: 21.0}}
   - {name: drmx_capped, type: limiter, inputs: {u: drmx_law}, params: {min: 0.0, max: 10.0}}
   - {name: drmx_now, type: switch, inputs: {cond: hmr_stalled, a: drmx_zero, b: drmx_capped}}
-  - {name: drmx, type: sample_hold, inputs: {u: drmx_now, trigger: active}, params: {initial: 0.0}}
-  - {name: drmn, type: gain, inputs: {u: drmx}, params: {k: -1.0}}
+  - {name: drmx, type: sample_hold, inputs: {u: drmx_now, trigger: active}, params: {initial: 0.0}, units: {y: deg/s}}
+  - {name: drmn, type: gain, inputs: {u: drmx}, params: {k: -1.0}, units: {y: deg/s}}
 outputs:
   delrc_deg: delrc.y
   rudder_rate_max_deg_s: drmx.y

@@ -9,8 +9,8 @@ parameters:
 inputs: [erralp_deg, q_washout_deg_s, qbar_psf]
 blocks:
   # EP1 = QDG - .05*CON1(2,2) (filter 2); PITERR = ERRALP - EP1 (004222-004225)
-  - {name: piterr, type: sum, inputs: [erralp_deg, q_washout_deg_s], params: {signs: "+-"}}
-  - {name: twenty_psf, type: constant, params: {value: 20.0}}
+  - {name: piterr, type: sum, inputs: [erralp_deg, q_washout_deg_s], params: {signs: "+-"}, units: {y: deg}}
+  - {name: twenty_psf, type: constant, params: {value: 20.0}, units: {y: lbf/ft^2}}
   - {name: qbar_le_20, type: compare, inputs: {a: qbar_psf, b: twenty_psf}, params: {op: le}}
   # |E| <= .2 off; .2 < |E| < .25 latch band; >= .25 two jets (004227-004264)
   - name: jets

@@ -15,8 +15,8 @@ blocks:
   - {name: tan_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: tan, angle_unit: deg}}
   - {name: r_over_tan_alpha, type: divide, inputs: {a: r_prime_deg_s, b: tan_alpha}}
   - {name: er1, type: product, inputs: [beta_washout_deg, sin_alpha]}
-  - {name: erroll, type: sum, inputs: [r_over_tan_alpha, p_deg_s, er1], params: {signs: "+--"}}
-  - {name: ten_psf, type: constant, params: {value: 10.0}}
+  - {name: erroll, type: sum, inputs: [r_over_tan_alpha, p_deg_s, er1], params: {signs: "+--"}, units: {y: deg/s}}
+  - {name: ten_psf, type: constant, params: {value: 10.0}, units: {y: lbf/ft^2}}
   - {name: qbar_le_10, type: compare, inputs: {a: qbar_psf, b: ten_psf}, params: {op: le}}
   # |E| <= .05 off; .05-.2 latch band (2 jets); .2-1 two jets; > 1 four jets (004124-004216)
   - name: jets

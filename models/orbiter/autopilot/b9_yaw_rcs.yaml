@@ -17,7 +17,7 @@ blocks:
   - {name: alpha_18, type: constant, params: {value: 18.0}}
   - {name: alpha_10, type: constant, params: {value: 10.0}}
   - {name: mach_5, type: constant, params: {value: 5.0}}
-  - {name: twenty_psf, type: constant, params: {value: 20.0}}
+  - {name: twenty_psf, type: constant, params: {value: 20.0}, units: {y: lbf/ft^2}}
   - {name: alpha_le_18, type: compare, inputs: {a: alpha_deg, b: alpha_18}, params: {op: le}}
   - {name: mach_le_5, type: compare, inputs: {a: mach, b: mach_5}, params: {op: le}}
   - {name: regime_a, type: logic, inputs: [alpha_le_18, mach_le_5], params: {op: and}}
@@ -35,7 +35,7 @@ blocks:
   # ---- B9(b) ----
   # ERPHLM = SIGN(MIN(ABPHI - 3, 10), ERRPHI) beyond 3 deg, else 0 (004310-004324)
   - {name: errphi_dead, type: deadband, inputs: {u: errphi_deg}, params: {width: 3.0}}
-  - {name: erphlm, type: limiter, inputs: {u: errphi_dead}, params: {min: -10.0, max: 10.0}}
+  - {name: erphlm, type: limiter, inputs: {u: errphi_dead}, params: {min: -10.0, max: 10.0}, units: {y: deg}}
   # EY2 = 2*RPRI + FQBAR*RLL, FQBAR = 28.8/(QB+10) (001676), RLL = RPRI - CON1(2,3) (004327-004331)
   - {name: qbar_plus_10, type: sum, inputs: [qbar_psf], params: {bias: 10.0}}
   - {name: c28_8, type: constant, params: {value: 28.8}}

@@ -9,31 +9,37 @@ inputs: [beta_deg, beta_dot_deg_s, q_deg_s, q_dot_deg_s2, r_prime_deg_s, ay_ft_s
 blocks:
   # 1: beta washout for the roll RCS (ER1, 004112); udot = BATADT (005764).
   - name: f1_beta_roll_rcs
+    units: {y: deg}
     type: convolution_first_order
     inputs: {u: beta_deg, udot: beta_dot_deg_s}
     params: {form: "Ks/(s+W)", W: 0.05, K: 1.0, nterm: 2, reconstruction: a}
   # 2: pitch-rate washout for the pitch RCS (EP1, 004222); udot = QDOT*RTD (005770).
   - name: f2_q_pitch_rcs
+    units: {y: deg/s}
     type: convolution_first_order
     inputs: {u: q_deg_s, udot: q_dot_deg_s2}
     params: {form: "Ks/(s+W)", W: 0.05, K: 1.0, nterm: 2, reconstruction: a}
   # 3: r' washout, W = 1, for the yaw RCS (RLL, 004327); udot = backward difference (005775).
   - name: f3_rprime_yaw_rcs
+    units: {y: deg/s}
     type: convolution_first_order
     inputs: {u: r_prime_deg_s}
     params: {form: "Ks/(s+W)", W: 1.0, K: 1.0, nterm: 2, reconstruction: a}
   # 4: beta washout for the yaw RCS (BLL, 004342); udot = BATADT.
   - name: f4_beta_yaw_rcs
+    units: {y: deg}
     type: convolution_first_order
     inputs: {u: beta_deg, udot: beta_dot_deg_s}
     params: {form: "Ks/(s+W)", W: 0.05, K: 1.0, nterm: 2, reconstruction: a}
   # 5: beta washout for the aileron turn coordination (EDELA1, 005127); udot = BATADT.
   - name: f5_beta_aileron
+    units: {y: deg}
     type: convolution_first_order
     inputs: {u: beta_deg, udot: beta_dot_deg_s}
     params: {form: "Ks/(s+W)", W: 0.05, K: 1.0, nterm: 2, reconstruction: a}
   # 6: side-acceleration lag 1/(s+2) (CON1(2,6), 004301 and 005041); udot = backward difference (005772).
   - name: f6_ay_lag
+    units: {y: ft/s}
     type: convolution_first_order
     inputs: {u: ay_ft_s2}
     params: {form: "1/(s+W)", W: 2.0, K: 1.0, nterm: 2, reconstruction: a}

@@ -350,3 +350,27 @@ TEST_CASE("weighted sum, scaled product and trig in degrees", "[diagram]") {
   CHECK_THROWS_WITH(load("  - {name: t, type: trig, inputs: {u: x}, params: {fn: sin, angle_unit: grad}}\n", "x"),
                     Catch::Contains("angle_unit"));
 }
+
+TEST_CASE("sample_period gives the block's own interval: h, or T when sampled", "[diagram]") {
+  auto d = load(R"Y(
+  - {name: every_pass, type: sample_period}
+  - {name: every_step, type: sample_period, rate: step}
+  - {name: sampled, type: sample_period, rate: {sampled: 0.2}}
+  - {name: rate_limit, type: gain, inputs: {u: every_pass}, params: {k: 20.0}}
+)Y");
+  for (double steps_per_s : {25.0, 40.0}) {
+    Simulation s(d);
+    s.options().steps_per_second = steps_per_s;
+    s.evaluate();
+    INFO("steps/s " << steps_per_s);
+    CHECK(s.signal(sig(s, "every_pass.y")) == 1.0 / steps_per_s);
+    CHECK(s.signal(sig(s, "every_step.y")) == 1.0 / steps_per_s);
+    CHECK(s.signal(sig(s, "sampled.y")) == Approx(0.2).epsilon(1e-12));
+    CHECK(s.signal(sig(s, "rate_limit.y")) == Approx(20.0 / steps_per_s));
+    CHECK(d->signals()[sig(s, "every_pass.y")].unit == "s");
+    for (int k = 0; k < 12; ++k) s.step();  // constant through steps and sample hits
+    s.evaluate();
+    CHECK(s.signal(sig(s, "every_pass.y")) == 1.0 / steps_per_s);
+    CHECK(s.signal(sig(s, "sampled.y")) == Approx(0.2).epsilon(1e-12));
+  }
+}

@@ -71,3 +71,21 @@ TEST_CASE("B5 below 2 psf DELAC holds and DLEC is not limited", "[autopilot][b5]
   CHECK(f.get("dlecl_deg") == Approx(e1.dlecl));
   CHECK(f.get("dlecr_deg") == Approx(e1.dlecr));
 }
+
+TEST_CASE("B5 RATELIM is 20 deg/s per control cycle at any step (000616 RATELIM = H*20)",
+          "[autopilot][b5]") {
+  for (double steps_per_s : {25.0, 50.0, 100.0}) {
+    Figure f("b5_elevon_commands.yaml");
+    f.sim().options().steps_per_second = steps_per_s;
+    // A large command from panels at 0: each panel may move RATELIM = 20 h this cycle.
+    f.set({{"dlec_deg", 10.}, {"delac_cmd_deg", 2.}, {"qbar_psf", 50.}, {"delel_deg", 0.},
+           {"deler_deg", 0.}});
+    f.evaluate();
+    const double h = 1.0 / steps_per_s;
+    INFO("steps/s " << steps_per_s);
+    const ElevonOut e = elevon_listing(10., 2., 50., 0., 0., 20. * h, 0.);
+    CHECK(f.get("dlecl_deg") == Approx(20. * h));
+    CHECK(f.get("dlecl_deg") == Approx(e.dlecl));
+    CHECK(f.get("dlecr_deg") == Approx(e.dlecr));
+  }
+}

@@ -85,3 +85,22 @@ TEST_CASE("B6 outside alpha <= 18, M <= 5 the rudder command and rate limit hold
   CHECK(f.get("delrc_deg") == Approx(held));
   CHECK(f.get("rudder_rate_max_deg_s") == Approx(10.));
 }
+
+TEST_CASE("B6 RATLIMR is 10 deg/s per control cycle at any step (000620 RATLIMR = H*10)",
+          "[autopilot][b6]") {
+  for (double steps_per_s : {25.0, 50.0}) {
+    Figure f("b6_rudder.yaml");
+    f.sim().options().steps_per_second = steps_per_s;
+    const double vr = 2200., batadt = 0.5, x6 = 0.1;
+    f.set({{"qbar_psf", 200.}, {"alpha_deg", 10.}, {"mach", 3.}, {"vr_ft_s", vr},
+           {"beta_dot_deg_s", batadt}, {"ay_lag_ft_s", x6}, {"delr_deg", 0.},
+           {"beta_deg", 1.}, {"chr_per_deg", -0.01}, {"chb_per_deg", 0.55}});
+    f.evaluate();
+    const double h = 1.0 / steps_per_s;
+    const double ey5 = gkr_listing(vr) * (3.4 * batadt - 4. * x6);
+    INFO("steps/s " << steps_per_s);
+    REQUIRE(std::fabs(ey5) > 10. * h);  // the command is rate limited
+    CHECK(std::fabs(f.get("delrc_deg")) == Approx(10. * h));
+    CHECK(f.get("delrc_deg") == Approx(delrc_listing(ey5, 0., 0., 10. * h)));
+  }
+}

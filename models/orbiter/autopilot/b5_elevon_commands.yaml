@@ -3,11 +3,12 @@
 # RATELIM relative to the panel positions, position limits).
 # q-bar < 2 psf (004771 "IF(QB -2.1665,550,550" = IF(QB-2.)665,550,550): the jump to 665 skips
 # the DLEC limit and the DELAC computation, DELAC keeps its value (reset 0, 000727).
-# RATELIM = H*20 (000616) deg per step: a parameter until the engine offers h as a signal.
+# RATELIM = H*20. (000616): the command may move 20 deg/s times the control cycle (h, or the
+# autopilot's sample interval when it is sampled), so it follows the run's step.
 diagram: elevon_commands
 doc: "Figure B5 - left/right elevon commands DLECL, DLECR; listing 003762, 005207-005272"
 parameters:
-  RATELIM_deg: {value: 0.8, unit: deg, doc: "elevon command change per step = 20 deg/s * h (listing 000616, h = 0.04 s)"}
+  ELEVON_CMD_RATE_deg_s: {value: 20.0, unit: deg/s, doc: "elevon command rate limit; RATELIM = 20 h per cycle (listing 000616)"}
 inputs: [dlec_deg, delac_cmd_deg, qbar_psf, delel_deg, deler_deg]
 blocks:
   - {name: two_psf, type: constant, params: {value: 2.0}, units: {y: lbf/ft^2}}
@@ -31,7 +32,8 @@ blocks:
     type: sample_hold
     inputs: {u: delac_limited, trigger: qbar_ge_2}
     params: {initial: 0.0}
-  - {name: ratelim, type: constant, params: {value: RATELIM_deg}}
+  - {name: cycle, type: sample_period}
+  - {name: ratelim, type: gain, inputs: {u: cycle}, params: {k: ELEVON_CMD_RATE_deg_s}, units: {y: deg}}
   # left: DLECL = DLEC + DELAC, within RATELIM of DELEL, then LIMIT(-35, 20) (005241-005250, 005267)
   - {name: left_raw, type: sum, inputs: [dlec_used, delac]}
   - {name: left_change, type: sum, inputs: [left_raw, delel_deg], params: {signs: "+-"}}

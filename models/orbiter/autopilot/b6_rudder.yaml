@@ -6,11 +6,11 @@
 # "1554", "1519" are ")554", ")519"; 005041 "CON1(2.6)" = CON1(2,6); 3.4 kept as read;
 # 005071 "HMR=QB*7331.*((CHR*DELR +CHB*BETDG)" has one "(" too many: HMR = QB*7331*(CHR*DELR +
 # CHB*BETDG) (GCHR, GCHB are referenced only where they are set, 000515-000516).
-# RATLIMR = H*10 (000620) deg per step: a parameter until the engine offers h as a signal.
+# RATLIMR = H*10. (000620): 10 deg/s times the control cycle (see B5's RATELIM).
 diagram: rudder
 doc: "Figure B6 - rudder command and hinge-moment rate limit; listing 005024-005122"
 parameters:
-  RATLIMR_deg: {value: 0.4, unit: deg, doc: "rudder command change per step = 10 deg/s * h (listing 000620, h = 0.04 s)"}
+  RUDDER_CMD_RATE_deg_s: {value: 10.0, unit: deg/s, doc: "rudder command rate limit; RATLIMR = 10 h per cycle (listing 000620)"}
 inputs: [qbar_psf, alpha_deg, mach, vr_ft_s, beta_dot_deg_s, ay_lag_ft_s, delr_deg, beta_deg,
          chr_per_deg, chb_per_deg]
 blocks:
@@ -34,7 +34,8 @@ blocks:
   # DELRC = -EY5 - .05*EY5I (005046)
   - {name: delrc_law, type: sum, inputs: [ey5, ey5i], params: {signs: "--", gains: [1.0, 0.05]}}
   # within RATLIMR of the rudder position DELR (005051-005056), then LIMIT +-22.8 (005062-005066)
-  - {name: ratlimr, type: constant, params: {value: RATLIMR_deg}}
+  - {name: cycle, type: sample_period}
+  - {name: ratlimr, type: gain, inputs: {u: cycle}, params: {k: RUDDER_CMD_RATE_deg_s}, units: {y: deg}}
   - {name: change, type: sum, inputs: [delrc_law, delr_deg], params: {signs: "+-"}}
   - {name: change_limited, type: variable_limiter, inputs: {u: change, limit: ratlimr}}
   - {name: rate_limited, type: sum, inputs: [delr_deg, change_limited]}

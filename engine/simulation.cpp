@@ -138,6 +138,14 @@ class CopyOutputs final : public Block {
  private:
   std::vector<std::uint32_t> from_, to_;
 };
+// The usual twin (a trig, compare or logic block) has one output: no loop.
+class CopyOutput final : public Block {
+ public:
+  CopyOutput(std::uint32_t from, std::uint32_t to) : from_(from), to_(to) {}
+  void output(Context& c) const override { c.sig[to_] = c.sig[from_]; }
+ private:
+  std::uint32_t from_, to_;
+};
 }  // namespace
 
 void Simulation::plan_passes() {
@@ -250,7 +258,12 @@ void Simulation::plan_passes() {
   copies_.clear();
   strided_ = false;
   auto copy_from = [&](int a, std::size_t b) {
-    copies_.push_back(std::make_unique<CopyOutputs>(diagram_->block_outputs(a), diagram_->block_outputs(b)));
+    const auto& from = diagram_->block_outputs(a);
+    const auto& to = diagram_->block_outputs(b);
+    if (from.size() == 1)
+      copies_.push_back(std::make_unique<CopyOutput>(from[0], to[0]));
+    else
+      copies_.push_back(std::make_unique<CopyOutputs>(from, to));
     return static_cast<const Block*>(copies_.back().get());
   };
   copied_blocks_ = 0;

@@ -118,7 +118,7 @@ class Simulation {
   std::vector<const Block*> major_ptrs_, minor_ptrs_;  // the same, as pointers (no indirection per pass)
   std::vector<unsigned char> continuous_;   // per block: Continuous rate in this run
   std::vector<unsigned char> cse_member_;   // per block: copies, or is copied by, another
-  std::vector<std::unique_ptr<Block>> copies_;  // CopyOutputs standing in for copies
+  std::vector<std::unique_ptr<Block>> copies_;  // CopyOutput(s) standing in for copies
   std::size_t copied_blocks_ = 0;           // blocks that copy a twin on the major pass
   bool strided_ = false;                    // some block of major_list_ is sampled
   bool replan_ = false;                     // plan_passes() before the next major pass

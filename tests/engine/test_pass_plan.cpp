@@ -87,11 +87,12 @@ blocks:
 
 int count(const std::string& path) { return arfds::test::calls()[path]; }
 
-// Every signal after every major pass, for a run of `steps` RK4 steps; `script` may
-// force or release signals before a given step.
+// Every signal after every major pass, for a run of `steps` RK4 steps of diagram `yaml`;
+// `script` may force or release signals before a given step.
 std::vector<std::vector<double>> history(bool plan, int steps,
-                                         const std::function<void(Simulation&, int)>& script) {
-  auto d = Diagram::load_string(kPlan);
+                                         const std::function<void(Simulation&, int)>& script,
+                                         const char* yaml = kPlan) {
+  auto d = Diagram::load_string(yaml);
   Simulation sim(d);
   sim.options().steps_per_second = 10;
   sim.options().scheme = Scheme::RK4;
@@ -219,20 +220,6 @@ TEST_CASE("minor passes run only what the stage derivatives read, and Anything b
   // The delay sampled the major-pass value: 3 t at the previous step, t = 0.9 s.
   CHECK(sim.signal("held.y") == Approx(2.7).epsilon(1e-15));
 
-  auto drawn_history = [&](bool plan) {
-    Simulation s(d);
-    s.options().steps_per_second = 10;
-    s.options().scheme = Scheme::RK4;
-    s.options().plan_passes = plan;
-    std::vector<std::vector<double>> h;
-    s.start();
-    for (int k = 0; k < 30; ++k) {
-      s.evaluate();
-      h.push_back(s.context().sig);
-      h.back().insert(h.back().end(), s.context().x.begin(), s.context().x.end());
-      s.step();
-    }
-    return h;
-  };
-  CHECK(bit_equal(drawn_history(true), drawn_history(false)));
+  auto none = [](Simulation&, int) {};
+  CHECK(bit_equal(history(true, 30, none, kMinorCone), history(false, 30, none, kMinorCone)));
 }

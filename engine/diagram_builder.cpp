@@ -367,7 +367,9 @@ void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, 
     fail(bn, file, path, e.what());
   }
   setup.finish(*block);
-  if (mode_ == Mode::Discover && bn["units"]) label_units(bn["units"], file, path);
+  // In both walks: discovery sets the labels before any connection is checked, and the
+  // build meets a bad `units:` again, which is where `arfds check` collects its errors.
+  if (bn["units"]) label_units(bn["units"], file, path);
   RateSpec rate = scopes_[scope].default_rate.value_or(RateSpec{});
   if (bn["rate"]) rate = parse_rate(bn["rate"], file);
   // What makes two InputsOnly blocks compute the same function (besides their inputs

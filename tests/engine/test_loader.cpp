@@ -267,17 +267,20 @@ blocks:
   - {name: b, type: test_gain, inputs: {u: c}, params: {kk: 1}}
   - {name: d, type: test_gain, inputs: {u: a}}
   - {name: e, type: test_gain, inputs: {u: nowhere}}
+  - {name: g, type: test_gain, inputs: {u: c}, units: {z: deg}}
 )");
   try {
     Diagram::check(f);
     FAIL("no error");
   } catch (const LoadErrors& e) {
-    // a (unknown type), b (unknown parameter), e (unknown signal); d's input names the
-    // failed block a, which is a's problem, not a fourth one.
-    REQUIRE(e.all().size() == 3);
+    // a (unknown type), b (unknown parameter), e (unknown signal), g (a units: label for
+    // an output it does not have); d's input names the failed block a, which is a's
+    // problem, not another one.
+    REQUIRE(e.all().size() == 4);
     CHECK_THAT(e.all()[0].what(), Contains("many.yaml:4:") && Contains("unknown block type"));
     CHECK_THAT(e.all()[1].what(), Contains("many.yaml:5:") && Contains("unknown parameter 'kk'"));
     CHECK_THAT(e.all()[2].what(), Contains("many.yaml:7:") && Contains("unknown signal 'nowhere'"));
+    CHECK_THAT(e.all()[3].what(), Contains("many.yaml:8:") && Contains("no output 'z'"));
   }
   // load() still stops at the first.
   CHECK_THROWS_WITH(Diagram::load(f), Contains("unknown block type") && !Contains("kk"));

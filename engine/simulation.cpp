@@ -164,9 +164,13 @@ void Simulation::plan_passes() {
   //           (the figures' own SIN(ALPHA), q-bar >= 2 psf tests...).
   const auto& blocks = diagram_->blocks();
   const std::size_t n = blocks.size();
-  std::vector<std::vector<std::uint32_t>> producers(n);
-  for (const auto& e : diagram_->edges())
+  // producers: feedthrough inputs (what output() reads). deriv_producers: every input of a
+  // block with continuous state (derivatives() reads inputs output() may not).
+  std::vector<std::vector<std::uint32_t>> producers(n), deriv_producers(n);
+  for (const auto& e : diagram_->edges()) {
     if (e.feedthrough) producers[e.to].push_back(static_cast<std::uint32_t>(e.from));
+    if (blocks[e.to]->has_derivatives()) deriv_producers[e.to].push_back(static_cast<std::uint32_t>(e.from));
+  }
   fixed_.assign(n, 0);
   std::vector<unsigned char> moves(n, 0);
   for (std::size_t b = 0; b < n; ++b) {
@@ -231,13 +235,10 @@ void Simulation::plan_passes() {
   // advance its own state on every pass, like the guidance's): the rest of the
   // autopilot, whose minor-pass values no one reads, is skipped. The major pass after
   // the step recomputes everything, so every value anyone sees is unchanged.
+  // (A block with continuous state is always Anything: BlockSetup::finish.)
   std::vector<unsigned char> needed(n, opts_.plan_passes ? 0 : 1);
   for (std::size_t b = 0; b < n; ++b)
-    if (blocks[b]->output_dependence() == OutputDependence::Anything || blocks[b]->has_derivatives())
-      needed[b] = 1;
-  std::vector<std::vector<std::uint32_t>> deriv_producers(n);
-  for (const auto& e : diagram_->edges())
-    if (blocks[e.to]->has_derivatives()) deriv_producers[e.to].push_back(static_cast<std::uint32_t>(e.from));
+    if (blocks[b]->output_dependence() == OutputDependence::Anything) needed[b] = 1;
   // Mark producers backwards from the consumers; a derivatives() input fed back from a
   // later block (through a state, no feedthrough) takes another sweep.
   for (bool grew = true; grew;) {
@@ -276,7 +277,10 @@ void Simulation::plan_passes() {
     strided_ = strided_ || stride_[b] != 1;
     if (moves[b] && needed[b]) {
       minor_list_.push_back(id);
-      minor_ptrs_.push_back(copy_minor[b] >= 0 ? copy_from(copy_minor[b], b) : blocks[b].get());
+      // The same twin on both passes: the major pass's copy serves.
+      minor_ptrs_.push_back(copy_minor[b] < 0               ? blocks[b].get()
+                            : copy_minor[b] == copy_major[b] ? major_ptrs_.back()
+                                                             : copy_from(copy_minor[b], b));
     }
   }
   replan_ = false;

@@ -5,18 +5,13 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "../scenario/scenario_test_util.hpp"
 
 namespace arfds::report_test {
 
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using scenario_test::slurp;  // a file's bytes
 
 inline std::filesystem::path fresh_dir(const std::string& program, const std::string& name) {
   const auto d = std::filesystem::temp_directory_path() / (program + "_" + std::to_string(::getpid())) / name;

@@ -1,40 +1,50 @@
 // compare: y = (a op b) as a boolean.
+#include <memory>
+
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
 namespace arfds {
-class Compare final : public Block {
+namespace {
+enum class CompareOp { Lt, Le, Gt, Ge, Eq, Ne };
+
+// One class per operator, picked at load, so output() has no switch: the autopilot's
+// mode tests run on every major pass.
+template <CompareOp Op>
+class CompareOf final : public Block {
  public:
-  enum class Op { Lt, Le, Gt, Ge, Eq, Ne };
-  explicit Compare(BlockSetup& s)
-      : a_(s.input("a")), b_(s.input("b")), y_(s.output("y", SigType::Bool)), op_(parse(s, s.text("op"))) { s.output_depends_on(OutputDependence::InputsOnly); }
+  CompareOf(std::uint32_t a, std::uint32_t b, std::uint32_t y) : a_(a), b_(b), y_(y) {}
   void output(Context& c) const override {
     const double a = in(c, a_), b = in(c, b_);
-    bool r = false;
-    switch (op_) {
-      case Op::Lt: r = a < b; break;
-      case Op::Le: r = a <= b; break;
-      case Op::Gt: r = a > b; break;
-      case Op::Ge: r = a >= b; break;
-      case Op::Eq: r = a == b; break;
-      case Op::Ne: r = a != b; break;
-    }
+    bool r;
+    if constexpr (Op == CompareOp::Lt) r = a < b;
+    else if constexpr (Op == CompareOp::Le) r = a <= b;
+    else if constexpr (Op == CompareOp::Gt) r = a > b;
+    else if constexpr (Op == CompareOp::Ge) r = a >= b;
+    else if constexpr (Op == CompareOp::Eq) r = a == b;
+    else r = a != b;
     out(c, y_, r ? 1.0 : 0.0);
   }
  private:
-  static Op parse(BlockSetup& s, const std::string& o) {
-    if (o == "lt") return Op::Lt;
-    if (o == "le") return Op::Le;
-    if (o == "gt") return Op::Gt;
-    if (o == "ge") return Op::Ge;
-    if (o == "eq") return Op::Eq;
-    if (o == "ne") return Op::Ne;
-    s.fail("op must be lt, le, gt, ge, eq or ne, not '" + o + "'");
-  }
   std::uint32_t a_, b_, y_;
-  Op op_;
 };
-ARFDS_REGISTER_BLOCK(Compare, "compare", "y = a op b (boolean)",
+
+std::unique_ptr<Block> make_compare(BlockSetup& s) {
+  const std::uint32_t a = s.input("a"), b = s.input("b");
+  const std::uint32_t y = s.output("y", SigType::Bool);
+  const std::string o = s.text("op");
+  s.output_depends_on(OutputDependence::InputsOnly);
+  if (o == "lt") return std::make_unique<CompareOf<CompareOp::Lt>>(a, b, y);
+  if (o == "le") return std::make_unique<CompareOf<CompareOp::Le>>(a, b, y);
+  if (o == "gt") return std::make_unique<CompareOf<CompareOp::Gt>>(a, b, y);
+  if (o == "ge") return std::make_unique<CompareOf<CompareOp::Ge>>(a, b, y);
+  if (o == "eq") return std::make_unique<CompareOf<CompareOp::Eq>>(a, b, y);
+  if (o == "ne") return std::make_unique<CompareOf<CompareOp::Ne>>(a, b, y);
+  s.fail("op must be lt, le, gt, ge, eq or ne, not '" + o + "'");
+}
+}  // namespace
+
+ARFDS_REGISTER_BLOCK_FACTORY(Compare, "compare", "y = a op b (boolean)",
     (std::vector<ParamDoc>{{"op", "-", "lt|le|gt|ge|eq|ne", "required"}}),
-    (std::vector<std::string>{"a", "b"}), (std::vector<std::string>{"y (bool)"}))
+    (std::vector<std::string>{"a", "b"}), (std::vector<std::string>{"y (bool)"}), make_compare)
 }  // namespace arfds

@@ -1,47 +1,87 @@
 // logic: boolean and / or / xor over a list, not of one input.
+#include <array>
+#include <memory>
+
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
 namespace arfds {
+namespace {
+enum class LogicOp { And, Or, Not, Xor };
+
+// The fold of `op` over the inputs' truth values (inputs are read, never evaluated, so
+// there is nothing to short-circuit).
+template <LogicOp Op>
+bool fold(bool r, bool v) {
+  if constexpr (Op == LogicOp::And) return r && v;
+  else if constexpr (Op == LogicOp::Or) return r || v;
+  else return r != v;  // Xor
+}
+
+// Any number of inputs.
+template <LogicOp Op>
 class Logic final : public Block {
  public:
-  enum class Op { And, Or, Not, Xor };
-  explicit Logic(BlockSetup& s) : op_(parse(s, s.text("op"))) {
-    s.output_depends_on(OutputDependence::InputsOnly);
-    u_ = s.input_list(1, SigType::Bool);
-    if (op_ == Op::Not && u_.size() != 1) s.fail("op 'not' takes exactly one input");
-    y_ = s.output("y", SigType::Bool);
-  }
+  Logic(std::vector<std::uint32_t> u, std::uint32_t y) : u_(std::move(u)), y_(y) {}
   void output(Context& c) const override {
-    bool r = false;
-    switch (op_) {
-      case Op::And:
-        r = true;
-        for (auto u : u_) r = r && in(c, u) != 0.0;
-        break;
-      case Op::Or:
-        for (auto u : u_) r = r || in(c, u) != 0.0;
-        break;
-      case Op::Not: r = in(c, u_[0]) == 0.0; break;
-      case Op::Xor:
-        for (auto u : u_) r = r != (in(c, u) != 0.0);
-        break;
-    }
+    bool r = Op == LogicOp::And;
+    for (auto u : u_) r = fold<Op>(r, in(c, u) != 0.0);
     out(c, y_, r ? 1.0 : 0.0);
   }
  private:
-  static Op parse(BlockSetup& s, const std::string& o) {
-    if (o == "and") return Op::And;
-    if (o == "or") return Op::Or;
-    if (o == "not") return Op::Not;
-    if (o == "xor") return Op::Xor;
-    s.fail("op must be and, or, not or xor, not '" + o + "'");
-  }
-  Op op_;
   std::vector<std::uint32_t> u_;
-  std::uint32_t y_ = 0;
+  std::uint32_t y_;
 };
-ARFDS_REGISTER_BLOCK(Logic, "logic", "boolean and|or|xor of the inputs, or not",
+
+// N inputs, unrolled, one class per operator (picked at load): no switch, no loop.
+template <LogicOp Op, std::size_t N>
+class LogicOf final : public Block {
+ public:
+  LogicOf(const std::vector<std::uint32_t>& u, std::uint32_t y) : y_(y) {
+    for (std::size_t i = 0; i < N; ++i) u_[i] = u[i];
+  }
+  void output(Context& c) const override {
+    const double* sig = c.sig.data();
+    bool r;
+    if constexpr (Op == LogicOp::Not) {
+      r = sig[u_[0]] == 0.0;
+    } else {
+      r = Op == LogicOp::And;
+      for (std::size_t i = 0; i < N; ++i) r = fold<Op>(r, sig[u_[i]] != 0.0);
+    }
+    c.sig[y_] = r ? 1.0 : 0.0;
+  }
+ private:
+  std::array<std::uint32_t, N> u_;
+  std::uint32_t y_;
+};
+
+template <LogicOp Op>
+std::unique_ptr<Block> make_logic_of(std::vector<std::uint32_t> u, std::uint32_t y) {
+  switch (u.size()) {
+    case 1: return std::make_unique<LogicOf<Op, 1>>(u, y);
+    case 2: return std::make_unique<LogicOf<Op, 2>>(u, y);
+    case 3: return std::make_unique<LogicOf<Op, 3>>(u, y);
+    default: return std::make_unique<Logic<Op>>(std::move(u), y);
+  }
+}
+
+std::unique_ptr<Block> make_logic(BlockSetup& s) {
+  const std::string o = s.text("op");
+  s.output_depends_on(OutputDependence::InputsOnly);
+  if (o != "and" && o != "or" && o != "not" && o != "xor")
+    s.fail("op must be and, or, not or xor, not '" + o + "'");
+  std::vector<std::uint32_t> u = s.input_list(1, SigType::Bool);
+  if (o == "not" && u.size() != 1) s.fail("op 'not' takes exactly one input");
+  const std::uint32_t y = s.output("y", SigType::Bool);
+  if (o == "and") return make_logic_of<LogicOp::And>(std::move(u), y);
+  if (o == "or") return make_logic_of<LogicOp::Or>(std::move(u), y);
+  if (o == "xor") return make_logic_of<LogicOp::Xor>(std::move(u), y);
+  return std::make_unique<LogicOf<LogicOp::Not, 1>>(u, y);
+}
+}  // namespace
+
+ARFDS_REGISTER_BLOCK_FACTORY(Logic, "logic", "boolean and|or|xor of the inputs, or not",
     (std::vector<ParamDoc>{{"op", "-", "and|or|not|xor", "required"}}),
-    (std::vector<std::string>{"u1..un (bool, list)"}), (std::vector<std::string>{"y (bool)"}))
+    (std::vector<std::string>{"u1..un (bool, list)"}), (std::vector<std::string>{"y (bool)"}), make_logic)
 }  // namespace arfds

@@ -1,12 +1,17 @@
 // product: y = k*u1*u2*...*un, k a constant factor (default 1), e.g. the hinge moment
 // 19047*QB*GCHE*CHEL of listing 006154 is one block.
+#include <array>
+#include <memory>
+
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
 namespace arfds {
+namespace {
+// Any number of inputs.
 class Product final : public Block {
  public:
-  explicit Product(BlockSetup& s) : u_(s.input_list(1)), y_(s.output("y")), k_(s.constant("k", "-", 1.0)) { s.output_depends_on(OutputDependence::InputsOnly); }
+  Product(std::vector<std::uint32_t> u, std::uint32_t y, double k) : u_(std::move(u)), y_(y), k_(k) {}
   void output(Context& c) const override {
     double acc = k_;
     for (auto u : u_) acc *= in(c, u);
@@ -17,7 +22,42 @@ class Product final : public Block {
   std::uint32_t y_;
   double k_;
 };
-ARFDS_REGISTER_BLOCK(Product, "product", "y = k * product of the inputs",
+
+// N inputs, unrolled (as SumOf in sum.cpp): the same products in the same order.
+template <std::size_t N>
+class ProductOf final : public Block {
+ public:
+  ProductOf(const std::vector<std::uint32_t>& u, std::uint32_t y, double k) : k_(k), y_(y) {
+    for (std::size_t i = 0; i < N; ++i) u_[i] = u[i];
+  }
+  void output(Context& c) const override {
+    const double* sig = c.sig.data();
+    double acc = k_;
+    for (std::size_t i = 0; i < N; ++i) acc *= sig[u_[i]];
+    c.sig[y_] = acc;
+  }
+ private:
+  double k_;
+  std::array<std::uint32_t, N> u_;
+  std::uint32_t y_;
+};
+
+std::unique_ptr<Block> make_product(BlockSetup& s) {
+  std::vector<std::uint32_t> u = s.input_list(1);
+  const std::uint32_t y = s.output("y");
+  const double k = s.constant("k", "-", 1.0);
+  s.output_depends_on(OutputDependence::InputsOnly);
+  switch (u.size()) {
+    case 1: return std::make_unique<ProductOf<1>>(u, y, k);
+    case 2: return std::make_unique<ProductOf<2>>(u, y, k);
+    case 3: return std::make_unique<ProductOf<3>>(u, y, k);
+    case 4: return std::make_unique<ProductOf<4>>(u, y, k);
+    default: return std::make_unique<Product>(std::move(u), y, k);
+  }
+}
+}  // namespace
+
+ARFDS_REGISTER_BLOCK_FACTORY(Product, "product", "y = k * product of the inputs",
     (std::vector<ParamDoc>{{"k", "-", "constant factor", "1"}}),
-    (std::vector<std::string>{"u1..un (list)"}), (std::vector<std::string>{"y"}))
+    (std::vector<std::string>{"u1..un (list)"}), (std::vector<std::string>{"y"}), make_product)
 }  // namespace arfds

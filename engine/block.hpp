@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -99,8 +100,8 @@ class Block {
   virtual void summarize(const Context& /*ctx*/, std::vector<Finding>& /*out*/) const {}
 
   // Identification, for messages: the block's full path ("autopilot.elevator.kalpha").
-  const std::string& path() const { return path_; }
-  const std::string& type() const { return type_; }
+  const std::string& path() const { return names_->path; }
+  const std::string& type() const { return names_->type; }
 
   bool has_derivatives() const { return n_cstate_ > 0; }
   bool has_update() const { return has_update_; }
@@ -133,8 +134,13 @@ class Block {
  private:
   friend class BlockSetup;
   friend class DiagramBuilder;
-  std::string path_;
-  std::string type_;
+  // The names are for messages only, so they live out of line: the per-pass fields
+  // (the vtable pointer, these offsets and the derived block's own indices) then share
+  // the object's first cache line.
+  struct Names {
+    std::string path, type;
+  };
+  std::unique_ptr<const Names> names_ = std::make_unique<const Names>();
   std::size_t cstate_offset_ = 0;
   std::size_t n_cstate_ = 0;
   std::size_t work_offset_ = 0;

@@ -57,4 +57,11 @@ struct BlockRegistrar {
         return std::make_unique<CLASS>(s);                                             \
       }}};
 
+// The same, with a factory `std::unique_ptr<Block>(BlockSetup&)` that may pick one of
+// several implementations from the configuration (sum and product pick an unrolled one
+// for a few inputs). ID only names the registrar object.
+#define ARFDS_REGISTER_BLOCK_FACTORY(ID, TYPE, SUMMARY, PARAMS, INPUTS, OUTPUTS, FACTORY) \
+  static const ::arfds::BlockRegistrar arfds_registrar_##ID{                             \
+      ::arfds::BlockTypeInfo{TYPE, SUMMARY, PARAMS, INPUTS, OUTPUTS, FACTORY}};
+
 }  // namespace arfds

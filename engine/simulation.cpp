@@ -123,6 +123,10 @@ void Simulation::resolve_rates() {
     if (blocks[b]->has_derivatives()) deriv_list_.push_back(static_cast<std::uint32_t>(b));
     if (blocks[b]->has_update()) update_list_.push_back(static_cast<std::uint32_t>(b));
   }
+  deriv_ptrs_.clear();
+  update_ptrs_.clear();
+  for (auto b : deriv_list_) deriv_ptrs_.push_back(blocks[b].get());
+  for (auto b : update_list_) update_ptrs_.push_back(blocks[b].get());
 }
 
 namespace {
@@ -353,8 +357,12 @@ void Simulation::eval_major() {
       if (any_override && block_overridden_[b]) apply_overrides(b);
     }
   }
-  for (auto b : update_list_)
-    if (hit_[b]) blocks[b]->sample(ctx);
+  if (!strided_) {
+    for (const Block* p : update_ptrs_) p->sample(ctx);  // every block hit
+  } else {
+    for (auto b : update_list_)
+      if (hit_[b]) blocks[b]->sample(ctx);
+  }
   derivatives();
 }
 
@@ -377,16 +385,15 @@ void Simulation::eval_minor(double t, const double* x) {
 }
 
 void Simulation::derivatives() {
-  const auto& blocks = diagram_->blocks();
-  for (auto b : deriv_list_) blocks[b]->derivatives(ctx_);
+  for (const Block* p : deriv_ptrs_) p->derivatives(ctx_);
 }
 
 namespace {
 // Bit 63 of the result is set when any of v[0..n) is NaN or infinite (see check_finite).
-// Integer AND/ADD/OR only, so the AVX2 clone (picked at load time where the CPU has it)
-// gives the same answer as the SSE2 one, four doubles at a time.
+// Integer AND/ADD/OR only, so the AVX-512 and AVX2 clones (picked at load time where the
+// CPU has them) give the same answer as the SSE2 one, eight or four doubles at a time.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 std::uint64_t exponent_carry(const double* v, std::size_t n) {
   constexpr std::uint64_t kExp = 0x7ff0000000000000ull, kOne = 1ull << 52;
@@ -519,8 +526,12 @@ void Simulation::combine_and_update() {
   // Discrete updates of the blocks that had their sample hit at pass 0.
   const auto& blocks = diagram_->blocks();
   ctx_.t = time();
-  for (auto b : update_list_)
-    if (hit_[b]) blocks[b]->update(ctx_);
+  if (!strided_) {
+    for (const Block* p : update_ptrs_) p->update(ctx_);
+  } else {
+    for (auto b : update_list_)
+      if (hit_[b]) blocks[b]->update(ctx_);
+  }
   ++ctx_.step;
   ctx_.t = time();
   ctx_.pass = 0;

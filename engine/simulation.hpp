@@ -124,6 +124,7 @@ class Simulation {
   bool replan_ = false;                     // plan_passes() before the next major pass
   std::vector<std::uint32_t> deriv_list_;   // blocks with continuous state
   std::vector<std::uint32_t> update_list_;  // blocks with update()
+  std::vector<const Block*> deriv_ptrs_, update_ptrs_;  // the same two lists, as pointers
   std::vector<unsigned char> hit_;          // per block, at this step's major pass
 
   // Overrides: per block, a range into override_sig_/override_val_.

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "engine/diagram.hpp"
@@ -372,5 +373,129 @@ TEST_CASE("sample_period gives the block's own interval: h, or T when sampled", 
     s.evaluate();
     CHECK(s.signal(sig(s, "every_pass.y")) == 1.0 / steps_per_s);
     CHECK(s.signal(sig(s, "sampled.y")) == Approx(0.2).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("sum and product of 1 to 6 inputs: the documented formula, term by term", "[diagram]") {
+  // 1-4 inputs use the unrolled implementations, 5 and 6 the general one: each must give
+  // bias + c1*u1 + c2*u2 + ... and k*u1*u2*... evaluated left to right, bit for bit.
+  const double u[6] = {0.1, -0.7, 1.0 / 3.0, 2.5e-3, -41.75, 0.3};
+  const double g[6] = {0.25, 6.0, 1.1, -3.0, 0.01, 7.0};
+  const char* signs = "+-+--+";
+  auto exact = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  for (int n = 1; n <= 6; ++n) {
+    std::string body, list, gains, sg;
+    for (int i = 0; i < n; ++i) {
+      body += "  - {name: c" + std::to_string(i) + ", type: constant, params: {value: " +
+              exact(u[i]) + "}}\n";
+      list += (i ? ", c" : "c") + std::to_string(i);
+      gains += (i ? ", " : "") + exact(g[i]);
+      sg += signs[i];
+    }
+    body += "  - {name: s, type: sum, inputs: [" + list + "], params: {signs: \"" + sg +
+            "\", gains: [" + gains + "], bias: 0.125}}\n";
+    body += "  - {name: p, type: product, inputs: [" + list + "], params: {k: 19047.0}}\n";
+    Simulation s(load(body));
+    s.evaluate();
+    double sum = 0.125, prod = 19047.0;
+    for (int i = 0; i < n; ++i) {
+      sum += (signs[i] == '+' ? g[i] : -g[i]) * s.signal(sig(s, "c" + std::to_string(i)));
+      prod *= s.signal(sig(s, "c" + std::to_string(i)));
+    }
+    INFO(n << " inputs");
+    CHECK(s.signal(sig(s, "c0")) == u[0]);  // the constants arrive exactly
+    CHECK(s.signal(sig(s, "s")) == sum);
+    CHECK(s.signal(sig(s, "p")) == prod);
+  }
+}
+
+TEST_CASE("logic of 1 to 5 inputs against counting, compare against IEEE order", "[diagram]") {
+  // and = all true, or = any true, xor = an odd number true; every pattern of 1..5 inputs
+  // (1-3 are unrolled, 4 and 5 take the general loop).
+  for (int n = 1; n <= 5; ++n) {
+    for (int bits = 0; bits < (1 << n); ++bits) {
+      std::string body, list;
+      int ones = 0;
+      for (int i = 0; i < n; ++i) {
+        const int v = (bits >> i) & 1;
+        ones += v;
+        body += "  - {name: c" + std::to_string(i) + ", type: constant, params: {value: " +
+                std::to_string(v) + "}}\n  - {name: b" + std::to_string(i) +
+                ", type: compare, inputs: {a: c" + std::to_string(i) + ", b: half}, params: {op: gt}}\n";
+        list += (i ? ", b" : "b") + std::to_string(i);
+      }
+      body += "  - {name: half, type: constant, params: {value: 0.5}}\n";
+      for (const char* op : {"and", "or", "xor"})
+        body += std::string("  - {name: ") + op + ", type: logic, inputs: [" + list +
+                "], params: {op: " + op + "}}\n";
+      if (n == 1) body += "  - {name: nt, type: logic, inputs: [b0], params: {op: not}}\n";
+      Simulation s(load(body));
+      s.evaluate();
+      INFO(n << " inputs, pattern " << bits);
+      CHECK(s.signal(sig(s, "and")) == (ones == n ? 1.0 : 0.0));
+      CHECK(s.signal(sig(s, "or")) == (ones > 0 ? 1.0 : 0.0));
+      CHECK(s.signal(sig(s, "xor")) == (ones % 2 == 1 ? 1.0 : 0.0));
+      if (n == 1) CHECK(s.signal(sig(s, "nt")) == (ones == 0 ? 1.0 : 0.0));
+    }
+  }
+  // Every operator on a < b, a == b, a > b and a NaN (every ordered test false, ne true).
+  const double nan = std::nan("");
+  const double pairs[4][2] = {{1.0, 2.0}, {2.0, 2.0}, {3.0, 2.0}, {nan, 2.0}};
+  for (const auto& p : pairs) {
+    Simulation s(load(R"Y(
+  - {name: lt, type: compare, inputs: {a: a, b: b}, params: {op: lt}}
+  - {name: le, type: compare, inputs: {a: a, b: b}, params: {op: le}}
+  - {name: gt, type: compare, inputs: {a: a, b: b}, params: {op: gt}}
+  - {name: ge, type: compare, inputs: {a: a, b: b}, params: {op: ge}}
+  - {name: eq, type: compare, inputs: {a: a, b: b}, params: {op: eq}}
+  - {name: ne, type: compare, inputs: {a: a, b: b}, params: {op: ne}}
+)Y", "a, b"));
+    s.options().check_finite = false;
+    s.set_input(sig(s, "a"), p[0]);
+    s.set_input(sig(s, "b"), p[1]);
+    s.evaluate();
+    const double a = p[0], b = p[1];
+    INFO("a = " << a << ", b = " << b);
+    CHECK(s.signal(sig(s, "lt")) == (a < b ? 1.0 : 0.0));
+    CHECK(s.signal(sig(s, "le")) == (a <= b ? 1.0 : 0.0));
+    CHECK(s.signal(sig(s, "gt")) == (a > b ? 1.0 : 0.0));
+    CHECK(s.signal(sig(s, "ge")) == (a >= b ? 1.0 : 0.0));
+    CHECK(s.signal(sig(s, "eq")) == (a == b ? 1.0 : 0.0));
+    CHECK(s.signal(sig(s, "ne")) == (a != b ? 1.0 : 0.0));
+  }
+}
+
+TEST_CASE("schedule: linear between points, clamped, wherever the input jumps", "[diagram][table]") {
+  // The schedule keeps the last segment as its search's starting point; the value must
+  // not depend on where the input came from. Walk the input up, down and across several
+  // segments at once, through breakpoints, beyond both ends and onto -0.
+  const double xs[5] = {-10.0, -2.5, 0.0, 5.0, 8.0}, ys[5] = {1.0, 0.3, 3.0, 3.0, -2.0};
+  auto d = load(R"Y(
+  - {name: g, type: schedule, inputs: {u: u}, params: {points: [[-10, 1], [-2.5, 0.3], [0, 3], [5, 3], [8, -2]]}}
+  - {name: one, type: schedule, inputs: {u: u}, params: {points: [[2, 7]]}}
+)Y", "u");
+  auto expected = [&](double x) {
+    if (x <= xs[0]) return ys[0];
+    if (x >= xs[4]) return ys[4];
+    std::size_t i = 0;
+    while (!(x < xs[i + 1])) ++i;
+    const double f = (x - xs[i]) / (xs[i + 1] - xs[i]);
+    return ys[i] + f * (ys[i + 1] - ys[i]);
+  };
+  Simulation s(d);
+  const auto u = sig(s, "u");
+  const double walk[] = {-11.0, -10.0, -9.0, -2.5, -2.4999, 0.0, -0.0, 4.9, 5.0, 7.9, 8.0,
+                         30.0, 7.0, -9.5, 6.0, -0.0, -1.0, 2.5, -2.5, -10.0, 1e300, -1e300, 0.1};
+  for (double x : walk) {
+    s.set_input(u, x);
+    s.evaluate();
+    INFO("u = " << x);
+    CHECK(s.signal(sig(s, "g")) == expected(x));
+    CHECK(s.signal(sig(s, "one")) == 7.0);
+    s.step();
   }
 }

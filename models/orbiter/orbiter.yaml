@@ -29,9 +29,12 @@ blocks:
     type: air_data
     inputs: {V_ft_s: body.V_ft_s, rho_slug_ft3: atmos.rho_slug_ft3, a_ft_s: atmos.a_ft_s, mu_slug_ft_s: atmos.mu_slug_ft_s}
     params: {RNREF: RNREF}
-  # ---- aerodynamic data base (DATAFUN 001725, 003774) ----
+  # ---- aerodynamic data base (DATAFUN 001725, 003774): every pass, or with function switch 5
+  # on the first pass of a step only (001721 IF(LDISI(37))800,801; 800 IF(INT-1)801,801,802:
+  # the coefficients hold through the later passes, the same gate at 003770 for DATAFUN(2)) ----
   - name: db
     type: aero_database
+    rate: {step: true, when: FS5}
     inputs: {mach: air.mach, alpha_deg: body.alpha_deg, de_deg: autopilot.dele_deg, dsb_deg: autopilot.delsb_deg,
              dbf_deg: autopilot.delbf_deg, del_deg: autopilot.delel_deg, der_deg: autopilot.deler_deg}
     params: {vehicle: data/vehicle.yaml}

@@ -62,6 +62,7 @@ switches:
   FS1:     {value: 0, unit: bool, doc: "function switch 1: 1 = guidance only every GUIDDT (002065)"}
   FS2:     {value: 0, unit: bool, doc: "function switch 2: Adams-Moulton predictor only"}
   FS3:     {value: 0, unit: bool, doc: "function switch 3: single step"}
+  FS5:     {value: 0, unit: bool, doc: "function switch 5: 1 = aerodynamic data base (DATAFUN) on the first pass of a step only, held on the others (001721, 003770)"}
 
 integration:
   IDELT:   {value: 25, unit: 1/s, doc: "integration steps per second (INTEG(3), 000231)"}

@@ -100,8 +100,8 @@ class Block {
   virtual void summarize(const Context& /*ctx*/, std::vector<Finding>& /*out*/) const {}
 
   // Identification, for messages: the block's full path ("autopilot.elevator.kalpha").
-  const std::string& path() const { return names_->path; }
-  const std::string& type() const { return names_->type; }
+  const std::string& path() const { return names_ ? names_->path : no_name(); }
+  const std::string& type() const { return names_ ? names_->type : no_name(); }
 
   bool has_derivatives() const { return n_cstate_ > 0; }
   bool has_update() const { return has_update_; }
@@ -140,7 +140,11 @@ class Block {
   struct Names {
     std::string path, type;
   };
-  std::unique_ptr<const Names> names_ = std::make_unique<const Names>();
+  std::unique_ptr<const Names> names_;  // set by BlockSetup::finish; none for the engine's own copies
+  static const std::string& no_name() {
+    static const std::string empty;
+    return empty;
+  }
   std::size_t cstate_offset_ = 0;
   std::size_t n_cstate_ = 0;
   std::size_t work_offset_ = 0;

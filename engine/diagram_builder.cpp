@@ -495,6 +495,14 @@ std::uint32_t DiagramBuilder::resolve_input(const BlockSetup& s, const std::stri
   return *id;
 }
 
+namespace {
+// A unit a value can be checked against: not empty, not "-" (dimensionless or unit-agnostic,
+// as a generic gain's k is), and not a description such as "units of u" or "units/s".
+bool definite_unit(const std::string& u) {
+  return !u.empty() && u != "-" && u.find("units") == std::string::npos;
+}
+}  // namespace
+
 std::uint32_t DiagramBuilder::block_param(const BlockSetup& s, const std::string& key,
                                           const YAML::Node& value, double default_value,
                                           bool has_default, const std::string& unit,
@@ -522,7 +530,16 @@ std::uint32_t DiagramBuilder::block_param(const BlockSetup& s, const std::string
     if (auto num = scalar_number(value)) {
       v = *num;
     } else if (value.IsScalar()) {
-      if (auto id = d_->params_.find(value.Scalar())) return *id;
+      if (auto id = d_->params_.find(value.Scalar())) {
+        // A named run parameter carries its declared unit; where the block takes a definite
+        // unit and the parameter declares one, they must agree (as for {value, unit} above).
+        const std::string& declared = d_->params_.info(*id).unit;
+        if (definite_unit(unit) && definite_unit(declared) && declared != unit)
+          throw LoadError(location(value, s.file()), s.path(),
+                          "parameter '" + key + "': run parameter '" + value.Scalar() + "' is in " +
+                              declared + " but the block takes " + unit);
+        return *id;
+      }
       throw LoadError(location(value, s.file()), s.path(),
                       "parameter '" + key + "': '" + value.Scalar() +
                           "' is neither a number nor a declared run parameter");

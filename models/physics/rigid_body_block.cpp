@@ -124,13 +124,13 @@ class RigidBody6Dof final : public Block {
         l_(s.input("L_ftlbf", SigType::Real, false)),
         m_(s.input("M_ftlbf", SigType::Real, false)),
         n_(s.input("N_ftlbf", SigType::Real, false)),
-        weight_(s.param("WEIGHT", "lbm", "vehicle weight (mass = WEIGHT/32.174 slug)")),
-        ex_(s.param("EX", "slug ft^2", "Ixx")),
-        ey_(s.param("EY", "slug ft^2", "Iyy")),
-        ez_(s.param("EZ", "slug ft^2", "Izz")),
-        exy_(s.param("EXY", "slug ft^2", "Ixy (product of inertia)", 0.0)),
-        exz_(s.param("EXZ", "slug ft^2", "Ixz (product of inertia)", 0.0)),
-        eyz_(s.param("EYZ", "slug ft^2", "Iyz (product of inertia)", 0.0)),
+        weight_(s.param("WEIGHT", "lb", "vehicle weight (mass = WEIGHT/32.174 slug)")),
+        ex_(s.param("EX", "slug-ft^2", "Ixx")),
+        ey_(s.param("EY", "slug-ft^2", "Iyy")),
+        ez_(s.param("EZ", "slug-ft^2", "Izz")),
+        exy_(s.param("EXY", "slug-ft^2", "Ixy (product of inertia)", 0.0)),
+        exz_(s.param("EXZ", "slug-ft^2", "Ixz (product of inertia)", 0.0)),
+        eyz_(s.param("EYZ", "slug-ft^2", "Iyz (product of inertia)", 0.0)),
         spherical_(s.param("LOGIC2", "bool", "1 replaces the Earth by the listing's spherical one (LOGIC(2), 000750)", 0.0)) {
     const std::string convention = s.text("initial_conditions", "listing");
     if (convention == "geodetic_ned") geodetic_ = true;
@@ -327,13 +327,13 @@ class RigidBody6Dof final : public Block {
 
 std::vector<ParamDoc> param_docs() {
   std::vector<ParamDoc> v{
-      {"WEIGHT", "lbm", "vehicle weight; mass = WEIGHT/32.174 slug (000667)", "required"},
-      {"EX", "slug ft^2", "Ixx", "required"},
-      {"EY", "slug ft^2", "Iyy", "required"},
-      {"EZ", "slug ft^2", "Izz", "required"},
-      {"EXY", "slug ft^2", "Ixy; [I] = [[Ixx,-Ixy,-Ixz],[-Ixy,Iyy,-Iyz],[-Ixz,-Iyz,Izz]]", "0"},
-      {"EXZ", "slug ft^2", "Ixz", "0"},
-      {"EYZ", "slug ft^2", "Iyz", "0"},
+      {"WEIGHT", "lb", "vehicle weight; mass = WEIGHT/32.174 slug (000667)", "required"},
+      {"EX", "slug-ft^2", "Ixx", "required"},
+      {"EY", "slug-ft^2", "Iyy", "required"},
+      {"EZ", "slug-ft^2", "Izz", "required"},
+      {"EXY", "slug-ft^2", "Ixy; [I] = [[Ixx,-Ixy,-Ixz],[-Ixy,Iyy,-Iyz],[-Ixz,-Iyz,Izz]]", "0"},
+      {"EXZ", "slug-ft^2", "Ixz", "0"},
+      {"EYZ", "slug-ft^2", "Iyz", "0"},
   };
   for (const auto& p : kIcParams) v.push_back({p.name, p.unit, p.meaning, std::to_string(p.default_value)});
   v.push_back({"initial_conditions", "-",

@@ -108,6 +108,22 @@ TEST_CASE("every loader mistake names file:line:column and the block", "[loader]
     CHECK_THAT(m, Contains("test.yaml:2:") && Contains("block 'o'") && Contains("given in Hz but the block takes 1/s"));
     CHECK_NOTHROW(Diagram::load_string("blocks:\n  - {name: o, type: test_ode, params: {lambda: {value: 2, unit: 1/s}}}\n"));
   }
+  SECTION("run parameter in another unit than the block takes") {
+    // test_ode's lambda is in 1/s: a run parameter declared in s is a mistake, reported at
+    // the reference; one in 1/s, or a dimensionless one ("-"), is accepted.
+    const auto m = load_error("parameters:\n  TAU: {value: 2, unit: s}\nblocks:\n"
+                              "  - {name: o, type: test_ode, params: {lambda: TAU}}\n");
+    CHECK_THAT(m, Contains("test.yaml:4:") && Contains("block 'o'") &&
+                      Contains("run parameter 'TAU' is in s but the block takes 1/s"));
+    CHECK_NOTHROW(Diagram::load_string("parameters:\n  RATE: {value: 2, unit: 1/s}\nblocks:\n"
+                                       "  - {name: o, type: test_ode, params: {lambda: RATE}}\n"));
+    CHECK_NOTHROW(Diagram::load_string("parameters:\n  K: {value: 2, unit: '-'}\nblocks:\n"
+                                       "  - {name: o, type: test_ode, params: {lambda: K}}\n"));
+    // A unit-agnostic block parameter (a gain's k is "-") takes a parameter in any unit.
+    CHECK_NOTHROW(Diagram::load_string("parameters:\n  RATE_deg_s: {value: 20, unit: deg/s}\nblocks:\n"
+                                       "  - {name: c, type: constant, params: {value: 1}}\n"
+                                       "  - {name: g, type: gain, inputs: {u: c}, params: {k: RATE_deg_s}}\n"));
+  }
   SECTION("unknown key") {
     CHECK_THAT(load_error("blocs: []\n"), Contains("test.yaml:1:1") && Contains("unknown key 'blocs'"));
   }

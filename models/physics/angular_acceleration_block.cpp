@@ -7,6 +7,7 @@
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
+#include "models/physics/mass_params.hpp"
 #include "models/physics/eom.hpp"
 
 namespace arfds {
@@ -21,13 +22,7 @@ class AngularAcceleration final : public Block {
         l_(s.input("L_ftlbf")),
         m_(s.input("M_ftlbf")),
         n_(s.input("N_ftlbf")),
-        weight_(s.param("WEIGHT", "lb", "vehicle weight (mass = WEIGHT/32.174 slug)")),
-        ex_(s.param("EX", "slug-ft^2", "Ixx")),
-        ey_(s.param("EY", "slug-ft^2", "Iyy")),
-        ez_(s.param("EZ", "slug-ft^2", "Izz")),
-        exy_(s.param("EXY", "slug-ft^2", "Ixy", 0.0)),
-        exz_(s.param("EXZ", "slug-ft^2", "Ixz", 0.0)),
-        eyz_(s.param("EYZ", "slug-ft^2", "Iyz", 0.0)),
+        mass_(declare_mass_params(s)),
         pdot_(s.output("p_dot_rad_s2", SigType::Real, "rad/s^2")),
         qdot_(s.output("q_dot_rad_s2", SigType::Real, "rad/s^2")),
         rdot_(s.output("r_dot_rad_s2", SigType::Real, "rad/s^2")) {
@@ -35,9 +30,7 @@ class AngularAcceleration final : public Block {
   }
   void init(Context& c, double) const override {
     try {
-      work<physics::MassProperties>(c) = physics::MassProperties::from(
-          param(c, weight_) / physics::kLbmPerSlug, param(c, ex_), param(c, ey_), param(c, ez_),
-          param(c, exy_), param(c, exz_), param(c, eyz_));
+      work<physics::MassProperties>(c) = mass_properties(c, mass_);
     } catch (const std::exception& e) {
       throw RunError(path() + ": " + e.what());
     }
@@ -52,20 +45,16 @@ class AngularAcceleration final : public Block {
   }
 
  private:
-  std::uint32_t p_, q_, r_, l_, m_, n_, weight_, ex_, ey_, ez_, exy_, exz_, eyz_, pdot_, qdot_, rdot_;
+  std::uint32_t p_, q_, r_, l_, m_, n_;
+  MassParamIds mass_;
+  std::uint32_t pdot_, qdot_, rdot_;
 };
 
 }  // namespace
 
 ARFDS_REGISTER_BLOCK(AngularAcceleration, "angular_acceleration",
                      "pdot, qdot, rdot = [I]^-1 (M - w x [I] w) (listing 005676-005752)",
-                     (std::vector<ParamDoc>{{"WEIGHT", "lb", "vehicle weight", "required"},
-                                            {"EX", "slug-ft^2", "Ixx", "required"},
-                                            {"EY", "slug-ft^2", "Iyy", "required"},
-                                            {"EZ", "slug-ft^2", "Izz", "required"},
-                                            {"EXY", "slug-ft^2", "Ixy", "0"},
-                                            {"EXZ", "slug-ft^2", "Ixz", "0"},
-                                            {"EYZ", "slug-ft^2", "Iyz", "0"}}),
+                     mass_param_docs(),
                      (std::vector<std::string>{"p_rad_s", "q_rad_s", "r_rad_s", "L_ftlbf", "M_ftlbf", "N_ftlbf"}),
                      (std::vector<std::string>{"p_dot_rad_s2", "q_dot_rad_s2", "r_dot_rad_s2"}))
 

@@ -18,6 +18,7 @@
 #include "engine/registry.hpp"
 #include "models/physics/eom.hpp"
 #include "models/physics/initial_conditions.hpp"
+#include "models/physics/mass_params.hpp"
 
 namespace arfds {
 namespace {
@@ -124,13 +125,7 @@ class RigidBody6Dof final : public Block {
         l_(s.input("L_ftlbf", SigType::Real, false)),
         m_(s.input("M_ftlbf", SigType::Real, false)),
         n_(s.input("N_ftlbf", SigType::Real, false)),
-        weight_(s.param("WEIGHT", "lb", "vehicle weight (mass = WEIGHT/32.174 slug)")),
-        ex_(s.param("EX", "slug-ft^2", "Ixx")),
-        ey_(s.param("EY", "slug-ft^2", "Iyy")),
-        ez_(s.param("EZ", "slug-ft^2", "Izz")),
-        exy_(s.param("EXY", "slug-ft^2", "Ixy (product of inertia)", 0.0)),
-        exz_(s.param("EXZ", "slug-ft^2", "Ixz (product of inertia)", 0.0)),
-        eyz_(s.param("EYZ", "slug-ft^2", "Iyz (product of inertia)", 0.0)),
+        mass_(declare_mass_params(s)),
         spherical_(s.param("LOGIC2", "bool", "1 replaces the Earth by the listing's spherical one (LOGIC(2), 000750)", 0.0)) {
     const std::string convention = s.text("initial_conditions", "listing");
     if (convention == "geodetic_ned") geodetic_ = true;
@@ -179,9 +174,7 @@ class RigidBody6Dof final : public Block {
     w.spherical = param(c, spherical_) != 0.0;
     w.cached = false;  // a restarted run may have new parameters (winds) at the same (t, state)
     try {
-      w.mass = physics::MassProperties::from(param(c, weight_) / physics::kLbmPerSlug,
-                                             param(c, ex_), param(c, ey_), param(c, ez_),
-                                             param(c, exy_), param(c, exz_), param(c, eyz_));
+      w.mass = mass_properties(c, mass_);
       if (geodetic_) {
         physics::GeodeticInitialConditions g;
         g.t_s = param(c, ic_[kTic]);
@@ -316,7 +309,8 @@ class RigidBody6Dof final : public Block {
   const physics::WindProfile* profile_ptr() const { return profile_.empty() ? nullptr : &profile_; }
 
   std::uint32_t fx_, fy_, fz_, l_, m_, n_;
-  std::uint32_t weight_, ex_, ey_, ez_, exy_, exz_, eyz_, spherical_;
+  MassParamIds mass_;
+  std::uint32_t spherical_;
   std::array<std::uint32_t, kIcParams.size()> ic_{};
   std::array<std::uint32_t, kOutputs.size()> y_{};
   physics::EarthModel earth_, earth_spherical_;
@@ -326,15 +320,7 @@ class RigidBody6Dof final : public Block {
 };
 
 std::vector<ParamDoc> param_docs() {
-  std::vector<ParamDoc> v{
-      {"WEIGHT", "lb", "vehicle weight; mass = WEIGHT/32.174 slug (000667)", "required"},
-      {"EX", "slug-ft^2", "Ixx", "required"},
-      {"EY", "slug-ft^2", "Iyy", "required"},
-      {"EZ", "slug-ft^2", "Izz", "required"},
-      {"EXY", "slug-ft^2", "Ixy; [I] = [[Ixx,-Ixy,-Ixz],[-Ixy,Iyy,-Iyz],[-Ixz,-Iyz,Izz]]", "0"},
-      {"EXZ", "slug-ft^2", "Ixz", "0"},
-      {"EYZ", "slug-ft^2", "Iyz", "0"},
-  };
+  std::vector<ParamDoc> v = mass_param_docs();
   for (const auto& p : kIcParams) v.push_back({p.name, p.unit, p.meaning, std::to_string(p.default_value)});
   v.push_back({"initial_conditions", "-",
                "listing (TIC..RDGIC above, 000775-001255) or geodetic_ned (NESC, CASES.md 2.3: "

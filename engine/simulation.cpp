@@ -127,6 +127,8 @@ void Simulation::resolve_rates() {
   update_ptrs_.clear();
   for (auto b : deriv_list_) deriv_ptrs_.push_back(blocks[b].get());
   for (auto b : update_list_) update_ptrs_.push_back(blocks[b].get());
+  updates_every_step_ = true;
+  for (auto b : update_list_) updates_every_step_ = updates_every_step_ && stride_[b] == 1;
 }
 
 namespace {
@@ -357,8 +359,8 @@ void Simulation::eval_major() {
       if (any_override && block_overridden_[b]) apply_overrides(b);
     }
   }
-  if (!strided_) {
-    for (const Block* p : update_ptrs_) p->sample(ctx);  // every block hit
+  if (updates_every_step_) {
+    for (const Block* p : update_ptrs_) p->sample(ctx);  // every one hits at every step
   } else {
     for (auto b : update_list_)
       if (hit_[b]) blocks[b]->sample(ctx);
@@ -526,7 +528,7 @@ void Simulation::combine_and_update() {
   // Discrete updates of the blocks that had their sample hit at pass 0.
   const auto& blocks = diagram_->blocks();
   ctx_.t = time();
-  if (!strided_) {
+  if (updates_every_step_) {
     for (const Block* p : update_ptrs_) p->update(ctx_);
   } else {
     for (auto b : update_list_)

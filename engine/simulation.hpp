@@ -125,6 +125,7 @@ class Simulation {
   std::vector<std::uint32_t> deriv_list_;   // blocks with continuous state
   std::vector<std::uint32_t> update_list_;  // blocks with update()
   std::vector<const Block*> deriv_ptrs_, update_ptrs_;  // the same two lists, as pointers
+  bool updates_every_step_ = true;          // no block of update_list_ is sampled (stride 1)
   std::vector<unsigned char> hit_;          // per block, at this step's major pass
 
   // Overrides: per block, a range into override_sig_/override_val_.

@@ -2,6 +2,7 @@
 #include <array>
 #include <memory>
 
+#include "blocks/by_arity.hpp"
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
@@ -57,13 +58,15 @@ class LogicOf final : public Block {
 };
 
 template <LogicOp Op>
+struct LogicFamily {
+  template <std::size_t N>
+  using Fixed = LogicOf<Op, N>;
+};
+
+template <LogicOp Op>
 std::unique_ptr<Block> make_logic_of(std::vector<std::uint32_t> u, std::uint32_t y) {
-  switch (u.size()) {
-    case 1: return std::make_unique<LogicOf<Op, 1>>(u, y);
-    case 2: return std::make_unique<LogicOf<Op, 2>>(u, y);
-    case 3: return std::make_unique<LogicOf<Op, 3>>(u, y);
-    default: return std::make_unique<Logic<Op>>(std::move(u), y);
-  }
+  const std::size_t n = u.size();
+  return make_by_arity<LogicFamily<Op>::template Fixed, 3, Logic<Op>>(n, std::move(u), y);
 }
 
 std::unique_ptr<Block> make_logic(BlockSetup& s) {

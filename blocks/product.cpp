@@ -3,6 +3,7 @@
 #include <array>
 #include <memory>
 
+#include "blocks/by_arity.hpp"
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
@@ -47,13 +48,8 @@ std::unique_ptr<Block> make_product(BlockSetup& s) {
   const std::uint32_t y = s.output("y");
   const double k = s.constant("k", "-", 1.0);
   s.output_depends_on(OutputDependence::InputsOnly);
-  switch (u.size()) {
-    case 1: return std::make_unique<ProductOf<1>>(u, y, k);
-    case 2: return std::make_unique<ProductOf<2>>(u, y, k);
-    case 3: return std::make_unique<ProductOf<3>>(u, y, k);
-    case 4: return std::make_unique<ProductOf<4>>(u, y, k);
-    default: return std::make_unique<Product>(std::move(u), y, k);
-  }
+  const std::size_t n = u.size();
+  return make_by_arity<ProductOf, 4, Product>(n, std::move(u), y, k);
 }
 }  // namespace
 

@@ -25,31 +25,29 @@ class Schedule final : public Block {
       ys.push_back(xy[1]);
     }
     try {
-      (void)TableND::from_grid({"u"}, {xs}, ys);  // validates the points (x increasing...)
+      table_ = std::make_shared<const TableND>(TableND::from_grid({"u"}, {xs}, ys));
     } catch (const std::invalid_argument& e) {
       s.fail(std::string("points: ") + e.what());
     }
-    xs_ = std::move(xs);
-    ys_ = std::move(ys);
     s.work<Work>();
   }
   void init(Context& c, double) const override { work<Work>(c) = Work{}; }
   void output(Context& c) const override {
-    // TableND's 1-D lookup (locate, then eval_located's lerp; a one-point schedule is
-    // constant), bit for bit, with the search started from the last segment: the
-    // schedules' inputs (V_R, drag, Mach) move little between passes. The hint only
-    // speeds the search up, so the output is still a function of the input alone.
+    // TableND::eval with the search started from the last segment (locate_hinted gives
+    // locate's result bit for bit): the schedules' inputs (V_R, drag, Mach) move little
+    // between passes. The hint only speeds the search up, so the output is still a
+    // function of the input alone.
+    const std::vector<double>& bp = table_->breakpoints(0);
     TableND::AxisPoint at;
-    TableND::locate_hinted(xs_.data(), xs_.size(), in(c, u_), work<Work>(c).hint, at);
-    const double* p = ys_.data() + at.index;
-    out(c, y_, p[0] + at.frac * (p[xs_.size() > 1 ? 1 : 0] - p[0]));
+    TableND::locate_hinted(bp.data(), bp.size(), in(c, u_), work<Work>(c).hint, at);
+    out(c, y_, table_->eval_located(&at));
   }
  private:
   struct Work {
     std::uint32_t hint;  // segment of the last lookup
   };
   std::uint32_t u_, y_;
-  std::vector<double> xs_, ys_;  // breakpoints and values
+  std::shared_ptr<const TableND> table_;
 };
 ARFDS_REGISTER_BLOCK(Schedule, "schedule", "piecewise-linear y(u), clamped",
     (std::vector<ParamDoc>{{"points", "[units of u, units of y]", "[[x0,y0],[x1,y1],...], x increasing", "required"}}),

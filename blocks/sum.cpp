@@ -4,6 +4,7 @@
 #include <array>
 #include <memory>
 
+#include "blocks/by_arity.hpp"
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
@@ -78,13 +79,8 @@ class SumOf final : public Block {
 
 std::unique_ptr<Block> make_sum(BlockSetup& s) {
   SumConfig c = read_sum(s);
-  switch (c.u.size()) {
-    case 1: return std::make_unique<SumOf<1>>(c);
-    case 2: return std::make_unique<SumOf<2>>(c);
-    case 3: return std::make_unique<SumOf<3>>(c);
-    case 4: return std::make_unique<SumOf<4>>(c);
-    default: return std::make_unique<Sum>(std::move(c));
-  }
+  const std::size_t n = c.u.size();
+  return make_by_arity<SumOf, 4, Sum>(n, std::move(c));
 }
 }  // namespace
 

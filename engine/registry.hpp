@@ -50,18 +50,18 @@ struct BlockRegistrar {
 
 // Registration runs from static initialisers; the block libraries are linked
 // whole-archive (CMakeLists.txt, target arfds_all) so none is dropped.
-#define ARFDS_REGISTER_BLOCK(CLASS, TYPE, SUMMARY, PARAMS, INPUTS, OUTPUTS)             \
-  static const ::arfds::BlockRegistrar arfds_registrar_##CLASS{::arfds::BlockTypeInfo{ \
-      TYPE, SUMMARY, PARAMS, INPUTS, OUTPUTS,                                          \
-      [](::arfds::BlockSetup& s) -> std::unique_ptr<::arfds::Block> {                  \
-        return std::make_unique<CLASS>(s);                                             \
-      }}};
-
-// The same, with a factory `std::unique_ptr<Block>(BlockSetup&)` that may pick one of
-// several implementations from the configuration (sum and product pick an unrolled one
-// for a few inputs). ID only names the registrar object.
+// With a factory `std::unique_ptr<Block>(BlockSetup&)` that may pick one of several
+// implementations from the configuration (sum, product and logic pick an unrolled one for a
+// few inputs, blocks/by_arity.hpp). ID only names the registrar object.
 #define ARFDS_REGISTER_BLOCK_FACTORY(ID, TYPE, SUMMARY, PARAMS, INPUTS, OUTPUTS, FACTORY) \
   static const ::arfds::BlockRegistrar arfds_registrar_##ID{                             \
       ::arfds::BlockTypeInfo{TYPE, SUMMARY, PARAMS, INPUTS, OUTPUTS, FACTORY}};
+
+// One class: the factory constructs it from the BlockSetup.
+#define ARFDS_REGISTER_BLOCK(CLASS, TYPE, SUMMARY, PARAMS, INPUTS, OUTPUTS)               \
+  ARFDS_REGISTER_BLOCK_FACTORY(CLASS, TYPE, SUMMARY, PARAMS, INPUTS, OUTPUTS,             \
+                               [](::arfds::BlockSetup& s) -> std::unique_ptr<::arfds::Block> { \
+                                 return std::make_unique<CLASS>(s);                       \
+                               })
 
 }  // namespace arfds

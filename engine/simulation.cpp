@@ -100,8 +100,10 @@ void Simulation::resolve_rates() {
   const auto& rates = diagram_->rates();
   const std::size_t n = blocks.size();
   stride_.assign(n, 1);
-  deriv_list_.clear();
+  deriv_ptrs_.clear();
   update_list_.clear();
+  update_ptrs_.clear();
+  updates_every_step_ = true;
   hit_.assign(n, 1);  // blocks with stride 1 hit every step
   continuous_.assign(n, 0);
   for (std::size_t b = 0; b < n; ++b) {
@@ -120,15 +122,13 @@ void Simulation::resolve_rates() {
       stride_[b] = static_cast<std::uint32_t>(k);
     }
     continuous_[b] = r.kind == RateKind::Continuous;
-    if (blocks[b]->has_derivatives()) deriv_list_.push_back(static_cast<std::uint32_t>(b));
-    if (blocks[b]->has_update()) update_list_.push_back(static_cast<std::uint32_t>(b));
+    if (blocks[b]->has_derivatives()) deriv_ptrs_.push_back(blocks[b].get());
+    if (blocks[b]->has_update()) {
+      update_list_.push_back(static_cast<std::uint32_t>(b));
+      update_ptrs_.push_back(blocks[b].get());
+      updates_every_step_ = updates_every_step_ && stride_[b] == 1;
+    }
   }
-  deriv_ptrs_.clear();
-  update_ptrs_.clear();
-  for (auto b : deriv_list_) deriv_ptrs_.push_back(blocks[b].get());
-  for (auto b : update_list_) update_ptrs_.push_back(blocks[b].get());
-  updates_every_step_ = true;
-  for (auto b : update_list_) updates_every_step_ = updates_every_step_ && stride_[b] == 1;
 }
 
 namespace {
@@ -338,7 +338,6 @@ void Simulation::eval_major() {
   ctx_.pass = 0;
   ctx_.t = time();
   if (replan_) plan_passes();
-  const auto& blocks = diagram_->blocks();
   const std::size_t n = major_ptrs_.size();
   const Block* const* ptrs = major_ptrs_.data();
   Context& ctx = ctx_;
@@ -359,12 +358,7 @@ void Simulation::eval_major() {
       if (any_override && block_overridden_[b]) apply_overrides(b);
     }
   }
-  if (updates_every_step_) {
-    for (const Block* p : update_ptrs_) p->sample(ctx);  // every one hits at every step
-  } else {
-    for (auto b : update_list_)
-      if (hit_[b]) blocks[b]->sample(ctx);
-  }
+  for_each_hit_update([&ctx](const Block* p) { p->sample(ctx); });
   derivatives();
 }
 
@@ -526,14 +520,8 @@ void Simulation::step() {
 
 void Simulation::combine_and_update() {
   // Discrete updates of the blocks that had their sample hit at pass 0.
-  const auto& blocks = diagram_->blocks();
   ctx_.t = time();
-  if (updates_every_step_) {
-    for (const Block* p : update_ptrs_) p->update(ctx_);
-  } else {
-    for (auto b : update_list_)
-      if (hit_[b]) blocks[b]->update(ctx_);
-  }
+  for_each_hit_update([this](const Block* p) { p->update(ctx_); });
   ++ctx_.step;
   ctx_.t = time();
   ctx_.pass = 0;

@@ -122,10 +122,20 @@ class Simulation {
   std::size_t copied_blocks_ = 0;           // blocks that copy a twin on the major pass
   bool strided_ = false;                    // some block of major_list_ is sampled
   bool replan_ = false;                     // plan_passes() before the next major pass
-  std::vector<std::uint32_t> deriv_list_;   // blocks with continuous state
+  std::vector<const Block*> deriv_ptrs_;    // blocks with continuous state
   std::vector<std::uint32_t> update_list_;  // blocks with update()
-  std::vector<const Block*> deriv_ptrs_, update_ptrs_;  // the same two lists, as pointers
+  std::vector<const Block*> update_ptrs_;   // the same, as pointers
   bool updates_every_step_ = true;          // no block of update_list_ is sampled (stride 1)
+  // f(block) for each block of update_list_ that had its sample hit at this step's major pass.
+  template <class F>
+  void for_each_hit_update(F&& f) const {
+    if (updates_every_step_) {
+      for (const Block* p : update_ptrs_) f(p);
+      return;
+    }
+    for (std::size_t k = 0; k < update_list_.size(); ++k)
+      if (hit_[update_list_[k]]) f(update_ptrs_[k]);
+  }
   std::vector<unsigned char> hit_;          // per block, at this step's major pass
 
   // Overrides: per block, a range into override_sig_/override_val_.

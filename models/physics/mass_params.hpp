@@ -1,8 +1,10 @@
 // The vehicle's mass properties as block parameters: WEIGHT and the inertia EX..EYZ (listing
-// TABLE 5-11, 000422-000440), declared and turned into physics::MassProperties the same way by
-// every block that needs them (rigid_body_6dof, angular_acceleration). Load and run start only.
+// TABLE 5-11, 000422-000440), declared, documented and turned into physics::MassProperties the
+// same way by every block that needs them (rigid_body_6dof, angular_acceleration), from one
+// table. Load and run start only.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -13,38 +15,45 @@
 
 namespace arfds {
 
-struct MassParamIds {
-  std::uint32_t weight, ex, ey, ez, exy, exz, eyz;
+struct MassParamSpec {
+  const char* name;
+  const char* unit;
+  const char* meaning;
+  bool required;  // otherwise 0
 };
+// In MassProperties::from's argument order.
+inline constexpr std::array<MassParamSpec, 7> kMassParams{{
+    {"WEIGHT", "lb", "vehicle weight; mass = WEIGHT/32.174 slug (000667)", true},
+    {"EX", "slug-ft^2", "Ixx", true},
+    {"EY", "slug-ft^2", "Iyy", true},
+    {"EZ", "slug-ft^2", "Izz", true},
+    {"EXY", "slug-ft^2", "Ixy; [I] = [[Ixx,-Ixy,-Ixz],[-Ixy,Iyy,-Iyz],[-Ixz,-Iyz,Izz]]", false},
+    {"EXZ", "slug-ft^2", "Ixz (product of inertia)", false},
+    {"EYZ", "slug-ft^2", "Iyz (product of inertia)", false},
+}};
+
+using MassParamIds = std::array<std::uint32_t, kMassParams.size()>;
 
 inline MassParamIds declare_mass_params(BlockSetup& s) {
-  MassParamIds m{};
-  m.weight = s.param("WEIGHT", "lb", "vehicle weight (mass = WEIGHT/32.174 slug, 000667)");
-  m.ex = s.param("EX", "slug-ft^2", "Ixx");
-  m.ey = s.param("EY", "slug-ft^2", "Iyy");
-  m.ez = s.param("EZ", "slug-ft^2", "Izz");
-  m.exy = s.param("EXY", "slug-ft^2", "Ixy (product of inertia)", 0.0);
-  m.exz = s.param("EXZ", "slug-ft^2", "Ixz (product of inertia)", 0.0);
-  m.eyz = s.param("EYZ", "slug-ft^2", "Iyz (product of inertia)", 0.0);
-  return m;
+  MassParamIds ids{};
+  for (std::size_t i = 0; i < kMassParams.size(); ++i) {
+    const MassParamSpec& p = kMassParams[i];
+    ids[i] = p.required ? s.param(p.name, p.unit, p.meaning) : s.param(p.name, p.unit, p.meaning, 0.0);
+  }
+  return ids;
 }
 
 // Throws std::invalid_argument (MassProperties::from) for a non-positive mass or an inertia
 // that is not positive definite.
 inline physics::MassProperties mass_properties(const Context& c, const MassParamIds& m) {
-  const auto p = [&](std::uint32_t id) { return c.params[id]; };
-  return physics::MassProperties::from(p(m.weight) / physics::kLbmPerSlug, p(m.ex), p(m.ey),
-                                       p(m.ez), p(m.exy), p(m.exz), p(m.eyz));
+  const auto p = [&](std::size_t i) { return c.params[m[i]]; };
+  return physics::MassProperties::from(p(0) / physics::kLbmPerSlug, p(1), p(2), p(3), p(4), p(5), p(6));
 }
 
 inline std::vector<ParamDoc> mass_param_docs() {
-  return {{"WEIGHT", "lb", "vehicle weight; mass = WEIGHT/32.174 slug (000667)", "required"},
-          {"EX", "slug-ft^2", "Ixx", "required"},
-          {"EY", "slug-ft^2", "Iyy", "required"},
-          {"EZ", "slug-ft^2", "Izz", "required"},
-          {"EXY", "slug-ft^2", "Ixy; [I] = [[Ixx,-Ixy,-Ixz],[-Ixy,Iyy,-Iyz],[-Ixz,-Iyz,Izz]]", "0"},
-          {"EXZ", "slug-ft^2", "Ixz", "0"},
-          {"EYZ", "slug-ft^2", "Iyz", "0"}};
+  std::vector<ParamDoc> v;
+  for (const MassParamSpec& p : kMassParams) v.push_back({p.name, p.unit, p.meaning, p.required ? "required" : "0"});
+  return v;
 }
 
 }  // namespace arfds

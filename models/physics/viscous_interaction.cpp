@@ -52,13 +52,14 @@ ViscousResult viscous_interaction(const ViscousConstants& k, const ViscousInputs
   // leading 7), which is what the derivative of F requires.
   // 002002 reads "IF(ABS(TW1-TW)-1.1704,704,702": "1.)704" with the parenthesis
   // garbled -- the 1 degR (= 0.56 K) tolerance of appendix C.
-  // Each evaluation starts from TW_start (appendix C), not from the previous
-  // pass's TW as the listing's common variable does: Newton's final step is far
-  // below the tolerance, so the result is the same to well within 1 degR, and
-  // the model stays stateless.
+  // The iteration starts from in.tw_guess_degR: the previous pass's TW, as the
+  // listing's common variable TW is (000612 sets it once, 002010 keeps each result).
+  // Starting there, one Newton step usually lands within the tolerance; from
+  // TW_start it takes two or three.
   const double shr = r.shr_btu_ft2s, ho = r.ho_btu_lbm;
   const double tw_max = 0.999 * ho / kCp;  // keeps 1 - c_p TW/H_O > 0 (Newton overshoot guard)
-  double tw = std::min(k.tw_start_degR, tw_max);
+  const double tw0 = in.tw_guess_degR > 0.0 ? in.tw_guess_degR : k.tw_start_degR;
+  double tw = std::min(tw0, tw_max);
   double tw1 = tw;
   for (int i = 0; i < k.max_iterations; ++i) {
     const double shrtwho = shr * (1.0 - kCp * tw / ho);  // 001755; > 0 (shr > 0, tw <= tw_max)

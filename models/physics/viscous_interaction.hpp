@@ -32,6 +32,10 @@ struct ViscousInputs {
   double alpha_rad = 0.0;
   double ccl = 0.0;        // GCL*CL (001727)
   double ccd = 0.0;        // GCD*CD (001731)
+  // Where the Newton iteration on TW starts. The listing's TW is a common variable set
+  // to 1000 once (000612) and left at each pass's converged value (002010), so every
+  // pass starts from the last one's TW; the block passes that here. <= 0: TW_start.
+  double tw_guess_degR = 0.0;
 };
 
 struct ViscousResult {

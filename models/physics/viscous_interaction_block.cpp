@@ -40,7 +40,11 @@ class ViscousInteractionBlock final : public Block {
     tw_ = s.output("TW", SigType::Real, "degR");
     vbar_ = s.output("VBAR", SigType::Real, "-");
     rn_ = s.output("RN", SigType::Real, "-");
+    s.work<Work>();
   }
+
+  // 000612 TW=1000.: the wall temperature the first iteration of the run starts from.
+  void init(Context& ctx, double) const override { work<Work>(ctx).tw_degR = k_.tw_start_degR; }
 
   void output(Context& ctx) const override {
     ViscousInputs vi;
@@ -54,7 +58,11 @@ class ViscousInteractionBlock final : public Block {
     vi.alpha_rad = in(ctx, alpha_);
     vi.ccl = param(ctx, gcl_) * in(ctx, cl_);
     vi.ccd = param(ctx, gcd_) * in(ctx, cd_);
+    Work& w = work<Work>(ctx);
+    vi.tw_guess_degR = w.tw_degR;
     const ViscousResult r = viscous_interaction(k_, vi, param(ctx, bypass_) != 0.0);
+    // Like the listing's TW, kept while the model is bypassed (001733/001735 jump past it).
+    if (r.iterations > 0) w.tw_degR = r.tw_degR;
     out(ctx, clv_, r.clv);
     out(ctx, cdv_, r.cdv);
     out(ctx, cmv_, r.cmv);
@@ -65,6 +73,9 @@ class ViscousInteractionBlock final : public Block {
   }
 
  private:
+  struct Work {
+    double tw_degR = 0.0;  // the listing's TW: the last converged wall temperature
+  };
   ViscousConstants k_;
   double rnref_ft_ = 0.0;
   std::uint32_t mach_ = 0, v_ = 0, rho_ = 0, tamb_ = 0, mu_ = 0, alpha_ = 0, cl_ = 0, cd_ = 0;

@@ -75,6 +75,33 @@ TEST_CASE("viscous: TW iteration converges to the radiative-equilibrium solution
   }
 }
 
+TEST_CASE("viscous: the iteration starts from the previous pass's TW, as the listing's TW does",
+          "[viscous]") {
+  // 000612 sets TW = 1000 once; 002010 leaves each pass's result in TW for the next.
+  // Started from the last pass's TW the iteration lands on the same root (bisection
+  // below) and, when the flight condition moved little, in one Newton step.
+  ViscousInputs in = high_point();
+  const ViscousResult cold = viscous_interaction(constants(), in, false);
+  REQUIRE(cold.iterations >= 2);  // from TW_start = 1000 R
+  in.tw_guess_degR = cold.tw_degR;
+  in.rho_slugft3 *= 1.001;  // the next pass: 0.1 % denser air
+  in.reynolds *= 1.001;
+  const ViscousResult warm = viscous_interaction(constants(), in, false);
+  ViscousInputs fresh = in;
+  fresh.tw_guess_degR = 0.0;  // <= 0: from TW_start
+  const ViscousResult ref = viscous_interaction(constants(), fresh, false);
+  double lo = 1.0, hi = 0.999999 * warm.ho_btu_lbm / 0.24;
+  for (int i = 0; i < 200; ++i) {
+    const double m = 0.5 * (lo + hi);
+    (F(m, warm.shr_btu_ft2s, warm.ho_btu_lbm) > 0.0 ? lo : hi) = m;
+  }
+  INFO("cold " << cold.iterations << " warm " << warm.iterations << " fresh " << ref.iterations);
+  CHECK(warm.iterations == 1);
+  CHECK(ref.iterations > warm.iterations);
+  CHECK(std::abs(warm.tw_degR - 0.5 * (lo + hi)) < 1.0);  // within the 1 degR tolerance
+  CHECK(std::abs(warm.tw_degR - ref.tw_degR) < 1.0);
+}
+
 TEST_CASE("viscous: increments by hand when vbar >= 0.007", "[viscous]") {
   const ViscousInputs in = high_point();
   const ViscousResult r = viscous_interaction(constants(), in, false);

@@ -40,6 +40,8 @@ void BM_NominalEntry(benchmark::State& state) {
     state.counters["copies"] = static_cast<double>(plan.copies);
     state.counters["major"] = static_cast<double>(plan.major);
     state.counters["minor"] = static_cast<double>(plan.minor);
+    state.counters["major_runs"] = static_cast<double>(plan.major_runs);
+    state.counters["minor_runs"] = static_cast<double>(plan.minor_runs);
     benchmark::DoNotOptimize(samples.data());
   }
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);

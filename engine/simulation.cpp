@@ -2,8 +2,12 @@
 
 #include <cstdint>
 #include <cstring>
+#include <typeindex>
+#include <typeinfo>
 
 #include <algorithm>
+#include <map>
+#include <set>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -154,6 +158,87 @@ class CopyOutput final : public Block {
 };
 }  // namespace
 
+namespace {
+// Reorders one pass list (block ids and the pointers called) so that entries of one class
+// run back to back: the pass's indirect call then mostly repeats its last target, which
+// the branch predictor gets right (about 5 % of the nominal entry's time). Kahn's
+// algorithm over the list's own entries, placing a class at a time: first a class all of
+// whose remaining entries are ready (its run is then its last), else the class with the
+// largest ready share of its remaining entries; ties to the class holding the earliest
+// entry. Its ready entries go in list order, then those its run made ready. An entry still
+// comes after every entry it reads (its feedthrough producers and the block it copies);
+// entries that are ready together read none of each other's outputs, so no value changes.
+// Deterministic. On the nominal entry: 183 -> 88 runs in the major pass (44 classes).
+void group_by_class(std::vector<std::uint32_t>& ids, std::vector<const Block*>& ptrs,
+                    const std::vector<std::vector<std::uint32_t>>& producers,
+                    const std::vector<int>& copy_of) {
+  const std::size_t m = ids.size();
+  std::vector<int> pos(producers.size(), -1);
+  for (std::size_t k = 0; k < m; ++k) pos[ids[k]] = static_cast<int>(k);
+  std::vector<std::vector<std::size_t>> succ(m);
+  std::vector<int> indeg(m, 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    auto after = [&](std::int64_t from) {
+      const int j = from >= 0 ? pos[static_cast<std::size_t>(from)] : -1;
+      if (j < 0 || static_cast<std::size_t>(j) == k) return;
+      succ[static_cast<std::size_t>(j)].push_back(k);
+      ++indeg[k];
+    };
+    for (auto p : producers[ids[k]]) after(p);
+    after(copy_of[ids[k]]);
+  }
+  std::vector<std::size_t> cls(m);  // class number, by first appearance in the list
+  std::vector<std::type_index> seen;
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::type_index t(typeid(*ptrs[k]));
+    const auto it = std::find(seen.begin(), seen.end(), t);
+    cls[k] = static_cast<std::size_t>(it - seen.begin());
+    if (it == seen.end()) seen.push_back(t);
+  }
+  std::vector<std::size_t> remaining(seen.size(), 0);
+  for (std::size_t k = 0; k < m; ++k) ++remaining[cls[k]];
+  std::map<std::size_t, std::set<std::size_t>> ready;  // class -> its ready entries
+  for (std::size_t k = 0; k < m; ++k)
+    if (indeg[k] == 0) ready[cls[k]].insert(k);
+  std::vector<std::size_t> order;
+  order.reserve(m);
+  // a's ready entries are a larger share of its remaining ones than b's (complete first).
+  auto better = [&](const auto& a, const auto& b) {
+    const std::size_t ra = a.second.size(), rb = b.second.size();
+    const std::size_t ta = remaining[a.first], tb = remaining[b.first];
+    if ((ra == ta) != (rb == tb)) return ra == ta;
+    if (ra * tb != rb * ta) return ra * tb > rb * ta;
+    return *a.second.begin() < *b.second.begin();
+  };
+  while (!ready.empty()) {
+    auto pick = ready.begin();
+    for (auto it = std::next(ready.begin()); it != ready.end(); ++it)
+      if (better(*it, *pick)) pick = it;
+    const std::size_t c = pick->first;
+    while (pick != ready.end()) {  // this class's ready entries, then the ones they free
+      const std::set<std::size_t> batch = std::move(pick->second);
+      ready.erase(pick);
+      for (const std::size_t k : batch) {
+        order.push_back(k);
+        --remaining[c];
+        for (const std::size_t s : succ[k])
+          if (--indeg[s] == 0) ready[cls[s]].insert(s);
+      }
+      pick = ready.find(c);
+    }
+  }
+  // The list was in a valid order, so every entry is placed.
+  std::vector<std::uint32_t> new_ids(m);
+  std::vector<const Block*> new_ptrs(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    new_ids[k] = ids[order[k]];
+    new_ptrs[k] = ptrs[order[k]];
+  }
+  ids = std::move(new_ids);
+  ptrs = std::move(new_ptrs);
+}
+}  // namespace
+
 void Simulation::plan_passes() {
   // Which outputs can change when. Blocks are in evaluation order, so every
   // feedthrough producer of a block comes before it: one forward sweep decides.
@@ -289,7 +374,25 @@ void Simulation::plan_passes() {
                                                              : copy_from(copy_minor[b], b));
     }
   }
+  if (opts_.plan_passes) {
+    group_by_class(major_list_, major_ptrs_, producers, copy_major);
+    group_by_class(minor_list_, minor_ptrs_, producers, copy_minor);
+  }
   replan_ = false;
+}
+
+namespace {
+std::size_t class_runs(const std::vector<const Block*>& list) {
+  std::size_t runs = 0;
+  for (std::size_t k = 0; k < list.size(); ++k)
+    runs += k == 0 || typeid(*list[k]) != typeid(*list[k - 1]);
+  return runs;
+}
+}  // namespace
+
+Simulation::PlanStats Simulation::plan_stats() const {
+  return {fixed_list_.size(), copied_blocks_, major_list_.size(), minor_list_.size(),
+          class_runs(major_ptrs_), class_runs(minor_ptrs_)};
 }
 
 void Simulation::run_fixed() {

@@ -86,10 +86,11 @@ class Simulation {
   // blocks that copy a twin, blocks evaluated on a major and on a minor pass.
   struct PlanStats {
     std::size_t fixed = 0, copies = 0, major = 0, minor = 0;
+    // Runs of consecutive entries of one class in the major / minor list: the times the
+    // pass's indirect call changes target.
+    std::size_t major_runs = 0, minor_runs = 0;
   };
-  PlanStats plan_stats() const {
-    return {fixed_list_.size(), copied_blocks_, major_list_.size(), minor_list_.size()};
-  }
+  PlanStats plan_stats() const;
 
  private:
   void resolve_rates();

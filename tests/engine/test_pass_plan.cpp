@@ -223,3 +223,51 @@ TEST_CASE("minor passes run only what the stage derivatives read, and Anything b
   auto none = [](Simulation&, int) {};
   CHECK(bit_equal(history(true, 30, none, kMinorCone), history(false, 30, none, kMinorCone)));
 }
+
+namespace {
+// Four chains clock -> gain -> limiter -> gain, declared chain by chain, then a sum and an
+// integrator: 18 runs of one class in declaration order. Grouped by class (group_by_class in
+// engine/simulation.cpp) the major pass needs six, the fewest its dependencies allow: the
+// clocks, the first gains, the limiters, the second gains, the sum, the integrator. The
+// gains of one chain cannot share a run (the second reads the limiter that reads the first).
+const char* kChains = R"(
+diagram: chains
+blocks:
+  - {name: t1, type: test_counted_time}
+  - {name: a1, type: gain, inputs: {u: t1}, params: {k: 1.5}}
+  - {name: l1, type: limiter, inputs: {u: a1}, params: {min: -1.0, max: 1.0}}
+  - {name: b1, type: gain, inputs: {u: l1}, params: {k: 2.5}}
+  - {name: t2, type: test_counted_time}
+  - {name: a2, type: gain, inputs: {u: t2}, params: {k: 1.25}}
+  - {name: l2, type: limiter, inputs: {u: a2}, params: {min: -2.0, max: 2.0}}
+  - {name: b2, type: gain, inputs: {u: l2}, params: {k: 3.5}}
+  - {name: t3, type: test_counted_time}
+  - {name: a3, type: gain, inputs: {u: t3}, params: {k: 0.75}}
+  - {name: l3, type: limiter, inputs: {u: a3}, params: {min: -3.0, max: 3.0}}
+  - {name: b3, type: gain, inputs: {u: l3}, params: {k: 4.5}}
+  - {name: t4, type: test_counted_time}
+  - {name: a4, type: gain, inputs: {u: t4}, params: {k: 0.5}}
+  - {name: l4, type: limiter, inputs: {u: a4}, params: {min: -4.0, max: 4.0}}
+  - {name: b4, type: gain, inputs: {u: l4}, params: {k: 5.5}}
+  - {name: total, type: sum, inputs: [b1, b2, b3, b4, t1]}
+  - {name: x, type: integrator, inputs: {u: total}}
+)";
+}  // namespace
+
+TEST_CASE("the pass lists run blocks of one class back to back, changing no value", "[plan]") {
+  auto d = Diagram::load_string(kChains);
+  Simulation sim(d);
+  sim.options().steps_per_second = 10;
+  sim.start();
+  const Simulation::PlanStats st = sim.plan_stats();
+  CHECK(st.major == 18);      // every block moves (the clocks read time)
+  CHECK(st.major_runs == 6);  // clocks, gains, limiters, gains, sum, integrator
+  Simulation drawn(d);
+  drawn.options().plan_passes = false;
+  drawn.start();
+  CHECK(drawn.plan_stats().major_runs == 18);  // as declared: every neighbour differs
+  // The reordered passes compute what the declared order does, bit for bit (a block placed
+  // before one it reads would see the previous pass's value).
+  auto none = [](Simulation&, int) {};
+  CHECK(bit_equal(history(true, 40, none, kChains), history(false, 40, none, kChains)));
+}

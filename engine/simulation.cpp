@@ -159,15 +159,15 @@ class CopyOutput final : public Block {
 }  // namespace
 
 namespace {
-// Reorders one pass list (block ids and the pointers called) so that entries of one class
-// run back to back: the pass's indirect call then mostly repeats its last target, which
-// the branch predictor gets right (about 5 % of the nominal entry's time). Kahn's
-// algorithm over the list's own entries, placing a class at a time: first a class all of
-// whose remaining entries are ready (its run is then its last), else the class with the
-// largest ready share of its remaining entries; ties to the class holding the earliest
-// entry. Its ready entries go in list order, then those its run made ready. An entry still
-// comes after every entry it reads (its feedthrough producers and the block it copies);
-// entries that are ready together read none of each other's outputs, so no value changes.
+// Reorders one pass list (block ids and the pointers called) so that entries of one class run
+// back to back: the pass's indirect call then mostly repeats its last target, which the
+// branch predictor gets right (4-7 % of the nominal entry's time, docs/architecture.md).
+// Kahn's algorithm over the list's own entries, placing a class at a time: first a class all
+// of whose remaining entries are ready (its run is then its last), else the class with the
+// largest ready share of its remaining entries; ties to the class holding the earliest entry.
+// Its ready entries go in list order, then those its run made ready. An entry still comes
+// after every entry it reads (its feedthrough producers and the block it copies); entries
+// that are ready together read none of each other's outputs, so no value changes.
 // Deterministic. On the nominal entry: 183 -> 88 runs in the major pass (44 classes).
 void group_by_class(std::vector<std::uint32_t>& ids, std::vector<const Block*>& ptrs,
                     const std::vector<std::vector<std::uint32_t>>& producers,

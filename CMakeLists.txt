@@ -104,6 +104,11 @@ foreach(area engine blocks physics orbiter scenario)
     set_tests_properties(${area} PROPERTIES LABELS ${area} TIMEOUT 1200)
   endif()
 endforeach()
+# The orbiter's compiled tapes are what `arfds codegen` writes today (engine/compiled_tapes.hpp).
+add_test(NAME codegen_current COMMAND ${CMAKE_COMMAND} -DARFDS=$<TARGET_FILE:arfds>
+         -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/orbiter_tapes.cpp
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/codegen_current.cmake)
+set_tests_properties(codegen_current PROPERTIES LABELS engine TIMEOUT 300)
 
 if(ARFDS_BENCH)
   find_package(benchmark QUIET)

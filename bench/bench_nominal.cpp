@@ -42,6 +42,8 @@ void BM_NominalEntry(benchmark::State& state) {
     state.counters["minor"] = static_cast<double>(plan.minor);
     state.counters["major_runs"] = static_cast<double>(plan.major_runs);
     state.counters["minor_runs"] = static_cast<double>(plan.minor_runs);
+    state.counters["tape_ops"] = static_cast<double>(plan.tape_ops);
+    state.counters["compiled_tapes"] = static_cast<double>(plan.compiled_tapes);
     benchmark::DoNotOptimize(samples.data());
   }
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);

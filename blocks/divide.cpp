@@ -9,11 +9,14 @@ class Divide final : public Block {
   explicit Divide(BlockSetup& s)
       : a_(s.input("a")), b_(s.input("b")), y_(s.output("y")),
         eps_(s.param("eps", "-", "smallest |b| used", 1e-12)) { s.output_depends_on(OutputDependence::InputsOnly); }
-  void output(Context& c) const override {
-    double b = in(c, b_);
-    const double eps = param(c, eps_);
-    if (std::fabs(b) < eps) b = b < 0.0 ? -eps : eps;
-    out(c, y_, in(c, a_) / b);
+  void output(Context& c) const override { out(c, y_, lowered::divide(in(c, a_), in(c, b_), param(c, eps_))); }
+  bool lower(LoweredOp& op) const override {
+    op.code = LoweredOp::Divide;
+    op.y = y_;
+    op.a = a_;
+    op.b = b_;
+    op.p0 = eps_;
+    return true;
   }
  private:
   std::uint32_t a_, b_, y_, eps_;

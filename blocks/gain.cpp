@@ -6,7 +6,14 @@ namespace arfds {
 class Gain final : public Block {
  public:
   explicit Gain(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")), k_(s.param("k", "-", "gain")) { s.output_depends_on(OutputDependence::InputsOnly); }
-  void output(Context& c) const override { out(c, y_, param(c, k_) * in(c, u_)); }
+  void output(Context& c) const override { out(c, y_, lowered::gain(param(c, k_), in(c, u_))); }
+  bool lower(LoweredOp& op) const override {
+    op.code = LoweredOp::Gain;
+    op.y = y_;
+    op.a = u_;
+    op.p0 = k_;
+    return true;
+  }
  private:
   std::uint32_t u_, y_, k_;
 };

@@ -14,7 +14,15 @@ class Limiter final : public Block {
       throw RunError("block '" + path() + "': min " + std::to_string(param(c, lo_)) +
                      " > max " + std::to_string(param(c, hi_)));
   }
-  void output(Context& c) const override { out(c, y_, nl::limit(in(c, u_), param(c, lo_), param(c, hi_))); }
+  void output(Context& c) const override { out(c, y_, lowered::limit(in(c, u_), param(c, lo_), param(c, hi_))); }
+  bool lower(LoweredOp& op) const override {
+    op.code = LoweredOp::Limit;
+    op.y = y_;
+    op.a = u_;
+    op.p0 = lo_;
+    op.p1 = hi_;
+    return true;
+  }
  private:
   std::uint32_t u_, y_, lo_, hi_;
 };

@@ -1,6 +1,6 @@
 // Static and memory nonlinearities of the entry autopilot (report appendix B,
 // sketches a and b; listing LIMIT and the RCS jet logic 004104-004590).
-// Pure math, no engine types; memory is passed in and out explicitly so the
+// Pure math (engine/lowered.hpp holds the shared kernels); memory is passed in and out explicitly so the
 // block wrappers can keep it in their per-run work areas.
 #pragma once
 
@@ -8,14 +8,13 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "engine/lowered.hpp"
+
 namespace arfds::nl {
 
 // Listing LIMIT (000006-000016): VARI < VMIN -> VMIN, VARI > VMAX -> VMAX. NaN passes.
-inline double limit(double v, double vmin, double vmax) {
-  if (v < vmin) return vmin;
-  if (v > vmax) return vmax;
-  return v;
-}
+// The kernel the lowered limiter operation uses too (engine/lowered.hpp).
+inline double limit(double v, double vmin, double vmax) { return lowered::limit(v, vmin, vmax); }
 
 // |y| <= bound (bound < 0 is treated as 0): the f(delta_e) aileron limit 005211-005236.
 inline double variable_limit(double v, double bound) {

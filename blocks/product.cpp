@@ -33,9 +33,27 @@ class ProductOf final : public Block {
   }
   void output(Context& c) const override {
     const double* sig = c.sig.data();
-    double acc = k_;
-    for (std::size_t i = 0; i < N; ++i) acc *= sig[u_[i]];
-    c.sig[y_] = acc;
+    if constexpr (N == 1) {
+      c.sig[y_] = lowered::prod1(k_, sig[u_[0]]);
+    } else if constexpr (N == 2) {
+      c.sig[y_] = lowered::prod2(k_, sig[u_[0]], sig[u_[1]]);
+    } else {
+      double acc = k_;
+      for (std::size_t i = 0; i < N; ++i) acc *= sig[u_[i]];
+      c.sig[y_] = acc;
+    }
+  }
+  bool lower(LoweredOp& op) const override {
+    if constexpr (N > 2) {
+      return false;
+    } else {
+      op.code = N == 1 ? LoweredOp::Prod1 : LoweredOp::Prod2;
+      op.y = y_;
+      op.a = u_[0];
+      if constexpr (N == 2) op.b = u_[1];
+      op.k[0] = k_;
+      return true;
+    }
   }
  private:
   double k_;

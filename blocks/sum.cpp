@@ -66,9 +66,29 @@ class SumOf final : public Block {
   }
   void output(Context& c) const override {
     const double* sig = c.sig.data();
-    double acc = bias_;
-    for (std::size_t i = 0; i < N; ++i) acc += coef_[i] * sig[u_[i]];
-    c.sig[y_] = acc;
+    if constexpr (N == 1) {
+      c.sig[y_] = lowered::affine1(bias_, coef_[0], sig[u_[0]]);
+    } else if constexpr (N == 2) {
+      c.sig[y_] = lowered::affine2(bias_, coef_[0], sig[u_[0]], coef_[1], sig[u_[1]]);
+    } else if constexpr (N == 3) {
+      c.sig[y_] = lowered::affine3(bias_, coef_[0], sig[u_[0]], coef_[1], sig[u_[1]], coef_[2], sig[u_[2]]);
+    } else {
+      double acc = bias_;
+      for (std::size_t i = 0; i < N; ++i) acc += coef_[i] * sig[u_[i]];
+      c.sig[y_] = acc;
+    }
+  }
+  bool lower(LoweredOp& op) const override {
+    if constexpr (N > 3) {
+      return false;
+    } else {
+      op.code = N == 1 ? LoweredOp::Affine1 : (N == 2 ? LoweredOp::Affine2 : LoweredOp::Affine3);
+      op.y = y_;
+      std::uint32_t* in[3] = {&op.a, &op.b, &op.c};
+      for (std::size_t i = 0; i < N; ++i) *in[i] = u_[i], op.k[i] = coef_[i];
+      op.k[3] = bias_;
+      return true;
+    }
   }
  private:
   std::array<double, N> coef_;

@@ -7,7 +7,15 @@ class Switch final : public Block {
  public:
   explicit Switch(BlockSetup& s)
       : cond_(s.input("cond", SigType::Bool)), a_(s.input("a")), b_(s.input("b")), y_(s.output("y")) { s.output_depends_on(OutputDependence::InputsOnly); }
-  void output(Context& c) const override { out(c, y_, in(c, cond_) != 0.0 ? in(c, a_) : in(c, b_)); }
+  void output(Context& c) const override { out(c, y_, lowered::select(in(c, cond_), in(c, a_), in(c, b_))); }
+  bool lower(LoweredOp& op) const override {
+    op.code = LoweredOp::Select;
+    op.y = y_;
+    op.c = cond_;
+    op.a = a_;
+    op.b = b_;
+    return true;
+  }
  private:
   std::uint32_t cond_, a_, b_, y_;
 };

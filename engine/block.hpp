@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "engine/context.hpp"
+#include "engine/lowered.hpp"
 
 namespace arfds {
 
@@ -77,6 +78,12 @@ class Block {
 
   // Compute outputs from inputs (feedthrough) and state. Must not allocate.
   virtual void output(Context& ctx) const = 0;
+
+  // A block whose output() is one lowered operation (engine/lowered.hpp: a sum, product,
+  // gain, limiter, divide, switch) describes it here and returns true; output() must then
+  // compute exactly lowered::<kernel> of the same operands. The pass plan runs such blocks
+  // as tapes, interpreted or compiled (docs/architecture.md, "Compiled pass plans").
+  virtual bool lower(LoweredOp& /*op*/) const { return false; }
 
   // Continuous-state blocks: write d(state)/dt into ctx.xdot at the block's
   // state offset. Called on every pass after all outputs are computed.

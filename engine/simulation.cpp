@@ -1,5 +1,7 @@
 #include "engine/simulation.hpp"
 
+#include "engine/compiled_tapes.hpp"
+
 #include <cstdint>
 #include <cstring>
 #include <typeindex>
@@ -153,9 +155,38 @@ class CopyOutput final : public Block {
  public:
   CopyOutput(std::uint32_t from, std::uint32_t to) : from_(from), to_(to) {}
   void output(Context& c) const override { c.sig[to_] = c.sig[from_]; }
+  bool lower(LoweredOp& op) const override {
+    op.code = LoweredOp::Copy;
+    op.y = to_;
+    op.a = from_;
+    return true;
+  }
  private:
   std::uint32_t from_, to_;
 };
+
+// A run of lowered blocks as one entry of a pass list: its compiled code when the program
+// has it for exactly these operations, else run_ops. Measured on the nominal entry: the
+// interpreted tape saves about 2 % against one call per block, the compiled one 10 %
+// (docs/architecture.md, "Compiled pass plans").
+class Tape final : public Block {
+ public:
+  Tape(std::vector<LoweredOp> ops, CompiledTapeFn fn) : ops_(std::move(ops)), fn_(fn) {}
+  void output(Context& c) const override {
+    if (fn_) fn_(c.sig.data(), c.params.data());
+    else run_ops(ops_.data(), ops_.size(), c.sig.data(), c.params.data());
+  }
+  const std::vector<LoweredOp>& ops() const { return ops_; }
+  bool compiled() const { return fn_ != nullptr; }
+ private:
+  std::vector<LoweredOp> ops_;
+  CompiledTapeFn fn_;
+};
+
+bool lowerable(const Block* b) {
+  LoweredOp op;
+  return b->lower(op);
+}
 }  // namespace
 
 namespace {
@@ -190,7 +221,8 @@ void group_by_class(std::vector<std::uint32_t>& ids, std::vector<const Block*>& 
   std::vector<std::size_t> cls(m);  // class number, by first appearance in the list
   std::vector<std::type_index> seen;
   for (std::size_t k = 0; k < m; ++k) {
-    const std::type_index t(typeid(*ptrs[k]));
+    // Lowered blocks count as one class: they run as one tape.
+    const std::type_index t(lowerable(ptrs[k]) ? typeid(LoweredOp) : typeid(*ptrs[k]));
     const auto it = std::find(seen.begin(), seen.end(), t);
     cls[k] = static_cast<std::size_t>(it - seen.begin());
     if (it == seen.end()) seen.push_back(t);
@@ -348,6 +380,7 @@ void Simulation::plan_passes() {
   major_ptrs_.clear();
   minor_ptrs_.clear();
   copies_.clear();
+  tapes_.clear();
   strided_ = false;
   auto copy_from = [&](int a, std::size_t b) {
     const auto& from = diagram_->block_outputs(a);
@@ -378,6 +411,29 @@ void Simulation::plan_passes() {
     group_by_class(major_list_, major_ptrs_, producers, copy_major);
     group_by_class(minor_list_, minor_ptrs_, producers, copy_minor);
   }
+  // Runs of two or more lowered entries become tapes (a plan evaluated as drawn has none).
+  auto make_tapes = [&](const std::vector<const Block*>& list, std::vector<const Block*>& fast) {
+    fast.clear();
+    for (std::size_t k = 0; k < list.size();) {
+      std::vector<LoweredOp> ops;
+      std::size_t j = k;
+      for (; opts_.plan_passes && j < list.size(); ++j) {
+        LoweredOp op;  // fresh: lower() sets only the fields its operation uses
+        if (!list[j]->lower(op)) break;
+        ops.push_back(op);
+      }
+      if (ops.size() < 2) {
+        fast.push_back(list[k++]);
+        continue;
+      }
+      const CompiledTapeFn fn = opts_.compiled_tapes ? find_compiled_tape(ops) : nullptr;
+      tapes_.push_back(std::make_unique<Tape>(std::move(ops), fn));
+      fast.push_back(tapes_.back().get());
+      k = j;
+    }
+  };
+  make_tapes(major_ptrs_, major_fast_);
+  make_tapes(minor_ptrs_, minor_fast_);
   replan_ = false;
 }
 
@@ -391,8 +447,21 @@ std::size_t class_runs(const std::vector<const Block*>& list) {
 }  // namespace
 
 Simulation::PlanStats Simulation::plan_stats() const {
-  return {fixed_list_.size(), copied_blocks_, major_list_.size(), minor_list_.size(),
-          class_runs(major_ptrs_), class_runs(minor_ptrs_)};
+  PlanStats st{fixed_list_.size(), copied_blocks_, major_list_.size(), minor_list_.size(),
+               class_runs(major_ptrs_), class_runs(minor_ptrs_)};
+  for (const auto& t : tapes_) {
+    const auto& tape = static_cast<const Tape&>(*t);
+    ++st.tapes;
+    st.tape_ops += tape.ops().size();
+    st.compiled_tapes += tape.compiled();
+  }
+  return st;
+}
+
+std::vector<std::vector<LoweredOp>> Simulation::tape_ops() const {
+  std::vector<std::vector<LoweredOp>> v;
+  for (const auto& t : tapes_) v.push_back(static_cast<const Tape&>(*t).ops());
+  return v;
 }
 
 void Simulation::run_fixed() {
@@ -445,8 +514,8 @@ void Simulation::eval_major() {
   const Block* const* ptrs = major_ptrs_.data();
   Context& ctx = ctx_;
   if (!strided_ && override_sig_.empty()) {
-    // The common case: every block hits, nothing forced. One indirect call per block.
-    for (std::size_t k = 0; k < n; ++k) ptrs[k]->output(ctx);
+    // The common case: every block hits, nothing forced. One indirect call per block or tape.
+    for (const Block* b : major_fast_) b->output(ctx);
   } else {
     const std::uint32_t* ids = major_list_.data();
     const bool any_override = !override_sig_.empty();
@@ -472,7 +541,7 @@ void Simulation::eval_minor(double t, const double* x) {
   const Block* const* ptrs = minor_ptrs_.data();
   Context& ctx = ctx_;
   if (override_sig_.empty()) {
-    for (std::size_t k = 0; k < n; ++k) ptrs[k]->output(ctx);
+    for (const Block* b : minor_fast_) b->output(ctx);
   } else {
     const std::uint32_t* ids = minor_list_.data();
     for (std::size_t k = 0; k < n; ++k) {

@@ -38,6 +38,10 @@ struct RunOptions {
   // copies its twin. false evaluates every block on every pass as drawn; the results
   // are the same bit for bit (tests/engine/test_pass_plan.cpp).
   bool plan_passes = true;
+  // With plan_passes: runs of lowered blocks (engine/lowered.hpp) use their compiled code
+  // when the program has it for exactly those operations (`arfds codegen`); false
+  // interprets every tape. The same bits either way (tests/orbiter/test_pass_plan_orbiter.cpp).
+  bool compiled_tapes = true;
   double t0_s = 0.0;               // TIC
 };
 
@@ -89,8 +93,13 @@ class Simulation {
     // Runs of consecutive entries of one class in the major / minor list: the times the
     // pass's indirect call changes target.
     std::size_t major_runs = 0, minor_runs = 0;
+    // Tapes: runs of lowered blocks evaluated as one entry; how many blocks they hold, and
+    // how many tapes run compiled code.
+    std::size_t tapes = 0, tape_ops = 0, compiled_tapes = 0;
   };
   PlanStats plan_stats() const;
+  // The operations of each tape of the plan, major pass first (`arfds codegen`).
+  std::vector<std::vector<LoweredOp>> tape_ops() const;
 
  private:
   void resolve_rates();
@@ -117,6 +126,11 @@ class Simulation {
   std::vector<std::uint32_t> major_list_;   // the other blocks, in order
   std::vector<std::uint32_t> minor_list_;   // Continuous-rate blocks whose output may move
   std::vector<const Block*> major_ptrs_, minor_ptrs_;  // the same, as pointers (no indirection per pass)
+  // The pointer lists with each run of two or more lowered blocks replaced by one tape: what
+  // the passes call when no block is sampled and nothing is forced (major_ptrs_ and
+  // minor_ptrs_ serve the other case, block by block).
+  std::vector<const Block*> major_fast_, minor_fast_;
+  std::vector<std::unique_ptr<Block>> tapes_;
   std::vector<unsigned char> continuous_;   // per block: Continuous rate in this run
   std::vector<unsigned char> cse_member_;   // per block: copies, or is copied by, another
   std::vector<std::unique_ptr<Block>> copies_;  // CopyOutput(s) standing in for copies

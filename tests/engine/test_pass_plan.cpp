@@ -266,6 +266,13 @@ TEST_CASE("the pass lists run blocks of one class back to back, changing no valu
   drawn.options().plan_passes = false;
   drawn.start();
   CHECK(drawn.plan_stats().major_runs == 18);  // as declared: every neighbour differs
+  // The gains and limiters are lowered blocks: one tape of 12 operations on each pass (the
+  // integrator reads them all on the minor pass too), interpreted: the program has no
+  // compiled code for this diagram.
+  CHECK(st.tapes == 2);
+  CHECK(st.tape_ops == 24);
+  CHECK(st.compiled_tapes == 0);
+  CHECK(drawn.plan_stats().tapes == 0);
   // The reordered passes compute what the declared order does, bit for bit (a block placed
   // before one it reads would see the previous pass's value).
   auto none = [](Simulation&, int) {};

@@ -14,11 +14,13 @@
 using namespace arfds;
 
 namespace {
-std::vector<double> fly(bool plan, Scheme scheme, double t_end_s, std::size_t& steps) {
+std::vector<double> fly(bool plan, Scheme scheme, double t_end_s, std::size_t& steps,
+                        bool compiled = true, Simulation::PlanStats* stats = nullptr) {
   Simulation sim(arfds::test::orbiter());
   sim.options().steps_per_second = 25;
   sim.options().scheme = scheme;
   sim.options().plan_passes = plan;
+  sim.options().compiled_tapes = compiled;
   std::vector<double> all;
   sim.start();
   while (sim.time() < t_end_s) {
@@ -28,6 +30,7 @@ std::vector<double> fly(bool plan, Scheme scheme, double t_end_s, std::size_t& s
     sim.step();
   }
   steps = static_cast<std::size_t>(sim.steps_taken());
+  if (stats) *stats = sim.plan_stats();
   return all;
 }
 }  // namespace
@@ -42,4 +45,28 @@ TEST_CASE("the orbiter flies the same bit for bit with and without the pass plan
     REQUIRE(planned.size() == drawn.size());
     CHECK(std::memcmp(planned.data(), drawn.data(), planned.size() * sizeof(double)) == 0);
   }
+}
+
+// The plan's runs of lowered blocks (sums, gains, limiters...) run as tapes: compiled code
+// built from models/orbiter/generated/orbiter_tapes.cpp, or interpreted. Both compute what
+// the blocks compute one call at a time, bit for bit.
+TEST_CASE("the orbiter's compiled tapes compute what its blocks do, bit for bit", "[plan][orbiter]") {
+  std::size_t n_compiled = 0, n_interpreted = 0, n_drawn = 0;
+  Simulation::PlanStats compiled{}, interpreted{}, drawn_stats{};
+  const auto with_code = fly(true, Scheme::RK2, 400.0, n_compiled, true, &compiled);
+  const auto with_interpreter = fly(true, Scheme::RK2, 400.0, n_interpreted, false, &interpreted);
+  const auto drawn = fly(false, Scheme::RK2, 400.0, n_drawn, true, &drawn_stats);
+  // The generated file matches this plan (the codegen_current test keeps it so): every tape
+  // runs compiled code, and they hold most of the small blocks.
+  CHECK(compiled.tapes > 0);
+  CHECK(compiled.compiled_tapes == compiled.tapes);
+  CHECK(compiled.tape_ops >= 100);
+  CHECK(interpreted.tapes == compiled.tapes);
+  CHECK(interpreted.compiled_tapes == 0);
+  CHECK(drawn_stats.tapes == 0);  // evaluated as drawn: one call per block
+  REQUIRE(n_compiled == 10000);
+  REQUIRE(with_code.size() == drawn.size());
+  REQUIRE(with_interpreter.size() == drawn.size());
+  CHECK(std::memcmp(with_code.data(), drawn.data(), drawn.size() * sizeof(double)) == 0);
+  CHECK(std::memcmp(with_interpreter.data(), drawn.data(), drawn.size() * sizeof(double)) == 0);
 }

@@ -167,8 +167,8 @@ class CopyOutput final : public Block {
 
 // A run of lowered blocks as one entry of a pass list: its compiled code when the program
 // has it for exactly these operations, else run_ops. Measured on the nominal entry: the
-// interpreted tape saves about 2 % against one call per block, the compiled one 10 %
-// (docs/architecture.md, "Compiled pass plans").
+// interpreted tape saves about 2 % against one call per block, the compiled one 10-12 %
+// (docs/architecture.md, "Compiled pass plans: tapes").
 class Tape final : public Block {
  public:
   Tape(std::vector<LoweredOp> ops, CompiledTapeFn fn) : ops_(std::move(ops)), fn_(fn) {}
@@ -199,7 +199,8 @@ namespace {
 // Its ready entries go in list order, then those its run made ready. An entry still comes
 // after every entry it reads (its feedthrough producers and the block it copies); entries
 // that are ready together read none of each other's outputs, so no value changes.
-// Deterministic. On the nominal entry: 183 -> 88 runs in the major pass (44 classes).
+// Deterministic. On the nominal entry: 183 -> 88 runs in the major pass (44 classes); with
+// the lowered blocks grouped as one class (tapes) the block list counts 139.
 void group_by_class(std::vector<std::uint32_t>& ids, std::vector<const Block*>& ptrs,
                     const std::vector<std::vector<std::uint32_t>>& producers,
                     const std::vector<int>& copy_of) {

@@ -11,11 +11,7 @@ class Divide final : public Block {
         eps_(s.param("eps", "-", "smallest |b| used", 1e-12)) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, lowered::divide(in(c, a_), in(c, b_), param(c, eps_))); }
   bool lower(LoweredOp& op) const override {
-    op.code = LoweredOp::Divide;
-    op.y = y_;
-    op.a = a_;
-    op.b = b_;
-    op.p0 = eps_;
+    op = {.code = LoweredOp::Divide, .y = y_, .a = a_, .b = b_, .p0 = eps_};
     return true;
   }
  private:

@@ -8,10 +8,7 @@ class Gain final : public Block {
   explicit Gain(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")), k_(s.param("k", "-", "gain")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, lowered::gain(param(c, k_), in(c, u_))); }
   bool lower(LoweredOp& op) const override {
-    op.code = LoweredOp::Gain;
-    op.y = y_;
-    op.a = u_;
-    op.p0 = k_;
+    op = {.code = LoweredOp::Gain, .y = y_, .a = u_, .p0 = k_};
     return true;
   }
  private:

@@ -16,11 +16,7 @@ class Limiter final : public Block {
   }
   void output(Context& c) const override { out(c, y_, lowered::limit(in(c, u_), param(c, lo_), param(c, hi_))); }
   bool lower(LoweredOp& op) const override {
-    op.code = LoweredOp::Limit;
-    op.y = y_;
-    op.a = u_;
-    op.p0 = lo_;
-    op.p1 = hi_;
+    op = {.code = LoweredOp::Limit, .y = y_, .a = u_, .p0 = lo_, .p1 = hi_};
     return true;
   }
  private:

@@ -47,11 +47,8 @@ class ProductOf final : public Block {
     if constexpr (N > 2) {
       return false;
     } else {
-      op.code = N == 1 ? LoweredOp::Prod1 : LoweredOp::Prod2;
-      op.y = y_;
-      op.a = u_[0];
-      if constexpr (N == 2) op.b = u_[1];
-      op.k[0] = k_;
+      if constexpr (N == 1) op = {.code = LoweredOp::Prod1, .y = y_, .a = u_[0], .k = {k_}};
+      else op = {.code = LoweredOp::Prod2, .y = y_, .a = u_[0], .b = u_[1], .k = {k_}};
       return true;
     }
   }

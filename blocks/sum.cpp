@@ -82,8 +82,8 @@ class SumOf final : public Block {
     if constexpr (N > 3) {
       return false;
     } else {
-      op.code = N == 1 ? LoweredOp::Affine1 : (N == 2 ? LoweredOp::Affine2 : LoweredOp::Affine3);
-      op.y = y_;
+      op = {.code = N == 1 ? LoweredOp::Affine1 : (N == 2 ? LoweredOp::Affine2 : LoweredOp::Affine3),
+            .y = y_};
       std::uint32_t* in[3] = {&op.a, &op.b, &op.c};
       for (std::size_t i = 0; i < N; ++i) *in[i] = u_[i], op.k[i] = coef_[i];
       op.k[3] = bias_;

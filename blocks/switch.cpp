@@ -9,11 +9,7 @@ class Switch final : public Block {
       : cond_(s.input("cond", SigType::Bool)), a_(s.input("a")), b_(s.input("b")), y_(s.output("y")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, lowered::select(in(c, cond_), in(c, a_), in(c, b_))); }
   bool lower(LoweredOp& op) const override {
-    op.code = LoweredOp::Select;
-    op.y = y_;
-    op.c = cond_;
-    op.a = a_;
-    op.b = b_;
+    op = {.code = LoweredOp::Select, .y = y_, .a = a_, .b = b_, .c = cond_};
     return true;
   }
  private:

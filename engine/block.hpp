@@ -80,7 +80,7 @@ class Block {
   virtual void output(Context& ctx) const = 0;
 
   // A block whose output() is one lowered operation (engine/lowered.hpp: a sum, product,
-  // gain, limiter, divide, switch) describes it here and returns true; output() must then
+  // gain, limiter, divide, switch) sets all of `op` here and returns true; output() must then
   // compute exactly lowered::<kernel> of the same operands. The pass plan runs such blocks
   // as tapes, interpreted or compiled (docs/architecture.md, "Compiled pass plans").
   virtual bool lower(LoweredOp& /*op*/) const { return false; }

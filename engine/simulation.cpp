@@ -156,9 +156,7 @@ class CopyOutput final : public Block {
   CopyOutput(std::uint32_t from, std::uint32_t to) : from_(from), to_(to) {}
   void output(Context& c) const override { c.sig[to_] = c.sig[from_]; }
   bool lower(LoweredOp& op) const override {
-    op.code = LoweredOp::Copy;
-    op.y = to_;
-    op.a = from_;
+    op = {.code = LoweredOp::Copy, .y = to_, .a = from_};
     return true;
   }
  private:
@@ -415,14 +413,14 @@ void Simulation::plan_passes() {
   // Runs of two or more lowered entries become tapes (a plan evaluated as drawn has none).
   auto make_tapes = [&](const std::vector<const Block*>& list, std::vector<const Block*>& fast) {
     fast.clear();
+    if (!opts_.plan_passes) {
+      fast = list;
+      return;
+    }
     for (std::size_t k = 0; k < list.size();) {
       std::vector<LoweredOp> ops;
       std::size_t j = k;
-      for (; opts_.plan_passes && j < list.size(); ++j) {
-        LoweredOp op;  // fresh: lower() sets only the fields its operation uses
-        if (!list[j]->lower(op)) break;
-        ops.push_back(op);
-      }
+      for (LoweredOp op; j < list.size() && list[j]->lower(op); ++j) ops.push_back(op);
       if (ops.size() < 2) {
         fast.push_back(list[k++]);
         continue;

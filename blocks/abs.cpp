@@ -7,7 +7,11 @@ namespace arfds {
 class Abs final : public Block {
  public:
   explicit Abs(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")) { s.output_depends_on(OutputDependence::InputsOnly); }
-  void output(Context& c) const override { out(c, y_, std::fabs(in(c, u_))); }
+  void output(Context& c) const override { out(c, y_, lowered::abs(in(c, u_))); }
+  bool lower(LoweredOp& op) const override {
+    op = {.code = LoweredOp::Abs, .y = y_, .a = u_};
+    return true;
+  }
  private:
   std::uint32_t u_, y_;
 };

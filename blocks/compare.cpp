@@ -16,14 +16,24 @@ class CompareOf final : public Block {
   CompareOf(std::uint32_t a, std::uint32_t b, std::uint32_t y) : a_(a), b_(b), y_(y) {}
   void output(Context& c) const override {
     const double a = in(c, a_), b = in(c, b_);
-    bool r;
-    if constexpr (Op == CompareOp::Lt) r = a < b;
-    else if constexpr (Op == CompareOp::Le) r = a <= b;
-    else if constexpr (Op == CompareOp::Gt) r = a > b;
-    else if constexpr (Op == CompareOp::Ge) r = a >= b;
-    else if constexpr (Op == CompareOp::Eq) r = a == b;
-    else r = a != b;
-    out(c, y_, r ? 1.0 : 0.0);
+    double y;
+    if constexpr (Op == CompareOp::Lt) y = lowered::lt(a, b);
+    else if constexpr (Op == CompareOp::Le) y = lowered::le(a, b);
+    else if constexpr (Op == CompareOp::Gt) y = lowered::gt(a, b);
+    else if constexpr (Op == CompareOp::Ge) y = lowered::ge(a, b);
+    else if constexpr (Op == CompareOp::Eq) y = lowered::eq(a, b);
+    else y = lowered::ne(a, b);
+    out(c, y_, y);
+  }
+  bool lower(LoweredOp& op) const override {
+    constexpr LoweredOp::Code code = Op == CompareOp::Lt   ? LoweredOp::Lt
+                                     : Op == CompareOp::Le ? LoweredOp::Le
+                                     : Op == CompareOp::Gt ? LoweredOp::Gt
+                                     : Op == CompareOp::Ge ? LoweredOp::Ge
+                                     : Op == CompareOp::Eq ? LoweredOp::Eq
+                                                           : LoweredOp::Ne;
+    op = {.code = code, .y = y_, .a = a_, .b = b_};
+    return true;
   }
  private:
   std::uint32_t a_, b_, y_;

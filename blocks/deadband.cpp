@@ -9,6 +9,10 @@ class Deadband final : public Block {
   explicit Deadband(BlockSetup& s)
       : u_(s.input("u")), y_(s.output("y")), w_(s.param("width", "-", "half-width of the dead zone (units of u)")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, nl::deadband(in(c, u_), param(c, w_))); }
+  bool lower(LoweredOp& op) const override {
+    op = {.code = LoweredOp::Deadband, .y = y_, .a = u_, .p0 = w_};
+    return true;
+  }
  private:
   std::uint32_t u_, y_, w_;
 };

@@ -43,14 +43,39 @@ class LogicOf final : public Block {
   }
   void output(Context& c) const override {
     const double* sig = c.sig.data();
-    bool r;
     if constexpr (Op == LogicOp::Not) {
-      r = sig[u_[0]] == 0.0;
+      c.sig[y_] = lowered::not1(sig[u_[0]]);
+    } else if constexpr (N == 2) {
+      // The kernels of the lowered operations (engine/lowered.hpp): the fold below, unrolled.
+      const double a = sig[u_[0]], b = sig[u_[1]];
+      if constexpr (Op == LogicOp::And) c.sig[y_] = lowered::and2(a, b);
+      else if constexpr (Op == LogicOp::Or) c.sig[y_] = lowered::or2(a, b);
+      else c.sig[y_] = lowered::xor2(a, b);
+    } else if constexpr (N == 3) {
+      const double a = sig[u_[0]], b = sig[u_[1]], d = sig[u_[2]];
+      if constexpr (Op == LogicOp::And) c.sig[y_] = lowered::and3(a, b, d);
+      else if constexpr (Op == LogicOp::Or) c.sig[y_] = lowered::or3(a, b, d);
+      else c.sig[y_] = lowered::xor3(a, b, d);
     } else {
-      r = Op == LogicOp::And;
+      bool r = Op == LogicOp::And;
       for (std::size_t i = 0; i < N; ++i) r = fold<Op>(r, sig[u_[i]] != 0.0);
+      c.sig[y_] = lowered::truth(r);
     }
-    c.sig[y_] = r ? 1.0 : 0.0;
+  }
+  bool lower(LoweredOp& op) const override {
+    if constexpr (Op == LogicOp::Not) {
+      op = {.code = LoweredOp::Not, .y = y_, .a = u_[0]};
+      return true;
+    } else if constexpr (N == 2 || N == 3) {
+      constexpr LoweredOp::Code code =
+          Op == LogicOp::And ? (N == 2 ? LoweredOp::And2 : LoweredOp::And3)
+          : Op == LogicOp::Or ? (N == 2 ? LoweredOp::Or2 : LoweredOp::Or3)
+                              : (N == 2 ? LoweredOp::Xor2 : LoweredOp::Xor3);
+      op = {.code = code, .y = y_, .a = u_[0], .b = u_[1], .c = u_[N - 1]};  // c = b for N = 2, unread
+      return true;
+    } else {
+      return false;
+    }
   }
  private:
   std::array<std::uint32_t, N> u_;

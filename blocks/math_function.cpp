@@ -18,12 +18,17 @@ class MathFunction final : public Block {
     const double u = in(c, u_);
     double y = 0.0;
     switch (fn_) {
-      case Fn::Sqrt: y = std::sqrt(u); break;
-      case Fn::Exp: y = std::exp(u); break;
-      case Fn::Log: y = std::log(u); break;
-      case Fn::Log10: y = std::log10(u); break;
+      case Fn::Sqrt: y = lowered::sqrt(u); break;
+      case Fn::Exp: y = lowered::exp(u); break;
+      case Fn::Log: y = lowered::log(u); break;
+      case Fn::Log10: y = lowered::log10(u); break;
     }
     out(c, y_, y);
+  }
+  bool lower(LoweredOp& op) const override {
+    constexpr LoweredOp::Code codes[] = {LoweredOp::Sqrt, LoweredOp::Exp, LoweredOp::Log, LoweredOp::Log10};
+    op = {.code = codes[static_cast<int>(fn_)], .y = y_, .a = u_};
+    return true;
   }
  private:
   static Fn parse(BlockSetup& s, const std::string& f) {

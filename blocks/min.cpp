@@ -7,12 +7,16 @@ class Min final : public Block {
  public:
   explicit Min(BlockSetup& s) : u_(s.input_list(1)), y_(s.output("y")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override {
+    // lowered::min2 folded over the inputs in order (lowered::min3 for three).
     double v = in(c, u_[0]);
-    for (std::size_t i = 1; i < u_.size(); ++i) {
-      const double w = in(c, u_[i]);
-      if (w < v || w != w) v = w;  // NaN propagates
-    }
+    for (std::size_t i = 1; i < u_.size(); ++i) v = lowered::min2(v, in(c, u_[i]));
     out(c, y_, v);
+  }
+  bool lower(LoweredOp& op) const override {
+    if (u_.size() == 2) op = {.code = LoweredOp::Min2, .y = y_, .a = u_[0], .b = u_[1]};
+    else if (u_.size() == 3) op = {.code = LoweredOp::Min3, .y = y_, .a = u_[0], .b = u_[1], .c = u_[2]};
+    else return false;
+    return true;
   }
  private:
   std::vector<std::uint32_t> u_;

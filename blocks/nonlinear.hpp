@@ -17,17 +17,10 @@ namespace arfds::nl {
 inline double limit(double v, double vmin, double vmax) { return lowered::limit(v, vmin, vmax); }
 
 // |y| <= bound (bound < 0 is treated as 0): the f(delta_e) aileron limit 005211-005236.
-inline double variable_limit(double v, double bound) {
-  const double b = bound > 0.0 ? bound : 0.0;
-  return limit(v, -b, b);
-}
+inline double variable_limit(double v, double bound) { return lowered::variable_limit(v, bound); }
 
 // Dead zone of half-width w that subtracts it outside (like ERPHLM = ABPHI - 3 at 004315).
-inline double deadband(double u, double w) {
-  if (u > w) return u - w;
-  if (u < -w) return u + w;
-  return u == u ? 0.0 : u;  // NaN passes
-}
+inline double deadband(double u, double w) { return lowered::deadband(u, w); }
 
 // One step of a rate limiter: y moves towards u by at most rate*h.
 inline double rate_limit(double y_prev, double u, double rate_per_s, double h_s) {

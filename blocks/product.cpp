@@ -37,6 +37,8 @@ class ProductOf final : public Block {
       c.sig[y_] = lowered::prod1(k_, sig[u_[0]]);
     } else if constexpr (N == 2) {
       c.sig[y_] = lowered::prod2(k_, sig[u_[0]], sig[u_[1]]);
+    } else if constexpr (N == 3) {
+      c.sig[y_] = lowered::prod3(k_, sig[u_[0]], sig[u_[1]], sig[u_[2]]);
     } else {
       double acc = k_;
       for (std::size_t i = 0; i < N; ++i) acc *= sig[u_[i]];
@@ -44,11 +46,12 @@ class ProductOf final : public Block {
     }
   }
   bool lower(LoweredOp& op) const override {
-    if constexpr (N > 2) {
+    if constexpr (N > 3) {
       return false;
     } else {
       if constexpr (N == 1) op = {.code = LoweredOp::Prod1, .y = y_, .a = u_[0], .k = {k_}};
-      else op = {.code = LoweredOp::Prod2, .y = y_, .a = u_[0], .b = u_[1], .k = {k_}};
+      else if constexpr (N == 2) op = {.code = LoweredOp::Prod2, .y = y_, .a = u_[0], .b = u_[1], .k = {k_}};
+      else op = {.code = LoweredOp::Prod3, .y = y_, .a = u_[0], .b = u_[1], .c = u_[2], .k = {k_}};
       return true;
     }
   }

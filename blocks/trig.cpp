@@ -27,18 +27,24 @@ class Trig final : public Block {
     y_ = s.output("y");
   }
   void output(Context& c) const override {
-    const double u = in(c, a_) * in_scale_;
+    const double u = in(c, a_), si = in_scale_, so = out_scale_;
     double y = 0.0;
     switch (fn_) {
-      case Fn::Sin: y = std::sin(u); break;
-      case Fn::Cos: y = std::cos(u); break;
-      case Fn::Tan: y = std::tan(u); break;
-      case Fn::Asin: y = std::asin(u); break;
-      case Fn::Acos: y = std::acos(u); break;
-      case Fn::Atan: y = std::atan(u); break;
-      case Fn::Atan2: y = std::atan2(u, in(c, b_)); break;
+      case Fn::Sin: y = lowered::sin(u, si, so); break;
+      case Fn::Cos: y = lowered::cos(u, si, so); break;
+      case Fn::Tan: y = lowered::tan(u, si, so); break;
+      case Fn::Asin: y = lowered::asin(u, si, so); break;
+      case Fn::Acos: y = lowered::acos(u, si, so); break;
+      case Fn::Atan: y = lowered::atan(u, si, so); break;
+      case Fn::Atan2: y = lowered::atan2(u, in(c, b_), si, so); break;
     }
-    out(c, y_, y * out_scale_);
+    out(c, y_, y);
+  }
+  bool lower(LoweredOp& op) const override {
+    constexpr LoweredOp::Code codes[] = {LoweredOp::Sin,  LoweredOp::Cos,  LoweredOp::Tan,  LoweredOp::Asin,
+                                         LoweredOp::Acos, LoweredOp::Atan, LoweredOp::Atan2};
+    op = {.code = codes[static_cast<int>(fn_)], .y = y_, .a = a_, .b = b_, .k = {in_scale_, out_scale_}};
+    return true;
   }
  private:
   static Fn parse(BlockSetup& s, const std::string& f) {

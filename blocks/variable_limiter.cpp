@@ -8,6 +8,10 @@ class VariableLimiter final : public Block {
  public:
   explicit VariableLimiter(BlockSetup& s) : u_(s.input("u")), lim_(s.input("limit")), y_(s.output("y")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, nl::variable_limit(in(c, u_), in(c, lim_))); }
+  bool lower(LoweredOp& op) const override {
+    op = {.code = LoweredOp::VariableLimit, .y = y_, .a = u_, .b = lim_};
+    return true;
+  }
  private:
   std::uint32_t u_, lim_, y_;
 };

@@ -1,5 +1,6 @@
 #include "engine/compiled_tapes.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -22,39 +23,51 @@ std::string hex(double v) {
 std::string sig(std::uint32_t i) { return "s[" + std::to_string(i) + "]"; }
 std::string par(std::uint32_t i) { return "p[" + std::to_string(i) + "]"; }
 
+// The literal an operand name of ARFDS_LOWERED_OPS stands for in o, or "" for any other word.
+std::string operand(const std::string& w, const LoweredOp& o) {
+  if (w == "IN_A") return sig(o.a);
+  if (w == "IN_B") return sig(o.b);
+  if (w == "IN_C") return sig(o.c);
+  if (w == "PAR_0") return par(o.p0);
+  if (w == "PAR_1") return par(o.p1);
+  if (w.size() == 3 && w[0] == 'K' && w[1] == '_' && w[2] >= '0' && w[2] <= '3') return hex(o.k[w[2] - '0']);
+  return {};
+}
+
+// An operation's expression (the text of its ARFDS_LOWERED_OPS line) with the operands as literals.
+std::string expression(const char* text, const LoweredOp& o) {
+  std::string out;
+  for (const char* c = text; *c;) {
+    if (std::isalpha(static_cast<unsigned char>(*c)) || *c == '_') {
+      const char* e = c;
+      while (std::isalnum(static_cast<unsigned char>(*e)) || *e == '_') ++e;
+      const std::string w(c, e);
+      const std::string lit = operand(w, o);
+      out += lit.empty() ? w : lit;
+      c = e;
+    } else {
+      out += *c++;
+    }
+  }
+  return out;
+}
+
 std::string statement(const LoweredOp& o) {
-  const std::string y = "  " + sig(o.y) + " = ";
   switch (o.code) {
-    case LoweredOp::Affine1: return y + "lowered::affine1(" + hex(o.k[3]) + ", " + hex(o.k[0]) + ", " + sig(o.a) + ");";
-    case LoweredOp::Affine2:
-      return y + "lowered::affine2(" + hex(o.k[3]) + ", " + hex(o.k[0]) + ", " + sig(o.a) + ", " + hex(o.k[1]) +
-             ", " + sig(o.b) + ");";
-    case LoweredOp::Affine3:
-      return y + "lowered::affine3(" + hex(o.k[3]) + ", " + hex(o.k[0]) + ", " + sig(o.a) + ", " + hex(o.k[1]) +
-             ", " + sig(o.b) + ", " + hex(o.k[2]) + ", " + sig(o.c) + ");";
-    case LoweredOp::Prod1: return y + "lowered::prod1(" + hex(o.k[0]) + ", " + sig(o.a) + ");";
-    case LoweredOp::Prod2: return y + "lowered::prod2(" + hex(o.k[0]) + ", " + sig(o.a) + ", " + sig(o.b) + ");";
-    case LoweredOp::Gain: return y + "lowered::gain(" + par(o.p0) + ", " + sig(o.a) + ");";
-    case LoweredOp::Limit: return y + "lowered::limit(" + sig(o.a) + ", " + par(o.p0) + ", " + par(o.p1) + ");";
-    case LoweredOp::Divide: return y + "lowered::divide(" + sig(o.a) + ", " + sig(o.b) + ", " + par(o.p0) + ");";
-    case LoweredOp::Select: return y + "lowered::select(" + sig(o.c) + ", " + sig(o.a) + ", " + sig(o.b) + ");";
-    case LoweredOp::Copy: return y + sig(o.a) + ";";
+#define ARFDS_LOWERED_STATEMENT(name, expr) \
+  case LoweredOp::name: return "  " + sig(o.y) + " = " + expression(#expr, o) + ";";
+    ARFDS_LOWERED_OPS(ARFDS_LOWERED_STATEMENT)
+#undef ARFDS_LOWERED_STATEMENT
   }
   return {};
 }
 
 const char* code_name(LoweredOp::Code c) {
   switch (c) {
-    case LoweredOp::Affine1: return "Affine1";
-    case LoweredOp::Affine2: return "Affine2";
-    case LoweredOp::Affine3: return "Affine3";
-    case LoweredOp::Prod1: return "Prod1";
-    case LoweredOp::Prod2: return "Prod2";
-    case LoweredOp::Gain: return "Gain";
-    case LoweredOp::Limit: return "Limit";
-    case LoweredOp::Divide: return "Divide";
-    case LoweredOp::Select: return "Select";
-    case LoweredOp::Copy: return "Copy";
+#define ARFDS_LOWERED_NAME(name, expr) \
+  case LoweredOp::name: return #name;
+    ARFDS_LOWERED_OPS(ARFDS_LOWERED_NAME)
+#undef ARFDS_LOWERED_NAME
   }
   return "Copy";
 }

@@ -8,11 +8,31 @@ namespace arfds {
 namespace {
 
 constexpr LoweredOp kOps0[] = {
+    {LoweredOp::Gt, 33, 31, 32, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Gain, 153, 152, 0, 0, 82, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Gain, 178, 177, 0, 0, 83, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 147, 226, 228, 0, 0, 0, {0x1p-1, 0x1p-1, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 148, 226, 228, 0, 0, 0, {0x1p-1, -0x1p-1, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine1, 25, 12, 0, 0, 0, 0, {-0x1p-2, 0x0p+0, 0x0p+0, 0x1.54p+4}},
+    {LoweredOp::Sin, 47, 268, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Tan, 48, 268, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 65, 268, 61, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Ge, 69, 268, 62, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Cos, 83, 268, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 102, 273, 101, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Sin, 234, 261, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Cos, 235, 262, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Lt, 17, 322, 16, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gt, 24, 323, 23, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 40, 322, 39, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 53, 322, 52, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 66, 323, 63, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine1, 77, 322, 0, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x1.4p+3}},
+    {LoweredOp::Lt, 92, 322, 64, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Ge, 115, 322, 111, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 403, 322, 401, 0, 0, 0, {0x1.01645a1cac083p+5, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 232, 147, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 233, 148, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 50, 0, 47, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 82, 47, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 84, 83, 6, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -21,52 +41,79 @@ constexpr LoweredOp kOps0[] = {
     {LoweredOp::Copy, 124, 83, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 125, 48, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 236, 234, 235, 0, 0, 0, {0x1.cd797af044217p+10, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine1, 77, 322, 0, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x1.4p+3}},
+    {LoweredOp::Not, 18, 17, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 27, 26, 25, 24, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Or2, 34, 33, 17, 17, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 67, 65, 66, 66, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 79, 78, 77, 0, 142, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 85, 40, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 103, 77, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 117, 66, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 132, 40, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 144, 115, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 167, 115, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 403, 322, 401, 0, 0, 0, {0x1.01645a1cac083p+5, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 232, 147, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 233, 148, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 404, 403, 402, 0, 232, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 126, 258, 124, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 168, 116, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Divide, 237, 236, 272, 0, 228, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 239, 123, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 240, 124, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 27, 26, 25, 24, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 79, 78, 77, 0, 142, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 29, 28, 27, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Not, 68, 67, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 70, 67, 69, 69, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 86, 84, 60, 85, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 103, 77, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 105, 104, 103, 0, 149, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 118, 116, 117, 117, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 133, 8, 110, 132, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 169, 117, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 404, 403, 402, 0, 232, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 238, 260, 237, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 241, 258, 239, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 29, 28, 27, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 105, 104, 103, 0, 149, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 30, 28, 29, 17, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 107, 106, 105, 102, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Not, 119, 118, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 120, 115, 118, 118, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 135, 133, 123, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And3, 170, 167, 168, 169, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Divide, 49, 238, 48, 0, 129, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 127, 238, 123, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Divide, 134, 238, 125, 0, 166, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 242, 238, 240, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 30, 28, 29, 17, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 107, 106, 105, 102, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 121, 115, 119, 119, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine3, 51, 49, 258, 50, 0, 0, {0x1p+0, -0x1p+0, -0x1p+0, 0x0p+0}},
     {LoweredOp::Affine2, 243, 241, 242, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine3, 136, 134, 258, 135, 0, 0, {0x1p+0, -0x1p+0, -0x1p+0, 0x0p+0}},
     {LoweredOp::Affine2, 71, 243, 10, 0, 0, 0, {0x1.8p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 172, 243, 10, 0, 0, 0, {0x1.b333333333333p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 137, 136, 110, 121, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 173, 171, 172, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 72, 71, 60, 70, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape0(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
+  s[33] = lowered::gt(s[31], s[32]);
   s[153] = lowered::gain(p[82], s[152]);
   s[178] = lowered::gain(p[83], s[177]);
   s[147] = lowered::affine2(0x0p+0, 0x1p-1, s[226], 0x1p-1, s[228]);
   s[148] = lowered::affine2(0x0p+0, 0x1p-1, s[226], -0x1p-1, s[228]);
   s[25] = lowered::affine1(0x1.54p+4, -0x1p-2, s[12]);
+  s[47] = lowered::sin(s[268], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[48] = lowered::tan(s[268], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[65] = lowered::le(s[268], s[61]);
+  s[69] = lowered::ge(s[268], s[62]);
+  s[83] = lowered::cos(s[268], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[102] = lowered::le(s[273], s[101]);
+  s[234] = lowered::sin(s[261], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[235] = lowered::cos(s[262], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[17] = lowered::lt(s[322], s[16]);
+  s[24] = lowered::gt(s[323], s[23]);
+  s[40] = lowered::le(s[322], s[39]);
+  s[53] = lowered::le(s[322], s[52]);
+  s[66] = lowered::le(s[323], s[63]);
+  s[77] = lowered::affine1(0x1.4p+3, 0x1p+0, s[322]);
+  s[92] = lowered::lt(s[322], s[64]);
+  s[115] = lowered::ge(s[322], s[111]);
+  s[403] = lowered::prod2(0x1.01645a1cac083p+5, s[322], s[401]);
+  s[232] = s[147];
+  s[233] = s[148];
   s[50] = lowered::prod2(0x1p+0, s[0], s[47]);
   s[82] = s[47];
   s[84] = lowered::prod2(0x1p+0, s[83], s[6]);
@@ -75,244 +122,295 @@ void tape0(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[124] = s[83];
   s[125] = s[48];
   s[236] = lowered::prod2(0x1.cd797af044217p+10, s[234], s[235]);
-  s[77] = lowered::affine1(0x1.4p+3, 0x1p+0, s[322]);
+  s[18] = lowered::not1(s[17]);
+  s[27] = lowered::select(s[24], s[26], s[25]);
+  s[34] = lowered::or2(s[33], s[17]);
+  s[67] = lowered::and2(s[65], s[66]);
+  s[79] = lowered::divide(s[78], s[77], p[142]);
   s[85] = s[40];
+  s[103] = s[77];
   s[117] = s[66];
   s[132] = s[40];
   s[144] = s[115];
   s[167] = s[115];
-  s[403] = lowered::prod2(0x1.01645a1cac083p+5, s[322], s[401]);
-  s[232] = s[147];
-  s[233] = s[148];
+  s[404] = lowered::divide(s[403], s[402], p[232]);
   s[126] = lowered::prod2(0x1p+0, s[258], s[124]);
   s[168] = s[116];
   s[237] = lowered::divide(s[236], s[272], p[228]);
   s[239] = s[123];
   s[240] = s[124];
-  s[27] = lowered::select(s[24], s[26], s[25]);
-  s[79] = lowered::divide(s[78], s[77], p[142]);
+  s[29] = lowered::affine2(0x0p+0, 0x1p+0, s[28], 0x1p+0, s[27]);
+  s[68] = lowered::not1(s[67]);
+  s[70] = lowered::and2(s[67], s[69]);
   s[86] = lowered::select(s[85], s[84], s[60]);
-  s[103] = s[77];
+  s[105] = lowered::divide(s[104], s[103], p[149]);
+  s[118] = lowered::and2(s[116], s[117]);
   s[133] = lowered::select(s[132], s[8], s[110]);
   s[169] = s[117];
-  s[404] = lowered::divide(s[403], s[402], p[232]);
   s[238] = lowered::affine2(0x0p+0, 0x1p+0, s[260], -0x1p+0, s[237]);
   s[241] = lowered::prod2(0x1p+0, s[258], s[239]);
-  s[29] = lowered::affine2(0x0p+0, 0x1p+0, s[28], 0x1p+0, s[27]);
-  s[105] = lowered::divide(s[104], s[103], p[149]);
+  s[30] = lowered::select(s[17], s[28], s[29]);
+  s[107] = lowered::select(s[102], s[106], s[105]);
+  s[119] = lowered::not1(s[118]);
+  s[120] = lowered::and2(s[115], s[118]);
   s[135] = lowered::prod2(0x1p+0, s[133], s[123]);
+  s[170] = lowered::and3(s[167], s[168], s[169]);
   s[49] = lowered::divide(s[238], s[48], p[129]);
   s[127] = lowered::prod2(0x1p+0, s[238], s[123]);
   s[134] = lowered::divide(s[238], s[125], p[166]);
   s[242] = lowered::prod2(0x1p+0, s[238], s[240]);
-  s[30] = lowered::select(s[17], s[28], s[29]);
-  s[107] = lowered::select(s[102], s[106], s[105]);
+  s[121] = lowered::and2(s[115], s[119]);
   s[51] = lowered::affine3(0x0p+0, 0x1p+0, s[49], -0x1p+0, s[258], -0x1p+0, s[50]);
   s[243] = lowered::affine2(0x0p+0, 0x1p+0, s[241], -0x1p+0, s[242]);
   s[136] = lowered::affine3(0x0p+0, 0x1p+0, s[134], -0x1p+0, s[258], -0x1p+0, s[135]);
   s[71] = lowered::affine2(0x0p+0, 0x1.8p+1, s[243], -0x1p+2, s[10]);
   s[172] = lowered::affine2(0x0p+0, 0x1.b333333333333p+1, s[243], -0x1p+2, s[10]);
+  s[137] = lowered::select(s[121], s[136], s[110]);
   s[173] = lowered::prod2(0x1p+0, s[171], s[172]);
   s[72] = lowered::select(s[70], s[71], s[60]);
 }
 
 constexpr LoweredOp kOps1[] = {
     {LoweredOp::Gain, 57, 54, 0, 0, 132, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Max2, 59, 54, 56, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 80, 79, 4, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 137, 136, 110, 121, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 140, 139, 138, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 176, 174, 175, 0, 0, 0, {-0x1p+0, -0x1.999999999999ap-5, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 184, 347, 230, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 185, 348, 269, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 208, 202, 204, 0, 199, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 217, 203, 204, 0, 205, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod3, 202, 322, 201, 358, 0, 0, {0x1.299cp+14, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod3, 203, 322, 201, 359, 0, 0, {0x1.299cp+14, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Gain, 395, 325, 0, 0, 28, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Gain, 397, 326, 0, 0, 29, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 399, 328, 269, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Max2, 58, 57, 56, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 81, 238, 80, 0, 0, 0, {0x1p+1, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 179, 176, 230, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 186, 184, 185, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine1, 209, 208, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
-    {LoweredOp::Affine1, 218, 217, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
+    {LoweredOp::Abs, 206, 202, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 208, 202, 204, 0, 199, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Abs, 215, 203, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 217, 203, 204, 0, 205, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 396, 395, 361, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 398, 397, 362, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Gain, 400, 399, 0, 0, 32, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::VariableLimit, 180, 179, 178, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 187, 322, 186, 0, 0, 0, {0x1.ca3p+12, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Ge, 207, 206, 204, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine1, 209, 208, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
+    {LoweredOp::Ge, 216, 215, 204, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine1, 218, 217, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
+    {LoweredOp::Affine2, 181, 230, 180, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Abs, 190, 187, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 192, 187, 188, 0, 189, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 210, 209, 0, 0, 200, 201, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 219, 218, 0, 0, 206, 207, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 192, 187, 188, 0, 189, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 182, 181, 0, 0, 184, 185, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Ge, 191, 190, 188, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine1, 193, 192, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
+    {LoweredOp::Sqrt, 211, 210, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Sqrt, 220, 219, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 194, 193, 0, 0, 190, 191, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 212, 211, 0, 0, 202, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 221, 220, 0, 0, 208, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Sqrt, 195, 194, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 213, 212, 0, 0, 203, 204, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 222, 221, 0, 0, 209, 210, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 196, 195, 0, 0, 192, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 214, 205, 213, 207, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 223, 205, 222, 216, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 197, 196, 0, 0, 193, 194, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 224, 214, 0, 0, 211, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 225, 223, 0, 0, 212, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 198, 189, 197, 191, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape1(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[57] = lowered::gain(p[132], s[54]);
+  s[59] = lowered::max2(s[54], s[56]);
   s[80] = lowered::prod2(0x1p+0, s[79], s[4]);
-  s[137] = lowered::select(s[121], s[136], s[110]);
+  s[140] = lowered::prod2(0x1p+0, s[139], s[138]);
   s[176] = lowered::affine2(0x0p+0, -0x1p+0, s[174], -0x1.999999999999ap-5, s[175]);
   s[184] = lowered::prod2(0x1p+0, s[347], s[230]);
   s[185] = lowered::prod2(0x1p+0, s[348], s[269]);
-  s[208] = lowered::divide(s[202], s[204], p[199]);
-  s[217] = lowered::divide(s[203], s[204], p[205]);
+  s[202] = lowered::prod3(0x1.299cp+14, s[322], s[201], s[358]);
+  s[203] = lowered::prod3(0x1.299cp+14, s[322], s[201], s[359]);
   s[395] = lowered::gain(p[28], s[325]);
   s[397] = lowered::gain(p[29], s[326]);
   s[399] = lowered::prod2(0x1p+0, s[328], s[269]);
+  s[58] = lowered::max2(s[57], s[56]);
   s[81] = lowered::affine2(0x0p+0, 0x1p+1, s[238], 0x1p+0, s[80]);
   s[179] = lowered::affine2(0x0p+0, 0x1p+0, s[176], -0x1p+0, s[230]);
   s[186] = lowered::affine2(0x0p+0, 0x1p+0, s[184], 0x1p+0, s[185]);
-  s[209] = lowered::affine1(0x1p+0, -0x1p+0, s[208]);
-  s[218] = lowered::affine1(0x1p+0, -0x1p+0, s[217]);
+  s[206] = lowered::abs(s[202]);
+  s[208] = lowered::divide(s[202], s[204], p[199]);
+  s[215] = lowered::abs(s[203]);
+  s[217] = lowered::divide(s[203], s[204], p[205]);
   s[396] = lowered::affine2(0x0p+0, 0x1p+0, s[395], 0x1p+0, s[361]);
   s[398] = lowered::affine2(0x0p+0, 0x1p+0, s[397], 0x1p+0, s[362]);
   s[400] = lowered::gain(p[32], s[399]);
+  s[180] = lowered::variable_limit(s[179], s[178]);
   s[187] = lowered::prod2(0x1.ca3p+12, s[322], s[186]);
+  s[207] = lowered::ge(s[206], s[204]);
+  s[209] = lowered::affine1(0x1p+0, -0x1p+0, s[208]);
+  s[216] = lowered::ge(s[215], s[204]);
+  s[218] = lowered::affine1(0x1p+0, -0x1p+0, s[217]);
+  s[181] = lowered::affine2(0x0p+0, 0x1p+0, s[230], 0x1p+0, s[180]);
+  s[190] = lowered::abs(s[187]);
+  s[192] = lowered::divide(s[187], s[188], p[189]);
   s[210] = lowered::limit(s[209], p[200], p[201]);
   s[219] = lowered::limit(s[218], p[206], p[207]);
-  s[192] = lowered::divide(s[187], s[188], p[189]);
+  s[182] = lowered::limit(s[181], p[184], p[185]);
+  s[191] = lowered::ge(s[190], s[188]);
   s[193] = lowered::affine1(0x1p+0, -0x1p+0, s[192]);
+  s[211] = lowered::sqrt(s[210]);
+  s[220] = lowered::sqrt(s[219]);
   s[194] = lowered::limit(s[193], p[190], p[191]);
+  s[212] = lowered::gain(p[202], s[211]);
+  s[221] = lowered::gain(p[208], s[220]);
+  s[195] = lowered::sqrt(s[194]);
+  s[213] = lowered::limit(s[212], p[203], p[204]);
+  s[222] = lowered::limit(s[221], p[209], p[210]);
+  s[196] = lowered::gain(p[192], s[195]);
+  s[214] = lowered::select(s[207], s[205], s[213]);
+  s[223] = lowered::select(s[216], s[205], s[222]);
+  s[197] = lowered::limit(s[196], p[193], p[194]);
+  s[224] = lowered::gain(p[211], s[214]);
+  s[225] = lowered::gain(p[212], s[223]);
+  s[198] = lowered::select(s[191], s[189], s[197]);
 }
 
 constexpr LoweredOp kOps2[] = {
-    {LoweredOp::Prod2, 140, 139, 138, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 181, 230, 180, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 196, 195, 0, 0, 192, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 212, 211, 0, 0, 202, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 221, 220, 0, 0, 208, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 200, 199, 0, 0, 196, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 14, 405, 268, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 244, 406, 261, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 182, 181, 0, 0, 184, 185, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 197, 196, 0, 0, 193, 194, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 213, 212, 0, 0, 203, 204, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 222, 221, 0, 0, 209, 210, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 15, 14, 0, 0, 115, 116, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Deadband, 75, 244, 0, 0, 138, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 122, 244, 0, 0, 161, 162, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 198, 189, 197, 191, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 214, 205, 213, 207, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 223, 205, 222, 216, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 20, 19, 15, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 38, 15, 2, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine3, 128, 122, 126, 127, 0, 0, {0x1p-2, -0x1p+0, -0x1p+0, 0x0p+0}},
-    {LoweredOp::Gain, 224, 214, 0, 0, 211, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 225, 223, 0, 0, 212, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-};
-void tape2(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
-  s[140] = lowered::prod2(0x1p+0, s[139], s[138]);
-  s[181] = lowered::affine2(0x0p+0, 0x1p+0, s[230], 0x1p+0, s[180]);
-  s[196] = lowered::gain(p[192], s[195]);
-  s[212] = lowered::gain(p[202], s[211]);
-  s[221] = lowered::gain(p[208], s[220]);
-  s[14] = lowered::affine2(0x0p+0, 0x1p+0, s[405], -0x1p+0, s[268]);
-  s[244] = lowered::affine2(0x0p+0, 0x1p+0, s[406], -0x1p+0, s[261]);
-  s[182] = lowered::limit(s[181], p[184], p[185]);
-  s[197] = lowered::limit(s[196], p[193], p[194]);
-  s[213] = lowered::limit(s[212], p[203], p[204]);
-  s[222] = lowered::limit(s[221], p[209], p[210]);
-  s[15] = lowered::limit(s[14], p[115], p[116]);
-  s[122] = lowered::limit(s[244], p[161], p[162]);
-  s[198] = lowered::select(s[191], s[189], s[197]);
-  s[214] = lowered::select(s[207], s[205], s[213]);
-  s[223] = lowered::select(s[216], s[205], s[222]);
-  s[20] = lowered::prod2(0x1p+0, s[19], s[15]);
-  s[38] = lowered::affine2(0x0p+0, 0x1p+0, s[15], -0x1p+0, s[2]);
-  s[128] = lowered::affine3(0x0p+0, 0x1p-2, s[122], -0x1p+0, s[126], -0x1p+0, s[127]);
-  s[224] = lowered::gain(p[211], s[214]);
-  s[225] = lowered::gain(p[212], s[223]);
-}
-
-constexpr LoweredOp kOps3[] = {
-    {LoweredOp::Gain, 200, 199, 0, 0, 196, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 37, 28, 36, 17, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 44, 41, 0, 0, 128, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 76, 75, 0, 0, 139, 140, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 131, 129, 130, 0, 0, 0, {0x1p+0, 0x1.999999999999ap-4, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 145, 37, 0, 0, 171, 172, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine3, 128, 122, 126, 127, 0, 0, {0x1p-2, -0x1p+0, -0x1p+0, 0x0p+0}},
     {LoweredOp::Prod2, 87, 76, 82, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 146, 145, 37, 144, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine3, 88, 87, 81, 86, 0, 0, {0x1p+0, -0x1p+0, 0x1p+0, 0x0p+0}},
     {LoweredOp::Select, 89, 88, 60, 68, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 96, 72, 89, 67, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
-void tape3(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
+void tape2(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[200] = lowered::gain(p[196], s[199]);
-  s[37] = lowered::select(s[17], s[28], s[36]);
-  s[44] = lowered::gain(p[128], s[41]);
+  s[14] = lowered::affine2(0x0p+0, 0x1p+0, s[405], -0x1p+0, s[268]);
+  s[244] = lowered::affine2(0x0p+0, 0x1p+0, s[406], -0x1p+0, s[261]);
+  s[15] = lowered::limit(s[14], p[115], p[116]);
+  s[75] = lowered::deadband(s[244], p[138]);
+  s[122] = lowered::limit(s[244], p[161], p[162]);
+  s[20] = lowered::prod2(0x1p+0, s[19], s[15]);
+  s[38] = lowered::affine2(0x0p+0, 0x1p+0, s[15], -0x1p+0, s[2]);
   s[76] = lowered::limit(s[75], p[139], p[140]);
-  s[131] = lowered::affine2(0x0p+0, 0x1p+0, s[129], 0x1.999999999999ap-4, s[130]);
-  s[145] = lowered::limit(s[37], p[171], p[172]);
+  s[128] = lowered::affine3(0x0p+0, 0x1p-2, s[122], -0x1p+0, s[126], -0x1p+0, s[127]);
   s[87] = lowered::prod2(0x1p+0, s[76], s[82]);
-  s[146] = lowered::select(s[144], s[145], s[37]);
   s[88] = lowered::affine3(0x0p+0, 0x1p+0, s[87], -0x1p+0, s[81], 0x1p+0, s[86]);
   s[89] = lowered::select(s[68], s[88], s[60]);
   s[96] = lowered::select(s[67], s[72], s[89]);
 }
 
-constexpr LoweredOp kOps4[] = {
+constexpr LoweredOp kOps3[] = {
+    {LoweredOp::Select, 37, 28, 36, 17, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 44, 41, 0, 0, 128, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Max2, 46, 41, 43, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 93, 90, 0, 0, 143, 144, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 131, 129, 130, 0, 0, 0, {0x1p+0, 0x1.999999999999ap-4, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Max2, 45, 44, 43, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 145, 37, 0, 0, 171, 172, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 94, 93, 90, 92, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 146, 145, 37, 144, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 95, 73, 94, 67, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Gain, 98, 95, 0, 0, 146, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Max2, 100, 95, 97, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Max2, 99, 98, 97, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
-void tape4(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
+void tape3(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
+  s[37] = lowered::select(s[17], s[28], s[36]);
+  s[44] = lowered::gain(p[128], s[41]);
+  s[46] = lowered::max2(s[41], s[43]);
   s[93] = lowered::limit(s[90], p[143], p[144]);
+  s[131] = lowered::affine2(0x0p+0, 0x1p+0, s[129], 0x1.999999999999ap-4, s[130]);
+  s[45] = lowered::max2(s[44], s[43]);
+  s[145] = lowered::limit(s[37], p[171], p[172]);
   s[94] = lowered::select(s[92], s[93], s[90]);
+  s[146] = lowered::select(s[144], s[145], s[37]);
   s[95] = lowered::select(s[67], s[73], s[94]);
   s[98] = lowered::gain(p[146], s[95]);
+  s[100] = lowered::max2(s[95], s[97]);
+  s[99] = lowered::max2(s[98], s[97]);
 }
 
-constexpr LoweredOp kOps5[] = {
+constexpr LoweredOp kOps4[] = {
     {LoweredOp::Affine2, 141, 140, 109, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Gain, 245, 313, 0, 0, 229, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 142, 131, 141, 118, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::VariableLimit, 150, 142, 149, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
-void tape5(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
+void tape4(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[141] = lowered::affine2(0x0p+0, 0x1p+0, s[140], 0x1p+0, s[109]);
   s[245] = lowered::gain(p[229], s[313]);
   s[142] = lowered::select(s[118], s[131], s[141]);
+  s[150] = lowered::variable_limit(s[142], s[149]);
 }
 
-constexpr LoweredOp kOps6[] = {
+constexpr LoweredOp kOps5[] = {
     {LoweredOp::Affine2, 154, 146, 151, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 159, 146, 151, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 155, 154, 226, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 160, 159, 228, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-};
-void tape6(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
-  s[154] = lowered::affine2(0x0p+0, 0x1p+0, s[146], 0x1p+0, s[151]);
-  s[159] = lowered::affine2(0x0p+0, 0x1p+0, s[146], -0x1p+0, s[151]);
-  s[155] = lowered::affine2(0x0p+0, 0x1p+0, s[154], -0x1p+0, s[226]);
-  s[160] = lowered::affine2(0x0p+0, 0x1p+0, s[159], -0x1p+0, s[228]);
-}
-
-constexpr LoweredOp kOps7[] = {
+    {LoweredOp::VariableLimit, 156, 155, 153, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::VariableLimit, 161, 160, 153, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 157, 226, 156, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 162, 228, 161, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 158, 157, 0, 0, 174, 175, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 163, 162, 0, 0, 176, 177, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
-void tape7(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
+void tape5(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
+  s[154] = lowered::affine2(0x0p+0, 0x1p+0, s[146], 0x1p+0, s[151]);
+  s[159] = lowered::affine2(0x0p+0, 0x1p+0, s[146], -0x1p+0, s[151]);
+  s[155] = lowered::affine2(0x0p+0, 0x1p+0, s[154], -0x1p+0, s[226]);
+  s[160] = lowered::affine2(0x0p+0, 0x1p+0, s[159], -0x1p+0, s[228]);
+  s[156] = lowered::variable_limit(s[155], s[153]);
+  s[161] = lowered::variable_limit(s[160], s[153]);
   s[157] = lowered::affine2(0x0p+0, 0x1p+0, s[226], 0x1p+0, s[156]);
   s[162] = lowered::affine2(0x0p+0, 0x1p+0, s[228], 0x1p+0, s[161]);
   s[158] = lowered::limit(s[157], p[174], p[175]);
   s[163] = lowered::limit(s[162], p[176], p[177]);
 }
 
-constexpr LoweredOp kOps8[] = {
+constexpr LoweredOp kOps6[] = {
+    {LoweredOp::Le, 116, 268, 113, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Sin, 123, 268, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Cos, 124, 268, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Sin, 234, 261, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Cos, 235, 262, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Lt, 17, 322, 16, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Ge, 115, 322, 111, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 117, 323, 114, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 395, 325, 0, 0, 28, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 397, 326, 0, 0, 29, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 399, 328, 269, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 403, 322, 401, 0, 0, 0, {0x1.01645a1cac083p+5, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 126, 258, 124, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 168, 116, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 236, 234, 235, 0, 0, 0, {0x1.cd797af044217p+10, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 239, 123, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 240, 124, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Not, 18, 17, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 118, 116, 117, 117, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 167, 115, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 169, 117, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 395, 325, 0, 0, 28, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 397, 326, 0, 0, 29, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 399, 328, 269, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 403, 322, 401, 0, 0, 0, {0x1.01645a1cac083p+5, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 237, 236, 272, 0, 228, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 241, 258, 239, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 396, 395, 361, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 398, 397, 362, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Gain, 400, 399, 0, 0, 32, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Divide, 404, 403, 402, 0, 232, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 237, 236, 272, 0, 228, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 241, 258, 239, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 120, 115, 118, 118, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And3, 170, 167, 168, 169, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 238, 260, 237, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 127, 238, 123, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 242, 238, 240, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -320,24 +418,36 @@ constexpr LoweredOp kOps8[] = {
     {LoweredOp::Affine2, 172, 243, 10, 0, 0, 0, {0x1.b333333333333p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 173, 171, 172, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
-void tape8(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
+void tape6(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
+  s[116] = lowered::le(s[268], s[113]);
+  s[123] = lowered::sin(s[268], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[124] = lowered::cos(s[268], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[234] = lowered::sin(s[261], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[235] = lowered::cos(s[262], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[17] = lowered::lt(s[322], s[16]);
+  s[115] = lowered::ge(s[322], s[111]);
+  s[117] = lowered::le(s[323], s[114]);
+  s[395] = lowered::gain(p[28], s[325]);
+  s[397] = lowered::gain(p[29], s[326]);
+  s[399] = lowered::prod2(0x1p+0, s[328], s[269]);
+  s[403] = lowered::prod2(0x1.01645a1cac083p+5, s[322], s[401]);
   s[126] = lowered::prod2(0x1p+0, s[258], s[124]);
   s[168] = s[116];
   s[236] = lowered::prod2(0x1.cd797af044217p+10, s[234], s[235]);
   s[239] = s[123];
   s[240] = s[124];
+  s[18] = lowered::not1(s[17]);
+  s[118] = lowered::and2(s[116], s[117]);
   s[167] = s[115];
   s[169] = s[117];
-  s[395] = lowered::gain(p[28], s[325]);
-  s[397] = lowered::gain(p[29], s[326]);
-  s[399] = lowered::prod2(0x1p+0, s[328], s[269]);
-  s[403] = lowered::prod2(0x1.01645a1cac083p+5, s[322], s[401]);
-  s[237] = lowered::divide(s[236], s[272], p[228]);
-  s[241] = lowered::prod2(0x1p+0, s[258], s[239]);
   s[396] = lowered::affine2(0x0p+0, 0x1p+0, s[395], 0x1p+0, s[361]);
   s[398] = lowered::affine2(0x0p+0, 0x1p+0, s[397], 0x1p+0, s[362]);
   s[400] = lowered::gain(p[32], s[399]);
   s[404] = lowered::divide(s[403], s[402], p[232]);
+  s[237] = lowered::divide(s[236], s[272], p[228]);
+  s[241] = lowered::prod2(0x1p+0, s[258], s[239]);
+  s[120] = lowered::and2(s[115], s[118]);
+  s[170] = lowered::and3(s[167], s[168], s[169]);
   s[238] = lowered::affine2(0x0p+0, 0x1p+0, s[260], -0x1p+0, s[237]);
   s[127] = lowered::prod2(0x1p+0, s[238], s[123]);
   s[242] = lowered::prod2(0x1p+0, s[238], s[240]);
@@ -346,7 +456,7 @@ void tape8(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[173] = lowered::prod2(0x1p+0, s[171], s[172]);
 }
 
-constexpr LoweredOp kOps9[] = {
+constexpr LoweredOp kOps7[] = {
     {LoweredOp::Affine2, 14, 405, 268, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 244, 406, 261, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 15, 14, 0, 0, 115, 116, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -354,7 +464,7 @@ constexpr LoweredOp kOps9[] = {
     {LoweredOp::Prod2, 20, 19, 15, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine3, 128, 122, 126, 127, 0, 0, {0x1p-2, -0x1p+0, -0x1p+0, 0x0p+0}},
 };
-void tape9(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
+void tape7(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[14] = lowered::affine2(0x0p+0, 0x1p+0, s[405], -0x1p+0, s[268]);
   s[244] = lowered::affine2(0x0p+0, 0x1p+0, s[406], -0x1p+0, s[261]);
   s[15] = lowered::limit(s[14], p[115], p[116]);
@@ -364,18 +474,16 @@ void tape9(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
 }
 
 constexpr CompiledTape kTapes[] = {
-    {kOps0, 52, tape0},
-    {kOps1, 25, tape1},
-    {kOps2, 21, tape2},
-    {kOps3, 11, tape3},
+    {kOps0, 79, tape0},
+    {kOps1, 52, tape1},
+    {kOps2, 14, tape2},
+    {kOps3, 13, tape3},
     {kOps4, 4, tape4},
-    {kOps5, 3, tape5},
-    {kOps6, 4, tape6},
-    {kOps7, 4, tape7},
-    {kOps8, 23, tape8},
-    {kOps9, 6, tape9},
+    {kOps5, 10, tape5},
+    {kOps6, 35, tape6},
+    {kOps7, 6, tape7},
 };
-const CompiledTapeRegistrar registrar{kTapes, 10};
+const CompiledTapeRegistrar registrar{kTapes, 8};
 
 }  // namespace
 }  // namespace arfds

@@ -33,6 +33,40 @@ if(ARFDS_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT ARFDS_SANITIZE AND 
   endif()
 endif()
 
+# Profile-guided optimisation (run.sh builds Release this way; docs/architecture.md,
+# "Profile-guided build"). ARFDS_PGO_GENERATE=DIR: an instrumented build whose programs write
+# their branch and call counts to DIR when they exit. ARFDS_PGO_USE=DIR: a build optimised with
+# the counts in DIR. Object files are named relative to each build directory
+# (-fprofile-prefix-path), so the two builds can live in different directories. GCC keeps the
+# IEEE semantics either way (no -ffast-math, no FMA on the default target): the same results
+# bit for bit. Code the training run never reached (tests, benchmarks) is optimised as usual
+# (-fprofile-partial-training), and a file edited since the training loses only its profile.
+set(ARFDS_PGO_GENERATE "" CACHE PATH "Write a training profile to this directory (instrumented build)")
+set(ARFDS_PGO_USE "" CACHE PATH "Optimise with the training profile in this directory")
+if(ARFDS_PGO_GENERATE OR ARFDS_PGO_USE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    message(FATAL_ERROR "arfds: ARFDS_PGO_GENERATE / ARFDS_PGO_USE need GCC, not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  if(ARFDS_PGO_GENERATE AND ARFDS_PGO_USE)
+    message(FATAL_ERROR "arfds: set ARFDS_PGO_GENERATE or ARFDS_PGO_USE, not both")
+  endif()
+  if(ARFDS_SANITIZE OR ARFDS_FUZZ)
+    message(FATAL_ERROR "arfds: profile-guided builds are Release builds, not sanitizer or fuzz builds")
+  endif()
+endif()
+if(ARFDS_PGO_GENERATE)
+  add_compile_options(-fprofile-generate=${ARFDS_PGO_GENERATE} -fprofile-prefix-path=${CMAKE_BINARY_DIR}
+                      -fprofile-update=single)
+  add_link_options(-fprofile-generate=${ARFDS_PGO_GENERATE})
+elseif(ARFDS_PGO_USE)
+  if(NOT IS_DIRECTORY "${ARFDS_PGO_USE}")
+    message(FATAL_ERROR "arfds: ARFDS_PGO_USE=${ARFDS_PGO_USE} is not a directory (run the instrumented build first)")
+  endif()
+  add_compile_options(-fprofile-use=${ARFDS_PGO_USE} -fprofile-prefix-path=${CMAKE_BINARY_DIR}
+                      -fprofile-partial-training -Wno-missing-profile -Wno-coverage-mismatch)
+  add_link_options(-fprofile-use=${ARFDS_PGO_USE})
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)  # GCC 12 false positives inside std::string concatenation

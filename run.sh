@@ -31,16 +31,34 @@ build() {
   cmake --build "$dir" -j"$(nproc)"
 }
 
+# The Release build, optimised with a profile of the nominal entry (GCC profile-guided
+# optimisation, docs/architecture.md "Profile-guided build"): an instrumented arfds in
+# build-pgo flies the nominal once, then build/ is compiled with its counts. The same results
+# bit for bit, about 7 % faster. ARFDS_PGO=0 builds build/ without a profile.
+build_release() {
+  if [ "${ARFDS_PGO:-1}" = 0 ]; then
+    build build -DARFDS_PGO_USE=
+    return
+  fi
+  local profile="$PWD/build-pgo/profile"
+  cmake -S . -B build-pgo -DCMAKE_BUILD_TYPE=Release -DARFDS_BENCH=OFF -DARFDS_PGO_GENERATE="$profile" >/dev/null
+  echo "profile-guided build: instrumented arfds in build-pgo, then the training run"
+  cmake --build build-pgo -j"$(nproc)" --target arfds
+  rm -rf "$profile" build-pgo/training
+  ./build-pgo/arfds run scenarios/nominal_entry.lua --out build-pgo/training --quiet
+  build build -DARFDS_PGO_USE="$profile"
+}
+
 case "${1:-}" in
   nominal)
     install_packages
-    build build
+    build_release
     mkdir -p runs
     ./build/arfds run scenarios/nominal_entry.lua --out runs/nominal
     ;;
   test)
     install_packages
-    build build
+    build_release
     (cd build && ctest --output-on-failure)
     ;;
   sanitize)

@@ -216,7 +216,14 @@ void write_manifest(const std::filesystem::path& file, const Manifest& m) {
   s += "  \"options\": {";
   for (std::size_t i = 0; i < m.options.size(); ++i)
     s += std::string(i ? ", " : "") + quote(m.options[i].first) + ": " + m.options[i].second;
-  s += "},\n  \"recorded_signals\": [";
+  s += "},\n";
+  if (!m.plan.empty()) {
+    s += "  \"plan\": {";
+    for (std::size_t i = 0; i < m.plan.size(); ++i)
+      s += std::string(i ? ", " : "") + quote(m.plan[i].first) + ": " + m.plan[i].second;
+    s += "},\n";
+  }
+  s += "  \"recorded_signals\": [";
   for (std::size_t i = 0; i < m.recorded_signals.size(); ++i)
     s += std::string(i ? ", " : "") + quote(m.recorded_signals[i]);
   s += "],\n";

@@ -119,6 +119,8 @@ struct Manifest {
   };
   std::vector<Param> params;
   std::vector<std::pair<std::string, std::string>> options;  // run options, as JSON values
+  // The pass plan the run flew (Simulation::PlanStats), as JSON values; empty = not written.
+  std::vector<std::pair<std::string, std::string>> plan;
   std::vector<std::string> recorded_signals;
   std::vector<std::string> recorded_columns;  // record{columns=}: CSV headers ("" = none given)
   std::string recorded_time_column;           // record{time_column=} ("" = none given)

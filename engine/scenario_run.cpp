@@ -550,6 +550,14 @@ void ScenarioRun::finish_files(const RunResult& r, const std::string& fault) {
                {"realtime", hooks_ && hooks_->realtime ? "true" : "false"},
                {"single_step", hooks_ && hooks_->single_step ? "true" : "false"},
                {"check_finite", o.check_finite ? "true" : "false"}};
+  // The plan at the end of the run, and whether its tapes ran the program's compiled code: a
+  // dispersed or overridden plan may interpret some (docs/architecture.md, "Compiled pass plans").
+  const Simulation::PlanStats plan = sim_.plan_stats();
+  auto count = [](std::size_t n) { return std::to_string(n); };
+  m.plan = {{"fixed", count(plan.fixed)},          {"copies", count(plan.copies)},
+            {"major", count(plan.major)},          {"minor", count(plan.minor)},
+            {"tapes", count(plan.tapes)},          {"tape_ops", count(plan.tape_ops)},
+            {"compiled_tapes", count(plan.compiled_tapes)}};
   m.recorded_signals = recorded_names_;
   m.recorded_columns = record_columns_;
   m.recorded_time_column = record_time_column_;

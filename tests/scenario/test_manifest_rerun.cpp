@@ -2,8 +2,10 @@
 // from manifest.json and fed to a fresh run gives a bit-identical record.
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "engine/diagram.hpp"
 #include "json_read.hpp"
@@ -49,4 +51,41 @@ return r:go(120)
   REQUIRE(a.size() > 1000);
   CHECK(a == b);
   CHECK(slurp(dir / "events.jsonl").size() > 0);
+}
+
+TEST_CASE("the manifest gives the pass plan, and the nominal's tapes all ran compiled", "[recorder][manifest]") {
+  // The reference: the tapes and operations `arfds codegen` wrote into the checked-in file
+  // (its table of CompiledTape entries, one line each: {kOpsN, ops, tapeN}).
+  std::ifstream gen(std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/generated/orbiter_tapes.cpp");
+  REQUIRE(gen.good());
+  int tapes = 0, ops = 0;
+  for (std::string line; std::getline(gen, line);) {
+    int k = 0, n = 0;
+    if (std::sscanf(line.c_str(), " {kOps%d, %d, tape", &k, &n) == 2) {
+      ++tapes;
+      ops += n;
+    }
+  }
+  REQUIRE(tapes > 0);
+  const std::string model = std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/orbiter.yaml";
+  Workspace w;
+  const auto run = w.run("plan.lua", "local m = arfds.load('" + model + R"(')
+local a = m:run{name = "defaults"}
+a:go(4)
+local b = m:run{name = "changed", params = {CONTROL_SAMPLED = 1}}
+return b:go(4)
+)");
+  REQUIRE(run.exit_code == 0);
+  const auto defaults = test_json::parse(slurp(run.out_dir / "defaults" / "manifest.json"))["plan"];
+  CHECK(defaults["tapes"].num == tapes);
+  CHECK(defaults["tape_ops"].num == ops);
+  CHECK(defaults["compiled_tapes"].num == tapes);
+  CHECK(defaults["major"].num > 0);
+  // Control laws held at 25 Hz (CONTROL_SAMPLED = 1): their blocks leave the minor pass, so
+  // some tapes hold other operations than the file's and run interpreted; the rest are
+  // unchanged and stay compiled (measured: 5 of 7).
+  const auto changed = test_json::parse(slurp(run.out_dir / "changed" / "manifest.json"))["plan"];
+  CHECK(changed["minor"].num < defaults["minor"].num);
+  CHECK(changed["compiled_tapes"].num > 0);
+  CHECK(changed["compiled_tapes"].num < changed["tapes"].num);
 }

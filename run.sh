@@ -34,7 +34,7 @@ build() {
 # The Release build, optimised with a profile of the nominal entry (GCC profile-guided
 # optimisation, docs/architecture.md "Profile-guided build"): an instrumented arfds in
 # build-pgo flies the nominal once, then build/ is compiled with its counts. The same results
-# bit for bit, about 7 % faster. ARFDS_PGO=0 builds build/ without a profile.
+# bit for bit, 7-10 % faster. ARFDS_PGO=0 builds build/ without a profile.
 build_release() {
   if [ "${ARFDS_PGO:-1}" = 0 ]; then
     build build -DARFDS_PGO_USE=

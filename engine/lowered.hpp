@@ -120,48 +120,48 @@ inline double log10(double u) { return std::log10(u); }
 // block's constants k). run_ops below evaluates the expression; `arfds codegen` writes it
 // with the operands as literals (engine/compiled_tapes.cpp). A new operation is a kernel above,
 // a line here and a Block::lower that emits it.
-#define ARFDS_LOWERED_OPS(X)                                  \
-  X(Affine1, lowered::affine1(K_3, K_0, IN_A))                \
-  X(Affine2, lowered::affine2(K_3, K_0, IN_A, K_1, IN_B))     \
+#define ARFDS_LOWERED_OPS(X)                                         \
+  X(Affine1, lowered::affine1(K_3, K_0, IN_A))                       \
+  X(Affine2, lowered::affine2(K_3, K_0, IN_A, K_1, IN_B))            \
   X(Affine3, lowered::affine3(K_3, K_0, IN_A, K_1, IN_B, K_2, IN_C)) \
-  X(Prod1, lowered::prod1(K_0, IN_A))                         \
-  X(Prod2, lowered::prod2(K_0, IN_A, IN_B))                   \
-  X(Prod3, lowered::prod3(K_0, IN_A, IN_B, IN_C))             \
-  X(Gain, lowered::gain(PAR_0, IN_A))                         \
-  X(Limit, lowered::limit(IN_A, PAR_0, PAR_1))                \
-  X(VariableLimit, lowered::variable_limit(IN_A, IN_B))       \
-  X(Deadband, lowered::deadband(IN_A, PAR_0))                 \
-  X(Divide, lowered::divide(IN_A, IN_B, PAR_0))               \
-  X(Select, lowered::select(IN_C, IN_A, IN_B))                \
-  X(Copy, IN_A)                                               \
-  X(Lt, lowered::lt(IN_A, IN_B))                              \
-  X(Le, lowered::le(IN_A, IN_B))                              \
-  X(Gt, lowered::gt(IN_A, IN_B))                              \
-  X(Ge, lowered::ge(IN_A, IN_B))                              \
-  X(Eq, lowered::eq(IN_A, IN_B))                              \
-  X(Ne, lowered::ne(IN_A, IN_B))                              \
-  X(And2, lowered::and2(IN_A, IN_B))                          \
-  X(And3, lowered::and3(IN_A, IN_B, IN_C))                    \
-  X(Or2, lowered::or2(IN_A, IN_B))                            \
-  X(Or3, lowered::or3(IN_A, IN_B, IN_C))                      \
-  X(Xor2, lowered::xor2(IN_A, IN_B))                          \
-  X(Xor3, lowered::xor3(IN_A, IN_B, IN_C))                    \
-  X(Not, lowered::not1(IN_A))                                 \
-  X(Max2, lowered::max2(IN_A, IN_B))                          \
-  X(Max3, lowered::max3(IN_A, IN_B, IN_C))                    \
-  X(Min2, lowered::min2(IN_A, IN_B))                          \
-  X(Min3, lowered::min3(IN_A, IN_B, IN_C))                    \
-  X(Abs, lowered::abs(IN_A))                                  \
-  X(Sin, lowered::sin(IN_A, K_0, K_1))                        \
-  X(Cos, lowered::cos(IN_A, K_0, K_1))                        \
-  X(Tan, lowered::tan(IN_A, K_0, K_1))                        \
-  X(Asin, lowered::asin(IN_A, K_0, K_1))                      \
-  X(Acos, lowered::acos(IN_A, K_0, K_1))                      \
-  X(Atan, lowered::atan(IN_A, K_0, K_1))                      \
-  X(Atan2, lowered::atan2(IN_A, IN_B, K_0, K_1))              \
-  X(Sqrt, lowered::sqrt(IN_A))                                \
-  X(Exp, lowered::exp(IN_A))                                  \
-  X(Log, lowered::log(IN_A))                                  \
+  X(Prod1, lowered::prod1(K_0, IN_A))                                \
+  X(Prod2, lowered::prod2(K_0, IN_A, IN_B))                          \
+  X(Prod3, lowered::prod3(K_0, IN_A, IN_B, IN_C))                    \
+  X(Gain, lowered::gain(PAR_0, IN_A))                                \
+  X(Limit, lowered::limit(IN_A, PAR_0, PAR_1))                       \
+  X(VariableLimit, lowered::variable_limit(IN_A, IN_B))              \
+  X(Deadband, lowered::deadband(IN_A, PAR_0))                        \
+  X(Divide, lowered::divide(IN_A, IN_B, PAR_0))                      \
+  X(Select, lowered::select(IN_C, IN_A, IN_B))                       \
+  X(Copy, IN_A)                                                      \
+  X(Lt, lowered::lt(IN_A, IN_B))                                     \
+  X(Le, lowered::le(IN_A, IN_B))                                     \
+  X(Gt, lowered::gt(IN_A, IN_B))                                     \
+  X(Ge, lowered::ge(IN_A, IN_B))                                     \
+  X(Eq, lowered::eq(IN_A, IN_B))                                     \
+  X(Ne, lowered::ne(IN_A, IN_B))                                     \
+  X(And2, lowered::and2(IN_A, IN_B))                                 \
+  X(And3, lowered::and3(IN_A, IN_B, IN_C))                           \
+  X(Or2, lowered::or2(IN_A, IN_B))                                   \
+  X(Or3, lowered::or3(IN_A, IN_B, IN_C))                             \
+  X(Xor2, lowered::xor2(IN_A, IN_B))                                 \
+  X(Xor3, lowered::xor3(IN_A, IN_B, IN_C))                           \
+  X(Not, lowered::not1(IN_A))                                        \
+  X(Max2, lowered::max2(IN_A, IN_B))                                 \
+  X(Max3, lowered::max3(IN_A, IN_B, IN_C))                           \
+  X(Min2, lowered::min2(IN_A, IN_B))                                 \
+  X(Min3, lowered::min3(IN_A, IN_B, IN_C))                           \
+  X(Abs, lowered::abs(IN_A))                                         \
+  X(Sin, lowered::sin(IN_A, K_0, K_1))                               \
+  X(Cos, lowered::cos(IN_A, K_0, K_1))                               \
+  X(Tan, lowered::tan(IN_A, K_0, K_1))                               \
+  X(Asin, lowered::asin(IN_A, K_0, K_1))                             \
+  X(Acos, lowered::acos(IN_A, K_0, K_1))                             \
+  X(Atan, lowered::atan(IN_A, K_0, K_1))                             \
+  X(Atan2, lowered::atan2(IN_A, IN_B, K_0, K_1))                     \
+  X(Sqrt, lowered::sqrt(IN_A))                                       \
+  X(Exp, lowered::exp(IN_A))                                         \
+  X(Log, lowered::log(IN_A))                                         \
   X(Log10, lowered::log10(IN_A))
 
 // One lowered output: y = f(inputs a, b, c; parameters p0, p1 of the run; constants k).

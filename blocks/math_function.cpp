@@ -26,6 +26,7 @@ class MathFunction final : public Block {
     out(c, y_, y);
   }
   bool lower(LoweredOp& op) const override {
+    // In Fn's order.
     constexpr LoweredOp::Code codes[] = {LoweredOp::Sqrt, LoweredOp::Exp, LoweredOp::Log, LoweredOp::Log10};
     op = {.code = codes[static_cast<int>(fn_)], .y = y_, .a = u_};
     return true;

@@ -41,6 +41,7 @@ class Trig final : public Block {
     out(c, y_, y);
   }
   bool lower(LoweredOp& op) const override {
+    // In Fn's order.
     constexpr LoweredOp::Code codes[] = {LoweredOp::Sin,  LoweredOp::Cos,  LoweredOp::Tan,  LoweredOp::Asin,
                                          LoweredOp::Acos, LoweredOp::Atan, LoweredOp::Atan2};
     op = {.code = codes[static_cast<int>(fn_)], .y = y_, .a = a_, .b = b_, .k = {in_scale_, out_scale_}};

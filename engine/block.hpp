@@ -79,9 +79,9 @@ class Block {
   // Compute outputs from inputs (feedthrough) and state. Must not allocate.
   virtual void output(Context& ctx) const = 0;
 
-  // A block whose output() is one lowered operation (engine/lowered.hpp: a sum, product,
-  // gain, limiter, divide, switch) sets all of `op` here and returns true; output() must then
-  // compute exactly lowered::<kernel> of the same operands. The pass plan runs such blocks
+  // A block whose output() is one lowered operation (a line of ARFDS_LOWERED_OPS in
+  // engine/lowered.hpp: a sum, gain, compare, trig...) sets all of `op` here and returns
+  // true; output() must then compute exactly lowered::<kernel> of the same operands. The pass plan runs such blocks
   // as tapes, interpreted or compiled (docs/architecture.md, "Compiled pass plans").
   virtual bool lower(LoweredOp& /*op*/) const { return false; }
 

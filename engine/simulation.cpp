@@ -165,8 +165,8 @@ class CopyOutput final : public Block {
 
 // A run of lowered blocks as one entry of a pass list: its compiled code when the program
 // has it for exactly these operations, else run_ops. Measured on the nominal entry: the
-// interpreted tape saves about 2 % against one call per block, the compiled one 10-12 %
-// (docs/architecture.md, "Compiled pass plans: tapes").
+// interpreted tape saves about 2 % against one call per block; compiled, the first six block
+// types saved 10-12 % and the rest 8-10 % more (docs/architecture.md, "Compiled pass plans: tapes").
 class Tape final : public Block {
  public:
   Tape(std::vector<LoweredOp> ops, CompiledTapeFn fn) : ops_(std::move(ops)), fn_(fn) {}

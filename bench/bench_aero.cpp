@@ -3,6 +3,7 @@
 // coefficient, force and moment equations.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -54,7 +55,8 @@ void BM_AeroFullEvaluation(benchmark::State& state) {
     alpha += 1e-9;  // defeat hoisting
     fc[FlightVar::AlphaDeg] = alpha;
     db.evaluate(fc, c);
-    ViscousInputs vi{18.3, 18300.0, 2.0e-7, 420.0, 1.5e6, alpha * 0.0174533,
+    const double sinalp = std::sin(alpha * 0.0174533), cosalp = std::cos(alpha * 0.0174533);
+    ViscousInputs vi{18.3, 18300.0, 2.0e-7, 420.0, 1.5e6, sinalp, cosalp,
                      c[AeroCoef::CL], c[AeroCoef::CD]};
     const ViscousResult vr = viscous_interaction(vk, vi, false);
     const RcsJetCounts n{1, 0, 0, 2, 1, 0};
@@ -62,7 +64,8 @@ void BM_AeroFullEvaluation(benchmark::State& state) {
     AeroForceInputs in;
     in.qbar_psf = 12.0;
     in.v_fps = 18300.0;
-    in.alpha_rad = alpha * 0.0174533;
+    in.sin_alpha = sinalp;
+    in.cos_alpha = cosalp;
     in.beta_rad = 0.002;
     in.p_radps = 0.01;
     in.delta_a_deg = 0.3;

@@ -4,6 +4,7 @@
 // the next pass's state depends on this one's commands; without it the processor would
 // overlap consecutive passes. Run: ./build/bench_guidance
 #include <benchmark/benchmark.h>
+#include <cmath>
 
 #include <string>
 
@@ -29,7 +30,8 @@ Inputs inputs_at(double v_fps, double h_ft) {
   in.hadot_fps = -150.0;
   in.reh_ft = 20902910.0 + h_ft;
   const bool entry = v_fps > 20000.0;
-  in.gclat_rad = (entry ? 47.84 : 40.0) * kDeg;
+  in.sin_gclat = std::sin((entry ? 47.84 : 40.0) * kDeg);
+  in.cos_gclat = std::cos((entry ? 47.84 : 40.0) * kDeg);
   in.rlon_rad = (entry ? 17.2 : -150.0) * kDeg;
   in.psie_rad = (entry ? 336.72 - 360.0 : 60.0) * kDeg;
   in.gamma_rad = -0.01;

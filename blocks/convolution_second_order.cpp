@@ -56,7 +56,7 @@ class ConvolutionSecondOrder final : public Block {
       s.fail("reconstructions b and c are defined with u' = u'' = 0 (appendix D): use nterm 1");
     if (s.constant("derivative_output", "bool", 0.0) != 0.0) x3_ = s.output("x3");
     s.work<State>();
-    s.uses_update();
+    s.uses_sample();
   }
   void init(Context& c, double period_s) const override {
     auto& st = work<State>(c);

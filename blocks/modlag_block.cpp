@@ -27,7 +27,7 @@ class ModlagBlock final : public Block {
         init_(s.param("initial", "units", "deflection at t0", 0.0)) {
     s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
-    s.uses_update();
+    s.uses_sample();
   }
   void init(Context& c, double period_s) const override {
     if (!(param(c, pmin_) <= param(c, pmax_))) throw RunError("block '" + path() + "': min > max");

@@ -14,7 +14,7 @@ class UnitDelay final : public Block {
         init_(s.param("initial", "-", "output during the first step", 0.0)) {
     s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
-    s.uses_update();
+    s.uses_sample();
   }
   void init(Context& c, double) const override { work<State>(c) = {param(c, init_), param(c, init_)}; }
   void output(Context& c) const override { out(c, y_, work<State>(c).y); }

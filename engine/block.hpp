@@ -89,10 +89,10 @@ class Block {
   // state offset. Called on every pass after all outputs are computed.
   virtual void derivatives(Context& /*ctx*/) const {}
 
-  // Discrete-state blocks (those declaring uses_update): capture the inputs
-  // update() will use. Called at the end of each major pass with a sample hit,
-  // after every block's output() -- so a non-feedthrough input (one output()
-  // does not read, which breaks algebraic loops) is read at its final value.
+  // Discrete-state blocks: capture the inputs update() will use. Called at the end of
+  // each major pass with a sample hit, after every block's output() -- so a
+  // non-feedthrough input (one output() does not read, which breaks algebraic loops) is
+  // read at its final value -- and only on blocks that declared BlockSetup::uses_sample.
   virtual void sample(Context& /*ctx*/) const {}
 
   // Discrete-state blocks: advance the discrete state by one period, after the
@@ -112,6 +112,7 @@ class Block {
 
   bool has_derivatives() const { return n_cstate_ > 0; }
   bool has_update() const { return has_update_; }
+  bool has_sample() const { return has_sample_; }
   OutputDependence output_dependence() const { return dependence_; }
   std::size_t cstate_offset() const { return cstate_offset_; }
   std::size_t n_cstate() const { return n_cstate_; }
@@ -157,6 +158,7 @@ class Block {
   std::size_t work_offset_ = 0;
   std::size_t object_slot_ = static_cast<std::size_t>(-1);
   bool has_update_ = false;
+  bool has_sample_ = false;
   OutputDependence dependence_ = OutputDependence::Anything;
 };
 

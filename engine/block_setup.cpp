@@ -193,6 +193,7 @@ void BlockSetup::reserve_work(std::size_t bytes, std::size_t align) {
 void BlockSetup::finish(Block& block) {
   block.names_ = std::make_unique<const Block::Names>(Block::Names{path_, type_});
   block.has_update_ = uses_update_;
+  block.has_sample_ = uses_sample_;
   // A block with continuous state reads the stage state in output(): never skipped.
   block.dependence_ = n_cstate_ > 0 ? OutputDependence::Anything : dependence_;
   // Parameters the YAML gives but the block never asked for are mistakes.

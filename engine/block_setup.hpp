@@ -88,6 +88,9 @@ class BlockSetup {
     reserve_work(sizeof(T), alignof(T));
   }
   void uses_update() { uses_update_ = true; }
+  // A block that overrides Block::sample declares it here (this implies uses_update): the
+  // end of each major pass calls sample() only on blocks that declared it.
+  void uses_sample() { uses_update_ = uses_sample_ = true; }
   // What output() reads besides inputs and parameters (engine/block.hpp); the
   // default, Anything, is always safe. Blocks with continuous state stay Anything.
   void output_depends_on(OutputDependence d) { dependence_ = d; }
@@ -126,6 +129,7 @@ class BlockSetup {
   std::size_t work_align_ = 1;
   std::vector<std::uint32_t> param_ids_;
   bool uses_update_ = false;
+  bool uses_sample_ = false;
   OutputDependence dependence_ = OutputDependence::Anything;
   bool raw_params_ = false;
   bool per_run_object_ = false;

@@ -109,6 +109,8 @@ void Simulation::resolve_rates() {
   deriv_ptrs_.clear();
   update_list_.clear();
   update_ptrs_.clear();
+  sample_list_.clear();
+  sample_ptrs_.clear();
   updates_every_step_ = true;
   hit_.assign(n, 1);  // blocks with stride 1 hit every step
   continuous_.assign(n, 0);
@@ -132,6 +134,10 @@ void Simulation::resolve_rates() {
     if (blocks[b]->has_update()) {
       update_list_.push_back(static_cast<std::uint32_t>(b));
       update_ptrs_.push_back(blocks[b].get());
+      if (blocks[b]->has_sample()) {
+        sample_list_.push_back(static_cast<std::uint32_t>(b));
+        sample_ptrs_.push_back(blocks[b].get());
+      }
       updates_every_step_ = updates_every_step_ && stride_[b] == 1;
     }
   }
@@ -529,7 +535,7 @@ void Simulation::eval_major() {
       if (any_override && block_overridden_[b]) apply_overrides(b);
     }
   }
-  for_each_hit_update([&ctx](const Block* p) { p->sample(ctx); });
+  for_each_hit(sample_list_, sample_ptrs_, [&ctx](const Block* p) { p->sample(ctx); });
   derivatives();
 }
 
@@ -692,7 +698,7 @@ void Simulation::step() {
 void Simulation::combine_and_update() {
   // Discrete updates of the blocks that had their sample hit at pass 0.
   ctx_.t = time();
-  for_each_hit_update([this](const Block* p) { p->update(ctx_); });
+  for_each_hit(update_list_, update_ptrs_, [this](const Block* p) { p->update(ctx_); });
   ++ctx_.step;
   ctx_.t = time();
   ctx_.pass = 0;

@@ -140,16 +140,20 @@ class Simulation {
   std::vector<const Block*> deriv_ptrs_;    // blocks with continuous state
   std::vector<std::uint32_t> update_list_;  // blocks with update()
   std::vector<const Block*> update_ptrs_;   // the same, as pointers
+  std::vector<std::uint32_t> sample_list_;  // the blocks of update_list_ with sample()
+  std::vector<const Block*> sample_ptrs_;   // the same, as pointers
   bool updates_every_step_ = true;          // no block of update_list_ is sampled (stride 1)
-  // f(block) for each block of update_list_ that had its sample hit at this step's major pass.
+  // f(block) for each block of update_list_ (or of sample_list_) that had its sample hit at
+  // this step's major pass.
   template <class F>
-  void for_each_hit_update(F&& f) const {
+  void for_each_hit(const std::vector<std::uint32_t>& ids, const std::vector<const Block*>& ptrs,
+                    F&& f) const {
     if (updates_every_step_) {
-      for (const Block* p : update_ptrs_) f(p);
+      for (const Block* p : ptrs) f(p);
       return;
     }
-    for (std::size_t k = 0; k < update_list_.size(); ++k)
-      if (hit_[update_list_[k]]) f(update_ptrs_[k]);
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      if (hit_[ids[k]]) f(ptrs[k]);
   }
   std::vector<unsigned char> hit_;          // per block, at this step's major pass
 

@@ -84,7 +84,7 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
   const double VSd = std::fmax(VS, 1.0);  // V^2 as a divisor, the same guard
   const double VSOVS = VS / k.vsats;   // 001641
   const double GS = k.gs;
-  const double singcl = std::sin(in.gclat_rad), cosgcl = std::cos(in.gclat_rad);
+  const double singcl = in.sin_gclat, cosgcl = in.cos_gclat;
   const double sinlon = std::sin(in.rlon_rad), coslon = std::cos(in.rlon_rad);
 
   // ---- 002100-002121: total acceleration, L/D, drag ----

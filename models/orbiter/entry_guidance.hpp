@@ -54,7 +54,9 @@ struct Inputs {
   double ha_ft;        // HA: altitude above the oblate Earth
   double hadot_fps;    // HADOT = -VZRG
   double reh_ft;       // REH: geocentric radius
-  double gclat_rad;    // GCLAT: geocentric latitude
+  // SINGCL, COSGCL: sine and cosine of the geocentric latitude GCLAT, the equations of
+  // motion's values (001412-001414; the rigid body forms them as Z/REH and its companion).
+  double sin_gclat, cos_gclat;
   double rlon_rad;     // RLON: Earth-relative longitude (east positive)
   double psie_rad;     // PSIE: Earth-relative heading, (-pi, pi], from north
   double gamma_rad;    // GAMMA: flight-path angle

@@ -37,7 +37,8 @@ class EntryGuidanceBlock final : public Block {
         ha_(s.input("ha_ft")),
         hadot_(s.input("hadot_fps")),
         reh_(s.input("reh_ft")),
-        gclat_(s.input("gclat_rad")),
+        sin_gclat_(s.input("sin_gclat")),
+        cos_gclat_(s.input("cos_gclat")),
         rlon_(s.input("rlon_rad")),
         psie_(s.input("psie_rad")),
         gamma_(s.input("gamma_rad")),
@@ -87,7 +88,8 @@ class EntryGuidanceBlock final : public Block {
     u.ha_ft = in(c, ha_);
     u.hadot_fps = in(c, hadot_);
     u.reh_ft = in(c, reh_);
-    u.gclat_rad = in(c, gclat_);
+    u.sin_gclat = in(c, sin_gclat_);
+    u.cos_gclat = in(c, cos_gclat_);
     u.rlon_rad = in(c, rlon_);
     u.psie_rad = in(c, psie_);
     u.gamma_rad = in(c, gamma_);
@@ -125,7 +127,7 @@ class EntryGuidanceBlock final : public Block {
 
  private:
   guidance::Constants k_;
-  std::uint32_t v_, vinert_, ha_, hadot_, reh_, gclat_, rlon_, psie_, gamma_, cl_, cd_, cy_, qso_;
+  std::uint32_t v_, vinert_, ha_, hadot_, reh_, sin_gclat_, cos_gclat_, rlon_, psie_, gamma_, cl_, cd_, cy_, qso_;
   std::uint32_t alpha_, bank_, phase_, drag_, dref_, range_, delaz_, yb_, hdotref_;
   std::uint32_t l61_, l62_, l63_, l64_, l65_, l46_, l47_, l48_, l109_;
   std::uint32_t islecic_, nstrt_;
@@ -140,7 +142,7 @@ ARFDS_REGISTER_BLOCK(
          "data/guidance.yaml"},
         {"ISLECIC", "-", "initial guidance phase ISLECT (000575)", "0"},
         {"NSTRT", "-", "initial ISTRT (000577); 1 starts in phase ISLECIC", "0"}}),
-    (std::vector<std::string>{"v_fps", "vinert_fps", "ha_ft", "hadot_fps", "reh_ft", "gclat_rad",
+    (std::vector<std::string>{"v_fps", "vinert_fps", "ha_ft", "hadot_fps", "reh_ft", "sin_gclat", "cos_gclat",
                               "rlon_rad", "psie_rad", "gamma_rad", "cl_total", "cd_total",
                               "cy_side", "qs_over_mass_fps2"}),
     (std::vector<std::string>{"alpha_cmd_deg", "bank_cmd_deg", "phase", "drag_fps2",

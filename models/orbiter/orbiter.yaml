@@ -38,11 +38,16 @@ blocks:
     inputs: {mach: air.mach, alpha_deg: body.alpha_deg, de_deg: autopilot.dele_deg, dsb_deg: autopilot.delsb_deg,
              dbf_deg: autopilot.delbf_deg, del_deg: autopilot.delel_deg, der_deg: autopilot.deler_deg}
     params: {vehicle: data/vehicle.yaml}
+  # ---- SINALP, COSALP (001572-001574): once per pass, for the viscous interaction and the
+  # force equations (the autopilot forms its own from alpha_deg at 004010) ----
+  - {name: sin_alpha, type: trig, inputs: {u: body.alpha_rad}, params: {fn: sin}}
+  - {name: cos_alpha, type: trig, inputs: {u: body.alpha_rad}, params: {fn: cos}}
   # ---- viscous interaction (001733-002063) ----
   - name: viscous
     type: viscous_interaction
     inputs: {mach: air.mach, V_fps: body.V_ft_s, rho_slugft3: atmos.rho_slug_ft3, T_amb_R: atmos.T_R,
-             mu_slugfts: atmos.mu_slug_ft_s, alpha_rad: body.alpha_rad, CL: db.CL, CD: db.CD}
+             mu_slugfts: atmos.mu_slug_ft_s, alpha_rad: body.alpha_rad, CL: db.CL, CD: db.CD,
+             sin_alpha: sin_alpha, cos_alpha: cos_alpha}
     params: {vehicle: data/vehicle.yaml, GCL: GCL, GCD: GCD, LOGIC1: LOGIC1}
   # ---- RCS moments with aerodynamic interference (003650-003725, 004706-004762), once per step ----
   - name: rcs
@@ -57,6 +62,7 @@ blocks:
     inputs: {"*": db, qbar_psf: air.qbar_lbf_ft2, V_fps: body.V_ft_s, alpha_rad: body.alpha_rad, beta_rad: body.beta_rad,
              p_radps: body.p_rad_s, q_radps: body.q_rad_s, r_radps: body.r_rad_s,
              delta_a_deg: autopilot.dela_deg, delta_r_deg: autopilot.delr_deg,
+             sin_alpha: sin_alpha, cos_alpha: cos_alpha,
              CLV: viscous.CLV, CDV: viscous.CDV, CMV: viscous.CMV, EMX: rcs.EMX, EMY: rcs.EMY, EMZ: rcs.EMZ}
     params: {vehicle: data/vehicle.yaml, WEIGHT: WEIGHT, S: S, CHORD: CHORD, SPAN: SPAN, XOFF: XOFF, YOFF: YOFF, ZOFF: ZOFF,
              GCLP: GCLP, GCLR: GCLR, GCLB: GCLB, GCLDA: GCLDA, GCLDR: GCLDR, GCM: GCM, GCMQ: GCMQ, GCME: GCME, GCNB: GCNB, GCNP: GCNP, GCNR: GCNR, GCNDR: GCNDR, GCNDA: GCNDA, GCL: GCL, GCD: GCD, GCLE: GCLE, GCDE: GCDE, GCYB: GCYB, GCYDR: GCYDR, GCYDA: GCYDA, GCLBF: GCLBF, GCDBF: GCDBF, GCMBF: GCMBF, GCHBF: GCHBF, GCLSB: GCLSB, GCDSB: GCDSB, GCMSB: GCMSB, GCYBSB: GCYBSB, GCNBSB: GCNBSB, GCLBSB: GCLBSB, GCHSB: GCHSB, GCHE: GCHE, GCHR: GCHR, GCHB: GCHB}
@@ -78,7 +84,7 @@ blocks:
     type: entry_guidance
     rate: {sampled: GUIDDT, when: FS1}
     inputs: {v_fps: body.V_ft_s, vinert_fps: body.VINERT_ft_s, ha_ft: body.altitude_ft, hadot_fps: body.altitude_rate_ft_s,
-             reh_ft: body.radius_ft, gclat_rad: body.lat_gc_rad, rlon_rad: body.lon_rad, psie_rad: body.psie_rad,
+             reh_ft: body.radius_ft, sin_gclat: body.sin_lat_gc, cos_gclat: body.cos_lat_gc, rlon_rad: body.lon_rad, psie_rad: body.psie_rad,
              gamma_rad: body.gamma_rad, cl_total: ccl1, cd_total: ccd1, cy_side: cy_side,
              qs_over_mass_fps2: qs_over_mass}
     params: {constants: data/guidance.yaml, ISLECIC: ISLECIC, NSTRT: NSTRT}
@@ -91,7 +97,8 @@ subsystems:
     file: autopilot/autopilot.yaml
     rate: {sampled: CONTROL_DT, when: CONTROL_SAMPLED}
     inputs: {alpha_cmd_deg: guidance.alpha_cmd_deg, phi_cmd_deg: guidance.bank_cmd_deg,
-             alpha_deg: body.alpha_deg, beta_deg: body.beta_deg, phi_deg: body.phi_deg, theta_deg: body.theta_deg,
+             alpha_deg: body.alpha_deg, beta_deg: body.beta_deg, phi_deg: body.phi_deg,
+             sin_phi: body.sin_phi, cos_theta: body.cos_theta,
              p_deg_s: body.p_deg_s, q_deg_s: body.q_deg_s, r_deg_s: body.r_deg_s, q_dot_rad_s2: body_accel.q_dot_rad_s2,
              v_ft_s: body.V_ft_s, vr_ft_s: body.VR_ft_s, mach: air.mach, qbar_psf: air.qbar_lbf_ft2, ay_ft_s2: aero.ay,
              chr_per_deg: db.CHR, chb_per_deg: db.CHB, cher: db.CHER, chel: db.CHEL}

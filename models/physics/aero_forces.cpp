@@ -10,8 +10,8 @@ void aero_forces_moments(const AeroCoefficients& c, const AeroGains& g,
   using C = AeroCoef;
   using G = AeroGain;
   constexpr double kRadToDeg = 57.29577951308232;
-  const double sinalp = std::sin(in.alpha_rad);
-  const double cosalp = std::cos(in.alpha_rad);
+  const double sinalp = in.sin_alpha;
+  const double cosalp = in.cos_alpha;
   const double betdg = in.beta_rad * kRadToDeg;  // 001604 BETDG=BETA*RTD
   const double dela = in.delta_a_deg;
   const double delr = in.delta_r_deg;

@@ -55,7 +55,9 @@ struct AeroForceConstants {
 struct AeroForceInputs {
   double qbar_psf = 0.0;
   double v_fps = 0.0;        // air-relative speed V
-  double alpha_rad = 0.0;
+  // SINALP, COSALP of the angle of attack (001572-001574: computed once per pass, used by
+  // the viscous interaction and here).
+  double sin_alpha = 0.0, cos_alpha = 1.0;
   double beta_rad = 0.0;
   double p_radps = 0.0, q_radps = 0.0, r_radps = 0.0;  // body rates (the listing's P, Q, R)
   double delta_a_deg = 0.0;  // DELA = (DELEL-DELER)/2 (003765)

@@ -36,6 +36,8 @@ std::vector<std::string> input_names() {
   for (std::size_t c = 0; c < kUsedCoefs; ++c) v.emplace_back(kAeroCoefNames[c]);
   for (auto n : kFlightInputs) v.emplace_back(n);
   for (auto n : kOptionalInputs) v.emplace_back(std::string(n) + " (optional, 0)");
+  v.emplace_back(kSinAlphaInputDoc);
+  v.emplace_back(kCosAlphaInputDoc);
   return v;
 }
 std::vector<std::string> output_names() {
@@ -69,6 +71,7 @@ class AeroForcesBlock final : public Block {
     for (std::size_t c = 0; c < kUsedCoefs; ++c) coef_in_[c] = s.input(std::string(kAeroCoefNames[c]));
     for (std::size_t i = 0; i < 9; ++i) flight_in_[i] = s.input(kFlightInputs[i]);
     for (std::size_t i = 0; i < 6; ++i) opt_in_[i] = s.optional_input(kOptionalInputs[i]);
+    sincos_in_ = optional_sin_cos_alpha(s);
     weight_ = s.param("WEIGHT", "lb", "vehicle weight", v.weight_lb);
     s_ = s.param("S", "ft^2", "reference area", v.s_ft2);
     chord_ = s.param("CHORD", "ft", "mean aerodynamic chord", v.chord_ft);
@@ -112,7 +115,7 @@ class AeroForcesBlock final : public Block {
     AeroForceInputs fi;
     fi.qbar_psf = in(ctx, flight_in_[0]);
     fi.v_fps = in(ctx, flight_in_[1]);
-    fi.alpha_rad = in(ctx, flight_in_[2]);
+    sin_cos_alpha(ctx, sincos_in_, flight_in_[2], fi.sin_alpha, fi.cos_alpha);
     fi.beta_rad = in(ctx, flight_in_[3]);
     fi.p_radps = in(ctx, flight_in_[4]);
     fi.q_radps = in(ctx, flight_in_[5]);
@@ -135,6 +138,7 @@ class AeroForcesBlock final : public Block {
   }
 
  private:
+  std::optional<SinCosAlphaInputs> sincos_in_;
   double opt(const Context& ctx, std::size_t i) const { return opt_in_[i] ? in(ctx, *opt_in_[i]) : 0.0; }
 
   struct Work {  // per-run, from the parameters (init)

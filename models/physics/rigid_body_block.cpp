@@ -26,7 +26,7 @@ namespace {
 constexpr double kRtd = 180.0 / std::numbers::pi;
 
 // Output ports, in the order output() fills them. {port, unit}.
-constexpr std::array<std::pair<const char*, const char*>, 78> kOutputs{{
+constexpr std::array<std::pair<const char*, const char*>, 82> kOutputs{{
     {"p_rad_s", "rad/s"}, {"q_rad_s", "rad/s"}, {"r_rad_s", "rad/s"},
     {"phi_rad", "rad"}, {"theta_rad", "rad"}, {"psi_rad", "rad"},
     {"vx_ft_s", "ft/s"}, {"vy_ft_s", "ft/s"}, {"vz_ft_s", "ft/s"},
@@ -53,6 +53,10 @@ constexpr std::array<std::pair<const char*, const char*>, 78> kOutputs{{
     {"gravity_ft_s2", "ft/s^2"},
     {"ecef_x_ft", "ft"}, {"ecef_y_ft", "ft"}, {"ecef_z_ft", "ft"},
     {"lat_rate_rad_s", "rad/s"}, {"lon_rate_inertial_rad_s", "rad/s"},
+    // SINPHI, COSTHE (001322, 001331): the autopilot's FGV (004002) uses these. SINGCL,
+    // COSGCL (001412-001414), for the guidance's targeting (002151), are Z/REH and
+    // sqrt(X^2+Y^2)/REH: the sine and cosine of GCLAT = ASIN(Z/REH) but for rounding.
+    {"sin_phi", "-"}, {"cos_theta", "-"}, {"sin_lat_gc", "-"}, {"cos_lat_gc", "-"},
 }};
 
 std::vector<std::string> output_names() {
@@ -235,7 +239,8 @@ class RigidBody6Dof final : public Block {
         g.lat_gd_rad * kRtd, g.height_ft, g.v_ned_ft_s.x, g.v_ned_ft_s.y, g.v_ned_ft_s.z,
         g.roll_rad * kRtd, g.pitch_rad * kRtd, g.yaw_rad * kRtd, g.gravity_magnitude_ft_s2,
         g.ecef_ft.x, g.ecef_ft.y, g.ecef_ft.z,
-        k.lat_rate_rad_s, k.lon_rate_inertial_rad_s};
+        k.lat_rate_rad_s, k.lon_rate_inertial_rad_s,
+        k.sin_phi, k.cos_theta, k.lat_lon_trig.sin_lat, k.lat_lon_trig.cos_lat};
     if (geodetic_outputs_) {
       for (std::size_t i = 0; i < v.size(); ++i) out(c, y_[i], v[i]);
     } else {

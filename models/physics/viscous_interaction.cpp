@@ -84,7 +84,7 @@ ViscousResult viscous_interaction(const ViscousConstants& k, const ViscousInputs
   if (r.vbar < k.vbar_c) return r;
 
   // 002037-002057 (scan "CDD" at 002041 is CCD: the cross-reference lists CCD there).
-  const double sinalp = std::sin(in.alpha_rad), cosalp = std::cos(in.alpha_rad);
+  const double sinalp = in.sin_alpha, cosalp = in.cos_alpha;
   const double caf = in.ccd * cosalp - in.ccl * sinalp;
   const double dcaf = (std::pow(r.vbar / k.vbar_c, k.ea) - 1.0) * caf;
   r.clv = -dcaf * sinalp;

@@ -29,7 +29,7 @@ struct ViscousInputs {
   double rho_slugft3 = 0.0;
   double t_amb_degR = 0.0;
   double reynolds = 0.0;   // RN = RHO*V*RNREF/RMU (001705)
-  double alpha_rad = 0.0;
+  double sin_alpha = 0.0, cos_alpha = 1.0;  // SINALP, COSALP (001572-001574)
   double ccl = 0.0;        // GCL*CL (001727)
   double ccd = 0.0;        // GCD*CD (001731)
   // Where the Newton iteration on TW starts. The listing's TW is a common variable set

@@ -28,6 +28,7 @@ class ViscousInteractionBlock final : public Block {
     tamb_ = s.input("T_amb_R");
     mu_ = s.input("mu_slugfts");
     alpha_ = s.input("alpha_rad");
+    sincos_in_ = optional_sin_cos_alpha(s);
     cl_ = s.input("CL");
     cd_ = s.input("CD");
     gcl_ = s.param("GCL", "-", "gain on CL", 1.0);
@@ -55,7 +56,7 @@ class ViscousInteractionBlock final : public Block {
     const double mu = in(ctx, mu_);
     // 001705 RN=RHO*V*RNREF/RMU
     vi.reynolds = mu > 0.0 ? vi.rho_slugft3 * vi.v_fps * rnref_ft_ / mu : 0.0;
-    vi.alpha_rad = in(ctx, alpha_);
+    sin_cos_alpha(ctx, sincos_in_, alpha_, vi.sin_alpha, vi.cos_alpha);
     vi.ccl = param(ctx, gcl_) * in(ctx, cl_);
     vi.ccd = param(ctx, gcd_) * in(ctx, cd_);
     Work& w = work<Work>(ctx);
@@ -79,6 +80,7 @@ class ViscousInteractionBlock final : public Block {
   ViscousConstants k_;
   double rnref_ft_ = 0.0;
   std::uint32_t mach_ = 0, v_ = 0, rho_ = 0, tamb_ = 0, mu_ = 0, alpha_ = 0, cl_ = 0, cd_ = 0;
+  std::optional<SinCosAlphaInputs> sincos_in_;
   std::uint32_t gcl_ = 0, gcd_ = 0, bypass_ = 0;
   std::uint32_t clv_ = 0, cdv_ = 0, cmv_ = 0, shr_ = 0, tw_ = 0, vbar_ = 0, rn_ = 0;
 };
@@ -91,7 +93,8 @@ ARFDS_REGISTER_BLOCK(ViscousInteractionBlock, "viscous_interaction",
                            {"GCL", "-", "gain on CL", "1"},
                            {"GCD", "-", "gain on CD", "1"},
                            {"LOGIC1", "bool", "1 bypasses the model (listing LOGIC(1))", "0"}}),
-    (std::vector<std::string>{"mach", "V_fps", "rho_slugft3", "T_amb_R", "mu_slugfts", "alpha_rad", "CL", "CD"}),
+    (std::vector<std::string>{"mach", "V_fps", "rho_slugft3", "T_amb_R", "mu_slugfts", "alpha_rad", "CL", "CD",
+                              kSinAlphaInputDoc, kCosAlphaInputDoc}),
     (std::vector<std::string>{"CLV", "CDV", "CMV", "SHR [Btu/ft^2-s]", "TW [degR]", "VBAR", "RN"}))
 
 }  // namespace arfds

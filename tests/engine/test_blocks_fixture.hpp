@@ -158,7 +158,7 @@ class TestDelay final : public Block {
   };
   explicit TestDelay(BlockSetup& s) : u_(s.input("u", SigType::Real, false)), y_(s.output("y")) {
     s.work<State>();
-    s.uses_update();
+    s.uses_sample();
   }
   void init(Context& c, double) const override { work<State>(c) = State{0, 0}; }
   void output(Context& c) const override { out(c, y_, work<State>(c).held); }

@@ -9,7 +9,8 @@ TEST_CASE("autopilot.yaml loads and holds the reset commands above 2 psf altitud
   Figure f("autopilot.yaml");
   // Listing initial conditions 000443-000466: alpha 34.25, phi -15, V 26046 ft/s.
   f.set({{"alpha_cmd_deg", 34.25}, {"phi_cmd_deg", -15.}, {"alpha_deg", 34.25},
-         {"beta_deg", 0.}, {"phi_deg", -15.}, {"theta_deg", -0.84}, {"p_deg_s", 0.},
+         {"beta_deg", 0.}, {"phi_deg", -15.}, {"sin_phi", std::sin(-15. * kDtr)},
+         {"cos_theta", std::cos(-0.84 * kDtr)}, {"p_deg_s", 0.},
          {"q_deg_s", 0.}, {"r_deg_s", 0.}, {"q_dot_rad_s2", 0.}, {"v_ft_s", 26046.},
          {"vr_ft_s", 26046.}, {"mach", 28.}, {"qbar_psf", 0.004}, {"ay_ft_s2", 0.},
          {"chr_per_deg", 0.}, {"chb_per_deg", 0.}, {"cher", 0.}, {"chel", 0.}});
@@ -39,7 +40,7 @@ TEST_CASE("autopilot.yaml, regime (a) at 150 psf: a roll-angle error deflects th
           "the commanded way, within the panel limits", "[autopilot]") {
   Figure f("autopilot.yaml");
   f.set({{"alpha_cmd_deg", 12.}, {"phi_cmd_deg", 10.}, {"alpha_deg", 12.}, {"beta_deg", 0.},
-         {"phi_deg", 0.}, {"theta_deg", 0.}, {"p_deg_s", 0.}, {"q_deg_s", 0.}, {"r_deg_s", 0.},
+         {"phi_deg", 0.}, {"sin_phi", 0.}, {"cos_theta", 1.}, {"p_deg_s", 0.}, {"q_deg_s", 0.}, {"r_deg_s", 0.},
          {"q_dot_rad_s2", 0.}, {"v_ft_s", 2800.}, {"vr_ft_s", 2800.}, {"mach", 2.8},
          {"qbar_psf", 150.}, {"ay_ft_s2", 0.}, {"chr_per_deg", 0.}, {"chb_per_deg", 0.},
          {"cher", 0.}, {"chel", 0.}});

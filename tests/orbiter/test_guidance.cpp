@@ -48,7 +48,8 @@ Inputs inputs_at(double lat_deg, double lon_deg, double v_fps, double psie_rad =
   in.ha_ft = 200000.0;
   in.hadot_fps = -100.0;
   in.reh_ft = kRadiusFt + in.ha_ft;
-  in.gclat_rad = lat_deg * kDeg;
+  in.sin_gclat = std::sin(lat_deg * kDeg);
+  in.cos_gclat = std::cos(lat_deg * kDeg);
   in.rlon_rad = lon_deg * kDeg;
   in.psie_rad = psie_rad;
   in.gamma_rad = -0.01;
@@ -528,7 +529,7 @@ TEST_CASE("entry_guidance block in a diagram: constants relative to the diagram,
   const auto file = dir / "guidance_diagram.yaml";
   std::ofstream(file) << R"(
 diagram: guidance_test
-inputs: [v, vinert, ha, hadot, reh, gclat, rlon, psie, gamma, cl, cd, cy, qso]
+inputs: [v, vinert, ha, hadot, reh, sgclat, cgclat, rlon, psie, gamma, cl, cd, cy, qso]
 parameters:
   ISLECIC: {value: 2, unit: "-", doc: initial guidance phase}
   NSTRT: {value: 1, unit: "-", doc: skip the constant-attitude test}
@@ -536,7 +537,7 @@ blocks:
   - name: guid
     type: entry_guidance
     inputs: {v_fps: v, vinert_fps: vinert, ha_ft: ha, hadot_fps: hadot, reh_ft: reh,
-             gclat_rad: gclat, rlon_rad: rlon, psie_rad: psie, gamma_rad: gamma,
+             sin_gclat: sgclat, cos_gclat: cgclat, rlon_rad: rlon, psie_rad: psie, gamma_rad: gamma,
              cl_total: cl, cd_total: cd, cy_side: cy, qs_over_mass_fps2: qso}
     params: {constants: data/guidance.yaml, ISLECIC: ISLECIC, NSTRT: NSTRT}
 )";
@@ -545,7 +546,7 @@ blocks:
   const Inputs in = inputs_at(34.0, -128.0, 12000.0);
   const std::pair<const char*, double> values[] = {
       {"v", in.v_fps},     {"vinert", in.vinert_fps}, {"ha", in.ha_ft},
-      {"hadot", in.hadot_fps}, {"reh", in.reh_ft},    {"gclat", in.gclat_rad},
+      {"hadot", in.hadot_fps}, {"reh", in.reh_ft},    {"sgclat", in.sin_gclat}, {"cgclat", in.cos_gclat},
       {"rlon", in.rlon_rad}, {"psie", in.psie_rad},   {"gamma", in.gamma_rad},
       {"cl", in.ccl1},     {"cd", in.ccd1},           {"cy", in.cy_side},
       {"qso", in.qso_fps2}};
@@ -613,7 +614,7 @@ TEST_CASE("targeting: the tangency point by the angle-sum identity is the listin
     EntryGuidance g(k);
     const Outputs& o = g.step(in);
     // The listing as printed.
-    const double sl = std::sin(in.gclat_rad), cl = std::cos(in.gclat_rad);
+    const double sl = std::sin(p[0] * kDeg), cl = std::cos(p[0] * kDeg);
     const double so = std::sin(in.rlon_rad), co = std::cos(in.rlon_rad);
     const double xyze[3] = {in.reh_ft * co * cl, in.reh_ft * so * cl, in.reh_ft * sl};
     double rg[3], rgp[3];

@@ -24,7 +24,8 @@ Inputs at(double v_fps) {
   in.ha_ft = 200000.0;
   in.hadot_fps = -100.0;
   in.reh_ft = 20902910.0 + in.ha_ft;
-  in.gclat_rad = 30.0 * kDeg;
+  in.sin_gclat = std::sin(30.0 * kDeg);
+  in.cos_gclat = std::cos(30.0 * kDeg);
   in.rlon_rad = -150.0 * kDeg;
   in.gamma_rad = -0.01;
   in.ccl1 = 0.8;

@@ -108,6 +108,49 @@ TEST_CASE("aero blocks: diagram outputs equal the library functions", "[aero][bl
   CHECK(sim.signal("f.ACCEL") > 0.0);
 }
 
+namespace {
+// The diagram with SINALP/COSALP from two trig blocks wired into visc and f (as orbiter.yaml
+// does); `which` picks the ports: "both", or "sin" alone (a load error).
+std::string wired_sin_cos_yaml(const std::string& which) {
+  std::string y = diagram_yaml();
+  const std::string ports = which == "both" ? "sin_alpha: sa, cos_alpha: ca, " : "sin_alpha: sa, ";
+  for (std::size_t at = 0; (at = y.find("alpha_rad: alpha,", at)) != std::string::npos;) {
+    at += std::string("alpha_rad: alpha,").size();
+    y.insert(at, " " + ports);
+  }
+  const std::string trig = "  - {name: sa, type: trig, inputs: {u: alpha}, params: {fn: sin}}\n"
+                           "  - {name: ca, type: trig, inputs: {u: alpha}, params: {fn: cos}}\n";
+  y.insert(y.find("blocks:\n") + 8, trig);
+  return y;
+}
+}  // namespace
+
+TEST_CASE("aero blocks: sin_alpha/cos_alpha wired give the same bits as alpha_rad alone", "[aero][blocks]") {
+  auto plain = Diagram::load_string(diagram_yaml(), "aero_blocks.yaml");
+  auto wired = Diagram::load_string(wired_sin_cos_yaml("both"), "aero_wired.yaml");
+  Simulation a(plain), b(wired);
+  a.start();
+  b.start();
+  set_flight(a);
+  set_flight(b);
+  a.evaluate();
+  b.evaluate();
+  REQUIRE(b.signal("visc.VBAR") > 0.007);  // the viscous increments use sin/cos here
+  for (const char* s : {"visc.CLV", "visc.CDV", "f.Fx", "f.Fz", "f.M", "f.N", "f.ACCEL", "f.ax", "f.az"})
+    CHECK(b.signal(s) == a.signal(s));
+  CHECK(b.signal("f.Fx") != 0.0);
+  // One of the pair alone is a load error naming the block and the two ports.
+  try {
+    Diagram::load_string(wired_sin_cos_yaml("sin"), "aero_half.yaml");
+    FAIL("no error");
+  } catch (const LoadError& e) {
+    const std::string m = e.what();
+    CHECK(m.find("aero_half.yaml:") != std::string::npos);
+    CHECK(m.find("'visc'") != std::string::npos);
+    CHECK(m.find("sin_alpha and cos_alpha go together") != std::string::npos);
+  }
+}
+
 TEST_CASE("aero blocks: GCNB set by name doubles the Cn_beta contribution", "[aero][blocks]") {
   auto d = Diagram::load_string(diagram_yaml(), "aero_blocks.yaml");
   double n[3];

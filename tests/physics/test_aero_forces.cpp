@@ -48,7 +48,8 @@ Case flight_case() {
   cs.k.rudder_hinge_ref_ft2in = v.rudder_hinge_ref_ft2in;
   cs.in.qbar_psf = 95.0;
   cs.in.v_fps = 8000.0;
-  cs.in.alpha_rad = 27.0 * M_PI / 180.0;
+  cs.in.sin_alpha = std::sin(27.0 * M_PI / 180.0);
+  cs.in.cos_alpha = std::cos(27.0 * M_PI / 180.0);
   cs.in.beta_rad = 1.5 * M_PI / 180.0;
   cs.in.p_radps = 0.02;
   cs.in.q_radps = -0.01;
@@ -185,7 +186,7 @@ TEST_CASE("aero forces: c.g. offset moment transfer matches the README formula",
   aero_forces_moments(cs.c, AeroGains{}, cs.k, cs.in, off);
   // README: d = r_ref - r_cg = -offset; CN, CA from CL, CD; CY.
   const double dx = 0.5, dy = -0.125, dz = -0.25;
-  const double a = cs.in.alpha_rad;
+  const double a = 27.0 * M_PI / 180.0;
   const double CL = ref.clt, CD = ref.cdt, CY = ref.cy;
   const double CN = CL * std::cos(a) + CD * std::sin(a);
   const double CA = CD * std::cos(a) - CL * std::sin(a);

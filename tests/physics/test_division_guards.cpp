@@ -56,7 +56,8 @@ TEST_CASE("viscous interaction with Re = 0, q-bar = 0 or V = 0 adds nothing", "[
   in.rho_slugft3 = 1e-7;
   in.t_amb_degR = 400.0;
   in.reynolds = 0.0;  // mu = 0 in the block, or no atmosphere
-  in.alpha_rad = 0.7;
+  in.sin_alpha = std::sin(0.7);
+  in.cos_alpha = std::cos(0.7);
   in.ccl = 0.8;
   in.ccd = 0.8;
   auto r = viscous_interaction(c, in, false);

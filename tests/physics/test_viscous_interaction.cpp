@@ -23,7 +23,8 @@ ViscousInputs high_point() {
   in.rho_slugft3 = rho;
   in.t_amb_degR = T;
   in.reynolds = rho * V * 110.7 / mu;
-  in.alpha_rad = 34.25 * M_PI / 180.0;
+  in.sin_alpha = std::sin(34.25 * M_PI / 180.0);
+  in.cos_alpha = std::cos(34.25 * M_PI / 180.0);
   in.ccl = 0.74;
   in.ccd = 0.575;
   return in;
@@ -112,10 +113,11 @@ TEST_CASE("viscous: increments by hand when vbar >= 0.007", "[viscous]") {
   CHECK(r.vbar == Approx(vbar).epsilon(1e-12));
   REQUIRE(vbar >= 0.007);
   REQUIRE(r.active);
-  const double caf = 0.575 * std::cos(in.alpha_rad) - 0.74 * std::sin(in.alpha_rad);
+  const double alpha = 34.25 * M_PI / 180.0;
+  const double caf = 0.575 * std::cos(alpha) - 0.74 * std::sin(alpha);
   const double dcaf = (std::pow(vbar / 0.007, 0.636) - 1.0) * caf;
-  CHECK(r.clv == Approx(-dcaf * std::sin(in.alpha_rad)).epsilon(1e-12));
-  CHECK(r.cdv == Approx(dcaf * std::cos(in.alpha_rad)).epsilon(1e-12));
+  CHECK(r.clv == Approx(-dcaf * std::sin(alpha)).epsilon(1e-12));
+  CHECK(r.cdv == Approx(dcaf * std::cos(alpha)).epsilon(1e-12));
   CHECK(r.cmv == Approx(0.11583825 * dcaf).epsilon(1e-12));
 }
 

@@ -4,13 +4,13 @@
 # wires the figures together. Jet counts go to the RCS-moment model (rcs_moments, 004706-004731).
 diagram: autopilot
 doc: "Entry digital autopilot, figures B1-B10; listing 003650-006226"
-inputs: [alpha_cmd_deg, phi_cmd_deg, alpha_deg, beta_deg, phi_deg, theta_deg, p_deg_s, q_deg_s,
+inputs: [alpha_cmd_deg, phi_cmd_deg, alpha_deg, beta_deg, phi_deg, sin_phi, cos_theta, p_deg_s, q_deg_s,
          r_deg_s, q_dot_rad_s2, v_ft_s, vr_ft_s, mach, qbar_psf, ay_ft_s2, chr_per_deg,
          chb_per_deg, cher, chel]
 blocks:
-  # FGV = RTD*GE*SINPHI*COSTHE*VI, GE = 32.217 ft/s^2, VI = 1/V; RPRI = RDG - FGV (004002-004006)
-  - {name: sin_phi, type: trig, inputs: {u: phi_deg}, params: {fn: sin, angle_unit: deg}}
-  - {name: cos_theta, type: trig, inputs: {u: theta_deg}, params: {fn: cos, angle_unit: deg}}
+  # FGV = RTD*GE*SINPHI*COSTHE*VI, GE = 32.217 ft/s^2, VI = 1/V; RPRI = RDG - FGV (004002-004006).
+  # SINPHI and COSTHE are inputs: the listing's values from the equations of motion (001322,
+  # 001331, the rigid body's sin_phi and cos_theta), not formed again from PHIDG and THEDG.
   - {name: fgv_v, type: product, inputs: [sin_phi, cos_theta], params: {k: 1845.898128572973}}  # RTD*GE = (180/pi)*32.217 deg ft/s^2
   - {name: fgv, type: divide, inputs: {a: fgv_v, b: v_ft_s}}
   - {name: r_prime, type: sum, inputs: [r_deg_s, fgv], params: {signs: "+-"}, units: {y: deg/s}}

@@ -14,23 +14,24 @@ constexpr LoweredOp kOps0[] = {
     {LoweredOp::Affine2, 147, 226, 228, 0, 0, 0, {0x1p-1, 0x1p-1, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 148, 226, 228, 0, 0, 0, {0x1p-1, -0x1p-1, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine1, 25, 12, 0, 0, 0, 0, {-0x1p-2, 0x0p+0, 0x0p+0, 0x1.54p+4}},
-    {LoweredOp::Sin, 47, 268, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Tan, 48, 268, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Le, 65, 268, 61, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Ge, 69, 268, 62, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Cos, 83, 268, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Le, 102, 273, 101, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Sin, 234, 261, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Cos, 235, 262, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Lt, 17, 322, 16, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gt, 24, 323, 23, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Le, 40, 322, 39, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Le, 53, 322, 52, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Le, 66, 323, 63, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine1, 77, 322, 0, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x1.4p+3}},
-    {LoweredOp::Lt, 92, 322, 64, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Ge, 115, 322, 111, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 403, 322, 401, 0, 0, 0, {0x1.01645a1cac083p+5, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Sin, 47, 266, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Tan, 48, 266, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 65, 266, 61, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Ge, 69, 266, 62, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Cos, 83, 266, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 102, 271, 101, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 234, 310, 311, 0, 0, 0, {0x1.cd797af044217p+10, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Lt, 17, 324, 16, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gt, 24, 325, 23, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 40, 324, 39, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 53, 324, 52, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 66, 325, 63, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine1, 77, 324, 0, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x1.4p+3}},
+    {LoweredOp::Lt, 92, 324, 64, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Ge, 115, 324, 111, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Sin, 363, 262, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Cos, 364, 262, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 407, 324, 405, 0, 0, 0, {0x1.01645a1cac083p+5, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 232, 147, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 233, 148, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 50, 0, 47, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -40,7 +41,7 @@ constexpr LoweredOp kOps0[] = {
     {LoweredOp::Copy, 123, 47, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 124, 83, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 125, 48, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 236, 234, 235, 0, 0, 0, {0x1.cd797af044217p+10, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 235, 234, 270, 0, 228, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Not, 18, 17, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 27, 26, 25, 24, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Or2, 34, 33, 17, 17, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -52,12 +53,12 @@ constexpr LoweredOp kOps0[] = {
     {LoweredOp::Copy, 132, 40, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 144, 115, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 167, 115, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 404, 403, 402, 0, 232, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 126, 258, 124, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 408, 407, 406, 0, 232, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 126, 256, 124, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 168, 116, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 237, 236, 272, 0, 228, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 239, 123, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 240, 124, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 236, 258, 235, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 237, 123, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 238, 124, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 29, 28, 27, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Not, 68, 67, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And2, 70, 67, 69, 69, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -66,24 +67,23 @@ constexpr LoweredOp kOps0[] = {
     {LoweredOp::And2, 118, 116, 117, 117, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 133, 8, 110, 132, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 169, 117, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 238, 260, 237, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 241, 258, 239, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 49, 236, 48, 0, 129, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 127, 236, 123, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 134, 236, 125, 0, 166, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 239, 256, 237, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 240, 236, 238, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 30, 28, 29, 17, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 107, 106, 105, 102, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Not, 119, 118, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And2, 120, 115, 118, 118, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 135, 133, 123, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And3, 170, 167, 168, 169, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 49, 238, 48, 0, 129, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 127, 238, 123, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 134, 238, 125, 0, 166, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 242, 238, 240, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine3, 51, 49, 256, 50, 0, 0, {0x1p+0, -0x1p+0, -0x1p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 241, 239, 240, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And2, 121, 115, 119, 119, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine3, 51, 49, 258, 50, 0, 0, {0x1p+0, -0x1p+0, -0x1p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 243, 241, 242, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine3, 136, 134, 258, 135, 0, 0, {0x1p+0, -0x1p+0, -0x1p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 71, 243, 10, 0, 0, 0, {0x1.8p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 172, 243, 10, 0, 0, 0, {0x1.b333333333333p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine3, 136, 134, 256, 135, 0, 0, {0x1p+0, -0x1p+0, -0x1p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 71, 241, 10, 0, 0, 0, {0x1.8p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 172, 241, 10, 0, 0, 0, {0x1.b333333333333p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 137, 136, 110, 121, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 173, 171, 172, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 72, 71, 60, 70, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -95,23 +95,24 @@ void tape0(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[147] = lowered::affine2(0x0p+0, 0x1p-1, s[226], 0x1p-1, s[228]);
   s[148] = lowered::affine2(0x0p+0, 0x1p-1, s[226], -0x1p-1, s[228]);
   s[25] = lowered::affine1(0x1.54p+4, -0x1p-2, s[12]);
-  s[47] = lowered::sin(s[268], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[48] = lowered::tan(s[268], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[65] = lowered::le(s[268], s[61]);
-  s[69] = lowered::ge(s[268], s[62]);
-  s[83] = lowered::cos(s[268], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[102] = lowered::le(s[273], s[101]);
-  s[234] = lowered::sin(s[261], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[235] = lowered::cos(s[262], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[17] = lowered::lt(s[322], s[16]);
-  s[24] = lowered::gt(s[323], s[23]);
-  s[40] = lowered::le(s[322], s[39]);
-  s[53] = lowered::le(s[322], s[52]);
-  s[66] = lowered::le(s[323], s[63]);
-  s[77] = lowered::affine1(0x1.4p+3, 0x1p+0, s[322]);
-  s[92] = lowered::lt(s[322], s[64]);
-  s[115] = lowered::ge(s[322], s[111]);
-  s[403] = lowered::prod2(0x1.01645a1cac083p+5, s[322], s[401]);
+  s[47] = lowered::sin(s[266], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[48] = lowered::tan(s[266], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[65] = lowered::le(s[266], s[61]);
+  s[69] = lowered::ge(s[266], s[62]);
+  s[83] = lowered::cos(s[266], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[102] = lowered::le(s[271], s[101]);
+  s[234] = lowered::prod2(0x1.cd797af044217p+10, s[310], s[311]);
+  s[17] = lowered::lt(s[324], s[16]);
+  s[24] = lowered::gt(s[325], s[23]);
+  s[40] = lowered::le(s[324], s[39]);
+  s[53] = lowered::le(s[324], s[52]);
+  s[66] = lowered::le(s[325], s[63]);
+  s[77] = lowered::affine1(0x1.4p+3, 0x1p+0, s[324]);
+  s[92] = lowered::lt(s[324], s[64]);
+  s[115] = lowered::ge(s[324], s[111]);
+  s[363] = lowered::sin(s[262], 0x1p+0, 0x1p+0);
+  s[364] = lowered::cos(s[262], 0x1p+0, 0x1p+0);
+  s[407] = lowered::prod2(0x1.01645a1cac083p+5, s[324], s[405]);
   s[232] = s[147];
   s[233] = s[148];
   s[50] = lowered::prod2(0x1p+0, s[0], s[47]);
@@ -121,7 +122,7 @@ void tape0(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[123] = s[47];
   s[124] = s[83];
   s[125] = s[48];
-  s[236] = lowered::prod2(0x1.cd797af044217p+10, s[234], s[235]);
+  s[235] = lowered::divide(s[234], s[270], p[228]);
   s[18] = lowered::not1(s[17]);
   s[27] = lowered::select(s[24], s[26], s[25]);
   s[34] = lowered::or2(s[33], s[17]);
@@ -133,12 +134,12 @@ void tape0(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[132] = s[40];
   s[144] = s[115];
   s[167] = s[115];
-  s[404] = lowered::divide(s[403], s[402], p[232]);
-  s[126] = lowered::prod2(0x1p+0, s[258], s[124]);
+  s[408] = lowered::divide(s[407], s[406], p[232]);
+  s[126] = lowered::prod2(0x1p+0, s[256], s[124]);
   s[168] = s[116];
-  s[237] = lowered::divide(s[236], s[272], p[228]);
-  s[239] = s[123];
-  s[240] = s[124];
+  s[236] = lowered::affine2(0x0p+0, 0x1p+0, s[258], -0x1p+0, s[235]);
+  s[237] = s[123];
+  s[238] = s[124];
   s[29] = lowered::affine2(0x0p+0, 0x1p+0, s[28], 0x1p+0, s[27]);
   s[68] = lowered::not1(s[67]);
   s[70] = lowered::and2(s[67], s[69]);
@@ -147,24 +148,23 @@ void tape0(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[118] = lowered::and2(s[116], s[117]);
   s[133] = lowered::select(s[132], s[8], s[110]);
   s[169] = s[117];
-  s[238] = lowered::affine2(0x0p+0, 0x1p+0, s[260], -0x1p+0, s[237]);
-  s[241] = lowered::prod2(0x1p+0, s[258], s[239]);
+  s[49] = lowered::divide(s[236], s[48], p[129]);
+  s[127] = lowered::prod2(0x1p+0, s[236], s[123]);
+  s[134] = lowered::divide(s[236], s[125], p[166]);
+  s[239] = lowered::prod2(0x1p+0, s[256], s[237]);
+  s[240] = lowered::prod2(0x1p+0, s[236], s[238]);
   s[30] = lowered::select(s[17], s[28], s[29]);
   s[107] = lowered::select(s[102], s[106], s[105]);
   s[119] = lowered::not1(s[118]);
   s[120] = lowered::and2(s[115], s[118]);
   s[135] = lowered::prod2(0x1p+0, s[133], s[123]);
   s[170] = lowered::and3(s[167], s[168], s[169]);
-  s[49] = lowered::divide(s[238], s[48], p[129]);
-  s[127] = lowered::prod2(0x1p+0, s[238], s[123]);
-  s[134] = lowered::divide(s[238], s[125], p[166]);
-  s[242] = lowered::prod2(0x1p+0, s[238], s[240]);
+  s[51] = lowered::affine3(0x0p+0, 0x1p+0, s[49], -0x1p+0, s[256], -0x1p+0, s[50]);
+  s[241] = lowered::affine2(0x0p+0, 0x1p+0, s[239], -0x1p+0, s[240]);
   s[121] = lowered::and2(s[115], s[119]);
-  s[51] = lowered::affine3(0x0p+0, 0x1p+0, s[49], -0x1p+0, s[258], -0x1p+0, s[50]);
-  s[243] = lowered::affine2(0x0p+0, 0x1p+0, s[241], -0x1p+0, s[242]);
-  s[136] = lowered::affine3(0x0p+0, 0x1p+0, s[134], -0x1p+0, s[258], -0x1p+0, s[135]);
-  s[71] = lowered::affine2(0x0p+0, 0x1.8p+1, s[243], -0x1p+2, s[10]);
-  s[172] = lowered::affine2(0x0p+0, 0x1.b333333333333p+1, s[243], -0x1p+2, s[10]);
+  s[136] = lowered::affine3(0x0p+0, 0x1p+0, s[134], -0x1p+0, s[256], -0x1p+0, s[135]);
+  s[71] = lowered::affine2(0x0p+0, 0x1.8p+1, s[241], -0x1p+2, s[10]);
+  s[172] = lowered::affine2(0x0p+0, 0x1.b333333333333p+1, s[241], -0x1p+2, s[10]);
   s[137] = lowered::select(s[121], s[136], s[110]);
   s[173] = lowered::prod2(0x1p+0, s[171], s[172]);
   s[72] = lowered::select(s[70], s[71], s[60]);
@@ -176,26 +176,26 @@ constexpr LoweredOp kOps1[] = {
     {LoweredOp::Prod2, 80, 79, 4, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 140, 139, 138, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 176, 174, 175, 0, 0, 0, {-0x1p+0, -0x1.999999999999ap-5, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 184, 347, 230, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 185, 348, 269, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod3, 202, 322, 201, 358, 0, 0, {0x1.299cp+14, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod3, 203, 322, 201, 359, 0, 0, {0x1.299cp+14, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 395, 325, 0, 0, 28, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 397, 326, 0, 0, 29, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 399, 328, 269, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 184, 349, 230, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 185, 350, 267, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod3, 202, 324, 201, 360, 0, 0, {0x1.299cp+14, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod3, 203, 324, 201, 361, 0, 0, {0x1.299cp+14, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 399, 327, 0, 0, 28, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 401, 328, 0, 0, 29, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 403, 330, 267, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Max2, 58, 57, 56, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 81, 238, 80, 0, 0, 0, {0x1p+1, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 81, 236, 80, 0, 0, 0, {0x1p+1, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 179, 176, 230, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 186, 184, 185, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Abs, 206, 202, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Divide, 208, 202, 204, 0, 199, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Abs, 215, 203, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Divide, 217, 203, 204, 0, 205, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 396, 395, 361, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 398, 397, 362, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 400, 399, 0, 0, 32, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 400, 399, 365, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 402, 401, 366, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 404, 403, 0, 0, 32, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::VariableLimit, 180, 179, 178, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 187, 322, 186, 0, 0, 0, {0x1.ca3p+12, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 187, 324, 186, 0, 0, 0, {0x1.ca3p+12, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Ge, 207, 206, 204, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine1, 209, 208, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
     {LoweredOp::Ge, 216, 215, 204, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -230,26 +230,26 @@ void tape1(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[80] = lowered::prod2(0x1p+0, s[79], s[4]);
   s[140] = lowered::prod2(0x1p+0, s[139], s[138]);
   s[176] = lowered::affine2(0x0p+0, -0x1p+0, s[174], -0x1.999999999999ap-5, s[175]);
-  s[184] = lowered::prod2(0x1p+0, s[347], s[230]);
-  s[185] = lowered::prod2(0x1p+0, s[348], s[269]);
-  s[202] = lowered::prod3(0x1.299cp+14, s[322], s[201], s[358]);
-  s[203] = lowered::prod3(0x1.299cp+14, s[322], s[201], s[359]);
-  s[395] = lowered::gain(p[28], s[325]);
-  s[397] = lowered::gain(p[29], s[326]);
-  s[399] = lowered::prod2(0x1p+0, s[328], s[269]);
+  s[184] = lowered::prod2(0x1p+0, s[349], s[230]);
+  s[185] = lowered::prod2(0x1p+0, s[350], s[267]);
+  s[202] = lowered::prod3(0x1.299cp+14, s[324], s[201], s[360]);
+  s[203] = lowered::prod3(0x1.299cp+14, s[324], s[201], s[361]);
+  s[399] = lowered::gain(p[28], s[327]);
+  s[401] = lowered::gain(p[29], s[328]);
+  s[403] = lowered::prod2(0x1p+0, s[330], s[267]);
   s[58] = lowered::max2(s[57], s[56]);
-  s[81] = lowered::affine2(0x0p+0, 0x1p+1, s[238], 0x1p+0, s[80]);
+  s[81] = lowered::affine2(0x0p+0, 0x1p+1, s[236], 0x1p+0, s[80]);
   s[179] = lowered::affine2(0x0p+0, 0x1p+0, s[176], -0x1p+0, s[230]);
   s[186] = lowered::affine2(0x0p+0, 0x1p+0, s[184], 0x1p+0, s[185]);
   s[206] = lowered::abs(s[202]);
   s[208] = lowered::divide(s[202], s[204], p[199]);
   s[215] = lowered::abs(s[203]);
   s[217] = lowered::divide(s[203], s[204], p[205]);
-  s[396] = lowered::affine2(0x0p+0, 0x1p+0, s[395], 0x1p+0, s[361]);
-  s[398] = lowered::affine2(0x0p+0, 0x1p+0, s[397], 0x1p+0, s[362]);
-  s[400] = lowered::gain(p[32], s[399]);
+  s[400] = lowered::affine2(0x0p+0, 0x1p+0, s[399], 0x1p+0, s[365]);
+  s[402] = lowered::affine2(0x0p+0, 0x1p+0, s[401], 0x1p+0, s[366]);
+  s[404] = lowered::gain(p[32], s[403]);
   s[180] = lowered::variable_limit(s[179], s[178]);
-  s[187] = lowered::prod2(0x1.ca3p+12, s[322], s[186]);
+  s[187] = lowered::prod2(0x1.ca3p+12, s[324], s[186]);
   s[207] = lowered::ge(s[206], s[204]);
   s[209] = lowered::affine1(0x1p+0, -0x1p+0, s[208]);
   s[216] = lowered::ge(s[215], s[204]);
@@ -281,11 +281,11 @@ void tape1(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
 
 constexpr LoweredOp kOps2[] = {
     {LoweredOp::Gain, 200, 199, 0, 0, 196, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 14, 405, 268, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 244, 406, 261, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 14, 409, 266, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 242, 410, 259, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 15, 14, 0, 0, 115, 116, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Deadband, 75, 244, 0, 0, 138, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 122, 244, 0, 0, 161, 162, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Deadband, 75, 242, 0, 0, 138, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 122, 242, 0, 0, 161, 162, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 20, 19, 15, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 38, 15, 2, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 76, 75, 0, 0, 139, 140, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -297,11 +297,11 @@ constexpr LoweredOp kOps2[] = {
 };
 void tape2(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[200] = lowered::gain(p[196], s[199]);
-  s[14] = lowered::affine2(0x0p+0, 0x1p+0, s[405], -0x1p+0, s[268]);
-  s[244] = lowered::affine2(0x0p+0, 0x1p+0, s[406], -0x1p+0, s[261]);
+  s[14] = lowered::affine2(0x0p+0, 0x1p+0, s[409], -0x1p+0, s[266]);
+  s[242] = lowered::affine2(0x0p+0, 0x1p+0, s[410], -0x1p+0, s[259]);
   s[15] = lowered::limit(s[14], p[115], p[116]);
-  s[75] = lowered::deadband(s[244], p[138]);
-  s[122] = lowered::limit(s[244], p[161], p[162]);
+  s[75] = lowered::deadband(s[242], p[138]);
+  s[122] = lowered::limit(s[242], p[161], p[162]);
   s[20] = lowered::prod2(0x1p+0, s[19], s[15]);
   s[38] = lowered::affine2(0x0p+0, 0x1p+0, s[15], -0x1p+0, s[2]);
   s[76] = lowered::limit(s[75], p[139], p[140]);
@@ -345,13 +345,13 @@ void tape3(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
 
 constexpr LoweredOp kOps4[] = {
     {LoweredOp::Affine2, 141, 140, 109, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 245, 313, 0, 0, 229, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 243, 315, 0, 0, 229, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 142, 131, 141, 118, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::VariableLimit, 150, 142, 149, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape4(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[141] = lowered::affine2(0x0p+0, 0x1p+0, s[140], 0x1p+0, s[109]);
-  s[245] = lowered::gain(p[229], s[313]);
+  s[243] = lowered::gain(p[229], s[315]);
   s[142] = lowered::select(s[118], s[131], s[141]);
   s[150] = lowered::variable_limit(s[142], s[149]);
 }
@@ -382,93 +382,98 @@ void tape5(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
 }
 
 constexpr LoweredOp kOps6[] = {
-    {LoweredOp::Le, 116, 268, 113, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Sin, 123, 268, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Cos, 124, 268, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Sin, 234, 261, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Cos, 235, 262, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Lt, 17, 322, 16, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Ge, 115, 322, 111, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Le, 117, 323, 114, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 395, 325, 0, 0, 28, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 397, 326, 0, 0, 29, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 399, 328, 269, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 403, 322, 401, 0, 0, 0, {0x1.01645a1cac083p+5, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 126, 258, 124, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 116, 266, 113, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Sin, 123, 266, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Cos, 124, 266, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 234, 310, 311, 0, 0, 0, {0x1.cd797af044217p+10, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Lt, 17, 324, 16, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Ge, 115, 324, 111, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 117, 325, 114, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Sin, 363, 262, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Cos, 364, 262, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 399, 327, 0, 0, 28, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 401, 328, 0, 0, 29, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 403, 330, 267, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 407, 324, 405, 0, 0, 0, {0x1.01645a1cac083p+5, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 126, 256, 124, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 168, 116, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 236, 234, 235, 0, 0, 0, {0x1.cd797af044217p+10, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 239, 123, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 240, 124, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 235, 234, 270, 0, 228, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 237, 123, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 238, 124, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Not, 18, 17, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And2, 118, 116, 117, 117, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 167, 115, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 169, 117, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 396, 395, 361, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 398, 397, 362, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 400, 399, 0, 0, 32, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 404, 403, 402, 0, 232, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 237, 236, 272, 0, 228, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 241, 258, 239, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 404, 403, 0, 0, 32, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 408, 407, 406, 0, 232, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 236, 258, 235, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 239, 256, 237, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And2, 120, 115, 118, 118, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And3, 170, 167, 168, 169, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 238, 260, 237, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 127, 238, 123, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 242, 238, 240, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 243, 241, 242, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 172, 243, 10, 0, 0, 0, {0x1.b333333333333p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 127, 236, 123, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 240, 236, 238, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 241, 239, 240, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 172, 241, 10, 0, 0, 0, {0x1.b333333333333p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 173, 171, 172, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape6(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
-  s[116] = lowered::le(s[268], s[113]);
-  s[123] = lowered::sin(s[268], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[124] = lowered::cos(s[268], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[234] = lowered::sin(s[261], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[235] = lowered::cos(s[262], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[17] = lowered::lt(s[322], s[16]);
-  s[115] = lowered::ge(s[322], s[111]);
-  s[117] = lowered::le(s[323], s[114]);
-  s[395] = lowered::gain(p[28], s[325]);
-  s[397] = lowered::gain(p[29], s[326]);
-  s[399] = lowered::prod2(0x1p+0, s[328], s[269]);
-  s[403] = lowered::prod2(0x1.01645a1cac083p+5, s[322], s[401]);
-  s[126] = lowered::prod2(0x1p+0, s[258], s[124]);
+  s[116] = lowered::le(s[266], s[113]);
+  s[123] = lowered::sin(s[266], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[124] = lowered::cos(s[266], 0x1.1df46a2529d39p-6, 0x1p+0);
+  s[234] = lowered::prod2(0x1.cd797af044217p+10, s[310], s[311]);
+  s[17] = lowered::lt(s[324], s[16]);
+  s[115] = lowered::ge(s[324], s[111]);
+  s[117] = lowered::le(s[325], s[114]);
+  s[363] = lowered::sin(s[262], 0x1p+0, 0x1p+0);
+  s[364] = lowered::cos(s[262], 0x1p+0, 0x1p+0);
+  s[399] = lowered::gain(p[28], s[327]);
+  s[401] = lowered::gain(p[29], s[328]);
+  s[403] = lowered::prod2(0x1p+0, s[330], s[267]);
+  s[407] = lowered::prod2(0x1.01645a1cac083p+5, s[324], s[405]);
+  s[126] = lowered::prod2(0x1p+0, s[256], s[124]);
   s[168] = s[116];
-  s[236] = lowered::prod2(0x1.cd797af044217p+10, s[234], s[235]);
-  s[239] = s[123];
-  s[240] = s[124];
+  s[235] = lowered::divide(s[234], s[270], p[228]);
+  s[237] = s[123];
+  s[238] = s[124];
   s[18] = lowered::not1(s[17]);
   s[118] = lowered::and2(s[116], s[117]);
   s[167] = s[115];
   s[169] = s[117];
-  s[396] = lowered::affine2(0x0p+0, 0x1p+0, s[395], 0x1p+0, s[361]);
-  s[398] = lowered::affine2(0x0p+0, 0x1p+0, s[397], 0x1p+0, s[362]);
-  s[400] = lowered::gain(p[32], s[399]);
-  s[404] = lowered::divide(s[403], s[402], p[232]);
-  s[237] = lowered::divide(s[236], s[272], p[228]);
-  s[241] = lowered::prod2(0x1p+0, s[258], s[239]);
+  s[404] = lowered::gain(p[32], s[403]);
+  s[408] = lowered::divide(s[407], s[406], p[232]);
+  s[236] = lowered::affine2(0x0p+0, 0x1p+0, s[258], -0x1p+0, s[235]);
+  s[239] = lowered::prod2(0x1p+0, s[256], s[237]);
   s[120] = lowered::and2(s[115], s[118]);
   s[170] = lowered::and3(s[167], s[168], s[169]);
-  s[238] = lowered::affine2(0x0p+0, 0x1p+0, s[260], -0x1p+0, s[237]);
-  s[127] = lowered::prod2(0x1p+0, s[238], s[123]);
-  s[242] = lowered::prod2(0x1p+0, s[238], s[240]);
-  s[243] = lowered::affine2(0x0p+0, 0x1p+0, s[241], -0x1p+0, s[242]);
-  s[172] = lowered::affine2(0x0p+0, 0x1.b333333333333p+1, s[243], -0x1p+2, s[10]);
+  s[127] = lowered::prod2(0x1p+0, s[236], s[123]);
+  s[240] = lowered::prod2(0x1p+0, s[236], s[238]);
+  s[241] = lowered::affine2(0x0p+0, 0x1p+0, s[239], -0x1p+0, s[240]);
+  s[172] = lowered::affine2(0x0p+0, 0x1.b333333333333p+1, s[241], -0x1p+2, s[10]);
   s[173] = lowered::prod2(0x1p+0, s[171], s[172]);
 }
 
 constexpr LoweredOp kOps7[] = {
-    {LoweredOp::Affine2, 14, 405, 268, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 244, 406, 261, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 400, 399, 365, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 402, 401, 366, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+};
+void tape7(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
+  s[400] = lowered::affine2(0x0p+0, 0x1p+0, s[399], 0x1p+0, s[365]);
+  s[402] = lowered::affine2(0x0p+0, 0x1p+0, s[401], 0x1p+0, s[366]);
+}
+
+constexpr LoweredOp kOps8[] = {
+    {LoweredOp::Affine2, 14, 409, 266, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 242, 410, 259, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 15, 14, 0, 0, 115, 116, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 122, 244, 0, 0, 161, 162, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 122, 242, 0, 0, 161, 162, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 20, 19, 15, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine3, 128, 122, 126, 127, 0, 0, {0x1p-2, -0x1p+0, -0x1p+0, 0x0p+0}},
 };
-void tape7(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
-  s[14] = lowered::affine2(0x0p+0, 0x1p+0, s[405], -0x1p+0, s[268]);
-  s[244] = lowered::affine2(0x0p+0, 0x1p+0, s[406], -0x1p+0, s[261]);
+void tape8(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
+  s[14] = lowered::affine2(0x0p+0, 0x1p+0, s[409], -0x1p+0, s[266]);
+  s[242] = lowered::affine2(0x0p+0, 0x1p+0, s[410], -0x1p+0, s[259]);
   s[15] = lowered::limit(s[14], p[115], p[116]);
-  s[122] = lowered::limit(s[244], p[161], p[162]);
+  s[122] = lowered::limit(s[242], p[161], p[162]);
   s[20] = lowered::prod2(0x1p+0, s[19], s[15]);
   s[128] = lowered::affine3(0x0p+0, 0x1p-2, s[122], -0x1p+0, s[126], -0x1p+0, s[127]);
 }
@@ -480,10 +485,11 @@ constexpr CompiledTape kTapes[] = {
     {kOps3, 13, tape3},
     {kOps4, 4, tape4},
     {kOps5, 10, tape5},
-    {kOps6, 35, tape6},
-    {kOps7, 6, tape7},
+    {kOps6, 33, tape6},
+    {kOps7, 2, tape7},
+    {kOps8, 6, tape8},
 };
-const CompiledTapeRegistrar registrar{kTapes, 8};
+const CompiledTapeRegistrar registrar{kTapes, 9};
 
 }  // namespace
 }  // namespace arfds

@@ -4,12 +4,12 @@
 -- Engine arfds 0.1.0.
 return {
   ["interface.V_fps"] = 1500,
-  ["interface.delanud_deg"] = -0.814260007812797,
-  ["interface.h_ft"] = 67262.2953592261,
-  ["interface.range_nmi"] = 24.339984011224814,
-  ["interface.t_s"] = 1875.5536881975363,
+  ["interface.delanud_deg"] = -0.8142600078133971,
+  ["interface.h_ft"] = 67262.29535489436,
+  ["interface.range_nmi"] = 24.339984017791657,
+  ["interface.t_s"] = 1875.5536882254191,
   ["peak.abs_beta_deg"] = 0.9043419377903587,
-  ["peak.qbar_psf"] = 227.67714757461985,
+  ["peak.qbar_psf"] = 227.67714741215318,
   ["peak.shr_btu_ft2_s"] = 90.7913666702577,
   ["phase.sequence"] = "0,1,2,3,4",
   ["phase.t_change.1"] = 350.96,

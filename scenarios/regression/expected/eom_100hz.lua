@@ -4,12 +4,12 @@
 -- Engine arfds 0.1.0.
 return {
   ["interface.V_fps"] = 1500,
-  ["interface.delanud_deg"] = -0.8198378668191376,
-  ["interface.h_ft"] = 67348.56728276011,
-  ["interface.range_nmi"] = 24.425704390509893,
-  ["interface.t_s"] = 1878.2967889804174,
+  ["interface.delanud_deg"] = -0.8198378668191372,
+  ["interface.h_ft"] = 67348.56728275988,
+  ["interface.range_nmi"] = 24.42570439057625,
+  ["interface.t_s"] = 1878.2967889804715,
   ["peak.abs_beta_deg"] = 0.8695139035435456,
-  ["peak.qbar_psf"] = 226.50555337614693,
+  ["peak.qbar_psf"] = 226.50555337604993,
   ["peak.shr_btu_ft2_s"] = 90.35276397664099,
   ["phase.sequence"] = "0,1,2,3,4",
   ["phase.t_change.1"] = 351.43,

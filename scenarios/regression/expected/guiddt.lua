@@ -4,12 +4,12 @@
 -- Engine arfds 0.1.0.
 return {
   ["interface.V_fps"] = 1500,
-  ["interface.delanud_deg"] = -0.9087069153263577,
-  ["interface.h_ft"] = 67361.41448257767,
-  ["interface.range_nmi"] = 24.429504402451123,
-  ["interface.t_s"] = 1878.0379541261746,
+  ["interface.delanud_deg"] = -0.9087069153264266,
+  ["interface.h_ft"] = 67361.41448365041,
+  ["interface.range_nmi"] = 24.42950440227672,
+  ["interface.t_s"] = 1878.0379541270158,
   ["peak.abs_beta_deg"] = 0.8695363151255884,
-  ["peak.qbar_psf"] = 227.02925831296196,
+  ["peak.qbar_psf"] = 227.02925831532696,
   ["peak.shr_btu_ft2_s"] = 90.49592923741702,
   ["phase.sequence"] = "0,1,2,3,4",
   ["phase.t_change.1"] = 351.44,

@@ -4,12 +4,12 @@
 -- Engine arfds 0.1.0.
 return {
   ["interface.V_fps"] = 1500,
-  ["interface.delanud_deg"] = -0.8087523712859369,
-  ["interface.h_ft"] = 67386.6875261051,
-  ["interface.range_nmi"] = 24.435482377892416,
-  ["interface.t_s"] = 1877.5931459848257,
+  ["interface.delanud_deg"] = -0.8087523712859334,
+  ["interface.h_ft"] = 67386.68752764554,
+  ["interface.range_nmi"] = 24.43548237707282,
+  ["interface.t_s"] = 1877.5931459817489,
   ["peak.abs_beta_deg"] = 0.8695363151255884,
-  ["peak.qbar_psf"] = 227.2471487056468,
+  ["peak.qbar_psf"] = 227.24714872814945,
   ["peak.shr_btu_ft2_s"] = 90.49592923741702,
   ["phase.sequence"] = "0,1,2,3,4",
   ["phase.t_change.1"] = 351.44,

@@ -4,12 +4,12 @@
 -- Engine arfds 0.1.0.
 return {
   ["interface.V_fps"] = 1500,
-  ["interface.delanud_deg"] = -0.7037982169454559,
-  ["interface.h_ft"] = 67909.83054799256,
-  ["interface.range_nmi"] = 24.54784894290886,
-  ["interface.t_s"] = 1862.762722997896,
+  ["interface.delanud_deg"] = -0.7037982169454632,
+  ["interface.h_ft"] = 67909.8305479014,
+  ["interface.range_nmi"] = 24.547848942830573,
+  ["interface.t_s"] = 1862.762722997671,
   ["peak.abs_beta_deg"] = 0.757705073093676,
-  ["peak.qbar_psf"] = 227.51358091812745,
+  ["peak.qbar_psf"] = 227.51358092003716,
   ["peak.shr_btu_ft2_s"] = 96.62977357701796,
   ["phase.sequence"] = "0,1,2,3,4",
   ["phase.t_change.1"] = 359.56,

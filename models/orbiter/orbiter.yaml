@@ -38,10 +38,11 @@ blocks:
     inputs: {mach: air.mach, alpha_deg: body.alpha_deg, de_deg: autopilot.dele_deg, dsb_deg: autopilot.delsb_deg,
              dbf_deg: autopilot.delbf_deg, del_deg: autopilot.delel_deg, der_deg: autopilot.deler_deg}
     params: {vehicle: data/vehicle.yaml}
-  # ---- SINALP, COSALP (001572-001574): once per pass, for the viscous interaction and the
-  # force equations (the autopilot forms its own from alpha_deg at 004010) ----
+  # ---- SINALP, COSALP, TANALP (001572-001576): once per pass, for the viscous interaction,
+  # the force equations and the autopilot (004010, B3, B8, B9) ----
   - {name: sin_alpha, type: trig, inputs: {u: body.alpha_rad}, params: {fn: sin}}
   - {name: cos_alpha, type: trig, inputs: {u: body.alpha_rad}, params: {fn: cos}}
+  - {name: tan_alpha, type: trig, inputs: {u: body.alpha_rad}, params: {fn: tan}}
   # ---- viscous interaction (001733-002063) ----
   - name: viscous
     type: viscous_interaction
@@ -97,7 +98,8 @@ subsystems:
     file: autopilot/autopilot.yaml
     rate: {sampled: CONTROL_DT, when: CONTROL_SAMPLED}
     inputs: {alpha_cmd_deg: guidance.alpha_cmd_deg, phi_cmd_deg: guidance.bank_cmd_deg,
-             alpha_deg: body.alpha_deg, beta_deg: body.beta_deg, phi_deg: body.phi_deg,
+             alpha_deg: body.alpha_deg, sin_alpha: sin_alpha, cos_alpha: cos_alpha, tan_alpha: tan_alpha,
+             beta_deg: body.beta_deg, phi_deg: body.phi_deg,
              sin_phi: body.sin_phi, cos_theta: body.cos_theta,
              p_deg_s: body.p_deg_s, q_deg_s: body.q_deg_s, r_deg_s: body.r_deg_s, q_dot_rad_s2: body_accel.q_dot_rad_s2,
              v_ft_s: body.V_ft_s, vr_ft_s: body.VR_ft_s, mach: air.mach, qbar_psf: air.qbar_lbf_ft2, ay_ft_s2: aero.ay,

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "engine/diagram.hpp"
 #include "engine/simulation.hpp"
@@ -27,6 +28,24 @@ class Figure {
     sim_.options().steps_per_second = 25.0;  // IDELT = 25 (listing 000231): h = 0.04 s
   }
   void set(const std::string& name, double v) {
+    // The figures read SINALP, COSALP, TANALP (001572-001576) as inputs beside ALPDG (or
+    // instead of it): "alpha_deg" sets those a figure has from the same angle.
+    if (name == "alpha_deg") {
+      const double a = v * (3.14159265358979323846 / 180.0);
+      bool any = false;
+      for (const auto& [port, value] : {std::pair{"sin_alpha", std::sin(a)},
+                                        std::pair{"cos_alpha", std::cos(a)},
+                                        std::pair{"tan_alpha", std::tan(a)}})
+        if (auto id = d_->find_signal(port)) {
+          sim_.set_input(*id, value);
+          any = true;
+        }
+      if (!d_->find_signal(name)) {
+        INFO("input alpha_deg (or sin_alpha, cos_alpha, tan_alpha)");
+        REQUIRE(any);
+        return;
+      }
+    }
     auto id = d_->find_signal(name);
     INFO("input " << name);
     REQUIRE(id.has_value());

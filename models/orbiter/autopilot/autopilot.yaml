@@ -4,7 +4,8 @@
 # wires the figures together. Jet counts go to the RCS-moment model (rcs_moments, 004706-004731).
 diagram: autopilot
 doc: "Entry digital autopilot, figures B1-B10; listing 003650-006226"
-inputs: [alpha_cmd_deg, phi_cmd_deg, alpha_deg, beta_deg, phi_deg, sin_phi, cos_theta, p_deg_s, q_deg_s,
+inputs: [alpha_cmd_deg, phi_cmd_deg, alpha_deg, sin_alpha, cos_alpha, tan_alpha, beta_deg, phi_deg,
+         sin_phi, cos_theta, p_deg_s, q_deg_s,
          r_deg_s, q_dot_rad_s2, v_ft_s, vr_ft_s, mach, qbar_psf, ay_ft_s2, chr_per_deg,
          chb_per_deg, cher, chel]
 blocks:
@@ -14,9 +15,7 @@ blocks:
   - {name: fgv_v, type: product, inputs: [sin_phi, cos_theta], params: {k: 1845.898128572973}}  # RTD*GE = (180/pi)*32.217 deg ft/s^2
   - {name: fgv, type: divide, inputs: {a: fgv_v, b: v_ft_s}}
   - {name: r_prime, type: sum, inputs: [r_deg_s, fgv], params: {signs: "+-"}, units: {y: deg/s}}
-  # BATADT = PDG*SINALP - RPRI*COSALP (004010)
-  - {name: sin_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: sin, angle_unit: deg}}
-  - {name: cos_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: cos, angle_unit: deg}}
+  # BATADT = PDG*SINALP - RPRI*COSALP (004010); SINALP, COSALP, TANALP are inputs (001572-001576)
   - {name: p_sin_alpha, type: product, inputs: [p_deg_s, sin_alpha]}
   - {name: rp_cos_alpha, type: product, inputs: [r_prime, cos_alpha]}
   - {name: beta_dot, type: sum, inputs: [p_sin_alpha, rp_cos_alpha], params: {signs: "+-"}, units: {y: deg/s}}
@@ -45,11 +44,12 @@ subsystems:
              qbar_psf: qbar_psf}
   - name: roll_rcs
     file: b8_roll_rcs.yaml
-    inputs: {beta_washout_deg: filters.beta_washout_roll_deg, alpha_deg: alpha_deg,
+    inputs: {beta_washout_deg: filters.beta_washout_roll_deg, sin_alpha: sin_alpha, tan_alpha: tan_alpha,
              r_prime_deg_s: r_prime, p_deg_s: p_deg_s, qbar_psf: qbar_psf}
   - name: yaw_rcs
     file: b9_yaw_rcs.yaml
-    inputs: {alpha_deg: alpha_deg, mach: mach, qbar_psf: qbar_psf, beta_dot_deg_s: beta_dot,
+    inputs: {alpha_deg: alpha_deg, sin_alpha: sin_alpha, cos_alpha: cos_alpha, mach: mach, qbar_psf: qbar_psf,
+             beta_dot_deg_s: beta_dot,
              ay_lag_ft_s: filters.ay_lag_ft_s, errphi_deg: errphi,
              r_prime_deg_s: r_prime, r_prime_washout_deg_s: filters.r_prime_washout_deg_s,
              beta_washout_deg: filters.beta_washout_yaw_deg}
@@ -60,7 +60,8 @@ subsystems:
              vr_ft_s: vr_ft_s, qbar_psf: qbar_psf}
   - name: aileron
     file: b3_aileron.yaml
-    inputs: {qbar_psf: qbar_psf, mach: mach, alpha_deg: alpha_deg, errphi_deg: errphi,
+    inputs: {qbar_psf: qbar_psf, mach: mach, alpha_deg: alpha_deg, sin_alpha: sin_alpha,
+             cos_alpha: cos_alpha, tan_alpha: tan_alpha, errphi_deg: errphi,
              p_deg_s: p_deg_s, r_prime_deg_s: r_prime,
              beta_washout_deg: filters.beta_washout_aileron_deg,
              delanud_deg: up_down_counter.delanud_deg}

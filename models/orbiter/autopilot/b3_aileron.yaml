@@ -7,8 +7,10 @@
 # "IF(QB -20.)1561,561,560": "1561" = ")561".
 diagram: aileron
 doc: "Figure B3 - aileron command (a) roll attitude, (b) turn coordination; listing 004771-005207"
-inputs: [qbar_psf, mach, alpha_deg, errphi_deg, p_deg_s, r_prime_deg_s,
-         beta_washout_deg, delanud_deg]
+# SINALP, COSALP, TANALP are inputs: the equations of motion's values (001572-001576), shared
+# by the figures as in the listing.
+inputs: [qbar_psf, mach, alpha_deg, sin_alpha, cos_alpha, tan_alpha, errphi_deg, p_deg_s,
+         r_prime_deg_s, beta_washout_deg, delanud_deg]
 blocks:
   - {name: zero, type: constant, params: {value: 0.0}}
   - {name: two_psf, type: constant, params: {value: 2.0}, units: {y: lbf/ft^2}}
@@ -27,9 +29,6 @@ blocks:
   # ERRPHI = PHICM - PHIDG (003776, autopilot.yaml); ERRPHI2 = LIMIT(ERRPHI, +-20) (005002-005012)
   - {name: errphi2, type: limiter, inputs: {u: errphi_deg}, params: {min: -20.0, max: 20.0}}
   # EA2 = .25*ERRPHI2 - PDG*COSALP - RPRI*SINALP (005012)
-  - {name: sin_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: sin, angle_unit: deg}}
-  - {name: cos_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: cos, angle_unit: deg}}
-  - {name: tan_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: tan, angle_unit: deg}}
   - {name: p_cos_alpha, type: product, inputs: [p_deg_s, cos_alpha]}
   - {name: r_sin_alpha, type: product, inputs: [r_prime_deg_s, sin_alpha]}
   - {name: ea2_now, type: sum, inputs: [errphi2, p_cos_alpha, r_sin_alpha], params: {signs: "+--", gains: [0.25, 1.0, 1.0]}}

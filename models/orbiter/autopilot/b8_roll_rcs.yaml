@@ -8,11 +8,10 @@ doc: "Figure B8 - roll RCS error E_R = ERROLL and jet count; listing 004107-0042
 rate: {sampled: CONTROL_DT}
 parameters:
   CONTROL_DT: {value: 0.04, unit: s, doc: "control-system sample interval: RCS logic and once-per-cycle control code (listing: one integration step, 1/IDELT)"}
-inputs: [beta_washout_deg, alpha_deg, r_prime_deg_s, p_deg_s, qbar_psf]
+# SINALP and TANALP are inputs: the equations of motion's values (001572, 001576).
+inputs: [beta_washout_deg, sin_alpha, tan_alpha, r_prime_deg_s, p_deg_s, qbar_psf]
 blocks:
   # ER1 = (BETDG - .05*CON1(2,1))*SINALP; ER2 = RPRI/TANALP - PDG; ERROLL = ER2 - ER1 (004112-004121)
-  - {name: sin_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: sin, angle_unit: deg}}
-  - {name: tan_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: tan, angle_unit: deg}}
   - {name: r_over_tan_alpha, type: divide, inputs: {a: r_prime_deg_s, b: tan_alpha}}
   - {name: er1, type: product, inputs: [beta_washout_deg, sin_alpha]}
   - {name: erroll, type: sum, inputs: [r_over_tan_alpha, p_deg_s, er1], params: {signs: "+--"}, units: {y: deg/s}}

@@ -10,8 +10,9 @@ doc: "Figure B9 - yaw RCS error E_Y = ERRYAW and jet count, (a) and (b); listing
 rate: {sampled: CONTROL_DT}
 parameters:
   CONTROL_DT: {value: 0.04, unit: s, doc: "control-system sample interval: RCS logic and once-per-cycle control code (listing: one integration step, 1/IDELT)"}
-inputs: [alpha_deg, mach, qbar_psf, beta_dot_deg_s, ay_lag_ft_s, errphi_deg, r_prime_deg_s,
-         r_prime_washout_deg_s, beta_washout_deg]
+# SINALP and COSALP are inputs: the equations of motion's values (001572-001574).
+inputs: [alpha_deg, sin_alpha, cos_alpha, mach, qbar_psf, beta_dot_deg_s, ay_lag_ft_s, errphi_deg,
+         r_prime_deg_s, r_prime_washout_deg_s, beta_washout_deg]
 blocks:
   - {name: zero, type: constant, params: {value: 0.0}}
   - {name: alpha_18, type: constant, params: {value: 18.0}}
@@ -43,8 +44,6 @@ blocks:
   - {name: rll_term, type: product, inputs: [fqbar, r_prime_washout_deg_s]}
   - {name: ey2, type: sum, inputs: [r_prime_deg_s, rll_term], params: {gains: [2.0, 1.0]}}
   # BLL = COSALP*(BETDG - .05*CON1(2,4)) for q-bar <= 20, else 0 (004335-004342)
-  - {name: sin_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: sin, angle_unit: deg}}
-  - {name: cos_alpha, type: trig, inputs: {u: alpha_deg}, params: {fn: cos, angle_unit: deg}}
   - {name: bll_now, type: product, inputs: [cos_alpha, beta_washout_deg]}
   - {name: qbar_le_20, type: compare, inputs: {a: qbar_psf, b: twenty_psf}, params: {op: le}}
   - {name: bll, type: switch, inputs: {cond: qbar_le_20, a: bll_now, b: zero}}

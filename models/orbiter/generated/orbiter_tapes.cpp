@@ -9,483 +9,461 @@ namespace {
 
 constexpr LoweredOp kOps0[] = {
     {LoweredOp::Gt, 33, 31, 32, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 153, 152, 0, 0, 82, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 178, 177, 0, 0, 83, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 147, 226, 228, 0, 0, 0, {0x1p-1, 0x1p-1, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 148, 226, 228, 0, 0, 0, {0x1p-1, -0x1p-1, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 146, 145, 0, 0, 82, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 171, 170, 0, 0, 83, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 140, 219, 221, 0, 0, 0, {0x1p-1, 0x1p-1, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 141, 219, 221, 0, 0, 0, {0x1p-1, -0x1p-1, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine1, 25, 12, 0, 0, 0, 0, {-0x1p-2, 0x0p+0, 0x0p+0, 0x1.54p+4}},
-    {LoweredOp::Sin, 47, 266, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Tan, 48, 266, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Le, 65, 266, 61, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Ge, 69, 266, 62, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Cos, 83, 266, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Le, 102, 271, 101, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 234, 310, 311, 0, 0, 0, {0x1.cd797af044217p+10, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Lt, 17, 324, 16, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gt, 24, 325, 23, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Le, 40, 324, 39, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Le, 53, 324, 52, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Le, 66, 325, 63, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine1, 77, 324, 0, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x1.4p+3}},
-    {LoweredOp::Lt, 92, 324, 64, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Ge, 115, 324, 111, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Sin, 363, 262, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Cos, 364, 262, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 407, 324, 405, 0, 0, 0, {0x1.01645a1cac083p+5, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 232, 147, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 233, 148, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 50, 0, 47, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 82, 47, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 84, 83, 6, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 116, 65, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 123, 47, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 124, 83, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 125, 48, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 235, 234, 270, 0, 228, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 63, 257, 59, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Ge, 67, 257, 60, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 98, 262, 97, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 227, 301, 302, 0, 0, 0, {0x1.cd797af044217p+10, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Lt, 17, 315, 16, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gt, 24, 316, 23, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 40, 315, 39, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 51, 315, 50, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 64, 316, 61, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine1, 75, 315, 0, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x1.4p+3}},
+    {LoweredOp::Lt, 88, 315, 62, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Ge, 111, 315, 107, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Sin, 354, 253, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Cos, 355, 253, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Tan, 356, 253, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 399, 315, 397, 0, 0, 0, {0x1.01645a1cac083p+5, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 225, 140, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 226, 141, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 112, 63, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 228, 227, 261, 0, 228, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Not, 18, 17, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 27, 26, 25, 24, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Or2, 34, 33, 17, 17, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::And2, 67, 65, 66, 66, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 79, 78, 77, 0, 142, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 85, 40, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 103, 77, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 117, 66, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 132, 40, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 144, 115, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 167, 115, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 408, 407, 406, 0, 232, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 126, 256, 124, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 168, 116, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 236, 258, 235, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 237, 123, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 238, 124, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 65, 63, 64, 64, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 77, 76, 75, 0, 142, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 81, 40, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 99, 75, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 113, 64, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 125, 40, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 137, 111, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 160, 111, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 48, 0, 354, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 230, 247, 354, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 80, 355, 6, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 119, 247, 355, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 400, 399, 398, 0, 232, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 161, 112, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 229, 249, 228, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 29, 28, 27, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Not, 68, 67, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::And2, 70, 67, 69, 69, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 86, 84, 60, 85, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 105, 104, 103, 0, 149, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::And2, 118, 116, 117, 117, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 133, 8, 110, 132, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 169, 117, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 49, 236, 48, 0, 129, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 127, 236, 123, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 134, 236, 125, 0, 166, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 239, 256, 237, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 240, 236, 238, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Not, 66, 65, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 68, 65, 67, 67, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 101, 100, 99, 0, 149, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 114, 112, 113, 113, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 126, 8, 106, 125, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 162, 113, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 82, 80, 58, 81, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 30, 28, 29, 17, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 107, 106, 105, 102, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Not, 119, 118, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::And2, 120, 115, 118, 118, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 135, 133, 123, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::And3, 170, 167, 168, 169, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine3, 51, 49, 256, 50, 0, 0, {0x1p+0, -0x1p+0, -0x1p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 241, 239, 240, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::And2, 121, 115, 119, 119, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine3, 136, 134, 256, 135, 0, 0, {0x1p+0, -0x1p+0, -0x1p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 71, 241, 10, 0, 0, 0, {0x1.8p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 172, 241, 10, 0, 0, 0, {0x1.b333333333333p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 137, 136, 110, 121, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 173, 171, 172, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 72, 71, 60, 70, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 103, 102, 101, 98, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Not, 115, 114, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 116, 111, 114, 114, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And3, 163, 160, 161, 162, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 120, 229, 354, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 128, 126, 354, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 231, 229, 355, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 47, 229, 356, 0, 129, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 117, 111, 115, 115, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 232, 230, 231, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine3, 49, 47, 247, 48, 0, 0, {0x1p+0, -0x1p+0, -0x1p+0, 0x0p+0}},
+    {LoweredOp::Copy, 127, 47, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 69, 232, 10, 0, 0, 0, {0x1.8p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 165, 232, 10, 0, 0, 0, {0x1.b333333333333p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine3, 129, 127, 247, 128, 0, 0, {0x1p+0, -0x1p+0, -0x1p+0, 0x0p+0}},
+    {LoweredOp::Select, 70, 69, 58, 68, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 166, 164, 165, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 130, 129, 106, 117, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape0(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[33] = lowered::gt(s[31], s[32]);
-  s[153] = lowered::gain(p[82], s[152]);
-  s[178] = lowered::gain(p[83], s[177]);
-  s[147] = lowered::affine2(0x0p+0, 0x1p-1, s[226], 0x1p-1, s[228]);
-  s[148] = lowered::affine2(0x0p+0, 0x1p-1, s[226], -0x1p-1, s[228]);
+  s[146] = lowered::gain(p[82], s[145]);
+  s[171] = lowered::gain(p[83], s[170]);
+  s[140] = lowered::affine2(0x0p+0, 0x1p-1, s[219], 0x1p-1, s[221]);
+  s[141] = lowered::affine2(0x0p+0, 0x1p-1, s[219], -0x1p-1, s[221]);
   s[25] = lowered::affine1(0x1.54p+4, -0x1p-2, s[12]);
-  s[47] = lowered::sin(s[266], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[48] = lowered::tan(s[266], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[65] = lowered::le(s[266], s[61]);
-  s[69] = lowered::ge(s[266], s[62]);
-  s[83] = lowered::cos(s[266], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[102] = lowered::le(s[271], s[101]);
-  s[234] = lowered::prod2(0x1.cd797af044217p+10, s[310], s[311]);
-  s[17] = lowered::lt(s[324], s[16]);
-  s[24] = lowered::gt(s[325], s[23]);
-  s[40] = lowered::le(s[324], s[39]);
-  s[53] = lowered::le(s[324], s[52]);
-  s[66] = lowered::le(s[325], s[63]);
-  s[77] = lowered::affine1(0x1.4p+3, 0x1p+0, s[324]);
-  s[92] = lowered::lt(s[324], s[64]);
-  s[115] = lowered::ge(s[324], s[111]);
-  s[363] = lowered::sin(s[262], 0x1p+0, 0x1p+0);
-  s[364] = lowered::cos(s[262], 0x1p+0, 0x1p+0);
-  s[407] = lowered::prod2(0x1.01645a1cac083p+5, s[324], s[405]);
-  s[232] = s[147];
-  s[233] = s[148];
-  s[50] = lowered::prod2(0x1p+0, s[0], s[47]);
-  s[82] = s[47];
-  s[84] = lowered::prod2(0x1p+0, s[83], s[6]);
-  s[116] = s[65];
-  s[123] = s[47];
-  s[124] = s[83];
-  s[125] = s[48];
-  s[235] = lowered::divide(s[234], s[270], p[228]);
+  s[63] = lowered::le(s[257], s[59]);
+  s[67] = lowered::ge(s[257], s[60]);
+  s[98] = lowered::le(s[262], s[97]);
+  s[227] = lowered::prod2(0x1.cd797af044217p+10, s[301], s[302]);
+  s[17] = lowered::lt(s[315], s[16]);
+  s[24] = lowered::gt(s[316], s[23]);
+  s[40] = lowered::le(s[315], s[39]);
+  s[51] = lowered::le(s[315], s[50]);
+  s[64] = lowered::le(s[316], s[61]);
+  s[75] = lowered::affine1(0x1.4p+3, 0x1p+0, s[315]);
+  s[88] = lowered::lt(s[315], s[62]);
+  s[111] = lowered::ge(s[315], s[107]);
+  s[354] = lowered::sin(s[253], 0x1p+0, 0x1p+0);
+  s[355] = lowered::cos(s[253], 0x1p+0, 0x1p+0);
+  s[356] = lowered::tan(s[253], 0x1p+0, 0x1p+0);
+  s[399] = lowered::prod2(0x1.01645a1cac083p+5, s[315], s[397]);
+  s[225] = s[140];
+  s[226] = s[141];
+  s[112] = s[63];
+  s[228] = lowered::divide(s[227], s[261], p[228]);
   s[18] = lowered::not1(s[17]);
   s[27] = lowered::select(s[24], s[26], s[25]);
   s[34] = lowered::or2(s[33], s[17]);
-  s[67] = lowered::and2(s[65], s[66]);
-  s[79] = lowered::divide(s[78], s[77], p[142]);
-  s[85] = s[40];
-  s[103] = s[77];
-  s[117] = s[66];
-  s[132] = s[40];
-  s[144] = s[115];
-  s[167] = s[115];
-  s[408] = lowered::divide(s[407], s[406], p[232]);
-  s[126] = lowered::prod2(0x1p+0, s[256], s[124]);
-  s[168] = s[116];
-  s[236] = lowered::affine2(0x0p+0, 0x1p+0, s[258], -0x1p+0, s[235]);
-  s[237] = s[123];
-  s[238] = s[124];
+  s[65] = lowered::and2(s[63], s[64]);
+  s[77] = lowered::divide(s[76], s[75], p[142]);
+  s[81] = s[40];
+  s[99] = s[75];
+  s[113] = s[64];
+  s[125] = s[40];
+  s[137] = s[111];
+  s[160] = s[111];
+  s[48] = lowered::prod2(0x1p+0, s[0], s[354]);
+  s[230] = lowered::prod2(0x1p+0, s[247], s[354]);
+  s[80] = lowered::prod2(0x1p+0, s[355], s[6]);
+  s[119] = lowered::prod2(0x1p+0, s[247], s[355]);
+  s[400] = lowered::divide(s[399], s[398], p[232]);
+  s[161] = s[112];
+  s[229] = lowered::affine2(0x0p+0, 0x1p+0, s[249], -0x1p+0, s[228]);
   s[29] = lowered::affine2(0x0p+0, 0x1p+0, s[28], 0x1p+0, s[27]);
-  s[68] = lowered::not1(s[67]);
-  s[70] = lowered::and2(s[67], s[69]);
-  s[86] = lowered::select(s[85], s[84], s[60]);
-  s[105] = lowered::divide(s[104], s[103], p[149]);
-  s[118] = lowered::and2(s[116], s[117]);
-  s[133] = lowered::select(s[132], s[8], s[110]);
-  s[169] = s[117];
-  s[49] = lowered::divide(s[236], s[48], p[129]);
-  s[127] = lowered::prod2(0x1p+0, s[236], s[123]);
-  s[134] = lowered::divide(s[236], s[125], p[166]);
-  s[239] = lowered::prod2(0x1p+0, s[256], s[237]);
-  s[240] = lowered::prod2(0x1p+0, s[236], s[238]);
+  s[66] = lowered::not1(s[65]);
+  s[68] = lowered::and2(s[65], s[67]);
+  s[101] = lowered::divide(s[100], s[99], p[149]);
+  s[114] = lowered::and2(s[112], s[113]);
+  s[126] = lowered::select(s[125], s[8], s[106]);
+  s[162] = s[113];
+  s[82] = lowered::select(s[81], s[80], s[58]);
   s[30] = lowered::select(s[17], s[28], s[29]);
-  s[107] = lowered::select(s[102], s[106], s[105]);
-  s[119] = lowered::not1(s[118]);
-  s[120] = lowered::and2(s[115], s[118]);
-  s[135] = lowered::prod2(0x1p+0, s[133], s[123]);
-  s[170] = lowered::and3(s[167], s[168], s[169]);
-  s[51] = lowered::affine3(0x0p+0, 0x1p+0, s[49], -0x1p+0, s[256], -0x1p+0, s[50]);
-  s[241] = lowered::affine2(0x0p+0, 0x1p+0, s[239], -0x1p+0, s[240]);
-  s[121] = lowered::and2(s[115], s[119]);
-  s[136] = lowered::affine3(0x0p+0, 0x1p+0, s[134], -0x1p+0, s[256], -0x1p+0, s[135]);
-  s[71] = lowered::affine2(0x0p+0, 0x1.8p+1, s[241], -0x1p+2, s[10]);
-  s[172] = lowered::affine2(0x0p+0, 0x1.b333333333333p+1, s[241], -0x1p+2, s[10]);
-  s[137] = lowered::select(s[121], s[136], s[110]);
-  s[173] = lowered::prod2(0x1p+0, s[171], s[172]);
-  s[72] = lowered::select(s[70], s[71], s[60]);
+  s[103] = lowered::select(s[98], s[102], s[101]);
+  s[115] = lowered::not1(s[114]);
+  s[116] = lowered::and2(s[111], s[114]);
+  s[163] = lowered::and3(s[160], s[161], s[162]);
+  s[120] = lowered::prod2(0x1p+0, s[229], s[354]);
+  s[128] = lowered::prod2(0x1p+0, s[126], s[354]);
+  s[231] = lowered::prod2(0x1p+0, s[229], s[355]);
+  s[47] = lowered::divide(s[229], s[356], p[129]);
+  s[117] = lowered::and2(s[111], s[115]);
+  s[232] = lowered::affine2(0x0p+0, 0x1p+0, s[230], -0x1p+0, s[231]);
+  s[49] = lowered::affine3(0x0p+0, 0x1p+0, s[47], -0x1p+0, s[247], -0x1p+0, s[48]);
+  s[127] = s[47];
+  s[69] = lowered::affine2(0x0p+0, 0x1.8p+1, s[232], -0x1p+2, s[10]);
+  s[165] = lowered::affine2(0x0p+0, 0x1.b333333333333p+1, s[232], -0x1p+2, s[10]);
+  s[129] = lowered::affine3(0x0p+0, 0x1p+0, s[127], -0x1p+0, s[247], -0x1p+0, s[128]);
+  s[70] = lowered::select(s[68], s[69], s[58]);
+  s[166] = lowered::prod2(0x1p+0, s[164], s[165]);
+  s[130] = lowered::select(s[117], s[129], s[106]);
 }
 
 constexpr LoweredOp kOps1[] = {
-    {LoweredOp::Gain, 57, 54, 0, 0, 132, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Max2, 59, 54, 56, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 80, 79, 4, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 140, 139, 138, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 176, 174, 175, 0, 0, 0, {-0x1p+0, -0x1.999999999999ap-5, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 184, 349, 230, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 185, 350, 267, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod3, 202, 324, 201, 360, 0, 0, {0x1.299cp+14, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod3, 203, 324, 201, 361, 0, 0, {0x1.299cp+14, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 399, 327, 0, 0, 28, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 401, 328, 0, 0, 29, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 403, 330, 267, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Max2, 58, 57, 56, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 81, 236, 80, 0, 0, 0, {0x1p+1, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 179, 176, 230, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 186, 184, 185, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Abs, 206, 202, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 208, 202, 204, 0, 199, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Abs, 215, 203, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 217, 203, 204, 0, 205, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 400, 399, 365, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 402, 401, 366, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 404, 403, 0, 0, 32, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::VariableLimit, 180, 179, 178, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 187, 324, 186, 0, 0, 0, {0x1.ca3p+12, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Ge, 207, 206, 204, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine1, 209, 208, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
-    {LoweredOp::Ge, 216, 215, 204, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine1, 218, 217, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
-    {LoweredOp::Affine2, 181, 230, 180, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Abs, 190, 187, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 192, 187, 188, 0, 189, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 210, 209, 0, 0, 200, 201, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 219, 218, 0, 0, 206, 207, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 182, 181, 0, 0, 184, 185, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Ge, 191, 190, 188, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine1, 193, 192, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
-    {LoweredOp::Sqrt, 211, 210, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Sqrt, 220, 219, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 194, 193, 0, 0, 190, 191, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 212, 211, 0, 0, 202, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 221, 220, 0, 0, 208, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Sqrt, 195, 194, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 213, 212, 0, 0, 203, 204, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 222, 221, 0, 0, 209, 210, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 196, 195, 0, 0, 192, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 214, 205, 213, 207, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 223, 205, 222, 216, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 197, 196, 0, 0, 193, 194, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 224, 214, 0, 0, 211, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 225, 223, 0, 0, 212, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 198, 189, 197, 191, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 78, 77, 4, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 177, 340, 223, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 178, 341, 258, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod3, 195, 315, 194, 351, 0, 0, {0x1.299cp+14, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod3, 196, 315, 194, 352, 0, 0, {0x1.299cp+14, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 169, 167, 168, 0, 0, 0, {-0x1p+0, -0x1.999999999999ap-5, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 55, 52, 0, 0, 132, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Max2, 57, 52, 54, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 133, 132, 131, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 391, 318, 0, 0, 28, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 393, 319, 0, 0, 29, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 395, 321, 258, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 79, 229, 78, 0, 0, 0, {0x1p+1, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 179, 177, 178, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Abs, 199, 195, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 201, 195, 197, 0, 199, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Abs, 208, 196, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 210, 196, 197, 0, 205, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 172, 169, 223, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Max2, 56, 55, 54, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 392, 391, 357, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 394, 393, 358, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 396, 395, 0, 0, 32, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 180, 315, 179, 0, 0, 0, {0x1.ca3p+12, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Ge, 200, 199, 197, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine1, 202, 201, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
+    {LoweredOp::Ge, 209, 208, 197, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine1, 211, 210, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
+    {LoweredOp::VariableLimit, 173, 172, 171, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Abs, 183, 180, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 185, 180, 181, 0, 189, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 203, 202, 0, 0, 200, 201, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 212, 211, 0, 0, 206, 207, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 174, 223, 173, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Ge, 184, 183, 181, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine1, 186, 185, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
+    {LoweredOp::Sqrt, 204, 203, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Sqrt, 213, 212, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 175, 174, 0, 0, 184, 185, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 187, 186, 0, 0, 190, 191, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 205, 204, 0, 0, 202, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 214, 213, 0, 0, 208, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Sqrt, 188, 187, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 206, 205, 0, 0, 203, 204, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 215, 214, 0, 0, 209, 210, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 189, 188, 0, 0, 192, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 207, 198, 206, 200, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 216, 198, 215, 209, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 190, 189, 0, 0, 193, 194, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 217, 207, 0, 0, 211, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 218, 216, 0, 0, 212, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 191, 182, 190, 184, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape1(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
-  s[57] = lowered::gain(p[132], s[54]);
-  s[59] = lowered::max2(s[54], s[56]);
-  s[80] = lowered::prod2(0x1p+0, s[79], s[4]);
-  s[140] = lowered::prod2(0x1p+0, s[139], s[138]);
-  s[176] = lowered::affine2(0x0p+0, -0x1p+0, s[174], -0x1.999999999999ap-5, s[175]);
-  s[184] = lowered::prod2(0x1p+0, s[349], s[230]);
-  s[185] = lowered::prod2(0x1p+0, s[350], s[267]);
-  s[202] = lowered::prod3(0x1.299cp+14, s[324], s[201], s[360]);
-  s[203] = lowered::prod3(0x1.299cp+14, s[324], s[201], s[361]);
-  s[399] = lowered::gain(p[28], s[327]);
-  s[401] = lowered::gain(p[29], s[328]);
-  s[403] = lowered::prod2(0x1p+0, s[330], s[267]);
-  s[58] = lowered::max2(s[57], s[56]);
-  s[81] = lowered::affine2(0x0p+0, 0x1p+1, s[236], 0x1p+0, s[80]);
-  s[179] = lowered::affine2(0x0p+0, 0x1p+0, s[176], -0x1p+0, s[230]);
-  s[186] = lowered::affine2(0x0p+0, 0x1p+0, s[184], 0x1p+0, s[185]);
-  s[206] = lowered::abs(s[202]);
-  s[208] = lowered::divide(s[202], s[204], p[199]);
-  s[215] = lowered::abs(s[203]);
-  s[217] = lowered::divide(s[203], s[204], p[205]);
-  s[400] = lowered::affine2(0x0p+0, 0x1p+0, s[399], 0x1p+0, s[365]);
-  s[402] = lowered::affine2(0x0p+0, 0x1p+0, s[401], 0x1p+0, s[366]);
-  s[404] = lowered::gain(p[32], s[403]);
-  s[180] = lowered::variable_limit(s[179], s[178]);
-  s[187] = lowered::prod2(0x1.ca3p+12, s[324], s[186]);
-  s[207] = lowered::ge(s[206], s[204]);
-  s[209] = lowered::affine1(0x1p+0, -0x1p+0, s[208]);
-  s[216] = lowered::ge(s[215], s[204]);
-  s[218] = lowered::affine1(0x1p+0, -0x1p+0, s[217]);
-  s[181] = lowered::affine2(0x0p+0, 0x1p+0, s[230], 0x1p+0, s[180]);
-  s[190] = lowered::abs(s[187]);
-  s[192] = lowered::divide(s[187], s[188], p[189]);
-  s[210] = lowered::limit(s[209], p[200], p[201]);
-  s[219] = lowered::limit(s[218], p[206], p[207]);
-  s[182] = lowered::limit(s[181], p[184], p[185]);
-  s[191] = lowered::ge(s[190], s[188]);
-  s[193] = lowered::affine1(0x1p+0, -0x1p+0, s[192]);
-  s[211] = lowered::sqrt(s[210]);
-  s[220] = lowered::sqrt(s[219]);
-  s[194] = lowered::limit(s[193], p[190], p[191]);
-  s[212] = lowered::gain(p[202], s[211]);
-  s[221] = lowered::gain(p[208], s[220]);
-  s[195] = lowered::sqrt(s[194]);
-  s[213] = lowered::limit(s[212], p[203], p[204]);
-  s[222] = lowered::limit(s[221], p[209], p[210]);
-  s[196] = lowered::gain(p[192], s[195]);
-  s[214] = lowered::select(s[207], s[205], s[213]);
-  s[223] = lowered::select(s[216], s[205], s[222]);
-  s[197] = lowered::limit(s[196], p[193], p[194]);
-  s[224] = lowered::gain(p[211], s[214]);
-  s[225] = lowered::gain(p[212], s[223]);
-  s[198] = lowered::select(s[191], s[189], s[197]);
+  s[78] = lowered::prod2(0x1p+0, s[77], s[4]);
+  s[177] = lowered::prod2(0x1p+0, s[340], s[223]);
+  s[178] = lowered::prod2(0x1p+0, s[341], s[258]);
+  s[195] = lowered::prod3(0x1.299cp+14, s[315], s[194], s[351]);
+  s[196] = lowered::prod3(0x1.299cp+14, s[315], s[194], s[352]);
+  s[169] = lowered::affine2(0x0p+0, -0x1p+0, s[167], -0x1.999999999999ap-5, s[168]);
+  s[55] = lowered::gain(p[132], s[52]);
+  s[57] = lowered::max2(s[52], s[54]);
+  s[133] = lowered::prod2(0x1p+0, s[132], s[131]);
+  s[391] = lowered::gain(p[28], s[318]);
+  s[393] = lowered::gain(p[29], s[319]);
+  s[395] = lowered::prod2(0x1p+0, s[321], s[258]);
+  s[79] = lowered::affine2(0x0p+0, 0x1p+1, s[229], 0x1p+0, s[78]);
+  s[179] = lowered::affine2(0x0p+0, 0x1p+0, s[177], 0x1p+0, s[178]);
+  s[199] = lowered::abs(s[195]);
+  s[201] = lowered::divide(s[195], s[197], p[199]);
+  s[208] = lowered::abs(s[196]);
+  s[210] = lowered::divide(s[196], s[197], p[205]);
+  s[172] = lowered::affine2(0x0p+0, 0x1p+0, s[169], -0x1p+0, s[223]);
+  s[56] = lowered::max2(s[55], s[54]);
+  s[392] = lowered::affine2(0x0p+0, 0x1p+0, s[391], 0x1p+0, s[357]);
+  s[394] = lowered::affine2(0x0p+0, 0x1p+0, s[393], 0x1p+0, s[358]);
+  s[396] = lowered::gain(p[32], s[395]);
+  s[180] = lowered::prod2(0x1.ca3p+12, s[315], s[179]);
+  s[200] = lowered::ge(s[199], s[197]);
+  s[202] = lowered::affine1(0x1p+0, -0x1p+0, s[201]);
+  s[209] = lowered::ge(s[208], s[197]);
+  s[211] = lowered::affine1(0x1p+0, -0x1p+0, s[210]);
+  s[173] = lowered::variable_limit(s[172], s[171]);
+  s[183] = lowered::abs(s[180]);
+  s[185] = lowered::divide(s[180], s[181], p[189]);
+  s[203] = lowered::limit(s[202], p[200], p[201]);
+  s[212] = lowered::limit(s[211], p[206], p[207]);
+  s[174] = lowered::affine2(0x0p+0, 0x1p+0, s[223], 0x1p+0, s[173]);
+  s[184] = lowered::ge(s[183], s[181]);
+  s[186] = lowered::affine1(0x1p+0, -0x1p+0, s[185]);
+  s[204] = lowered::sqrt(s[203]);
+  s[213] = lowered::sqrt(s[212]);
+  s[175] = lowered::limit(s[174], p[184], p[185]);
+  s[187] = lowered::limit(s[186], p[190], p[191]);
+  s[205] = lowered::gain(p[202], s[204]);
+  s[214] = lowered::gain(p[208], s[213]);
+  s[188] = lowered::sqrt(s[187]);
+  s[206] = lowered::limit(s[205], p[203], p[204]);
+  s[215] = lowered::limit(s[214], p[209], p[210]);
+  s[189] = lowered::gain(p[192], s[188]);
+  s[207] = lowered::select(s[200], s[198], s[206]);
+  s[216] = lowered::select(s[209], s[198], s[215]);
+  s[190] = lowered::limit(s[189], p[193], p[194]);
+  s[217] = lowered::gain(p[211], s[207]);
+  s[218] = lowered::gain(p[212], s[216]);
+  s[191] = lowered::select(s[184], s[182], s[190]);
 }
 
 constexpr LoweredOp kOps2[] = {
-    {LoweredOp::Gain, 200, 199, 0, 0, 196, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 14, 409, 266, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 242, 410, 259, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 193, 192, 0, 0, 196, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 14, 401, 257, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 233, 402, 250, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 15, 14, 0, 0, 115, 116, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Deadband, 75, 242, 0, 0, 138, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 122, 242, 0, 0, 161, 162, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Deadband, 73, 233, 0, 0, 138, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 118, 233, 0, 0, 161, 162, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 20, 19, 15, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 38, 15, 2, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 76, 75, 0, 0, 139, 140, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine3, 128, 122, 126, 127, 0, 0, {0x1p-2, -0x1p+0, -0x1p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 87, 76, 82, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine3, 88, 87, 81, 86, 0, 0, {0x1p+0, -0x1p+0, 0x1p+0, 0x0p+0}},
-    {LoweredOp::Select, 89, 88, 60, 68, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 96, 72, 89, 67, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 74, 73, 0, 0, 139, 140, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine3, 121, 118, 119, 120, 0, 0, {0x1p-2, -0x1p+0, -0x1p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 83, 74, 354, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine3, 84, 83, 79, 82, 0, 0, {0x1p+0, -0x1p+0, 0x1p+0, 0x0p+0}},
+    {LoweredOp::Select, 85, 84, 58, 66, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 92, 70, 85, 65, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape2(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
-  s[200] = lowered::gain(p[196], s[199]);
-  s[14] = lowered::affine2(0x0p+0, 0x1p+0, s[409], -0x1p+0, s[266]);
-  s[242] = lowered::affine2(0x0p+0, 0x1p+0, s[410], -0x1p+0, s[259]);
+  s[193] = lowered::gain(p[196], s[192]);
+  s[14] = lowered::affine2(0x0p+0, 0x1p+0, s[401], -0x1p+0, s[257]);
+  s[233] = lowered::affine2(0x0p+0, 0x1p+0, s[402], -0x1p+0, s[250]);
   s[15] = lowered::limit(s[14], p[115], p[116]);
-  s[75] = lowered::deadband(s[242], p[138]);
-  s[122] = lowered::limit(s[242], p[161], p[162]);
+  s[73] = lowered::deadband(s[233], p[138]);
+  s[118] = lowered::limit(s[233], p[161], p[162]);
   s[20] = lowered::prod2(0x1p+0, s[19], s[15]);
   s[38] = lowered::affine2(0x0p+0, 0x1p+0, s[15], -0x1p+0, s[2]);
-  s[76] = lowered::limit(s[75], p[139], p[140]);
-  s[128] = lowered::affine3(0x0p+0, 0x1p-2, s[122], -0x1p+0, s[126], -0x1p+0, s[127]);
-  s[87] = lowered::prod2(0x1p+0, s[76], s[82]);
-  s[88] = lowered::affine3(0x0p+0, 0x1p+0, s[87], -0x1p+0, s[81], 0x1p+0, s[86]);
-  s[89] = lowered::select(s[68], s[88], s[60]);
-  s[96] = lowered::select(s[67], s[72], s[89]);
+  s[74] = lowered::limit(s[73], p[139], p[140]);
+  s[121] = lowered::affine3(0x0p+0, 0x1p-2, s[118], -0x1p+0, s[119], -0x1p+0, s[120]);
+  s[83] = lowered::prod2(0x1p+0, s[74], s[354]);
+  s[84] = lowered::affine3(0x0p+0, 0x1p+0, s[83], -0x1p+0, s[79], 0x1p+0, s[82]);
+  s[85] = lowered::select(s[66], s[84], s[58]);
+  s[92] = lowered::select(s[65], s[70], s[85]);
 }
 
 constexpr LoweredOp kOps3[] = {
     {LoweredOp::Select, 37, 28, 36, 17, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Gain, 44, 41, 0, 0, 128, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Max2, 46, 41, 43, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 93, 90, 0, 0, 143, 144, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 131, 129, 130, 0, 0, 0, {0x1p+0, 0x1.999999999999ap-4, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 89, 86, 0, 0, 143, 144, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 124, 122, 123, 0, 0, 0, {0x1p+0, 0x1.999999999999ap-4, 0x0p+0, 0x0p+0}},
     {LoweredOp::Max2, 45, 44, 43, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 145, 37, 0, 0, 171, 172, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 94, 93, 90, 92, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 146, 145, 37, 144, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 95, 73, 94, 67, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 98, 95, 0, 0, 146, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Max2, 100, 95, 97, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Max2, 99, 98, 97, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 138, 37, 0, 0, 171, 172, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 90, 89, 86, 88, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 139, 138, 37, 137, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 91, 71, 90, 65, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 94, 91, 0, 0, 146, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Max2, 96, 91, 93, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Max2, 95, 94, 93, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape3(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[37] = lowered::select(s[17], s[28], s[36]);
   s[44] = lowered::gain(p[128], s[41]);
   s[46] = lowered::max2(s[41], s[43]);
-  s[93] = lowered::limit(s[90], p[143], p[144]);
-  s[131] = lowered::affine2(0x0p+0, 0x1p+0, s[129], 0x1.999999999999ap-4, s[130]);
+  s[89] = lowered::limit(s[86], p[143], p[144]);
+  s[124] = lowered::affine2(0x0p+0, 0x1p+0, s[122], 0x1.999999999999ap-4, s[123]);
   s[45] = lowered::max2(s[44], s[43]);
-  s[145] = lowered::limit(s[37], p[171], p[172]);
-  s[94] = lowered::select(s[92], s[93], s[90]);
-  s[146] = lowered::select(s[144], s[145], s[37]);
-  s[95] = lowered::select(s[67], s[73], s[94]);
-  s[98] = lowered::gain(p[146], s[95]);
-  s[100] = lowered::max2(s[95], s[97]);
-  s[99] = lowered::max2(s[98], s[97]);
+  s[138] = lowered::limit(s[37], p[171], p[172]);
+  s[90] = lowered::select(s[88], s[89], s[86]);
+  s[139] = lowered::select(s[137], s[138], s[37]);
+  s[91] = lowered::select(s[65], s[71], s[90]);
+  s[94] = lowered::gain(p[146], s[91]);
+  s[96] = lowered::max2(s[91], s[93]);
+  s[95] = lowered::max2(s[94], s[93]);
 }
 
 constexpr LoweredOp kOps4[] = {
-    {LoweredOp::Affine2, 141, 140, 109, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 243, 315, 0, 0, 229, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Select, 142, 131, 141, 118, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::VariableLimit, 150, 142, 149, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 134, 133, 105, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 234, 306, 0, 0, 229, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Select, 135, 124, 134, 114, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::VariableLimit, 143, 135, 142, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape4(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
-  s[141] = lowered::affine2(0x0p+0, 0x1p+0, s[140], 0x1p+0, s[109]);
-  s[243] = lowered::gain(p[229], s[315]);
-  s[142] = lowered::select(s[118], s[131], s[141]);
-  s[150] = lowered::variable_limit(s[142], s[149]);
+  s[134] = lowered::affine2(0x0p+0, 0x1p+0, s[133], 0x1p+0, s[105]);
+  s[234] = lowered::gain(p[229], s[306]);
+  s[135] = lowered::select(s[114], s[124], s[134]);
+  s[143] = lowered::variable_limit(s[135], s[142]);
 }
 
 constexpr LoweredOp kOps5[] = {
-    {LoweredOp::Affine2, 154, 146, 151, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 159, 146, 151, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 155, 154, 226, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 160, 159, 228, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::VariableLimit, 156, 155, 153, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::VariableLimit, 161, 160, 153, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 157, 226, 156, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 162, 228, 161, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 158, 157, 0, 0, 174, 175, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 163, 162, 0, 0, 176, 177, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 147, 139, 144, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 152, 139, 144, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 148, 147, 219, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 153, 152, 221, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::VariableLimit, 149, 148, 146, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::VariableLimit, 154, 153, 146, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 150, 219, 149, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 155, 221, 154, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 151, 150, 0, 0, 174, 175, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 156, 155, 0, 0, 176, 177, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape5(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
-  s[154] = lowered::affine2(0x0p+0, 0x1p+0, s[146], 0x1p+0, s[151]);
-  s[159] = lowered::affine2(0x0p+0, 0x1p+0, s[146], -0x1p+0, s[151]);
-  s[155] = lowered::affine2(0x0p+0, 0x1p+0, s[154], -0x1p+0, s[226]);
-  s[160] = lowered::affine2(0x0p+0, 0x1p+0, s[159], -0x1p+0, s[228]);
-  s[156] = lowered::variable_limit(s[155], s[153]);
-  s[161] = lowered::variable_limit(s[160], s[153]);
-  s[157] = lowered::affine2(0x0p+0, 0x1p+0, s[226], 0x1p+0, s[156]);
-  s[162] = lowered::affine2(0x0p+0, 0x1p+0, s[228], 0x1p+0, s[161]);
-  s[158] = lowered::limit(s[157], p[174], p[175]);
-  s[163] = lowered::limit(s[162], p[176], p[177]);
+  s[147] = lowered::affine2(0x0p+0, 0x1p+0, s[139], 0x1p+0, s[144]);
+  s[152] = lowered::affine2(0x0p+0, 0x1p+0, s[139], -0x1p+0, s[144]);
+  s[148] = lowered::affine2(0x0p+0, 0x1p+0, s[147], -0x1p+0, s[219]);
+  s[153] = lowered::affine2(0x0p+0, 0x1p+0, s[152], -0x1p+0, s[221]);
+  s[149] = lowered::variable_limit(s[148], s[146]);
+  s[154] = lowered::variable_limit(s[153], s[146]);
+  s[150] = lowered::affine2(0x0p+0, 0x1p+0, s[219], 0x1p+0, s[149]);
+  s[155] = lowered::affine2(0x0p+0, 0x1p+0, s[221], 0x1p+0, s[154]);
+  s[151] = lowered::limit(s[150], p[174], p[175]);
+  s[156] = lowered::limit(s[155], p[176], p[177]);
 }
 
 constexpr LoweredOp kOps6[] = {
-    {LoweredOp::Le, 116, 266, 113, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Sin, 123, 266, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Cos, 124, 266, 0, 0, 0, 0, {0x1.1df46a2529d39p-6, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 234, 310, 311, 0, 0, 0, {0x1.cd797af044217p+10, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Lt, 17, 324, 16, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Ge, 115, 324, 111, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Le, 117, 325, 114, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Sin, 363, 262, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Cos, 364, 262, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 399, 327, 0, 0, 28, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 401, 328, 0, 0, 29, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 403, 330, 267, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 407, 324, 405, 0, 0, 0, {0x1.01645a1cac083p+5, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 126, 256, 124, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 168, 116, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 235, 234, 270, 0, 228, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 237, 123, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 238, 124, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 112, 257, 109, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 227, 301, 302, 0, 0, 0, {0x1.cd797af044217p+10, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Lt, 17, 315, 16, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Ge, 111, 315, 107, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Le, 113, 316, 110, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Sin, 354, 253, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Cos, 355, 253, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Tan, 356, 253, 0, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 391, 318, 0, 0, 28, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 393, 319, 0, 0, 29, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 395, 321, 258, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 399, 315, 397, 0, 0, 0, {0x1.01645a1cac083p+5, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 161, 112, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 228, 227, 261, 0, 228, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Not, 18, 17, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::And2, 118, 116, 117, 117, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 167, 115, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Copy, 169, 117, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 404, 403, 0, 0, 32, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 408, 407, 406, 0, 232, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 236, 258, 235, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 239, 256, 237, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::And2, 120, 115, 118, 118, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::And3, 170, 167, 168, 169, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 127, 236, 123, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 240, 236, 238, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 241, 239, 240, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 172, 241, 10, 0, 0, 0, {0x1.b333333333333p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Prod2, 173, 171, 172, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 114, 112, 113, 113, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 160, 111, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Copy, 162, 113, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 230, 247, 354, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 119, 247, 355, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 396, 395, 0, 0, 32, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 400, 399, 398, 0, 232, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 229, 249, 228, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And2, 116, 111, 114, 114, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::And3, 163, 160, 161, 162, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 120, 229, 354, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 231, 229, 355, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 232, 230, 231, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 165, 232, 10, 0, 0, 0, {0x1.b333333333333p+1, -0x1p+2, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Prod2, 166, 164, 165, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape6(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
-  s[116] = lowered::le(s[266], s[113]);
-  s[123] = lowered::sin(s[266], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[124] = lowered::cos(s[266], 0x1.1df46a2529d39p-6, 0x1p+0);
-  s[234] = lowered::prod2(0x1.cd797af044217p+10, s[310], s[311]);
-  s[17] = lowered::lt(s[324], s[16]);
-  s[115] = lowered::ge(s[324], s[111]);
-  s[117] = lowered::le(s[325], s[114]);
-  s[363] = lowered::sin(s[262], 0x1p+0, 0x1p+0);
-  s[364] = lowered::cos(s[262], 0x1p+0, 0x1p+0);
-  s[399] = lowered::gain(p[28], s[327]);
-  s[401] = lowered::gain(p[29], s[328]);
-  s[403] = lowered::prod2(0x1p+0, s[330], s[267]);
-  s[407] = lowered::prod2(0x1.01645a1cac083p+5, s[324], s[405]);
-  s[126] = lowered::prod2(0x1p+0, s[256], s[124]);
-  s[168] = s[116];
-  s[235] = lowered::divide(s[234], s[270], p[228]);
-  s[237] = s[123];
-  s[238] = s[124];
+  s[112] = lowered::le(s[257], s[109]);
+  s[227] = lowered::prod2(0x1.cd797af044217p+10, s[301], s[302]);
+  s[17] = lowered::lt(s[315], s[16]);
+  s[111] = lowered::ge(s[315], s[107]);
+  s[113] = lowered::le(s[316], s[110]);
+  s[354] = lowered::sin(s[253], 0x1p+0, 0x1p+0);
+  s[355] = lowered::cos(s[253], 0x1p+0, 0x1p+0);
+  s[356] = lowered::tan(s[253], 0x1p+0, 0x1p+0);
+  s[391] = lowered::gain(p[28], s[318]);
+  s[393] = lowered::gain(p[29], s[319]);
+  s[395] = lowered::prod2(0x1p+0, s[321], s[258]);
+  s[399] = lowered::prod2(0x1.01645a1cac083p+5, s[315], s[397]);
+  s[161] = s[112];
+  s[228] = lowered::divide(s[227], s[261], p[228]);
   s[18] = lowered::not1(s[17]);
-  s[118] = lowered::and2(s[116], s[117]);
-  s[167] = s[115];
-  s[169] = s[117];
-  s[404] = lowered::gain(p[32], s[403]);
-  s[408] = lowered::divide(s[407], s[406], p[232]);
-  s[236] = lowered::affine2(0x0p+0, 0x1p+0, s[258], -0x1p+0, s[235]);
-  s[239] = lowered::prod2(0x1p+0, s[256], s[237]);
-  s[120] = lowered::and2(s[115], s[118]);
-  s[170] = lowered::and3(s[167], s[168], s[169]);
-  s[127] = lowered::prod2(0x1p+0, s[236], s[123]);
-  s[240] = lowered::prod2(0x1p+0, s[236], s[238]);
-  s[241] = lowered::affine2(0x0p+0, 0x1p+0, s[239], -0x1p+0, s[240]);
-  s[172] = lowered::affine2(0x0p+0, 0x1.b333333333333p+1, s[241], -0x1p+2, s[10]);
-  s[173] = lowered::prod2(0x1p+0, s[171], s[172]);
+  s[114] = lowered::and2(s[112], s[113]);
+  s[160] = s[111];
+  s[162] = s[113];
+  s[230] = lowered::prod2(0x1p+0, s[247], s[354]);
+  s[119] = lowered::prod2(0x1p+0, s[247], s[355]);
+  s[396] = lowered::gain(p[32], s[395]);
+  s[400] = lowered::divide(s[399], s[398], p[232]);
+  s[229] = lowered::affine2(0x0p+0, 0x1p+0, s[249], -0x1p+0, s[228]);
+  s[116] = lowered::and2(s[111], s[114]);
+  s[163] = lowered::and3(s[160], s[161], s[162]);
+  s[120] = lowered::prod2(0x1p+0, s[229], s[354]);
+  s[231] = lowered::prod2(0x1p+0, s[229], s[355]);
+  s[232] = lowered::affine2(0x0p+0, 0x1p+0, s[230], -0x1p+0, s[231]);
+  s[165] = lowered::affine2(0x0p+0, 0x1.b333333333333p+1, s[232], -0x1p+2, s[10]);
+  s[166] = lowered::prod2(0x1p+0, s[164], s[165]);
 }
 
 constexpr LoweredOp kOps7[] = {
-    {LoweredOp::Affine2, 400, 399, 365, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 402, 401, 366, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 392, 391, 357, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 394, 393, 358, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
 };
 void tape7(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
-  s[400] = lowered::affine2(0x0p+0, 0x1p+0, s[399], 0x1p+0, s[365]);
-  s[402] = lowered::affine2(0x0p+0, 0x1p+0, s[401], 0x1p+0, s[366]);
+  s[392] = lowered::affine2(0x0p+0, 0x1p+0, s[391], 0x1p+0, s[357]);
+  s[394] = lowered::affine2(0x0p+0, 0x1p+0, s[393], 0x1p+0, s[358]);
 }
 
 constexpr LoweredOp kOps8[] = {
-    {LoweredOp::Affine2, 14, 409, 266, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine2, 242, 410, 259, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 14, 401, 257, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Affine2, 233, 402, 250, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Limit, 15, 14, 0, 0, 115, 116, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 122, 242, 0, 0, 161, 162, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 118, 233, 0, 0, 161, 162, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 20, 19, 15, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Affine3, 128, 122, 126, 127, 0, 0, {0x1p-2, -0x1p+0, -0x1p+0, 0x0p+0}},
+    {LoweredOp::Affine3, 121, 118, 119, 120, 0, 0, {0x1p-2, -0x1p+0, -0x1p+0, 0x0p+0}},
 };
 void tape8(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
-  s[14] = lowered::affine2(0x0p+0, 0x1p+0, s[409], -0x1p+0, s[266]);
-  s[242] = lowered::affine2(0x0p+0, 0x1p+0, s[410], -0x1p+0, s[259]);
+  s[14] = lowered::affine2(0x0p+0, 0x1p+0, s[401], -0x1p+0, s[257]);
+  s[233] = lowered::affine2(0x0p+0, 0x1p+0, s[402], -0x1p+0, s[250]);
   s[15] = lowered::limit(s[14], p[115], p[116]);
-  s[122] = lowered::limit(s[242], p[161], p[162]);
+  s[118] = lowered::limit(s[233], p[161], p[162]);
   s[20] = lowered::prod2(0x1p+0, s[19], s[15]);
-  s[128] = lowered::affine3(0x0p+0, 0x1p-2, s[122], -0x1p+0, s[126], -0x1p+0, s[127]);
+  s[121] = lowered::affine3(0x0p+0, 0x1p-2, s[118], -0x1p+0, s[119], -0x1p+0, s[120]);
 }
 
 constexpr CompiledTape kTapes[] = {
-    {kOps0, 79, tape0},
+    {kOps0, 71, tape0},
     {kOps1, 52, tape1},
     {kOps2, 14, tape2},
     {kOps3, 13, tape3},
     {kOps4, 4, tape4},
     {kOps5, 10, tape5},
-    {kOps6, 33, tape6},
+    {kOps6, 30, tape6},
     {kOps7, 2, tape7},
     {kOps8, 6, tape8},
 };

@@ -4,12 +4,12 @@
 -- Engine arfds 0.1.0.
 return {
   ["interface.V_fps"] = 1500,
-  ["interface.delanud_deg"] = -1.0108380013714082,
-  ["interface.h_ft"] = 67357.12177661252,
-  ["interface.range_nmi"] = 24.42778305845523,
-  ["interface.t_s"] = 1877.7495487699161,
+  ["interface.delanud_deg"] = -1.010838001371421,
+  ["interface.h_ft"] = 67357.12177714966,
+  ["interface.range_nmi"] = 24.427783058125254,
+  ["interface.t_s"] = 1877.7495487684891,
   ["peak.abs_beta_deg"] = 0.8449387943781237,
-  ["peak.qbar_psf"] = 226.79763607648385,
+  ["peak.qbar_psf"] = 226.7976360863765,
   ["peak.shr_btu_ft2_s"] = 90.30430700141525,
   ["phase.sequence"] = "0,1,2,3,4",
   ["phase.t_change.1"] = 351.44,

@@ -4,12 +4,12 @@
 -- Engine arfds 0.1.0.
 return {
   ["interface.V_fps"] = 1500,
-  ["interface.delanud_deg"] = -0.8112589103891606,
-  ["interface.h_ft"] = 66707.94105194378,
-  ["interface.range_nmi"] = 24.03008584473481,
-  ["interface.t_s"] = 1884.314070364897,
+  ["interface.delanud_deg"] = -0.81125891038919,
+  ["interface.h_ft"] = 66707.94105284046,
+  ["interface.range_nmi"] = 24.03008584461765,
+  ["interface.t_s"] = 1884.3140703617826,
   ["peak.abs_beta_deg"] = 1.105095623262965,
-  ["peak.qbar_psf"] = 240.42753785333818,
+  ["peak.qbar_psf"] = 240.4275378680026,
   ["peak.shr_btu_ft2_s"] = 85.21514674862422,
   ["phase.sequence"] = "0,1,2,3,4",
   ["phase.t_change.1"] = 290.76,

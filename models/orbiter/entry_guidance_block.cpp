@@ -127,7 +127,8 @@ class EntryGuidanceBlock final : public Block {
 
  private:
   guidance::Constants k_;
-  std::uint32_t v_, vinert_, ha_, hadot_, reh_, sin_gclat_, cos_gclat_, rlon_, psie_, gamma_, cl_, cd_, cy_, qso_;
+  std::uint32_t v_, vinert_, ha_, hadot_, reh_, sin_gclat_, cos_gclat_, rlon_, psie_, gamma_;
+  std::uint32_t cl_, cd_, cy_, qso_;
   std::uint32_t alpha_, bank_, phase_, drag_, dref_, range_, delaz_, yb_, hdotref_;
   std::uint32_t l61_, l62_, l63_, l64_, l65_, l46_, l47_, l48_, l109_;
   std::uint32_t islecic_, nstrt_;
@@ -142,8 +143,8 @@ ARFDS_REGISTER_BLOCK(
          "data/guidance.yaml"},
         {"ISLECIC", "-", "initial guidance phase ISLECT (000575)", "0"},
         {"NSTRT", "-", "initial ISTRT (000577); 1 starts in phase ISLECIC", "0"}}),
-    (std::vector<std::string>{"v_fps", "vinert_fps", "ha_ft", "hadot_fps", "reh_ft", "sin_gclat", "cos_gclat",
-                              "rlon_rad", "psie_rad", "gamma_rad", "cl_total", "cd_total",
+    (std::vector<std::string>{"v_fps", "vinert_fps", "ha_ft", "hadot_fps", "reh_ft",
+                              "sin_gclat", "cos_gclat", "rlon_rad", "psie_rad", "gamma_rad", "cl_total", "cd_total",
                               "cy_side", "qs_over_mass_fps2"}),
     (std::vector<std::string>{"alpha_cmd_deg", "bank_cmd_deg", "phase", "drag_fps2",
                               "drag_ref_fps2", "range_nmi", "azimuth_error_rad", "deadband_rad",

@@ -1,6 +1,6 @@
 // Shared by the aero blocks: load a vehicle-file part, reporting problems as a
 // LoadError of the block (its YAML location and path) that quotes the vehicle
-// file's own file:line message. Load time only.
+// file's own file:line message (load time); and the optional SINALP/COSALP inputs.
 #pragma once
 
 #include <cmath>
@@ -34,7 +34,8 @@ auto aero_load_for_block(BlockSetup& s, F&& load) -> decltype(load()) {
 // The optional inputs sin_alpha and cos_alpha: the listing's SINALP, COSALP, computed once
 // per pass at 001572-001574 and used by the viscous interaction and the force equations.
 // A diagram that wires them (two `trig` blocks on alpha) saves each block its own sin and
-// cos, bit for bit the same values; one without them gets sin/cos(alpha_rad) here.
+// cos, bit for bit the same values; one without them gets sin/cos(alpha_rad) here, on
+// every pass (the viscous block then forms them even where its increments are zero).
 constexpr const char* kSinAlphaInputDoc = "sin_alpha (optional: sin(alpha_rad), SINALP 001572)";
 constexpr const char* kCosAlphaInputDoc = "cos_alpha (optional: cos(alpha_rad), COSALP 001574)";
 struct SinCosAlphaInputs {

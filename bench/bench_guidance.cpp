@@ -4,8 +4,8 @@
 // the next pass's state depends on this one's commands; without it the processor would
 // overlap consecutive passes. Run: ./build/bench_guidance
 #include <benchmark/benchmark.h>
-#include <cmath>
 
+#include <cmath>
 #include <string>
 
 #include "models/orbiter/entry_guidance.hpp"

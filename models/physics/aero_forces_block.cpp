@@ -138,7 +138,6 @@ class AeroForcesBlock final : public Block {
   }
 
  private:
-  std::optional<SinCosAlphaInputs> sincos_in_;
   double opt(const Context& ctx, std::size_t i) const { return opt_in_[i] ? in(ctx, *opt_in_[i]) : 0.0; }
 
   struct Work {  // per-run, from the parameters (init)
@@ -150,6 +149,7 @@ class AeroForcesBlock final : public Block {
   std::array<std::uint32_t, kUsedCoefs> coef_in_{};
   std::array<std::uint32_t, 9> flight_in_{};
   std::array<std::optional<std::uint32_t>, 6> opt_in_{};
+  std::optional<SinCosAlphaInputs> sincos_in_;  // wired SINALP/COSALP, else from alpha_rad
   std::uint32_t weight_ = 0, s_ = 0, chord_ = 0, span_ = 0, xoff_ = 0, yoff_ = 0, zoff_ = 0;
   std::array<std::uint32_t, kAeroGainCount> gain_{};
   std::array<std::uint32_t, kNumOutputs> out_{};

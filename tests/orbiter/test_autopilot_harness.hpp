@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <utility>
 
@@ -30,23 +31,21 @@ class Figure {
   void set(const std::string& name, double v) {
     // The figures read SINALP, COSALP, TANALP (001572-001576) as inputs beside ALPDG (or
     // instead of it): "alpha_deg" sets those a figure has from the same angle.
+    auto id = d_->find_signal(name);
     if (name == "alpha_deg") {
-      const double a = v * (3.14159265358979323846 / 180.0);
-      bool any = false;
+      const double a = v * (std::numbers::pi / 180.0);
+      bool any = id.has_value();
       for (const auto& [port, value] : {std::pair{"sin_alpha", std::sin(a)},
                                         std::pair{"cos_alpha", std::cos(a)},
                                         std::pair{"tan_alpha", std::tan(a)}})
-        if (auto id = d_->find_signal(port)) {
-          sim_.set_input(*id, value);
+        if (auto trig = d_->find_signal(port)) {
+          sim_.set_input(*trig, value);
           any = true;
         }
-      if (!d_->find_signal(name)) {
-        INFO("input alpha_deg (or sin_alpha, cos_alpha, tan_alpha)");
-        REQUIRE(any);
-        return;
-      }
+      INFO("input alpha_deg (or sin_alpha, cos_alpha, tan_alpha)");
+      REQUIRE(any);
+      if (!id) return;
     }
-    auto id = d_->find_signal(name);
     INFO("input " << name);
     REQUIRE(id.has_value());
     sim_.set_input(*id, v);

@@ -113,14 +113,15 @@ namespace {
 // does); `which` picks the ports: "both", or "sin" alone (a load error).
 std::string wired_sin_cos_yaml(const std::string& which) {
   std::string y = diagram_yaml();
-  const std::string ports = which == "both" ? "sin_alpha: sa, cos_alpha: ca, " : "sin_alpha: sa, ";
-  for (std::size_t at = 0; (at = y.find("alpha_rad: alpha,", at)) != std::string::npos;) {
-    at += std::string("alpha_rad: alpha,").size();
-    y.insert(at, " " + ports);
+  const std::string alpha_port = "alpha_rad: alpha,", blocks = "blocks:\n";
+  const std::string ports = which == "both" ? " sin_alpha: sa, cos_alpha: ca," : " sin_alpha: sa,";
+  for (std::size_t at = 0; (at = y.find(alpha_port, at)) != std::string::npos;) {
+    at += alpha_port.size();
+    y.insert(at, ports);
   }
-  const std::string trig = "  - {name: sa, type: trig, inputs: {u: alpha}, params: {fn: sin}}\n"
-                           "  - {name: ca, type: trig, inputs: {u: alpha}, params: {fn: cos}}\n";
-  y.insert(y.find("blocks:\n") + 8, trig);
+  y.insert(y.find(blocks) + blocks.size(),
+           "  - {name: sa, type: trig, inputs: {u: alpha}, params: {fn: sin}}\n"
+           "  - {name: ca, type: trig, inputs: {u: alpha}, params: {fn: cos}}\n");
   return y;
 }
 }  // namespace

@@ -20,6 +20,14 @@ BlockSetup::BlockSetup(DiagramBuilder& b, const YAML::Node& node, std::string pa
 
 bool BlockSetup::discovering() const { return builder_.mode() == DiagramBuilder::Mode::Discover; }
 
+std::shared_ptr<const void> BlockSetup::find_shared(const std::string& key) const {
+  return builder_.find_shared(key);
+}
+
+void BlockSetup::keep_shared(const std::string& key, std::shared_ptr<const void> v) {
+  builder_.keep_shared(key, std::move(v));
+}
+
 void BlockSetup::fail(const std::string& message) const {
   throw LoadError(builder_.location(node_, file_), path_, message);
 }

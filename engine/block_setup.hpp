@@ -15,9 +15,10 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <vector>
-
 #include <type_traits>
+#include <typeinfo>
+#include <utility>
+#include <vector>
 
 #include "engine/block.hpp"
 #include "engine/error.hpp"
@@ -80,6 +81,21 @@ class BlockSetup {
   // A file named relative to the diagram file that declares the block.
   std::filesystem::path resolve_path(const std::string& relative) const;
 
+  // ---- data shared between blocks --------------------------------------------
+  // An immutable object loaded from files (a vehicle's aerodynamic data base, its
+  // constants), made by make() once per diagram load for every block that asks for it
+  // with the same type and key -- and for both of the builder's walks, which construct
+  // every block twice. A make() that throws keeps nothing: the next block asks again,
+  // so each block reports the failure in its own words.
+  template <class T, class F>
+  std::shared_ptr<const T> shared(const std::string& key, F&& make) {
+    const std::string k = std::string(typeid(T).name()) + '\n' + key;
+    if (std::shared_ptr<const void> p = find_shared(k)) return std::static_pointer_cast<const T>(p);
+    std::shared_ptr<const T> v = std::make_shared<const T>(std::forward<F>(make)());
+    keep_shared(k, v);
+    return v;
+  }
+
   // ---- state and work area ----------------------------------------------
   void continuous_states(std::size_t n);
   template <class T>
@@ -115,6 +131,8 @@ class BlockSetup {
 
  private:
   void reserve_work(std::size_t bytes, std::size_t align);
+  std::shared_ptr<const void> find_shared(const std::string& key) const;
+  void keep_shared(const std::string& key, std::shared_ptr<const void> v);
   YAML::Node lookup_param(const std::string& key) const;
   std::uint32_t connect(const std::string& port, const YAML::Node& ref, SigType type,
                         bool feedthrough);

@@ -63,6 +63,13 @@ void DiagramBuilder::fail(const YAML::Node& n, const std::string& file, const st
   throw LoadError(location(n, file), block, msg);
 }
 
+const YAML::Node& DiagramBuilder::parsed(const std::filesystem::path& file) {
+  const std::string key = file.lexically_normal().string();
+  auto it = parsed_.find(key);
+  if (it == parsed_.end()) it = parsed_.emplace(key, parse_yaml_file(file)).first;
+  return it->second;
+}
+
 std::shared_ptr<Diagram> DiagramBuilder::build_file(const std::filesystem::path& file) {
   const YAML::Node root = parse_yaml_file(file);
   run(root, file.string());
@@ -215,7 +222,7 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
       if (!e.IsMap() || !e["file"] || !e["file"].IsScalar() || !e["sections"] || !e["sections"].IsSequence())
         fail(e, file, "", "a parameters_from entry is {file: path, sections: [name, ...]}");
       const auto path = (std::filesystem::path(file).parent_path() / e["file"].Scalar()).lexically_normal();
-      const YAML::Node data = parse_yaml_file(path);
+      const YAML::Node data = parsed(path);
       for (const auto& sec : e["sections"]) {
         if (!sec.IsScalar()) fail(sec, file, "", "a section is a name");
         const YAML::Node part = data.IsMap() ? data[sec.Scalar()] : YAML::Node();
@@ -264,7 +271,7 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
         fail(sn["file"], file, prefix + nm, "subsystem file includes itself: " + sub_path.string());
       YAML::Node sub_doc;
       try {
-        sub_doc = parse_yaml_file(sub_path);
+        sub_doc = parsed(sub_path);
       } catch (const LoadError& e) {
         // Say where it was included from, too.
         throw LoadError(e.where(), prefix + nm,

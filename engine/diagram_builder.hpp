@@ -18,6 +18,7 @@
 #include <set>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "engine/diagram.hpp"
@@ -51,8 +52,15 @@ class DiagramBuilder {
     return mode_ == Mode::Discover || resolve(current_scope_, ref).has_value();
   }
   SourceLocation location(const YAML::Node& n, const std::string& file) const;
+  // BlockSetup::shared: objects loaded for blocks, by type and key, for this load.
+  std::shared_ptr<const void> find_shared(const std::string& key) const {
+    const auto it = shared_.find(key);
+    return it == shared_.end() ? nullptr : it->second;
+  }
+  void keep_shared(const std::string& key, std::shared_ptr<const void> v) { shared_.emplace(key, std::move(v)); }
 
  private:
+  std::map<std::string, std::shared_ptr<const void>> shared_;
   struct Scope {
     std::string prefix;  // "" for the root, "autopilot." for a subsystem
     int parent = -1;
@@ -69,6 +77,12 @@ class DiagramBuilder {
     std::uint32_t signal;
     bool feedthrough;
   };
+
+  // A diagram or data file parsed once per load: discovery and build both walk every
+  // file, and several entries may name one data file.
+  const YAML::Node& parsed(const std::filesystem::path& file);
+  std::map<std::string, YAML::Node> parsed_;
+
 
   void run(const YAML::Node& root, const std::string& file);
   void walk(const YAML::Node& doc, const std::string& file, int scope, int depth,

@@ -20,7 +20,8 @@ namespace {
 guidance::Constants load_for_block(BlockSetup& s) {
   const std::string rel = s.text("constants", "data/guidance.yaml");
   try {
-    return guidance::load_constants(s.resolve_path(rel).string());
+    const std::string file = s.resolve_path(rel).string();
+    return *s.shared<guidance::Constants>(file, [&] { return guidance::load_constants(file); });
   } catch (const LoadError& e) {
     throw LoadError(e.where(), s.path(), e.bare_message());
   }

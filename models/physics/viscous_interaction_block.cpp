@@ -17,9 +17,8 @@ class ViscousInteractionBlock final : public Block {
   explicit ViscousInteractionBlock(BlockSetup& s) {
     const std::string file = aero_vehicle_path(s);
     aero_load_for_block(s, [&] {
-      const YAML::Node root = aero_yaml::load_file(file);
-      k_ = ViscousConstants::from_node(root, file);
-      rnref_ft_ = AeroVehicle::from_node(root, file).rnref_ft;
+      k_ = *s.shared<ViscousConstants>(file, [&] { return ViscousConstants::from_node(aero_yaml::load_file(file), file); });
+      rnref_ft_ = s.shared<AeroVehicle>(file, [&] { return AeroVehicle::load(file); })->rnref_ft;
       return 0;
     });
     mach_ = s.input("mach");

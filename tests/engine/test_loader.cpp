@@ -4,8 +4,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <string>
 
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
 #include "engine/diagram.hpp"
+#include "engine/registry.hpp"
 #include "engine/simulation.hpp"
 
 using namespace arfds;
@@ -35,6 +40,32 @@ struct TempDir {
     return p / name;
   }
 };
+
+// A block whose value comes from BlockSetup::shared under the key `key`; counts how
+// often the value is made, per key. `fail: yes` makes the making fail.
+std::map<std::string, int>& makes() {
+  static std::map<std::string, int> m;
+  return m;
+}
+class SharedValue final : public Block {
+ public:
+  explicit SharedValue(BlockSetup& s) : y_(s.output("y")) {
+    const std::string key = s.text("key");
+    const bool fail = s.text("fail", "no") == "yes";
+    value_ = *s.shared<double>(key, [&] {
+      ++makes()[key];
+      if (fail) s.fail("cannot make '" + key + "'");
+      return 2.5;
+    });
+  }
+  void output(Context& c) const override { out(c, y_, value_); }
+
+ private:
+  std::uint32_t y_;
+  double value_ = 0.0;
+};
+ARFDS_REGISTER_BLOCK(SharedValue, "test_shared_value", "y = a value made once per load per key", {}, {},
+                     {"y"})
 
 }  // namespace
 
@@ -300,4 +331,42 @@ blocks:
   }
   // load() still stops at the first.
   CHECK_THROWS_WITH(Diagram::load(f), Contains("unknown block type") && !Contains("kk"));
+}
+
+TEST_CASE("data shared between blocks is made once per load, and a failure is each block's", "[loader]") {
+  // The builder walks every file twice (discovery, build) and constructs every block each
+  // time: three blocks on two keys would make the value six times without the share.
+  TempDir t;
+  makes().clear();
+  const auto f = t.write("shared.yaml", R"(
+blocks:
+  - {name: a1, type: test_shared_value, params: {key: a}}
+  - {name: a2, type: test_shared_value, params: {key: a}}
+  - {name: b1, type: test_shared_value, params: {key: b}}
+)");
+  auto d = Diagram::load(f);
+  CHECK(makes()["a"] == 1);
+  CHECK(makes()["b"] == 1);
+  Simulation sim(d);
+  sim.evaluate();
+  CHECK(sim.signal(*d->find_signal("a2.y")) == 2.5);
+  // Per load: a second load makes them again (a data file may have changed between).
+  Diagram::load(f);
+  CHECK(makes()["a"] == 2);
+
+  // A failed make keeps nothing: the next block asks again, and each reports it.
+  const auto g = t.write("failing.yaml", R"(
+blocks:
+  - {name: c1, type: test_shared_value, params: {key: c, fail: "yes"}}
+  - {name: c2, type: test_shared_value, params: {key: c, fail: "yes"}}
+)");
+  try {
+    Diagram::check(g);
+    FAIL("no error");
+  } catch (const LoadErrors& e) {
+    REQUIRE(e.all().size() == 2);
+    CHECK_THAT(e.all()[0].what(), Contains("failing.yaml:3:") && Contains("c1") && Contains("cannot make 'c'"));
+    CHECK_THAT(e.all()[1].what(), Contains("failing.yaml:4:") && Contains("c2"));
+  }
+  CHECK(makes()["c"] >= 2);
 }

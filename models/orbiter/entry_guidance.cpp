@@ -118,29 +118,38 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
   RGP[2] = RG[2];
   const double DT =
       std::sqrt(std::fmax(0.0, RGP[0] * RGP[0] + RGP[1] * RGP[1] - k.rturn * k.rturn));
-  const double DTH = std::atan2(k.rturn, DT);
-  const double DVHEAD = std::atan2(-RGP[1], -RGP[0]) - fsign(DTH, RG[1]);
-  double U = std::fabs(DVHEAD);
-  // IF(RGP(1))312,312,310 ; 310 IF(ABS(RG(2))-RTURN)311,312,312
-  if (RGP[0] > 0.0 && std::fabs(RG[1]) < k.rturn) U = k.tpi - U;  // 311
-  const double ARC = k.rturn * U;
-  // 002236-002242 COS/SIN(DVHEAD) from the two ATAN2s' arguments: DVHEAD = A - C with
-  // cos A = -RGP(1)/|RGP(1..2)|, sin A = -RGP(2)/|..|, cos C = DT/|(RTURN, DT)|, sin C =
-  // SIGN(RTURN,RG(2))/|(RTURN, DT)|, and cos(A-C), sin(A-C) by the sum formulas -- the same
-  // values but for rounding, without two libm calls. A zero vector (undefined
-  // direction) keeps COS/SIN of the angle.
+  // DVHEAD = A - C (002222), with A = ATAN2(-RGP(2),-RGP(1)) in [-pi, pi] and
+  // C = SIGN(DTH,RG(2)), DTH = ATAN2(RTURN,DT) in [0, pi/2]. 002236-002242 need COS and
+  // SIN of DVHEAD: from the two ATAN2s' arguments by the sum formulas (cos A = -RGP(1)/
+  // |RGP(1..2)|, sin A = -RGP(2)/|..|, cos C = DT/|(RTURN,DT)|, sin C = SIGN(RTURN,RG(2))/
+  // |(RTURN,DT)|). DVHEAD itself is then one ATAN2 of those, put back on A - C's branch
+  // (A - C spans [-3pi/2, 3pi/2], ATAN2 [-pi, pi]): with sin A < 0 and C >= 0, A - C < 0;
+  // with sin A >= 0 and C < 0, A - C > 0 (the sign bit of sin A says which half-plane
+  // ATAN2 put A in, -0 included). The same values but for rounding, three libm calls
+  // fewer than the listing's ATAN2, ATAN2, COS, SIN. A zero vector (undefined direction)
+  // keeps the listing's form.
   const double hA = std::sqrt(RGP[0] * RGP[0] + RGP[1] * RGP[1]);
   const double hC = std::sqrt(k.rturn * k.rturn + DT * DT);
-  double COSDV, SINDV;
+  double DVHEAD, COSDV, SINDV;
   if (hA > 0.0 && hC > 0.0) {
     const double ca = -RGP[0] / hA, sa = -RGP[1] / hA;
     const double cc = DT / hC, sc = fsign(k.rturn, RG[1]) / hC;
     COSDV = ca * cc + sa * sc;
     SINDV = sa * cc - ca * sc;
+    DVHEAD = std::atan2(SINDV, COSDV);
+    const bool a_lower = std::signbit(sa), c_negative = std::signbit(sc);
+    if (a_lower && !c_negative && DVHEAD > 0.0) DVHEAD -= k.tpi;
+    if (!a_lower && c_negative && DVHEAD < 0.0) DVHEAD += k.tpi;
   } else {
+    const double DTH = std::atan2(k.rturn, DT);
+    DVHEAD = std::atan2(-RGP[1], -RGP[0]) - fsign(DTH, RG[1]);
     COSDV = std::cos(DVHEAD);
     SINDV = std::sin(DVHEAD);
   }
+  double U = std::fabs(DVHEAD);
+  // IF(RGP(1))312,312,310 ; 310 IF(ABS(RG(2))-RTURN)311,312,312
+  if (RGP[0] > 0.0 && std::fabs(RG[1]) < k.rturn) U = k.tpi - U;  // 311
+  const double ARC = k.rturn * U;
   RGP[0] = -DT * COSDV;                             // 002236: vehicle from tangency point
   RGP[1] = -DT * SINDV;                             // 002242
   RG[2] -= k.rte;                                   // 002246: back to Earth-centred

@@ -3,11 +3,13 @@
 // drag profiles and range integrals, and the printed schedules worked by hand.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "engine/diagram.hpp"
 #include "engine/error.hpp"
@@ -595,10 +597,11 @@ TEST_CASE("oblate-Earth term turns the altitude-rate reference into a radius rat
 
 TEST_CASE("targeting: the tangency point by the angle-sum identity is the listing's COS/SIN(DVHEAD)",
           "[guidance]") {
-  // guidance::step forms COS(DVHEAD), SIN(DVHEAD) (002236-002242) from the ATAN2 arguments;
-  // here 002151-002333 are written out as printed, with cos and sin of the angle, and TRANGE,
-  // ARC and PSIET must agree to rounding. Points on both sides of the runway, inside and
-  // outside the alignment circle, near and far.
+  // guidance::step forms COS(DVHEAD), SIN(DVHEAD) (002236-002242) from the ATAN2 arguments,
+  // and DVHEAD itself by one ATAN2 of those put back on its branch; here 002151-002333 are
+  // written out as printed, with two ATAN2s and cos and sin of the angle, and TRANGE, ARC
+  // and PSIET must agree to rounding. Points on both sides of the runway, inside and
+  // outside the alignment circle, near and far, all around it.
   const Constants& k = consts();
   auto mult = [](const double m[3][3], const double x[3], double y[3]) {
     const double t[3] = {x[0], x[1], x[2]};
@@ -606,9 +609,19 @@ TEST_CASE("targeting: the tangency point by the angle-sum identity is the listin
   };
   auto sgn = [](double a, double b) { return b >= 0.0 ? std::fabs(a) : -std::fabs(a); };
   const double lat0 = kRunwayLatDeg, lon0 = kRunwayLonDeg;
-  const double points[][2] = {{47.84, 17.2},       {30.0, -90.0},        {lat0 + 0.3, lon0 - 0.2},
-                              {lat0 - 0.4, lon0 + 0.5}, {lat0 + 0.02, lon0 + 0.03},
-                              {lat0 - 0.03, lon0 - 0.01}, {lat0 + 0.001, lon0}, {-20.0, 150.0}};
+  std::vector<std::array<double, 2>> points = {
+      {47.84, 17.2},       {30.0, -90.0},        {lat0 + 0.3, lon0 - 0.2},
+      {lat0 - 0.4, lon0 + 0.5}, {lat0 + 0.02, lon0 + 0.03},
+      {lat0 - 0.03, lon0 - 0.01}, {lat0 + 0.001, lon0}, {-20.0, 150.0}};
+  // A ring of bearings at several distances: the vehicle ahead of, behind and beside the
+  // runway, on both sides, inside and outside the alignment circles, so that A - C of
+  // DVHEAD (002222) takes every branch step() has to restore.
+  for (double dist_deg : {0.03, 0.1, 0.4, 2.0, 15.0})
+    for (int b = 0; b < 24; ++b) {
+      const double brg = (b * 15.0 + 7.0) * kDeg;
+      points.push_back({lat0 + dist_deg * std::cos(brg), lon0 + dist_deg * std::sin(brg)});
+    }
+  int outside_pi = 0;  // points where the listing's DVHEAD is beyond ATAN2's range
   for (const auto& p : points) {
     Inputs in = inputs_at(p[0], p[1], 20000.0, 0.3);
     EntryGuidance g(k);
@@ -625,6 +638,7 @@ TEST_CASE("targeting: the tangency point by the angle-sum identity is the listin
     rgp[2] = rg[2];
     const double dt = std::sqrt(std::fmax(0.0, rgp[0] * rgp[0] + rgp[1] * rgp[1] - k.rturn * k.rturn));
     const double dvhead = std::atan2(-rgp[1], -rgp[0]) - sgn(std::atan2(k.rturn, dt), rg[1]);
+    outside_pi += std::fabs(dvhead) > k.pi;
     double u = std::fabs(dvhead);
     if (rgp[0] > 0.0 && std::fabs(rg[1]) < k.rturn) u = k.tpi - u;
     const double arc = k.rturn * u;
@@ -646,10 +660,13 @@ TEST_CASE("targeting: the tangency point by the angle-sum identity is the listin
       if (std::fabs(tap[j]) <= k.tap_min) tap[j] = sgn(k.tap_min, tap[j]);
     const double psiet = std::atan2(tap[1], tap[0]);
     INFO("lat " << p[0] << " lon " << p[1] << ": TRANGE " << trange << " nmi, DT " << dt << " ft");
-    CHECK(o.arc_ft == arc);  // the same ATAN2s: bit for bit
+    // step() forms DVHEAD by one ATAN2 of COS/SIN(DVHEAD) and restores the branch:
+    // rounding only (~1e-16 rad on RTURN).
+    CHECK(o.arc_ft == Approx(arc).margin(1e-8));
     // Rounding of the tangency point (~1e-9 ft at 2e7 ft) through ACOS: well under 1e-6 nmi
     // at these ranges (ACOS amplifies it only where the vehicle is at the tangency point).
     CHECK(o.trange_nmi == Approx(trange).margin(1e-6));
     CHECK(o.psiet_rad == Approx(psiet).margin(1e-9));
   }
+  CHECK(outside_pi > 0);  // the branch restore was exercised
 }

@@ -30,6 +30,10 @@ void check_round_trip(const EarthModel& e, const ListingInitialConditions& ic) {
   CHECK(x[kP] / kDeg == Approx(ic.p_deg_s).margin(1e-12));
   CHECK(x[kQ] / kDeg == Approx(ic.q_deg_s).margin(1e-12));
   CHECK(x[kR] / kDeg == Approx(ic.r_deg_s).margin(1e-12));
+  // SINGCL, COSGCL as the block hands them on (sin_lat_gc, cos_lat_gc) come from the
+  // position vector: the sine and cosine of the latitude to rounding.
+  CHECK(k.lat_lon_trig.sin_lat == Approx(std::sin(k.lat_gc_rad)).margin(1e-15));
+  CHECK(k.lat_lon_trig.cos_lat == Approx(std::cos(k.lat_gc_rad)).margin(1e-15));
 }
 
 ListingInitialConditions listing_defaults() {

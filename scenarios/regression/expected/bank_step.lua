@@ -4,8 +4,8 @@
 -- Engine arfds 0.1.0.
 return {
   ["bank_1750/step.band_deg"] = 3,
-  ["bank_1750/step.delta0_deg"] = 21.79128501527425,
-  ["bank_1750/step.final_error_deg"] = -0.30409112003368755,
+  ["bank_1750/step.delta0_deg"] = 21.79128501527367,
+  ["bank_1750/step.final_error_deg"] = -0.3040911200339025,
   ["bank_1750/step.overshoot_pct"] = 0,
   ["bank_1750/step.settling_s"] = 6.920000000000073,
   ["bank_1750/step.t_s"] = 1750,

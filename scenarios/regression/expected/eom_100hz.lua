@@ -5,9 +5,9 @@
 return {
   ["interface.V_fps"] = 1500,
   ["interface.delanud_deg"] = -0.8198378668190954,
-  ["interface.h_ft"] = 67348.56728305326,
-  ["interface.range_nmi"] = 24.425704390439382,
-  ["interface.t_s"] = 1878.2967889803638,
+  ["interface.h_ft"] = 67348.56728306062,
+  ["interface.range_nmi"] = 24.425704390438753,
+  ["interface.t_s"] = 1878.296788980364,
   ["peak.abs_beta_deg"] = 0.8695139035435456,
   ["peak.qbar_psf"] = 226.50555337894713,
   ["peak.shr_btu_ft2_s"] = 90.35276397664089,

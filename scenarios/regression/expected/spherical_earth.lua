@@ -6,7 +6,7 @@ return {
   ["interface.V_fps"] = 1500,
   ["interface.delanud_deg"] = -0.81125891038919,
   ["interface.h_ft"] = 66707.94105284046,
-  ["interface.range_nmi"] = 24.03008584461765,
+  ["interface.range_nmi"] = 24.030085844617656,
   ["interface.t_s"] = 1884.3140703617826,
   ["peak.abs_beta_deg"] = 1.105095623262965,
   ["peak.qbar_psf"] = 240.4275378680026,

@@ -86,7 +86,17 @@ bool soft_fail(lua_State* L, const std::string& msg) {
 
 ModelUd* check_model(lua_State* L, int i) { return static_cast<ModelUd*>(luaL_checkudata(L, i, kModelMeta)); }
 LuaRun* check_run(lua_State* L, int i) {
-  LuaRun* r = static_cast<RunUd*>(luaL_checkudata(L, i, kRunMeta))->r;
+  // The run's methods carry its metatable as upvalue 1: comparing with it saves
+  // luaL_checkudata's registry lookup by name, a third of a per-step r:get's cost.
+  // Anything else (another function, a wrong argument) takes luaL_checkudata and its
+  // message.
+  RunUd* u = nullptr;
+  if (lua_type(L, lua_upvalueindex(1)) == LUA_TTABLE && lua_getmetatable(L, i)) {
+    if (lua_rawequal(L, -1, lua_upvalueindex(1))) u = static_cast<RunUd*>(lua_touserdata(L, i));
+    lua_pop(L, 1);
+  }
+  if (!u) u = static_cast<RunUd*>(luaL_checkudata(L, i, kRunMeta));
+  LuaRun* r = u->r;
   if (!r) luaL_argerror(L, i, "this run was not created (model:run failed)");
   return r;
 }
@@ -98,20 +108,27 @@ bool has_signal(lua_State* L, const Diagram& d, const std::string& s) {
 
 // ---- script callbacks ---------------------------------------------------------
 
-// Call the registry function `ref` with the run; leaves `nres` results.
-void call_script(LuaRun* lr, int ref, int nres) {
+// Call the registry function `ref` with the run and `nargs` more arguments that
+// push_args pushes; leaves `nres` results.
+template <class PushArgs>
+void call_script_with(LuaRun* lr, int ref, int nres, int nargs, PushArgs&& push_args) {
   lua_State* L = lr->active;
   if (!L) throw RunError("a scenario command ran outside run:go()");
   lua_pushcfunction(L, lua_traceback_handler);
   const int h = lua_gettop(L);
   lua_rawgeti(L, LUA_REGISTRYINDEX, ref);
   lua_pushvalue(L, 1);
-  if (lua_pcall(L, 1, nres, h) != LUA_OK) {
+  push_args(L);
+  if (lua_pcall(L, 1 + nargs, nres, h) != LUA_OK) {
     std::string msg = lua_tostring(L, -1) ? lua_tostring(L, -1) : "error in a scenario command";
     lua_settop(L, h - 1);
     throw ScriptError(msg);
   }
   lua_remove(L, h);
+}
+
+void call_script(LuaRun* lr, int ref, int nres) {
+  call_script_with(lr, ref, nres, 0, [](lua_State*) {});
 }
 
 int ref_function(lua_State* L, LuaRun* lr, int i) {
@@ -349,6 +366,76 @@ int l_model_run(lua_State* L) {
 
 // ---- run methods -----------------------------------------------------------------
 
+// Signal thresholds at table index `idx`: {signal = NAME, below|above = value
+// [, scale = k]}, or {all = {{...}, {...}}} for every one of them. `what` names the
+// condition in messages; a key the form does not have is an error, not ignored.
+std::vector<ScenarioRun::StopTerm> signal_terms(lua_State* L, int idx, const std::string& what,
+                                                bool with_scale) {
+  idx = lua_absindex(L, idx);
+  const std::string form = with_scale ? "{signal = NAME, below|above = value [, scale = k]}"
+                                      : "{signal = NAME, below|above = value}";
+  auto check_keys = [&](int at, const std::string& where, std::initializer_list<const char*> keys) {
+    lua_pushnil(L);
+    while (lua_next(L, at) != 0) {
+      lua_pop(L, 1);  // value
+      bool ok = lua_type(L, -1) == LUA_TSTRING;
+      // lua_tostring only on a string key: converting a number in place would break lua_next.
+      const std::string key = ok                    ? lua_tostring(L, -1)
+                              : lua_isinteger(L, -1) ? "[" + std::to_string(lua_tointeger(L, -1)) + "]"
+                                                     : luaL_typename(L, -1);
+      if (ok) {
+        ok = false;
+        for (const char* k : keys) ok = ok || key == k;
+      }
+      if (!ok) {
+        lua_pop(L, 1);
+        throw RunError(what + where + ": unknown key '" + key + "' (" + form + " or {all = {...}})");
+      }
+    }
+  };
+  // One threshold at the table's index `at` (absolute).
+  auto term = [&](int at, const std::string& where) {
+    if (with_scale)
+      check_keys(at, where, {"signal", "below", "above", "scale"});
+    else
+      check_keys(at, where, {"signal", "below", "above"});
+    lua_getfield(L, at, "signal");
+    lua_getfield(L, at, "below");
+    lua_getfield(L, at, "above");
+    lua_getfield(L, at, "scale");
+    if (lua_type(L, -4) != LUA_TSTRING) throw RunError(what + where + ": " + form);
+    ScenarioRun::StopTerm t;
+    t.signal = lua_tostring(L, -4);
+    const bool below = !lua_isnil(L, -3), above = !lua_isnil(L, -2);
+    if (below == above) throw RunError(what + where + ": give exactly one of below, above");
+    t.dir = below ? ScenarioRun::Crossing::Below : ScenarioRun::Crossing::Above;
+    t.threshold = number_field(L, below ? -3 : -2, what + where + " threshold");
+    if (!lua_isnil(L, -1)) t.scale = number_field(L, -1, what + where + " scale");
+    lua_pop(L, 4);
+    return t;
+  };
+  std::vector<ScenarioRun::StopTerm> terms;
+  lua_getfield(L, idx, "all");
+  if (lua_isnil(L, -1)) {
+    lua_pop(L, 1);
+    terms.push_back(term(idx, ""));
+    return terms;
+  }
+  check_keys(idx, "", {"all"});
+  if (!lua_istable(L, -1)) throw RunError(what + ": all = {" + form + ", ...}");
+  const int list = lua_gettop(L);
+  const auto n = static_cast<int>(lua_rawlen(L, list));
+  if (n == 0) throw RunError(what + ": all = {} has no thresholds");
+  for (int i = 1; i <= n; ++i) {
+    lua_rawgeti(L, list, i);
+    if (!lua_istable(L, -1)) throw RunError(what + ": all[" + std::to_string(i) + "] must be a table");
+    terms.push_back(term(lua_gettop(L), " all[" + std::to_string(i) + "]"));
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+  return terms;
+}
+
 int l_run_set(lua_State* L) {
   LuaRun* r = check_run(L, 1);
   const char* n = luaL_checkstring(L, 2);
@@ -409,8 +496,20 @@ int l_run_every(lua_State* L) {
   });
 }
 
+// when(cond, fn): cond(run) -> boolean, or signal thresholds as stop_when takes
+// them (without scale), evaluated natively.
 int l_run_when(lua_State* L) {
   LuaRun* r = check_run(L, 1);
+  if (lua_istable(L, 2)) {
+    const int ref = ref_function(L, r, 3);
+    return protect(L, [&] {
+      const auto terms = signal_terms(L, 2, "when", false);
+      bool known = true;
+      for (const auto& t : terms) known = has_signal(L, r->run->diagram(), t.signal) && known;
+      if (known) r->run->when_signals(terms, command(r, ref));
+      return 0;
+    });
+  }
   const int cref = ref_function(L, r, 2);
   const int ref = ref_function(L, r, 3);
   return protect(L, [&] {
@@ -422,6 +521,27 @@ int l_run_when(lua_State* L) {
           return v;
         },
         command(r, ref));
+    return 0;
+  });
+}
+
+// on_change(signal, fn): fn(run, new, old) at each check where the signal changed
+// (old = nil at the first check), compared natively.
+int l_run_on_change(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  const char* n = luaL_checkstring(L, 2);
+  const int ref = ref_function(L, r, 3);
+  return protect(L, [&] {
+    if (has_signal(L, r->run->diagram(), n))
+      r->run->on_change(n, [r, ref](double now, std::optional<double> old) {
+        call_script_with(r, ref, 0, 2, [&](lua_State* A) {
+          lua_pushnumber(A, now);
+          if (old)
+            lua_pushnumber(A, *old);
+          else
+            lua_pushnil(A);
+        });
+      });
     return 0;
   });
 }
@@ -478,43 +598,7 @@ int l_run_stop_when(lua_State* L) {
   luaL_checktype(L, 3, LUA_TTABLE);
   return protect(L, [&] {
     const std::string nm = name;
-    // One threshold {signal = NAME, below|above = value [, scale = k]} at the table's
-    // index `at` (absolute); thrown messages name the condition.
-    auto term = [&](int at, const std::string& where) {
-      lua_getfield(L, at, "signal");
-      lua_getfield(L, at, "below");
-      lua_getfield(L, at, "above");
-      lua_getfield(L, at, "scale");
-      if (lua_type(L, -4) != LUA_TSTRING)
-        throw RunError("stop_when '" + nm + "'" + where + ": {signal = NAME, below|above = value}");
-      ScenarioRun::StopTerm t;
-      t.signal = lua_tostring(L, -4);
-      const bool below = !lua_isnil(L, -3), above = !lua_isnil(L, -2);
-      if (below == above) throw RunError("stop_when '" + nm + "'" + where + ": give exactly one of below, above");
-      t.dir = below ? ScenarioRun::Crossing::Below : ScenarioRun::Crossing::Above;
-      t.threshold = number_field(L, below ? -3 : -2, "stop_when '" + nm + "'" + where + " threshold");
-      if (!lua_isnil(L, -1)) t.scale = number_field(L, -1, "stop_when '" + nm + "'" + where + " scale");
-      lua_pop(L, 4);
-      return t;
-    };
-    std::vector<ScenarioRun::StopTerm> terms;
-    lua_getfield(L, 3, "all");
-    if (lua_isnil(L, -1)) {
-      lua_pop(L, 1);
-      terms.push_back(term(3, ""));
-    } else {
-      if (!lua_istable(L, -1)) throw RunError("stop_when '" + nm + "': all = {{signal = ..., below|above = ...}, ...}");
-      const int list = lua_gettop(L);
-      const auto n = static_cast<int>(lua_rawlen(L, list));
-      if (n == 0) throw RunError("stop_when '" + nm + "': all = {} has no thresholds");
-      for (int i = 1; i <= n; ++i) {
-        lua_rawgeti(L, list, i);
-        if (!lua_istable(L, -1)) throw RunError("stop_when '" + nm + "': all[" + std::to_string(i) + "] must be a table");
-        terms.push_back(term(lua_gettop(L), " all[" + std::to_string(i) + "]"));
-        lua_pop(L, 1);
-      }
-      lua_pop(L, 1);
-    }
+    const auto terms = signal_terms(L, 3, "stop_when '" + nm + "'", true);
     bool known = true;
     for (const auto& t : terms) known = has_signal(L, r->run->diagram(), t.signal) && known;
     if (known) r->run->stop_when_all(nm, terms);
@@ -801,14 +885,17 @@ void open_arfds_api(lua_State* L, LuaHost* host) {
 
   static const luaL_Reg run_methods[] = {
       {"set", l_run_set},         {"get", l_run_get},       {"at", l_run_at},
-      {"every", l_run_every},     {"when", l_run_when},     {"override", l_run_override},
+      {"every", l_run_every},     {"when", l_run_when},     {"on_change", l_run_on_change},
+      {"override", l_run_override},
       {"release", l_run_release}, {"stop_when", l_run_stop_when}, {"stop", l_run_stop},
       {"record", l_run_record},   {"report", l_run_report}, {"log", l_run_log},
       {"reset", l_run_reset},     {"hold", l_run_hold},     {"go", l_run_go},
       {"time", l_run_time},       {"name", l_run_name},     {"params", l_params},
       {nullptr, nullptr}};
   luaL_newmetatable(L, kRunMeta);
-  luaL_newlib(L, run_methods);
+  luaL_newlibtable(L, run_methods);
+  lua_pushvalue(L, -2);
+  luaL_setfuncs(L, run_methods, 1);  // upvalue 1: the metatable (check_run)
   lua_setfield(L, -2, "__index");
   lua_pushcfunction(L, l_run_gc);
   lua_setfield(L, -2, "__gc");

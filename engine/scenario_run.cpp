@@ -173,7 +173,10 @@ void ScenarioRun::every(double dt, Command f) {
 }
 
 void ScenarioRun::when(std::function<bool()> cond, Command f) {
-  conds_.push_back(Conditional{std::move(cond), std::move(f), false});
+  Conditional c;
+  c.cond = std::move(cond);
+  c.f = std::move(f);
+  conds_.push_back(std::move(c));
 }
 
 void ScenarioRun::override_signal(const std::string& name, double value) {
@@ -199,17 +202,41 @@ void ScenarioRun::stop_when_signal(const std::string& name, const std::string& s
   stop_when_all(name, {StopTerm{signal, dir, threshold, 1.0}});
 }
 
+std::vector<ScenarioRun::Stop::Term> ScenarioRun::resolve_terms(
+    const std::string& what, const std::vector<StopTerm>& terms) const {
+  if (terms.empty()) throw RunError(what + ": no signal thresholds");
+  std::vector<Stop::Term> v;
+  for (const auto& t : terms) {
+    if (!std::isfinite(t.threshold)) throw RunError(what + ": threshold must be finite");
+    if (!(t.scale > 0.0) || !std::isfinite(t.scale))
+      throw RunError(what + ": scale must be a positive number");
+    v.push_back(Stop::Term{signal_id(t.signal), t.signal, t.dir, t.threshold, t.scale});
+  }
+  return v;
+}
+
 void ScenarioRun::stop_when_all(const std::string& name, const std::vector<StopTerm>& terms) {
-  if (terms.empty()) throw RunError("stop_when '" + name + "': no signal thresholds");
   Stop s;
   s.name = name;
-  for (const auto& t : terms) {
-    if (!std::isfinite(t.threshold)) throw RunError("stop_when '" + name + "': threshold must be finite");
-    if (!(t.scale > 0.0) || !std::isfinite(t.scale))
-      throw RunError("stop_when '" + name + "': scale must be a positive number");
-    s.terms.push_back(Stop::Term{signal_id(t.signal), t.signal, t.dir, t.threshold, t.scale});
-  }
+  s.terms = resolve_terms("stop_when '" + name + "'", terms);
   stops_.push_back(std::move(s));
+}
+
+void ScenarioRun::when_signals(const std::vector<StopTerm>& terms, Command f) {
+  const std::string what = "when (condition " + std::to_string(conds_.size() + 1) + ")";
+  for (const auto& t : terms)
+    if (t.scale != 1.0) throw RunError(what + ": scale has no meaning here (nothing is interpolated)");
+  Conditional c;
+  c.terms = resolve_terms(what, terms);
+  c.f = std::move(f);
+  conds_.push_back(std::move(c));
+}
+
+void ScenarioRun::on_change(const std::string& signal, ChangeCommand f) {
+  Watch w;
+  w.signal = signal_id(signal);
+  w.f = std::move(f);
+  watches_.push_back(std::move(w));
 }
 
 void ScenarioRun::stop(const std::string& reason) {
@@ -334,6 +361,15 @@ double ScenarioRun::distance(Stop& s) const {
   return g;
 }
 
+// A native when(): every term crossed (a NaN never crosses).
+bool ScenarioRun::holds(const Conditional& c) const {
+  for (const auto& t : c.terms) {
+    const double v = sim_.signal(t.signal);
+    if (!(t.dir == Crossing::Below ? v <= t.threshold : v >= t.threshold)) return false;
+  }
+  return true;
+}
+
 // Stop conditions at t_n. The earliest crossing wins; ties go to the first declared.
 bool ScenarioRun::check_stops(RunResult& r) {
   const double t = sim_.time();
@@ -428,9 +464,26 @@ RunResult ScenarioRun::go(double t_max) {
         }
         f();
       }
+      // Changes, by index (a command may add watches). The value is noted before the
+      // command runs, so a command that stops the run or fails leaves it consistent.
+      for (std::size_t i = 0; i < watches_.size() && !stop_requested_; ++i) {
+        Watch& w = watches_[i];
+        const double v = sim_.signal(w.signal);
+        if (w.has_last && v == w.last) continue;
+        const std::optional<double> old = w.has_last ? std::optional<double>(w.last) : std::nullopt;
+        w.last = v;
+        w.has_last = true;
+        ChangeCommand f = w.f;
+        f(v, old);
+      }
       for (std::size_t i = 0; i < conds_.size() && !stop_requested_; ++i) {
-        auto cond = conds_[i].cond;
-        const bool now = cond();
+        bool now;
+        if (conds_[i].terms.empty()) {
+          auto cond = conds_[i].cond;  // a copy: the script's condition may add conditions
+          now = cond();
+        } else {
+          now = holds(conds_[i]);
+        }
         const bool fire = now && !conds_[i].was_true;
         conds_[i].was_true = now;
         if (fire) {

@@ -9,8 +9,9 @@
 //      crossing is placed at t* = t_{n-1} + h g_{n-1}/(g_{n-1} - g_n) and the
 //      chosen signals are interpolated linearly to t* (the interface state).
 //   2. record a CSV row if due (RecordSchedule).
-//   3. commands: at(t), every(dt), when(cond) (edge-triggered), in the order
-//      they were declared; stop() from a command ends the run here.
+//   3. commands: at(t) and every(dt), then on_change(signal), then when(cond)
+//      (edge-triggered), each kind in the order declared; stop() from a command
+//      ends the run here.
 //   4. the last step not after t_max ends the run ("t_max").
 //   5. pacing (real time), single-step prompt, progress report; then step.
 #pragma once
@@ -119,6 +120,15 @@ class ScenarioRun {
   // Stop when every term has crossed: the distance is the largest term's (no script
   // call per step), e.g. h < 70,000 ft and V < 1,500 ft/s.
   void stop_when_all(const std::string& name, const std::vector<StopTerm>& terms);
+  // when() on signal thresholds, evaluated natively (no script call per step): true
+  // when every term has crossed, v <= threshold (Below) or v >= threshold (Above).
+  // A term's scale must be 1: nothing is interpolated, so it would mean nothing.
+  void when_signals(const std::vector<StopTerm>& terms, Command f);
+  // f(now, old) at each check where the signal's value differs from the one at the
+  // previous check; at the first check, with old = nullopt. Compared natively: the
+  // command runs only on a change (phase changes, jet firings, switch states).
+  using ChangeCommand = std::function<void(double now, std::optional<double> old)>;
+  void on_change(const std::string& signal, ChangeCommand f);
   void stop(const std::string& reason);  // from a command: end the run at this check
   void log(const std::string& kind, const std::string& text,
            const std::vector<std::pair<std::string, double>>& values = {});
@@ -159,9 +169,16 @@ class ScenarioRun {
     Command f;
   };
   struct Conditional {
-    std::function<bool()> cond;
+    std::function<bool()> cond;  // empty: the signal terms below
+    std::vector<Stop::Term> terms;
     Command f;
     bool was_true = false;
+  };
+  struct Watch {
+    std::uint32_t signal = 0;
+    ChangeCommand f;
+    double last = 0.0;
+    bool has_last = false;
   };
 
   void log_at(double t_s, const std::string& kind, const std::string& text,
@@ -171,6 +188,8 @@ class ScenarioRun {
   void open_outputs();
   void gather(std::vector<double>& into) const;
   double distance(Stop& s) const;
+  bool holds(const Conditional& c) const;
+  std::vector<Stop::Term> resolve_terms(const std::string& what, const std::vector<StopTerm>& terms) const;
   bool check_stops(RunResult& r);
   void finish_files(const RunResult& r, const std::string& fault = "");
   std::vector<Finding> collect_findings() const;
@@ -197,6 +216,7 @@ class ScenarioRun {
   std::vector<Stop> stops_;
   std::vector<Timed> timed_;
   std::vector<Conditional> conds_;
+  std::vector<Watch> watches_;
   std::vector<double> cur_, prev_, tmp_;
   struct PendingEvent {
     double t;

@@ -79,29 +79,24 @@ local recorded = {
 run:record{signals = recorded}
 
 -- Event log: guidance phases (lights LDISO 61-65), RCS jets on/off, the interface lights.
+-- on_change and the threshold form of when are checked natively at every step; the
+-- script runs only when something happens (697 times in the nominal, not 47,000).
 local phase_names = {[0] = "constant attitude", "constant heat rate", "equilibrium glide",
                      "constant drag", "transition"}
-local last_phase = -1
-local jets = {"rolp", "roln", "pitp", "pitn", "yawp", "yawn"}
-local last_jets = {}
-run:every(0.04, function(r)
-  local p = r:get("phase")
-  if p ~= last_phase then
-    r:log(string.format("guidance phase %d (%s)", p, phase_names[p] or "?"),
-          {phase = p, h_ft = r:get("h_ft"), V_fps = r:get("V_fps")})
-    last_phase = p
-  end
-  for _, j in ipairs(jets) do
-    local n = r:get("autopilot." .. j)
-    if n ~= (last_jets[j] or 0) then
-      r:log(string.format("RCS %s %d jets", j, n), {jets = n, fuel_lb = r:get("rcs.FUELUSE")})
-      last_jets[j] = n
-    end
-  end
+run:on_change("phase", function(r, p)
+  r:log(string.format("guidance phase %d (%s)", p, phase_names[p] or "?"),
+        {phase = p, h_ft = r:get("h_ft"), V_fps = r:get("V_fps")})
 end)
-run:when(function(r) return r:get("h_ft") < 70000 end,
+for _, j in ipairs({"rolp", "roln", "pitp", "pitn", "yawp", "yawn"}) do
+  run:on_change("autopilot." .. j, function(r, n, old)
+    if n ~= (old or 0) then   -- old is nil at the first check: no jets firing then is no event
+      r:log(string.format("RCS %s %d jets", j, n), {jets = n, fuel_lb = r:get("rcs.FUELUSE")})
+    end
+  end)
+end
+run:when({signal = "h_ft", below = 70000},
          function(r) r:log("LDISO 111: h < 70,000 ft", {V_fps = r:get("V_fps")}) end)
-run:when(function(r) return r:get("V_fps") < 1500 end,
+run:when({signal = "V_fps", below = 1500},
          function(r) r:log("LDISO 112: V < 1,500 ft/s", {h_ft = r:get("h_ft")}) end)
 
 -- Stop at the interface: the later of the two crossings (both distances <= 0); the

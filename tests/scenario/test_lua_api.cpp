@@ -61,6 +61,134 @@ return {ticks = ticks, fired = fired, toggles = toggles, during = seen.during, a
   CHECK(ev.back()["kind"].str == "stop");
 }
 
+TEST_CASE("on_change calls the script only when a signal changes, with new and old values",
+          "[api][on_change]") {
+  // fall.yaml: V = integral of 2*cmd; cmd = 0, then 1 from 1 s, then 0 from 2 s. V is
+  // 0, a ramp, then constant. Reference: the same run's record of V at every check --
+  // on_change must fire exactly where the recorded value differs from the row before.
+  Workspace w;
+  const auto o = w.run("chg.lua", R"(
+local r = arfds.load("fall.yaml"):run{}
+r:record{signals = {"V_fps"}, every = 0}
+r:set("cmd", 0)
+r:at(1.0, function(run) run:set("cmd", 1) end)
+r:at(1.5, function(run) run:set("cmd", 1) end)   -- the same value: no change
+r:at(2.0, function(run) run:set("cmd", 0) end)
+local v, c = {}, {}
+r:on_change("V_fps", function(run, new, old)
+  v[#v + 1] = {t = run:time(), new = new, old = old or "nil"}
+end)
+r:on_change("cmd", function(run, new, old)
+  c[#c + 1] = {t = run:time(), new = new, old = old or "nil"}
+end)
+r:go(3.0)
+return {v = v, c = c}
+)");
+  REQUIRE(o.exit_code == 0);
+  const auto j = test_json::parse(o.results_json);
+  std::vector<std::pair<double, double>> rows;  // (t, V) of every check
+  for (const auto& l : lines(slurp(w.out() / "run1/record.csv"))) {
+    if (l.empty() || l[0] == 't') continue;
+    const auto comma = l.find(',');
+    rows.emplace_back(std::stod(l.substr(0, comma)), std::stod(l.substr(comma + 1)));
+  }
+  REQUIRE(rows.size() == 76);  // 0, 0.04, ..., 3.0 s
+  std::vector<std::pair<double, double>> changes{rows[0]};
+  for (std::size_t k = 1; k < rows.size(); ++k)
+    if (rows[k].second != rows[k - 1].second) changes.push_back(rows[k]);
+  const auto& v = j["v"].arr;
+  REQUIRE(changes.size() > 20);  // the ramp: one change a step for about a second
+  REQUIRE(v.size() == changes.size());
+  CHECK(v[0]["old"].str == "nil");
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    CHECK(v[k]["t"].num == Approx(changes[k].first).margin(1e-9));
+    CHECK(v[k]["new"].num == Approx(changes[k].second).epsilon(1e-12));
+    if (k > 0) CHECK(v[k]["old"].num == v[k - 1]["new"].num);  // the previous value
+  }
+  CHECK(v.back()["t"].num < 2.1);  // constant once cmd is 0 again
+  const auto& c = j["c"].arr;
+  REQUIRE(c.size() == 3);  // 0 at the first check, 1 at 1 s, 0 at 2 s (not at 1.5 s)
+  CHECK(c[0]["old"].str == "nil");
+  CHECK(c[1]["t"].num == Approx(1.0).margin(1e-9));
+  CHECK(c[1]["old"].num == 0.0);
+  CHECK(c[1]["new"].num == 1.0);
+  CHECK(c[2]["t"].num == Approx(2.0).margin(1e-9));
+  CHECK(c[2]["new"].num == 0.0);
+}
+
+TEST_CASE("when on signal thresholds fires where the function form does", "[api][when]") {
+  // h = 1000 - 30 t reaches 950 ft at t = 5/3 s: the first check at or after is 1.68 s.
+  Workspace w;
+  const auto o = w.run("whn.lua", R"(
+local r = arfds.load("fall.yaml"):run{}
+r:at(1.0, function(run) run:set("cmd", 1) end)
+local fired = {fn = {}, one = {}, fn_v = {}, above = {}, all = {}}
+local function note(key) return function(run) fired[key][#fired[key] + 1] = run:time() end end
+r:when(function(run) return run:get("h_ft") <= 950 end, note("fn"))
+r:when({signal = "h_ft", below = 950}, note("one"))
+r:when(function(run) return run:get("V_fps") >= 1.9 end, note("fn_v"))
+r:when({signal = "V_fps", above = 1.9}, note("above"))
+r:when({all = {{signal = "h_ft", below = 950}, {signal = "V_fps", above = 1.9}}}, note("all"))
+r:go(3.0)
+return fired
+)");
+  REQUIRE(o.exit_code == 0);
+  const auto j = test_json::parse(o.results_json);
+  for (const char* k : {"fn", "one", "fn_v", "above", "all"}) {
+    INFO(k);
+    REQUIRE(j[k].arr.size() == 1);  // edge-triggered: once, though true to the end
+  }
+  CHECK(j["fn"][0].num == Approx(1.68).margin(1e-9));
+  CHECK(j["one"][0].num == j["fn"][0].num);
+  CHECK(j["above"][0].num == j["fn_v"][0].num);
+  CHECK(j["above"][0].num > j["one"][0].num);
+  CHECK(j["all"][0].num == j["above"][0].num);  // the later of the two
+  // Each firing is logged as the function form's is.
+  int when_events = 0;
+  for (const auto& l : lines(slurp(w.out() / "run1/events.jsonl")))
+    when_events += test_json::parse(l)["kind"].str == "when";
+  CHECK(when_events == 5);
+}
+
+TEST_CASE("threshold tables and on_change refuse mistakes with the script's line", "[api][errors]") {
+  Workspace w;
+  auto fails = [&](const std::string& name, const std::string& line2) {
+    return w.run(name, "local r = arfds.load('fall.yaml'):run{}\n" + line2 + "\n");
+  };
+  SECTION("a misspelt key") {
+    const auto o = fails("k1.lua", "r:when({signal = 'h_ft', bellow = 950}, function() end)");
+    CHECK(o.exit_code == 1);
+    CHECK_THAT(o.error, Contains("k1.lua:2:") && Contains("unknown key 'bellow'"));
+  }
+  SECTION("scale means nothing in when") {
+    const auto o = fails("k2.lua", "r:when({signal = 'h_ft', below = 950, scale = 2}, function() end)");
+    CHECK_THAT(o.error, Contains("k2.lua:2:") && Contains("unknown key 'scale'"));
+  }
+  SECTION("stop_when refuses an unknown key too") {
+    const auto o = fails("k3.lua", "r:stop_when('x', {all = {{signal = 'h_ft', below = 9, scal = 2}}})");
+    CHECK_THAT(o.error, Contains("k3.lua:2:") && Contains("all[1]") && Contains("unknown key 'scal'"));
+  }
+  SECTION("a list entry where a key belongs") {
+    const auto o = fails("k4.lua", "r:when({'h_ft', below = 950}, function() end)");
+    CHECK_THAT(o.error, Contains("k4.lua:2:") && Contains("unknown key '[1]'"));
+  }
+  SECTION("an unknown signal") {
+    const auto o = fails("k5.lua", "r:on_change('nope', function() end)");
+    CHECK_THAT(o.error, Contains("k5.lua:2:") && Contains("unknown signal 'nope'"));
+  }
+  SECTION("on_change needs a function") {
+    const auto o = fails("k6.lua", "r:on_change('h_ft', 3)");
+    CHECK_THAT(o.error, Contains("k6.lua:2:") && Contains("function"));
+  }
+  SECTION("an error in an on_change function names its line") {
+    const auto o = w.run("k7.lua", "local r = arfds.load('fall.yaml'):run{}\n"
+                                   "r:on_change('h_ft', function(run, new) error('bad ' .. new) end)\n"
+                                   "r:go(1)\n");
+    CHECK(o.exit_code == 1);
+    CHECK_THAT(o.error, Contains("k7.lua:2:") && Contains("bad 1000"));
+  }
+}
+
 TEST_CASE("record: CSV columns, units and the CNGRATE/OFTEN default", "[api][recorder]") {
   Workspace w;
   const auto o = w.run("rec.lua", R"(

@@ -221,6 +221,40 @@ TEST_CASE("report: gnuplot draws PNG and SVG images of the requested size") {
   CHECK_FALSE(fs::exists(dir / "plots.partial"));
 }
 
+TEST_CASE("report: a failing gnuplot of the two leaves no images and says what it printed") {
+  // write_images runs two gnuplot processes at once (the strip chart, the cross-plots).
+  // A stand-in that fails on the cross-plots' script only: the error carries its output,
+  // and neither the strip chart it drew nor a staging folder is left.
+  const fs::path dir = fresh_dir("gpfail");
+  write_run(dir, "nominal", "RK2", 1.0, {});
+  const fs::path fake = dir.parent_path() / "fake_gnuplot_gpfail.sh";
+  {
+    std::ofstream f(fake);
+    f << "#!/bin/sh\nif grep -q 'Altitude against velocity' \"$1\"; then echo 'cross-plots refused'; exit 1; fi\n"
+         "exec gnuplot \"$@\"\n";
+  }
+  fs::permissions(fake, fs::perms::owner_all);
+  report::ReportOptions opt;
+  opt.quiet = true;
+  opt.gnuplot = fake.string();
+  try {
+    report::write_report({dir}, opt);
+    FAIL("no error");
+  } catch (const report::ReportError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("gnuplot failed") && Catch::Contains("cross-plots refused"));
+  }
+  CHECK_FALSE(fs::exists(dir / "plots" / "strip.png"));
+  CHECK_FALSE(fs::exists(dir / "plots.partial"));
+  fs::remove(fake);
+
+  // A program that is not there: the page is written, the images skipped with a note.
+  opt.gnuplot = (dir / "no_such_gnuplot").string();
+  const auto files = report::write_report({dir}, opt);
+  CHECK(files.images.empty());
+  REQUIRE(files.warnings.size() == 1);
+  CHECK(fs::exists(files.html));
+}
+
 TEST_CASE("report: bad run files give file:line and write no report") {
   const fs::path dir = fresh_dir("bad");
   write_run(dir, "nominal", "RK2", 1.0, {});

@@ -1,6 +1,7 @@
-// gnuplot draws the document images: one script, one whitespace-separated data
-// file per run (the layout's signals in a fixed column order, NaN where a
-// channel was not recorded, which gnuplot skips) and one of RCS jet steps.
+// gnuplot draws the document images: two scripts (the strip chart, the cross-plots)
+// run at once, one whitespace-separated data file per run (the layout's signals in a
+// fixed column order, NaN where a channel was not recorded, which gnuplot skips) and
+// one of RCS jet steps.
 #include "tools/report/images.hpp"
 
 #include <fcntl.h>
@@ -8,6 +9,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -101,8 +103,8 @@ bool write_jets(const RunData& r, const fs::path& file) {
 
 }  // namespace
 
-std::string gnuplot_script(const std::vector<RunData>& runs, const Layout& layout,
-                           const std::vector<fs::path>& data_files, const fs::path& out_dir) {
+std::array<std::string, 2> gnuplot_scripts(const std::vector<RunData>& runs, const Layout& layout,
+                                           const std::vector<fs::path>& data_files, const fs::path& out_dir) {
   const auto sigs = layout.signals();
   auto col = [&](const std::string& s) {
     for (std::size_t i = 0; i < sigs.size(); ++i)
@@ -112,10 +114,18 @@ std::string gnuplot_script(const std::vector<RunData>& runs, const Layout& layou
   auto color = [](std::size_t i) { return std::string(kColors[i % 6]); };
   auto dash = [](std::size_t i) { return i == 0 ? std::string("1") : std::string("2"); };
   const auto labels = run_labels(runs);
-  std::ostringstream g;
-  g << "# arfds plot: gnuplot script for the report images\n"
-       "set encoding utf8\nset datafile missing 'NaN'\nset grid lc rgb '#dddddd'\n"
-       "set key top right font ',9' opaque\n";
+  // Two scripts, each complete (gnuplot state does not cross between them): the strip
+  // chart, and the cross-plots. The cross-plots start from the settings the strip chart
+  // leaves (the reset lines below), as when one script drew both.
+  std::ostringstream strip, cross;
+  for (std::ostringstream* o : {&strip, &cross})
+    *o << "# arfds plot: gnuplot script for the report images\n"
+          "set encoding utf8\nset datafile missing 'NaN'\nset grid lc rgb '#dddddd'\n"
+          "set key top right font ',9' opaque\n";
+  const char* after_strip =
+      "unset multiplot\nunset arrow\nset format x '%g'\nset tmargin\nset bmargin\nset lmargin\nset rmargin\n"
+      "set key top right font ',9'\nset xrange [*:*]\nset autoscale xfix\n";
+  cross << after_strip;
   // Event markers: phase changes (blue) and the interface (red), first run solid.
   std::string arrows;
   for (std::size_t i = 0; i < runs.size(); ++i)
@@ -124,13 +134,14 @@ std::string gnuplot_script(const std::vector<RunData>& runs, const Layout& layou
       arrows += "set arrow from " + num(e.t_s) + ", graph 0 to " + num(e.t_s) + ", graph 1 nohead lc rgb '" +
                 (e.cls == EventClass::Phase ? "#2a6fdb" : "#d62728") + "' dt " + dash(i) + " lw 1\n";
     }
-  auto term = [&](int k, int w, int h, const std::string& stem) {
+  auto term = [&](std::ostringstream& g, int k, int w, int h, const std::string& stem) {
     g << gnuplot_terminal(k, w, h, out_dir / (stem + "." + gnuplot_extension(k)));
   };
   for (int k = 0; k < 2; ++k) {
     // The strip chart: the 16 channels stacked on one time axis.
+    std::ostringstream& g = strip;
     const int n = static_cast<int>(layout.strip.size());
-    term(k, 1000, 110 * n + 80, "strip");
+    term(g, k, 1000, 110 * n + 80, "strip");
     g << "set multiplot layout " << n << ",1 title " << gq("arfds strip chart: " + labels[0] + (runs.size() > 1 ? " and others" : "")) << "\n";
     double t0 = 1e300, t1 = -1e300;  // one time axis for every row, recorded or not
     for (const auto& r : runs)
@@ -159,11 +170,13 @@ std::string gnuplot_script(const std::vector<RunData>& runs, const Layout& layou
       }
       if (c == 0) g << "unset key\n";
     }
-    g << "unset multiplot\nunset arrow\nset format x '%g'\nset tmargin\nset bmargin\nset lmargin\nset rmargin\n"
-         "set key top right font ',9'\nset xrange [*:*]\nset autoscale xfix\n";
+    g << after_strip;
+  }
+  for (int k = 0; k < 2; ++k) {
     // The cross-plots, one image each.
+    std::ostringstream& g = cross;
     for (const auto& p : layout.panels) {
-      term(k, 900, 560, p.id);
+      term(g, k, 900, 560, p.id);
       const bool time_x = p.x == "t";
       g << "set title " << gq(p.title) << "\nset xlabel " << gq(with_unit(p.x_label, time_x ? "s" : unit_of(runs, p.x)))
         << "\nset ylabel " << gq(with_unit(p.y_label, unit_of(runs, p.ys[0]))) << "\n";
@@ -198,11 +211,16 @@ std::string gnuplot_script(const std::vector<RunData>& runs, const Layout& layou
       g << "unset label 98\nunset arrow\nunset title\n";
     }
   }
-  g << "unset output\n";
-  return g.str();
+  strip << "unset output\n";
+  cross << "unset output\n";
+  return {strip.str(), cross.str()};
 }
 
-void run_gnuplot(const std::string& gnuplot, const fs::path& script, const fs::path& log, bool& missing) {
+namespace {
+
+// posix_spawnp of `gnuplot script`, stdin /dev/null, stdout and stderr into `log`.
+// Returns 0 and sets `missing` when the program is not found.
+pid_t start_gnuplot(const std::string& gnuplot, const fs::path& script, const fs::path& log, bool& missing) {
   missing = false;
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
@@ -216,22 +234,36 @@ void run_gnuplot(const std::string& gnuplot, const fs::path& script, const fs::p
   posix_spawn_file_actions_destroy(&fa);
   if (rc == ENOENT) {
     missing = true;
-    return;
+    return 0;
   }
   if (rc != 0) throw ReportError("arfds plot: error: cannot start " + gnuplot + ": " + std::strerror(rc));
+  return pid;
+}
+
+// Waits for a started gnuplot; "" when it succeeded, else what went wrong (its output).
+// Sets `missing` when the shell could not find the program (exit 127).
+std::string finish_gnuplot(pid_t pid, const fs::path& log, bool& missing) {
   int st = 0;
   while (waitpid(pid, &st, 0) < 0 && errno == EINTR) {
   }
-  if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
-    std::ifstream in(log);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    if (WIFEXITED(st) && WEXITSTATUS(st) == 127) {
-      missing = true;
-      return;
-    }
-    throw ReportError("arfds plot: error: gnuplot failed on the report images:\n" + ss.str());
+  if (WIFEXITED(st) && WEXITSTATUS(st) == 0) return "";
+  if (WIFEXITED(st) && WEXITSTATUS(st) == 127) {
+    missing = true;
+    return "";
   }
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return "arfds plot: error: gnuplot failed on the report images:\n" + ss.str();
+}
+
+}  // namespace
+
+void run_gnuplot(const std::string& gnuplot, const fs::path& script, const fs::path& log, bool& missing) {
+  const pid_t pid = start_gnuplot(gnuplot, script, log, missing);
+  if (missing) return;
+  const std::string err = finish_gnuplot(pid, log, missing);
+  if (!err.empty()) throw ReportError(err);
 }
 
 std::vector<fs::path> write_images(const std::vector<RunData>& runs, const Layout& layout, const fs::path& out_dir,
@@ -245,14 +277,39 @@ std::vector<fs::path> write_images(const std::vector<RunData>& runs, const Layou
     write_data(runs[i], layout, data.back());
     if (!write_jets(runs[i], data.back().string() + ".jets")) fs::remove(data.back().string() + ".jets");
   }
-  const fs::path script = tmp / "report.gp", log = tmp / "gnuplot.log";
-  {
-    std::ofstream o(script, std::ios::binary);
-    o << gnuplot_script(runs, layout, data, tmp);
-    if (!o) throw ReportError(script.string() + ": error: cannot write the gnuplot script");
+  // The strip chart and the cross-plots take about as long as each other: two gnuplot
+  // processes at once, on two cores, take half the time of one.
+  const auto scripts = gnuplot_scripts(runs, layout, data, tmp);
+  std::array<fs::path, 2> script, log;
+  for (std::size_t i = 0; i < 2; ++i) {
+    script[i] = tmp / ("report" + std::to_string(i) + ".gp");
+    log[i] = tmp / ("gnuplot" + std::to_string(i) + ".log");
+    std::ofstream o(script[i], std::ios::binary);
+    o << scripts[i];
+    if (!o) throw ReportError(script[i].string() + ": error: cannot write the gnuplot script");
   }
-  run_gnuplot(gnuplot, script, log, missing);
-  if (missing) return {};
+  std::array<pid_t, 2> pid{};
+  std::array<bool, 2> gone{};
+  pid[0] = start_gnuplot(gnuplot, script[0], log[0], gone[0]);
+  if (gone[0]) {
+    missing = true;
+    return {};
+  }
+  std::string err;
+  try {
+    pid[1] = start_gnuplot(gnuplot, script[1], log[1], gone[1]);
+  } catch (const ReportError& e) {
+    err = e.what();
+  }
+  // Both are waited for, whatever happens to one: no process is left behind.
+  const std::string err0 = finish_gnuplot(pid[0], log[0], gone[0]);
+  const std::string err1 = pid[1] != 0 ? finish_gnuplot(pid[1], log[1], gone[1]) : "";
+  if (err.empty()) err = !err0.empty() ? err0 : err1;
+  if (!err.empty()) throw ReportError(err);
+  if (gone[0] || gone[1]) {
+    missing = true;
+    return {};
+  }
   std::vector<fs::path> out;
   fs::create_directories(out_dir);
   std::vector<std::string> stems{"strip"};

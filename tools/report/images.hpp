@@ -2,6 +2,7 @@
 // gnuplot-nox): the strip chart, and one image per cross-plot.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -11,11 +12,12 @@
 
 namespace arfds::report {
 
-// The gnuplot script that draws every image into `out_dir` from the data files
-// it names (written by write_images). Exposed for the tests.
-std::string gnuplot_script(const std::vector<RunData>& runs, const Layout& layout,
-                           const std::vector<std::filesystem::path>& data_files,
-                           const std::filesystem::path& out_dir);
+// The gnuplot scripts that draw every image into `out_dir` from the data files they
+// name (written by write_images): the strip chart's, and the cross-plots', each
+// complete, so that two gnuplot processes draw them at once.
+std::array<std::string, 2> gnuplot_scripts(const std::vector<RunData>& runs, const Layout& layout,
+                                           const std::vector<std::filesystem::path>& data_files,
+                                           const std::filesystem::path& out_dir);
 
 // Draws the images into out_dir (files renamed into place only when gnuplot
 // succeeded). Returns the files written; throws ReportError when gnuplot fails

@@ -115,8 +115,9 @@ std::array<std::string, 2> gnuplot_scripts(const std::vector<RunData>& runs, con
   auto dash = [](std::size_t i) { return i == 0 ? std::string("1") : std::string("2"); };
   const auto labels = run_labels(runs);
   // Two scripts, each complete (gnuplot state does not cross between them): the strip
-  // chart, and the cross-plots. The cross-plots start from the settings the strip chart
-  // leaves (the reset lines below), as when one script drew both.
+  // chart, and the cross-plots. The cross-plots start from the strip chart's reset lines
+  // below. Drawn by one script, they had also inherited the strip chart's y-label font
+  // (8 pt); now their y labels are in the 9 pt of every other label.
   std::ostringstream strip, cross;
   for (std::ostringstream* o : {&strip, &cross})
     *o << "# arfds plot: gnuplot script for the report images\n"

@@ -289,25 +289,27 @@ std::vector<fs::path> write_images(const std::vector<RunData>& runs, const Layou
     o << scripts[i];
     if (!o) throw ReportError(script[i].string() + ": error: cannot write the gnuplot script");
   }
+  // Start both (the second only if the first started), then wait for every one started,
+  // whatever happened to the other: no process is left behind.
   std::array<pid_t, 2> pid{};
-  std::array<bool, 2> gone{};
-  pid[0] = start_gnuplot(gnuplot, script[0], log[0], gone[0]);
-  if (gone[0]) {
-    missing = true;
-    return {};
-  }
   std::string err;
-  try {
-    pid[1] = start_gnuplot(gnuplot, script[1], log[1], gone[1]);
-  } catch (const ReportError& e) {
-    err = e.what();
+  bool gone = false;
+  for (std::size_t i = 0; i < 2 && err.empty() && !gone; ++i) {
+    try {
+      pid[i] = start_gnuplot(gnuplot, script[i], log[i], gone);
+    } catch (const ReportError& e) {
+      err = e.what();
+    }
   }
-  // Both are waited for, whatever happens to one: no process is left behind.
-  const std::string err0 = finish_gnuplot(pid[0], log[0], gone[0]);
-  const std::string err1 = pid[1] != 0 ? finish_gnuplot(pid[1], log[1], gone[1]) : "";
-  if (err.empty()) err = !err0.empty() ? err0 : err1;
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (pid[i] == 0) continue;
+    bool g = false;
+    const std::string e = finish_gnuplot(pid[i], log[i], g);
+    gone = gone || g;
+    if (err.empty()) err = e;
+  }
   if (!err.empty()) throw ReportError(err);
-  if (gone[0] || gone[1]) {
+  if (gone) {
     missing = true;
     return {};
   }

@@ -101,6 +101,13 @@ endfunction()
 arfds_library(arfds_engine engine)
 target_link_libraries(arfds_engine PUBLIC yaml-cpp Eigen3::Eigen PkgConfig::LUA Threads::Threads)
 target_compile_definitions(arfds_engine PUBLIC ARFDS_VERSION="${PROJECT_VERSION}")
+# glibc's vector math library (part of libc6 on x86-64) for engine/batch_math.cpp's
+# four-lane atan2, sin and cos; without it each lane is a libm call.
+find_library(ARFDS_LIBMVEC mvec)
+if(ARFDS_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_link_libraries(arfds_engine PUBLIC ${ARFDS_LIBMVEC})
+  target_compile_definitions(arfds_engine PUBLIC ARFDS_HAVE_LIBMVEC=1)
+endif()
 arfds_library(arfds_blocks blocks)
 target_link_libraries(arfds_blocks PUBLIC arfds_engine PkgConfig::MUPARSER)
 arfds_library(arfds_physics models/physics)

@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+#include "engine/batch_math.hpp"
+
 namespace arfds::guidance {
 namespace {
 
@@ -85,7 +87,12 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
   const double VSOVS = VS / k.vsats;   // 001641
   const double GS = k.gs;
   const double singcl = in.sin_gclat, cosgcl = in.cos_gclat;
-  const double sinlon = std::sin(in.rlon_rad), coslon = std::cos(in.rlon_rad);
+  // SIN/COS(RLON) (002151) and COS(GAMMA), COS(PSIE) (003522-003523, read at 405) in one
+  // batch (engine/batch_math.hpp).
+  batch_math::Lanes trig_in{in.rlon_rad, in.gamma_rad, in.psie_rad, 0.0}, trig_sin, trig_cos;
+  batch_math::sincos(trig_in, trig_sin, trig_cos);
+  const double sinlon = trig_sin[0], coslon = trig_cos[0];
+  const double COSGAM = trig_cos[1], COSPSIE = trig_cos[2];
 
   // ---- 002100-002121: total acceleration, L/D, drag ----
   const double XLFAC =
@@ -127,29 +134,28 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
   // with sin A >= 0 and C < 0, A - C > 0 (the sign bit of sin A says which half-plane
   // ATAN2 put A in, -0 included). The same values but for rounding, three libm calls
   // fewer than the listing's ATAN2, ATAN2, COS, SIN. A zero vector (undefined direction)
-  // keeps the listing's form.
+  // keeps the listing's form. That ATAN2 is taken below, in one batch with PSIET's and
+  // the range angle's.
   const double hA = std::sqrt(RGP[0] * RGP[0] + RGP[1] * RGP[1]);
   const double hC = std::sqrt(k.rturn * k.rturn + DT * DT);
-  double DVHEAD, COSDV, SINDV;
-  if (hA > 0.0 && hC > 0.0) {
+  const bool by_sum_formulas = hA > 0.0 && hC > 0.0;
+  double DVHEAD = 0.0, COSDV, SINDV;
+  bool a_lower = false, c_negative = false;
+  if (by_sum_formulas) {
     const double ca = -RGP[0] / hA, sa = -RGP[1] / hA;
     const double cc = DT / hC, sc = fsign(k.rturn, RG[1]) / hC;
     COSDV = ca * cc + sa * sc;
     SINDV = sa * cc - ca * sc;
-    DVHEAD = std::atan2(SINDV, COSDV);
-    const bool a_lower = std::signbit(sa), c_negative = std::signbit(sc);
-    if (a_lower && !c_negative && DVHEAD > 0.0) DVHEAD -= k.tpi;
-    if (!a_lower && c_negative && DVHEAD < 0.0) DVHEAD += k.tpi;
+    a_lower = std::signbit(sa);
+    c_negative = std::signbit(sc);
   } else {
     const double DTH = std::atan2(k.rturn, DT);
     DVHEAD = std::atan2(-RGP[1], -RGP[0]) - fsign(DTH, RG[1]);
     COSDV = std::cos(DVHEAD);
     SINDV = std::sin(DVHEAD);
   }
-  double U = std::fabs(DVHEAD);
-  // IF(RGP(1))312,312,310 ; 310 IF(ABS(RG(2))-RTURN)311,312,312
-  if (RGP[0] > 0.0 && std::fabs(RG[1]) < k.rturn) U = k.tpi - U;  // 311
-  const double ARC = k.rturn * U;
+  // IF(RGP(1))312,312,310 ; 310 IF(ABS(RG(2))-RTURN)311,312,312 (311 below, with DVHEAD)
+  const bool far_arc = RGP[0] > 0.0 && std::fabs(RG[1]) < k.rturn;
   RGP[0] = -DT * COSDV;                             // 002236: vehicle from tangency point
   RGP[1] = -DT * SINDV;                             // 002242
   RG[2] -= k.rte;                                   // 002246: back to Earth-centred
@@ -158,7 +164,6 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
   unvec(RG, UXYZE);
   unvec(TARE, UTARE);
   const double CTH = UXYZE[0] * UTARE[0] + UXYZE[1] * UTARE[1] + UXYZE[2] * UTARE[2];
-  const double TRANGE = k.atk * std::acos(CTH) + ARC * k.cnmfs;  // 002265, nmi
 
   // ---- 002272-002356: heading to the tangency point and azimuth error ----
   double TA[3] = {-RGP[0], -RGP[1], -RGP[2]};       // 316
@@ -171,7 +176,23 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
   mult31(CIGAR, TA, TAP);                           // 002316 (MULT3I = MULT31)
   for (int j = 0; j < 2; ++j)                       // 002321-002333
     if (std::fabs(TAP[j]) <= k.tap_min) TAP[j] = fsign(k.tap_min, TAP[j]);
-  const double PSIET = std::atan2(TAP[1], TAP[0]);
+  // DVHEAD, PSIET = ATAN2(TAP(2),TAP(1)) (002335) and ACOS(CTH) (002265) in one batch of
+  // ATAN2s: ACOS(CTH) = ATAN2(SQRT((1-CTH)(1+CTH)), CTH), the same angle. Guard: a CTH
+  // rounded past 1 in magnitude (unit vectors 0 or 180 deg apart) gives 0 or pi, where
+  // the listing's ACOS would give NaN.
+  batch_math::Lanes ay{SINDV, TAP[1], std::sqrt(std::fmax(0.0, (1.0 - CTH) * (1.0 + CTH))), 0.0};
+  batch_math::Lanes ax{COSDV, TAP[0], CTH, 1.0}, angles;
+  batch_math::atan2(ay, ax, angles);
+  if (by_sum_formulas) {
+    DVHEAD = angles[0];
+    if (a_lower && !c_negative && DVHEAD > 0.0) DVHEAD -= k.tpi;
+    if (!a_lower && c_negative && DVHEAD < 0.0) DVHEAD += k.tpi;
+  }
+  double U = std::fabs(DVHEAD);
+  if (far_arc) U = k.tpi - U;                       // 311
+  const double ARC = k.rturn * U;
+  const double TRANGE = k.atk * angles[2] + ARC * k.cnmfs;  // 002265, nmi
+  const double PSIET = angles[1];
   double DELAZ = in.psie_rad - PSIET;
   // IF(PSIE*PSIET)325,325,328 ; 325 IF(ABS(PSIE)-HPI)328,328,326 ; 326 ... IF(PSIE)327,328,328
   if (in.psie_rad * PSIET <= 0.0 && std::fabs(in.psie_rad) > k.hpi) {
@@ -493,7 +514,7 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
         // 003515 HDSER; 003521 `HDSE*CSGAM*CDSPSIE` is HDSER*COSGAM*COSPSIE (map:
         // HDSER stored at 003520 (`HOSEN`), COSGAM at 003522, COSPSIE at 003523).
         const double HDSER = V * in.reh_ft * in.reh_ft * singcl * cosgcl;
-        s.rdtref = s.rdtref - k.oblate_k * HDSER * std::cos(in.gamma_rad) * std::cos(in.psie_rad);
+        s.rdtref = s.rdtref - k.oblate_k * HDSER * COSGAM * COSPSIE;
         LOD1 = s.aldref + C16 * (DRAG - s.drefp) - C17 * (in.hadot_fps - s.rdtref);
         if (std::fabs(LOD1) > XLOD) LOD1 = fsign(XLOD, LOD1);  // IF(ABS(LOD1)-XLOD)410,410,407
         next = Label::L410;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/batch_math.hpp"
+
 namespace arfds::physics {
 
 MassProperties MassProperties::from(double mass, double ex, double ey, double ez, double exy,
@@ -36,32 +38,47 @@ MassProperties MassProperties::from(double mass, double ex, double ey, double ez
 
 void compute_kinematics(const EarthModel& e, const RigidBodyState& x, double t,
                         const Vec3& wind_const, const WindProfile* profile, Kinematics& k) {
-  const double phi = x[kPhi], the = x[kTheta], psi = x[kPsi];
-  k.sin_phi = std::sin(phi);
-  k.cos_phi = std::cos(phi);
-  k.sin_theta = std::sin(the);
-  k.cos_theta = std::cos(the);
+  // The angles of a pass in three batches of four (engine/batch_math.hpp): sin and cos of
+  // the Euler angles; then GCLAT, RLONI, GAMMA, PSIE from the position and Earth-relative
+  // velocity; then ALPHA and BETA from the body-axis air velocity.
+  batch_math::Lanes euler{x[kPhi], x[kTheta], x[kPsi], 0.0}, se, ce;
+  batch_math::sincos(euler, se, ce);
+  k.sin_phi = se[0];
+  k.cos_phi = ce[0];
+  k.sin_theta = se[1];
+  k.cos_theta = ce[1];
   // Guard (docs/hardening.md): theta = 90 deg, the Euler singularity, keeps
   // |cos theta| >= 1e-10 as a divisor so the run stays finite.
   const double cos_theta_d = k.cos_theta >= 0.0 ? std::fmax(k.cos_theta, 1e-10) : std::fmin(k.cos_theta, -1e-10);
   k.tan_theta = k.sin_theta / cos_theta_d;
-  k.dcm = dcm_from_euler_trig(k.sin_phi, k.cos_phi, k.sin_theta, k.cos_theta, std::sin(psi),
-                              std::cos(psi));  // 001475-001517
+  k.dcm = dcm_from_euler_trig(k.sin_phi, k.cos_phi, k.sin_theta, k.cos_theta, se[2],
+                              ce[2]);  // 001475-001517
 
   const Vec3 r{x[kX], x[kY], x[kZ]};
   // 001342-001416. sin/cos of GCLAT and RLONI come from the position vector (z/REH, ...),
   // not from the angles: equal but for rounding, four libm calls fewer.
-  const Geocentric gc = geocentric_from_inertial(r, k.lat_lon_trig);
+  const GeocentricTrig gc = geocentric_trig_from_inertial(r);
   k.radius_ft = gc.radius_ft;
-  k.lat_gc_rad = gc.lat_gc_rad;
-  k.lon_inertial_rad = gc.lon_inertial_rad;
-  k.lon_rad = wrap_pi(gc.lon_inertial_rad - e.omega_rad_s * t);  // 001425
-  const double cosgcl = k.lat_lon_trig.cos_lat, singcl = k.lat_lon_trig.sin_lat;
-  k.altitude_ft = gc.radius_ft - surface_radius_from_sin_ft(e, singcl);  // 001436-001445
+  k.lat_lon_trig = gc.trig;
+  const LatLonTrig& tr = k.lat_lon_trig;
+  const double cosgcl = tr.cos_lat, singcl = tr.sin_lat;
+  k.altitude_ft = k.radius_ft - surface_radius_from_sin_ft(e, singcl);  // 001436-001445
   k.gravity = gravity_inertial(e, r.x, r.y, r.z);
 
-  const Vec3 vig = inertial_to_rg(k.lat_lon_trig, {x[kVx], x[kVy], x[kVz]});
+  const Vec3 vig = inertial_to_rg(tr, {x[kVx], x[kVy], x[kVz]});
   k.v_rg_ft_s = {vig.x, vig.y - k.radius_ft * e.omega_rad_s * cosgcl, vig.z};  // 001466-001474
+  const Vec3& vr = k.v_rg_ft_s;
+  // GCLAT = ASIN(Z*REHI) (001404) as ATAN2(Z, |(X, Y)|), the same angle; RLONI (001416);
+  // GAMMA (001613); 001625 prints ATAN2(VYRG,VXIG) for PSIE, and VXIG = VXRG (001466).
+  // |(VXRG, VYRG)| by sqrt: no overflow or underflow to guard against at these magnitudes.
+  const double v_horizontal = std::sqrt(vr.x * vr.x + vr.y * vr.y);
+  batch_math::Lanes ay{r.z, r.y, -vr.z, vr.y}, ax{gc.rho_ft, r.x, v_horizontal, vr.x}, ang;
+  batch_math::atan2(ay, ax, ang);
+  k.lat_gc_rad = ang[0];
+  k.lon_inertial_rad = ang[1];
+  k.gamma_rad = ang[2];
+  k.psi_e_rad = ang[3];
+  k.lon_rad = wrap_pi(k.lon_inertial_rad - e.omega_rad_s * t);  // 001425
 
   k.wind_rg_ft_s = wind_const;
   if (profile != nullptr && !profile->empty()) {
@@ -73,15 +90,15 @@ void compute_kinematics(const EarthModel& e, const RigidBodyState& x, double t,
   k.v_air_body_ft_s = rg_to_body(k.dcm, k.v_air_rg_ft_s);                    // 001527-001543
   const Vec3& b = k.v_air_body_ft_s;
   k.airspeed_ft_s = std::sqrt(b.x * b.x + b.y * b.y + b.z * b.z);
-  const Vec3& vr = k.v_rg_ft_s;
   k.v_relative_ft_s = std::sqrt(vr.x * vr.x + vr.y * vr.y + vr.z * vr.z);
   k.v_inertial_ft_s = std::sqrt(x[kVx] * x[kVx] + x[kVy] * x[kVy] + x[kVz] * x[kVz]);
-  k.alpha_rad = std::atan2(b.z, b.x);                                       // 001565
-  k.beta_rad = k.airspeed_ft_s > 0 ? std::asin(b.y / k.airspeed_ft_s) : 0.0;  // 001600
-  // |(VXRG, VYRG)| by sqrt: no overflow or underflow to guard against at these magnitudes.
-  k.gamma_rad = std::atan2(-vr.z, std::sqrt(vr.x * vr.x + vr.y * vr.y));     // 001613
-  // 001625 prints ATAN2(VYRG,VXIG); VXIG = VXRG (001466).
-  k.psi_e_rad = std::atan2(vr.y, vr.x);
+  // 001565 ALPHA = ATAN2(WB, UB); 001600 BETA = ASIN(VB/V) as ATAN2(VB, |(UB, WB)|), the
+  // same angle (and 0 at zero airspeed, which the listing never meets).
+  const double v_xz = std::sqrt(b.x * b.x + b.z * b.z);
+  batch_math::Lanes by{b.z, b.y, 0.0, 0.0}, bx{b.x, v_xz, 1.0, 1.0}, ab;
+  batch_math::atan2(by, bx, ab);
+  k.alpha_rad = ab[0];
+  k.beta_rad = ab[1];
   k.altitude_rate_ft_s = -vr.z;                                             // 001713
 
   // 005352-005420: body rates relative to the RG axes and the Euler angle rates. The

@@ -59,18 +59,18 @@ Geocentric geocentric_from_inertial(const Vec3& r) {
   const double reh = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
   return {reh, std::asin(r.z / reh), std::atan2(r.y, r.x)};
 }
-Geocentric geocentric_from_inertial(const Vec3& r, LatLonTrig& t) {
-  const double reh = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
-  const double rho = std::sqrt(r.x * r.x + r.y * r.y);
-  t.sin_lat = r.z / reh;  // the asin argument itself
-  t.cos_lat = rho / reh;
-  const Geocentric g{reh, std::asin(t.sin_lat), std::atan2(r.y, r.x)};
-  if (rho > 0.0) {
-    t.sin_lon = r.y / rho;
-    t.cos_lon = r.x / rho;
-  } else {  // on the polar axis: atan2's answer (0, or pi for x = -0)
-    t.sin_lon = std::sin(g.lon_inertial_rad);
-    t.cos_lon = std::cos(g.lon_inertial_rad);
+GeocentricTrig geocentric_trig_from_inertial(const Vec3& r) {
+  GeocentricTrig g;
+  g.radius_ft = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
+  g.rho_ft = std::sqrt(r.x * r.x + r.y * r.y);
+  g.trig.sin_lat = r.z / g.radius_ft;  // the asin argument itself
+  g.trig.cos_lat = g.rho_ft / g.radius_ft;
+  if (g.rho_ft > 0.0) {
+    g.trig.sin_lon = r.y / g.rho_ft;
+    g.trig.cos_lon = r.x / g.rho_ft;
+  } else {  // on the polar axis
+    g.trig.sin_lon = 0.0;
+    g.trig.cos_lon = std::copysign(1.0, r.x);
   }
   return g;
 }

@@ -49,10 +49,16 @@ struct Geocentric {
   double radius_ft, lat_gc_rad, lon_inertial_rad;
 };
 Geocentric geocentric_from_inertial(const Vec3& r_ft);
-// Also the sines and cosines of lat_gc and lon_i, taken from the position vector (sin lat =
+// The sines and cosines of lat_gc and lon_i, taken from the position vector (sin lat =
 // z/r, cos lat = rho/r, sin lon = y/rho, cos lon = x/rho with rho = |(x, y)|): the same
-// values as sin/cos of the angles but for rounding, without four more libm calls.
-Geocentric geocentric_from_inertial(const Vec3& r_ft, LatLonTrig& trig);
+// values as sin/cos of the angles but for rounding, without four libm calls. On the polar
+// axis the longitude is atan2's there: 0 for x = +0, pi for x = -0.
+struct GeocentricTrig {
+  double radius_ft;  // REH
+  double rho_ft;     // |(x, y)|
+  LatLonTrig trig;
+};
+GeocentricTrig geocentric_trig_from_inertial(const Vec3& r_ft);
 
 // Radius of the ellipsoid at geocentric latitude (R_s, 001436) and the listing's altitude
 // HA = REH - R_s, measured along the geocentric radius (001445).

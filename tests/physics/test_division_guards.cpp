@@ -27,10 +27,12 @@ TEST_CASE("EOM at the Euler singularity: |cos theta| floored at 1e-10 as a divis
   const double qs_rc = k.q_rel * k.sin_phi + k.r_rel * k.cos_phi;
   CHECK(k.psi_dot == qs_rc / 1e-10);
   CHECK(std::isfinite(k.phi_dot));
-  // Away from it the guard is the identity: tan is sin/cos.
+  // Away from it the guard is the identity: tan is sin/cos (sin and cos from the batched
+  // trigonometry, engine/batch_math.hpp, a few ulp from libm's).
   x[kTheta] = 0.3;
   compute_kinematics(e, x, 0.0, {}, nullptr, k);
-  CHECK(k.tan_theta == std::sin(0.3) / std::cos(0.3));
+  CHECK(k.tan_theta == k.sin_theta / k.cos_theta);
+  CHECK(k.tan_theta == Approx(std::tan(0.3)).epsilon(1e-15));
 }
 
 TEST_CASE("EOM over a pole: cos(latitude) floored at 1e-10 as a divisor", "[physics][guards]") {

@@ -172,22 +172,20 @@ TEST_CASE("inertial, RG, Earth-fixed and geodetic conversions", "[physics][frame
 }
 
 TEST_CASE("latitude and longitude trigonometry from the position vector", "[physics][frames]") {
-  // The sines and cosines geocentric_from_inertial takes from x, y, z agree with sin/cos of
-  // the angles it returns, to rounding (a few 1e-16), at every octant and on the polar axis.
+  // The sines and cosines geocentric_trig_from_inertial takes from x, y, z agree with sin/cos
+  // of the angles geocentric_from_inertial returns, to rounding (a few 1e-16), at every octant and on the polar axis.
   constexpr double kUlps = 4e-16;
   for (double lat : {-90.0, -89.999, -47.84, -1e-9, 0.0, 12.0, 47.84, 89.9999, 90.0}) {
     for (double lon : {-180.0, -135.0, -90.0, -17.2, 0.0, 17.2, 90.0, 120.5, 179.99}) {
       const double r = 21.0e6;
       const Vec3 p{r * std::cos(lat * kDeg) * std::cos(lon * kDeg),
                    r * std::cos(lat * kDeg) * std::sin(lon * kDeg), r * std::sin(lat * kDeg)};
-      LatLonTrig t{};
-      const Geocentric g = geocentric_from_inertial(p, t);
-      const Geocentric g0 = geocentric_from_inertial(p);
+      const GeocentricTrig gt = geocentric_trig_from_inertial(p);
+      const LatLonTrig& t = gt.trig;
+      const Geocentric g = geocentric_from_inertial(p);
       INFO("lat " << lat << " lon " << lon);
-      // The angles themselves are those of the plain overload, bit for bit.
-      CHECK(g.radius_ft == g0.radius_ft);
-      CHECK(g.lat_gc_rad == g0.lat_gc_rad);
-      CHECK(g.lon_inertial_rad == g0.lon_inertial_rad);
+      CHECK(gt.radius_ft == g.radius_ft);
+      CHECK(gt.rho_ft == Approx(r * std::cos(lat * kDeg)).margin(1e-8));
       CHECK(t.sin_lat == Approx(std::sin(g.lat_gc_rad)).margin(kUlps));
       CHECK(t.cos_lat == Approx(std::cos(g.lat_gc_rad)).margin(kUlps));
       CHECK(t.sin_lon == Approx(std::sin(g.lon_inertial_rad)).margin(kUlps));
@@ -205,13 +203,13 @@ TEST_CASE("latitude and longitude trigonometry from the position vector", "[phys
       CHECK(c.z == Approx(d.z).margin(kFt));
     }
   }
-  // On the polar axis the longitude is atan2's: 0 for x = +0.
-  LatLonTrig t{};
-  geocentric_from_inertial({0.0, 0.0, 2.0e7}, t);
+  // On the polar axis the longitude is atan2's: 0 for x = +0, pi for x = -0.
+  const LatLonTrig t = geocentric_trig_from_inertial({0.0, 0.0, 2.0e7}).trig;
   CHECK(t.sin_lat == 1.0);
   CHECK(t.cos_lat == 0.0);
   CHECK(t.sin_lon == 0.0);
   CHECK(t.cos_lon == 1.0);
+  CHECK(geocentric_trig_from_inertial({-0.0, 0.0, -2.0e7}).trig.cos_lon == -1.0);
   // The surface radius from sin(lat) is the one from the angle (same sine, same value).
   const EarthModel o = earth_preset("arfds_oblate");
   CHECK(surface_radius_from_sin_ft(o, std::sin(60 * kDeg)) == surface_radius_ft(o, 60 * kDeg));

@@ -4,12 +4,12 @@
 -- Engine arfds 0.1.0.
 return {
   ["interface.V_fps"] = 1500,
-  ["interface.delanud_deg"] = -0.9082715137709588,
-  ["interface.h_ft"] = 67357.83432071848,
-  ["interface.range_nmi"] = 24.42674867934276,
-  ["interface.t_s"] = 1877.6721038613127,
-  ["peak.abs_beta_deg"] = 0.9230291177190544,
-  ["peak.qbar_psf"] = 227.14089444783212,
+  ["interface.delanud_deg"] = -0.9082715137710219,
+  ["interface.h_ft"] = 67357.83432274894,
+  ["interface.range_nmi"] = 24.426748678924184,
+  ["interface.t_s"] = 1877.672103864172,
+  ["peak.abs_beta_deg"] = 0.9230291177190502,
+  ["peak.qbar_psf"] = 227.1408944537069,
   ["peak.shr_btu_ft2_s"] = 90.39076426381652,
   ["phase.sequence"] = "0,1,2,3,4",
   ["phase.t_change.1"] = 351.40000000000003,

@@ -4,12 +4,12 @@
 -- Engine arfds 0.1.0.
 return {
   ["interface.V_fps"] = 1500,
-  ["interface.delanud_deg"] = -1.0091950591440395,
-  ["interface.h_ft"] = 67353.70648524763,
-  ["interface.range_nmi"] = 24.426462670787586,
-  ["interface.t_s"] = 1877.9194980552506,
-  ["peak.abs_beta_deg"] = 0.9542428888574329,
-  ["peak.qbar_psf"] = 227.161875530275,
+  ["interface.delanud_deg"] = -1.0091950591441359,
+  ["interface.h_ft"] = 67353.7064921186,
+  ["interface.range_nmi"] = 24.42646266799017,
+  ["interface.t_s"] = 1877.9194980354534,
+  ["peak.abs_beta_deg"] = 0.9542428888574362,
+  ["peak.qbar_psf"] = 227.1618756424884,
   ["peak.shr_btu_ft2_s"] = 90.16375854274254,
   ["phase.sequence"] = "0,1,2,3,4",
   ["phase.t_change.1"] = 351.44,

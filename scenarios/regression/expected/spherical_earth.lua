@@ -4,12 +4,12 @@
 -- Engine arfds 0.1.0.
 return {
   ["interface.V_fps"] = 1500,
-  ["interface.delanud_deg"] = -0.81125891038919,
-  ["interface.h_ft"] = 66707.94105284046,
-  ["interface.range_nmi"] = 24.030085844617656,
-  ["interface.t_s"] = 1884.3140703617826,
-  ["peak.abs_beta_deg"] = 1.105095623262965,
-  ["peak.qbar_psf"] = 240.4275378680026,
+  ["interface.delanud_deg"] = -0.8112589103891673,
+  ["interface.h_ft"] = 66707.94106260125,
+  ["interface.range_nmi"] = 24.030085844039313,
+  ["interface.t_s"] = 1884.3140703411739,
+  ["peak.abs_beta_deg"] = 1.1050956232629536,
+  ["peak.qbar_psf"] = 240.42753795522043,
   ["peak.shr_btu_ft2_s"] = 85.21514674862422,
   ["phase.sequence"] = "0,1,2,3,4",
   ["phase.t_change.1"] = 290.76,

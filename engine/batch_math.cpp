@@ -3,7 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#if defined(ARFDS_HAVE_LIBMVEC) && defined(__x86_64__) && defined(__GNUC__)
+// GCC only: clang 14 passes the __m256d arguments of these declarations in memory (the
+// pre-AVX convention) even from AVX2 code, which libmvec does not read; it takes the scalar path.
+#if defined(ARFDS_HAVE_LIBMVEC) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define ARFDS_LIBMVEC 1
 #include <immintrin.h>
 #else
@@ -12,15 +14,29 @@
 
 namespace arfds::batch_math {
 
-void atan2_scalar(const Lanes& y, const Lanes& x, Lanes& out) {
-  for (int i = 0; i < 4; ++i) out[i] = std::atan2(y[i], x[i]);
+namespace {
+// The scalar path: one libm call a lane.
+void atan2_lanes(double y0, double y1, double y2, double y3, double x0, double x1, double x2,
+                 double x3, double* out) {
+  out[0] = std::atan2(y0, x0);
+  out[1] = std::atan2(y1, x1);
+  out[2] = std::atan2(y2, x2);
+  out[3] = std::atan2(y3, x3);
 }
-
-void sincos_scalar(const Lanes& a, Lanes& s, Lanes& c) {
+void sincos_lanes(double a0, double a1, double a2, double a3, double* s, double* c) {
+  const double a[4] = {a0, a1, a2, a3};
   for (int i = 0; i < 4; ++i) {
     s[i] = std::sin(a[i]);
     c[i] = std::cos(a[i]);
   }
+}
+}  // namespace
+
+void atan2_scalar(const Lanes& y, const Lanes& x, Lanes& out) {
+  atan2_lanes(y[0], y[1], y[2], y[3], x[0], x[1], x[2], x[3], out.data());
+}
+void sincos_scalar(const Lanes& a, Lanes& s, Lanes& c) {
+  sincos_lanes(a[0], a[1], a[2], a[3], s.data(), c.data());
 }
 
 #if ARFDS_LIBMVEC
@@ -54,7 +70,10 @@ __attribute__((target("avx2,fma"))) void sincos_avx2(double a0, double a1, doubl
 #pragma GCC pop_options
 
 bool vector_available() {
-  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  static const bool yes = [] {
+    __builtin_cpu_init();  // in case the first use is from another static initialiser
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  }();
   return yes;
 }
 void atan2_vector(const Lanes& y, const Lanes& x, Lanes& out) {
@@ -74,23 +93,6 @@ void sincos_vector(const Lanes&, Lanes&, Lanes&) {
   throw std::logic_error("batch_math: built without libmvec");
 }
 #endif
-
-namespace {
-void atan2_lanes(double y0, double y1, double y2, double y3, double x0, double x1, double x2,
-                 double x3, double* out) {
-  out[0] = std::atan2(y0, x0);
-  out[1] = std::atan2(y1, x1);
-  out[2] = std::atan2(y2, x2);
-  out[3] = std::atan2(y3, x3);
-}
-void sincos_lanes(double a0, double a1, double a2, double a3, double* s, double* c) {
-  const double a[4] = {a0, a1, a2, a3};
-  for (int i = 0; i < 4; ++i) {
-    s[i] = std::sin(a[i]);
-    c[i] = std::cos(a[i]);
-  }
-}
-}  // namespace
 
 namespace detail {
 const Impl& impl() {

@@ -519,8 +519,8 @@ void Simulation::eval_major() {
   const Block* const* ptrs = major_ptrs_.data();
   Context& ctx = ctx_;
   if (!strided_ && override_sig_.empty()) {
-    // The common case: every block hits, nothing forced. One indirect call per block or tape.
-    for (const Block* b : major_fast_) b->output(ctx);
+    // The common case: every block hits, nothing forced. One call site per block or tape.
+    call_each<256>(major_fast_, [&ctx](const Block* b) { b->output(ctx); });
   } else {
     const std::uint32_t* ids = major_list_.data();
     const bool any_override = !override_sig_.empty();
@@ -546,7 +546,7 @@ void Simulation::eval_minor(double t, const double* x) {
   const Block* const* ptrs = minor_ptrs_.data();
   Context& ctx = ctx_;
   if (override_sig_.empty()) {
-    for (const Block* b : minor_fast_) b->output(ctx);
+    call_each<128>(minor_fast_, [&ctx](const Block* b) { b->output(ctx); });
   } else {
     const std::uint32_t* ids = minor_list_.data();
     for (std::size_t k = 0; k < n; ++k) {
@@ -558,7 +558,7 @@ void Simulation::eval_minor(double t, const double* x) {
 }
 
 void Simulation::derivatives() {
-  for (const Block* p : deriv_ptrs_) p->derivatives(ctx_);
+  call_each<32>(deriv_ptrs_, [this](const Block* p) { p->derivatives(ctx_); });
 }
 
 namespace {

@@ -19,12 +19,34 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/context.hpp"
 #include "engine/diagram.hpp"
 
 namespace arfds {
+
+namespace detail {
+template <class F, std::size_t... I>
+inline bool call_sites(const Block* const* p, std::size_t n, F& f, std::index_sequence<I...>) {
+  return ((I < n ? (f(p[I]), true) : false) && ...);
+}
+}  // namespace detail
+
+// f(b) for each block b of a list that is the same on every pass or step, from one call site
+// per position: the first kSites entries through an unrolled sequence, the rest in a loop.
+// Each of those sites then always calls the same block, and the CPU predicts its indirect
+// call; from one shared site the target changes on every call and is mostly mispredicted
+// (docs/architecture.md, "One call site per position"). Each f (a lambda: its own type) gets
+// its own copy of the sites.
+template <std::size_t kSites, class F>
+inline void call_each(const std::vector<const Block*>& list, F&& f) {
+  const Block* const* p = list.data();
+  const std::size_t n = list.size();
+  if (!detail::call_sites(p, n, f, std::make_index_sequence<kSites>{})) return;
+  for (std::size_t i = kSites; i < n; ++i) f(p[i]);
+}
 
 enum class Scheme : int { RK2 = 1, RK4 = 2, AM2 = 3, AM4 = 4 };
 
@@ -149,7 +171,7 @@ class Simulation {
   void for_each_hit(const std::vector<std::uint32_t>& ids, const std::vector<const Block*>& ptrs,
                     F&& f) const {
     if (updates_every_step_) {
-      for (const Block* p : ptrs) f(p);
+      call_each<64>(ptrs, f);
       return;
     }
     for (std::size_t k = 0; k < ids.size(); ++k)

@@ -100,7 +100,7 @@ TEST_CASE("batch sin and cos give libm's values to a few ulp", "[engine][batch_m
 
 TEST_CASE("batch math uses the vector library exactly where the CPU has it",
           "[engine][batch_math]") {
-#if defined(ARFDS_HAVE_LIBMVEC) && defined(__x86_64__)
+#if defined(ARFDS_HAVE_LIBMVEC) && defined(__x86_64__) && !defined(__clang__)
   CHECK(batch_math::vectorised() == batch_math::vector_available());
   CHECK(batch_math::vector_available() ==
         (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")));

@@ -58,7 +58,8 @@ namespace {
 __attribute__((target("avx2,fma"))) void atan2_avx2(double y0, double y1, double y2, double y3,
                                                     double x0, double x1, double x2, double x3,
                                                     double* out) {
-  _mm256_storeu_pd(out, _ZGVdN4vv_atan2(_mm256_set_pd(y3, y2, y1, y0), _mm256_set_pd(x3, x2, x1, x0)));
+  const __m256d y = _mm256_set_pd(y3, y2, y1, y0), x = _mm256_set_pd(x3, x2, x1, x0);
+  _mm256_storeu_pd(out, _ZGVdN4vv_atan2(y, x));
 }
 __attribute__((target("avx2,fma"))) void sincos_avx2(double a0, double a1, double a2, double a3,
                                                      double* s, double* c) {
@@ -97,7 +98,8 @@ void sincos_vector(const Lanes&, Lanes&, Lanes&) {
 namespace detail {
 const Impl& impl() {
 #if ARFDS_LIBMVEC
-  static const Impl i = vector_available() ? Impl{atan2_avx2, sincos_avx2} : Impl{atan2_lanes, sincos_lanes};
+  static const Impl i = vector_available() ? Impl{atan2_avx2, sincos_avx2}
+                                           : Impl{atan2_lanes, sincos_lanes};
 #else
   static const Impl i{atan2_lanes, sincos_lanes};
 #endif

@@ -76,7 +76,8 @@ void check_sincos(F batch) {
     batch(in, s, c);
     for (int j = 0; j < 4; ++j) {
       const double rs = std::sin(in[j]), rc = std::cos(in[j]);
-      INFO("x = " << in[j] << ": sin " << s[j] << " (libm " << rs << "), cos " << c[j] << " (libm " << rc << ")");
+      INFO("x = " << in[j] << ": sin " << s[j] << " (libm " << rs << "), cos " << c[j]
+                  << " (libm " << rc << ")");
       REQUIRE(ulps_apart(s[j], rs) <= 4);
       REQUIRE(ulps_apart(c[j], rc) <= 4);
     }

@@ -173,7 +173,8 @@ TEST_CASE("inertial, RG, Earth-fixed and geodetic conversions", "[physics][frame
 
 TEST_CASE("latitude and longitude trigonometry from the position vector", "[physics][frames]") {
   // The sines and cosines geocentric_trig_from_inertial takes from x, y, z agree with sin/cos
-  // of the angles geocentric_from_inertial returns, to rounding (a few 1e-16), at every octant and on the polar axis.
+  // of the angles geocentric_from_inertial returns, to rounding (a few 1e-16), at every
+  // octant and on the polar axis.
   constexpr double kUlps = 4e-16;
   for (double lat : {-90.0, -89.999, -47.84, -1e-9, 0.0, 12.0, 47.84, 89.9999, 90.0}) {
     for (double lon : {-180.0, -135.0, -90.0, -17.2, 0.0, 17.2, 90.0, 120.5, 179.99}) {

@@ -95,18 +95,18 @@ void sincos_vector(const Lanes&, Lanes&, Lanes&) {
 }
 #endif
 
+bool vectorised() { return ARFDS_LIBMVEC && vector_available(); }
+
 namespace detail {
 const Impl& impl() {
 #if ARFDS_LIBMVEC
-  static const Impl i = vector_available() ? Impl{atan2_avx2, sincos_avx2}
-                                           : Impl{atan2_lanes, sincos_lanes};
+  static const Impl i = vectorised() ? Impl{atan2_avx2, sincos_avx2}
+                                     : Impl{atan2_lanes, sincos_lanes};
 #else
   static const Impl i{atan2_lanes, sincos_lanes};
 #endif
   return i;
 }
 }  // namespace detail
-
-bool vectorised() { return detail::impl().atan2 != &atan2_lanes; }
 
 }  // namespace arfds::batch_math

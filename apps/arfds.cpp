@@ -256,7 +256,8 @@ int check_diagram(const std::string& file) {
   try {
     d = Diagram::check(file);  // every block-level problem, not just the first
   } catch (const LoadErrors& e) {
-    std::cerr << e.what() << "\n" << file << ": " << e.all().size() << " problems\n";
+    const std::size_t n = e.all().size();
+    std::cerr << e.what() << "\n" << file << ": " << n << (n == 1 ? " problem\n" : " problems\n");
     return kInputError;
   } catch (const LoadError& e) {
     std::cerr << e.what() << "\n";

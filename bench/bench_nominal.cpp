@@ -1,6 +1,8 @@
 // The nominal entry as a benchmark: 25 steps/s, RK2, ten signals recorded at 1 Hz into
 // memory, from the listing's initial conditions to the interface (h < 70,000 ft and
-// V < 1,500 ft/s). Run: ./build/bench_nominal
+// V < 1,500 ft/s). BM_LoadOrbiter times what comes before it: loading the orbiter diagram
+// (every YAML file, the aerodynamic tables, the builder's two walks, the plan).
+// Run: ./build/bench_nominal
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -50,6 +52,15 @@ void BM_NominalEntry(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(steps) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_NominalEntry)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_LoadOrbiter(benchmark::State& state) {
+  const std::string file = std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/orbiter.yaml";
+  for (auto _ : state) {
+    auto d = Diagram::load(file);
+    benchmark::DoNotOptimize(d.get());
+  }
+}
+BENCHMARK(BM_LoadOrbiter)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace arfds

@@ -191,6 +191,10 @@ std::filesystem::path BlockSetup::resolve_path(const std::string& relative) cons
   return (std::filesystem::path(file_).parent_path() / p).lexically_normal();
 }
 
+const YAML::Node& BlockSetup::yaml_file(const std::filesystem::path& file) {
+  return builder_.parsed(file);
+}
+
 void BlockSetup::continuous_states(std::size_t n) { n_cstate_ = n; }
 
 void BlockSetup::reserve_work(std::size_t bytes, std::size_t align) {

@@ -80,6 +80,10 @@ class BlockSetup {
   YAML::Node params_node() const;
   // A file named relative to the diagram file that declares the block.
   std::filesystem::path resolve_path(const std::string& relative) const;
+  // A YAML data file (a vehicle file), parsed once per diagram load however many blocks
+  // read it, in both walks. A missing file, one over the size limit or a syntax error
+  // throws LoadError at the file's own line.
+  const YAML::Node& yaml_file(const std::filesystem::path& file);
 
   // ---- data shared between blocks --------------------------------------------
   // An immutable object loaded from files (a vehicle's aerodynamic data base, its

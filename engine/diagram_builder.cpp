@@ -30,15 +30,15 @@ std::string nesting_message(const YAML::DeepRecursion& e) {
 YAML::Node parse_yaml_file(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
-    throw LoadError({file.string(), 0, 0}, "", "cannot open diagram file (no such file)");
+    throw LoadError({file.string(), 0, 0}, "", "cannot open YAML file (no such file)");
   const auto size = std::filesystem::file_size(file, ec);
-  if (ec) throw LoadError({file.string(), 0, 0}, "", "cannot read diagram file: " + ec.message());
+  if (ec) throw LoadError({file.string(), 0, 0}, "", "cannot read YAML file: " + ec.message());
   if (size > kMaxFileBytes)
     throw LoadError({file.string(), 0, 0}, "",
-                    "diagram file is " + std::to_string(size) + " bytes; the limit is " +
+                    "YAML file is " + std::to_string(size) + " bytes; the limit is " +
                         std::to_string(kMaxFileBytes));
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw LoadError({file.string(), 0, 0}, "", "cannot open diagram file");
+  if (!in) throw LoadError({file.string(), 0, 0}, "", "cannot open YAML file");
   std::stringstream ss;
   ss << in.rdbuf();
   try {

@@ -58,6 +58,10 @@ class DiagramBuilder {
     return it == shared_.end() ? nullptr : it->second;
   }
   void keep_shared(const std::string& key, std::shared_ptr<const void> v) { shared_.emplace(key, std::move(v)); }
+  // A diagram or data file parsed once per load: discovery and build both walk every
+  // file, several entries may name one data file, and several blocks read one vehicle
+  // file (BlockSetup::yaml_file). Keyed by the lexically normal path.
+  const YAML::Node& parsed(const std::filesystem::path& file);
 
  private:
   std::map<std::string, std::shared_ptr<const void>> shared_;
@@ -78,9 +82,6 @@ class DiagramBuilder {
     bool feedthrough;
   };
 
-  // A diagram or data file parsed once per load: discovery and build both walk every
-  // file, and several entries may name one data file.
-  const YAML::Node& parsed(const std::filesystem::path& file);
   std::map<std::string, YAML::Node> parsed_;
 
 

@@ -20,7 +20,10 @@ bool axis_matches(const std::string& csv_axis, FlightVar v) {
 }  // namespace
 
 AeroDatabase AeroDatabase::load(const std::string& vehicle_yaml) {
-  const YAML::Node root = aero_yaml::load_file(vehicle_yaml);
+  return from_document(aero_yaml::load_file(vehicle_yaml), vehicle_yaml);
+}
+
+AeroDatabase AeroDatabase::from_document(const YAML::Node& root, const std::string& vehicle_yaml) {
   const std::string dir = std::filesystem::path(vehicle_yaml).parent_path().string();
   return from_node(aero_yaml::section(root, "aero", vehicle_yaml), dir, vehicle_yaml);
 }

@@ -25,6 +25,8 @@ class AeroDatabase {
  public:
   // Loads the `aero:` section of a vehicle YAML file. Throws LoadError.
   static AeroDatabase load(const std::string& vehicle_yaml);
+  // The same from the vehicle file's parsed document (`root`), read from `vehicle_yaml`.
+  static AeroDatabase from_document(const YAML::Node& root, const std::string& vehicle_yaml);
   // `aero` is the section node; CSV files are relative to `vehicle_dir`/<directory>.
   static AeroDatabase from_node(const YAML::Node& aero, const std::string& vehicle_dir,
                                 const std::string& file);

@@ -50,7 +50,9 @@ class AeroDatabaseBlock final : public Block {
   explicit AeroDatabaseBlock(BlockSetup& s) {
     const std::string file = aero_vehicle_path(s);
     // One load per diagram (BlockSetup::shared): the CSVs are most of the load time.
-    db_ = aero_load_for_block(s, [&] { return s.shared<AeroDatabase>(file, [&] { return AeroDatabase::load(file); }); });
+    db_ = aero_load_for_block(s, [&] {
+      return s.shared<AeroDatabase>(file, [&] { return AeroDatabase::from_document(s.yaml_file(file), file); });
+    });
     for (std::size_t v = 0; v < kFlightVarCount; ++v) in_[v] = s.input(std::string(kFlightVarNames[v]));
     for (std::size_t c = 0; c < kAeroCoefCount; ++c)
       out_[c] = s.output(std::string(kAeroCoefNames[c]), SigType::Real,

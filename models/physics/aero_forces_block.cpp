@@ -64,7 +64,8 @@ class AeroForcesBlock final : public Block {
  public:
   explicit AeroForcesBlock(BlockSetup& s) {
     const std::string file = aero_vehicle_path(s);
-    const AeroVehicle v = aero_load_for_block(s, [&] { return *s.shared<AeroVehicle>(file, [&] { return AeroVehicle::load(file); }); });
+    const AeroVehicle v = aero_load_for_block(
+        s, [&] { return *s.shared<AeroVehicle>(file, [&] { return AeroVehicle::from_node(s.yaml_file(file), file); }); });
     g0_ = v.g0_ftps2;
     elevon_ref_ = v.elevon_hinge_ref_ft2in;
     rudder_ref_ = v.rudder_hinge_ref_ft2in;

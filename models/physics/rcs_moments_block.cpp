@@ -20,7 +20,8 @@ class RcsMomentsBlock final : public Block {
 
   explicit RcsMomentsBlock(BlockSetup& s) {
     const std::string file = aero_vehicle_path(s);
-    rcs_ = aero_load_for_block(s, [&] { return *s.shared<RcsInterference>(file, [&] { return RcsInterference::load(file); }); });
+    rcs_ = aero_load_for_block(
+        s, [&] { return *s.shared<RcsInterference>(file, [&] { return RcsInterference::from_node(s.yaml_file(file), file); }); });
     static constexpr const char* kJets[6] = {"ROLP", "ROLN", "PITP", "PITN", "YAWP", "YAWN"};
     for (int i = 0; i < 6; ++i) jets_[i] = s.input(kJets[i]);
     qbar_ = s.input("qbar_psf");

@@ -154,7 +154,7 @@ class RigidBody6Dof final : public Block {
     try {
       if (s.has("earth_file")) {
         const auto path = s.resolve_path(s.text("earth_file"));
-        earth_ = physics::earth_from_yaml(YAML::LoadFile(path.string()), path.string());
+        earth_ = physics::earth_from_yaml(s.yaml_file(path), path.string());
       } else {
         earth_ = physics::earth_preset(s.text("earth", "arfds_oblate"));
       }
@@ -165,6 +165,8 @@ class RigidBody6Dof final : public Block {
                                         s.reals("wind_z_ft_s"));
     } catch (const std::invalid_argument& e) {
       s.fail(e.what());
+    } catch (const LoadError& e) {  // the earth file's own file:line (BlockSetup::yaml_file)
+      s.fail(std::string("earth_file: ") + e.what());
     } catch (const YAML::Exception& e) {
       s.fail(std::string("earth_file: ") + e.what());
     }

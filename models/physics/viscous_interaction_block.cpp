@@ -7,7 +7,6 @@
 #include "engine/registry.hpp"
 #include "models/physics/aero_block_util.hpp"
 #include "models/physics/aero_vehicle.hpp"
-#include "models/physics/aero_yaml.hpp"
 #include "models/physics/viscous_interaction.hpp"
 
 namespace arfds {
@@ -17,8 +16,9 @@ class ViscousInteractionBlock final : public Block {
   explicit ViscousInteractionBlock(BlockSetup& s) {
     const std::string file = aero_vehicle_path(s);
     aero_load_for_block(s, [&] {
-      k_ = *s.shared<ViscousConstants>(file, [&] { return ViscousConstants::from_node(aero_yaml::load_file(file), file); });
-      rnref_ft_ = s.shared<AeroVehicle>(file, [&] { return AeroVehicle::load(file); })->rnref_ft;
+      const YAML::Node& root = s.yaml_file(file);
+      k_ = *s.shared<ViscousConstants>(file, [&] { return ViscousConstants::from_node(root, file); });
+      rnref_ft_ = s.shared<AeroVehicle>(file, [&] { return AeroVehicle::from_node(root, file); })->rnref_ft;
       return 0;
     });
     mach_ = s.input("mach");

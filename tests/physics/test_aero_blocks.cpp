@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "../common/alloc_counter.hpp"  // the one file of test_physics that counts operator new
@@ -268,4 +270,29 @@ blocks:
     CHECK(arfds::test::g_allocs.load() == 0);
     CHECK(sim.signal("db.CL") != 0.0);
   }
+}
+
+TEST_CASE("aero blocks: a YAML mistake in the vehicle file names the vehicle file's line", "[aero][blocks]") {
+  // The four aero blocks read one vehicle file (parsed once per load); a syntax error in it
+  // is reported at its own file and line, inside the message of the block that read it.
+  const auto dir = std::filesystem::temp_directory_path() / "arfds_vehicle_syntax_test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "vehicle.yaml";
+  std::ofstream(file) << "aero:\n  directory: .\n  coefficients: [1, 2]]\nweight_lb: 1\n";
+  const std::string yaml = R"(
+inputs: [u]
+blocks:
+  - {name: rcs, type: rcs_moments, inputs: {ROLP: u, ROLN: u, PITP: u, PITN: u, YAWP: u, YAWN: u, qbar_psf: u, mach: u},
+     params: {vehicle: )" + file.string() + R"(}}
+)";
+  try {
+    Diagram::load_string(yaml, "bad.yaml");
+    FAIL("no error");
+  } catch (const LoadError& e) {
+    const std::string m = e.what();
+    CHECK(m.find("bad.yaml:4") != std::string::npos);
+    CHECK(m.find("'rcs'") != std::string::npos);
+    CHECK(m.find(file.string() + ":3") != std::string::npos);
+  }
+  std::filesystem::remove_all(dir);
 }

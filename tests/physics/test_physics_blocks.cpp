@@ -7,6 +7,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "engine/diagram.hpp"
@@ -244,4 +246,46 @@ blocks:
     CHECK(a.signal(n) == b.signal(n));
   CHECK(a.signal("rb.q_rad_s") != 0.0);
   CHECK_THROWS_WITH(with(", geodetic_outputs: maybe"), Catch::Contains("geodetic_outputs"));
+}
+
+TEST_CASE("rigid_body_6dof earth_file: the earth model read from a YAML file", "[physics][blocks]") {
+  // A file naming the round rotating NESC Earth flies the free body exactly as the preset
+  // does; a file changing only J2 moves the gravity by the J2 term (a few parts in 1e4 at
+  // 30 deg latitude); a missing file, or a YAML mistake in one, is a load error naming it.
+  const auto dir = std::filesystem::temp_directory_path() / "arfds_earth_file_test";
+  std::filesystem::create_directories(dir);
+  auto write = [&](const char* name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  const std::string same = write("same.yaml", "preset: nesc_round_rotating\n");
+  const std::string j2 = write("j2.yaml", "preset: nesc_round_rotating\nj2: 1.0826e-3\n");
+  const std::string broken = write("broken.yaml", "preset: nesc_round_rotating\nj2: [1.0]]\n");
+  auto body = [](const std::string& earth_params) {  // earth_params replaces `earth: EARTH`
+    std::string y = kFreeBody;
+    y.replace(y.find("earth: EARTH"), 12, earth_params);
+    return Diagram::load_string(y, "free_body");
+  };
+  auto fly = [&](const std::string& earth_params) {
+    Simulation sim(body(earth_params));
+    sim.options().steps_per_second = 50.0;
+    sim.set_param("rb.ic_lat_gd_deg", 30.0);
+    sim.set_param("rb.ic_height_ft", 300000.0);
+    sim.set_param("rb.ic_ve_ft_s", 20000.0);
+    sim.start();
+    sim.run_until(20.0);
+    sim.evaluate();
+    return std::array<double, 3>{sim.signal("rb.altitude_ft"), sim.signal("rb.lat_gc_deg"),
+                                 sim.signal("rb.gravity_ft_s2")};
+  };
+  const auto preset = fly("earth: nesc_round_rotating");
+  CHECK(fly("earth_file: " + same) == preset);
+  const auto with_j2 = fly("earth_file: " + j2);
+  CHECK(with_j2[2] != preset[2]);
+  CHECK(std::abs(with_j2[2] - preset[2]) < 1e-3 * preset[2]);
+  CHECK_THROWS_WITH(body("earth_file: " + broken),
+                    Catch::Contains("block 'rb'") && Catch::Contains("broken.yaml:2:"));
+  CHECK_THROWS_WITH(body("earth_file: " + (dir / "none.yaml").string()),
+                    Catch::Contains("none.yaml"));
+  std::filesystem::remove_all(dir);
 }

@@ -76,10 +76,11 @@ blocks:
   - {name: ccd1, type: sum, inputs: [gcd_cd, viscous.CDV]}
   - {name: cy_beta, type: product, inputs: [db.CYB, body.beta_deg]}
   - {name: cy_side, type: gain, inputs: {u: cy_beta}, params: {k: GCYB}}
-  - {name: ref_area, type: constant, params: {value: S}}
-  - {name: weight, type: constant, params: {value: WEIGHT}}
-  - {name: qs_lbf, type: product, inputs: [air.qbar_lbf_ft2, ref_area], params: {k: 32.174}}
-  - {name: qs_over_mass, type: divide, inputs: {a: qs_lbf, b: weight}}    # QSO = QB*S*OMASSI, OMASS = WEIGHT/32.174 (000667, 001703)
+  - {name: ref_area, type: constant, params: {value: S}, units: {y: ft^2}}
+  - {name: weight, type: constant, params: {value: WEIGHT}, units: {y: lb}}
+  # QB*S*32.174 (lbf ft/s^2): divided by the weight in lb it is QB*S over the mass
+  - {name: qs_g0, type: product, inputs: [air.qbar_lbf_ft2, ref_area], params: {k: 32.174}, units: {y: lbf*ft/s^2}}
+  - {name: qs_over_mass, type: divide, inputs: {a: qs_g0, b: weight}, units: {y: ft/s^2}}    # QSO = QB*S*OMASSI, OMASS = WEIGHT/32.174 (000667, 001703)
   # ---- entry guidance (002065-003646): every pass, or every GUIDDT with function switch 1 ----
   - name: guidance
     type: entry_guidance

@@ -31,7 +31,9 @@ std::string unit_of_suffix(const std::string& name) {
   if (ends_with(last, "_ft_s")) return "ft/s";
   if (ends_with(last, "_fps")) return "ft/s";
   if (ends_with(last, "_ft")) return "ft";
-  if (ends_with(last, "_psf")) return "lbf/ft^2";
+  if (ends_with(last, "_psf") || ends_with(last, "_lbf_ft2")) return "lbf/ft^2";
+  if (ends_with(last, "_fps2")) return "ft/s^2";
+  if (ends_with(last, "_lbf")) return "lbf";
   return "";
 }
 }  // namespace

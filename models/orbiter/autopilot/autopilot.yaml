@@ -12,12 +12,12 @@ blocks:
   # FGV = RTD*GE*SINPHI*COSTHE*VI, GE = 32.217 ft/s^2, VI = 1/V; RPRI = RDG - FGV (004002-004006).
   # SINPHI and COSTHE are inputs: the listing's values from the equations of motion (001322,
   # 001331, the rigid body's sin_phi and cos_theta), not formed again from PHIDG and THEDG.
-  - {name: fgv_v, type: product, inputs: [sin_phi, cos_theta], params: {k: 1845.898128572973}}  # RTD*GE = (180/pi)*32.217 deg ft/s^2
-  - {name: fgv, type: divide, inputs: {a: fgv_v, b: v_ft_s}}
+  - {name: fgv_v, type: product, inputs: [sin_phi, cos_theta], params: {k: 1845.898128572973}, units: {y: deg*ft/s^2}}  # RTD*GE = (180/pi)*32.217 deg ft/s^2
+  - {name: fgv, type: divide, inputs: {a: fgv_v, b: v_ft_s}, units: {y: deg/s}}
   - {name: r_prime, type: sum, inputs: [r_deg_s, fgv], params: {signs: "+-"}, units: {y: deg/s}}
   # BATADT = PDG*SINALP - RPRI*COSALP (004010); SINALP, COSALP, TANALP are inputs (001572-001576)
-  - {name: p_sin_alpha, type: product, inputs: [p_deg_s, sin_alpha]}
-  - {name: rp_cos_alpha, type: product, inputs: [r_prime, cos_alpha]}
+  - {name: p_sin_alpha, type: product, inputs: [p_deg_s, sin_alpha], units: {y: deg/s}}
+  - {name: rp_cos_alpha, type: product, inputs: [r_prime, cos_alpha], units: {y: deg/s}}
   - {name: beta_dot, type: sum, inputs: [p_sin_alpha, rp_cos_alpha], params: {signs: "+-"}, units: {y: deg/s}}
   # ERRPHI = PHICM - PHIDG (003776), used by B3(a) and B9(b)
   - {name: errphi, type: sum, inputs: [phi_cmd_deg, phi_deg], params: {signs: "+-"}, units: {y: deg}}

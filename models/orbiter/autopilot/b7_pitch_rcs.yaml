@@ -17,11 +17,12 @@ blocks:
     type: quantizer_hysteresis
     inputs: {u: piterr, enable: qbar_le_20}
     params: {thresholds: [0.2, 0.25], levels: [2]}
+    units: {y: jets}
   # jets on each side: the positive and negative parts of the signed count
   - {name: no_jets, type: constant, params: {value: 0.0}}
   - {name: minus_jets, type: gain, inputs: {u: jets}, params: {k: -1.0}}
-  - {name: neg_jets, type: max, inputs: [minus_jets, no_jets]}
-  - {name: pos_jets, type: max, inputs: [jets, no_jets]}
+  - {name: neg_jets, type: max, inputs: [minus_jets, no_jets], units: {y: jets}}
+  - {name: pos_jets, type: max, inputs: [jets, no_jets], units: {y: jets}}
 outputs:
   pitch_jets: jets.y
   pitn: neg_jets.y

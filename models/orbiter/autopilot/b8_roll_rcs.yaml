@@ -22,11 +22,12 @@ blocks:
     type: quantizer_hysteresis
     inputs: {u: erroll, enable: qbar_le_10}
     params: {thresholds: [0.05, 0.2, 1.0], levels: [2, 4]}
+    units: {y: jets}
   # jets on each side: the positive and negative parts of the signed count
   - {name: no_jets, type: constant, params: {value: 0.0}}
   - {name: minus_jets, type: gain, inputs: {u: jets}, params: {k: -1.0}}
-  - {name: neg_jets, type: max, inputs: [minus_jets, no_jets]}
-  - {name: pos_jets, type: max, inputs: [jets, no_jets]}
+  - {name: neg_jets, type: max, inputs: [minus_jets, no_jets], units: {y: jets}}
+  - {name: pos_jets, type: max, inputs: [jets, no_jets], units: {y: jets}}
 outputs:
   roll_jets: jets.y
   roln: neg_jets.y

@@ -60,13 +60,15 @@ blocks:
   - {name: qbar_lt_20, type: compare, inputs: {a: qbar_psf, b: twenty_psf}, params: {op: lt}}
   - {name: jets_b_two, type: limiter, inputs: {u: jets_b_full}, params: {min: -2.0, max: 2.0}}
   - {name: jets_b, type: switch, inputs: {cond: qbar_lt_20, a: jets_b_two, b: jets_b_full}}
-  - {name: jets, type: switch, inputs: {cond: regime_a, a: jets_a, b: jets_b}}
-  - {name: erryaw_selected, type: switch, inputs: {cond: regime_a, a: erryaw_a, b: erryaw_b}}
+  - {name: jets, type: switch, inputs: {cond: regime_a, a: jets_a, b: jets_b}, units: {y: jets}}
+  # ERRYAW is a composite: rate terms (BATADT, RPRI) plus angle terms with an implied 1/s gain
+  # (ERPHLM*SINALP, BLL) -- labelled deg/s, as ERROLL is (B8).
+  - {name: erryaw_selected, type: switch, inputs: {cond: regime_a, a: erryaw_a, b: erryaw_b}, units: {y: deg/s}}
   # jets on each side: the positive and negative parts of the signed count
   - {name: no_jets, type: constant, params: {value: 0.0}}
   - {name: minus_jets, type: gain, inputs: {u: jets}, params: {k: -1.0}}
-  - {name: neg_jets, type: max, inputs: [minus_jets, no_jets]}
-  - {name: pos_jets, type: max, inputs: [jets, no_jets]}
+  - {name: neg_jets, type: max, inputs: [minus_jets, no_jets], units: {y: jets}}
+  - {name: pos_jets, type: max, inputs: [jets, no_jets], units: {y: jets}}
 outputs:
   yaw_jets: jets.y
   yawn: neg_jets.y

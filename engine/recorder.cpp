@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -47,9 +48,15 @@ std::string number(double v) { return std::isfinite(v) ? format_double(v) : "nul
 }  // namespace json
 
 std::string format_double(double v) {
+  std::string s;
+  append_double(s, v);
+  return s;
+}
+
+void append_double(std::string& out, double v) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
+  const auto r = std::to_chars(b, b + sizeof b, v, std::chars_format::general, 17);
+  out.append(b, static_cast<std::size_t>(r.ptr - b));  // 24 characters at most: never fails
 }
 
 // ---- AtomicFile -------------------------------------------------------------
@@ -134,12 +141,11 @@ void CsvRecorder::open(const std::filesystem::path& file, std::vector<Column> co
 }
 
 void CsvRecorder::row(double t, const double* v) {
-  char b[32];
   line_.clear();
-  line_.append(b, static_cast<std::size_t>(std::snprintf(b, sizeof b, "%.17g", t)));
+  append_double(line_, t);
   for (std::size_t i = 0; i < n_; ++i) {
     line_.push_back(',');
-    line_.append(b, static_cast<std::size_t>(std::snprintf(b, sizeof b, "%.17g", v[i])));
+    append_double(line_, v[i]);
   }
   line_.push_back('\n');
   file_.write(line_);

@@ -24,6 +24,9 @@ std::string number(double v);
 // "%.17g": the shortest printf format that round-trips every double, so the
 // same run gives bit-identical files.
 std::string format_double(double v);
+// Appends v as printf's "%.17g" writes it (the same characters), through std::to_chars,
+// which is about 5x faster than snprintf: the recorder writes every value this way.
+void append_double(std::string& out, double v);
 
 // A file written under `<final>.partial` and renamed to `<final>` by commit().
 // Destroyed without commit(), it removes the partial file.

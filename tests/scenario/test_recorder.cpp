@@ -1,6 +1,14 @@
 // The recorder: the listing's record schedule, CSV with units, atomic files.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
 #include "engine/recorder.hpp"
 #include "json_read.hpp"
 #include "scenario_test_util.hpp"
@@ -106,4 +114,40 @@ return {}
   const auto m = test_json::parse(slurp(o.out_dir / "a" / "manifest.json"));
   CHECK(m["recorded_columns"].arr.size() == 3);
   CHECK(m["recorded_time_column"].str == "time");
+}
+
+TEST_CASE("values are written exactly as printf's %.17g writes them", "[recorder]") {
+  // append_double (std::to_chars) against the C library's own formatting: random bit
+  // patterns (every exponent, subnormals), integers, powers of ten, signed zeros, the
+  // extremes and the non-finite values.
+  std::vector<double> v = {0.0, -0.0, 1.0, -1.0, 0.1, 1e16, 1e17, 123456789012345678.0,
+                           1e-5, 1e-4, 1e21, 5e-324, 2.2250738585072014e-308,
+                           std::numeric_limits<double>::max(), -std::numeric_limits<double>::min(),
+                           std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN()};
+  for (int e = -320; e <= 308; ++e) v.push_back(std::pow(10.0, e));
+  std::uint64_t x = 0x9e3779b97f4a7c15ull;
+  for (int i = 0; i < 200000; ++i) {  // splitmix64: a fixed, portable sequence
+    x += 0x9e3779b97f4a7c15ull;
+    std::uint64_t z = x;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    z ^= z >> 31;
+    double d;
+    std::memcpy(&d, &z, sizeof d);
+    v.push_back(d);
+  }
+  std::size_t differ = 0;
+  std::string first;
+  for (double d : v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", d);
+    std::string s;
+    append_double(s, d);
+    if (s != b && differ++ == 0) first = s + " against " + b;
+  }
+  INFO(first);
+  CHECK(differ == 0);
+  CHECK(format_double(0.1) == "0.10000000000000001");
 }

@@ -25,7 +25,7 @@ std::string number(double v);
 // same run gives bit-identical files.
 std::string format_double(double v);
 // Appends v as printf's "%.17g" writes it (the same characters), through std::to_chars,
-// which is about 5x faster than snprintf: the recorder writes every value this way.
+// about 3x faster than snprintf in the recorder, which writes every value this way.
 void append_double(std::string& out, double v);
 
 // A file written under `<final>.partial` and renamed to `<final>` by commit().

@@ -192,22 +192,29 @@ TEST_CASE("aero blocks: FUELUSE grows by TISPH x jets x time", "[rcs][blocks]") 
   CHECK(f1 > 0.0);
 }
 
-TEST_CASE("aero blocks: a missing vehicle file is a load error naming the block", "[aero][blocks]") {
+namespace {
+// The message of the load error of an rcs_moments block (line 4 of "bad.yaml") reading
+// `vehicle`; "" when the diagram loads.
+std::string rcs_load_error(const std::string& vehicle) {
   const std::string yaml = R"(
 inputs: [u]
 blocks:
   - {name: rcs, type: rcs_moments, inputs: {ROLP: u, ROLN: u, PITP: u, PITN: u, YAWP: u, YAWN: u, qbar_psf: u, mach: u},
-     params: {vehicle: /nonexistent/vehicle.yaml}}
+     params: {vehicle: )" + vehicle + R"(}}
 )";
   try {
     Diagram::load_string(yaml, "bad.yaml");
-    FAIL("no error");
   } catch (const LoadError& e) {
-    const std::string m = e.what();
-    CHECK(m.find("bad.yaml:4") != std::string::npos);
-    CHECK(m.find("'rcs'") != std::string::npos);
-    CHECK(m.find("/nonexistent/vehicle.yaml") != std::string::npos);
+    return e.what();
   }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("aero blocks: a missing vehicle file is a load error naming the block", "[aero][blocks]") {
+  const std::string m = rcs_load_error("/nonexistent/vehicle.yaml");
+  CHECK_THAT(m, Catch::Contains("bad.yaml:4") && Catch::Contains("'rcs'") &&
+                    Catch::Contains("/nonexistent/vehicle.yaml"));
 }
 
 TEST_CASE("aero blocks: clamped data-base lookups are summarized per table", "[aero][blocks][clamps]") {
@@ -279,20 +286,8 @@ TEST_CASE("aero blocks: a YAML mistake in the vehicle file names the vehicle fil
   std::filesystem::create_directories(dir);
   const auto file = dir / "vehicle.yaml";
   std::ofstream(file) << "aero:\n  directory: .\n  coefficients: [1, 2]]\nweight_lb: 1\n";
-  const std::string yaml = R"(
-inputs: [u]
-blocks:
-  - {name: rcs, type: rcs_moments, inputs: {ROLP: u, ROLN: u, PITP: u, PITN: u, YAWP: u, YAWN: u, qbar_psf: u, mach: u},
-     params: {vehicle: )" + file.string() + R"(}}
-)";
-  try {
-    Diagram::load_string(yaml, "bad.yaml");
-    FAIL("no error");
-  } catch (const LoadError& e) {
-    const std::string m = e.what();
-    CHECK(m.find("bad.yaml:4") != std::string::npos);
-    CHECK(m.find("'rcs'") != std::string::npos);
-    CHECK(m.find(file.string() + ":3") != std::string::npos);
-  }
+  const std::string m = rcs_load_error(file.string());
+  CHECK_THAT(m, Catch::Contains("bad.yaml:4") && Catch::Contains("'rcs'") &&
+                    Catch::Contains(file.string() + ":3"));
   std::filesystem::remove_all(dir);
 }

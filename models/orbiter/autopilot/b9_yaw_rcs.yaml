@@ -61,9 +61,10 @@ blocks:
   - {name: jets_b_two, type: limiter, inputs: {u: jets_b_full}, params: {min: -2.0, max: 2.0}}
   - {name: jets_b, type: switch, inputs: {cond: qbar_lt_20, a: jets_b_two, b: jets_b_full}}
   - {name: jets, type: switch, inputs: {cond: regime_a, a: jets_a, b: jets_b}, units: {y: jets}}
-  # ERRYAW is a composite: rate terms (BATADT, RPRI) plus angle terms with an implied 1/s gain
-  # (ERPHLM*SINALP, BLL) -- labelled deg/s, as ERROLL is (B8).
-  - {name: erryaw_selected, type: switch, inputs: {cond: regime_a, a: erryaw_a, b: erryaw_b}, units: {y: deg/s}}
+  # ERRYAW sums unlike units as the listing does: (a) 3*BATADT [deg/s] - 4*CON1(2,6) [ft/s, the
+  # lagged AY]; (b) ERPHLM*SINALP [deg] - EY2 [deg/s] + BLL [deg]. Labelled "mixed", not "-"
+  # (it is not dimensionless) and not one of its terms' units.
+  - {name: erryaw_selected, type: switch, inputs: {cond: regime_a, a: erryaw_a, b: erryaw_b}, units: {y: mixed}}
   # jets on each side: the positive and negative parts of the signed count
   - {name: no_jets, type: constant, params: {value: 0.0}}
   - {name: minus_jets, type: gain, inputs: {u: jets}, params: {k: -1.0}}

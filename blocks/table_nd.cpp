@@ -21,8 +21,10 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::vector<std::string_view> split_commas(std::string_view line) {
-  std::vector<std::string_view> out;
+// The comma-separated fields of `line`, trimmed, into `out` (reused line after line, so a
+// table's rows cost no allocation each).
+void split_commas(std::string_view line, std::vector<std::string_view>& out) {
+  out.clear();
   std::size_t start = 0;
   for (;;) {
     std::size_t comma = line.find(',', start);
@@ -30,7 +32,6 @@ std::vector<std::string_view> split_commas(std::string_view line) {
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
-  return out;
 }
 
 [[noreturn]] void fail_at(const std::string& file, int line, const std::string& msg) {
@@ -103,6 +104,7 @@ TableND TableND::load_csv(const std::string& path) {
   // bytes a row, where a vector per row cost ~76 (docs/hardening.md).
   std::vector<double> rows;
   std::vector<int> row_line;
+  std::vector<std::string_view> cells;
   std::size_t ncol = 0;
   while (std::getline(in, line)) {
     ++lineno;
@@ -119,7 +121,7 @@ TableND TableND::load_csv(const std::string& path) {
       meta("units:", t.units_);
       continue;
     }
-    auto cells = split_commas(sv);
+    split_commas(sv, cells);
     if (ncol == 0) {  // header
       if (cells.size() < 2 || cells.back() != "value")
         fail_at(path, lineno,

@@ -249,43 +249,48 @@ blocks:
 }
 
 TEST_CASE("rigid_body_6dof earth_file: the earth model read from a YAML file", "[physics][blocks]") {
-  // A file naming the round rotating NESC Earth flies the free body exactly as the preset
-  // does; a file changing only J2 moves the gravity by the J2 term (a few parts in 1e4 at
-  // 30 deg latitude); a missing file, or a YAML mistake in one, is a load error naming it.
+  // A file naming the round NESC Earth flies the free body exactly as the preset does; a
+  // file adding J2 gives the gravitation of the textbook J2 expansion in polar form (an
+  // independent form of the block's Cartesian one); a missing file, or a YAML mistake in
+  // one, is a load error naming the block and the file.
   const auto dir = std::filesystem::temp_directory_path() / "arfds_earth_file_test";
   std::filesystem::create_directories(dir);
   auto write = [&](const char* name, const std::string& text) {
     std::ofstream(dir / name) << text;
     return (dir / name).string();
   };
-  const std::string same = write("same.yaml", "preset: nesc_round_rotating\n");
-  const std::string j2 = write("j2.yaml", "preset: nesc_round_rotating\nj2: 1.0826e-3\n");
-  const std::string broken = write("broken.yaml", "preset: nesc_round_rotating\nj2: [1.0]]\n");
+  const double j2 = 1.0826e-3;
+  const std::string same = write("same.yaml", "preset: nesc_round_nonrotating\n");
+  const std::string with_j2 = write("j2.yaml", "preset: nesc_round_nonrotating\nj2: 1.0826e-3\n");
+  const std::string broken = write("broken.yaml", "preset: nesc_round_nonrotating\nj2: [1.0]]\n");
   auto body = [](const std::string& earth_params) {  // earth_params replaces `earth: EARTH`
     std::string y = kFreeBody;
     y.replace(y.find("earth: EARTH"), 12, earth_params);
     return Diagram::load_string(y, "free_body");
   };
-  auto fly = [&](const std::string& earth_params) {
+  auto fly = [&](const std::string& earth_params, double t_end) {
     Simulation sim(body(earth_params));
     sim.options().steps_per_second = 50.0;
     sim.set_param("rb.ic_lat_gd_deg", 30.0);
     sim.set_param("rb.ic_height_ft", 300000.0);
     sim.set_param("rb.ic_ve_ft_s", 20000.0);
     sim.start();
-    sim.run_until(20.0);
+    if (t_end > 0) sim.run_until(t_end);
     sim.evaluate();
     return std::array<double, 3>{sim.signal("rb.altitude_ft"), sim.signal("rb.lat_gc_deg"),
                                  sim.signal("rb.gravity_ft_s2")};
   };
-  const auto preset = fly("earth: nesc_round_rotating");
-  CHECK(fly("earth_file: " + same) == preset);
-  const auto with_j2 = fly("earth_file: " + j2);
-  CHECK(with_j2[2] != preset[2]);
-  CHECK(std::abs(with_j2[2] - preset[2]) < 1e-3 * preset[2]);
+  CHECK(fly("earth_file: " + same, 20.0) == fly("earth: nesc_round_nonrotating", 20.0));
+  // At the start: r = R + h, geocentric latitude 30 deg (the sphere's geodetic latitude).
+  const double mu = 1.407644175720511e16, re = 20902254.5305, r = re + 300000.0;
+  const double s = 0.5, c = std::sqrt(0.75), k = j2 * (re / r) * (re / r);
+  const double g_r = mu / (r * r) * (1.0 - 1.5 * k * (3.0 * s * s - 1.0));
+  const double g_lat = 3.0 * mu / (r * r) * k * s * c;
+  CHECK(fly("earth: nesc_round_nonrotating", 0.0)[2] == Approx(mu / (r * r)).epsilon(1e-12));
+  CHECK(fly("earth_file: " + with_j2, 0.0)[2] == Approx(std::hypot(g_r, g_lat)).epsilon(1e-12));
   CHECK_THROWS_WITH(body("earth_file: " + broken),
                     Catch::Contains("block 'rb'") && Catch::Contains("broken.yaml:2:"));
   CHECK_THROWS_WITH(body("earth_file: " + (dir / "none.yaml").string()),
-                    Catch::Contains("none.yaml"));
+                    Catch::Contains("block 'rb'") && Catch::Contains("none.yaml"));
   std::filesystem::remove_all(dir);
 }

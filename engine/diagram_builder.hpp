@@ -82,8 +82,7 @@ class DiagramBuilder {
     bool feedthrough;
   };
 
-  std::map<std::string, YAML::Node> parsed_;
-
+  std::map<std::string, YAML::Node> parsed_;  // parsed(): lexically normal path -> document
 
   void run(const YAML::Node& root, const std::string& file);
   void walk(const YAML::Node& doc, const std::string& file, int scope, int depth,

@@ -137,7 +137,7 @@ void CsvRecorder::open(const std::filesystem::path& file, std::vector<Column> co
   }
   h += '\n';
   file_.write(h);
-  line_.reserve(24 * (n_ + 1));
+  line_.reserve(25 * (n_ + 1));  // "%.17g" is 24 characters at most, plus "," or "\n"
 }
 
 void CsvRecorder::row(double t, const double* v) {

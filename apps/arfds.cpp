@@ -18,7 +18,7 @@
 #include "engine/scenario_dot.hpp"
 #include "engine/scenario_host.hpp"
 #include "engine/scenario_run.hpp"
-#include "tools/report/report.hpp"
+#include "report/src/report.hpp"
 
 namespace fs = std::filesystem;
 using namespace arfds;

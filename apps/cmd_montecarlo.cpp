@@ -13,7 +13,7 @@
 #include "apps/commands.hpp"
 #include "engine/montecarlo/distributed.hpp"
 #include "engine/montecarlo/driver.hpp"
-#include "tools/report/study_report.hpp"
+#include "report/src/study_report.hpp"
 
 namespace fs = std::filesystem;
 using namespace arfds;

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "apps/commands.hpp"
-#include "tools/report/report.hpp"
+#include "report/src/report.hpp"
 
 namespace {
 

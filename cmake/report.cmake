@@ -1,6 +1,6 @@
 # The run report (docs/report.md): `arfds plot` and the report library in
-# tools/report/. The charting library is Debian's libjs-dygraphs; its
-# minified script and the page files in report/ are built into arfds (so a
+# report/src/ (its page files in report/assets/). The charting library is Debian's libjs-dygraphs; its
+# minified script and the page files in report/assets/ are built into arfds (so a
 # report is one file that opens without a network). Images need gnuplot
 # (gnuplot-nox) at run time; the browser test needs chromium.
 
@@ -16,7 +16,7 @@ if(NOT ARFDS_DYGRAPH_JS OR NOT ARFDS_DYGRAPH_SYNC OR NOT ARFDS_DYGRAPH_CSS)
   set(ARFDS_DYGRAPH_SYNC "")
 endif()
 
-set(_report_dir ${CMAKE_CURRENT_SOURCE_DIR}/report)
+set(_report_dir ${CMAKE_CURRENT_SOURCE_DIR}/report/assets)
 set(_assets
     "dygraph.min.js=${ARFDS_DYGRAPH_JS}" "dygraph.css=${ARFDS_DYGRAPH_CSS}" "synchronizer.js=${ARFDS_DYGRAPH_SYNC}"
     "report.html=${_report_dir}/report.html" "report.js=${_report_dir}/report.js"
@@ -38,7 +38,7 @@ add_custom_command(
   COMMENT "report: embedding dygraphs and report/ page files"
   VERBATIM)
 
-file(GLOB _report_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/report/*.cpp)
+file(GLOB _report_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/src/*.cpp)
 add_library(arfds_report STATIC ${_report_srcs} ${_assets_cpp})
 target_include_directories(arfds_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(arfds_report PUBLIC arfds_engine)

@@ -19,8 +19,8 @@
 
 #include "tests/report/report_test_util.hpp"
 #include "tests/scenario/json_read.hpp"
-#include "tools/report/layout.hpp"
-#include "tools/report/report.hpp"
+#include "report/src/layout.hpp"
+#include "report/src/report.hpp"
 
 namespace fs = std::filesystem;
 using namespace arfds;

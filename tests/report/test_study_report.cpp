@@ -19,7 +19,7 @@
 
 #include "tests/report/report_test_util.hpp"
 #include "tests/scenario/json_read.hpp"
-#include "tools/report/study_report.hpp"
+#include "report/src/study_report.hpp"
 
 namespace fs = std::filesystem;
 using namespace arfds;

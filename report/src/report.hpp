@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "tools/report/layout.hpp"
-#include "tools/report/run_data.hpp"
+#include "report/src/layout.hpp"
+#include "report/src/run_data.hpp"
 
 namespace arfds::report {
 

@@ -1,4 +1,4 @@
-#include "tools/report/run_data.hpp"
+#include "report/src/run_data.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "tools/report/json_lite.hpp"
+#include "report/src/json_lite.hpp"
 
 namespace fs = std::filesystem;
 

@@ -2,7 +2,7 @@
 // run at once, one whitespace-separated data file per run (the layout's signals in a
 // fixed column order, NaN where a channel was not recorded, which gnuplot skips) and
 // one of RCS jet steps.
-#include "tools/report/images.hpp"
+#include "report/src/images.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>

@@ -1,6 +1,6 @@
 // The dispersion study report page: summary table, failures, histograms,
 // scatter plots and the correlation table from the inlined JSON (written by
-// `arfds montecarlo`, tools/report/study_report.cpp) with dygraphs. When done
+// `arfds montecarlo`, report/src/study_report.cpp) with dygraphs. When done
 // it sets #status data-state to "ok" with data-charts (or "error" with the
 // messages), which the browser test reads back.
 (function () {

@@ -1,10 +1,10 @@
-#include "tools/report/html_util.hpp"
+#include "report/src/html_util.hpp"
 
 #include <charconv>
 #include <cmath>
 
 #include "engine/recorder.hpp"
-#include "tools/report/run_data.hpp"
+#include "report/src/run_data.hpp"
 
 namespace arfds::report {
 

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/report/report.hpp"
+#include "report/src/report.hpp"
 
 namespace arfds::report {
 

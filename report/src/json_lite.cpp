@@ -1,4 +1,4 @@
-#include "tools/report/json_lite.hpp"
+#include "report/src/json_lite.hpp"
 
 #include <cstdlib>
 

@@ -1,11 +1,11 @@
-#include "tools/report/report.hpp"
+#include "report/src/report.hpp"
 
 #include <cstdio>
 #include <iostream>
 
 #include "engine/recorder.hpp"
-#include "tools/report/html_util.hpp"
-#include "tools/report/images.hpp"
+#include "report/src/html_util.hpp"
+#include "report/src/images.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "tools/report/layout.hpp"
+#include "report/src/layout.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "tools/report/study_report.hpp"
+#include "report/src/study_report.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -13,10 +13,10 @@
 
 #include "engine/montecarlo/results.hpp"
 #include "engine/recorder.hpp"
-#include "tools/report/assets.hpp"
-#include "tools/report/html_util.hpp"
-#include "tools/report/images.hpp"
-#include "tools/report/json_lite.hpp"
+#include "report/src/assets.hpp"
+#include "report/src/html_util.hpp"
+#include "report/src/images.hpp"
+#include "report/src/json_lite.hpp"
 
 namespace fs = std::filesystem;
 
@@ -341,11 +341,11 @@ std::string render_study_html(const StudyData& s, const std::vector<HistoryRun>&
     throw ReportError(
         "arfds montecarlo: error: arfds was built without the dygraphs charting library "
         "(Debian package libjs-dygraphs): install it and rebuild");
-  if (tpl.empty()) throw ReportError("arfds montecarlo: error: arfds was built without report/study.html");
+  if (tpl.empty()) throw ReportError("arfds montecarlo: error: arfds was built without report/assets/study.html");
   const std::string title =
       "arfds dispersion study: " + (s.scenario.empty() ? s.dir.filename().string() : fs::path(s.scenario).filename().string()) +
       " (" + std::to_string(s.run.size()) + " runs, seed " + std::to_string(s.seed) + ")";
-  return fill_template(tpl, "report/study.html", [&](std::string_view key) -> std::optional<std::string> {
+  return fill_template(tpl, "report/assets/study.html", [&](std::string_view key) -> std::optional<std::string> {
     if (key == "TITLE") return html_text(title);
     if (key == "DYGRAPH_CSS") return std::string(asset("dygraph.css"));
     if (key == "REPORT_CSS") return std::string(asset("report.css"));

@@ -1,12 +1,12 @@
-// report.html: the page template (report/report.html) with the dygraphs
+// report.html: the page template (report/assets/report.html) with the dygraphs
 // library, the page script and the runs' data (JSON) inlined.
 #include "engine/recorder.hpp"
 #include <charconv>
 #include <cmath>
 
-#include "tools/report/assets.hpp"
-#include "tools/report/html_util.hpp"
-#include "tools/report/report.hpp"
+#include "report/src/assets.hpp"
+#include "report/src/html_util.hpp"
+#include "report/src/report.hpp"
 
 namespace arfds::report {
 
@@ -143,11 +143,11 @@ std::string render_html(const std::vector<RunData>& runs, const Layout& layout) 
     throw ReportError(
         "arfds plot: error: arfds was built without the dygraphs charting library "
         "(Debian package libjs-dygraphs): install it and rebuild");
-  if (tpl.empty()) throw ReportError("arfds plot: error: arfds was built without report/report.html");
+  if (tpl.empty()) throw ReportError("arfds plot: error: arfds was built without report/assets/report.html");
   std::string title = "arfds run report: ";
   for (std::size_t i = 0; i < runs.size(); ++i) title += (i ? " vs " : "") + runs[i].name;
 
-  return fill_template(tpl, "report/report.html", [&](std::string_view key) -> std::optional<std::string> {
+  return fill_template(tpl, "report/assets/report.html", [&](std::string_view key) -> std::optional<std::string> {
     if (key == "TITLE") return html_text(title);
     if (key == "DYGRAPH_CSS") return std::string(asset("dygraph.css"));
     if (key == "REPORT_CSS") return std::string(asset("report.css"));

@@ -56,7 +56,8 @@ const char* kRunHelp =
     "  -r, --realtime     pace steps at the step rate; count overruns\n"
     "  -s, --single-step  function switch 3: before every step print the chosen\n"
     "                     signals and wait for Enter (c = continue, q = stop)\n"
-    "  -P, --no-plot      no run report (report.html, strip-chart images; `arfds plot`)\n"
+    "  -P, --no-plot      no run report (report.html; `arfds plot`)\n"
+    "  -G, --images       also draw the report's PNG/SVG images with gnuplot (plots/)\n"
     "  -t, --time-limit S wall-clock limit for the whole script, in seconds (default: none)\n"
     "  -I, --instruction-limit N\n"
     "                     Lua instructions the script may execute (default 1e9; 0 = none);\n"
@@ -174,13 +175,14 @@ int cmd_run(int argc, char** argv) {
                                     {"realtime", no_argument, nullptr, 'r'},
                                     {"single-step", no_argument, nullptr, 's'},
                                     {"no-plot", no_argument, nullptr, 'P'},
+                                    {"images", no_argument, nullptr, 'G'},
                                     {"time-limit", required_argument, nullptr, 't'},
                                     {"instruction-limit", required_argument, nullptr, 'I'},
                                     {"memory-limit", required_argument, nullptr, 'M'},
                                     {"help", no_argument, nullptr, 'h'},
                                     {nullptr, 0, nullptr, 0}};
   ScenarioOptions opts;
-  bool no_plot = false;
+  bool no_plot = false, images = false;
   optind = 0;
   opterr = 0;
   // A non-negative number (integers for -I and -M), all of optarg.
@@ -190,7 +192,7 @@ int cmd_run(int argc, char** argv) {
     return *s && !*end && std::isfinite(v) && v >= 0.0;
   };
   double v = 0.0;
-  for (int c; (c = getopt_long(argc, argv, "o:qrsPt:I:M:h", longopts, nullptr)) != -1;) {
+  for (int c; (c = getopt_long(argc, argv, "o:qrsPGt:I:M:h", longopts, nullptr)) != -1;) {
     switch (c) {
       case 't':
         if (!number(optarg, v) || v <= 0.0) return usage(kRunHelp, "run: --time-limit takes seconds > 0");
@@ -211,6 +213,7 @@ int cmd_run(int argc, char** argv) {
       case 'r': opts.hooks.realtime = true; break;
       case 's': opts.hooks.single_step = true; break;
       case 'P': no_plot = true; break;
+      case 'G': images = true; break;
       case 'h': std::cout << kRunHelp; return kOk;
       default: return usage(kRunHelp, std::string("run: unknown or incomplete option '") + argv[optind - 1] + "'");
     }
@@ -243,9 +246,10 @@ int cmd_run(int argc, char** argv) {
     }
     std::printf("output: %s\n", o.out_dir.c_str());
   }
-  // The run report (docs/report.md): report.html and strip-chart images per run.
+  // The run report (docs/report.md): report.html per run (its own charts), and with
+  // --images the gnuplot images too.
   if (!no_plot)
-    for (const auto& r : o.runs) report::write_run_report(o.out_dir / r.name, opts.quiet);
+    for (const auto& r : o.runs) report::write_run_report(o.out_dir / r.name, opts.quiet, images);
   return kOk;
 }
 

@@ -655,10 +655,135 @@ int l_run_record(lua_State* L) {
   });
 }
 
+// A string field of the table at idx ("" when absent).
+std::string opt_string(lua_State* L, int idx, const char* key, const std::string& what) {
+  lua_getfield(L, idx, key);
+  std::string v;
+  if (!lua_isnil(L, -1)) {
+    if (lua_type(L, -1) != LUA_TSTRING) {
+      lua_pop(L, 1);
+      throw RunError(what + " " + key + " must be a string");
+    }
+    v = lua_tostring(L, -1);
+  }
+  lua_pop(L, 1);
+  return v;
+}
+
+// run:report{strip = {...}, xy = {...}, every_step = {...}}: the run report's channels
+// (docs/report.md). strip: signal names or {signal, label}; xy: {x, y1, y2, ...,
+// title = "...", id = "...", point = {x, y, "label"}} with x = "t" for time.
+void report_layout(lua_State* L, LuaRun* r) {
+  lua_pushnil(L);
+  while (lua_next(L, 2)) {
+    const std::string key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?";
+    lua_pop(L, 1);
+    if (key != "strip" && key != "xy" && key != "every_step") {
+      lua_pop(L, 1);
+      throw RunError("unknown report option '" + key + "' (known: strip, xy, every_step)");
+    }
+  }
+  const Diagram& d = r->run->diagram();
+  bool known = true;
+  auto check = [&](const std::string& s) { known = (s == "t" || has_signal(L, d, s)) && known; };
+  ScenarioRun::ReportLayout layout;
+  lua_getfield(L, 2, "strip");
+  if (!lua_isnil(L, -1)) {
+    if (!lua_istable(L, -1)) throw RunError("report strip must be a list of signal names or {signal, label}");
+    const lua_Integer n = static_cast<lua_Integer>(lua_rawlen(L, -1));
+    for (lua_Integer i = 1; i <= n; ++i) {
+      lua_rawgeti(L, -1, i);
+      ScenarioRun::ReportLayout::Strip c;
+      if (lua_type(L, -1) == LUA_TSTRING) {
+        c.signal = lua_tostring(L, -1);
+      } else if (lua_istable(L, -1)) {
+        lua_rawgeti(L, -1, 1);
+        lua_rawgeti(L, -2, 2);
+        if (lua_type(L, -2) != LUA_TSTRING || !(lua_isnil(L, -1) || lua_type(L, -1) == LUA_TSTRING))
+          throw RunError("report strip[" + std::to_string(i) + "] must be a signal name or {signal, label}");
+        c.signal = lua_tostring(L, -2);
+        if (!lua_isnil(L, -1)) c.label = lua_tostring(L, -1);
+        lua_pop(L, 2);
+      } else {
+        throw RunError("report strip[" + std::to_string(i) + "] must be a signal name or {signal, label}");
+      }
+      lua_pop(L, 1);
+      if (c.label.empty()) c.label = c.signal;
+      check(c.signal);
+      layout.strip.push_back(c);
+    }
+  }
+  lua_pop(L, 1);
+  lua_getfield(L, 2, "xy");
+  if (!lua_isnil(L, -1)) {
+    if (!lua_istable(L, -1)) throw RunError("report xy must be a list of {x, y, ...}");
+    const int xy = lua_gettop(L);
+    const lua_Integer n = static_cast<lua_Integer>(lua_rawlen(L, xy));
+    for (lua_Integer i = 1; i <= n; ++i) {
+      const std::string what = "report xy[" + std::to_string(i) + "]";
+      lua_rawgeti(L, xy, i);
+      const int p = lua_gettop(L);
+      if (!lua_istable(L, p)) throw RunError(what + " must be {x, y, ...}");
+      ScenarioRun::ReportLayout::XY panel;
+      const std::vector<std::string> names = [&] {
+        std::vector<std::string> v;
+        const lua_Integer m = static_cast<lua_Integer>(lua_rawlen(L, p));
+        for (lua_Integer k = 1; k <= m; ++k) {
+          lua_rawgeti(L, p, k);
+          if (lua_type(L, -1) != LUA_TSTRING) throw RunError(what + "[" + std::to_string(k) + "] must be a signal name");
+          v.emplace_back(lua_tostring(L, -1));
+          lua_pop(L, 1);
+        }
+        return v;
+      }();
+      if (names.size() < 2) throw RunError(what + " must name x and at least one y: {x, y, ...}");
+      panel.x = names[0];
+      panel.ys.assign(names.begin() + 1, names.end());
+      for (const auto& nm : names) check(nm);
+      panel.title = opt_string(L, p, "title", what);
+      panel.id = opt_string(L, p, "id", what);
+      if (panel.id.empty()) panel.id = "xy" + std::to_string(i);
+      if (panel.title.empty()) panel.title = panel.ys[0] + " against " + (panel.x == "t" ? "time" : panel.x);
+      lua_getfield(L, p, "point");
+      if (!lua_isnil(L, -1)) {
+        if (!lua_istable(L, -1)) throw RunError(what + " point must be {x, y, \"label\"}");
+        lua_rawgeti(L, -1, 1);
+        lua_rawgeti(L, -2, 2);
+        lua_rawgeti(L, -3, 3);
+        if (!lua_isnumber(L, -3) || !lua_isnumber(L, -2)) throw RunError(what + " point must be {x, y, \"label\"}");
+        panel.has_point = true;
+        panel.point_x = lua_tonumber(L, -3);
+        panel.point_y = lua_tonumber(L, -2);
+        if (lua_type(L, -1) == LUA_TSTRING) panel.point_label = lua_tostring(L, -1);
+        lua_pop(L, 3);
+      }
+      lua_pop(L, 2);  // point, panel
+      layout.xy.push_back(panel);
+    }
+  }
+  lua_pop(L, 1);
+  lua_getfield(L, 2, "every_step");
+  std::vector<std::string> extra = string_list(L, lua_gettop(L), "report every_step");
+  lua_pop(L, 1);
+  for (const auto& nm : extra) check(nm);
+  if (!known) return;  // check mode: the unknown names are listed
+  r->run->set_report_layout(layout);
+  r->run->record_every_step(extra);
+}
+
 int l_run_report(lua_State* L) {
   LuaRun* r = check_run(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
   return protect(L, [&] {
+    for (const char* k : {"strip", "xy", "every_step"}) {
+      lua_getfield(L, 2, k);
+      const bool layout = !lua_isnil(L, -1);
+      lua_pop(L, 1);
+      if (layout) {
+        report_layout(L, r);
+        return 0;
+      }
+    }
     std::vector<std::string> sigs;
     // report{"a", "b"} or report{signals = {"a", "b"}}, like record{signals = ...}
     int list = 2;

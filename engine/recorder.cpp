@@ -250,6 +250,7 @@ void write_manifest(const std::filesystem::path& file, const Manifest& m) {
   if (!m.result_json.empty()) s += ",\n  \"result\": " + m.result_json;
   if (!m.fault.empty()) s += ",\n  \"fault\": " + quote(m.fault);
   if (!m.table_clamps_json.empty()) s += ",\n  \"table_clamps\": " + m.table_clamps_json;
+  for (const auto& [k, v] : m.extra) s += ",\n  " + quote(k) + ": " + v;
   s += "\n}\n";
   AtomicFile f(file);
   f.write(s);

@@ -130,6 +130,8 @@ struct Manifest {
   std::string result_json;  // the run's result, a JSON object ("" = none)
   std::string fault;        // the NumericalFault that stopped the run ("" = none)
   std::string table_clamps_json;  // a JSON array of Findings ("" = none found)
+  // More top-level members, each "key": JSON value (e.g. "step_record", "report").
+  std::vector<std::pair<std::string, std::string>> extra;
 };
 // Writes `manifest.json` atomically; adds engine version, UTC date, platform.
 void write_manifest(const std::filesystem::path& file, const Manifest& m);

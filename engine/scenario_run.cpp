@@ -159,6 +159,70 @@ void ScenarioRun::report(const std::vector<std::string>& signals) {
   }
 }
 
+void ScenarioRun::record_every_step(const std::vector<std::string>& signals) {
+  if (sim_.started()) throw RunError("every-step recording is declared before the run starts");
+  for (const auto& s : signals) {
+    if (std::find(step_names_.begin(), step_names_.end(), s) != step_names_.end()) continue;
+    step_ids_.push_back(signal_id(s));
+    step_names_.push_back(s);
+  }
+}
+
+void ScenarioRun::set_report_layout(const ReportLayout& l) {
+  if (sim_.started()) throw RunError("report{} is declared before the run starts");
+  std::vector<std::string> sigs;
+  for (const auto& c : l.strip) sigs.push_back(c.signal);
+  for (const auto& p : l.xy) {
+    if (p.x != "t") sigs.push_back(p.x);
+    for (const auto& y : p.ys) sigs.push_back(y);
+  }
+  for (const auto& s : sigs) signal_id(s);  // unknown names: an error now, before anything runs
+  record_every_step(sigs);
+  using json::quote;
+  std::string o = "{\"strip\": [";
+  for (std::size_t i = 0; i < l.strip.size(); ++i)
+    o += std::string(i ? ", " : "") + "{\"signal\": " + quote(l.strip[i].signal) +
+         ", \"label\": " + quote(l.strip[i].label) + "}";
+  o += "], \"xy\": [";
+  for (std::size_t i = 0; i < l.xy.size(); ++i) {
+    const auto& p = l.xy[i];
+    o += std::string(i ? ", " : "") + "{\"id\": " + quote(p.id) + ", \"title\": " + quote(p.title) +
+         ", \"x\": " + quote(p.x) + ", \"ys\": [";
+    for (std::size_t k = 0; k < p.ys.size(); ++k) o += std::string(k ? ", " : "") + quote(p.ys[k]);
+    o += "]";
+    if (p.has_point)
+      o += ", \"point\": {\"x\": " + json::number(p.point_x) + ", \"y\": " + json::number(p.point_y) +
+           ", \"label\": " + quote(p.point_label) + "}";
+    o += "}";
+  }
+  o += "]}";
+  report_json_ = o;
+}
+
+void ScenarioRun::gather_steps(std::vector<double>& into) const {
+  for (std::size_t i = 0; i < step_ids_.size(); ++i) into[i] = sim_.signal(step_ids_[i]);
+}
+
+// Rows gather in step_row_ (about 256 KiB) and go to the file a buffer at a time: one
+// write call per ~1,000 steps rather than one per step.
+void ScenarioRun::step_row(double t, const double* v) {
+  if (!steps_file_.is_open() || (step_rows_ > 0 && !(step_last_t_ < t))) return;
+  const std::size_t w = step_ids_.size() + 1;
+  if (step_fill_ + w > step_row_.size()) flush_steps();
+  double* row = step_row_.data() + step_fill_;
+  row[0] = t;
+  std::copy(v, v + step_ids_.size(), row + 1);
+  step_fill_ += w;
+  ++step_rows_;
+  step_last_t_ = t;
+}
+
+void ScenarioRun::flush_steps() {
+  if (step_fill_ && steps_file_.is_open())
+    steps_file_.write(reinterpret_cast<const char*>(step_row_.data()), step_fill_ * sizeof(double));
+  step_fill_ = 0;
+}
+
 // ---- commands -------------------------------------------------------------------
 
 void ScenarioRun::at(double t, Command f) {
@@ -330,6 +394,14 @@ void ScenarioRun::open_outputs() {
     csv_.open(out_dir_ / "record.csv", std::move(cols),
               record_time_column_.empty() ? "t [s]" : record_time_column_);
   }
+  if (!step_ids_.empty()) {
+    static_assert(sizeof(double) == 8 && std::numeric_limits<double>::is_iec559);
+    steps_file_ = AtomicFile(out_dir_ / "steps.f64");
+    step_rows_ = 0;
+    const std::size_t w = step_ids_.size() + 1;
+    step_row_.assign(w * std::max<std::size_t>(1, 32768 / w), 0.0);
+    step_fill_ = 0;
+  }
 }
 
 void ScenarioRun::reset() {
@@ -407,6 +479,11 @@ bool ScenarioRun::check_stops(RunResult& r) {
   for (std::size_t i = 0; i < chosen_.size(); ++i)
     tmp_[i] = best_interp ? prev_[i] + best_f * (cur_[i] - prev_[i]) : cur_[i];
   if (csv_.is_open() && (csv_.rows() == 0 || csv_.last_time() < best_t)) csv_.row(best_t, tmp_.data());
+  if (steps_file_.is_open()) {
+    for (std::size_t i = 0; i < step_ids_.size(); ++i)
+      step_prev_[i] = best_interp ? step_prev_[i] + best_f * (step_cur_[i] - step_prev_[i]) : step_cur_[i];
+    step_row(best_t, step_prev_.data());
+  }
   for (std::size_t i = 0; i < chosen_.size(); ++i)
     r.values.emplace_back(chosen_names_[i], tmp_[i]);
   return true;
@@ -432,6 +509,8 @@ RunResult ScenarioRun::go(double t_max) {
   cur_.assign(chosen_.size(), 0.0);
   prev_.assign(chosen_.size(), 0.0);
   tmp_.assign(chosen_.size(), 0.0);
+  step_cur_.assign(step_ids_.size(), 0.0);
+  step_prev_.assign(step_ids_.size(), 0.0);
 
   RunResult r;
   bool have_good = false;  // prev_ holds the chosen signals at t_good (a finite state)
@@ -450,8 +529,10 @@ RunResult ScenarioRun::go(double t_max) {
     for (;;) {
       const double t = sim_.time();
       gather(cur_);
+      if (!step_ids_.empty()) gather_steps(step_cur_);
       if (check_stops(r)) break;
       if (csv_.is_open() && schedule_.due(t, h)) csv_.row(t, cur_.data());
+      step_row(t, step_cur_.data());
       // Commands, by index: a command may add commands.
       for (std::size_t i = 0; i < timed_.size() && !stop_requested_; ++i) {
         if (timed_[i].t_next > t + tol) continue;
@@ -505,6 +586,7 @@ RunResult ScenarioRun::go(double t_max) {
       }
       if (hooks_ && hooks_->progress) hooks_->progress(*this);
       std::swap(prev_, cur_);
+      std::swap(step_prev_, step_cur_);
       have_good = true;
       t_good = t;
       sim_.step();
@@ -539,6 +621,7 @@ RunResult ScenarioRun::go(double t_max) {
       if (have_good) {
         for (std::size_t i = 0; i < chosen_.size(); ++i) f.values.emplace_back(chosen_names_[i], prev_[i]);
         if (csv_.is_open() && (csv_.rows() == 0 || csv_.last_time() < t_good)) csv_.row(t_good, prev_.data());
+        step_row(t_good, step_prev_.data());
       }
       log_at(sim_.time(), "fault", e.what(), f.values);
       f.table_clamps = collect_findings();
@@ -582,6 +665,8 @@ void ScenarioRun::finish_files(const RunResult& r, const std::string& fault) {
     log_at(r.t_s, "table_clamped", describe_finding(f), v);
   }
   csv_.commit();
+  flush_steps();
+  steps_file_.commit();
   events_.commit();
   Manifest m;
   m.scenario_file = scenario_file_;
@@ -614,6 +699,16 @@ void ScenarioRun::finish_files(const RunResult& r, const std::string& fault) {
   m.recorded_signals = recorded_names_;
   m.recorded_columns = record_columns_;
   m.recorded_time_column = record_time_column_;
+  if (!step_ids_.empty()) {
+    std::string sr = "{\"file\": \"steps.f64\", \"format\": \"little-endian IEEE 754 doubles, rows of t [s] then one per signal\", \"rows\": " +
+                     std::to_string(step_rows_) + ", \"signals\": [";
+    for (std::size_t i = 0; i < step_names_.size(); ++i) sr += std::string(i ? ", " : "") + json::quote(step_names_[i]);
+    sr += "], \"units\": [";
+    for (std::size_t i = 0; i < step_ids_.size(); ++i)
+      sr += std::string(i ? ", " : "") + json::quote(diagram().signals()[step_ids_[i]].unit);
+    m.extra.emplace_back("step_record", sr + "]}");
+  }
+  if (!report_json_.empty()) m.extra.emplace_back("report", report_json_);
   m.result_json = r.to_json();
   m.fault = fault;
   if (!r.table_clamps.empty()) m.table_clamps_json = findings_json(r.table_clamps);
@@ -622,6 +717,7 @@ void ScenarioRun::finish_files(const RunResult& r, const std::string& fault) {
 
 void ScenarioRun::abandon_files() {
   csv_.abandon();
+  steps_file_.abandon();
   events_.abandon();
 }
 

@@ -98,6 +98,28 @@ class ScenarioRun {
               const std::vector<std::string>& columns = {}, const std::string& time_column = {});
   // Report these signals in the result (besides the recorded ones).
   void report(const std::vector<std::string>& signals);
+  // Record these signals at every step (the strip-chart recorder, driven by the DACs
+  // every pass in the listing) into `steps.f64` beside record.csv: rows of
+  // little-endian IEEE doubles (t, then one per signal), columns named in the
+  // manifest's "step_record". Binary, so that every step costs a copy, not a print.
+  void record_every_step(const std::vector<std::string>& signals);
+  // What the run report shows (run:report{strip = ..., xy = ...}), written to the
+  // manifest's "report"; its signals are recorded every step.
+  struct ReportLayout {
+    struct Strip {
+      std::string signal, label;
+    };
+    struct XY {
+      std::string id, title, x;  // x = "t": against time
+      std::vector<std::string> ys;
+      bool has_point = false;  // a marked point (e.g. the runway)
+      double point_x = 0.0, point_y = 0.0;
+      std::string point_label;
+    };
+    std::vector<Strip> strip;
+    std::vector<XY> xy;
+  };
+  void set_report_layout(const ReportLayout& layout);
 
   // ---- commands ---------------------------------------------------------------
   void at(double t_s, Command f);
@@ -212,6 +234,18 @@ class ScenarioRun {
   std::optional<double> every_s_;
   CsvRecorder csv_;
   EventLog events_;
+  std::vector<std::uint32_t> step_ids_;     // record_every_step, in order
+  std::vector<std::string> step_names_;
+  std::vector<double> step_cur_, step_prev_;
+  std::vector<double> step_row_;  // rows not yet written: t, then the values
+  std::size_t step_fill_ = 0;     // doubles used in step_row_
+  AtomicFile steps_file_;
+  std::int64_t step_rows_ = 0;
+  double step_last_t_ = 0.0;
+  std::string report_json_;  // set_report_layout, as JSON ("" = none)
+  void gather_steps(std::vector<double>& into) const;
+  void step_row(double t_s, const double* values);
+  void flush_steps();
 
   std::vector<Stop> stops_;
   std::vector<Timed> timed_;

@@ -6,9 +6,10 @@
 --   arfds run scenarios/nominal_entry.lua --out runs/nominal
 --
 -- Stops when h < 70,000 ft and V < 1,500 ft/s (the interface: lights LDISO 111 and 112),
--- or on impact (LDISO 113). Records the listing's print list (006310-006520) and the 16
--- strip-chart channels (DAC 1-16, 006017-006056) on the listing's schedule (every step
--- until CNGRATE, then every OFTEN = 5 s), and logs guidance phase changes, the interface
+-- or on impact (LDISO 113). Records the listing's print list (006310-006520) on the
+-- listing's schedule (every step until CNGRATE, then every OFTEN = 5 s) into record.csv,
+-- the 16 strip-chart channels (DAC 1-16, 006017-006056) and the report's cross-plot
+-- signals at every step into steps.f64, and logs guidance phase changes, the interface
 -- lights, RCS jet firings and the RCS fuel used.
 
 local model = arfds.load("../models/orbiter/orbiter.yaml")
@@ -77,6 +78,28 @@ local recorded = {
   "rcs.FUELUSE",                    -- FUELUSE (lb)
 }
 run:record{signals = recorded}
+
+-- The run report (docs/report.md): the strip-chart recorder's 16 DAC channels (006017-006056)
+-- and the cross-plots, recorded at every step (steps.f64), as the recorder was driven.
+run:report{
+  strip = {{"h_ft", "altitude"}, {"V_fps", "velocity"}, {"aero.ACCEL", "acceleration"},
+           {"body.alpha_deg", "alpha"}, {"autopilot.elevator.erralp.y", "alpha error"},
+           {"body.phi_deg", "bank"}, {"autopilot.errphi.y", "bank error"},
+           {"range_nmi", "range to go"}, {"autopilot.dela_deg", "aileron"},
+           {"autopilot.dele_deg", "elevator"}, {"autopilot.delr_deg", "rudder"},
+           {"body.p_deg_s", "roll rate p"}, {"body.q_deg_s", "pitch rate q"},
+           {"body.r_deg_s", "yaw rate r"}, {"body.beta_deg", "sideslip beta"},
+           {"body.gamma_deg", "flight path gamma"}},
+  xy = {{"V_fps", "h_ft", id = "h_v", title = "Altitude against velocity"},
+        {"V_fps", "guidance.drag_fps2", "guidance.drag_ref_fps2", id = "drag_v",
+         title = "Drag acceleration against velocity, with the guidance reference"},
+        -- Vandenberg runway (the listing's target, RLATR/RLONR).
+        {"body.lon_deg", "body.lat_gc_deg", id = "track", title = "Ground track to the runway",
+         point = {-120.5338, 34.55577617, "runway"}},
+        {"t", "autopilot.rolp", "autopilot.roln", "autopilot.pitp", "autopilot.pitn",
+         "autopilot.yawp", "autopilot.yawn", id = "jets", title = "RCS jets firing"},
+        {"t", "rcs.FUELUSE", id = "fuel", title = "RCS fuel used"}},
+}
 
 -- Event log: guidance phases (lights LDISO 61-65), RCS jets on/off, the interface lights.
 -- on_change and the threshold form of when are checked natively at every step; the

@@ -14,7 +14,8 @@
   window.addEventListener('error', function (e) { fail(e.message); });
 
   var COLORS = ['#1f4e9c', '#c0392b', '#2e8b57', '#8e44ad', '#d35400', '#16a085', '#7f8c8d'];
-  var EV_COLORS = { phase: '#2a6fdb', interface: '#d62728', rcs: '#ff9900' };
+  // Event markers: apart from every run colour and from each other (images.cpp uses the same).
+  var EV_COLORS = { phase: '#00a0b0', interface: '#d62728', rcs: '#ff9900' };
   var JET_NAMES = ['rolp', 'roln', 'pitp', 'pitn', 'yawp', 'yawn'];
 
   function el(tag, cls, text) {
@@ -128,12 +129,45 @@
       tbody.appendChild(tr);
     });
 
+    // Event table: every event of every run with its time.
+    var evBody = document.querySelector('#events tbody');
+    D.runs.forEach(function (r, i) {
+      r.events.forEach(function (e) {
+        var tr = el('tr', 'ev-' + e.cls);
+        if (D.runs.length > 1) tr.appendChild(el('td', '', r.name));
+        tr.appendChild(el('td', 'num', e.t.toFixed(2)));
+        tr.appendChild(el('td', '', e.kind));
+        tr.appendChild(el('td', '', e.text));
+        evBody.appendChild(tr);
+      });
+    });
+    if (D.runs.length <= 1) document.querySelector('#events .run-col').remove();
+
+    // Peaks of the strip channels, from every sample recorded.
+    var pkBody = document.querySelector('#peaks tbody');
+    D.runs.forEach(function (r) {
+      r.peaks.forEach(function (p) {
+        var c = r.cols[p.sig];
+        var tr = el('tr');
+        tr.appendChild(el('td', '', (D.runs.length > 1 ? r.name + ': ' : '') + p.sig));
+        tr.appendChild(el('td', '', c ? c.unit : ''));
+        tr.appendChild(el('td', 'num', p.min.toPrecision(6)));
+        tr.appendChild(el('td', 'num', p.t_min.toFixed(2)));
+        tr.appendChild(el('td', 'num', p.max.toPrecision(6)));
+        tr.appendChild(el('td', 'num', p.t_max.toFixed(2)));
+        tr.appendChild(el('td', '', (c ? c.interval : '') + ', ' + p.samples + ' samples'));
+        pkBody.appendChild(tr);
+      });
+    });
+
     var timeGraphs = [];
     var strip = document.getElementById('strip');
     D.layout.strip.forEach(function (ch, idx) {
       var row = el('div', 'row');
       var name = el('div', 'name', (idx + 1) + '. ' + withUnit(ch.label, unitOf(D, ch.sig)));
       name.appendChild(el('span', 'sig', ch.sig));
+      var rec = D.runs.filter(function (r) { return r.cols[ch.sig]; })[0];
+      if (rec) name.appendChild(el('span', 'interval', 'sampled ' + rec.cols[ch.sig].interval));
       row.appendChild(name);
       var div = el('div', 'chart');
       div.dataset.sig = ch.sig;
@@ -149,12 +183,14 @@
       if (absent.length)
         name.appendChild(el('span', 'partial', 'not recorded in ' + absent.map(function (r) { return r.name; }).join(', ')));
       var series = D.runs.map(function (r) {
-        return r.cols[ch.sig] ? { x: r.t, y: r.cols[ch.sig].v } : { x: [], y: [] };
+        var c = r.cols[ch.sig];
+        return c ? { x: c.t || r.t, y: c.v } : { x: [], y: [] };
       });
       timeGraphs.push(draw(div, mergeSeries(series, true), {
         labels: ['t'].concat(runLabels), colors: D.runs.map(function (r, i) { return runColor(i); }),
         connectSeparatedPoints: true, xlabel: idx === D.layout.strip.length - 1 ? 'time [s]' : undefined,
         axisLabelWidth: 60, underlayCallback: eventUnderlay(D, idx === 0), legend: 'onmouseover',
+        axes: { y: { pixelsPerLabel: 18 } },
         labelsSeparateLines: true, animatedZooms: false
       }));
     });
@@ -181,19 +217,24 @@
             r.jets[y].forEach(function (e) { x.push(e[0]); v.push(e[1]); });
             x.push(r.t[r.t.length - 1]); v.push(v[v.length - 1]);
             series.push({ x: x, y: v, run: i });
-          } else if (r.cols[y] && (timeX || r.cols[p.x])) {
-            series.push({ x: timeX ? r.t : r.cols[p.x].v, y: r.cols[y].v, run: i });
+          } else if (r.cols[y] && timeX) {
+            series.push({ x: r.cols[y].t || r.t, y: r.cols[y].v, run: i });
+          } else if (r.xy.cols[y] && r.xy.cols[p.x]) {  // both every step: the same rows
+            series.push({ x: r.xy.cols[p.x], y: r.xy.cols[y], run: i });
+          } else if (r.cols[y] && r.cols[p.x] && !r.cols[y].every_step && !r.cols[p.x].every_step) {
+            series.push({ x: r.cols[p.x].v, y: r.cols[y].v, run: i });
           } else {
             return;
           }
           labels.push(lab + (jets && r.jets[y] ? ' (events)' : ''));
         });
       });
-      if (p.id === 'track') {
-        series.push({ x: [D.layout.runway.lon], y: [D.layout.runway.lat], run: -1 });
-        labels.push('runway');
+      var hasData = series.length > 0;
+      if (p.point) {
+        series.push({ x: [p.point.x], y: [p.point.y], run: -1 });
+        labels.push(p.point.label || 'point');
       }
-      if (!series.length || (p.id === 'track' && series.length === 1)) {
+      if (!hasData) {
         notRecorded.push(p.id);
         notRecordedBox(div, p.ys.concat(timeX ? [] : [p.x]).join(', '));
         return;
@@ -210,7 +251,7 @@
       };
       if (jets) opts.stepPlot = true;
       if (timeX) opts.underlayCallback = eventUnderlay(D, false);
-      if (p.id === 'track') opts.series.runway = { strokeWidth: 0, drawPoints: true, pointSize: 5 };
+      if (p.point) opts.series[p.point.label || 'point'] = { strokeWidth: 0, drawPoints: true, pointSize: 5 };
       series.forEach(function (s, k) {
         if (s.run > 0) opts.series[labels[k]] = Object.assign(opts.series[labels[k]] || {}, { strokePattern: [6, 3] });
       });

@@ -3,6 +3,7 @@
 #include "engine/recorder.hpp"
 #include <charconv>
 #include <cmath>
+#include <algorithm>
 
 #include "report/src/assets.hpp"
 #include "report/src/html_util.hpp"
@@ -40,8 +41,65 @@ void put_jets(std::string& o, const RunData& r) {
   o += '}';
 }
 
+// Every-step data for a time chart, at most about 2 * kBuckets points: the first and
+// last rows and, in each bucket of rows, the rows of its minimum and its maximum, so
+// that every peak is drawn (what a strip-chart pen would show).
+constexpr std::size_t kBuckets = 700;
+void envelope(const std::vector<double>& t, const Samples& v, std::vector<double>& et,
+              std::vector<double>& ev) {
+  et.clear();
+  ev.clear();
+  const std::size_t n = std::min(t.size(), v.size());
+  if (n <= 2 * kBuckets) {
+    et.assign(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(n));
+    for (std::size_t i = 0; i < n; ++i) ev.push_back(v[i]);
+    return;
+  }
+  const std::size_t b = (n + kBuckets - 1) / kBuckets;
+  std::size_t last = n;  // last index emitted
+  auto emit = [&](std::size_t i) {
+    if (i == last) return;
+    et.push_back(t[i]);
+    ev.push_back(v[i]);
+    last = i;
+  };
+  emit(0);
+  for (std::size_t a = 0; a < n; a += b) {
+    const std::size_t e = std::min(n, a + b);
+    std::size_t lo = a, hi = a;
+    for (std::size_t i = a; i < e; ++i) {
+      if (v[i] < v[lo]) lo = i;
+      if (v[i] > v[hi]) hi = i;
+    }
+    emit(std::min(lo, hi));
+    emit(std::max(lo, hi));
+  }
+  emit(n - 1);
+}
+
+// Every-step rows for the cross-plots: every k-th row and the last, at most about kRows.
+constexpr std::size_t kRows = 2000;
+std::vector<std::size_t> stride_rows(std::size_t n) {
+  std::vector<std::size_t> rows;
+  const std::size_t k = n <= kRows ? 1 : (n + kRows - 1) / kRows;
+  for (std::size_t i = 0; i < n; i += k) rows.push_back(i);
+  if (n && rows.back() != n - 1) rows.push_back(n - 1);
+  return rows;
+}
+
+void put_picked(std::string& o, const Samples& v, const std::vector<std::size_t>& rows) {
+  o += '[';
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (i) o += ',';
+    put_number(o, v[rows[i]]);
+  }
+  o += ']';
+}
+
 std::string data_json(const std::vector<RunData>& runs, const Layout& layout) {
-  std::string o = "{\"layout\":{\"strip\":[";
+  std::string o;
+  o.reserve(2u << 20);
+  o += "{\"layout\":{\"strip\":[";
   for (std::size_t i = 0; i < layout.strip.size(); ++i) {
     o += i ? ",{\"sig\":" : "{\"sig\":";
     put_string(o, layout.strip[i].signal);
@@ -67,15 +125,28 @@ std::string data_json(const std::vector<RunData>& runs, const Layout& layout) {
       if (k) o += ',';
       put_string(o, p.ys[k]);
     }
-    o += "]}";
+    o += ']';
+    if (p.has_point) {
+      o += ",\"point\":{\"x\":";
+      put_number(o, p.point_x);
+      o += ",\"y\":";
+      put_number(o, p.point_y);
+      o += ",\"label\":";
+      put_string(o, p.point_label);
+      o += '}';
+    }
+    o += '}';
   }
-  o += "],\"runway\":{\"lat\":";
-  put_number(o, layout.runway_lat_deg);
-  o += ",\"lon\":";
-  put_number(o, layout.runway_lon_deg);
-  o += "}},\"runs\":[";
+  o += "]},\"runs\":[";
   const auto labels = run_labels(runs);
   const auto signals = layout.signals();
+  std::vector<std::string> cross_signals;  // x and ys of the panels not against time
+  for (const auto& p : layout.panels)
+    if (p.x != "t") {
+      cross_signals.push_back(p.x);
+      cross_signals.insert(cross_signals.end(), p.ys.begin(), p.ys.end());
+    }
+  std::vector<double> et, ev;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const RunData& r = runs[i];
     o += i ? ",{\"label\":" : "{\"label\":";
@@ -93,6 +164,9 @@ std::string data_json(const std::vector<RunData>& runs, const Layout& layout) {
     }
     o += "],\"t\":";
     put_numbers(o, r.t_s);
+    const std::string print_interval = interval_text(r.t_s);
+    std::string step_interval = interval_text(r.step_t_s);  // "every 0.04 s" -> "0.04 s"
+    if (step_interval.rfind("every ", 0) == 0) step_interval.erase(0, 6);
     o += ",\"cols\":{";
     std::string missing;
     bool first = true;
@@ -108,11 +182,67 @@ std::string data_json(const std::vector<RunData>& runs, const Layout& layout) {
       put_string(o, s);
       o += ":{\"unit\":";
       put_string(o, c->unit);
-      o += ",\"v\":";
-      put_numbers(o, c->v);
+      const bool step = r.every_step(c);
+      o += ",\"every_step\":";
+      o += step ? "true" : "false";
+      o += ",\"interval\":";
+      put_string(o, step ? "every step (" + step_interval + ")" : "print list (" + print_interval + ")");
+      if (step) {
+        envelope(r.step_t_s, c->s, et, ev);
+        o += ",\"t\":";
+        put_numbers(o, et);
+        o += ",\"v\":";
+        put_numbers(o, ev);
+      } else {
+        o += ",\"v\":";
+        put_numbers(o, c->v);
+      }
       o += '}';
     }
-    o += "},\"missing\":[" + missing + "],\"events\":[";
+    // Cross-plots of every-step signals: the same rows for x and y.
+    o += "},\"xy\":{";
+    const auto rows = stride_rows(r.step_t_s.size());
+    o += "\"t\":";
+    put_picked(o, Samples::of(r.step_t_s), rows);
+    o += ",\"cols\":{";
+    first = true;
+    for (const auto& s : cross_signals) {
+      const Channel* c = r.channel(s);
+      if (!r.every_step(c)) continue;
+      if (!first) o += ',';
+      first = false;
+      put_string(o, s);
+      o += ':';
+      put_picked(o, c->s, rows);
+    }
+    // Peaks of the strip channels, from every sample recorded (every step when it was).
+    o += "}},\"peaks\":[";
+    first = true;
+    for (const auto& ch : layout.strip) {
+      const Channel* c = r.channel(ch.signal);
+      if (!c || c->s.empty()) continue;
+      const auto& t = r.time_of(c);
+      const Samples& v = c->s;
+      std::size_t lo = 0, hi = 0;
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        if (v[k] < v[lo]) lo = k;
+        if (v[k] > v[hi]) hi = k;
+      }
+      if (!first) o += ',';
+      first = false;
+      o += "{\"sig\":";
+      put_string(o, ch.signal);
+      o += ",\"min\":";
+      put_number(o, v[lo]);
+      o += ",\"t_min\":";
+      put_number(o, t[lo]);
+      o += ",\"max\":";
+      put_number(o, v[hi]);
+      o += ",\"t_max\":";
+      put_number(o, t[hi]);
+      o += ",\"samples\":" + std::to_string(v.size()) + '}';
+    }
+    o += "],\"missing\":[" + missing + "],\"events\":[";
     first = true;
     for (const auto& e : r.events) {
       if (!first) o += ',';
@@ -121,6 +251,8 @@ std::string data_json(const std::vector<RunData>& runs, const Layout& layout) {
       put_number(o, e.t_s);
       o += ",\"cls\":";
       put_string(o, event_class_name(e.cls));
+      o += ",\"kind\":";
+      put_string(o, e.kind);
       o += ",\"text\":";
       put_string(o, e.text);
       o += '}';

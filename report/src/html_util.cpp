@@ -59,6 +59,7 @@ std::string html_text(const std::string& s) {
 std::string fill_template(std::string_view tpl, const std::string& template_name,
                           const std::function<std::optional<std::string>(std::string_view)>& value) {
   std::string out;
+  out.reserve(tpl.size() + (4u << 20));  // the page's data is a few MB: no regrowth copies
   std::size_t pos = 0;
   for (;;) {
     const std::size_t a = tpl.find("@@", pos);

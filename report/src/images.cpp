@@ -28,6 +28,10 @@ namespace {
 
 const char* kJets[] = {"rolp", "roln", "pitp", "pitn", "yawp", "yawn"};
 const char* kColors[] = {"#1f4e9c", "#c0392b", "#2e8b57", "#8e44ad", "#d35400", "#16a085"};
+// Event markers, apart from every run colour and from each other (report.js uses the same).
+const char* kPhaseColor = "#00a0b0";
+const char* kInterfaceColor = "#d62728";
+const char* kRcsColor = "#ff9900";
 
 std::string num(double v) { return gnuplot_number(v); }
 std::string gq(const std::string& s) { return gnuplot_quote(s); }
@@ -62,14 +66,31 @@ bool recorded(const std::vector<RunData>& runs, const std::string& sig) {
   return false;
 }
 
+// The run's rows on its finest time column (every step when it recorded any); a
+// print-list channel has its values at the rows of its own times, NaN between.
 void write_data(const RunData& r, const Layout& layout, const fs::path& file) {
   std::ofstream o(file, std::ios::binary);
   const auto sigs = layout.signals();
+  const std::vector<double>& grid = r.step_t_s.empty() ? r.t_s : r.step_t_s;
   std::vector<const Channel*> cols;
+  std::vector<std::size_t> next;  // a print channel's next row on its own time column
   for (const auto& s : sigs) cols.push_back(r.channel(s));
-  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
-    o << num(r.t_s[i]);
-    for (const Channel* c : cols) o << ' ' << (c ? num(c->v[i]) : "NaN");
+  next.assign(cols.size(), 0);
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    o << num(grid[i]);
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      const Channel* c = cols[k];
+      const auto& tc = r.time_of(c);
+      if (!c) {
+        o << " NaN";
+      } else if (&tc == &grid) {
+        o << ' ' << num(c->s[i]);
+      } else {
+        std::size_t& j = next[k];
+        while (j < tc.size() && tc[j] < grid[i]) ++j;
+        o << ' ' << (j < tc.size() && tc[j] == grid[i] ? num(c->s[j]) : "NaN");
+      }
+    }
     o << '\n';
   }
   if (!o) throw ReportError(file.string() + ": error: cannot write plot data");
@@ -84,8 +105,9 @@ bool write_jets(const RunData& r, const fs::path& file) {
     for (const char* j : kJets) o << ' ' << n[j];
     o << '\n';
   };
-  if (r.t_s.empty()) return false;
-  row(r.t_s.front());
+  const std::vector<double>& grid = r.step_t_s.empty() ? r.t_s : r.step_t_s;
+  if (grid.empty()) return false;
+  row(grid.front());
   bool any = false;
   for (const auto& e : r.events) {
     if (e.cls != EventClass::Rcs) continue;
@@ -97,11 +119,24 @@ bool write_jets(const RunData& r, const fs::path& file) {
     row(e.t_s);
     any = true;
   }
-  row(r.t_s.back());
+  row(grid.back());
   return any;
 }
 
 }  // namespace
+
+bool panel_drawn(const std::vector<RunData>& runs, const Panel& p) {
+  for (const auto& r : runs)
+    for (const auto& y : p.ys)
+      if (r.channel(y) && (p.x == "t" || r.channel(p.x))) return true;
+  return false;
+}
+
+bool strip_drawn(const std::vector<RunData>& runs, const Layout& layout) {
+  for (const auto& c : layout.strip)
+    if (recorded(runs, c.signal)) return true;
+  return false;
+}
 
 std::array<std::string, 2> gnuplot_scripts(const std::vector<RunData>& runs, const Layout& layout,
                                            const std::vector<fs::path>& data_files, const fs::path& out_dir) {
@@ -127,29 +162,36 @@ std::array<std::string, 2> gnuplot_scripts(const std::vector<RunData>& runs, con
       "unset multiplot\nunset arrow\nset format x '%g'\nset tmargin\nset bmargin\nset lmargin\nset rmargin\n"
       "set key top right font ',9'\nset xrange [*:*]\nset autoscale xfix\n";
   cross << after_strip;
-  // Event markers: phase changes (blue) and the interface (red), first run solid.
+  // Event markers: phase changes (teal, kEventColors) and the interface (red) full
+  // height, RCS jet changes as orange ticks at the bottom; first run solid.
   std::string arrows;
   for (std::size_t i = 0; i < runs.size(); ++i)
     for (const auto& e : runs[i].events) {
+      if (e.cls == EventClass::Rcs) {
+        arrows += "set arrow from " + num(e.t_s) + ", graph 0 to " + num(e.t_s) + ", graph 0.12 nohead lc rgb '" +
+                  kRcsColor + "' dt " + dash(i) + " lw 0.8\n";
+        continue;
+      }
       if (e.cls != EventClass::Phase && e.cls != EventClass::Interface) continue;
       arrows += "set arrow from " + num(e.t_s) + ", graph 0 to " + num(e.t_s) + ", graph 1 nohead lc rgb '" +
-                (e.cls == EventClass::Phase ? "#2a6fdb" : "#d62728") + "' dt " + dash(i) + " lw 1\n";
+                (e.cls == EventClass::Phase ? kPhaseColor : kInterfaceColor) + "' dt " + dash(i) + " lw 1\n";
     }
   auto term = [&](std::ostringstream& g, int k, int w, int h, const std::string& stem) {
     g << gnuplot_terminal(k, w, h, out_dir / (stem + "." + gnuplot_extension(k)));
   };
-  for (int k = 0; k < 2; ++k) {
-    // The strip chart: the 16 channels stacked on one time axis.
+  for (int k = 0; k < 2 && strip_drawn(runs, layout); ++k) {
+    // The strip chart: the channels stacked on one time axis.
     std::ostringstream& g = strip;
     const int n = static_cast<int>(layout.strip.size());
     term(g, k, 1000, 110 * n + 80, "strip");
     g << "set multiplot layout " << n << ",1 title " << gq("arfds strip chart: " + labels[0] + (runs.size() > 1 ? " and others" : "")) << "\n";
     double t0 = 1e300, t1 = -1e300;  // one time axis for every row, recorded or not
     for (const auto& r : runs)
-      if (!r.t_s.empty()) {
-        t0 = std::min(t0, r.t_s.front());
-        t1 = std::max(t1, r.t_s.back());
-      }
+      for (const auto* t : {&r.t_s, &r.step_t_s})
+        if (!t->empty()) {
+          t0 = std::min(t0, t->front());
+          t1 = std::max(t1, t->back());
+        }
     if (!(t1 > t0)) t1 = t0 + 1.0;
     g << "set lmargin 14\nset rmargin 3\nunset key\nset xrange [" << num(t0) << ":" << num(t1) << "]\n" << arrows;
     for (int c = 0; c < n; ++c) {
@@ -177,6 +219,7 @@ std::array<std::string, 2> gnuplot_scripts(const std::vector<RunData>& runs, con
     // The cross-plots, one image each.
     std::ostringstream& g = cross;
     for (const auto& p : layout.panels) {
+      if (!panel_drawn(runs, p)) continue;  // no empty images
       term(g, k, 900, 560, p.id);
       const bool time_x = p.x == "t";
       g << "set title " << gq(p.title) << "\nset xlabel " << gq(with_unit(p.x_label, time_x ? "s" : unit_of(runs, p.x)))
@@ -199,8 +242,8 @@ std::array<std::string, 2> gnuplot_scripts(const std::vector<RunData>& runs, con
           }
         }
       }
-      if (p.id == "track")
-        g << "set label 98 'runway' at " << num(layout.runway_lon_deg) << "," << num(layout.runway_lat_deg)
+      if (p.has_point)
+        g << "set label 98 " << gq(p.point_label) << " at " << num(p.point_x) << "," << num(p.point_y)
           << " point pt 7 ps 1.5 lc rgb 'black' offset 1,0.5\n";
       if (plots.empty()) {
         g << "set label 99 'not recorded' at graph 0.5, graph 0.5 center\nplot [0:1][0:1] NaN notitle\nunset label 99\n";
@@ -315,8 +358,11 @@ std::vector<fs::path> write_images(const std::vector<RunData>& runs, const Layou
   }
   std::vector<fs::path> out;
   fs::create_directories(out_dir);
-  std::vector<std::string> stems{"strip"};
-  for (const auto& p : layout.panels) stems.push_back(p.id);
+  std::vector<std::string> stems;
+  if (strip_drawn(runs, layout)) stems.push_back("strip");
+  for (const auto& p : layout.panels)
+    if (panel_drawn(runs, p)) stems.push_back(p.id);
+  if (stems.empty()) return {};
   for (const auto& s : stems)
     for (const char* ext : {".png", ".svg"}) {
       const fs::path from = tmp / (s + ext), to = out_dir / (s + ext);

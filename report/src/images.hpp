@@ -19,6 +19,12 @@ std::array<std::string, 2> gnuplot_scripts(const std::vector<RunData>& runs, con
                                            const std::vector<std::filesystem::path>& data_files,
                                            const std::filesystem::path& out_dir);
 
+// Whether an image has anything to draw (no empty images are written): the strip
+// chart when a run recorded one of its channels; a panel when a run recorded one of
+// its ys (and its x).
+bool strip_drawn(const std::vector<RunData>& runs, const Layout& layout);
+bool panel_drawn(const std::vector<RunData>& runs, const Panel& p);
+
 // Draws the images into out_dir (files renamed into place only when gnuplot
 // succeeded). Returns the files written; throws ReportError when gnuplot fails
 // and sets `missing` (no throw) when the program is not found.

@@ -1,6 +1,6 @@
-// What the run report shows: the orbiter's 16 strip-chart channels (the
-// listing's DAC channels, 006017-006056) and the cross-plots engineers read an
-// entry by. Signal names are those scenarios/nominal_entry.lua records.
+// What the run report shows: the strip-chart channels and the cross-plots, as a
+// scenario chooses them with run:report{strip = ..., xy = ...} (the manifest's
+// "report"; scenarios/nominal_entry.lua chooses the listing's 16 DAC channels).
 #pragma once
 
 #include <string>
@@ -19,16 +19,15 @@ struct Panel {
   std::string x, x_label;
   std::vector<std::string> ys;
   std::string y_label;
+  bool has_point = false;  // a marked point (the runway on the ground track)
+  double point_x = 0.0, point_y = 0.0;
+  std::string point_label;
 };
 
 struct Layout {
   std::vector<StripChannel> strip;
   std::vector<Panel> panels;
-  double runway_lat_deg = 0.0, runway_lon_deg = 0.0;  // ground-track marker
   std::vector<std::string> signals() const;            // every signal used, once
 };
-
-// The entry report's layout.
-const Layout& entry_layout();
 
 }  // namespace arfds::report

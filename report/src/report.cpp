@@ -15,7 +15,7 @@ ReportFiles write_report(const std::vector<fs::path>& run_dirs, const ReportOpti
   if (run_dirs.empty()) throw ReportError("arfds plot: error: no run folder given");
   std::vector<RunData> runs;
   for (const auto& d : run_dirs) runs.push_back(load_run(d));
-  const Layout& layout = entry_layout();
+  const Layout layout = layout_for(runs);
   ReportFiles files;
   // Render everything before writing anything: a bad run leaves no report.
   const std::string html = render_html(runs, layout);
@@ -38,10 +38,11 @@ ReportFiles write_report(const std::vector<fs::path>& run_dirs, const ReportOpti
   return files;
 }
 
-int write_run_report(const fs::path& run_dir, bool quiet) {
+int write_run_report(const fs::path& run_dir, bool quiet, bool images) {
   try {
     ReportOptions o;
     o.quiet = quiet;
+    o.images = images;
     write_report({run_dir}, o);
     return 0;
   } catch (const std::exception& e) {

@@ -32,9 +32,9 @@ std::string render_html(const std::vector<RunData>& runs, const Layout& layout);
 // Reads the runs, writes DIR0/report.html and DIR0/plots/*. Throws ReportError.
 ReportFiles write_report(const std::vector<std::filesystem::path>& run_dirs, const ReportOptions& opt = {});
 
-// For `arfds run`: the report of one finished run. Prints a one-line error on
+// For `arfds run`: the report of one finished run (images: also the gnuplot ones). Prints a one-line error on
 // stderr and returns 3 on a bad run folder, 0 otherwise (a missing gnuplot is a
 // warning: the HTML report is still written).
-int write_run_report(const std::filesystem::path& run_dir, bool quiet = false);
+int write_run_report(const std::filesystem::path& run_dir, bool quiet = false, bool images = false);
 
 }  // namespace arfds::report

@@ -6,6 +6,14 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <cstring>
+#include <algorithm>
+#include <cstdio>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "report/src/json_lite.hpp"
 
@@ -24,9 +32,65 @@ const char* event_class_name(EventClass c) {
 }
 
 const Channel* RunData::channel(const std::string& n) const {
+  for (const auto& c : step_channels)
+    if (c.name == n) return &c;
+  return print_channel(n);
+}
+
+const Channel* RunData::print_channel(const std::string& n) const {
   for (const auto& c : channels)
     if (c.name == n) return &c;
   return nullptr;
+}
+
+bool RunData::every_step(const Channel* c) const {
+  return c && !step_channels.empty() && c >= &step_channels.front() && c <= &step_channels.back();
+}
+
+const std::vector<double>& RunData::time_of(const Channel* c) const { return every_step(c) ? step_t_s : t_s; }
+
+std::string interval_text(const std::vector<double>& t) {
+  if (t.size() < 2) return "one sample";
+  struct Run {
+    double dt, t_end;
+  };
+  std::vector<Run> runs;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double dt = t[i] - t[i - 1];
+    if (!runs.empty() && std::abs(dt - runs.back().dt) <= 1e-6 * std::max(dt, runs.back().dt)) {
+      runs.back().t_end = t[i];
+      continue;
+    }
+    // A single short interval at the end (the stop, interpolated between steps) is not a new rate.
+    if (i + 1 == t.size() && !runs.empty() && dt < runs.back().dt) {
+      runs.back().t_end = t[i];
+      continue;
+    }
+    runs.push_back({dt, t[i]});
+  }
+  auto num = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return std::string(b);
+  };
+  if (runs.size() > 3) return "irregular (" + std::to_string(t.size()) + " samples)";
+  std::string o;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    o += (i ? ", then every " : "every ") + num(runs[i].dt) + " s";
+    if (i + 1 < runs.size()) o += " to t = " + num(runs[i].t_end) + " s";
+  }
+  return o;
+}
+
+Layout layout_for(const std::vector<RunData>& runs) {
+  if (runs.empty()) return {};
+  const RunData& r = runs.front();
+  if (r.has_layout) return r.layout;
+  Layout l;
+  for (const auto& c : r.step_channels) l.strip.push_back({c.name, c.name});
+  for (const auto& c : r.channels)
+    if (!r.channel(c.name) || r.print_channel(c.name) == r.channel(c.name)) l.strip.push_back({c.name, c.name});
+  return l;
 }
 
 EventClass classify_event(const std::string& kind, const std::string& text) {
@@ -43,13 +107,16 @@ namespace {
   throw ReportError(file.string() + ":" + std::to_string(line) + ": " + msg);
 }
 
+// The whole file in one read (a stringstream copy of the 10 MB every-step record
+// was most of the report's time).
 bool read_file(const fs::path& p, std::string& out) {
-  std::ifstream in(p, std::ios::binary);
+  std::ifstream in(p, std::ios::binary | std::ios::ate);
   if (!in) return false;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  out = ss.str();
-  return true;
+  const std::streamoff n = in.tellg();
+  if (n < 0) return false;
+  out.resize(static_cast<std::size_t>(n));
+  in.seekg(0);
+  return static_cast<bool>(in.read(out.data(), n)) || n == 0;
 }
 
 std::vector<std::string> split_csv(const std::string& line) {
@@ -129,6 +196,7 @@ void load_csv(const fs::path& file, RunData& run) {
       else run.channels[i - 1].v.push_back(v);
     }
   }
+  for (auto& c : run.channels) c.s = Samples::of(c.v);
 }
 
 void load_events(const fs::path& file, RunData& run) {
@@ -191,6 +259,43 @@ void load_manifest(const fs::path& file, RunData& run) {
   run.scenario_file = m.get_string("scenario_file");
   if (const Json* o = m.find("options"); o && o->kind == Json::Object)
     for (const auto& [k, v] : o->obj) run.options.emplace_back(k, value_text(v));
+  if (const Json* rep = m.find("report"); rep && rep->kind == Json::Object) {
+    run.has_layout = true;
+    if (const Json* st = rep->find("strip"); st && st->kind == Json::Array)
+      for (const auto& c : st->arr) run.layout.strip.push_back({c.get_string("signal"), c.get_string("label")});
+    if (const Json* xy = rep->find("xy"); xy && xy->kind == Json::Array)
+      for (const auto& p : xy->arr) {
+        Panel pn;
+        pn.id = p.get_string("id");
+        pn.title = p.get_string("title");
+        pn.x = p.get_string("x");
+        pn.x_label = pn.x == "t" ? "time" : pn.x;
+        if (const Json* ys = p.find("ys"); ys && ys->kind == Json::Array)
+          for (const auto& y : ys->arr)
+            if (y.kind == Json::String) pn.ys.push_back(y.str);
+        if (pn.ys.empty() || pn.x.empty() || pn.id.empty()) fail(file, 1, "report panel '" + pn.id + "' needs an id, x and ys");
+        pn.y_label = pn.ys.size() == 1 ? pn.ys[0] : pn.title;
+        if (const Json* pt = p.find("point"); pt && pt->kind == Json::Object) {
+          pn.has_point = true;
+          pn.point_x = pt->get_number("x", 0.0);
+          pn.point_y = pt->get_number("y", 0.0);
+          pn.point_label = pt->get_string("label");
+        }
+        run.layout.panels.push_back(std::move(pn));
+      }
+  }
+  if (const Json* sr = m.find("step_record"); sr && sr->kind == Json::Object) {
+    const Json* sigs = sr->find("signals");
+    const Json* units = sr->find("units");
+    if (!sigs || sigs->kind != Json::Array || !units || units->kind != Json::Array || units->arr.size() != sigs->arr.size())
+      fail(file, 1, "step_record needs signals and units, one per signal");
+    for (std::size_t i = 0; i < sigs->arr.size(); ++i) {
+      Channel c;
+      c.name = sigs->arr[i].str;
+      c.unit = units->arr[i].str;
+      run.step_channels.push_back(std::move(c));
+    }
+  }
   if (const Json* ps = m.find("parameters"); ps && ps->kind == Json::Array)
     for (const auto& p : ps->arr) {
       RunParam rp;
@@ -209,6 +314,38 @@ std::string param_text(const RunParam& p) {
   return p.name + " = " + std::string(buf, r.ptr) + (p.unit.empty() || p.unit == "-" || p.unit == "1" ? "" : " " + p.unit);
 }
 
+// steps.f64: rows of doubles, t then one per step channel (engine/scenario_run.hpp),
+// mapped rather than read (no copy of the whole file) and split into columns.
+void load_steps(const fs::path& file, RunData& run) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw ReportError(file.string() + ": error: cannot read the every-step record");
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    ::close(fd);
+    throw ReportError(file.string() + ": error: cannot read the every-step record");
+  }
+  const std::size_t size = static_cast<std::size_t>(st.st_size);
+  const std::size_t w = run.step_channels.size() + 1;
+  if (size % (w * sizeof(double)) != 0) {
+    ::close(fd);
+    fail(file, 1, std::to_string(size) + " bytes is not a whole number of rows of " + std::to_string(w) +
+                      " doubles (the manifest's step_record)");
+  }
+  const std::size_t n = size / (w * sizeof(double));
+  run.step_t_s.resize(n);
+  if (n == 0) {
+    ::close(fd);
+    return;
+  }
+  void* m = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+  ::close(fd);
+  if (m == MAP_FAILED) throw ReportError(file.string() + ": error: cannot map the every-step record");
+  run.step_map = std::shared_ptr<const void>(m, [size](const void* q) { ::munmap(const_cast<void*>(q), size); });
+  const double* rows = static_cast<const double*>(m);
+  for (std::size_t i = 0; i < n; ++i) run.step_t_s[i] = rows[i * w];
+  for (std::size_t k = 0; k < run.step_channels.size(); ++k) run.step_channels[k].s = {rows + k + 1, n, w};
+}
+
 }  // namespace
 
 RunData load_run(const fs::path& dir) {
@@ -218,9 +355,10 @@ RunData load_run(const fs::path& dir) {
   run.dir = dir;
   run.name = fs::absolute(dir).lexically_normal().filename().string();
   if (run.name.empty()) run.name = fs::absolute(dir).lexically_normal().parent_path().filename().string();
-  load_csv(dir / "record.csv", run);
-  load_events(dir / "events.jsonl", run);
   load_manifest(dir / "manifest.json", run);
+  if (!run.step_channels.empty()) load_steps(dir / "steps.f64", run);
+  if (run.step_channels.empty() || fs::exists(dir / "record.csv")) load_csv(dir / "record.csv", run);
+  load_events(dir / "events.jsonl", run);
   return run;
 }
 

@@ -69,11 +69,18 @@ int main(int argc, char** argv) {
   const auto errs = page_errors(p.log);
   check(errs.empty(), "no script errors in chromium's console" + (errs.empty() ? std::string() : ": " + errs[0]));
 
-  // The same run with the aileron channel cut from the CSV: "not recorded".
+  // The same run with the aileron channel cut from the CSV, and without its every-step
+  // record (the manifest's step_record line dropped, steps.f64 not copied), so the
+  // charts come from the print list: "not recorded".
   const fs::path cut = work / "cut";
   fs::create_directories(cut);
   fs::copy_file(run / "events.jsonl", cut / "events.jsonl");
-  fs::copy_file(run / "manifest.json", cut / "manifest.json");
+  {
+    std::ifstream in(run / "manifest.json");
+    std::ofstream o(cut / "manifest.json");
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("  \"step_record\":", 0) != 0) o << line << "\n";
+  }
   {
     std::ifstream in(run / "record.csv");
     std::ofstream o(cut / "record.csv");

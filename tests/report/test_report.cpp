@@ -34,10 +34,59 @@ fs::path fresh_dir(const std::string& name) { return report_test::fresh_dir("arf
 // Channel k's value at time t: a different, exactly printable function each.
 double value(std::size_t k, double t) { return static_cast<double>(k) * 100.0 + std::sin(0.3 * t + k) * 7.25; }
 
+// The orbiter's report as scenarios/nominal_entry.lua chooses it (run:report{}): the
+// 16 DAC channels in the listing's order (006017-006056) and the cross-plots.
+const report::Layout& orbiter_layout() {
+  static const report::Layout l = [] {
+    report::Layout l;
+    l.strip = {{"h_ft", "altitude"}, {"V_fps", "velocity"}, {"aero.ACCEL", "acceleration"},
+               {"body.alpha_deg", "alpha"}, {"autopilot.elevator.erralp.y", "alpha error"},
+               {"body.phi_deg", "bank"}, {"autopilot.errphi.y", "bank error"}, {"range_nmi", "range to go"},
+               {"autopilot.dela_deg", "aileron"}, {"autopilot.dele_deg", "elevator"},
+               {"autopilot.delr_deg", "rudder"}, {"body.p_deg_s", "roll rate p"}, {"body.q_deg_s", "pitch rate q"},
+               {"body.r_deg_s", "yaw rate r"}, {"body.beta_deg", "sideslip beta"},
+               {"body.gamma_deg", "flight path gamma"}};
+    l.panels = {
+        {"h_v", "Altitude against velocity", "V_fps", "V_fps", {"h_ft"}, "h_ft"},
+        {"drag_v", "Drag acceleration against velocity, with the guidance reference", "V_fps", "V_fps",
+         {"guidance.drag_fps2", "guidance.drag_ref_fps2"}, "drag"},
+        {"track", "Ground track to the runway", "body.lon_deg", "body.lon_deg", {"body.lat_gc_deg"},
+         "body.lat_gc_deg", true, -120.5338, 34.55577617, "runway"},
+        {"jets", "RCS jets firing", "t", "time",
+         {"autopilot.rolp", "autopilot.roln", "autopilot.pitp", "autopilot.pitn", "autopilot.yawp", "autopilot.yawn"},
+         "jets"},
+        {"fuel", "RCS fuel used", "t", "time", {"rcs.FUELUSE"}, "rcs.FUELUSE"},
+    };
+    return l;
+  }();
+  return l;
+}
+
+// The manifest's "report" member for a layout (what ScenarioRun::set_report_layout writes).
+std::string layout_json(const report::Layout& l) {
+  std::string o = "{\"strip\": [";
+  for (std::size_t i = 0; i < l.strip.size(); ++i)
+    o += std::string(i ? ", " : "") + "{\"signal\": \"" + l.strip[i].signal + "\", \"label\": \"" + l.strip[i].label + "\"}";
+  o += "], \"xy\": [";
+  for (std::size_t i = 0; i < l.panels.size(); ++i) {
+    const auto& p = l.panels[i];
+    o += std::string(i ? ", " : "") + "{\"id\": \"" + p.id + "\", \"title\": \"" + p.title + "\", \"x\": \"" + p.x + "\", \"ys\": [";
+    for (std::size_t k = 0; k < p.ys.size(); ++k) o += std::string(k ? ", " : "") + "\"" + p.ys[k] + "\"";
+    o += "]";
+    if (p.has_point) {
+      char b[96];
+      std::snprintf(b, sizeof b, ", \"point\": {\"x\": %.17g, \"y\": %.17g, \"label\": \"", p.point_x, p.point_y);
+      o += b + p.point_label + "\"}";
+    }
+    o += "}";
+  }
+  return o + "]}";
+}
+
 // A run folder: the layout's signals minus `omit`, rows t = 0, 0.5, ... 10 s.
 void write_run(const fs::path& dir, const std::string& name, const std::string& scheme, double gcnb,
                const std::set<std::string>& omit, std::vector<std::string>* written = nullptr) {
-  const auto sigs = report::entry_layout().signals();
+  const auto sigs = orbiter_layout().signals();
   std::ofstream csv(dir / "record.csv");
   csv << "t [s]";
   std::vector<std::size_t> cols;
@@ -74,7 +123,8 @@ void write_run(const fs::path& dir, const std::string& name, const std::string& 
     << "  \"parameters\": [\n"
     << "    {\"name\": \"GCNB\", \"value\": " << gcnb << ", \"unit\": \"1\", \"changed\": " << (gcnb != 1 ? "true" : "false")
     << ", \"meaning\": \"gain\"},\n"
-    << "    {\"name\": \"HAIC\", \"value\": 400000, \"unit\": \"ft\", \"changed\": false, \"meaning\": \"h0\"}\n  ]\n}\n";
+    << "    {\"name\": \"HAIC\", \"value\": 400000, \"unit\": \"ft\", \"changed\": false, \"meaning\": \"h0\"}\n  ],\n"
+    << "  \"report\": " << layout_json(orbiter_layout()) << "\n}\n";
 }
 
 // The page's data block, parsed by the tests' JSON reader.
@@ -132,10 +182,14 @@ TEST_CASE("report: the page carries every channel's data as recorded, and names 
   REQUIRE(d["layout"]["strip"].arr.size() == 16);
   CHECK(d["layout"]["strip"][0]["sig"].str == "h_ft");
   CHECK(d["layout"]["strip"][15]["sig"].str == "body.gamma_deg");
-  CHECK(d["layout"]["runway"]["lat"].num == 34.55577617);
-  CHECK(d["layout"]["runway"]["lon"].num == -120.5338);
+  // The ground track's marked point (the runway), as the scenario gave it.
+  CHECK(d["layout"]["panels"][2]["id"].str == "track");
+  CHECK(d["layout"]["panels"][2]["point"]["y"].num == 34.55577617);
+  CHECK(d["layout"]["panels"][2]["point"]["x"].num == -120.5338);
+  CHECK(d["layout"]["panels"][2]["point"]["label"].str == "runway");
+  CHECK_FALSE(d["layout"]["panels"][0].has("point"));
 
-  const auto sigs = report::entry_layout().signals();
+  const auto sigs = orbiter_layout().signals();
   REQUIRE(run["t"].arr.size() == 21);
   for (int i = 0; i <= 20; ++i) CHECK(run["t"][i].num == 0.5 * i);
   for (std::size_t k = 0; k < sigs.size(); ++k) {
@@ -201,12 +255,12 @@ TEST_CASE("report: gnuplot draws PNG and SVG images of the requested size") {
   opt.quiet = true;
   const auto files = report::write_report({dir}, opt);
   CHECK(files.warnings.empty());
-  CHECK(files.images.size() == 2 * (1 + report::entry_layout().panels.size()));
+  CHECK(files.images.size() == 2 * (1 + orbiter_layout().panels.size()));
   const Png strip = read_png(dir / "plots" / "strip.png");
   REQUIRE(strip.ok);
   CHECK(strip.w == 1000);
   CHECK(strip.h == 110 * 16 + 80);
-  for (const auto& p : report::entry_layout().panels) {
+  for (const auto& p : orbiter_layout().panels) {
     INFO(p.id);
     const Png png = read_png(dir / "plots" / (p.id + ".png"));
     CHECK(png.ok);

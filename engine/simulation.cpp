@@ -127,6 +127,15 @@ void Simulation::resolve_rates() {
           << " s is not a whole multiple of the integration step " << ctx_.h << " s";
         throw RunError(m.str());
       }
+      // The stride is a 32-bit step count (the per-step modulo stays a 32-bit division):
+      // a longer period would wrap the cast (to 0: a division by zero) instead of sampling.
+      if (k > static_cast<double>(kMaxSampleStride)) {
+        std::ostringstream m;
+        m << "block '" << blocks[b]->path() << "': sampling period " << T << " s is " << k
+          << " integration steps of " << ctx_.h << " s, more than the limit of "
+          << kMaxSampleStride << " steps";
+        throw RunError(m.str());
+      }
       stride_[b] = static_cast<std::uint32_t>(k);
     }
     continuous_[b] = r.kind == RateKind::Continuous;
@@ -481,6 +490,12 @@ void Simulation::run_fixed() {
 void Simulation::start() {
   if (!(opts_.steps_per_second > 0.0) || !std::isfinite(opts_.steps_per_second))
     throw RunError("steps per second must be > 0");
+  if (opts_.steps_per_second > kMaxStepsPerSecond) {
+    std::ostringstream m;
+    m << "steps per second " << opts_.steps_per_second << " is above the limit of "
+      << kMaxStepsPerSecond << " (an integration step shorter than 1 us)";
+    throw RunError(m.str());
+  }
   ctx_.h = 1.0 / opts_.steps_per_second;
   t0_ = opts_.t0_s;
   ctx_.t = t0_;

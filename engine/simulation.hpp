@@ -48,6 +48,12 @@ inline void call_each(const std::vector<const Block*>& list, F&& f) {
   for (std::size_t i = kSites; i < n; ++i) f(p[i]);
 }
 
+// A sampled block's period is at most this many integration steps (a 32-bit count).
+inline constexpr std::uint32_t kMaxSampleStride = 0xFFFFFFFFu;
+// The integration rate is at most this (h >= 1 us): a faster rate is a typo (1e300), and
+// would spend any time or output budget without the simulated time moving.
+inline constexpr double kMaxStepsPerSecond = 1e6;
+
 enum class Scheme : int { RK2 = 1, RK4 = 2, AM2 = 3, AM4 = 4 };
 
 struct RunOptions {

@@ -74,6 +74,8 @@ endif()
 if(ARFDS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Block::work<T>() / object<T>() check the declared type, as in Debug builds (engine/block.hpp).
+  add_compile_definitions(ARFDS_CHECKED_CASTS)
 endif()
 
 if(ARFDS_FUZZ)

@@ -378,9 +378,12 @@ int cmd_blocks(int argc, char** argv) {
     if (argc == 2 && type != argv[1]) continue;
     std::printf("%s\n  %s\n", type.c_str(), info.summary.c_str());
     if (!info.params.empty()) std::printf("  parameters:\n");
-    for (const auto& p : info.params)
-      std::printf("    %-16s [%s]  %s%s%s\n", p.name.c_str(), p.unit.c_str(), p.meaning.c_str(),
-                  p.default_value.empty() ? "" : "  (default: ", p.default_value.empty() ? "" : (p.default_value + ")").c_str());
+    for (const auto& p : info.params) {
+      std::string choices;
+      for (const auto& c : p.choices) choices += (choices.empty() ? "; one of " : ", ") + c;
+      std::printf("    %-16s [%s]  %s  (%s%s; %s%s)\n", p.name.c_str(), p.unit.c_str(), p.meaning.c_str(),
+                  p.type_text().c_str(), choices.c_str(), p.required() ? "" : "default: ", p.default_text().c_str());
+    }
     std::string ins, outs;
     for (const auto& s : info.inputs) ins += " " + s;
     for (const auto& s : info.outputs) outs += " " + s;

@@ -15,13 +15,13 @@ namespace {
 // The cheapest useful block: y = k*u + 1, so the chain never collapses to 0.
 class BenchAffine final : public Block {
  public:
-  explicit BenchAffine(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")), k_(s.param("k", "-", "gain", 0.5)) {}
+  explicit BenchAffine(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")), k_(s.param("k")) {}
   void output(Context& c) const override { out(c, y_, param(c, k_) * in(c, u_) + 1.0); }
 
  private:
   std::uint32_t u_, y_, k_;
 };
-ARFDS_REGISTER_BLOCK(BenchAffine, "bench_affine", "y = k u + 1", {}, {"u"}, {"y"})
+ARFDS_REGISTER_BLOCK(BenchAffine, "bench_affine", "y = k u + 1", (std::vector<ParamDoc>{pd::run("k", "-", "gain", 0.5)}), {"u"}, {"y"})
 
 std::string chain_yaml(int n) {
   std::ostringstream y;

@@ -55,6 +55,6 @@ std::unique_ptr<Block> make_compare(BlockSetup& s) {
 }  // namespace
 
 ARFDS_REGISTER_BLOCK_FACTORY(Compare, "compare", "y = a op b (boolean)",
-    (std::vector<ParamDoc>{{"op", "-", "lt|le|gt|ge|eq|ne", "required"}}),
+    (std::vector<ParamDoc>{pd::text("op", "a op b: lt|le|gt|ge|eq|ne").one_of({"lt", "le", "gt", "ge", "eq", "ne"})}),
     (std::vector<std::string>{"a", "b"}), (std::vector<std::string>{"y (bool)"}), make_compare)
 }  // namespace arfds

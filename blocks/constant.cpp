@@ -5,12 +5,12 @@
 namespace arfds {
 class Constant final : public Block {
  public:
-  explicit Constant(BlockSetup& s) : y_(s.output("y")), v_(s.param("value", "-", "output value")) { s.output_depends_on(OutputDependence::InputsOnly); }
+  explicit Constant(BlockSetup& s) : y_(s.output("y")), v_(s.param("value")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, param(c, v_)); }
  private:
   std::uint32_t y_, v_;
 };
 ARFDS_REGISTER_BLOCK(Constant, "constant", "y = value",
-    (std::vector<ParamDoc>{{"value", "-", "output value", "required"}}),
+    (std::vector<ParamDoc>{pd::run("value", "-", "output value")}),
     (std::vector<std::string>{}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

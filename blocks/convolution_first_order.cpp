@@ -18,10 +18,10 @@ namespace arfds {
 namespace {
 // Whether the output at a pass reads that pass's input (see the file comment).
 bool first_order_feedthrough(BlockSetup& s) {
-  if (s.constant("derivative_output", "bool", 0.0) != 0.0) return true;
+  if (s.flag("derivative_output")) return true;
   try {
-    const auto f = conv::parse_first_order_form(s.text("form", "K/(s+W)"));
-    const auto r = conv::parse_reconstruction(s.text("reconstruction", "a"));
+    const auto f = conv::parse_first_order_form(s.text("form"));
+    const auto r = conv::parse_reconstruction(s.text("reconstruction"));
     return f == conv::FirstOrderForm::GainS || f == conv::FirstOrderForm::GainLead ||
            r != conv::Reconstruction::Start;
   } catch (const std::invalid_argument&) {
@@ -43,22 +43,22 @@ class ConvolutionFirstOrder final : public Block {
         ud_(s.optional_input("udot", SigType::Real, false)),
         udd_(s.optional_input("uddot", SigType::Real, false)),
         y_(s.output("y")), x_(s.output("x")),
-        W_(s.param("W", "1/s", "negative of the root")),
-        K_(s.param("K", "-", "gain", 1.0)), A_(s.param("A", "s", "lead coefficient", 0.0)),
-        B_(s.param("B", "-", "constant numerator coefficient", 1.0)),
-        x0_(s.param("initial", "-", "state x1 at t0", 0.0)),
-        nterm_(static_cast<int>(s.constant("nterm", "-", 1.0))) {
+        W_(s.param("W")),
+        K_(s.param("K")), A_(s.param("A")),
+        B_(s.param("B")),
+        x0_(s.param("initial")),
+        nterm_(static_cast<int>(s.constant("nterm"))) {
     s.output_depends_on(OutputDependence::DiscreteState);
     try {
-      form_ = conv::parse_first_order_form(s.text("form", "K/(s+W)"));
-      rec_ = conv::parse_reconstruction(s.text("reconstruction", "a"));
+      form_ = conv::parse_first_order_form(s.text("form"));
+      rec_ = conv::parse_reconstruction(s.text("reconstruction"));
     } catch (const std::invalid_argument& e) {
       s.fail(e.what());
     }
     if (nterm_ < 1 || nterm_ > 3) s.fail("nterm must be 1, 2 or 3");
     if (rec_ != conv::Reconstruction::Start && nterm_ != 1)
       s.fail("reconstructions b and c are defined with u' = u'' = 0 (appendix D): use nterm 1");
-    if (s.constant("derivative_output", "bool", 0.0) != 0.0) xdot_ = s.output("xdot");
+    if (s.flag("derivative_output")) xdot_ = s.output("xdot");
     s.work<State>();
     s.uses_sample();
   }
@@ -109,14 +109,15 @@ class ConvolutionFirstOrder final : public Block {
 };
 ARFDS_REGISTER_BLOCK(ConvolutionFirstOrder, "convolution_first_order",
     "first-order transfer function by convolution (appendix D, table DI)",
-    (std::vector<ParamDoc>{{"form", "-", "1/(s+W) | K/(s+W) | Ks/(s+W) | K(As+B)/(s+W)", "K/(s+W)"},
-                           {"W", "1/s", "negative of the root", "required"},
-                           {"K", "-", "gain", "1"}, {"A", "s", "lead coefficient", "0"},
-                           {"B", "-", "constant numerator coefficient", "1"},
-                           {"nterm", "-", "Taylor terms 1|2|3", "1"},
-                           {"reconstruction", "-", "a (u(t_k)) | b (u(t_k+h)) | c (average)", "a"},
-                           {"initial", "-", "x1 at t0", "0"},
-                           {"derivative_output", "bool", "1 adds the output xdot = u - W x (then u feeds through)", "0"}}),
+    (std::vector<ParamDoc>{pd::text("form", "1/(s+W) | K/(s+W) | Ks/(s+W) | K(As+B)/(s+W)", "K/(s+W)"),
+                           pd::run("W", "1/s", "negative of the root"),
+                           pd::run("K", "-", "gain", 1.0),
+                           pd::run("A", "s", "lead coefficient", 0.0),
+                           pd::run("B", "-", "constant numerator coefficient", 1.0),
+                           pd::integer("nterm", "-", "Taylor terms 1|2|3", 1),
+                           pd::text("reconstruction", "a (u(t_k)) | b (u(t_k+h)) | c (average)", "a"),
+                           pd::run("initial", "-", "state x1 at t0", 0.0),
+                           pd::boolean("derivative_output", "1 adds the output xdot = u - W x (then u feeds through)", false)}),
     (std::vector<std::string>{"u", "udot (optional)", "uddot (optional)"}),
     (std::vector<std::string>{"y", "x", "xdot (derivative_output: 1)"}))
 }  // namespace arfds

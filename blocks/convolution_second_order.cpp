@@ -12,10 +12,10 @@ namespace {
 // reconstructions b and c, and the optional x3 output; otherwise the block outputs its
 // state and breaks algebraic loops. Next-state input terms are read in sample().
 bool second_order_feedthrough(BlockSetup& s) {
-  if (s.constant("derivative_output", "bool", 0.0) != 0.0) return true;
+  if (s.flag("derivative_output")) return true;
   try {
-    const auto f = conv::parse_second_order_form(s.text("form", "K/(s2+Ds+E)"));
-    const auto r = conv::parse_reconstruction(s.text("reconstruction", "a"));
+    const auto f = conv::parse_second_order_form(s.text("form"));
+    const auto r = conv::parse_reconstruction(s.text("reconstruction"));
     return f == conv::SecondOrderForm::GainS2 || f == conv::SecondOrderForm::GainQuadratic ||
            r != conv::Reconstruction::Start;
   } catch (const std::invalid_argument&) {
@@ -38,23 +38,23 @@ class ConvolutionSecondOrder final : public Block {
         ud_(s.optional_input("udot", SigType::Real, false)),
         udd_(s.optional_input("uddot", SigType::Real, false)),
         y_(s.output("y")), x1_(s.output("x1")), x2_(s.output("x2")),
-        D_(s.param("D", "1/s", "coefficient of x' (s^2 + D s + E)")),
-        E_(s.param("E", "1/s^2", "coefficient of x")),
-        K_(s.param("K", "-", "gain", 1.0)), A_(s.param("A", "-", "numerator coefficient A", 0.0)),
-        B_(s.param("B", "-", "numerator coefficient B", 0.0)),
-        C_(s.param("C", "-", "numerator coefficient C", 0.0)),
-        nterm_(static_cast<int>(s.constant("nterm", "-", 1.0))) {
+        D_(s.param("D")),
+        E_(s.param("E")),
+        K_(s.param("K")), A_(s.param("A")),
+        B_(s.param("B")),
+        C_(s.param("C")),
+        nterm_(static_cast<int>(s.constant("nterm"))) {
     s.output_depends_on(OutputDependence::DiscreteState);
     try {
-      form_ = conv::parse_second_order_form(s.text("form", "K/(s2+Ds+E)"));
-      rec_ = conv::parse_reconstruction(s.text("reconstruction", "a"));
+      form_ = conv::parse_second_order_form(s.text("form"));
+      rec_ = conv::parse_reconstruction(s.text("reconstruction"));
     } catch (const std::invalid_argument& e) {
       s.fail(e.what());
     }
     if (nterm_ < 1 || nterm_ > 3) s.fail("nterm must be 1, 2 or 3");
     if (rec_ != conv::Reconstruction::Start && nterm_ != 1)
       s.fail("reconstructions b and c are defined with u' = u'' = 0 (appendix D): use nterm 1");
-    if (s.constant("derivative_output", "bool", 0.0) != 0.0) x3_ = s.output("x3");
+    if (s.flag("derivative_output")) x3_ = s.output("x3");
     s.work<State>();
     s.uses_sample();
   }
@@ -105,14 +105,16 @@ class ConvolutionSecondOrder final : public Block {
 };
 ARFDS_REGISTER_BLOCK(ConvolutionSecondOrder, "convolution_second_order",
     "second-order transfer function by convolution (appendix D, table DII)",
-    (std::vector<ParamDoc>{{"form", "-", "1/(s2+Ds+E) | K/(s2+Ds+E) | Ks/(s2+Ds+E) | Ks2/(s2+Ds+E) | K(s+A)/(s2+Ds+E) | K(As2+Bs+C)/(s2+Ds+E)", "K/(s2+Ds+E)"},
-                           {"D", "1/s", "s coefficient of the denominator", "required"},
-                           {"E", "1/s^2", "constant of the denominator", "required"},
-                           {"K", "-", "gain", "1"}, {"A", "-", "numerator", "0"},
-                           {"B", "-", "numerator", "0"}, {"C", "-", "numerator", "0"},
-                           {"nterm", "-", "Taylor terms 1|2|3", "1"},
-                           {"reconstruction", "-", "a | b | c", "a"},
-                           {"derivative_output", "bool", "1 adds the output x3 = u - D x2 - E x1 (then u feeds through)", "0"}}),
+    (std::vector<ParamDoc>{pd::text("form", "1/(s2+Ds+E) | K/(s2+Ds+E) | Ks/(s2+Ds+E) | Ks2/(s2+Ds+E) | K(s+A)/(s2+Ds+E) | K(As2+Bs+C)/(s2+Ds+E)", "K/(s2+Ds+E)"),
+                           pd::run("D", "1/s", "coefficient of x' (s^2 + D s + E)"),
+                           pd::run("E", "1/s^2", "constant of the denominator"),
+                           pd::run("K", "-", "gain", 1.0),
+                           pd::run("A", "-", "numerator coefficient A", 0.0),
+                           pd::run("B", "-", "numerator coefficient B", 0.0),
+                           pd::run("C", "-", "numerator coefficient C", 0.0),
+                           pd::integer("nterm", "-", "Taylor terms 1|2|3", 1),
+                           pd::text("reconstruction", "a | b | c", "a"),
+                           pd::boolean("derivative_output", "1 adds the output x3 = u - D x2 - E x1 (then u feeds through)", false)}),
     (std::vector<std::string>{"u", "udot (optional)", "uddot (optional)"}),
     (std::vector<std::string>{"y", "x1", "x2", "x3 (derivative_output: 1)"}))
 }  // namespace arfds

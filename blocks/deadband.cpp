@@ -7,7 +7,7 @@ namespace arfds {
 class Deadband final : public Block {
  public:
   explicit Deadband(BlockSetup& s)
-      : u_(s.input("u")), y_(s.output("y")), w_(s.param("width", "-", "half-width of the dead zone (units of u)")) { s.output_depends_on(OutputDependence::InputsOnly); }
+      : u_(s.input("u")), y_(s.output("y")), w_(s.param("width")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, nl::deadband(in(c, u_), param(c, w_))); }
   bool lower(LoweredOp& op) const override {
     op = {.code = LoweredOp::Deadband, .y = y_, .a = u_, .p0 = w_};
@@ -17,6 +17,6 @@ class Deadband final : public Block {
   std::uint32_t u_, y_, w_;
 };
 ARFDS_REGISTER_BLOCK(Deadband, "deadband", "y = 0 inside +-width, u -+ width outside",
-    (std::vector<ParamDoc>{{"width", "units of u", "half-width of the dead zone", "required"}}),
+    (std::vector<ParamDoc>{pd::run("width", "units of u", "half-width of the dead zone")}),
     (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

@@ -8,7 +8,7 @@ class Divide final : public Block {
  public:
   explicit Divide(BlockSetup& s)
       : a_(s.input("a")), b_(s.input("b")), y_(s.output("y")),
-        eps_(s.param("eps", "-", "smallest |b| used", 1e-12)) { s.output_depends_on(OutputDependence::InputsOnly); }
+        eps_(s.param("eps")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, lowered::divide(in(c, a_), in(c, b_), param(c, eps_))); }
   bool lower(LoweredOp& op) const override {
     op = {.code = LoweredOp::Divide, .y = y_, .a = a_, .b = b_, .p0 = eps_};
@@ -18,6 +18,6 @@ class Divide final : public Block {
   std::uint32_t a_, b_, y_, eps_;
 };
 ARFDS_REGISTER_BLOCK(Divide, "divide", "y = a/b, |b| floored at eps",
-    (std::vector<ParamDoc>{{"eps", "-", "smallest |b| used", "1e-12"}}),
+    (std::vector<ParamDoc>{pd::run("eps", "-", "smallest |b| used", 1e-12)}),
     (std::vector<std::string>{"a", "b"}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

@@ -22,7 +22,7 @@ class Expression final : public Block {
       for (const auto& kv : ins) names_.push_back(kv.first.as<std::string>());
     for (const auto& n : names_) u_.push_back(s.input(n));
     y_ = s.output("y");
-    s.per_run_object();
+    s.per_run_object<Compiled>();
     try {  // load-time check
       auto c = make(nullptr);
       c->parser.Eval();
@@ -62,6 +62,6 @@ class Expression final : public Block {
   std::uint32_t y_ = 0;
 };
 ARFDS_REGISTER_BLOCK(Expression, "expression", "y = expr(inputs) (muparser)",
-    (std::vector<ParamDoc>{{"expr", "-", "muparser expression over the input names", "required"}}),
-    (std::vector<std::string>{"named inputs {var: signal}"}), (std::vector<std::string>{"y"}))
+    (std::vector<ParamDoc>{pd::text("expr", "muparser expression over the input names")}),
+    (std::vector<std::string>{"<var> (named inputs {var: signal}, any names)"}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

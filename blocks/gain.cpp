@@ -5,7 +5,7 @@
 namespace arfds {
 class Gain final : public Block {
  public:
-  explicit Gain(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")), k_(s.param("k", "-", "gain")) { s.output_depends_on(OutputDependence::InputsOnly); }
+  explicit Gain(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")), k_(s.param("k")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void output(Context& c) const override { out(c, y_, lowered::gain(param(c, k_), in(c, u_))); }
   bool lower(LoweredOp& op) const override {
     op = {.code = LoweredOp::Gain, .y = y_, .a = u_, .p0 = k_};
@@ -15,6 +15,6 @@ class Gain final : public Block {
   std::uint32_t u_, y_, k_;
 };
 ARFDS_REGISTER_BLOCK(Gain, "gain", "y = k*u",
-    (std::vector<ParamDoc>{{"k", "-", "gain", "required"}}),
+    (std::vector<ParamDoc>{pd::run("k", "-", "gain")}),
     (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

@@ -10,10 +10,10 @@ class Hysteresis final : public Block {
     int state, pending;
   };
   explicit Hysteresis(BlockSetup& s)
-      : u_(s.input("u")), y_(s.output("y")), type_(static_cast<int>(s.constant("type", "-"))),
-        on_(s.param("on", "units of u", "point b: |u| at which the output engages")),
-        off_(s.param("off", "units of u", "point a: |u| at which it releases")),
-        level_(s.param("level", "units of y", "type 1 output magnitude", 1.0)) {
+      : u_(s.input("u")), y_(s.output("y")), type_(static_cast<int>(s.constant("type"))),
+        on_(s.param("on")),
+        off_(s.param("off")),
+        level_(s.param("level")) {
     s.output_depends_on(OutputDependence::DiscreteState);
     if (type_ != 1 && type_ != 2) s.fail("type must be 1 (constant level) or 2 (y = u)");
     s.work<State>();
@@ -37,9 +37,9 @@ class Hysteresis final : public Block {
   std::uint32_t on_, off_, level_;
 };
 ARFDS_REGISTER_BLOCK(Hysteresis, "hysteresis", "hysteresis filter, appendix B sketch b",
-    (std::vector<ParamDoc>{{"type", "-", "1: y = +-level, 2: y = u while engaged", "required"},
-                           {"on", "units of u", "point b (engage)", "required"},
-                           {"off", "units of u", "point a (release)", "required"},
-                           {"level", "units of y", "type-1 output", "1"}}),
+    (std::vector<ParamDoc>{pd::integer("type", "-", "1: y = +-level, 2: y = u while engaged"),
+                           pd::run("on", "units of u", "point b: |u| at which the output engages"),
+                           pd::run("off", "units of u", "point a: |u| at which it releases"),
+                           pd::run("level", "units of y", "type 1 output magnitude", 1.0)}),
     (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

@@ -7,7 +7,7 @@ class Integrator final : public Block {
  public:
   explicit Integrator(BlockSetup& s)
       : u_(s.input("u", SigType::Real, false)), y_(s.output("y")),
-        k_(s.param("k", "1/s", "gain", 1.0)), init_(s.param("initial", "-", "y at t0", 0.0)) {
+        k_(s.param("k")), init_(s.param("initial")) {
     s.continuous_states(1);
   }
   void init(Context& c, double) const override { x(c)[0] = param(c, init_); }
@@ -17,6 +17,7 @@ class Integrator final : public Block {
   std::uint32_t u_, y_, k_, init_;
 };
 ARFDS_REGISTER_BLOCK(Integrator, "integrator", "y' = k*u (continuous state)",
-    (std::vector<ParamDoc>{{"k", "1/s", "gain", "1"}, {"initial", "-", "y at t0", "0"}}),
+    (std::vector<ParamDoc>{pd::run("k", "1/s", "gain", 1.0),
+                           pd::run("initial", "-", "y at t0", 0.0)}),
     (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

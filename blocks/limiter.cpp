@@ -7,8 +7,8 @@ namespace arfds {
 class Limiter final : public Block {
  public:
   explicit Limiter(BlockSetup& s)
-      : u_(s.input("u")), y_(s.output("y")), lo_(s.param("min", "-", "lower limit (units of u)")),
-        hi_(s.param("max", "-", "upper limit (units of u)")) { s.output_depends_on(OutputDependence::InputsOnly); }
+      : u_(s.input("u")), y_(s.output("y")), lo_(s.param("min")),
+        hi_(s.param("max")) { s.output_depends_on(OutputDependence::InputsOnly); }
   void init(Context& c, double) const override {
     if (!(param(c, lo_) <= param(c, hi_)))
       throw RunError("block '" + path() + "': min " + std::to_string(param(c, lo_)) +
@@ -23,7 +23,7 @@ class Limiter final : public Block {
   std::uint32_t u_, y_, lo_, hi_;
 };
 ARFDS_REGISTER_BLOCK(Limiter, "limiter", "y = clamp(u, min, max)",
-    (std::vector<ParamDoc>{{"min", "units of u", "lower limit", "required"},
-                           {"max", "units of u", "upper limit", "required"}}),
+    (std::vector<ParamDoc>{pd::run("min", "units of u", "lower limit"),
+                           pd::run("max", "units of u", "upper limit")}),
     (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

@@ -110,6 +110,6 @@ std::unique_ptr<Block> make_logic(BlockSetup& s) {
 }  // namespace
 
 ARFDS_REGISTER_BLOCK_FACTORY(Logic, "logic", "boolean and|or|xor of the inputs, or not",
-    (std::vector<ParamDoc>{{"op", "-", "and|or|not|xor", "required"}}),
+    (std::vector<ParamDoc>{pd::text("op", "and|or|not|xor (not: one input)").one_of({"and", "or", "not", "xor"})}),
     (std::vector<std::string>{"u1..un (bool, list)"}), (std::vector<std::string>{"y (bool)"}), make_logic)
 }  // namespace arfds

@@ -21,8 +21,7 @@ class Lookup final : public Block {
       const auto file = s.resolve_path(s.text("file"));
       table_ = std::make_shared<const TableND>(TableND::load_csv(file.string()));
     } else {
-      const YAML::Node p = s.params_node();
-      const YAML::Node bp = p["breakpoints"];
+      const YAML::Node bp = s.structured("breakpoints");
       if (!bp || !bp.IsSequence() || bp.size() == 0)
         s.fail("give either file: <csv> or breakpoints: [[...], ...] and values: [...]");
       std::vector<std::vector<double>> axes;
@@ -31,6 +30,7 @@ class Lookup final : public Block {
       } catch (const YAML::Exception&) {
         s.fail(bp, "breakpoints must be a list of lists of numbers");
       }
+      if (!s.has("values")) s.fail("give either file: <csv> or breakpoints: [[...], ...] and values: [...]");
       const auto values = s.reals("values");
       try {
         table_ = std::make_shared<const TableND>(TableND::from_grid({}, axes, values));
@@ -92,9 +92,11 @@ class Lookup final : public Block {
   std::uint32_t y_ = 0, n_out_ = 0;
 };
 ARFDS_REGISTER_BLOCK(Lookup, "lookup", "N-D multilinear table, clamped",
-    (std::vector<ParamDoc>{{"file", "-", "long-format CSV (relative to the diagram)", "or breakpoints+values"},
-                           {"breakpoints", "units of inputs", "one increasing list per input", ""},
-                           {"values", "units of y", "grid values, last axis fastest", ""}}),
+    (std::vector<ParamDoc>{pd::path("file", "long-format CSV (relative to the diagram)").computed_default("none: breakpoints and values"),
+                           pd::structured("breakpoints", "one increasing list per input (units of inputs)")
+                               .computed_default("none: file")
+                               .json_schema(R"({"type": "array", "minItems": 1, "items": {"type": "array", "items": {"type": "number"}}})"),
+                           pd::reals("values", "units of y", "grid values, last axis fastest").computed_default("none: file")}),
     (std::vector<std::string>{"x1..xn (list, in table axis order)"}),
     (std::vector<std::string>{"y", "out_of_range (int)"}))
 }  // namespace arfds

@@ -43,6 +43,6 @@ class MathFunction final : public Block {
   std::uint32_t u_, y_;
 };
 ARFDS_REGISTER_BLOCK(MathFunction, "math_function", "y = fn(u): sqrt, exp, natural log or log10",
-    (std::vector<ParamDoc>{{"fn", "-", "sqrt|exp|log|log10", "required"}}),
+    (std::vector<ParamDoc>{pd::text("fn", "sqrt|exp|log|log10").one_of({"sqrt", "exp", "log", "log10"})}),
     (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

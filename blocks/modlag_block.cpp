@@ -19,12 +19,12 @@ class ModlagBlock final : public Block {
         rmin_in_(s.optional_input("rate_min", SigType::Real, false)),
         rmax_in_(s.optional_input("rate_max", SigType::Real, false)),
         y_(s.output("y")), rate_(s.output("rate")),
-        gain_(s.param("gain", "1/s", "lag gain (10 elevons, 20 rudder)")),
-        rmin_(s.param("rate_min", "units/s", "lower rate limit if no input", -1e30)),
-        rmax_(s.param("rate_max", "units/s", "upper rate limit if no input", 1e30)),
-        pmin_(s.param("min", "units", "lower deflection limit", -1e30)),
-        pmax_(s.param("max", "units", "upper deflection limit", 1e30)),
-        init_(s.param("initial", "units", "deflection at t0", 0.0)) {
+        gain_(s.param("gain")),
+        rmin_(s.param("rate_min")),
+        rmax_(s.param("rate_max")),
+        pmin_(s.param("min")),
+        pmax_(s.param("max")),
+        init_(s.param("initial")) {
     s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
     s.uses_sample();
@@ -64,12 +64,12 @@ class ModlagBlock final : public Block {
   std::uint32_t y_, rate_, gain_, rmin_, rmax_, pmin_, pmax_, init_;
 };
 ARFDS_REGISTER_BLOCK(ModlagBlock, "modlag", "actuator lag with rate and position limits (MODLAG)",
-    (std::vector<ParamDoc>{{"gain", "1/s", "lag gain", "required"},
-                           {"rate_min", "units/s", "lower rate limit (or input rate_min)", "-1e30"},
-                           {"rate_max", "units/s", "upper rate limit (or input rate_max)", "1e30"},
-                           {"min", "units", "lower deflection limit", "-1e30"},
-                           {"max", "units", "upper deflection limit", "1e30"},
-                           {"initial", "units", "deflection at t0", "0"}}),
+    (std::vector<ParamDoc>{pd::run("gain", "1/s", "lag gain (10 elevons, 20 rudder)"),
+                           pd::run("rate_min", "units/s", "lower rate limit (or input rate_min)", -1e30),
+                           pd::run("rate_max", "units/s", "upper rate limit (or input rate_max)", 1e30),
+                           pd::run("min", "units", "lower deflection limit", -1e30),
+                           pd::run("max", "units", "upper deflection limit", 1e30),
+                           pd::run("initial", "units", "deflection at t0", 0.0)}),
     (std::vector<std::string>{"u", "rate_min (optional)", "rate_max (optional)"}),
     (std::vector<std::string>{"y", "rate (units/s)"}))
 }  // namespace arfds

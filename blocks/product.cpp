@@ -64,7 +64,7 @@ class ProductOf final : public Block {
 std::unique_ptr<Block> make_product(BlockSetup& s) {
   std::vector<std::uint32_t> u = s.input_list(1);
   const std::uint32_t y = s.output("y");
-  const double k = s.constant("k", "-", 1.0);
+  const double k = s.constant("k");
   s.output_depends_on(OutputDependence::InputsOnly);
   const std::size_t n = u.size();
   return make_by_arity<ProductOf, 4, Product>(n, std::move(u), y, k);
@@ -72,6 +72,6 @@ std::unique_ptr<Block> make_product(BlockSetup& s) {
 }  // namespace
 
 ARFDS_REGISTER_BLOCK_FACTORY(Product, "product", "y = k * product of the inputs",
-    (std::vector<ParamDoc>{{"k", "-", "constant factor", "1"}}),
+    (std::vector<ParamDoc>{pd::real("k", "-", "constant factor", 1.0)}),
     (std::vector<std::string>{"u1..un (list)"}), (std::vector<std::string>{"y"}), make_product)
 }  // namespace arfds

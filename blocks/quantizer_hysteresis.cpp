@@ -54,7 +54,7 @@ class QuantizerHysteresis final : public Block {
 };
 ARFDS_REGISTER_BLOCK(QuantizerHysteresis, "quantizer_hysteresis",
     "signed multi-level quantiser with latch (RCS jet counts)",
-    (std::vector<ParamDoc>{{"thresholds", "units of u", "[release, engage, level-2 up, ...] e.g. roll [0.05, 0.2, 1.0]", "required"},
-                           {"levels", "jets", "output magnitudes e.g. roll [2, 4]", "required"}}),
+    (std::vector<ParamDoc>{pd::reals("thresholds", "units of u", "[release, engage, level-2 up, ...] e.g. roll [0.05, 0.2, 1.0]"),
+                           pd::reals("levels", "jets", "output magnitudes e.g. roll [2, 4]")}),
     (std::vector<std::string>{"u", "enable (bool, optional)"}), (std::vector<std::string>{"y", "latch (int)"}))
 }  // namespace arfds

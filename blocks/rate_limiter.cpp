@@ -11,7 +11,7 @@ class RateLimiter final : public Block {
     int started;
   };
   explicit RateLimiter(BlockSetup& s)
-      : u_(s.input("u")), y_(s.output("y")), rate_(s.param("rate", "units/s", "largest |dy/dt|")) {
+      : u_(s.input("u")), y_(s.output("y")), rate_(s.param("rate")) {
     s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
     s.uses_update();
@@ -36,6 +36,6 @@ class RateLimiter final : public Block {
   std::uint32_t u_, y_, rate_;
 };
 ARFDS_REGISTER_BLOCK(RateLimiter, "rate_limiter", "y follows u with |dy/dt| <= rate",
-    (std::vector<ParamDoc>{{"rate", "units/s", "largest |dy/dt|", "required"}}),
+    (std::vector<ParamDoc>{pd::run("rate", "units/s", "largest |dy/dt|")}),
     (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

@@ -10,7 +10,7 @@ class SampleHold final : public Block {
   };
   explicit SampleHold(BlockSetup& s)
       : u_(s.input("u")), trig_(s.input("trigger", SigType::Bool)), y_(s.output("y")),
-        init_(s.param("initial", "-", "output before the first trigger", 0.0)) {
+        init_(s.param("initial")) {
     s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
     s.uses_update();
@@ -27,6 +27,6 @@ class SampleHold final : public Block {
   std::uint32_t u_, trig_, y_, init_;
 };
 ARFDS_REGISTER_BLOCK(SampleHold, "sample_hold", "y = u while trigger, else held",
-    (std::vector<ParamDoc>{{"initial", "-", "output before the first trigger", "0"}}),
+    (std::vector<ParamDoc>{pd::run("initial", "-", "output before the first trigger", 0.0)}),
     (std::vector<std::string>{"u", "trigger (bool)"}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

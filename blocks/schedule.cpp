@@ -10,7 +10,7 @@ class Schedule final : public Block {
  public:
   explicit Schedule(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")) {
     s.output_depends_on(OutputDependence::InputsOnly);
-    const YAML::Node pts = s.params_node()["points"];
+    const YAML::Node pts = s.structured("points");
     if (!pts || !pts.IsSequence() || pts.size() == 0) s.fail("points: [[x0, y0], [x1, y1], ...] required");
     std::vector<double> xs, ys;
     for (const auto& p : pts) {
@@ -50,6 +50,7 @@ class Schedule final : public Block {
   std::shared_ptr<const TableND> table_;
 };
 ARFDS_REGISTER_BLOCK(Schedule, "schedule", "piecewise-linear y(u), clamped",
-    (std::vector<ParamDoc>{{"points", "[units of u, units of y]", "[[x0,y0],[x1,y1],...], x increasing", "required"}}),
+    (std::vector<ParamDoc>{pd::structured("points", "[[x0,y0],[x1,y1],...], x increasing (units of u, units of y)")
+                               .json_schema(R"({"type": "array", "minItems": 1, "items": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}})")}),
     (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

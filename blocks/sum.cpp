@@ -22,11 +22,11 @@ SumConfig read_sum(BlockSetup& s) {
   c.u = s.input_list(1);
   c.y = s.output("y");
   s.output_depends_on(OutputDependence::InputsOnly);
-  const std::string signs = s.text("signs", std::string(c.u.size(), '+'));
+  const std::string signs = s.has("signs") ? s.text("signs") : std::string(c.u.size(), '+');
   if (signs.size() != c.u.size())
     s.fail("signs '" + signs + "' has " + std::to_string(signs.size()) + " characters for " +
            std::to_string(c.u.size()) + " inputs");
-  const std::vector<double> gains = s.reals("gains", std::vector<double>(c.u.size(), 1.0));
+  const std::vector<double> gains = s.has("gains") ? s.reals("gains") : std::vector<double>(c.u.size(), 1.0);
   if (gains.size() != c.u.size())
     s.fail("gains has " + std::to_string(gains.size()) + " values for " +
            std::to_string(c.u.size()) + " inputs");
@@ -35,7 +35,7 @@ SumConfig read_sum(BlockSetup& s) {
     if (ch != '+' && ch != '-') s.fail("signs may contain only '+' and '-', not '" + signs + "'");
     c.coef.push_back(ch == '+' ? gains[i] : -gains[i]);
   }
-  c.bias = s.constant("bias", "-", 0.0);
+  c.bias = s.constant("bias");
   return c;
 }
 
@@ -105,8 +105,8 @@ std::unique_ptr<Block> make_sum(BlockSetup& s) {
 }  // namespace
 
 ARFDS_REGISTER_BLOCK_FACTORY(Sum, "sum", "y = bias + sum of sign_i * gain_i * u_i",
-    (std::vector<ParamDoc>{{"signs", "-", "one + or - per input", "all +"},
-                           {"gains", "-", "one constant per input (list)", "all 1"},
-                           {"bias", "units of y", "constant added", "0"}}),
+    (std::vector<ParamDoc>{pd::text("signs", "one + or - per input, e.g. +-+").computed_default("all +"),
+                           pd::reals("gains", "-", "one constant per input").computed_default("all 1"),
+                           pd::real("bias", "units of y", "constant added", 0.0)}),
     (std::vector<std::string>{"u1..un (list)"}), (std::vector<std::string>{"y"}), make_sum)
 }  // namespace arfds

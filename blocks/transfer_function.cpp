@@ -21,11 +21,11 @@ class TransferFunction final : public Block {
     double inv_h;
   };
   explicit TransferFunction(BlockSetup& s)
-      : u_(s.input("u")), y_(s.output("y")), nterm_(static_cast<int>(s.constant("nterm", "-", 1.0))) {
+      : u_(s.input("u")), y_(s.output("y")), nterm_(static_cast<int>(s.constant("nterm"))) {
     s.output_depends_on(OutputDependence::DiscreteState);
     try {
       pf_ = conv::split_transfer_function(s.reals("num"), s.reals("den"));
-      rec_ = conv::parse_reconstruction(s.text("reconstruction", "a"));
+      rec_ = conv::parse_reconstruction(s.text("reconstruction"));
     } catch (const std::invalid_argument& e) {
       s.fail(e.what());
     }
@@ -82,9 +82,9 @@ class TransferFunction final : public Block {
 };
 ARFDS_REGISTER_BLOCK(TransferFunction, "transfer_function",
     "num(s)/den(s) by partial fractions into convolution sections",
-    (std::vector<ParamDoc>{{"num", "-", "numerator, descending powers of s", "required"},
-                           {"den", "-", "denominator, descending powers of s", "required"},
-                           {"nterm", "-", "Taylor terms 1|2|3", "1"},
-                           {"reconstruction", "-", "a | b | c", "a"}}),
+    (std::vector<ParamDoc>{pd::reals("num", "-", "numerator, descending powers of s"),
+                           pd::reals("den", "-", "denominator, descending powers of s"),
+                           pd::integer("nterm", "-", "Taylor terms 1|2|3", 1),
+                           pd::text("reconstruction", "a | b | c", "a")}),
     (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

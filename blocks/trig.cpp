@@ -12,7 +12,7 @@ class Trig final : public Block {
   enum class Fn { Sin, Cos, Tan, Asin, Acos, Atan, Atan2 };
   explicit Trig(BlockSetup& s) : fn_(parse(s, s.text("fn"))) {
     s.output_depends_on(OutputDependence::InputsOnly);
-    const std::string unit = s.text("angle_unit", "rad");
+    const std::string unit = s.text("angle_unit");
     if (unit != "rad" && unit != "deg") s.fail("angle_unit must be rad or deg, not '" + unit + "'");
     const bool deg = unit == "deg";
     const bool forward = fn_ == Fn::Sin || fn_ == Fn::Cos || fn_ == Fn::Tan;
@@ -63,7 +63,7 @@ class Trig final : public Block {
   std::uint32_t a_ = 0, b_ = 0, y_ = 0;
 };
 ARFDS_REGISTER_BLOCK(Trig, "trig", "y = fn(u) or atan2(a, b); angles in radians or degrees",
-    (std::vector<ParamDoc>{{"fn", "-", "sin|cos|tan|asin|acos|atan|atan2", "required"},
-                           {"angle_unit", "-", "rad|deg: unit of the input of sin/cos/tan, of the output of the inverses", "rad"}}),
-    (std::vector<std::string>{"u (or a, b for atan2)"}), (std::vector<std::string>{"y (angle_unit for inverses)"}))
+    (std::vector<ParamDoc>{pd::text("fn", "sin|cos|tan|asin|acos|atan|atan2").one_of({"sin", "cos", "tan", "asin", "acos", "atan", "atan2"}),
+                           pd::text("angle_unit", "rad|deg: unit of the input of sin/cos/tan, of the output of the inverses", "rad").one_of({"rad", "deg"})}),
+    (std::vector<std::string>{"u (not atan2)", "a (atan2: y)", "b (atan2: x)"}), (std::vector<std::string>{"y (angle_unit for inverses)"}))
 }  // namespace arfds

@@ -11,7 +11,7 @@ class UnitDelay final : public Block {
   };
   explicit UnitDelay(BlockSetup& s)
       : u_(s.input("u", SigType::Real, false)), y_(s.output("y")),
-        init_(s.param("initial", "-", "output during the first step", 0.0)) {
+        init_(s.param("initial")) {
     s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
     s.uses_sample();
@@ -24,6 +24,6 @@ class UnitDelay final : public Block {
   std::uint32_t u_, y_, init_;
 };
 ARFDS_REGISTER_BLOCK(UnitDelay, "unit_delay", "y = u of the previous step",
-    (std::vector<ParamDoc>{{"initial", "-", "output during the first step", "0"}}),
+    (std::vector<ParamDoc>{pd::run("initial", "-", "output during the first step", 0.0)}),
     (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

@@ -27,11 +27,11 @@ class UpDownCounter final : public Block {
       : yn_(s.input("yaw_neg")), yp_(s.input("yaw_pos")), rn_(s.input("roll_neg")),
         rp_(s.input("roll_pos")), gain_in_(s.optional_input("gain")),
         count_(s.output("count", SigType::Int)), y_(s.output("y")),
-        gain_(s.param("gain", "deg/count", "GNUD when no gain input (0.1 for VR <= 10000 ft/s)", 0.1)),
-        limit_(s.param("limit", "deg", "|DELANUD| limit", 5.0)),
-        ysign_(s.param("yaw_sign", "-", "sign of a yaw jet count (see the scan decision)", -1.0)),
-        rsign_(s.param("roll_sign", "-", "sign of a roll jet count", 1.0)),
-        init_(s.param("initial", "deg", "DELANUD at t0", 0.0)) {
+        gain_(s.param("gain")),
+        limit_(s.param("limit")),
+        ysign_(s.param("yaw_sign")),
+        rsign_(s.param("roll_sign")),
+        init_(s.param("initial")) {
     s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
     s.uses_update();
@@ -76,11 +76,11 @@ class UpDownCounter final : public Block {
   std::uint32_t count_, y_, gain_, limit_, ysign_, rsign_, init_;
 };
 ARFDS_REGISTER_BLOCK(UpDownCounter, "up_down_counter", "RCS jet up-down counter (fig. B4, 004617-004706)",
-    (std::vector<ParamDoc>{{"gain", "deg/count", "GNUD if no gain input", "0.1"},
-                           {"limit", "deg", "|output| limit", "5"},
-                           {"yaw_sign", "-", "sign of yaw counts", "-1"},
-                           {"roll_sign", "-", "sign of roll counts", "1"},
-                           {"initial", "deg", "output at t0", "0"}}),
+    (std::vector<ParamDoc>{pd::run("gain", "deg/count", "GNUD when no gain input (0.1 for VR <= 10000 ft/s)", 0.1),
+                           pd::run("limit", "deg", "|DELANUD| limit", 5.0),
+                           pd::run("yaw_sign", "-", "sign of a yaw jet count (see the scan decision)", -1.0),
+                           pd::run("roll_sign", "-", "sign of a roll jet count", 1.0),
+                           pd::run("initial", "deg", "DELANUD at t0", 0.0)}),
     (std::vector<std::string>{"yaw_neg", "yaw_pos", "roll_neg", "roll_pos", "gain (optional)"}),
     (std::vector<std::string>{"count (int)", "y (deg)"}))
 }  // namespace arfds

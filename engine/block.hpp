@@ -18,6 +18,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
+#include <typeinfo>
 #include <string>
 #include <vector>
 
@@ -121,23 +123,33 @@ class Block {
   // Helpers for implementations.
   double in(const Context& c, std::uint32_t sig) const { return c.sig[sig]; }
   void out(Context& c, std::uint32_t sig, double v) const { c.sig[sig] = v; }
+  // The work area, as the type the block declared with BlockSetup::work<T>() (checked in
+  // debug and sanitizer builds: asking for another type throws std::logic_error).
   template <class T>
   T& work(Context& c) const {
+    check_type(names_ ? names_->work_type : nullptr, typeid(T), "work");
     return *reinterpret_cast<T*>(c.work.data() + work_offset_);
   }
   template <class T>
   const T& work(const Context& c) const {
+    check_type(names_ ? names_->work_type : nullptr, typeid(T), "work");
     return *reinterpret_cast<const T*>(c.work.data() + work_offset_);
   }
   double* x(Context& c) const { return c.x.data() + cstate_offset_; }
   double* xdot(Context& c) const { return c.xdot.data() + cstate_offset_; }
   double param(const Context& c, std::uint32_t p) const { return c.params[p]; }
-  // The block's per-run object (declared with BlockSetup::per_run_object()).
+  // The block's per-run object, of the type declared with BlockSetup::per_run_object<T>()
+  // (checked in debug and sanitizer builds, as work<T>() is).
   template <class T>
   T* object(const Context& c) const {
+    check_type(names_ ? names_->object_type : nullptr, typeid(T), "object");
     return static_cast<T*>(c.objects[object_slot_].get());
   }
-  void set_object(Context& c, std::shared_ptr<void> obj) const { c.objects[object_slot_] = std::move(obj); }
+  template <class T>
+  void set_object(Context& c, std::shared_ptr<T> obj) const {
+    check_type(names_ ? names_->object_type : nullptr, typeid(T), "object");
+    c.objects[object_slot_] = std::move(obj);
+  }
 
  private:
   friend class BlockSetup;
@@ -147,7 +159,19 @@ class Block {
   // the object's first cache line.
   struct Names {
     std::string path, type;
+    const std::type_info* work_type = nullptr;    // BlockSetup::work<T>()
+    const std::type_info* object_type = nullptr;  // BlockSetup::per_run_object<T>()
   };
+  // Debug and sanitizer builds only: a block's work<T>() / object<T>() must name the declared type (none
+  // declared: the engine's own copies, which have no names).
+  static void check_type([[maybe_unused]] const std::type_info* declared,
+                         [[maybe_unused]] const std::type_info& asked, [[maybe_unused]] const char* what) {
+#if !defined(NDEBUG) || defined(ARFDS_CHECKED_CASTS)
+    if (declared && *declared != asked)
+      throw std::logic_error(std::string("block asks for its ") + what + " area as " + asked.name() +
+                             " but declared " + declared->name());
+#endif
+  }
   std::unique_ptr<const Names> names_;  // set by BlockSetup::finish; none for the engine's own copies
   static const std::string& no_name() {
     static const std::string empty;

@@ -1,6 +1,8 @@
 #include "engine/block_setup.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 #include "engine/block.hpp"
 #include "engine/diagram_builder.hpp"
@@ -8,9 +10,43 @@
 
 namespace arfds {
 
+namespace {
+// Edit distance, for "did you mean": insertions, deletions, substitutions, case ignored.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+std::string nearest_name(const std::string& given, const std::vector<std::string>& names) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, given.size() / 3) + 1;
+  for (const auto& n : names) {
+    const std::size_t d = edit_distance(given, n);
+    if (d < best_d) {
+      best_d = d;
+      best = n;
+    }
+  }
+  return best;
+}
+
 BlockSetup::BlockSetup(DiagramBuilder& b, const YAML::Node& node, std::string path,
-                       std::string type, std::string file)
-    : builder_(b), node_(node), path_(std::move(path)), type_(std::move(type)), file_(std::move(file)) {
+                       std::string type, std::string file, const std::vector<ParamDoc>& declared)
+    : builder_(b), node_(node), path_(std::move(path)), type_(std::move(type)), file_(std::move(file)),
+      declared_(declared) {
   const YAML::Node ins = node_["inputs"];
   if (ins && !ins.IsMap() && !ins.IsSequence())
     fail(ins, "'inputs' must be a map {port: signal} or a list [signal, ...]");
@@ -105,58 +141,105 @@ YAML::Node BlockSetup::lookup_param(const std::string& key) const {
   return ps[key];
 }
 
-std::uint32_t BlockSetup::param(const std::string& key, const std::string& unit,
-                                const std::string& meaning) {
-  used_params_.push_back(key);
-  param_ids_.push_back(builder_.block_param(*this, key, lookup_param(key), 0.0, false, unit, meaning));
+namespace {
+[[noreturn]] void computed_default_read(const std::string& type, const std::string& key) {
+  throw std::logic_error("block type '" + type + "' reads parameter '" + key +
+                         "', which has a computed default, without asking has() first");
+}
+}  // namespace
+
+const ParamDoc& BlockSetup::declared(const std::string& key, std::initializer_list<ParamType> types,
+                                     const char* reader) {
+  const ParamDoc* d = nullptr;
+  for (const ParamDoc& p : declared_)
+    if (p.name == key) d = &p;
+  if (!d)
+    throw std::logic_error("block type '" + type_ + "' reads parameter '" + key +
+                           "', which its registration does not declare (add it to the ParamDoc "
+                           "list of ARFDS_REGISTER_BLOCK)");
+  const bool run_reader = std::string(reader) == "param";
+  if (std::find(types.begin(), types.end(), d->type) == types.end() || d->run_parameter != run_reader)
+    throw std::logic_error("block type '" + type_ + "' reads parameter '" + key + "' with " + reader +
+                           "() but declares it " + d->type_text());
+  if (std::find(used_params_.begin(), used_params_.end(), key) == used_params_.end())
+    used_params_.push_back(key);
+  return *d;
+}
+
+std::uint32_t BlockSetup::param(const std::string& key) {
+  const ParamDoc& d = declared(key, {ParamType::Real}, "param");
+  if (!d.default_from.empty())
+    throw std::logic_error("block type '" + type_ + "': parameter '" + key +
+                           "' takes its default from " + d.default_from + ": read it with param(key, default)");
+  const double def = d.default_value ? std::get<double>(*d.default_value) : 0.0;
+  param_ids_.push_back(builder_.block_param(*this, key, lookup_param(key), def, d.default_value.has_value(),
+                                            d.unit, d.meaning));
   return param_ids_.back();
 }
 
-std::uint32_t BlockSetup::param(const std::string& key, const std::string& unit,
-                                const std::string& meaning, double default_value) {
-  used_params_.push_back(key);
-  param_ids_.push_back(builder_.block_param(*this, key, lookup_param(key), default_value, true, unit, meaning));
+std::uint32_t BlockSetup::param(const std::string& key, double load_default) {
+  const ParamDoc& d = declared(key, {ParamType::Real}, "param");
+  if (d.default_from.empty())
+    throw std::logic_error("block type '" + type_ + "': parameter '" + key +
+                           "' is not declared with pd::run_from, so it takes no default at load");
+  param_ids_.push_back(builder_.block_param(*this, key, lookup_param(key), load_default, true, d.unit, d.meaning));
   return param_ids_.back();
 }
 
-double BlockSetup::constant(const std::string& key, const std::string& unit) {
-  used_params_.push_back(key);
+double BlockSetup::constant(const std::string& key) {
+  const ParamDoc& d = declared(key, {ParamType::Real, ParamType::Integer}, "constant");
   const YAML::Node v = lookup_param(key);
-  if (!v) fail("missing parameter '" + key + "' (" + unit + ")");
+  if (!v) {
+    if (!d.default_value && !d.default_from.empty()) computed_default_read(type_, key);
+    if (!d.default_value) fail("missing parameter '" + key + "' (" + d.meaning + ", " + d.unit + ")");
+    if (d.type == ParamType::Integer) return static_cast<double>(std::get<long long>(*d.default_value));
+    return std::get<double>(*d.default_value);
+  }
   auto num = scalar_number(v);
-  if (!num) fail(v, "parameter '" + key + "' must be a number (" + unit + ")");
+  if (!num) fail(v, "parameter '" + key + "' must be a number (" + d.unit + ")");
+  if (d.type == ParamType::Integer && (*num != std::floor(*num) || std::fabs(*num) > 9.0e15))
+    fail(v, "parameter '" + key + "' must be a whole number");
   return *num;
 }
 
-double BlockSetup::constant(const std::string& key, const std::string& unit, double default_value) {
-  used_params_.push_back(key);
+bool BlockSetup::flag(const std::string& key) {
+  const ParamDoc& d = declared(key, {ParamType::Boolean}, "flag");
   const YAML::Node v = lookup_param(key);
-  if (!v) return default_value;
+  if (!v) {
+    if (!d.default_value && !d.default_from.empty()) computed_default_read(type_, key);
+    if (!d.default_value) fail("missing parameter '" + key + "' (" + d.meaning + ")");
+    return std::get<bool>(*d.default_value);
+  }
   auto num = scalar_number(v);
-  if (!num) fail(v, "parameter '" + key + "' must be a number (" + unit + ")");
-  return *num;
+  if (!num || (*num != 0.0 && *num != 1.0)) fail(v, "parameter '" + key + "' must be true or false (or 1 or 0)");
+  return *num != 0.0;
 }
 
 std::string BlockSetup::text(const std::string& key) {
-  used_params_.push_back(key);
+  const ParamDoc& d = declared(key, {ParamType::Text}, "text");
   const YAML::Node v = lookup_param(key);
-  if (!v) fail("missing parameter '" + key + "'");
+  if (!v) {
+    if (!d.default_value && !d.default_from.empty()) computed_default_read(type_, key);
+    if (!d.default_value) fail("missing parameter '" + key + "' (" + d.meaning + ")");
+    return std::get<std::string>(*d.default_value);
+  }
   if (!v.IsScalar()) fail(v, "parameter '" + key + "' must be text");
-  return v.Scalar();
-}
-
-std::string BlockSetup::text(const std::string& key, const std::string& default_value) {
-  used_params_.push_back(key);
-  const YAML::Node v = lookup_param(key);
-  if (!v) return default_value;
-  if (!v.IsScalar()) fail(v, "parameter '" + key + "' must be text");
+  if (!d.choices.empty() && std::find(d.choices.begin(), d.choices.end(), v.Scalar()) == d.choices.end()) {
+    std::string list;
+    for (const auto& c : d.choices) list += (list.empty() ? "" : ", ") + c;
+    fail(v, "parameter '" + key + "' must be one of " + list + ", not '" + v.Scalar() + "'");
+  }
   return v.Scalar();
 }
 
 std::vector<double> BlockSetup::reals(const std::string& key) {
-  used_params_.push_back(key);
+  const ParamDoc& d = declared(key, {ParamType::RealList}, "reals");
   const YAML::Node v = lookup_param(key);
-  if (!v) fail("missing parameter '" + key + "' (a list of numbers)");
+  if (!v) {
+    if (!d.default_value && !d.default_from.empty()) computed_default_read(type_, key);
+    if (!d.default_value) fail("missing parameter '" + key + "' (a list of numbers)");
+    return std::get<std::vector<double>>(*d.default_value);
+  }
   if (!v.IsSequence()) fail(v, "parameter '" + key + "' must be a list of numbers");
   std::vector<double> out;
   out.reserve(v.size());
@@ -168,21 +251,20 @@ std::vector<double> BlockSetup::reals(const std::string& key) {
   return out;
 }
 
-std::vector<double> BlockSetup::reals(const std::string& key, const std::vector<double>& default_value) {
-  if (!lookup_param(key)) {
-    used_params_.push_back(key);
-    return default_value;
-  }
-  return reals(key);
+YAML::Node BlockSetup::structured(const std::string& key) {
+  const ParamDoc& d = declared(key, {ParamType::Structured}, "structured");
+  const YAML::Node v = lookup_param(key);
+  if (!v && d.required()) fail("missing parameter '" + key + "' (" + d.meaning + ")");
+  return v;
 }
 
-bool BlockSetup::has(const std::string& key) const { return static_cast<bool>(lookup_param(key)); }
-
-YAML::Node BlockSetup::params_node() const {
-  // A block reading its parameters raw takes over checking them.
-  const_cast<BlockSetup*>(this)->raw_params_ = true;
-  const YAML::Node ps = node_["params"];
-  return ps ? ps : YAML::Node(YAML::NodeType::Map);
+bool BlockSetup::has(const std::string& key) const {
+  bool known = false;
+  for (const ParamDoc& p : declared_) known = known || p.name == key;
+  if (!known)
+    throw std::logic_error("block type '" + type_ + "' asks for parameter '" + key +
+                           "', which its registration does not declare");
+  return static_cast<bool>(lookup_param(key));
 }
 
 std::filesystem::path BlockSetup::resolve_path(const std::string& relative) const {
@@ -203,21 +285,28 @@ void BlockSetup::reserve_work(std::size_t bytes, std::size_t align) {
 }
 
 void BlockSetup::finish(Block& block) {
-  block.names_ = std::make_unique<const Block::Names>(Block::Names{path_, type_});
+  block.names_ = std::make_unique<const Block::Names>(Block::Names{path_, type_, work_type_, object_type_});
   block.has_update_ = uses_update_;
   block.has_sample_ = uses_sample_;
   // A block with continuous state reads the stage state in output(): never skipped.
   block.dependence_ = n_cstate_ > 0 ? OutputDependence::Anything : dependence_;
-  // Parameters the YAML gives but the block never asked for are mistakes.
-  if (const YAML::Node ps = node_["params"]; ps && !raw_params_) {
+  // Parameters the YAML gives that the type does not declare are mistakes (with the nearest
+  // declared name); so are declared ones this configuration of the block does not read.
+  if (const YAML::Node ps = node_["params"]) {
     for (auto it = ps.begin(); it != ps.end(); ++it) {
       const std::string k = it->first.Scalar();
-      if (std::find(used_params_.begin(), used_params_.end(), k) == used_params_.end()) {
-        std::string known;
-        for (const auto& u : used_params_) known += (known.empty() ? "" : ", ") + u;
-        fail(it->first, "unknown parameter '" + k + "' for a " + type_ + " block" +
-                            (known.empty() ? std::string(" (it takes none)") : " (known: " + known + ")"));
-      }
+      if (std::find(used_params_.begin(), used_params_.end(), k) != used_params_.end()) continue;
+      std::vector<std::string> names;
+      for (const ParamDoc& p : declared_) names.push_back(p.name);
+      if (std::find(names.begin(), names.end(), k) != names.end())
+        fail(it->first, "parameter '" + k + "' is not used by a " + type_ +
+                            " block configured like this one (remove it)");
+      std::string known;
+      for (const auto& u : names) known += (known.empty() ? "" : ", ") + u;
+      const std::string near = nearest_name(k, names);
+      fail(it->first, "unknown parameter '" + k + "' for a " + type_ + " block" +
+                          (near.empty() ? std::string() : " (did you mean '" + near + "'?)") +
+                          (known.empty() ? std::string(" (it takes none)") : " (parameters: " + known + ")"));
     }
   }
   if (const YAML::Node ins = node_["inputs"]) {

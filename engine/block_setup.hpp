@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,6 +23,7 @@
 
 #include "engine/block.hpp"
 #include "engine/error.hpp"
+#include "engine/param_doc.hpp"
 #include "engine/signal.hpp"
 
 namespace arfds {
@@ -29,10 +31,14 @@ namespace arfds {
 class Block;
 class DiagramBuilder;
 
+// The name in `names` nearest to `given` (a misspelling: edit distance at most about a
+// third of its length), or "" when none is near.
+std::string nearest_name(const std::string& given, const std::vector<std::string>& names);
+
 class BlockSetup {
  public:
   BlockSetup(DiagramBuilder& b, const YAML::Node& node, std::string path, std::string type,
-             std::string file);
+             std::string file, const std::vector<ParamDoc>& declared);
 
   // ---- ports -----------------------------------------------------------
   // A named input port, connected in YAML under `inputs:` (map form
@@ -59,25 +65,28 @@ class BlockSetup {
                        const std::string& unit = "");
 
   // ---- parameters --------------------------------------------------------
-  // A run parameter: YAML gives a number, or the name of a run parameter
+  // Every parameter is declared once, in the block's registration (ARFDS_REGISTER_BLOCK's
+  // ParamDoc list, engine/param_doc.hpp): its unit, meaning, type and default come from
+  // there. Reading a name the table does not declare, or as another type, throws
+  // std::logic_error naming the block type and the parameter (a bug in the block).
+  //
+  // A run parameter (pd::run): YAML gives a number, or the name of a run parameter
   // (e.g. `GCNB`, declared under a diagram's `parameters:`). A literal becomes
   // the run parameter `<block path>.<key>`, so every block parameter can be
   // set by name from a scenario. Returns the parameter id.
-  std::uint32_t param(const std::string& key, const std::string& unit,
-                      const std::string& meaning);
-  std::uint32_t param(const std::string& key, const std::string& unit,
-                      const std::string& meaning, double default_value);
+  std::uint32_t param(const std::string& key);
+  // A run parameter declared with pd::run_from: the default the block found at load.
+  std::uint32_t param(const std::string& key, double load_default);
   // Load-time constants: structural choices (NTERM, a form name, breakpoint
   // arrays) that shape the block and cannot change between runs.
-  double constant(const std::string& key, const std::string& unit);
-  double constant(const std::string& key, const std::string& unit, double default_value);
-  std::string text(const std::string& key);
-  std::string text(const std::string& key, const std::string& default_value);
-  std::vector<double> reals(const std::string& key);
-  std::vector<double> reals(const std::string& key, const std::vector<double>& default_value);
+  double constant(const std::string& key);    // pd::real or pd::integer
+  bool flag(const std::string& key);          // pd::boolean: true/false (or 1/0)
+  std::string text(const std::string& key);   // pd::text or pd::path
+  std::vector<double> reals(const std::string& key);  // pd::reals
+  // pd::structured: the YAML value as given (undefined when absent and not required).
+  YAML::Node structured(const std::string& key);
+  // Whether the YAML gives the (declared) parameter.
   bool has(const std::string& key) const;
-  // Raw access to `params:` for blocks with structured configuration.
-  YAML::Node params_node() const;
   // A file named relative to the diagram file that declares the block.
   std::filesystem::path resolve_path(const std::string& relative) const;
   // A YAML data file (a vehicle file), parsed once per diagram load however many blocks
@@ -106,6 +115,7 @@ class BlockSetup {
   void work() {
     static_assert(std::is_trivially_copyable_v<T>, "work areas must be trivially copyable");
     reserve_work(sizeof(T), alignof(T));
+    work_type_ = &typeid(T);
   }
   void uses_update() { uses_update_ = true; }
   // A block that overrides Block::sample declares it here (this implies uses_update): the
@@ -114,8 +124,13 @@ class BlockSetup {
   // What output() reads besides inputs and parameters (engine/block.hpp); the
   // default, Anything, is always safe. Blocks with continuous state stay Anything.
   void output_depends_on(OutputDependence d) { dependence_ = d; }
-  // The block keeps one per-run object (Block::set_object in init(), Block::object<T>()).
-  void per_run_object() { per_run_object_ = true; }
+  // The block keeps one per-run object of type T (Block::set_object in init(),
+  // Block::object<T>()).
+  template <class T>
+  void per_run_object() {
+    per_run_object_ = true;
+    object_type_ = &typeid(T);
+  }
 
   // Throw a LoadError about this block, at the block's YAML location (or
   // at `where` when given).
@@ -138,6 +153,10 @@ class BlockSetup {
   std::shared_ptr<const void> find_shared(const std::string& key) const;
   void keep_shared(const std::string& key, std::shared_ptr<const void> v);
   YAML::Node lookup_param(const std::string& key) const;
+  // The declaration of `key` (throws std::logic_error when there is none or it is not
+  // of one of `types`); marks the parameter read.
+  const ParamDoc& declared(const std::string& key, std::initializer_list<ParamType> types,
+                           const char* reader);
   std::uint32_t connect(const std::string& port, const YAML::Node& ref, SigType type,
                         bool feedthrough);
 
@@ -153,8 +172,10 @@ class BlockSetup {
   bool uses_update_ = false;
   bool uses_sample_ = false;
   OutputDependence dependence_ = OutputDependence::Anything;
-  bool raw_params_ = false;
+  const std::vector<ParamDoc>& declared_;
   bool per_run_object_ = false;
+  const std::type_info* work_type_ = nullptr;
+  const std::type_info* object_type_ = nullptr;
   std::string pending_unit_;
   std::size_t next_list_index_ = 0;
   std::vector<std::string> declared_ports_;

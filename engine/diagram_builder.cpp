@@ -364,7 +364,7 @@ void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, 
   }
   current_scope_ = scope;
   current_block_ = blocks_.size();
-  BlockSetup setup(*this, bn, path, type, file);
+  BlockSetup setup(*this, bn, path, type, file, info->params);
   std::unique_ptr<Block> block;
   try {
     block = info->make(setup);

@@ -72,7 +72,6 @@ class Simulation {
   explicit Simulation(std::shared_ptr<const Diagram> diagram);
 
   const Diagram& diagram() const { return *diagram_; }
-  const std::shared_ptr<const Diagram>& diagram_ptr() const { return diagram_; }
 
   // ---- before start() ------------------------------------------------------
   RunOptions& options() { return opts_; }

@@ -18,7 +18,7 @@ namespace arfds {
 namespace {
 
 guidance::Constants load_for_block(BlockSetup& s) {
-  const std::string rel = s.text("constants", "data/guidance.yaml");
+  const std::string rel = s.text("constants");
   try {
     const std::string file = s.resolve_path(rel).string();
     return *s.shared<guidance::Constants>(file, [&] { return guidance::load_constants(file); });
@@ -65,9 +65,8 @@ class EntryGuidanceBlock final : public Block {
         l47_(s.output("ldiso47", SigType::Bool)),
         l48_(s.output("ldiso48", SigType::Bool)),
         l109_(s.output("ldiso109", SigType::Bool)),
-        islecic_(s.param("ISLECIC", "-", "initial guidance phase ISLECT (000575)", 0.0)),
-        nstrt_(s.param("NSTRT", "-", "initial ISTRT: 1 skips the constant-attitude test (000577)",
-                       0.0)) {
+        islecic_(s.param("ISLECIC")),
+        nstrt_(s.param("NSTRT")) {
     s.work<guidance::State>();
   }
 
@@ -139,11 +138,9 @@ ARFDS_REGISTER_BLOCK(
     EntryGuidanceBlock, "entry_guidance",
     "orbiter entry guidance, TM X-3496 appendix A (listing 002100-003646): alpha and bank "
     "commands, phase, drag reference, range to the runway",
-    (std::vector<ParamDoc>{
-        {"constants", "file", "guidance constants YAML, relative to the diagram",
-         "data/guidance.yaml"},
-        {"ISLECIC", "-", "initial guidance phase ISLECT (000575)", "0"},
-        {"NSTRT", "-", "initial ISTRT (000577); 1 starts in phase ISLECIC", "0"}}),
+    (std::vector<ParamDoc>{pd::path("constants", "guidance constants YAML, relative to the diagram", "data/guidance.yaml"),
+                           pd::run("ISLECIC", "-", "initial guidance phase ISLECT (000575)", 0.0),
+                           pd::run("NSTRT", "-", "initial ISTRT (000577): 1 starts in phase ISLECIC, skipping the constant-attitude test", 0.0)}),
     (std::vector<std::string>{"v_fps", "vinert_fps", "ha_ft", "hadot_fps", "reh_ft",
                               "sin_gclat", "cos_gclat", "rlon_rad", "psie_rad", "gamma_rad", "cl_total", "cd_total",
                               "cy_side", "qs_over_mass_fps2"}),

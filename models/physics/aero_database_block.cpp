@@ -147,7 +147,7 @@ ARFDS_REGISTER_BLOCK(AeroDatabaseBlock, "aero_database",
     "orbiter aerodynamic data base (DATAFUN): every coefficient of the vehicle file's aero: "
     "section at (mach, alpha_deg, de_deg, dsb_deg, dbf_deg, del_deg, der_deg); clamped "
     "multilinear tables; CHER reads der_deg, CHEL del_deg",
-    (std::vector<ParamDoc>{{"vehicle", "path", "vehicle YAML file (relative to the diagram)", "required"}}),
+    (std::vector<ParamDoc>{pd::path("vehicle", "vehicle YAML file (relative to the diagram)")}),
     input_names(), output_names())
 
 }  // namespace arfds

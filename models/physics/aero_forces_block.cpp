@@ -46,15 +46,15 @@ std::vector<std::string> output_names() {
   return v;
 }
 std::vector<ParamDoc> param_docs() {
-  std::vector<ParamDoc> v{{"vehicle", "path", "vehicle YAML file (relative to the diagram)", "required"},
-                          {"WEIGHT", "lb", "vehicle weight (TABLE 5)", "vehicle file"},
-                          {"S", "ft^2", "reference area (TABLE 3)", "vehicle file"},
-                          {"CHORD", "ft", "mean aerodynamic chord (TABLE 1)", "vehicle file"},
-                          {"SPAN", "ft", "wing span (TABLE 2)", "vehicle file"},
-                          {"XOFF", "ft", "c.g. offset forward of the moment reference (TABLE 12)", "vehicle file"},
-                          {"YOFF", "ft", "c.g. offset right (TABLE 13)", "vehicle file"},
-                          {"ZOFF", "ft", "c.g. offset down (TABLE 14)", "vehicle file"}};
-  for (auto g : kAeroGainNames) v.push_back({std::string(g), "-", "gain on a stability/control parameter", "1"});
+  std::vector<ParamDoc> v{pd::path("vehicle", "vehicle YAML file (relative to the diagram)"),
+                          pd::run_from("WEIGHT", "lb", "vehicle weight (TABLE 5)", "vehicle file"),
+                          pd::run_from("S", "ft^2", "reference area (TABLE 3)", "vehicle file"),
+                          pd::run_from("CHORD", "ft", "mean aerodynamic chord (TABLE 1)", "vehicle file"),
+                          pd::run_from("SPAN", "ft", "wing span (TABLE 2)", "vehicle file"),
+                          pd::run_from("XOFF", "ft", "c.g. offset forward of the moment reference (TABLE 12)", "vehicle file"),
+                          pd::run_from("YOFF", "ft", "c.g. offset right of the moment reference (TABLE 13)", "vehicle file"),
+                          pd::run_from("ZOFF", "ft", "c.g. offset below the moment reference (TABLE 14)", "vehicle file")};
+  for (auto g : kAeroGainNames) v.push_back(pd::run(std::string(g), "-", "gain on a stability/control parameter", 1.0));
   return v;
 }
 
@@ -73,15 +73,15 @@ class AeroForcesBlock final : public Block {
     for (std::size_t i = 0; i < 9; ++i) flight_in_[i] = s.input(kFlightInputs[i]);
     for (std::size_t i = 0; i < 6; ++i) opt_in_[i] = s.optional_input(kOptionalInputs[i]);
     sincos_in_ = optional_sin_cos_alpha(s);
-    weight_ = s.param("WEIGHT", "lb", "vehicle weight", v.weight_lb);
-    s_ = s.param("S", "ft^2", "reference area", v.s_ft2);
-    chord_ = s.param("CHORD", "ft", "mean aerodynamic chord", v.chord_ft);
-    span_ = s.param("SPAN", "ft", "wing span", v.span_ft);
-    xoff_ = s.param("XOFF", "ft", "c.g. offset forward of the moment reference", v.xoff_ft);
-    yoff_ = s.param("YOFF", "ft", "c.g. offset right of the moment reference", v.yoff_ft);
-    zoff_ = s.param("ZOFF", "ft", "c.g. offset below the moment reference", v.zoff_ft);
+    weight_ = s.param("WEIGHT", v.weight_lb);
+    s_ = s.param("S", v.s_ft2);
+    chord_ = s.param("CHORD", v.chord_ft);
+    span_ = s.param("SPAN", v.span_ft);
+    xoff_ = s.param("XOFF", v.xoff_ft);
+    yoff_ = s.param("YOFF", v.yoff_ft);
+    zoff_ = s.param("ZOFF", v.zoff_ft);
     for (std::size_t i = 0; i < kAeroGainCount; ++i)
-      gain_[i] = s.param(std::string(kAeroGainNames[i]), "-", "gain on a stability/control parameter", 1.0);
+      gain_[i] = s.param(std::string(kAeroGainNames[i]));
     for (std::size_t i = 0; i < kNumOutputs; ++i) out_[i] = s.output(kOutputs[i], SigType::Real, kOutputUnits[i]);
     s.work<Work>();
   }

@@ -23,9 +23,9 @@ class Atmosphere1962 final : public Block {
         mu_(s.output("mu_slug_ft_s", SigType::Real, "slug/(ft s)")),
         g_(s.output("g_ft_s2", SigType::Real, "ft/s^2")),
         wm_(s.output("molecular_weight", SigType::Real, "kg/kmol")),
-        scale_(s.param("density_scale", "-", "density multiplier (dispersion)", 1.0)),
-        dt_(s.param("temperature_offset_K", "K", "added to temperature (dispersion)", 0.0)) {
-    const std::string model = s.text("model", "us1962");
+        scale_(s.param("density_scale")),
+        dt_(s.param("temperature_offset_K")) {
+    const std::string model = s.text("model");
     if (model == "us1962") atmos3_ = false;
     else if (model == "atmos3") atmos3_ = true;
     else s.fail("model must be 'us1962' (defining equations) or 'atmos3' (listing polynomials), got '" + model + "'");
@@ -59,7 +59,7 @@ class AirData final : public Block {
         qbar_(s.output("qbar_lbf_ft2", SigType::Real, "lbf/ft^2")),
         mach_(s.output("mach", SigType::Real, "-")),
         re_(s.output("reynolds", SigType::Real, "-")),
-        lref_(s.param("RNREF", "ft", "Reynolds-number reference length")) {}
+        lref_(s.param("RNREF")) {}
   void output(Context& c) const override {
     const physics::AirData d =
         physics::air_data(in(c, v_), in(c, rho_), in(c, a_), in(c, mu_), param(c, lref_));
@@ -78,15 +78,15 @@ ARFDS_REGISTER_BLOCK(Atmosphere1962, "atmosphere_1962",
     "U.S. Standard Atmosphere 1962 (-5 to 700 km; listing ATMOS3) at the altitude in ft; "
     "outputs in the listing's English units. Above 90 km a and mu hold their 90 km values; "
     "outside the range there is no air (p = rho = 0).",
-    (std::vector<ParamDoc>{{"density_scale", "-", "density multiplier", "1"},
-                           {"temperature_offset_K", "K", "temperature offset (moves T, a, mu; not p, rho)", "0"},
-                           {"model", "-", "us1962 (defining equations) or atmos3 (listing polynomials), load-time", "us1962"}}),
+    (std::vector<ParamDoc>{pd::run("density_scale", "-", "density multiplier (dispersion)", 1.0),
+                           pd::run("temperature_offset_K", "K", "added to temperature (dispersion; moves T, a, mu; not p, rho)", 0.0),
+                           pd::text("model", "us1962 (defining equations) or atmos3 (listing polynomials)", "us1962")}),
     (std::vector<std::string>{"altitude_ft"}),
     (std::vector<std::string>{"T_R", "p_lbf_ft2", "rho_slug_ft3", "a_ft_s", "mu_slug_ft_s", "g_ft_s2", "molecular_weight"}))
 
 ARFDS_REGISTER_BLOCK(AirData, "air_data",
     "qbar = rho V^2/2, Mach = V/a, Reynolds = rho V RNREF/mu (listing 001671-001711)",
-    (std::vector<ParamDoc>{{"RNREF", "ft", "Reynolds-number reference length", "required"}}),
+    (std::vector<ParamDoc>{pd::run("RNREF", "ft", "Reynolds-number reference length")}),
     (std::vector<std::string>{"V_ft_s", "rho_slug_ft3", "a_ft_s", "mu_slug_ft_s"}),
     (std::vector<std::string>{"qbar_lbf_ft2", "mach", "reynolds"}))
 

@@ -25,8 +25,8 @@ class ConstantDrag final : public Block {
         fy_(s.output("Fy_lbf", SigType::Real, "lbf")),
         fz_(s.output("Fz_lbf", SigType::Real, "lbf")),
         d_(s.output("D_lbf", SigType::Real, "lbf")),
-        cd_(s.param("CD", "-", "drag coefficient")),
-        area_(s.param("S_ft2", "ft^2", "reference area")) {}
+        cd_(s.param("CD")),
+        area_(s.param("S_ft2")) {}
 
   void output(Context& c) const override {
     const double u = in(c, u_), v = in(c, v_), w = in(c, w_);
@@ -49,8 +49,8 @@ class ConstantDrag final : public Block {
 ARFDS_REGISTER_BLOCK(ConstantDrag, "constant_drag",
     "drag only: D = CD qbar S, force -D v/|v| along the air-relative velocity (u, v, w) in the "
     "axes the velocity is given in (body axes for rigid_body_6dof); zero at rest",
-    (std::vector<ParamDoc>{{"CD", "-", "drag coefficient", "required"},
-                           {"S_ft2", "ft^2", "reference area", "required"}}),
+    (std::vector<ParamDoc>{pd::run("CD", "-", "drag coefficient"),
+                           pd::run("S_ft2", "ft^2", "reference area")}),
     (std::vector<std::string>{"qbar_lbf_ft2", "u_ft_s", "v_ft_s", "w_ft_s"}),
     (std::vector<std::string>{"Fx_lbf", "Fy_lbf", "Fz_lbf", "D_lbf"}))
 

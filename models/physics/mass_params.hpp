@@ -38,7 +38,7 @@ inline MassParamIds declare_mass_params(BlockSetup& s) {
   MassParamIds ids{};
   for (std::size_t i = 0; i < kMassParams.size(); ++i) {
     const MassParamSpec& p = kMassParams[i];
-    ids[i] = p.required ? s.param(p.name, p.unit, p.meaning) : s.param(p.name, p.unit, p.meaning, 0.0);
+    ids[i] = s.param(p.name);
   }
   return ids;
 }
@@ -52,7 +52,8 @@ inline physics::MassProperties mass_properties(const Context& c, const MassParam
 
 inline std::vector<ParamDoc> mass_param_docs() {
   std::vector<ParamDoc> v;
-  for (const MassParamSpec& p : kMassParams) v.push_back({p.name, p.unit, p.meaning, p.required ? "required" : "0"});
+  for (const MassParamSpec& p : kMassParams)
+    v.push_back(p.required ? pd::run(p.name, p.unit, p.meaning) : pd::run(p.name, p.unit, p.meaning, 0.0));
   return v;
 }
 

@@ -51,9 +51,6 @@ class RcsInterference {
   // 004706-004731.
   RcsMoments moments(const RcsJetCounts& n, const RcsFactors& f) const;
 
-  double roll_jet_moment_ftlbf() const { return l_rj_; }
-  double pitch_jet_moment_ftlbf() const { return m_pj_; }
-  double yaw_jet_moment_ftlbf() const { return n_yj_; }
   double fuel_per_jet_second_lbps() const { return tisph_; }  // 000550 TISPH
 
  private:

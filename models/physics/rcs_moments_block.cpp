@@ -66,7 +66,7 @@ ARFDS_REGISTER_BLOCK(RcsMomentsBlock, "rcs_moments",
     "RCS moments EMX, EMY, EMZ [ft-lbf] from jet counts with the table BI aerodynamic-"
     "interference factors (vs qbar 0..20 psf, vs Mach above 20 psf), and FUELUSE [lb] at "
     "TISPH lb per jet-second; use rate: step",
-    (std::vector<ParamDoc>{{"vehicle", "path", "vehicle YAML file (rcs: section)", "required"}}),
+    (std::vector<ParamDoc>{pd::path("vehicle", "vehicle YAML file (rcs: section), relative to the diagram")}),
     (std::vector<std::string>{"ROLP", "ROLN", "PITP", "PITN", "YAWP", "YAWN", "qbar_psf", "mach"}),
     (std::vector<std::string>{"EMX [ft-lbf]", "EMY [ft-lbf]", "EMZ [ft-lbf]", "FUELUSE [lb]"}))
 

@@ -130,8 +130,8 @@ class RigidBody6Dof final : public Block {
         m_(s.input("M_ftlbf", SigType::Real, false)),
         n_(s.input("N_ftlbf", SigType::Real, false)),
         mass_(declare_mass_params(s)),
-        spherical_(s.param("LOGIC2", "bool", "1 replaces the Earth by the listing's spherical one (LOGIC(2), 000750)", 0.0)) {
-    const std::string convention = s.text("initial_conditions", "listing");
+        spherical_(s.param("LOGIC2")) {
+    const std::string convention = s.text("initial_conditions");
     if (convention == "geodetic_ned") geodetic_ = true;
     else if (convention != "listing")
       s.fail("initial_conditions must be 'listing' (000775-001255) or 'geodetic_ned' "
@@ -141,13 +141,11 @@ class RigidBody6Dof final : public Block {
     for (std::size_t i = 0; i < kIcParams.size(); ++i) {
       const IcParam& p =
           (geodetic_ && i > kTic && i < kWindX) ? kGeodeticIcParams[i - 1] : kIcParams[i];
-      ic_[i] = s.param(p.name, p.unit, p.meaning, p.default_value);
+      ic_[i] = s.param(p.name);
     }
     // The geodetic set costs a fifth of the block (an iterative geodetic latitude, two
     // frame rotations, an Euler extraction); a model that does not use it can leave it out.
-    const std::string geo = s.text("geodetic_outputs", "true");
-    if (geo != "true" && geo != "false") s.fail("geodetic_outputs must be true or false, not '" + geo + "'");
-    geodetic_outputs_ = geo == "true";
+    geodetic_outputs_ = s.flag("geodetic_outputs");
     for (std::size_t i = 0; i < kOutputs.size(); ++i)
       if (geodetic_outputs_ || !is_geodetic_output(i))
         y_[i] = s.output(kOutputs[i].first, SigType::Real, kOutputs[i].second);
@@ -156,10 +154,10 @@ class RigidBody6Dof final : public Block {
         const auto path = s.resolve_path(s.text("earth_file"));
         earth_ = physics::earth_from_yaml(s.yaml_file(path), path.string());
       } else {
-        earth_ = physics::earth_preset(s.text("earth", "arfds_oblate"));
+        earth_ = physics::earth_preset(s.text("earth"));
       }
       earth_spherical_ = physics::earth_preset("arfds_spherical");
-      const auto h = s.reals("wind_altitude_ft", {});
+      const auto h = s.reals("wind_altitude_ft");
       if (!h.empty())
         profile_ = physics::WindProfile(h, s.reals("wind_x_ft_s"), s.reals("wind_y_ft_s"),
                                         s.reals("wind_z_ft_s"));
@@ -328,19 +326,23 @@ class RigidBody6Dof final : public Block {
 
 std::vector<ParamDoc> param_docs() {
   std::vector<ParamDoc> v = mass_param_docs();
-  for (const auto& p : kIcParams) v.push_back({p.name, p.unit, p.meaning, std::to_string(p.default_value)});
-  v.push_back({"initial_conditions", "-",
-               "listing (TIC..RDGIC above, 000775-001255) or geodetic_ned (NESC, CASES.md 2.3: "
-               "the ic_* entries below replace HAIC..RDGIC; TIC and WXRG..WZRG stay) (load-time)",
-               "listing"});
+  for (const auto& p : kIcParams) v.push_back(pd::run(p.name, p.unit, p.meaning, p.default_value));
+  v.push_back(pd::text("initial_conditions",
+                       "listing (TIC..RDGIC above, 000775-001255) or geodetic_ned (NESC, CASES.md 2.3: "
+                       "the ic_* entries below replace HAIC..RDGIC; TIC and WXRG..WZRG stay)",
+                       "listing")
+                  .one_of({"listing", "geodetic_ned"}));
   for (const auto& p : kGeodeticIcParams)
-    v.push_back({p.name, p.unit, p.meaning + std::string(" (geodetic_ned only)"),
-                 std::to_string(p.default_value)});
-  v.push_back({"geodetic_outputs", "-", "true|false: declare the geodetic set (lat_gd_deg .. ecef_z_ft); false saves a fifth of the block's time (load-time)", "true"});
-  v.push_back({"earth", "-", "Earth preset: arfds_oblate, arfds_spherical, wgs84, nesc_round_nonrotating, nesc_round_rotating (load-time)", "arfds_oblate"});
-  v.push_back({"LOGIC2", "bool", "1: the listing's spherical Earth for this run, whatever `earth` says (LOGIC(2))", "0"});
-  v.push_back({"earth_file", "-", "YAML file with an Earth mapping (preset + overrides), instead of earth", "none"});
-  v.push_back({"wind_altitude_ft, wind_x_ft_s, wind_y_ft_s, wind_z_ft_s", "ft, ft/s", "wind profile vs listing altitude, added to WXRG/WYRG/WZRG (load-time lists)", "none"});
+    v.push_back(pd::run(p.name, p.unit, p.meaning + std::string(" (geodetic_ned only)"), p.default_value));
+  v.push_back(pd::boolean("geodetic_outputs", "declare the geodetic set (lat_gd_deg .. ecef_z_ft); false saves a fifth of the block's time", true));
+  v.push_back(pd::text("earth", "Earth preset: arfds_oblate, arfds_spherical, wgs84, nesc_round_nonrotating, nesc_round_rotating", "arfds_oblate"));
+  v.push_back(pd::run("LOGIC2", "bool", "1: the listing's spherical Earth for this run, whatever `earth` says (LOGIC(2), 000750)", 0.0));
+  v.push_back(pd::path("earth_file", "YAML file with an Earth mapping (preset + overrides), instead of earth")
+                  .computed_default("none: earth"));
+  v.push_back(pd::reals("wind_altitude_ft", "ft", "wind profile altitudes (listing altitude); empty: no profile", {}));
+  v.push_back(pd::reals("wind_x_ft_s", "ft/s", "wind profile, north component, added to WXRG (with wind_altitude_ft)", {}));
+  v.push_back(pd::reals("wind_y_ft_s", "ft/s", "wind profile, east component, added to WYRG", {}));
+  v.push_back(pd::reals("wind_z_ft_s", "ft/s", "wind profile, down component, added to WZRG", {}));
   return v;
 }
 

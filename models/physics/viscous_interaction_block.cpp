@@ -30,9 +30,9 @@ class ViscousInteractionBlock final : public Block {
     sincos_in_ = optional_sin_cos_alpha(s);
     cl_ = s.input("CL");
     cd_ = s.input("CD");
-    gcl_ = s.param("GCL", "-", "gain on CL", 1.0);
-    gcd_ = s.param("GCD", "-", "gain on CD", 1.0);
-    bypass_ = s.param("LOGIC1", "bool", "true (1) bypasses the viscous interaction (LOGIC(1))", 0.0);
+    gcl_ = s.param("GCL");
+    gcd_ = s.param("GCD");
+    bypass_ = s.param("LOGIC1");
     clv_ = s.output("CLV", SigType::Real, "-");
     cdv_ = s.output("CDV", SigType::Real, "-");
     cmv_ = s.output("CMV", SigType::Real, "-");
@@ -88,10 +88,10 @@ ARFDS_REGISTER_BLOCK(ViscousInteractionBlock, "viscous_interaction",
     "hypersonic viscous interaction (appendix C): CLV, CDV, CMV from vbar = M sqrt(C'/Re), "
     "radiative-equilibrium wall temperature TW [degR], stagnation heating SHR [Btu/ft^2-s]; "
     "bypassed below Mach 4 or with LOGIC1",
-    (std::vector<ParamDoc>{{"vehicle", "path", "vehicle YAML file (viscous:, RNREF)", "required"},
-                           {"GCL", "-", "gain on CL", "1"},
-                           {"GCD", "-", "gain on CD", "1"},
-                           {"LOGIC1", "bool", "1 bypasses the model (listing LOGIC(1))", "0"}}),
+    (std::vector<ParamDoc>{pd::path("vehicle", "vehicle YAML file (viscous:, RNREF), relative to the diagram"),
+                           pd::run("GCL", "-", "gain on CL", 1.0),
+                           pd::run("GCD", "-", "gain on CD", 1.0),
+                           pd::run("LOGIC1", "bool", "true (1) bypasses the viscous interaction (LOGIC(1))", 0.0)}),
     (std::vector<std::string>{"mach", "V_fps", "rho_slugft3", "T_amb_R", "mu_slugfts", "alpha_rad", "CL", "CD",
                               kSinAlphaInputDoc, kCosAlphaInputDoc}),
     (std::vector<std::string>{"CLV", "CDV", "CMV", "SHR [Btu/ft^2-s]", "TW [degR]", "VBAR", "RN"}))

@@ -1,8 +1,8 @@
 #include "test_blocks_fixture.hpp"
 
 namespace arfds::test {
-ARFDS_REGISTER_BLOCK(TestOde, "test_ode", "known ODEs for integrator tests", {}, {}, {"y"})
-ARFDS_REGISTER_BLOCK(TestGain, "test_gain", "y = k u", {}, {"u"}, {"y"})
+ARFDS_REGISTER_BLOCK(TestOde, "test_ode", "known ODEs for integrator tests", (std::vector<ParamDoc>{pd::integer("problem", "-", "which ODE", 0), pd::run("lambda", "1/s", "decay rate", 1.0), pd::run("x0", "-", "initial value", 1.0)}), {}, {"y"})
+ARFDS_REGISTER_BLOCK(TestGain, "test_gain", "y = k u", (std::vector<ParamDoc>{pd::run("k", "-", "gain", 1.0)}), {"u"}, {"y"})
 ARFDS_REGISTER_BLOCK(TestProbe, "test_probe", "rate probe", {}, {"u"}, (std::vector<std::string>{"calls", "seen", "held", "updates"}))
 ARFDS_REGISTER_BLOCK(TestClock, "test_clock", "y = t", {}, {}, {"y"})
 }  // namespace arfds::test

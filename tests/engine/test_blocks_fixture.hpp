@@ -15,9 +15,9 @@ namespace arfds::test {
 class TestOde final : public Block {
  public:
   explicit TestOde(BlockSetup& s)
-      : problem_(static_cast<int>(s.constant("problem", "-", 0))),
-        lambda_(s.param("lambda", "1/s", "decay rate", 1.0)),
-        x0_(s.param("x0", "-", "initial value", 1.0)),
+      : problem_(static_cast<int>(s.constant("problem"))),
+        lambda_(s.param("lambda")),
+        x0_(s.param("x0")),
         y_(s.output("y")) {
     if (problem_ == 2) u_ = s.input("u", SigType::Real, false);
     s.continuous_states(1);
@@ -40,7 +40,7 @@ class TestOde final : public Block {
 // y = k*u with feedthrough (for loop tests).
 class TestGain final : public Block {
  public:
-  explicit TestGain(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")), k_(s.param("k", "-", "gain", 1.0)) {}
+  explicit TestGain(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")), k_(s.param("k")) {}
   void output(Context& c) const override { out(c, y_, param(c, k_) * in(c, u_)); }
 
  private:

@@ -51,7 +51,7 @@ class SharedValue final : public Block {
  public:
   explicit SharedValue(BlockSetup& s) : y_(s.output("y")) {
     const std::string key = s.text("key");
-    const bool fail = s.text("fail", "no") == "yes";
+    const bool fail = s.text("fail") == "yes";
     value_ = *s.shared<double>(key, [&] {
       ++makes()[key];
       if (fail) s.fail("cannot make '" + key + "'");
@@ -64,7 +64,8 @@ class SharedValue final : public Block {
   std::uint32_t y_;
   double value_ = 0.0;
 };
-ARFDS_REGISTER_BLOCK(SharedValue, "test_shared_value", "y = a value made once per load per key", {}, {},
+ARFDS_REGISTER_BLOCK(SharedValue, "test_shared_value", "y = a value made once per load per key",
+                     (std::vector<ParamDoc>{pd::text("key", "sharing key"), pd::text("fail", "yes: make() throws", "no")}), {},
                      {"y"})
 
 }  // namespace
@@ -79,7 +80,7 @@ TEST_CASE("every loader mistake names file:line:column and the block", "[loader]
   }
   SECTION("unknown parameter") {
     const auto m = load_error("blocks:\n  - {name: g, type: test_gain, inputs: {u: c}, params: {kk: 2}}\n  - {name: c, type: test_clock}\n");
-    CHECK_THAT(m, Contains("test.yaml:2:") && Contains("block 'g'") && Contains("unknown parameter 'kk'") && Contains("known: k"));
+    CHECK_THAT(m, Contains("test.yaml:2:") && Contains("block 'g'") && Contains("unknown parameter 'kk'") && Contains("did you mean 'k'") && Contains("parameters: k"));
   }
   SECTION("missing parameter") {
     // test_ode's `problem` has a default; a required param is exercised with a parameter list value.

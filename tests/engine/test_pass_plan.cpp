@@ -32,7 +32,7 @@ std::map<std::string, int>& calls() {
 class TestCountedGain final : public Block {
  public:
   explicit TestCountedGain(BlockSetup& s)
-      : u_(s.input("u")), y_(s.output("y")), k_(s.param("k", "-", "gain", 1.0)) {
+      : u_(s.input("u")), y_(s.output("y")), k_(s.param("k")) {
     s.output_depends_on(OutputDependence::InputsOnly);
   }
   void output(Context& c) const override {
@@ -43,7 +43,7 @@ class TestCountedGain final : public Block {
  private:
   std::uint32_t u_, y_, k_;
 };
-ARFDS_REGISTER_BLOCK(TestCountedGain, "test_counted_gain", "y = k u, counting calls", {}, {"u"}, {"y"})
+ARFDS_REGISTER_BLOCK(TestCountedGain, "test_counted_gain", "y = k u, counting calls", (std::vector<ParamDoc>{pd::run("k", "-", "gain", 1.0)}), {"u"}, {"y"})
 
 // y = t with the default dependence (Anything: its output() might change its own state
 // on any pass), counting its output() calls.

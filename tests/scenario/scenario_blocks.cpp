@@ -22,8 +22,8 @@ class ScnFall final : public Block {
  public:
   explicit ScnFall(BlockSetup& s)
       : y_(s.output("y", SigType::Real, "ft")),
-        y0_(s.param("y0", "ft", "value at t = 0", 1000.0)),
-        rate_(s.param("rate", "ft/s", "fall rate", 10.0)) {}
+        y0_(s.param("y0")),
+        rate_(s.param("rate")) {}
   void output(Context& c) const override { out(c, y_, param(c, y0_) - param(c, rate_) * c.t); }
 
  private:
@@ -36,7 +36,7 @@ class ScnIntegrator final : public Block {
   explicit ScnIntegrator(BlockSetup& s)
       : u_(s.input("u", SigType::Real, false)),
         y_(s.output("y", SigType::Real, "ft/s")),
-        x0_(s.param("x0", "ft/s", "initial value", 0.0)) {
+        x0_(s.param("x0")) {
     s.continuous_states(1);
   }
   void init(Context& c, double) const override { x(c)[0] = param(c, x0_); }
@@ -51,7 +51,7 @@ class ScnIntegrator final : public Block {
 class ScnGain final : public Block {
  public:
   explicit ScnGain(BlockSetup& s)
-      : u_(s.input("u")), y_(s.output("y", SigType::Real, "ft/s2")), k_(s.param("k", "-", "gain", 1.0)) {}
+      : u_(s.input("u")), y_(s.output("y", SigType::Real, "ft/s2")), k_(s.param("k")) {}
   void output(Context& c) const override { out(c, y_, param(c, k_) * in(c, u_)); }
 
  private:
@@ -60,10 +60,10 @@ class ScnGain final : public Block {
 
 ARFDS_REGISTER_BLOCK(ScnClock, "scn_clock", "y = t", {}, {}, {"y"})
 ARFDS_REGISTER_BLOCK(ScnFall, "scn_fall", "y = y0 - rate t",
-                     (std::vector<ParamDoc>{{"y0", "ft", "value at t = 0", "1000"}, {"rate", "ft/s", "fall rate", "10"}}),
+                     (std::vector<ParamDoc>{pd::run("y0", "ft", "value at t = 0", 1000.0), pd::run("rate", "ft/s", "fall rate", 10.0)}),
                      {}, {"y"})
 ARFDS_REGISTER_BLOCK(ScnIntegrator, "scn_integrator", "dy/dt = u",
-                     (std::vector<ParamDoc>{{"x0", "ft/s", "initial value", "0"}}), {"u"}, {"y"})
-ARFDS_REGISTER_BLOCK(ScnGain, "scn_gain", "y = k u", (std::vector<ParamDoc>{{"k", "-", "gain", "1"}}), {"u"}, {"y"})
+                     (std::vector<ParamDoc>{pd::run("x0", "ft/s", "initial value", 0.0)}), {"u"}, {"y"})
+ARFDS_REGISTER_BLOCK(ScnGain, "scn_gain", "y = k u", (std::vector<ParamDoc>{pd::run("k", "-", "gain", 1.0)}), {"u"}, {"y"})
 
 }  // namespace arfds::scenario_test

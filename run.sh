@@ -3,7 +3,8 @@
 #   ./run.sh nominal   install what is needed, build, fly the nominal entry (outputs in runs/nominal)
 #   ./run.sh test      install what is needed, build, run every test
 #   ./run.sh sanitize  the same tests built with ASan + UBSan (CI runs it after `test`)
-# Set ARFDS_NO_INSTALL=1 to skip the apt-get step (packages already there).
+# Set ARFDS_NO_INSTALL=1 to skip the apt-get step (packages already there), ARFDS_PGO=1 for
+# the profile-guided build (below).
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -28,31 +29,33 @@ install_packages() {
 build() {
   local dir=$1; shift
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-  cmake --build "$dir" -j"$(nproc)"
+  cmake --build "$dir" -j"$(nproc)" ${ARFDS_TARGETS:+--target $ARFDS_TARGETS}
 }
 
-# The Release build, optimised with a profile of the nominal entry (GCC profile-guided
+# The Release build in build/: plain optimised by default (the first result soonest).
+# ARFDS_PGO=1 optimises it with a profile of the nominal entry instead (GCC profile-guided
 # optimisation, docs/architecture.md "Profile-guided build"): an instrumented arfds in
 # build-pgo flies the nominal once, then build/ is compiled with its counts. The same results
-# bit for bit, 7-10 % faster. ARFDS_PGO=0 builds build/ without a profile.
+# bit for bit, 7-10 % faster, one more build. `./build/arfds --version` says which it is.
 build_release() {
-  if [ "${ARFDS_PGO:-1}" = 0 ]; then
-    build build -DARFDS_PGO_USE=
-    return
+  if [ "${ARFDS_PGO:-0}" != 1 ]; then
+    build build -DARFDS_PGO_USE= -DARFDS_PGO_GENERATE=
+  else
+    local profile="$PWD/build-pgo/profile"
+    cmake -S . -B build-pgo -DCMAKE_BUILD_TYPE=Release -DARFDS_BENCH=OFF -DARFDS_PGO_GENERATE="$profile" >/dev/null
+    echo "profile-guided build: instrumented arfds in build-pgo, then the training run"
+    cmake --build build-pgo -j"$(nproc)" --target arfds
+    rm -rf "$profile" build-pgo/training
+    ./build-pgo/arfds run scenarios/nominal_entry.lua --out build-pgo/training --quiet
+    build build -DARFDS_PGO_USE="$profile"
   fi
-  local profile="$PWD/build-pgo/profile"
-  cmake -S . -B build-pgo -DCMAKE_BUILD_TYPE=Release -DARFDS_BENCH=OFF -DARFDS_PGO_GENERATE="$profile" >/dev/null
-  echo "profile-guided build: instrumented arfds in build-pgo, then the training run"
-  cmake --build build-pgo -j"$(nproc)" --target arfds
-  rm -rf "$profile" build-pgo/training
-  ./build-pgo/arfds run scenarios/nominal_entry.lua --out build-pgo/training --quiet
-  build build -DARFDS_PGO_USE="$profile"
+  ./build/arfds --version
 }
 
 case "${1:-}" in
   nominal)
     install_packages
-    build_release
+    ARFDS_TARGETS=arfds build_release   # only the program: the tests come with `test`
     mkdir -p runs
     ./build/arfds run scenarios/nominal_entry.lua --out runs/nominal
     ;;

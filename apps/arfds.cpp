@@ -13,6 +13,7 @@
 #include <string>
 
 #include "apps/commands.hpp"
+#include "engine/build_info.hpp"
 #include "engine/diagram.hpp"
 #include "engine/registry.hpp"
 #include "engine/scenario_dot.hpp"
@@ -441,7 +442,7 @@ int main(int argc, char** argv) {
     return kOk;
   }
   if (cmd == "--version") {
-    std::cout << "arfds " ARFDS_VERSION "\n";
+    std::cout << "arfds " ARFDS_VERSION " (" << build_kind() << " build)\n";
     return kOk;
   }
   try {

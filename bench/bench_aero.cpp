@@ -3,6 +3,8 @@
 // coefficient, force and moment equations.
 #include <benchmark/benchmark.h>
 
+#include "bench/build_context.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <string>

@@ -1,6 +1,8 @@
 // Per-step costs of the block library's hot paths (targets: well under 50 ns each).
 #include <benchmark/benchmark.h>
 
+#include "bench/build_context.hpp"
+
 #include <string>
 
 #include "blocks/convolution.hpp"

@@ -2,6 +2,8 @@
 // step). Reported per block per pass. Run: ./build/bench_engine
 #include <benchmark/benchmark.h>
 
+#include "bench/build_context.hpp"
+
 #include <sstream>
 
 #include "engine/block.hpp"

@@ -5,6 +5,8 @@
 // overlap consecutive passes. Run: ./build/bench_guidance
 #include <benchmark/benchmark.h>
 
+#include "bench/build_context.hpp"
+
 #include <cmath>
 #include <string>
 

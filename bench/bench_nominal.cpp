@@ -5,6 +5,8 @@
 // Run: ./build/bench_nominal
 #include <benchmark/benchmark.h>
 
+#include "bench/build_context.hpp"
+
 #include <vector>
 
 #include "engine/diagram.hpp"

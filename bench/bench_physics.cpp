@@ -2,6 +2,8 @@
 // derivative evaluation (kinematics + derivatives), at the listing's entry interface.
 #include <benchmark/benchmark.h>
 
+#include "bench/build_context.hpp"
+
 #include "models/physics/atmosphere.hpp"
 #include "models/physics/eom.hpp"
 #include "models/physics/initial_conditions.hpp"

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string_view>
 
 #include "engine/error.hpp"
+#include "engine/input_cache.hpp"
 
 namespace arfds {
 
@@ -33,6 +35,9 @@ void split_commas(std::string_view line, std::vector<std::string_view>& out) {
     start = comma + 1;
   }
 }
+
+// The payload layout's name and version (TableND::cache_payload).
+constexpr std::string_view kCacheKind = "csv-table/1";
 
 [[noreturn]] void fail_at(const std::string& file, int line, const std::string& msg) {
   throw LoadError(SourceLocation{file, line, line > 0 ? 1 : 0}, "", msg);
@@ -94,10 +99,23 @@ TableND TableND::load_csv(const std::string& path) {
       fail_at(path, 0, "table file is " + std::to_string(size) + " bytes; the limit is " +
                            std::to_string(kMaxInputFileBytes));
   }
-  std::ifstream in(path);
-  if (!in) fail_at(path, 0, "cannot open table file");
+  std::string text;
+  {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) fail_at(path, 0, "cannot open table file");
+    std::ostringstream all;
+    all << file.rdbuf();  // block reads, not a character at a time
+    if (file.bad()) fail_at(path, 0, "cannot read table file");
+    text = std::move(all).str();
+  }
   TableND t;
+  if (auto payload = input_cache::find(kCacheKind, text); payload && t.from_cache_payload(*payload)) {
+    t.file_ = path;
+    return t;
+  }
+  t = TableND();
   t.file_ = path;
+  std::istringstream in(text);
   std::string line;
   int lineno = 0;
   // Rows stored flat, ncol numbers each (d coordinates then the value): 8 ncol
@@ -198,7 +216,55 @@ TableND TableND::load_csv(const std::string& path) {
   } catch (const std::invalid_argument& e) {
     fail_at(path, 0, e.what());
   }
+  if (!input_cache::directory().empty()) input_cache::store(kCacheKind, text, t.cache_payload());
   return t;
+}
+
+std::string TableND::cache_payload() const {
+  input_cache::Writer w;
+  w.str(name_);
+  w.str(units_);
+  w.u64(names_.size());
+  for (const auto& n : names_) w.str(n);
+  w.u64(bp_.size());
+  for (const auto& b : bp_) {
+    w.u64(b.size());
+    w.raw(b.data(), b.size() * sizeof(double));
+  }
+  w.u64(values_.size());
+  w.raw(values_.data(), values_.size() * sizeof(double));
+  return w.bytes();
+}
+
+bool TableND::from_cache_payload(const std::string& payload) {
+  input_cache::Reader r(payload);
+  auto doubles = [&r](std::vector<double>& v) {
+    const std::uint64_t n = r.u64();
+    if (r.failed() || n > r.remaining() / sizeof(double)) return false;
+    v.resize(n);
+    return r.get(v.data(), n * sizeof(double));
+  };
+  name_ = r.str();
+  units_ = r.str();
+  const std::uint64_t d = r.u64();
+  if (r.failed() || d > kMaxDims) return false;
+  names_.resize(d);
+  for (auto& n : names_) n = r.str();
+  if (r.u64() != d) return false;
+  bp_.resize(d);
+  for (auto& b : bp_)
+    if (!doubles(b)) return false;
+  if (!doubles(values_) || !r.done()) return false;
+  for (const auto& n : names_)
+    if (n.empty()) return false;
+  for (double v : values_)
+    if (!std::isfinite(v)) return false;
+  try {
+    finish();  // the same checks as a parsed table: a damaged payload is refused here
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  return true;
 }
 
 std::size_t TableND::axis(const std::string& name) const {

@@ -146,6 +146,10 @@ class TableND {
 
  private:
   void finish();  // validates and computes strides
+  // The parsed table as the input cache (engine/input_cache.hpp) stores it, and back
+  // (false: a payload that is not a whole, valid table).
+  std::string cache_payload() const;
+  bool from_cache_payload(const std::string& payload);
   template <bool kCount>
   double eval_impl(const double* x, std::uint64_t* out_of_range) const;
 

@@ -8,6 +8,7 @@
 
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
+#include "engine/yaml_cache.hpp"
 #include "engine/yaml_util.hpp"
 #include <yaml-cpp/depthguard.h>
 
@@ -42,12 +43,37 @@ YAML::Node parse_yaml_file(const std::filesystem::path& file) {
   std::stringstream ss;
   ss << in.rdbuf();
   try {
-    return YAML::Load(ss.str());
+    return load_yaml_cached(ss.str());
   } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is "bad file"
     throw LoadError({file.string(), e.mark.line + 1, e.mark.column + 1}, "", nesting_message(e));
   } catch (const YAML::Exception& e) {
     throw LoadError({file.string(), e.mark.line + 1, e.mark.column + 1}, "",
                     "YAML syntax: " + e.msg);
+  }
+}
+
+// What a YAML subtree says, as a string two subtrees share only when they say the same:
+// each node's type, style and tag (not the plain and quoted scalars' "?" and "!", which
+// blocks do not read), its scalar length-prefixed, its children in order. (It replaced
+// YAML::Dump, a tenth of a load, and distinguishes at least what Dump did.)
+void append_content_key(const YAML::Node& n, std::string& key) {
+  key += static_cast<char>('0' + static_cast<int>(n.Type()));
+  key += static_cast<char>('0' + static_cast<int>(n.Style()));
+  if (const std::string& tag = n.Tag(); !tag.empty() && tag != "?" && tag != "!") key.append(tag).push_back('\0');
+  if (n.IsScalar()) {
+    key.append(std::to_string(n.Scalar().size())).push_back(':');
+    key += n.Scalar();
+  } else if (n.IsSequence() || n.IsMap()) {
+    key.append(std::to_string(n.size())).push_back('[');
+    if (n.IsSequence()) {
+      for (const auto& c : n) append_content_key(c, key);
+    } else {
+      for (const auto& kv : n) {
+        append_content_key(kv.first, key);
+        append_content_key(kv.second, key);
+      }
+    }
+    key.push_back(']');
   }
 }
 
@@ -386,7 +412,7 @@ void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, 
   std::string key;
   if (block->output_dependence() == OutputDependence::InputsOnly) {
     key = type + "\n" + std::filesystem::path(file).parent_path().string() + "\n";
-    if (const YAML::Node ps = bn["params"]) key += YAML::Dump(ps);
+    if (const YAML::Node ps = bn["params"]) append_content_key(ps, key);
   }
   blocks_.push_back(std::move(block));
   rates_.push_back(rate);

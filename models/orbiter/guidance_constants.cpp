@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/error.hpp"
+#include "engine/yaml_cache.hpp"
 #include "engine/yaml_util.hpp"
 
 namespace arfds::guidance {
@@ -113,7 +114,7 @@ void derive(Constants& k) {
 Constants load_constants(const std::string& file) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file);
+    root = load_yaml_file_cached(file);
   } catch (const YAML::BadFile&) {
     throw LoadError(SourceLocation{file, 0, 0}, "", "cannot open guidance constants file");
   } catch (const YAML::ParserException& e) {

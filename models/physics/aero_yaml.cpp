@@ -1,6 +1,7 @@
 #include "models/physics/aero_yaml.hpp"
 
 #include "engine/error.hpp"
+#include "engine/yaml_cache.hpp"
 
 namespace arfds::aero_yaml {
 
@@ -53,7 +54,7 @@ std::vector<double> numbers(const YAML::Node& parent, const std::string& key,
 
 YAML::Node load_file(const std::string& file) {
   try {
-    return YAML::LoadFile(file);
+    return load_yaml_file_cached(file);
   } catch (const YAML::BadFile&) {
     throw LoadError(SourceLocation{file, 0, 0}, "", "cannot open vehicle file");
   } catch (const YAML::ParserException& e) {

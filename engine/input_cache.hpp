@@ -1,0 +1,112 @@
+// A content-addressed cache of parsed input files (YAML documents, CSV tables), so a model
+// loads without parsing again what it parsed before (docs/architecture.md, "Input cache").
+//
+// An entry holds, besides the parsed form (the payload), the exact bytes of the file it was
+// parsed from, and is used only when they equal the file's bytes now: a changed file can
+// never be answered from the cache, whatever its hash. An entry that is truncated, damaged,
+// of another format version or another kind of input is ignored and rewritten. Entries are
+// written to a temporary file and renamed into place (concurrent writers each rename a
+// whole entry), and the directory is kept under a size bound, oldest entries removed first.
+//
+// Where: $ARFDS_CACHE_DIR, else $XDG_CACHE_HOME/arfds, else $HOME/.cache/arfds.
+// ARFDS_CACHE=0 turns it off (every file parsed, nothing written). ARFDS_CACHE_MAX_MB bounds
+// the directory (default 64 MB). A cache that cannot be read or written is no error: the
+// file is parsed as without a cache.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace arfds::input_cache {
+
+// The cache directory, or empty when the cache is off (ARFDS_CACHE=0, or no directory to use).
+std::filesystem::path directory();
+
+// The payload stored for a `kind` of input ("yaml", "csv"; with its format version) parsed
+// from `source`, or nullopt when there is none that is whole and was parsed from exactly
+// these bytes.
+std::optional<std::string> find(std::string_view kind, std::string_view source);
+
+// Stores `payload` as the parsed form of `source`. Failures are silent (the next load parses).
+void store(std::string_view kind, std::string_view source, std::string_view payload);
+
+// The entry file (kind, source) maps to, existing or not (tests corrupt them).
+std::filesystem::path entry_path(std::string_view kind, std::string_view source);
+
+// A 64-bit hash of `bytes` (names entries; equality is checked byte for byte, not by it).
+std::uint64_t hash64(std::string_view bytes);
+
+// Appending and reading back the payload's fields, native byte order (an entry is for this
+// machine; its header records the byte order and sizes, so a foreign one is ignored).
+class Writer {
+ public:
+  void u8(std::uint8_t v) { out_.push_back(static_cast<char>(v)); }
+  void u32(std::uint32_t v) { raw(&v, sizeof v); }
+  void u64(std::uint64_t v) { raw(&v, sizeof v); }
+  void i32(std::int32_t v) { raw(&v, sizeof v); }
+  void f64(double v) { raw(&v, sizeof v); }
+  void str(std::string_view s) {
+    u64(s.size());
+    out_.append(s);
+  }
+  void raw(const void* p, std::size_t n) { out_.append(static_cast<const char*>(p), n); }
+  const std::string& bytes() const { return out_; }
+
+ private:
+  std::string out_;
+};
+
+// Reads fields in Writer's order; any read past the end sets failed() and returns zeros.
+class Reader {
+ public:
+  explicit Reader(std::string_view in) : in_(in) {}
+  std::uint8_t u8() {
+    std::uint8_t v = 0;
+    get(&v, 1);
+    return v;
+  }
+  std::uint32_t u32() { return pod<std::uint32_t>(); }
+  std::uint64_t u64() { return pod<std::uint64_t>(); }
+  std::int32_t i32() { return pod<std::int32_t>(); }
+  double f64() { return pod<double>(); }
+  std::string str() {
+    const std::uint64_t n = u64();
+    if (n > in_.size() - at_) {
+      failed_ = true;
+      return {};
+    }
+    std::string s(in_.substr(at_, n));
+    at_ += n;
+    return s;
+  }
+  bool get(void* p, std::size_t n) {
+    if (failed_ || n > in_.size() - at_) {
+      failed_ = true;
+      return false;
+    }
+    if (n) std::memcpy(p, in_.data() + at_, n);
+    at_ += n;
+    return true;
+  }
+  std::size_t remaining() const { return in_.size() - at_; }
+  bool failed() const { return failed_; }
+  void fail() { failed_ = true; }
+  bool done() const { return !failed_ && at_ == in_.size(); }
+
+ private:
+  template <class T>
+  T pod() {
+    T v{};
+    get(&v, sizeof v);
+    return v;
+  }
+  std::string_view in_;
+  std::size_t at_ = 0;
+  bool failed_ = false;
+};
+
+}  // namespace arfds::input_cache

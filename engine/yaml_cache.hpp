@@ -1,0 +1,25 @@
+// YAML documents through the input cache (engine/input_cache.hpp): the same tree
+// YAML::Load would build (types, tags, styles, scalars, and each node's mark, so errors
+// still point at the file's line and column), rebuilt from the cache without parsing.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <string>
+
+namespace arfds {
+
+// YAML::Load(text): throws what it throws. A document parsed before (same bytes) comes from
+// the cache; one parsed now is stored in it.
+YAML::Node load_yaml_cached(const std::string& text);
+
+// YAML::LoadFile(file) through the cache: throws YAML::BadFile when the file cannot be read.
+YAML::Node load_yaml_file_cached(const std::string& file);
+
+// The tree `doc` as the cache stores it (false: a document the cache does not hold, one
+// with aliases or nested too deep), and back (nullopt: a payload that is not whole).
+bool encode_yaml_tree(const YAML::Node& doc, std::string& payload);
+std::optional<YAML::Node> decode_yaml_tree(const std::string& payload);
+
+}  // namespace arfds

@@ -2,7 +2,9 @@
 // 006166-006204 after each step, rate output as ELERL = (DELEL - X1)*HI at 006213).
 // u and the optional rate inputs are not feedthrough (y is the state); they are read in
 // sample(), at the end of the major pass, and used in update().
-// The first step has no past command: UPAST = u (no slope) -- the listing starts from 0.
+// The first step's past command: by default UPAST = u (no slope); past_zero = 1 starts it
+// from 0 as the listing does (PASTD = PASTR = PASTL = 0 at 000735, U1 = PASTL at 006007:
+// the first step's command ramps from 0, a one-step kick of the panels).
 #include "blocks/modlag.hpp"
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
@@ -24,7 +26,8 @@ class ModlagBlock final : public Block {
         rmax_(s.param("rate_max", "units/s", "upper rate limit if no input", 1e30)),
         pmin_(s.param("min", "units", "lower deflection limit", -1e30)),
         pmax_(s.param("max", "units", "upper deflection limit", 1e30)),
-        init_(s.param("initial", "units", "deflection at t0", 0.0)) {
+        init_(s.param("initial", "units", "deflection at t0", 0.0)),
+        past_zero_(s.param("past_zero", "bool", "1: the first step's past command is 0 (listing), 0: the command", 0.0)) {
     s.output_depends_on(OutputDependence::DiscreteState);
     s.work<State>();
     s.uses_sample();
@@ -49,7 +52,7 @@ class ModlagBlock final : public Block {
   }
   void update(Context& c) const override {
     auto& st = work<State>(c);
-    if (!st.started) st.upast = st.u;
+    if (!st.started) st.upast = param(c, past_zero_) > 0.5 ? 0.0 : st.u;
     const ModlagLimits lim{st.rmin, st.rmax, param(c, pmin_), param(c, pmax_)};
     const double y1 = modlag_step(st.u, st.y, param(c, gain_), lim, st.upast, st.y, st.h);
     st.rate = (y1 - st.y) / st.h;  // 006213
@@ -61,7 +64,7 @@ class ModlagBlock final : public Block {
   static double nl_clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
   std::uint32_t u_;
   std::optional<std::uint32_t> rmin_in_, rmax_in_;
-  std::uint32_t y_, rate_, gain_, rmin_, rmax_, pmin_, pmax_, init_;
+  std::uint32_t y_, rate_, gain_, rmin_, rmax_, pmin_, pmax_, init_, past_zero_;
 };
 ARFDS_REGISTER_BLOCK(ModlagBlock, "modlag", "actuator lag with rate and position limits (MODLAG)",
     (std::vector<ParamDoc>{{"gain", "1/s", "lag gain", "required"},
@@ -69,7 +72,8 @@ ARFDS_REGISTER_BLOCK(ModlagBlock, "modlag", "actuator lag with rate and position
                            {"rate_max", "units/s", "upper rate limit (or input rate_max)", "1e30"},
                            {"min", "units", "lower deflection limit", "-1e30"},
                            {"max", "units", "upper deflection limit", "1e30"},
-                           {"initial", "units", "deflection at t0", "0"}}),
+                           {"initial", "units", "deflection at t0", "0"},
+                           {"past_zero", "bool", "1: first step's past command 0 (listing 000735), 0: the command", "0"}}),
     (std::vector<std::string>{"u", "rate_min (optional)", "rate_max (optional)"}),
     (std::vector<std::string>{"y", "rate (units/s)"}))
 }  // namespace arfds

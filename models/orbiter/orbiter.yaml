@@ -8,7 +8,7 @@ diagram: orbiter
 doc: "Orbiter automatic entry: environment, aerodynamics, guidance, autopilot, actuators, EOM"
 parameters_from:
   - {file: data/vehicle.yaml, sections: [mass_properties, reference_geometry, cg_offsets]}
-  - {file: data/run_parameters.yaml, sections: [aero_gains, initial_conditions, switches, integration, recording, guidance]}
+  - {file: data/run_parameters.yaml, sections: [aero_gains, initial_conditions, switches, integration, recording, guidance, listing_choices]}
 blocks:
   # ---- equations of motion (001260-001717, 005352-005760) ----
   - name: body
@@ -25,6 +25,7 @@ blocks:
   - name: atmos
     type: atmosphere_1962
     inputs: {altitude_ft: body.altitude_ft}
+    params: {polynomial: ATMOS3}
   - name: air
     type: air_data
     inputs: {V_ft_s: body.V_ft_s, rho_slug_ft3: atmos.rho_slug_ft3, a_ft_s: atmos.a_ft_s, mu_slug_ft_s: atmos.mu_slug_ft_s}

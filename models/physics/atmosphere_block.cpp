@@ -26,13 +26,17 @@ class Atmosphere1962 final : public Block {
         scale_(s.param("density_scale", "-", "density multiplier (dispersion)", 1.0)),
         dt_(s.param("temperature_offset_K", "K", "added to temperature (dispersion)", 0.0)) {
     const std::string model = s.text("model", "us1962");
-    if (model == "us1962") atmos3_ = false;
-    else if (model == "atmos3") atmos3_ = true;
-    else s.fail("model must be 'us1962' (defining equations) or 'atmos3' (listing polynomials), got '" + model + "'");
+    if (model != "us1962" && model != "atmos3")
+      s.fail("model must be 'us1962' (defining equations) or 'atmos3' (listing polynomials), got '" + model + "'");
+    // The same choice per run (the orbiter's ATMOS3 switch, the listing profile); `model`
+    // gives its default.
+    polynomial_ = s.param("polynomial", "bool", "1: ATMOS3's polynomials (listing), 0: the defining equations",
+                          model == "atmos3" ? 1.0 : 0.0);
   }
   void output(Context& c) const override {
     const double z_m = in(c, h_) * 0.3048;
-    const physics::AtmosphereSI si = atmos3_ ? physics::us1962_atmos3(z_m) : physics::us1962(z_m);
+    const physics::AtmosphereSI si =
+        param(c, polynomial_) > 0.5 ? physics::us1962_atmos3(z_m) : physics::us1962(z_m);
     const physics::AtmosphereEnglish e =
         physics::to_english(physics::apply_dispersion(si, {param(c, scale_), param(c, dt_)}));
     out(c, t_, e.temperature_R);
@@ -45,8 +49,7 @@ class Atmosphere1962 final : public Block {
   }
 
  private:
-  std::uint32_t h_, t_, p_, rho_, a_, mu_, g_, wm_, scale_, dt_;
-  bool atmos3_ = false;
+  std::uint32_t h_, t_, p_, rho_, a_, mu_, g_, wm_, scale_, dt_, polynomial_ = 0;
 };
 
 class AirData final : public Block {
@@ -80,7 +83,8 @@ ARFDS_REGISTER_BLOCK(Atmosphere1962, "atmosphere_1962",
     "outside the range there is no air (p = rho = 0).",
     (std::vector<ParamDoc>{{"density_scale", "-", "density multiplier", "1"},
                            {"temperature_offset_K", "K", "temperature offset (moves T, a, mu; not p, rho)", "0"},
-                           {"model", "-", "us1962 (defining equations) or atmos3 (listing polynomials), load-time", "us1962"}}),
+                           {"model", "-", "us1962 (defining equations) or atmos3 (listing polynomials): the default of polynomial", "us1962"},
+                           {"polynomial", "bool", "per run: 1 = atmos3, 0 = us1962", "model's"}}),
     (std::vector<std::string>{"altitude_ft"}),
     (std::vector<std::string>{"T_R", "p_lbf_ft2", "rho_slug_ft3", "a_ft_s", "mu_slug_ft_s", "g_ft_s2", "molecular_weight"}))
 

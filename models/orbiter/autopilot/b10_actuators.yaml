@@ -50,17 +50,17 @@ blocks:
     units: {y: deg, rate: deg/s}
     type: modlag
     inputs: {u: dlecl_deg, rate_min: demxl_neg, rate_max: demxl}
-    params: {gain: 10.0, min: -35.0, max: 20.0, initial: DELEIC}
+    params: {gain: 10.0, min: -35.0, max: 20.0, initial: DELEIC, past_zero: PASTL0}
   - name: right_elevon
     units: {y: deg, rate: deg/s}
     type: modlag
     inputs: {u: dlecr_deg, rate_min: demxr_neg, rate_max: demxr}
-    params: {gain: 10.0, min: -35.0, max: 20.0, initial: DELEIC}
+    params: {gain: 10.0, min: -35.0, max: 20.0, initial: DELEIC, past_zero: PASTL0}
   - name: rudder
     units: {y: deg, rate: deg/s}
     type: modlag
     inputs: {u: delrc_deg, rate_min: rudder_rate_min_deg_s, rate_max: rudder_rate_max_deg_s}
-    params: {gain: 20.0, min: -22.8, max: 22.8, initial: DELRIC}
+    params: {gain: 20.0, min: -22.8, max: 22.8, initial: DELRIC, past_zero: PASTL0}
   # DELE = .5*(DELER + DELEL), DELA = .5*(DELEL - DELER) (003762-003765)
   - {name: dele, type: sum, inputs: [left_elevon, right_elevon], params: {gains: [0.5, 0.5]}, units: {y: deg}}
   - {name: dela, type: sum, inputs: [left_elevon, right_elevon], params: {signs: "+-", gains: [0.5, 0.5]}, units: {y: deg}}

@@ -78,3 +78,7 @@ guidance:
   GUIDDT:  {value: 0.04, unit: s, doc: "guidance sampling interval with function switch 1 (TABLE(73), 000410)"}
   ISLECIC: {value: 0, unit: "-", doc: "initial guidance phase ISLECT (INTEG(5), 000467)"}
   NSTRT:   {value: 0, unit: "-", doc: "initial ISTRT: 1 skips the constant-attitude test (INTEG(7), 000407)"}
+
+listing_choices:   # where the project departs from the listing; the listing profile sets both to 1 (docs/verification.md)
+  ATMOS3:  {value: 0, unit: bool, doc: "1: the listing's ATMOS3 polynomial atmosphere (ATMOS3, called at 001655); 0: the 1962 standard's defining equations"}
+  PASTL0:  {value: 0, unit: bool, doc: "1: the actuators' past commands start at 0 (PASTD = PASTR = PASTL = 0 at 000735, U1 = PASTL at 006007); 0: at the first command"}

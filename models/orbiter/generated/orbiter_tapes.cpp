@@ -9,8 +9,8 @@ namespace {
 
 constexpr LoweredOp kOps0[] = {
     {LoweredOp::Gt, 33, 31, 32, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 146, 145, 0, 0, 82, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 171, 170, 0, 0, 83, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 146, 145, 0, 0, 84, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 171, 170, 0, 0, 85, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 140, 219, 221, 0, 0, 0, {0x1p-1, 0x1p-1, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 141, 219, 221, 0, 0, 0, {0x1p-1, -0x1p-1, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine1, 25, 12, 0, 0, 0, 0, {-0x1p-2, 0x0p+0, 0x0p+0, 0x1.54p+4}},
@@ -33,12 +33,12 @@ constexpr LoweredOp kOps0[] = {
     {LoweredOp::Copy, 225, 140, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 226, 141, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 112, 63, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 228, 227, 261, 0, 228, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 228, 227, 261, 0, 230, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Not, 18, 17, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 27, 26, 25, 24, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Or2, 34, 33, 17, 17, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And2, 65, 63, 64, 64, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 77, 76, 75, 0, 142, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 77, 76, 75, 0, 144, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 81, 40, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 99, 75, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 113, 64, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -49,13 +49,13 @@ constexpr LoweredOp kOps0[] = {
     {LoweredOp::Prod2, 230, 247, 354, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 80, 355, 6, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 119, 247, 355, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 400, 399, 398, 0, 232, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 400, 399, 398, 0, 234, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 161, 112, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 229, 249, 228, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 29, 28, 27, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Not, 66, 65, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And2, 68, 65, 67, 67, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 101, 100, 99, 0, 149, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 101, 100, 99, 0, 151, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And2, 114, 112, 113, 113, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 126, 8, 106, 125, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 162, 113, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -68,7 +68,7 @@ constexpr LoweredOp kOps0[] = {
     {LoweredOp::Prod2, 120, 229, 354, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 128, 126, 354, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 231, 229, 355, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 47, 229, 356, 0, 129, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 47, 229, 356, 0, 131, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And2, 117, 111, 115, 115, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 232, 230, 231, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine3, 49, 47, 247, 48, 0, 0, {0x1p+0, -0x1p+0, -0x1p+0, 0x0p+0}},
@@ -82,8 +82,8 @@ constexpr LoweredOp kOps0[] = {
 };
 void tape0(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[33] = lowered::gt(s[31], s[32]);
-  s[146] = lowered::gain(p[82], s[145]);
-  s[171] = lowered::gain(p[83], s[170]);
+  s[146] = lowered::gain(p[84], s[145]);
+  s[171] = lowered::gain(p[85], s[170]);
   s[140] = lowered::affine2(0x0p+0, 0x1p-1, s[219], 0x1p-1, s[221]);
   s[141] = lowered::affine2(0x0p+0, 0x1p-1, s[219], -0x1p-1, s[221]);
   s[25] = lowered::affine1(0x1.54p+4, -0x1p-2, s[12]);
@@ -106,12 +106,12 @@ void tape0(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[225] = s[140];
   s[226] = s[141];
   s[112] = s[63];
-  s[228] = lowered::divide(s[227], s[261], p[228]);
+  s[228] = lowered::divide(s[227], s[261], p[230]);
   s[18] = lowered::not1(s[17]);
   s[27] = lowered::select(s[24], s[26], s[25]);
   s[34] = lowered::or2(s[33], s[17]);
   s[65] = lowered::and2(s[63], s[64]);
-  s[77] = lowered::divide(s[76], s[75], p[142]);
+  s[77] = lowered::divide(s[76], s[75], p[144]);
   s[81] = s[40];
   s[99] = s[75];
   s[113] = s[64];
@@ -122,13 +122,13 @@ void tape0(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[230] = lowered::prod2(0x1p+0, s[247], s[354]);
   s[80] = lowered::prod2(0x1p+0, s[355], s[6]);
   s[119] = lowered::prod2(0x1p+0, s[247], s[355]);
-  s[400] = lowered::divide(s[399], s[398], p[232]);
+  s[400] = lowered::divide(s[399], s[398], p[234]);
   s[161] = s[112];
   s[229] = lowered::affine2(0x0p+0, 0x1p+0, s[249], -0x1p+0, s[228]);
   s[29] = lowered::affine2(0x0p+0, 0x1p+0, s[28], 0x1p+0, s[27]);
   s[66] = lowered::not1(s[65]);
   s[68] = lowered::and2(s[65], s[67]);
-  s[101] = lowered::divide(s[100], s[99], p[149]);
+  s[101] = lowered::divide(s[100], s[99], p[151]);
   s[114] = lowered::and2(s[112], s[113]);
   s[126] = lowered::select(s[125], s[8], s[106]);
   s[162] = s[113];
@@ -141,7 +141,7 @@ void tape0(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[120] = lowered::prod2(0x1p+0, s[229], s[354]);
   s[128] = lowered::prod2(0x1p+0, s[126], s[354]);
   s[231] = lowered::prod2(0x1p+0, s[229], s[355]);
-  s[47] = lowered::divide(s[229], s[356], p[129]);
+  s[47] = lowered::divide(s[229], s[356], p[131]);
   s[117] = lowered::and2(s[111], s[115]);
   s[232] = lowered::affine2(0x0p+0, 0x1p+0, s[230], -0x1p+0, s[231]);
   s[49] = lowered::affine3(0x0p+0, 0x1p+0, s[47], -0x1p+0, s[247], -0x1p+0, s[48]);
@@ -161,7 +161,7 @@ constexpr LoweredOp kOps1[] = {
     {LoweredOp::Prod3, 195, 315, 194, 351, 0, 0, {0x1.299cp+14, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod3, 196, 315, 194, 352, 0, 0, {0x1.299cp+14, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 169, 167, 168, 0, 0, 0, {-0x1p+0, -0x1.999999999999ap-5, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 55, 52, 0, 0, 132, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 55, 52, 0, 0, 134, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Max2, 57, 52, 54, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 133, 132, 131, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Gain, 391, 318, 0, 0, 28, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -170,9 +170,9 @@ constexpr LoweredOp kOps1[] = {
     {LoweredOp::Affine2, 79, 229, 78, 0, 0, 0, {0x1p+1, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 179, 177, 178, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Abs, 199, 195, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 201, 195, 197, 0, 199, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 201, 195, 197, 0, 201, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Abs, 208, 196, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 210, 196, 197, 0, 205, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 210, 196, 197, 0, 207, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 172, 169, 223, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Max2, 56, 55, 54, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 392, 391, 357, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
@@ -185,27 +185,27 @@ constexpr LoweredOp kOps1[] = {
     {LoweredOp::Affine1, 211, 210, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
     {LoweredOp::VariableLimit, 173, 172, 171, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Abs, 183, 180, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 185, 180, 181, 0, 189, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 203, 202, 0, 0, 200, 201, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 212, 211, 0, 0, 206, 207, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 185, 180, 181, 0, 191, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 203, 202, 0, 0, 202, 203, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 212, 211, 0, 0, 208, 209, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 174, 223, 173, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Ge, 184, 183, 181, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine1, 186, 185, 0, 0, 0, 0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x1p+0}},
     {LoweredOp::Sqrt, 204, 203, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Sqrt, 213, 212, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 175, 174, 0, 0, 184, 185, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 187, 186, 0, 0, 190, 191, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 205, 204, 0, 0, 202, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 214, 213, 0, 0, 208, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 175, 174, 0, 0, 186, 187, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 187, 186, 0, 0, 192, 193, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 205, 204, 0, 0, 204, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 214, 213, 0, 0, 210, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Sqrt, 188, 187, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 206, 205, 0, 0, 203, 204, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 215, 214, 0, 0, 209, 210, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 189, 188, 0, 0, 192, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 206, 205, 0, 0, 205, 206, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 215, 214, 0, 0, 211, 212, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 189, 188, 0, 0, 194, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 207, 198, 206, 200, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 216, 198, 215, 209, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 190, 189, 0, 0, 193, 194, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 217, 207, 0, 0, 211, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 218, 216, 0, 0, 212, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 190, 189, 0, 0, 195, 196, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 217, 207, 0, 0, 213, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 218, 216, 0, 0, 214, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 191, 182, 190, 184, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape1(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
@@ -215,7 +215,7 @@ void tape1(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[195] = lowered::prod3(0x1.299cp+14, s[315], s[194], s[351]);
   s[196] = lowered::prod3(0x1.299cp+14, s[315], s[194], s[352]);
   s[169] = lowered::affine2(0x0p+0, -0x1p+0, s[167], -0x1.999999999999ap-5, s[168]);
-  s[55] = lowered::gain(p[132], s[52]);
+  s[55] = lowered::gain(p[134], s[52]);
   s[57] = lowered::max2(s[52], s[54]);
   s[133] = lowered::prod2(0x1p+0, s[132], s[131]);
   s[391] = lowered::gain(p[28], s[318]);
@@ -224,9 +224,9 @@ void tape1(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[79] = lowered::affine2(0x0p+0, 0x1p+1, s[229], 0x1p+0, s[78]);
   s[179] = lowered::affine2(0x0p+0, 0x1p+0, s[177], 0x1p+0, s[178]);
   s[199] = lowered::abs(s[195]);
-  s[201] = lowered::divide(s[195], s[197], p[199]);
+  s[201] = lowered::divide(s[195], s[197], p[201]);
   s[208] = lowered::abs(s[196]);
-  s[210] = lowered::divide(s[196], s[197], p[205]);
+  s[210] = lowered::divide(s[196], s[197], p[207]);
   s[172] = lowered::affine2(0x0p+0, 0x1p+0, s[169], -0x1p+0, s[223]);
   s[56] = lowered::max2(s[55], s[54]);
   s[392] = lowered::affine2(0x0p+0, 0x1p+0, s[391], 0x1p+0, s[357]);
@@ -239,40 +239,40 @@ void tape1(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[211] = lowered::affine1(0x1p+0, -0x1p+0, s[210]);
   s[173] = lowered::variable_limit(s[172], s[171]);
   s[183] = lowered::abs(s[180]);
-  s[185] = lowered::divide(s[180], s[181], p[189]);
-  s[203] = lowered::limit(s[202], p[200], p[201]);
-  s[212] = lowered::limit(s[211], p[206], p[207]);
+  s[185] = lowered::divide(s[180], s[181], p[191]);
+  s[203] = lowered::limit(s[202], p[202], p[203]);
+  s[212] = lowered::limit(s[211], p[208], p[209]);
   s[174] = lowered::affine2(0x0p+0, 0x1p+0, s[223], 0x1p+0, s[173]);
   s[184] = lowered::ge(s[183], s[181]);
   s[186] = lowered::affine1(0x1p+0, -0x1p+0, s[185]);
   s[204] = lowered::sqrt(s[203]);
   s[213] = lowered::sqrt(s[212]);
-  s[175] = lowered::limit(s[174], p[184], p[185]);
-  s[187] = lowered::limit(s[186], p[190], p[191]);
-  s[205] = lowered::gain(p[202], s[204]);
-  s[214] = lowered::gain(p[208], s[213]);
+  s[175] = lowered::limit(s[174], p[186], p[187]);
+  s[187] = lowered::limit(s[186], p[192], p[193]);
+  s[205] = lowered::gain(p[204], s[204]);
+  s[214] = lowered::gain(p[210], s[213]);
   s[188] = lowered::sqrt(s[187]);
-  s[206] = lowered::limit(s[205], p[203], p[204]);
-  s[215] = lowered::limit(s[214], p[209], p[210]);
-  s[189] = lowered::gain(p[192], s[188]);
+  s[206] = lowered::limit(s[205], p[205], p[206]);
+  s[215] = lowered::limit(s[214], p[211], p[212]);
+  s[189] = lowered::gain(p[194], s[188]);
   s[207] = lowered::select(s[200], s[198], s[206]);
   s[216] = lowered::select(s[209], s[198], s[215]);
-  s[190] = lowered::limit(s[189], p[193], p[194]);
-  s[217] = lowered::gain(p[211], s[207]);
-  s[218] = lowered::gain(p[212], s[216]);
+  s[190] = lowered::limit(s[189], p[195], p[196]);
+  s[217] = lowered::gain(p[213], s[207]);
+  s[218] = lowered::gain(p[214], s[216]);
   s[191] = lowered::select(s[184], s[182], s[190]);
 }
 
 constexpr LoweredOp kOps2[] = {
-    {LoweredOp::Gain, 193, 192, 0, 0, 196, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 193, 192, 0, 0, 198, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 14, 401, 257, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 233, 402, 250, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 15, 14, 0, 0, 115, 116, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Deadband, 73, 233, 0, 0, 138, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 118, 233, 0, 0, 161, 162, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 15, 14, 0, 0, 117, 118, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Deadband, 73, 233, 0, 0, 140, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 118, 233, 0, 0, 163, 164, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 20, 19, 15, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 38, 15, 2, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 74, 73, 0, 0, 139, 140, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 74, 73, 0, 0, 141, 142, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine3, 121, 118, 119, 120, 0, 0, {0x1p-2, -0x1p+0, -0x1p+0, 0x0p+0}},
     {LoweredOp::Prod2, 83, 74, 354, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine3, 84, 83, 79, 82, 0, 0, {0x1p+0, -0x1p+0, 0x1p+0, 0x0p+0}},
@@ -280,15 +280,15 @@ constexpr LoweredOp kOps2[] = {
     {LoweredOp::Select, 92, 70, 85, 65, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape2(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
-  s[193] = lowered::gain(p[196], s[192]);
+  s[193] = lowered::gain(p[198], s[192]);
   s[14] = lowered::affine2(0x0p+0, 0x1p+0, s[401], -0x1p+0, s[257]);
   s[233] = lowered::affine2(0x0p+0, 0x1p+0, s[402], -0x1p+0, s[250]);
-  s[15] = lowered::limit(s[14], p[115], p[116]);
-  s[73] = lowered::deadband(s[233], p[138]);
-  s[118] = lowered::limit(s[233], p[161], p[162]);
+  s[15] = lowered::limit(s[14], p[117], p[118]);
+  s[73] = lowered::deadband(s[233], p[140]);
+  s[118] = lowered::limit(s[233], p[163], p[164]);
   s[20] = lowered::prod2(0x1p+0, s[19], s[15]);
   s[38] = lowered::affine2(0x0p+0, 0x1p+0, s[15], -0x1p+0, s[2]);
-  s[74] = lowered::limit(s[73], p[139], p[140]);
+  s[74] = lowered::limit(s[73], p[141], p[142]);
   s[121] = lowered::affine3(0x0p+0, 0x1p-2, s[118], -0x1p+0, s[119], -0x1p+0, s[120]);
   s[83] = lowered::prod2(0x1p+0, s[74], s[354]);
   s[84] = lowered::affine3(0x0p+0, 0x1p+0, s[83], -0x1p+0, s[79], 0x1p+0, s[82]);
@@ -298,44 +298,44 @@ void tape2(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
 
 constexpr LoweredOp kOps3[] = {
     {LoweredOp::Select, 37, 28, 36, 17, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 44, 41, 0, 0, 128, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 44, 41, 0, 0, 130, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Max2, 46, 41, 43, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 89, 86, 0, 0, 143, 144, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 89, 86, 0, 0, 145, 146, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 124, 122, 123, 0, 0, 0, {0x1p+0, 0x1.999999999999ap-4, 0x0p+0, 0x0p+0}},
     {LoweredOp::Max2, 45, 44, 43, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 138, 37, 0, 0, 171, 172, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 138, 37, 0, 0, 173, 174, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 90, 89, 86, 88, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 139, 138, 37, 137, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 91, 71, 90, 65, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 94, 91, 0, 0, 146, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 94, 91, 0, 0, 148, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Max2, 96, 91, 93, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Max2, 95, 94, 93, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape3(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[37] = lowered::select(s[17], s[28], s[36]);
-  s[44] = lowered::gain(p[128], s[41]);
+  s[44] = lowered::gain(p[130], s[41]);
   s[46] = lowered::max2(s[41], s[43]);
-  s[89] = lowered::limit(s[86], p[143], p[144]);
+  s[89] = lowered::limit(s[86], p[145], p[146]);
   s[124] = lowered::affine2(0x0p+0, 0x1p+0, s[122], 0x1.999999999999ap-4, s[123]);
   s[45] = lowered::max2(s[44], s[43]);
-  s[138] = lowered::limit(s[37], p[171], p[172]);
+  s[138] = lowered::limit(s[37], p[173], p[174]);
   s[90] = lowered::select(s[88], s[89], s[86]);
   s[139] = lowered::select(s[137], s[138], s[37]);
   s[91] = lowered::select(s[65], s[71], s[90]);
-  s[94] = lowered::gain(p[146], s[91]);
+  s[94] = lowered::gain(p[148], s[91]);
   s[96] = lowered::max2(s[91], s[93]);
   s[95] = lowered::max2(s[94], s[93]);
 }
 
 constexpr LoweredOp kOps4[] = {
     {LoweredOp::Affine2, 134, 133, 105, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Gain, 234, 306, 0, 0, 229, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Gain, 234, 306, 0, 0, 231, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Select, 135, 124, 134, 114, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::VariableLimit, 143, 135, 142, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape4(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[134] = lowered::affine2(0x0p+0, 0x1p+0, s[133], 0x1p+0, s[105]);
-  s[234] = lowered::gain(p[229], s[306]);
+  s[234] = lowered::gain(p[231], s[306]);
   s[135] = lowered::select(s[114], s[124], s[134]);
   s[143] = lowered::variable_limit(s[135], s[142]);
 }
@@ -349,8 +349,8 @@ constexpr LoweredOp kOps5[] = {
     {LoweredOp::VariableLimit, 154, 153, 146, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 150, 219, 149, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 155, 221, 154, 0, 0, 0, {0x1p+0, 0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 151, 150, 0, 0, 174, 175, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 156, 155, 0, 0, 176, 177, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 151, 150, 0, 0, 176, 177, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 156, 155, 0, 0, 178, 179, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
 };
 void tape5(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[147] = lowered::affine2(0x0p+0, 0x1p+0, s[139], 0x1p+0, s[144]);
@@ -361,8 +361,8 @@ void tape5(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[154] = lowered::variable_limit(s[153], s[146]);
   s[150] = lowered::affine2(0x0p+0, 0x1p+0, s[219], 0x1p+0, s[149]);
   s[155] = lowered::affine2(0x0p+0, 0x1p+0, s[221], 0x1p+0, s[154]);
-  s[151] = lowered::limit(s[150], p[174], p[175]);
-  s[156] = lowered::limit(s[155], p[176], p[177]);
+  s[151] = lowered::limit(s[150], p[176], p[177]);
+  s[156] = lowered::limit(s[155], p[178], p[179]);
 }
 
 constexpr LoweredOp kOps6[] = {
@@ -379,7 +379,7 @@ constexpr LoweredOp kOps6[] = {
     {LoweredOp::Prod2, 395, 321, 258, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 399, 315, 397, 0, 0, 0, {0x1.01645a1cac083p+5, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 161, 112, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 228, 227, 261, 0, 228, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 228, 227, 261, 0, 230, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Not, 18, 17, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And2, 114, 112, 113, 113, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Copy, 160, 111, 0, 0, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -387,7 +387,7 @@ constexpr LoweredOp kOps6[] = {
     {LoweredOp::Prod2, 230, 247, 354, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 119, 247, 355, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Gain, 396, 395, 0, 0, 32, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Divide, 400, 399, 398, 0, 232, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Divide, 400, 399, 398, 0, 234, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 229, 249, 228, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And2, 116, 111, 114, 114, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::And3, 163, 160, 161, 162, 0, 0, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
@@ -411,7 +411,7 @@ void tape6(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[395] = lowered::prod2(0x1p+0, s[321], s[258]);
   s[399] = lowered::prod2(0x1.01645a1cac083p+5, s[315], s[397]);
   s[161] = s[112];
-  s[228] = lowered::divide(s[227], s[261], p[228]);
+  s[228] = lowered::divide(s[227], s[261], p[230]);
   s[18] = lowered::not1(s[17]);
   s[114] = lowered::and2(s[112], s[113]);
   s[160] = s[111];
@@ -419,7 +419,7 @@ void tape6(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[230] = lowered::prod2(0x1p+0, s[247], s[354]);
   s[119] = lowered::prod2(0x1p+0, s[247], s[355]);
   s[396] = lowered::gain(p[32], s[395]);
-  s[400] = lowered::divide(s[399], s[398], p[232]);
+  s[400] = lowered::divide(s[399], s[398], p[234]);
   s[229] = lowered::affine2(0x0p+0, 0x1p+0, s[249], -0x1p+0, s[228]);
   s[116] = lowered::and2(s[111], s[114]);
   s[163] = lowered::and3(s[160], s[161], s[162]);
@@ -442,16 +442,16 @@ void tape7(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
 constexpr LoweredOp kOps8[] = {
     {LoweredOp::Affine2, 14, 401, 257, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine2, 233, 402, 250, 0, 0, 0, {0x1p+0, -0x1p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 15, 14, 0, 0, 115, 116, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
-    {LoweredOp::Limit, 118, 233, 0, 0, 161, 162, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 15, 14, 0, 0, 117, 118, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
+    {LoweredOp::Limit, 118, 233, 0, 0, 163, 164, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Prod2, 20, 19, 15, 0, 0, 0, {0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}},
     {LoweredOp::Affine3, 121, 118, 119, 120, 0, 0, {0x1p-2, -0x1p+0, -0x1p+0, 0x0p+0}},
 };
 void tape8(double* __restrict s, [[maybe_unused]] const double* __restrict p) {
   s[14] = lowered::affine2(0x0p+0, 0x1p+0, s[401], -0x1p+0, s[257]);
   s[233] = lowered::affine2(0x0p+0, 0x1p+0, s[402], -0x1p+0, s[250]);
-  s[15] = lowered::limit(s[14], p[115], p[116]);
-  s[118] = lowered::limit(s[233], p[161], p[162]);
+  s[15] = lowered::limit(s[14], p[117], p[118]);
+  s[118] = lowered::limit(s[233], p[163], p[164]);
   s[20] = lowered::prod2(0x1p+0, s[19], s[15]);
   s[121] = lowered::affine3(0x0p+0, 0x1p-2, s[118], -0x1p+0, s[119], -0x1p+0, s[120]);
 }

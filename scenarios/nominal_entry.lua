@@ -1,7 +1,7 @@
 -- The nominal entry of NASA TM X-3496: the listing's initial conditions (400,000 ft,
 -- V_R 26,046 ft/s, gamma -0.84 deg, psi_e 336.72 deg, latitude 47.84 deg, longitude
 -- 17.2 deg, alpha 34.25 deg, bank -15 deg), RK2 at 25 steps/s, flown by the entry guidance
--- and the digital autopilot to the terminal-area interface.
+-- and the digital autopilot to the terminal-area interface, with the listing's own choices.
 --
 --   arfds run scenarios/nominal_entry.lua --out runs/nominal
 --
@@ -11,8 +11,13 @@
 -- until CNGRATE, then every OFTEN = 5 s), and logs guidance phase changes, the interface
 -- lights, RCS jet firings and the RCS fuel used.
 
+-- Flown with the listing profile: every choice the listing makes (the ATMOS3 polynomial
+-- atmosphere, the actuators' past commands 0 at the start: 000735, 006007). The model's
+-- defaults, the more exact choices, are profiles.exact (docs/verification.md, "The listing
+-- profile and the exact choices", says what each changes).
+local profiles = require "regression.lib.profiles"
 local model = arfds.load("../models/orbiter/orbiter.yaml")
-local run = model:run{name = "nominal", steps_per_second = 25, scheme = "RK2"}
+local run = model:run{name = "nominal", steps_per_second = 25, scheme = "RK2", params = profiles.listing}
 
 -- Print list (listing names in comments) and strip-chart channels.
 local recorded = {

@@ -6,6 +6,9 @@ local tol = require "lib.tolerances"
 local M = {}
 
 M.MODEL = "../../models/orbiter/orbiter.yaml"
+-- Study cases fly the model's defaults (the exact choices), so they are compared with the
+-- nominal flown the same way, not with the listing-profile nominal.
+M.STUDY_REFERENCE = "nominal_exact"
 
 -- Fly one run spec {name, scheme, steps_per_second, params}; returns its metrics table.
 function M.fly(model, spec)
@@ -20,7 +23,7 @@ function M.fly(model, spec)
 end
 
 -- runs: list of run specs. A single run's metrics are unprefixed, several are "<run>/metric".
--- opts.study: also compare each run with the nominal baseline under the study tolerances.
+-- opts.study: also compare each run with the nominal_exact baseline under the study tolerances.
 function M.case(case, runs, opts)
   opts = opts or {}
   local model = arfds.load(M.MODEL)
@@ -32,7 +35,7 @@ function M.case(case, runs, opts)
   local against = {}
   if opts.study then
     for _, spec in ipairs(runs) do
-      against[#against + 1] = {case = "nominal", tolerances = tol.study, metrics = tol.STUDY_METRICS,
+      against[#against + 1] = {case = M.STUDY_REFERENCE, tolerances = tol.study, metrics = tol.STUDY_METRICS,
                                prefix = (#runs == 1) and "" or (spec.name .. "/")}
     end
   end

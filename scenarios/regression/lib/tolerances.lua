@@ -1,21 +1,27 @@
 -- Tolerances, |actual - expected| <= abs + rel*|expected| (docs/regression.md justifies each).
 local M = {}
 
--- A case against its own baseline. Measured round-off sensitivity of the nominal (8 runs with
--- initial conditions moved by ~1e-11 relative, scenarios/regression/_roundoff_ensemble.lua):
--- t 0.37 s, h 9.2 ft, range 0.0023 nmi, fuel 4.7 lb, peak q-bar 0.39 psf, last phase change
--- 0.36 s, saturation 0.12 s; peak heating and |beta| 4e-9 relative. About 3x those, so a
--- different compiler or libm passes and a real change fails.
+-- A case against its own baseline. Measured round-off sensitivity of the nominal (the listing
+-- profile; 12 runs with the initial state moved by ~1e-11 relative,
+-- scenarios/regression/_roundoff_ensemble.lua; docs/verification.md): interface t range
+-- 0.63 s, h 16 ft, range 0.006 nmi, RCS fuel 14.5 lb, peak q-bar 0.34 psf, last phase change
+-- 0.32 s, saturation 0.32 s. About 2-3x those, so a different compiler or libm passes and a
+-- real change fails.
+-- Phase 3 (constant drag) starts where the drag reference DREFP crosses T2 almost
+-- tangentially: 1e-11 relative moves it by 0.04 s, but 1 cm of initial altitude by 2 to 9.7 s
+-- (the same script). Its 2 s tolerance is the one place a change of millimetres in the state
+-- shows; read a phase-3 failure with that in mind.
 M.baseline = {
   ["interface.t_s"] = {abs = 1.0},
   ["interface.h_ft"] = {abs = 30},
   ["interface.V_fps"] = {abs = 0.01},
   ["interface.range_nmi"] = {abs = 0.01},
-  ["rcs_fuel_lb"] = {abs = 5, rel = 0.02},
+  ["rcs_fuel_lb"] = {abs = 5, rel = 0.05},
   ["peak.qbar_psf"] = {rel = 0.005},
   ["peak.shr_btu_ft2_s"] = {rel = 1e-5},
   ["peak.abs_beta_deg"] = {abs = 0.005},
   ["phase.t_change.*"] = {abs = 1.0},
+  ["phase.t_change.3"] = {abs = 2.0},   -- the near-tangent crossing (above)
   ["saturation.*"] = {abs = 0.5},
   ["interface.delanud_deg"] = {abs = 0.25},   -- DELANUD moves in GNUD = 0.1 deg counts
   ["trim.*"] = {abs = 0.25},            -- up-down counter aileron trim, deg (0.1 deg counts)

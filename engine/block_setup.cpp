@@ -4,6 +4,7 @@
 
 #include "engine/block.hpp"
 #include "engine/diagram_builder.hpp"
+#include "engine/yaml_cache.hpp"
 #include "engine/yaml_util.hpp"
 
 namespace arfds {
@@ -11,10 +12,10 @@ namespace arfds {
 BlockSetup::BlockSetup(DiagramBuilder& b, const YAML::Node& node, std::string path,
                        std::string type, std::string file)
     : builder_(b), node_(node), path_(std::move(path)), type_(std::move(type)), file_(std::move(file)) {
-  const YAML::Node ins = node_["inputs"];
+  const YAML::Node ins = yaml_child(node_, "inputs");
   if (ins && !ins.IsMap() && !ins.IsSequence())
     fail(ins, "'inputs' must be a map {port: signal} or a list [signal, ...]");
-  const YAML::Node ps = node_["params"];
+  const YAML::Node ps = yaml_child(node_, "params");
   if (ps && !ps.IsMap()) fail(ps, "'params' must be a map {name: value}");
 }
 
@@ -52,14 +53,14 @@ std::uint32_t BlockSetup::input_unit(const std::string& port, const std::string&
 std::optional<std::uint32_t> BlockSetup::optional_input(const std::string& port, SigType type,
                                                         bool feedthrough) {
   declared_ports_.push_back(port);
-  const YAML::Node ins = node_["inputs"];
+  const YAML::Node ins = yaml_child(node_, "inputs");
   if (!ins) return std::nullopt;
   if (ins.IsMap()) {
-    const YAML::Node ref = ins[port];
+    const YAML::Node ref = yaml_child(ins, port);
     if (ref) return connect(port, ref, type, feedthrough);
     // `"*": prefix` connects every port not named to the signal `prefix.port`
     // when there is one (35 aerodynamic coefficients from one database block).
-    const YAML::Node wild = ins["*"];
+    const YAML::Node wild = yaml_child(ins, "*");
     if (!wild) return std::nullopt;
     if (!wild.IsScalar()) fail(wild, "'*' must name a block or subsystem whose outputs feed ports of the same name");
     if (!builder_.can_resolve(wild.Scalar() + "." + port)) return std::nullopt;
@@ -80,7 +81,7 @@ std::uint32_t BlockSetup::input(const std::string& port, SigType type, bool feed
 
 std::vector<std::uint32_t> BlockSetup::input_list(std::size_t min_count, SigType type,
                                                   bool feedthrough) {
-  const YAML::Node ins = node_["inputs"];
+  const YAML::Node ins = yaml_child(node_, "inputs");
   if (!ins || !ins.IsSequence())
     fail(ins, "inputs must be a list [signal, ...] for a " + type_ + " block");
   if (ins.size() < min_count)
@@ -100,9 +101,9 @@ std::uint32_t BlockSetup::output(const std::string& port, SigType type, const st
 }
 
 YAML::Node BlockSetup::lookup_param(const std::string& key) const {
-  const YAML::Node ps = node_["params"];
+  const YAML::Node ps = yaml_child(node_, "params");
   if (!ps) return YAML::Node(YAML::NodeType::Undefined);
-  return ps[key];
+  return yaml_child(ps, key);
 }
 
 std::uint32_t BlockSetup::param(const std::string& key, const std::string& unit,
@@ -181,7 +182,7 @@ bool BlockSetup::has(const std::string& key) const { return static_cast<bool>(lo
 YAML::Node BlockSetup::params_node() const {
   // A block reading its parameters raw takes over checking them.
   const_cast<BlockSetup*>(this)->raw_params_ = true;
-  const YAML::Node ps = node_["params"];
+  const YAML::Node ps = yaml_child(node_, "params");
   return ps ? ps : YAML::Node(YAML::NodeType::Map);
 }
 
@@ -209,7 +210,7 @@ void BlockSetup::finish(Block& block) {
   // A block with continuous state reads the stage state in output(): never skipped.
   block.dependence_ = n_cstate_ > 0 ? OutputDependence::Anything : dependence_;
   // Parameters the YAML gives but the block never asked for are mistakes.
-  if (const YAML::Node ps = node_["params"]; ps && !raw_params_) {
+  if (const YAML::Node ps = yaml_child(node_, "params"); ps && !raw_params_) {
     for (auto it = ps.begin(); it != ps.end(); ++it) {
       const std::string k = it->first.Scalar();
       if (std::find(used_params_.begin(), used_params_.end(), k) == used_params_.end()) {
@@ -220,7 +221,7 @@ void BlockSetup::finish(Block& block) {
       }
     }
   }
-  if (const YAML::Node ins = node_["inputs"]) {
+  if (const YAML::Node ins = yaml_child(node_, "inputs")) {
     if (ins.IsMap()) {
       for (auto it = ins.begin(); it != ins.end(); ++it) {
         const std::string k = it->first.Scalar();

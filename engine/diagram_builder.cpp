@@ -166,7 +166,7 @@ void DiagramBuilder::declare_parameters(const YAML::Node& params, const std::str
     if (!spec["unit"] || !spec["unit"].IsScalar())
       fail(spec, file, "", "parameter '" + name + "' needs a 'unit' (use \"-\" for none)");
     ParamInfo info{name, *v, spec["unit"].Scalar(),
-                   spec["doc"] && spec["doc"].IsScalar() ? spec["doc"].Scalar() : "",
+                   yaml_child(spec, "doc") && spec["doc"].IsScalar() ? spec["doc"].Scalar() : "",
                    location(it->first, file)};
     if (mode_ == Mode::Discover) {
       auto f = declared_param_index_.find(name);
@@ -206,22 +206,22 @@ RateSpec DiagramBuilder::parse_rate(const YAML::Node& n, const std::string& file
     if (k != "sampled" && k != "step" && k != "when")
       fail(it->first, file, "", "unknown rate key '" + k + "' (sampled, step, when)");
   }
-  if (n["sampled"]) {
+  if (yaml_child(n, "sampled")) {
     r.kind = RateKind::Sampled;
-    auto [v, p] = param_or_number(n["sampled"], "period");
+    auto [v, p] = param_or_number(yaml_child(n, "sampled"), "period");
     r.period_s = v;
     r.period_param = p;
-    if (!p && mode_ == Mode::Build && !(v > 0.0)) fail(n["sampled"], file, "", "sampling period must be > 0 s");
-  } else if (n["step"]) {
+    if (!p && mode_ == Mode::Build && !(v > 0.0)) fail(yaml_child(n, "sampled"), file, "", "sampling period must be > 0 s");
+  } else if (yaml_child(n, "step")) {
     r.kind = RateKind::Step;
   } else {
     fail(n, file, "", "rate map needs 'sampled: T' or 'step: true'");
   }
-  if (n["when"]) {
-    if (!n["when"].IsScalar()) fail(n["when"], file, "", "rate 'when' must name a run parameter");
+  if (yaml_child(n, "when")) {
+    if (!yaml_child(n, "when").IsScalar()) fail(yaml_child(n, "when"), file, "", "rate 'when' must name a run parameter");
     if (mode_ == Mode::Build) {
-      auto id = d_->params_.find(n["when"].Scalar());
-      if (!id) fail(n["when"], file, "", "rate 'when': unknown run parameter '" + n["when"].Scalar() + "'");
+      auto id = d_->params_.find(yaml_child(n, "when").Scalar());
+      if (!id) fail(yaml_child(n, "when"), file, "", "rate 'when': unknown run parameter '" + yaml_child(n, "when").Scalar() + "'");
       r.when_param = *id;
     }
   }
@@ -239,10 +239,10 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
                "' (a diagram has diagram, doc, parameters, inputs, blocks, outputs, subsystems, rate)");
   }
   const std::string prefix = scopes_[scope].prefix;
-  declare_parameters(doc["parameters"], file);
+  declare_parameters(yaml_child(doc, "parameters"), file);
   // Run parameters kept in a data file (the vehicle file): sections of it,
   // each entry NAME: {value, unit[, doc]}.
-  if (const YAML::Node& pf = doc["parameters_from"]) {
+  if (const YAML::Node& pf = yaml_child(doc, "parameters_from")) {
     if (!pf.IsSequence()) fail(pf, file, "", "'parameters_from' must be a list of {file, sections}");
     for (const auto& e : pf) {
       if (!e.IsMap() || !e["file"] || !e["file"].IsScalar() || !e["sections"] || !e["sections"].IsSequence())
@@ -258,11 +258,11 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
     }
   }
   // A file's own `rate:` wins over the rate its includer gives the subsystem.
-  if (doc["rate"]) scopes_[scope].default_rate = parse_rate(doc["rate"], file);
+  if (yaml_child(doc, "rate")) scopes_[scope].default_rate = parse_rate(yaml_child(doc, "rate"), file);
 
   std::set<std::string> names;  // block, subsystem and input names in this scope
   // Inputs: bound by the includer; at the root they are free signals a run may set.
-  if (const YAML::Node& ins = doc["inputs"]) {
+  if (const YAML::Node& ins = yaml_child(doc, "inputs")) {
     if (!ins.IsSequence()) fail(ins, file, "", "'inputs' must be a list of signal names");
     for (const auto& in : ins) {
       if (!in.IsScalar() || !is_identifier(in.Scalar()))
@@ -277,7 +277,7 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
     }
   }
   // Subsystems first: their exports are names in this scope.
-  if (const YAML::Node& subs = doc["subsystems"]) {
+  if (const YAML::Node& subs = yaml_child(doc, "subsystems")) {
     if (!subs.IsSequence()) fail(subs, file, "", "'subsystems' must be a list");
     for (const auto& sn : subs) {
       if (!sn.IsMap()) fail(sn, file, "", "a subsystem must be a map {name, file, inputs}");
@@ -305,13 +305,13 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
       }
       const int child = next_scope_++;
       Scope sc{prefix + nm + ".", scope, sub_path.string(), scopes_[scope].default_rate};
-      if (sn["rate"]) sc.default_rate = parse_rate(sn["rate"], file);
+      if (yaml_child(sn, "rate")) sc.default_rate = parse_rate(sn["rate"], file);
       if (mode_ == Mode::Discover) scopes_.push_back(sc);
       else scopes_[child] = sc;  // same walk order: same index (rates now resolved)
       // Bind the child's inputs to references in this scope.
       std::set<std::string> child_inputs;
-      if (sub_doc.IsMap() && sub_doc["inputs"] && sub_doc["inputs"].IsSequence())
-        for (const auto& in : sub_doc["inputs"])
+      if (sub_doc.IsMap() && yaml_child(sub_doc, "inputs") && yaml_child(sub_doc, "inputs").IsSequence())
+        for (const auto& in : yaml_child(sub_doc, "inputs"))
           if (in.IsScalar()) child_inputs.insert(in.Scalar());
       const YAML::Node& binds = sn["inputs"];
       if (binds && !binds.IsMap()) fail(binds, file, prefix + nm, "subsystem 'inputs' must be a map {its_input: signal}");
@@ -333,7 +333,7 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
       file_stack.pop_back();
     }
   }
-  if (const YAML::Node& blocks = doc["blocks"]) {
+  if (const YAML::Node& blocks = yaml_child(doc, "blocks")) {
     if (!blocks.IsSequence()) fail(blocks, file, "", "'blocks' must be a list");
     for (const auto& bn : blocks) {
       try {
@@ -346,7 +346,7 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
       }
     }
   }
-  if (const YAML::Node& outs = doc["outputs"]) {
+  if (const YAML::Node& outs = yaml_child(doc, "outputs")) {
     if (!outs.IsMap()) fail(outs, file, "", "'outputs' must be a map {export_name: signal}");
     for (auto it = outs.begin(); it != outs.end(); ++it) {
       const std::string nm = it->first.Scalar();
@@ -402,9 +402,9 @@ void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, 
   setup.finish(*block);
   // In both walks: discovery sets the labels before any connection is checked, and the
   // build meets a bad `units:` again, which is where `arfds check` collects its errors.
-  if (bn["units"]) label_units(bn["units"], file, path);
+  if (yaml_child(bn, "units")) label_units(yaml_child(bn, "units"), file, path);
   RateSpec rate = scopes_[scope].default_rate.value_or(RateSpec{});
-  if (bn["rate"]) rate = parse_rate(bn["rate"], file);
+  if (yaml_child(bn, "rate")) rate = parse_rate(yaml_child(bn, "rate"), file);
   // What makes two InputsOnly blocks compute the same function (besides their inputs
   // and the values of their run parameters, compared per run): the type and everything
   // under params: as written. The folder is part of it because a block may name a file
@@ -412,7 +412,7 @@ void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, 
   std::string key;
   if (block->output_dependence() == OutputDependence::InputsOnly) {
     key = type + "\n" + std::filesystem::path(file).parent_path().string() + "\n";
-    if (const YAML::Node ps = bn["params"]) append_content_key(ps, key);
+    if (const YAML::Node ps = yaml_child(bn, "params")) append_content_key(ps, key);
   }
   blocks_.push_back(std::move(block));
   rates_.push_back(rate);

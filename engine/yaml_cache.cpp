@@ -28,7 +28,17 @@ struct NodeMemory {
   using type = YAML::detail::shared_memory_holder YAML::Node::*;
   friend type member(NodeMemory);
 };
+struct NodeValid {
+  using type = bool YAML::Node::*;
+  friend type member(NodeValid);
+};
+struct NodeInvalidKey {
+  using type = std::string YAML::Node::*;
+  friend type member(NodeInvalidKey);
+};
 template struct Expose<NodePtr, &YAML::Node::m_pNode>;
+template struct Expose<NodeValid, &YAML::Node::m_isValid>;
+template struct Expose<NodeInvalidKey, &YAML::Node::m_invalidKey>;
 template struct Expose<NodeMemory, &YAML::Node::m_pMemory>;
 
 // The kind names the payload layout; a change to it changes the version here.
@@ -150,6 +160,20 @@ YAML::Node load_yaml_cached(const std::string& text) {
     if (encode_yaml_tree(doc, payload)) input_cache::store(kKind, text, payload);
   }
   return doc;
+}
+
+YAML::Node yaml_child(const YAML::Node& map, const std::string& key) {
+  const YAML::detail::node* n = map.*member(NodePtr{});
+  if (!n || !map.IsMap()) return map[key];
+  for (auto it = n->begin(); it != n->end(); ++it) {
+    const YAML::detail::node* k = it->first;
+    if (k && k->is_defined() && k->type() == YAML::NodeType::Scalar && k->scalar() == key) return map[key];
+  }
+  // What operator[] returns for a missing key, Node(ZombieNode, key), without the stream.
+  YAML::Node zombie;
+  zombie.*member(NodeValid{}) = false;
+  zombie.*member(NodeInvalidKey{}) = key;
+  return zombie;
 }
 
 YAML::Node load_yaml_file_cached(const std::string& file) {

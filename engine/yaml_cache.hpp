@@ -14,6 +14,12 @@ namespace arfds {
 // the cache; one parsed now is stored in it.
 YAML::Node load_yaml_cached(const std::string& text);
 
+// map[key] (const), the same node for a key that is there and the same invalid "zombie" node
+// (false, naming the key) for one that is not. yaml-cpp formats a missing key through a
+// std::stringstream to make that node, a tenth of a model's load; this looks among the
+// map's keys first and makes it directly. Not a map: map[key].
+YAML::Node yaml_child(const YAML::Node& map, const std::string& key);
+
 // YAML::LoadFile(file) through the cache: throws YAML::BadFile when the file cannot be read.
 YAML::Node load_yaml_file_cached(const std::string& file);
 

@@ -32,20 +32,23 @@ for _, c in ipairs(centimetre) do out[c.name] = fly(c) end
 
 local keys = {"phase.t_change.1", "phase.t_change.2", "phase.t_change.3", "phase.t_change.4",
               "interface.t_s", "interface.h_ft", "interface.range_nmi", "rcs_fuel_lb",
-              "peak.qbar_psf", "saturation.any_s"}
+              "peak.qbar_psf", "peak.shr_btu_ft2_s", "peak.abs_beta_deg", "saturation.any_s",
+              "saturation.left_elevon_s", "saturation.right_elevon_s", "saturation.rudder_s"}
 local stats = {}
-print(string.format("%-22s %14s %10s %14s %14s   (%d runs)", "metric", "mean", "std", "min", "max", #ensemble))
+print(string.format("%-26s %14s %10s %14s %14s %10s   (%d runs)", "metric", "mean", "std", "min", "max",
+                    "max|x-ref|", #ensemble))
 for _, k in ipairs(keys) do
-  local n, sum, lo, hi = 0, 0.0, math.huge, -math.huge
+  local n, sum, lo, hi, dev = 0, 0.0, math.huge, -math.huge, 0.0
   for _, c in ipairs(ensemble) do
     local v = out[c.name][k]
     n, sum, lo, hi = n + 1, sum + v, math.min(lo, v), math.max(hi, v)
+    dev = math.max(dev, math.abs(v - out.ref[k]))
   end
   local mean, ss = sum / n, 0.0
   for _, c in ipairs(ensemble) do ss = ss + (out[c.name][k] - mean) ^ 2 end
   local std = math.sqrt(ss / (n - 1))
-  stats[k] = {mean = mean, std = std, min = lo, max = hi}
-  print(string.format("%-22s %14.4f %10.4f %14.4f %14.4f", k, mean, std, lo, hi))
+  stats[k] = {mean = mean, std = std, min = lo, max = hi, max_dev = dev}
+  print(string.format("%-26s %14.6g %10.3g %14.6g %14.6g %10.3g", k, mean, std, lo, hi, dev))
 end
 print("initial altitude moved by centimetres (phase change times, s):")
 for _, c in ipairs(centimetre) do

@@ -3,10 +3,11 @@ local M = {}
 
 -- A case against its own baseline. Measured round-off sensitivity of the nominal (the listing
 -- profile; 12 runs with the initial state moved by ~1e-11 relative,
--- scenarios/regression/_roundoff_ensemble.lua; docs/verification.md): interface t range
--- 0.63 s, h 16 ft, range 0.006 nmi, RCS fuel 14.5 lb, peak q-bar 0.34 psf, last phase change
--- 0.32 s, saturation 0.32 s. About 2-3x those, so a different compiler or libm passes and a
--- real change fails.
+-- scenarios/regression/_roundoff_ensemble.lua; docs/verification.md), the largest deviations
+-- from the unperturbed run: interface t 0.44 s, h 14 ft, range 0.0056 nmi, RCS fuel 14.5 lb
+-- (3 %), peak q-bar 0.29 psf, last phase change 0.24 s, saturation 0.28 s; peak heating
+-- 6e-9 and |beta| 2e-9 relative. About 2-3x those, so a different compiler or libm passes
+-- and a real change fails.
 -- Phase 3 (constant drag) starts where the drag reference DREFP crosses T2 almost
 -- tangentially: 1e-11 relative moves it by 0.04 s, but 1 cm of initial altitude by 2 to 9.7 s
 -- (the same script). Its 2 s tolerance is the one place a change of millimetres in the state

@@ -10,6 +10,7 @@ parameters:
   DELEIC: {value: 1.0, unit: deg, doc: "initial elevator setting (listing 000466)"}
   DELRIC: {value: 0.0, unit: deg, doc: "initial rudder deflection (listing 000465)"}
   GCHE: {value: 1.0, unit: "-", doc: "gain on the elevon hinge-moment coefficient (listing 000514)"}
+  PASTL0:  {value: 0, unit: bool, doc: "1: the actuators' past commands start at 0 (PASTD = PASTR = PASTL = 0 at 000735, U1 = PASTL at 006007); 0: at the first command"}
 inputs: [dlecl_deg, dlecr_deg, delrc_deg, qbar_psf, cher, chel, rudder_rate_min_deg_s,
          rudder_rate_max_deg_s]
 blocks:

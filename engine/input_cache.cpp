@@ -149,6 +149,8 @@ std::optional<std::string> find(std::string_view kind, std::string_view source) 
 }
 
 void store(std::string_view kind, std::string_view source, std::string_view payload) {
+  // An entry that would take most of the bound would only push the others out.
+  if (source.size() + payload.size() > max_bytes() / 4) return;
   const fs::path file = entry_path(kind, source);
   if (file.empty()) return;
   std::error_code ec;

@@ -31,7 +31,8 @@ std::filesystem::path directory();
 // these bytes.
 std::optional<std::string> find(std::string_view kind, std::string_view source);
 
-// Stores `payload` as the parsed form of `source`. Failures are silent (the next load parses).
+// Stores `payload` as the parsed form of `source` (not when the two take over a quarter of
+// the size bound). Failures are silent (the next load parses).
 void store(std::string_view kind, std::string_view source, std::string_view payload);
 
 // The entry file (kind, source) maps to, existing or not (tests corrupt them).

@@ -294,14 +294,17 @@ TEST_CASE("the orbiter flies bit for bit the same with the cache off, cold, warm
 
 TEST_CASE("the cache stays under its size bound and ARFDS_CACHE=0 writes nothing", "[input_cache]") {
   CacheEnv env;
-  ::setenv("ARFDS_CACHE_MAX_MB", "1", 1);
-  const std::string big(600 * 1024, 'p');
-  for (int i = 0; i < 4; ++i) input_cache::store("big/1", "source " + std::to_string(i), big);
+  ::setenv("ARFDS_CACHE_MAX_MB", "4", 1);
+  const std::string big(900 * 1024, 'p');
+  for (int i = 0; i < 8; ++i) input_cache::store("big/1", "source " + std::to_string(i), big);
+  input_cache::store("big/1", "too big", std::string(1100 * 1024, 'q'));  // over a quarter: not kept
+  CHECK_FALSE(input_cache::find("big/1", "too big"));
   std::uintmax_t total = 0;
   for (const auto& e : env.entries()) total += fs::file_size(e);
   ::unsetenv("ARFDS_CACHE_MAX_MB");
-  CHECK(total <= (std::uintmax_t{1} << 20));
-  CHECK(input_cache::find("big/1", "source 3"));  // the newest stays
+  CHECK(total <= (std::uintmax_t{4} << 20));
+  CHECK(total >= (std::uintmax_t{2} << 20));      // only the oldest went
+  CHECK(input_cache::find("big/1", "source 7"));  // the newest stays
 
   ::setenv("ARFDS_CACHE", "0", 1);
   CHECK(input_cache::directory().empty());

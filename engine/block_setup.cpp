@@ -6,6 +6,7 @@
 
 #include "engine/block.hpp"
 #include "engine/diagram_builder.hpp"
+#include "engine/yaml_cache.hpp"
 #include "engine/yaml_util.hpp"
 
 namespace arfds {
@@ -47,10 +48,10 @@ BlockSetup::BlockSetup(DiagramBuilder& b, const YAML::Node& node, std::string pa
                        std::string type, std::string file, const std::vector<ParamDoc>& declared)
     : builder_(b), node_(node), path_(std::move(path)), type_(std::move(type)), file_(std::move(file)),
       declared_(declared) {
-  const YAML::Node ins = node_["inputs"];
+  const YAML::Node ins = yaml_child(node_, "inputs");
   if (ins && !ins.IsMap() && !ins.IsSequence())
     fail(ins, "'inputs' must be a map {port: signal} or a list [signal, ...]");
-  const YAML::Node ps = node_["params"];
+  const YAML::Node ps = yaml_child(node_, "params");
   if (ps && !ps.IsMap()) fail(ps, "'params' must be a map {name: value}");
 }
 
@@ -88,14 +89,14 @@ std::uint32_t BlockSetup::input_unit(const std::string& port, const std::string&
 std::optional<std::uint32_t> BlockSetup::optional_input(const std::string& port, SigType type,
                                                         bool feedthrough) {
   declared_ports_.push_back(port);
-  const YAML::Node ins = node_["inputs"];
+  const YAML::Node ins = yaml_child(node_, "inputs");
   if (!ins) return std::nullopt;
   if (ins.IsMap()) {
-    const YAML::Node ref = ins[port];
+    const YAML::Node ref = yaml_child(ins, port);
     if (ref) return connect(port, ref, type, feedthrough);
     // `"*": prefix` connects every port not named to the signal `prefix.port`
     // when there is one (35 aerodynamic coefficients from one database block).
-    const YAML::Node wild = ins["*"];
+    const YAML::Node wild = yaml_child(ins, "*");
     if (!wild) return std::nullopt;
     if (!wild.IsScalar()) fail(wild, "'*' must name a block or subsystem whose outputs feed ports of the same name");
     if (!builder_.can_resolve(wild.Scalar() + "." + port)) return std::nullopt;
@@ -116,7 +117,7 @@ std::uint32_t BlockSetup::input(const std::string& port, SigType type, bool feed
 
 std::vector<std::uint32_t> BlockSetup::input_list(std::size_t min_count, SigType type,
                                                   bool feedthrough) {
-  const YAML::Node ins = node_["inputs"];
+  const YAML::Node ins = yaml_child(node_, "inputs");
   if (!ins || !ins.IsSequence())
     fail(ins, "inputs must be a list [signal, ...] for a " + type_ + " block");
   if (ins.size() < min_count)
@@ -136,9 +137,9 @@ std::uint32_t BlockSetup::output(const std::string& port, SigType type, const st
 }
 
 YAML::Node BlockSetup::lookup_param(const std::string& key) const {
-  const YAML::Node ps = node_["params"];
+  const YAML::Node ps = yaml_child(node_, "params");
   if (!ps) return YAML::Node(YAML::NodeType::Undefined);
-  return ps[key];
+  return yaml_child(ps, key);
 }
 
 namespace {
@@ -292,7 +293,7 @@ void BlockSetup::finish(Block& block) {
   block.dependence_ = n_cstate_ > 0 ? OutputDependence::Anything : dependence_;
   // Parameters the YAML gives that the type does not declare are mistakes (with the nearest
   // declared name); so are declared ones this configuration of the block does not read.
-  if (const YAML::Node ps = node_["params"]) {
+  if (const YAML::Node ps = yaml_child(node_, "params")) {
     for (auto it = ps.begin(); it != ps.end(); ++it) {
       const std::string k = it->first.Scalar();
       if (std::find(used_params_.begin(), used_params_.end(), k) != used_params_.end()) continue;
@@ -309,7 +310,7 @@ void BlockSetup::finish(Block& block) {
                           (known.empty() ? std::string(" (it takes none)") : " (parameters: " + known + ")"));
     }
   }
-  if (const YAML::Node ins = node_["inputs"]) {
+  if (const YAML::Node ins = yaml_child(node_, "inputs")) {
     if (ins.IsMap()) {
       for (auto it = ins.begin(); it != ins.end(); ++it) {
         const std::string k = it->first.Scalar();

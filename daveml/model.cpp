@@ -1,0 +1,743 @@
+// Reading a .dml file: pugixml parses it in place (one buffer, offsets kept for
+// messages), then each element is turned into variables, tables and tapes.
+#include "daveml/model.hpp"
+
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "engine/error.hpp"
+
+namespace arfds::daveml {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The element's local name (a MathML prefix such as `mml:` dropped).
+std::string local(const pugi::xml_node& n) {
+  std::string s = n.name();
+  const auto c = s.find(':');
+  return c == std::string::npos ? s : s.substr(c + 1);
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+// Every text child of n, concatenated (data tables interleave comments with numbers).
+std::string text_of(const pugi::xml_node& n) {
+  std::string s;
+  for (const auto& c : n.children())
+    if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) s.append(c.value()).push_back(' ');
+  return s;
+}
+
+std::string fmt(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+class Reader {
+ public:
+  Reader(const std::string& xml, std::string file) : xml_(xml), file_(std::move(file)) {
+    for (std::size_t i = 0; i < xml_.size(); ++i)
+      if (xml_[i] == '\n') newlines_.push_back(i);
+  }
+
+  SourceLocation where(std::ptrdiff_t offset) const {
+    const auto it = std::lower_bound(newlines_.begin(), newlines_.end(), static_cast<std::size_t>(offset));
+    const int line = static_cast<int>(it - newlines_.begin()) + 1;
+    const std::size_t start = it == newlines_.begin() ? 0 : *(it - 1) + 1;
+    return {file_, line, static_cast<int>(static_cast<std::size_t>(offset) - start) + 1};
+  }
+  int line(const pugi::xml_node& n) const { return where(n.offset_debug()).line; }
+  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& msg) const {
+    throw LoadError(where(n.offset_debug()), "", "<" + std::string(n.name()) + ">: " + msg);
+  }
+
+  std::vector<double> numbers(const pugi::xml_node& n) const {
+    std::string s = text_of(n);
+    std::replace(s.begin(), s.end(), ',', ' ');
+    std::vector<double> v;
+    std::istringstream in(s);
+    std::string tok;
+    while (in >> tok) {
+      char* end = nullptr;
+      const double x = std::strtod(tok.c_str(), &end);
+      if (end == tok.c_str() || *end != '\0' || !std::isfinite(x)) fail(n, "'" + tok + "' is not a finite number");
+      v.push_back(x);
+    }
+    return v;
+  }
+  double number_attr(const pugi::xml_node& n, const char* attr, double dflt) const {
+    const pugi::xml_attribute a = n.attribute(attr);
+    if (!a) return dflt;
+    const std::string s = trim(a.value());
+    char* end = nullptr;
+    const double x = std::strtod(s.c_str(), &end);
+    if (!s.empty() && *end == '\0' && std::isfinite(x)) return x;
+    // NASA's orbital_sphere_inertia.dml writes initialValue="(2/5)π": accept constant
+    // arithmetic (+ - * / parentheses, π or pi, implicit products).
+    ConstExpr e{s, 0};
+    const auto v = e.parse();
+    if (!v) fail(n, std::string("attribute ") + attr + "=\"" + a.value() + "\" is not a finite number");
+    return *v;
+  }
+
+  struct ConstExpr {
+    const std::string& s;
+    std::size_t i;
+    void ws() {
+      while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+    }
+    bool pi_next() {
+      return s.compare(i, 2, "\xCF\x80") == 0 || s.compare(i, 2, "pi") == 0;
+    }
+    std::optional<double> parse() {
+      auto v = sum();
+      ws();
+      if (!v || i != s.size() || !std::isfinite(*v)) return std::nullopt;
+      return v;
+    }
+    std::optional<double> sum() {
+      auto v = product();
+      while (v) {
+        ws();
+        if (i < s.size() && (s[i] == '+' || s[i] == '-')) {
+          const char op = s[i++];
+          const auto w = product();
+          if (!w) return std::nullopt;
+          v = op == '+' ? *v + *w : *v - *w;
+        } else {
+          break;
+        }
+      }
+      return v;
+    }
+    std::optional<double> product() {
+      auto v = factor();
+      while (v) {
+        ws();
+        if (i < s.size() && (s[i] == '*' || s[i] == '/')) {
+          const char op = s[i++];
+          const auto w = factor();
+          if (!w) return std::nullopt;
+          v = op == '*' ? *v * *w : *v / *w;
+        } else if (i < s.size() && (s[i] == '(' || pi_next())) {
+          const auto w = factor();  // implicit product: (2/5)π
+          if (!w) return std::nullopt;
+          v = *v * *w;
+        } else {
+          break;
+        }
+      }
+      return v;
+    }
+    std::optional<double> factor() {
+      ws();
+      if (i >= s.size()) return std::nullopt;
+      if (s[i] == '-' || s[i] == '+') {
+        const char op = s[i++];
+        const auto v = factor();
+        if (!v) return std::nullopt;
+        return op == '-' ? -*v : *v;
+      }
+      if (s[i] == '(') {
+        ++i;
+        const auto v = sum();
+        ws();
+        if (!v || i >= s.size() || s[i] != ')') return std::nullopt;
+        ++i;
+        return v;
+      }
+      if (pi_next()) {
+        i += 2;
+        return M_PI;
+      }
+      const char* b = s.c_str() + i;
+      char* e = nullptr;
+      const double x = std::strtod(b, &e);
+      if (e == b) return std::nullopt;
+      i += static_cast<std::size_t>(e - b);
+      return x;
+    }
+  };
+
+  // MathML -> tape; returns the infix text (muparser syntax).
+  std::string compile(const pugi::xml_node& n, std::vector<Op>& ops);
+
+  const std::string& xml_;
+  std::string file_;
+  std::vector<std::size_t> newlines_;
+  std::unordered_map<std::string, std::uint32_t> ids_;  // varID -> index
+  bool export_ok_ = true;  // every construct has a muparser spelling
+};
+
+struct Un {
+  const char* name;
+  OpCode code;
+  const char* infix;  // muparser function, or nullptr when it has none
+};
+const Un kUnary[] = {{"abs", OpCode::Abs, "abs"},     {"sin", OpCode::Sin, "sin"},
+                     {"cos", OpCode::Cos, "cos"},     {"tan", OpCode::Tan, "tan"},
+                     {"arcsin", OpCode::Asin, "asin"}, {"arccos", OpCode::Acos, "acos"},
+                     {"arctan", OpCode::Atan, "atan"}, {"sinh", OpCode::Sinh, "sinh"},
+                     {"cosh", OpCode::Cosh, "cosh"},  {"tanh", OpCode::Tanh, "tanh"},
+                     {"sqrt", OpCode::Sqrt, "sqrt"},  {"exp", OpCode::Exp, "exp"},
+                     {"ln", OpCode::Ln, "ln"},        {"floor", OpCode::Floor, nullptr},
+                     {"ceiling", OpCode::Ceil, nullptr}};
+struct Bin {
+  const char* name;
+  OpCode code;
+  const char* infix;
+};
+const Bin kCompare[] = {{"lt", OpCode::Lt, "<"}, {"leq", OpCode::Le, "<="}, {"gt", OpCode::Gt, ">"},
+                        {"geq", OpCode::Ge, ">="}, {"eq", OpCode::Eq, "=="}, {"neq", OpCode::Ne, "!="}};
+
+std::string Reader::compile(const pugi::xml_node& n, std::vector<Op>& ops) {
+  const std::string tag = local(n);
+  if (tag == "math") {
+    pugi::xml_node only;
+    int count = 0;
+    for (const auto& c : n.children())
+      if (c.type() == pugi::node_element) only = c, ++count;
+    if (count != 1) fail(n, "expected exactly one expression inside <math>, found " + std::to_string(count));
+    return compile(only, ops);
+  }
+  if (tag == "ci") {
+    const std::string id = trim(text_of(n));
+    const auto it = ids_.find(id);
+    if (it == ids_.end()) fail(n, "no variableDef has varID '" + id + "'");
+    ops.push_back({OpCode::Var, it->second, 0.0});
+    return id;
+  }
+  if (tag == "cn") {
+    const std::string type = n.attribute("type").value();
+    double v;
+    if (type == "e-notation") {
+      const pugi::xml_node sep = n.child("sep");
+      if (!sep) fail(n, "e-notation without <sep/>");
+      const double mant = std::strtod(trim(n.first_child().value()).c_str(), nullptr);
+      const double ex = std::strtod(trim(sep.next_sibling().value()).c_str(), nullptr);
+      v = mant * std::pow(10.0, ex);
+    } else if (type.empty() || type == "real" || type == "integer" || type == "double") {
+      const auto vals = numbers(n);
+      if (vals.size() != 1) fail(n, "expected one number");
+      v = vals[0];
+    } else {
+      fail(n, "cn type '" + type + "' is not supported (real, integer, e-notation are)");
+    }
+    ops.push_back({OpCode::Const, 0, v});
+    return v < 0 ? "(" + fmt(v) + ")" : fmt(v);
+  }
+  if (tag == "pi" || tag == "exponentiale" || tag == "true" || tag == "false" || tag == "notanumber" ||
+      tag == "infinity") {
+    const double v = tag == "pi" ? M_PI : tag == "exponentiale" ? M_E : tag == "true" ? 1.0
+                   : tag == "false" ? 0.0 : tag == "infinity" ? kInf : std::numeric_limits<double>::quiet_NaN();
+    ops.push_back({OpCode::Const, 0, v});
+    if (tag == "infinity" || tag == "notanumber") export_ok_ = false;
+    return fmt(v);
+  }
+  if (tag == "piecewise") {
+    std::vector<std::size_t> to_end;
+    std::string infix, close;
+    bool otherwise = false;
+    for (const auto& c : n.children()) {
+      if (c.type() != pugi::node_element) continue;
+      const std::string ct = local(c);
+      std::vector<pugi::xml_node> parts;
+      for (const auto& p : c.children())
+        if (p.type() == pugi::node_element) parts.push_back(p);
+      if (ct == "piece") {
+        if (otherwise) fail(c, "<piece> after <otherwise>");
+        if (parts.size() != 2) fail(c, "a piece needs a value and a condition");
+        const std::string cond = compile(parts[1], ops);
+        const std::size_t jf = ops.size();
+        ops.push_back({OpCode::JumpIfFalse, 0, 0.0});
+        const std::string val = compile(parts[0], ops);
+        to_end.push_back(ops.size());
+        ops.push_back({OpCode::Jump, 0, 0.0});
+        ops[jf].a = static_cast<std::uint32_t>(ops.size());
+        infix += "(" + cond + " ? " + val + " : ";
+        close += ")";
+      } else if (ct == "otherwise") {
+        if (parts.size() != 1) fail(c, "otherwise needs one value");
+        infix += compile(parts[0], ops);
+        otherwise = true;
+      } else {
+        fail(c, "unexpected inside <piecewise> (piece, otherwise are)");
+      }
+    }
+    if (to_end.empty() && !otherwise) fail(n, "empty piecewise");
+    if (!otherwise) {  // MathML leaves it undefined: NaN, which the engine reports
+      ops.push_back({OpCode::Const, 0, std::numeric_limits<double>::quiet_NaN()});
+      infix += "(0/0)";
+    }
+    for (const auto j : to_end) ops[j].a = static_cast<std::uint32_t>(ops.size());
+    return infix + close;
+  }
+  if (tag != "apply") fail(n, "MathML element not supported here");
+
+  std::vector<pugi::xml_node> kids;
+  for (const auto& c : n.children())
+    if (c.type() == pugi::node_element) kids.push_back(c);
+  if (kids.empty()) fail(n, "empty apply");
+  const pugi::xml_node opn = kids[0];
+  std::string op = local(opn);
+  std::vector<pugi::xml_node> args(kids.begin() + 1, kids.end());
+  if (op == "csymbol") {
+    const std::string url = opn.attribute("definitionURL").value();
+    const std::string txt = trim(text_of(opn));
+    if (txt == "atan2" || (url.size() >= 5 && url.compare(url.size() - 5, 5, "atan2") == 0)) op = "atan2";
+    else fail(opn, "csymbol '" + txt + "' (" + url + ") is not supported (atan2 is)");
+  }
+  if (op == "piecewise" && args.empty()) return compile(opn, ops);
+  // Drop qualifiers that are not arguments.
+  pugi::xml_node degree, logbase;
+  std::vector<pugi::xml_node> real;
+  for (const auto& a : args) {
+    const std::string at = local(a);
+    if (at == "degree") degree = a;
+    else if (at == "logbase") logbase = a;
+    else real.push_back(a);
+  }
+  args = real;
+  auto need = [&](std::size_t k) {
+    if (args.size() != k)
+      fail(opn, "takes " + std::to_string(k) + " argument" + (k == 1 ? "" : "s") + ", given " + std::to_string(args.size()));
+  };
+  auto at_least = [&](std::size_t k) {
+    if (args.size() < k) fail(opn, "takes at least " + std::to_string(k) + " arguments, given " + std::to_string(args.size()));
+  };
+  auto nary = [&](OpCode code, const char* infix_op, bool fn) {
+    std::vector<std::string> parts;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      parts.push_back(compile(args[i], ops));
+      if (i > 0) ops.push_back({code, 0, 0.0});
+    }
+    std::string s = fn ? std::string(infix_op) + "(" : "(";
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      if (i) s += fn ? ", " : std::string(" ") + infix_op + " ";
+      s += parts[i];
+    }
+    return s + ")";
+  };
+  if (op == "plus") {
+    if (args.empty()) {
+      ops.push_back({OpCode::Const, 0, 0.0});
+      return "0";
+    }
+    return nary(OpCode::Add, "+", false);
+  }
+  if (op == "times") {
+    at_least(1);
+    return nary(OpCode::Mul, "*", false);
+  }
+  if (op == "minus") {
+    if (args.size() == 1) {
+      const std::string a = compile(args[0], ops);
+      ops.push_back({OpCode::Neg, 0, 0.0});
+      return "(-" + a + ")";
+    }
+    need(2);
+    return nary(OpCode::Sub, "-", false);
+  }
+  if (op == "divide") {
+    need(2);
+    return nary(OpCode::Div, "/", false);
+  }
+  if (op == "power") {
+    need(2);
+    return nary(OpCode::Pow, "^", false);
+  }
+  if (op == "atan2") {
+    need(2);
+    return nary(OpCode::Atan2, "atan2", true);
+  }
+  if (op == "min" || op == "max") {
+    at_least(1);
+    return nary(op == "min" ? OpCode::Min : OpCode::Max, op.c_str(), true);
+  }
+  if (op == "and" || op == "or" || op == "xor") {
+    at_least(1);
+    if (op == "xor") export_ok_ = false;
+    // Each operand becomes 0/1 first so the result is a truth value.
+    return nary(op == "and" ? OpCode::And : op == "or" ? OpCode::Or : OpCode::Xor,
+                op == "and" ? "&&" : op == "or" ? "||" : "xor", false);
+  }
+  if (op == "not") {
+    need(1);
+    const std::string a = compile(args[0], ops);
+    ops.push_back({OpCode::Not, 0, 0.0});
+    return "(" + a + " == 0)";
+  }
+  for (const auto& c : kCompare)
+    if (op == c.name) {
+      need(2);
+      return nary(c.code, c.infix, false);
+    }
+  if (op == "root") {
+    need(1);
+    const std::string a = compile(args[0], ops);
+    if (!degree) {
+      ops.push_back({OpCode::Sqrt, 0, 0.0});
+      return "sqrt(" + a + ")";
+    }
+    fail(degree, "root with <degree> is not supported (use power)");
+  }
+  if (op == "log") {
+    need(1);
+    if (logbase) fail(logbase, "log with <logbase> is not supported (log is base 10, ln natural)");
+    const std::string a = compile(args[0], ops);
+    ops.push_back({OpCode::Log10, 0, 0.0});
+    return "log10(" + a + ")";
+  }
+  for (const auto& u : kUnary)
+    if (op == u.name) {
+      need(1);
+      const std::string a = compile(args[0], ops);
+      ops.push_back({u.code, 0, 0.0});
+      if (!u.infix) {
+        export_ok_ = false;
+        return std::string(u.name) + "(" + a + ")";
+      }
+      return std::string(u.infix) + "(" + a + ")";
+    }
+  fail(opn, "MathML operator not supported (plus, minus, times, divide, power, abs, min, max, sin, cos, tan, "
+            "arcsin, arccos, arctan, sinh, cosh, tanh, root, sqrt, exp, ln, log, floor, ceiling, atan2, "
+            "piecewise, lt, leq, gt, geq, eq, neq, and, or, xor, not are)");
+}
+
+// Stack slots a tape needs: a linear walk, which over-counts piecewise branches (safe).
+std::uint32_t depth_of(const std::vector<Op>& ops) {
+  long d = 0, m = 0;
+  for (const auto& o : ops) {
+    switch (o.code) {
+      case OpCode::Var:
+      case OpCode::Const: ++d; break;
+      case OpCode::Jump: break;
+      case OpCode::JumpIfFalse: --d; break;
+      default:
+        if (o.code >= OpCode::Neg && o.code <= OpCode::Not) break;  // unary
+        --d;  // binary
+    }
+    m = std::max(m, d);
+  }
+  return static_cast<std::uint32_t>(m);
+}
+
+}  // namespace
+
+Model Model::load(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw LoadError({path, 0, 0}, "", "cannot read DAVE-ML file: " + ec.message());
+  if (size > kMaxInputFileBytes)
+    throw LoadError({path, 0, 0}, "", "file is larger than " + std::to_string(kMaxInputFileBytes) + " bytes");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw LoadError({path, 0, 0}, "", "cannot open DAVE-ML file");
+  std::ostringstream s;
+  s << f.rdbuf();
+  return parse(s.str(), path);
+}
+
+Model Model::parse(const std::string& xml, const std::string& file_name) {
+  Model m;
+  m.file_ = file_name;
+  Reader r(xml, file_name);
+  pugi::xml_document doc;
+  const pugi::xml_parse_result res = doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
+  if (!res) throw LoadError(r.where(res.offset), "", std::string("XML: ") + res.description());
+  const pugi::xml_node root = doc.document_element();
+  if (local(root) != "DAVEfunc") r.fail(root, "the root element of a DAVE-ML file is <DAVEfunc>");
+
+  // Pass 1: variables (calculations may name variables defined later).
+  for (const auto& n : root.children()) {
+    if (n.type() != pugi::node_element || local(n) != "variableDef") continue;
+    Variable v;
+    v.name = n.attribute("name").value();
+    v.id = trim(n.attribute("varID").value());
+    v.units = n.attribute("units").value();
+    v.line = r.line(n);
+    v.description = trim(text_of(n.child("description")));
+    if (v.id.empty()) r.fail(n, "variableDef without varID");
+    if (n.attribute("initialValue")) {
+      v.initial = r.number_attr(n, "initialValue", 0.0);
+      v.has_initial = true;
+    }
+    v.is_input = static_cast<bool>(n.child("isInput"));
+    v.is_output = static_cast<bool>(n.child("isOutput"));
+    if (r.ids_.count(v.id)) r.fail(n, "varID '" + v.id + "' is defined twice");
+    r.ids_[v.id] = static_cast<std::uint32_t>(m.vars_.size());
+    m.vars_.push_back(std::move(v));
+  }
+  m.infix_.assign(m.vars_.size(), "");
+  std::vector<std::vector<Op>> calcs(m.vars_.size());
+  std::vector<int> defined_by(m.vars_.size(), 0);  // 0 none, 1 calculation, 2 table
+  std::map<std::string, std::vector<double>> bps;
+  std::map<std::string, std::string> bp_units;
+  std::map<std::string, std::pair<std::vector<std::string>, std::vector<double>>> grids;  // gtID -> (bpIDs, values)
+  std::map<std::string, int> grid_lines;
+
+  auto read_grid = [&](const pugi::xml_node& g) {
+    std::vector<std::string> refs;
+    const pugi::xml_node br = g.child("breakpointRefs");
+    if (!br) r.fail(g, "griddedTableDef without breakpointRefs");
+    for (const auto& b : br.children("bpRef")) {
+      const std::string id = b.attribute("bpID").value();
+      if (!bps.count(id)) r.fail(b, "no breakpointDef has bpID '" + id + "' (define it before the table)");
+      refs.push_back(id);
+    }
+    if (refs.empty()) r.fail(br, "no bpRef");
+    if (refs.size() > TableND::kMaxDims)
+      r.fail(g, std::to_string(refs.size()) + " dimensions; at most " + std::to_string(TableND::kMaxDims) + " are supported");
+    const pugi::xml_node dt = g.child("dataTable");
+    if (!dt) r.fail(g, "griddedTableDef without dataTable");
+    std::vector<double> vals = r.numbers(dt);
+    std::size_t want = 1;
+    for (const auto& id : refs) want *= bps[id].size();
+    if (vals.size() != want)
+      r.fail(dt, "has " + std::to_string(vals.size()) + " values; the breakpoints make a grid of " + std::to_string(want));
+    return std::make_pair(refs, vals);
+  };
+
+  // Pass 2: breakpoints and tables, in file order.
+  for (const auto& n : root.children()) {
+    if (n.type() != pugi::node_element) continue;
+    const std::string tag = local(n);
+    if (tag == "breakpointDef") {
+      const std::string id = n.attribute("bpID").value();
+      if (id.empty()) r.fail(n, "breakpointDef without bpID");
+      std::vector<double> v = r.numbers(n.child("bpVals"));
+      if (v.empty()) r.fail(n, "no breakpoint values");
+      for (std::size_t i = 1; i < v.size(); ++i)
+        if (!(v[i] > v[i - 1])) r.fail(n.child("bpVals"), "breakpoints must increase strictly (value " + std::to_string(i + 1) + ")");
+      bps[id] = v;
+      bp_units[id] = n.attribute("units").value();
+    } else if (tag == "griddedTableDef") {
+      const std::string id = n.attribute("gtID").value();
+      if (id.empty()) r.fail(n, "griddedTableDef at top level without gtID");
+      grids[id] = read_grid(n);
+      grid_lines[id] = r.line(n);
+    } else if (tag == "ungriddedTableDef") {
+      r.fail(n, "ungridded tables are not supported");
+    } else if (tag != "fileHeader" && tag != "variableDef" && tag != "function" && tag != "checkData") {
+      r.fail(n, "element not supported in <DAVEfunc> (fileHeader, variableDef, breakpointDef, griddedTableDef, "
+                "function, checkData are)");
+    }
+  }
+  if (const auto h = root.child("fileHeader")) m.title_ = h.attribute("name").value();
+
+  // Pass 3: calculations and functions.
+  for (const auto& n : root.children()) {
+    if (n.type() != pugi::node_element) continue;
+    const std::string tag = local(n);
+    if (tag == "variableDef") {
+      const pugi::xml_node calc = n.child("calculation");
+      if (!calc) continue;
+      const std::uint32_t v = r.ids_[trim(n.attribute("varID").value())];
+      const pugi::xml_node math = calc.find_child([](const pugi::xml_node& c) { return local(c) == "math"; });
+      if (!math) r.fail(calc, "calculation without <math>");
+      r.export_ok_ = true;
+      m.infix_[v] = r.compile(math, calcs[v]);
+      if (!r.export_ok_) m.infix_[v].insert(0, "!");  // marks: no muparser spelling
+      defined_by[v] = 1;
+    } else if (tag == "function") {
+      TableFunction f;
+      f.name = n.attribute("name").value();
+      for (const auto& c : n.children()) {
+        if (c.type() != pugi::node_element) continue;
+        const std::string ct = local(c);
+        if (ct == "independentVarRef") {
+          const std::string id = c.attribute("varID").value();
+          if (!r.ids_.count(id)) r.fail(c, "no variableDef has varID '" + id + "'");
+          f.inputs.push_back(r.ids_[id]);
+          f.lo.push_back(r.number_attr(c, "min", -kInf));
+          f.hi.push_back(r.number_attr(c, "max", kInf));
+          const std::string ex = c.attribute("extrapolate").value();
+          if (!ex.empty() && ex != "neither" && ex != "min" && ex != "max" && ex != "both")
+            r.fail(c, "extrapolate=\"" + ex + "\" (neither, min, max, both are allowed)");
+          f.extrap_lo.push_back(ex == "min" || ex == "both");
+          f.extrap_hi.push_back(ex == "max" || ex == "both");
+          const std::string in = c.attribute("interpolate").value();
+          if (!in.empty() && in != "linear")
+            r.fail(c, "interpolate=\"" + in + "\" is not supported (linear is)");
+        } else if (ct == "dependentVarRef") {
+          const std::string id = c.attribute("varID").value();
+          if (!r.ids_.count(id)) r.fail(c, "no variableDef has varID '" + id + "'");
+          f.output = r.ids_[id];
+          if (defined_by[f.output]) r.fail(c, "variable '" + id + "' is already defined by another calculation or function");
+          defined_by[f.output] = 2;
+        } else if (ct == "functionDefn") {
+          pugi::xml_node def;
+          for (const auto& d : c.children())
+            if (d.type() == pugi::node_element) def = d;
+          if (!def) r.fail(c, "empty functionDefn");
+          const std::string dt = local(def);
+          std::pair<std::vector<std::string>, std::vector<double>> grid;
+          if (dt == "griddedTableRef") {
+            f.table_id = def.attribute("gtID").value();
+            if (!grids.count(f.table_id)) r.fail(def, "no griddedTableDef has gtID '" + f.table_id + "'");
+            grid = grids[f.table_id];
+          } else if (dt == "griddedTableDef") {
+            f.table_id = def.attribute("gtID").value();
+            if (f.table_id.empty()) f.table_id = def.attribute("name").value();
+            grid = read_grid(def);
+          } else {
+            r.fail(def, "function definitions other than gridded tables are not supported");
+          }
+          std::vector<std::vector<double>> axes;
+          for (const auto& id : grid.first) axes.push_back(bps[id]);
+          f.table = std::make_shared<const TableND>(TableND::from_grid(grid.first, axes, grid.second));
+        } else if (ct == "independentVarPts" || ct == "dependentVarPts") {
+          r.fail(c, "the simple (DAVE-ML 1) function form is not supported; use griddedTableDef");
+        } else if (ct != "description" && ct != "provenance" && ct != "provenanceRef") {
+          r.fail(c, "element not supported in <function>");
+        }
+      }
+      if (!f.table) r.fail(n, "function without a functionDefn");
+      if (f.inputs.size() != f.table->dims())
+        r.fail(n, std::to_string(f.inputs.size()) + " independentVarRefs for a table of " +
+                      std::to_string(f.table->dims()) + " dimensions");
+      if (defined_by[f.output] != 2) r.fail(n, "function without a dependentVarRef");
+      m.tables_.push_back(std::move(f));
+    }
+  }
+  for (std::size_t i = 0; i < m.vars_.size(); ++i) {
+    m.vars_[i].computed = defined_by[i] != 0;
+    if (m.vars_[i].computed) m.vars_[i].is_input = false;
+  }
+
+  // Order: each variable after everything it reads (depth-first, cycles reported).
+  std::vector<int> table_of(m.vars_.size(), -1);
+  for (std::size_t t = 0; t < m.tables_.size(); ++t) table_of[m.tables_[t].output] = static_cast<int>(t);
+  std::vector<std::uint8_t> mark(m.vars_.size(), 0);  // 0 new, 1 visiting, 2 done
+  std::vector<std::uint32_t> order;
+  std::function<void(std::uint32_t)> visit = [&](std::uint32_t v) {
+    if (mark[v] == 2) return;
+    if (mark[v] == 1)
+      throw LoadError({file_name, m.vars_[v].line, 1}, "", "variable '" + m.vars_[v].id + "' depends on itself");
+    mark[v] = 1;
+    if (defined_by[v] == 1) {
+      for (const auto& o : calcs[v])
+        if (o.code == OpCode::Var) visit(o.a);
+    } else if (defined_by[v] == 2) {
+      for (const auto i : m.tables_[table_of[v]].inputs) visit(i);
+    }
+    mark[v] = 2;
+    if (defined_by[v]) order.push_back(v);
+  };
+  for (std::uint32_t v = 0; v < m.vars_.size(); ++v) visit(v);
+  for (const auto v : order) {
+    if (defined_by[v] == 2) {
+      m.steps_.push_back({true, static_cast<std::uint32_t>(table_of[v]), 0, v});
+    } else {
+      const auto start = static_cast<std::uint32_t>(m.tape_.size());
+      m.tape_.insert(m.tape_.end(), calcs[v].begin(), calcs[v].end());
+      m.max_depth_ = std::max(m.max_depth_, depth_of(calcs[v]));
+      m.steps_.push_back({false, start, static_cast<std::uint32_t>(calcs[v].size()), v});
+    }
+  }
+
+  // checkData.
+  for (const auto& cd : root.children("checkData")) {
+    for (const auto& shot : cd.children()) {
+      if (shot.type() != pugi::node_element) continue;
+      if (local(shot) != "staticShot") r.fail(shot, "only staticShot check cases are supported");
+      CheckCase cc;
+      cc.name = shot.attribute("name").value();
+      cc.line = r.line(shot);
+      auto read = [&](const pugi::xml_node& group, std::vector<CheckSignal>& into) {
+        for (const auto& s : group.children("signal")) {
+          std::string key = trim(s.child_value("signalName"));
+          if (key.empty()) key = trim(s.child_value("varID"));
+          auto v = m.find(key);
+          if (!v) r.fail(s, "check signal '" + key + "' names no variable");
+          CheckSignal cs;
+          cs.var = *v;
+          const auto val = r.numbers(s.child("signalValue"));
+          if (val.size() != 1) r.fail(s, "signalValue must be one number");
+          cs.value = val[0];
+          if (const auto t = s.child("tol")) {
+            const auto tv = r.numbers(t);
+            if (tv.size() != 1) r.fail(t, "tol must be one number");
+            cs.tol = tv[0];
+          }
+          into.push_back(cs);
+        }
+      };
+      read(shot.child("checkInputs"), cc.inputs);
+      read(shot.child("internalValues"), cc.internals);
+      read(shot.child("checkOutputs"), cc.outputs);
+      m.checks_.push_back(std::move(cc));
+    }
+  }
+  return m;
+}
+
+std::optional<std::uint32_t> Model::find(const std::string& key) const {
+  for (std::uint32_t i = 0; i < vars_.size(); ++i)
+    if (vars_[i].name == key) return i;
+  for (std::uint32_t i = 0; i < vars_.size(); ++i)
+    if (vars_[i].id == key) return i;
+  return std::nullopt;
+}
+
+std::vector<std::uint32_t> Model::inputs() const {
+  std::vector<std::uint32_t> v;
+  for (std::uint32_t i = 0; i < vars_.size(); ++i)
+    if (vars_[i].is_input) v.push_back(i);
+  return v;
+}
+std::vector<std::uint32_t> Model::outputs() const {
+  std::vector<std::uint32_t> v;
+  for (std::uint32_t i = 0; i < vars_.size(); ++i)
+    if (vars_[i].is_output) v.push_back(i);
+  return v;
+}
+
+void Model::reset(double* scratch) const {
+  for (std::size_t i = 0; i < vars_.size(); ++i) scratch[i] = vars_[i].initial;
+}
+
+double Model::eval_table(const TableFunction& f, const double* vars) const {
+  TableND::AxisPoint at[TableND::kMaxDims];
+  const std::size_t nd = f.inputs.size();
+  for (std::size_t k = 0; k < nd; ++k) {
+    double x = vars[f.inputs[k]];
+    if (x < f.lo[k]) x = f.lo[k];
+    if (x > f.hi[k]) x = f.hi[k];
+    const std::vector<double>& b = f.table->breakpoints(k);
+    const std::size_t n = b.size();
+    TableND::locate(b.data(), n, x, at[k]);
+    if (n >= 2) {  // the file's extrapolation: the end segment's line, continued
+      if (x < b[0] && f.extrap_lo[k]) at[k] = {0, (x - b[0]) / (b[1] - b[0])};
+      else if (x > b[n - 1] && f.extrap_hi[k]) at[k] = {n - 2, (x - b[n - 2]) / (b[n - 1] - b[n - 2])};
+    }
+  }
+  return f.table->eval_located(at);
+}
+
+void Model::evaluate(double* scratch) const {
+  double* stack = scratch + vars_.size();
+  for (const Step& s : steps_) {
+    scratch[s.dest] = s.table ? eval_table(tables_[s.index], scratch)
+                              : run_tape(tape_.data() + s.index, s.n, scratch, stack);
+  }
+}
+
+}  // namespace arfds::daveml

@@ -1,0 +1,102 @@
+// A DAVE-ML (AIAA S-119) model loaded from a .dml file with pugixml: its variables, its
+// gridded tables (blocks/table_nd.hpp's TableND, with the file's extrapolation and
+// min/max limits per axis) and its MathML calculations compiled to expression tapes
+// (daveml/tape.hpp), sorted so each variable is computed after what it reads.
+//
+// A Model is immutable after load and may be shared by runs and threads. evaluate()
+// works on a caller-owned array of scratch_size() doubles: the first variables().size()
+// hold the variables (inputs set by the caller, the rest computed), the remainder is
+// the expression stack. It does not allocate or look up a name.
+//
+// Anything the reader does not support (ungridded tables, non-linear interpolation,
+// an unknown MathML element...) throws LoadError naming the element and its line.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "blocks/table_nd.hpp"
+#include "daveml/tape.hpp"
+
+namespace arfds::daveml {
+
+struct Variable {
+  std::string name;   // the `name` attribute (checkData signals use it)
+  std::string id;     // the `varID` attribute (ports and expressions use it)
+  std::string units;  // as the file writes them ("deg", "ft", "nd"...)
+  std::string description;
+  double initial = 0.0;  // initialValue, or 0
+  bool has_initial = false;
+  bool is_input = false, is_output = false;
+  bool computed = false;  // defined by a calculation or a function (table)
+  int line = 0;
+};
+
+// One table lookup: a DAVE-ML <function> whose definition is a gridded table.
+struct TableFunction {
+  std::string name;
+  std::shared_ptr<const TableND> table;
+  std::vector<std::uint32_t> inputs;  // variable per axis, in the table's axis order
+  std::vector<double> lo, hi;         // the independentVarRef min/max (+-inf when absent)
+  std::vector<std::uint8_t> extrap_lo, extrap_hi;  // linear extrapolation allowed below/above
+  std::uint32_t output = 0;
+  std::string table_id;  // the gtID (or the function name for an anonymous table)
+};
+
+struct CheckSignal {
+  std::uint32_t var = 0;
+  double value = 0.0;
+  std::optional<double> tol;  // the file's absolute tolerance
+};
+struct CheckCase {
+  std::string name;
+  std::vector<CheckSignal> inputs, outputs, internals;
+  int line = 0;
+};
+
+class Model {
+ public:
+  static Model load(const std::string& path);  // throws LoadError
+  static Model parse(const std::string& xml, const std::string& file_name);
+
+  const std::string& file() const { return file_; }
+  const std::string& title() const { return title_; }
+  const std::vector<Variable>& variables() const { return vars_; }
+  std::optional<std::uint32_t> find(const std::string& name_or_id) const;
+  std::vector<std::uint32_t> inputs() const;
+  std::vector<std::uint32_t> outputs() const;
+  const std::vector<TableFunction>& tables() const { return tables_; }
+  const std::vector<CheckCase>& checks() const { return checks_; }
+  // The MathML calculation of a variable as an infix expression (for `arfds import`),
+  // empty if the variable has none.
+  const std::string& infix(std::uint32_t var) const { return infix_[var]; }
+
+  std::size_t scratch_size() const { return vars_.size() + max_depth_; }
+  // Sets every non-input variable to its initial value (constants) in scratch.
+  void reset(double* scratch) const;
+  // Computes every computed variable from the inputs already in scratch[0..].
+  void evaluate(double* scratch) const;
+
+ private:
+  struct Step {
+    bool table;
+    std::uint32_t index;  // into tables_, or into calc_ (tape start)
+    std::uint32_t n;      // tape length
+    std::uint32_t dest;
+  };
+  double eval_table(const TableFunction& f, const double* vars) const;
+
+  std::string file_, title_;
+  std::vector<Variable> vars_;
+  std::vector<TableFunction> tables_;
+  std::vector<Op> tape_;
+  std::vector<Step> steps_;
+  std::vector<std::string> infix_;
+  std::vector<CheckCase> checks_;
+  std::uint32_t max_depth_ = 0;
+};
+
+}  // namespace arfds::daveml

@@ -45,9 +45,13 @@ std::string text_of(const pugi::xml_node& n) {
   return s;
 }
 
+// The shortest decimal that reads back as the same double (for the infix text).
 std::string fmt(double v) {
   char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
+  for (int p = 15; p <= 17; ++p) {
+    std::snprintf(b, sizeof b, "%.*g", p, v);
+    if (std::strtod(b, nullptr) == v) break;
+  }
   return b;
 }
 

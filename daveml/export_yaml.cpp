@@ -1,0 +1,195 @@
+#include "daveml/export_yaml.hpp"
+
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <system_error>
+
+#include "engine/error.hpp"
+
+namespace arfds::daveml {
+namespace {
+
+// The shortest decimal that reads back as the same double (0.6, not 0.59999999999999998).
+std::string num(double v) {
+  char b[40];
+  for (int p = 15; p <= 17; ++p) {
+    std::snprintf(b, sizeof b, "%.*g", p, v);
+    if (std::strtod(b, nullptr) == v) break;
+  }
+  return b;
+}
+bool identifier(const std::string& s) {
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
+}
+std::string quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+    q += c;
+  }
+  return q + "\"";
+}
+std::string one_line(std::string s) {
+  for (auto& c : s)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  std::string o;
+  for (char c : s)
+    if (!(c == ' ' && !o.empty() && o.back() == ' ')) o += c;
+  while (!o.empty() && o.back() == ' ') o.pop_back();
+  return o;
+}
+
+}  // namespace
+
+std::vector<ExportedFile> to_yaml(const Model& m, const std::filesystem::path& out_dir) {
+  const auto& vars = m.variables();
+  auto fail = [&](std::uint32_t v, const std::string& msg) -> void {
+    throw LoadError({m.file(), vars[v].line, 1}, "", "variable '" + vars[v].id + "': " + msg);
+  };
+  for (std::uint32_t v = 0; v < vars.size(); ++v)
+    if (!identifier(vars[v].id)) fail(v, "the varID is not an identifier (letters, digits, _), so it cannot name a block");
+
+  const std::string stem = std::filesystem::path(m.file()).stem().string();
+  std::vector<ExportedFile> files;
+  std::string y;
+  y += "# " + std::string(std::filesystem::path(m.file()).filename()) + " (DAVE-ML) as an arfds diagram, written by `arfds import daveml`.\n";
+  if (!m.title().empty()) y += "# " + one_line(m.title()) + "\n";
+  y += "# Block names are the file's varIDs; each block's output is in the file's units.\n";
+  y += "diagram: " + stem + "\n";
+  y += "inputs: [";
+  bool first = true;
+  for (const auto v : m.inputs()) {
+    y += (first ? "" : ", ") + vars[v].id;
+    first = false;
+  }
+  y += "]\nblocks:\n";
+  auto units = [&](std::uint32_t v) {
+    return vars[v].units.empty() ? std::string() : ", units: {y: " + quoted(vars[v].units) + "}";
+  };
+  auto doc = [&](std::uint32_t v) {
+    std::string d = vars[v].name;
+    if (!vars[v].description.empty()) d += ": " + vars[v].description;
+    return ", doc: " + quoted(one_line(d));
+  };
+  std::vector<int> table_of(vars.size(), -1);
+  for (std::size_t t = 0; t < m.tables().size(); ++t) table_of[m.tables()[t].output] = static_cast<int>(t);
+  std::set<std::string> csv_names;
+
+  for (std::uint32_t v = 0; v < vars.size(); ++v) {
+    const Variable& var = vars[v];
+    if (var.is_input) continue;
+    if (!var.computed) {
+      y += "  - {name: " + var.id + ", type: constant, params: {value: " + num(var.initial) + "}" + units(v) + doc(v) + "}\n";
+      continue;
+    }
+    if (table_of[v] < 0) {
+      const std::string& e = m.infix(v);
+      if (!e.empty() && e[0] == '!')
+        fail(v, "the calculation uses floor, ceiling, xor, infinity or NaN, which an expression block cannot write; "
+                "use the daveml block instead");
+      // The expression's variables: every varID it reads, each an input of the block.
+      std::set<std::string> reads;
+      for (std::uint32_t w = 0; w < vars.size(); ++w) {
+        const std::string& id = vars[w].id;
+        for (std::size_t p = e.find(id); p != std::string::npos; p = e.find(id, p + 1)) {
+          const bool lb = p == 0 || !(std::isalnum(static_cast<unsigned char>(e[p - 1])) || e[p - 1] == '_');
+          const std::size_t q = p + id.size();
+          const bool rb = q >= e.size() || !(std::isalnum(static_cast<unsigned char>(e[q])) || e[q] == '_');
+          if (lb && rb) {
+            reads.insert(id);
+            break;
+          }
+        }
+      }
+      y += "  - {name: " + var.id + ", type: expression, inputs: {";
+      first = true;
+      for (const auto& r : reads) {
+        y += (first ? "" : ", ") + r + ": " + r;
+        first = false;
+      }
+      y += "}, params: {expr: " + quoted(e) + "}" + units(v) + doc(v) + "}\n";
+      continue;
+    }
+    const TableFunction& f = m.tables()[static_cast<std::size_t>(table_of[v])];
+    std::vector<std::string> ins;
+    for (std::size_t k = 0; k < f.inputs.size(); ++k) {
+      if (f.extrap_lo[k] || f.extrap_hi[k])
+        fail(v, "function '" + f.name + "' extrapolates its table, which the lookup block (clamped) cannot; "
+                "use the daveml block instead");
+      const auto& b = f.table->breakpoints(k);
+      std::string in = vars[f.inputs[k]].id;
+      if (f.lo[k] > b.front() || f.hi[k] < b.back()) {  // the file's limits act inside the table
+        const std::string lim = var.id + "__limit" + std::to_string(k + 1);
+        y += "  - {name: " + lim + ", type: limiter, inputs: {u: " + in + "}, params: {min: " +
+             num(std::isfinite(f.lo[k]) ? f.lo[k] : -DBL_MAX) + ", max: " + num(std::isfinite(f.hi[k]) ? f.hi[k] : DBL_MAX) + "}}\n";
+        in = lim;
+      }
+      ins.push_back(in);
+    }
+    std::string csv = stem + "_" + var.id + ".csv";
+    if (!csv_names.insert(csv).second) fail(v, "two tables would share the file " + csv);
+    y += "  - {name: " + var.id + ", type: lookup, inputs: [";
+    for (std::size_t k = 0; k < ins.size(); ++k) y += (k ? ", " : "") + ins[k];
+    y += "], params: {file: " + csv + "}" + units(v) + doc(v) + "}\n";
+
+    std::string c = "# name: " + var.id + "\n# meaning: " + one_line(var.name + (var.description.empty() ? "" : ": " + var.description)) +
+                    "\n# units: " + (var.units.empty() ? "-" : var.units) + "\n# source: " +
+                    std::filesystem::path(m.file()).filename().string() + ", function '" + one_line(f.name) + "', table '" +
+                    f.table_id + "'\n";
+    for (std::size_t k = 0; k < f.inputs.size(); ++k) c += (k ? "," : "") + vars[f.inputs[k]].id;
+    c += ",value\n";
+    const std::size_t nd = f.inputs.size();
+    std::vector<std::size_t> idx(nd, 0);
+    for (const double val : f.table->values()) {
+      for (std::size_t k = 0; k < nd; ++k) c += num(f.table->breakpoints(k)[idx[k]]) + ",";
+      c += num(val) + "\n";
+      for (std::size_t k = nd; k-- > 0;) {  // last axis fastest
+        if (++idx[k] < f.table->breakpoints(k).size()) break;
+        idx[k] = 0;
+      }
+    }
+    files.push_back({out_dir / csv, c});
+  }
+  files.insert(files.begin(), ExportedFile{out_dir / (stem + ".yaml"), y});
+  return files;
+}
+
+std::filesystem::path write_yaml(const Model& m, const std::filesystem::path& out_dir) {
+  const auto files = to_yaml(m, out_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw LoadError({out_dir.string(), 0, 0}, "", "cannot create the folder: " + ec.message());
+  std::vector<std::filesystem::path> tmps;
+  auto cleanup = [&] {
+    for (const auto& t : tmps) std::filesystem::remove(t, ec);
+  };
+  for (const auto& f : files) {
+    const auto tmp = f.path.string() + ".tmp";
+    tmps.push_back(tmp);
+    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
+    o << f.text;
+    o.close();
+    if (!o) {
+      cleanup();
+      throw LoadError({f.path.string(), 0, 0}, "", "cannot write the file");
+    }
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::filesystem::rename(tmps[i], files[i].path, ec);
+    if (ec) {
+      cleanup();
+      throw LoadError({files[i].path.string(), 0, 0}, "", "cannot write the file: " + ec.message());
+    }
+  }
+  return files.front().path;
+}
+
+}  // namespace arfds::daveml

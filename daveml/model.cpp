@@ -618,6 +618,8 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
         r.fail(n, std::to_string(f.inputs.size()) + " independentVarRefs for a table of " +
                       std::to_string(f.table->dims()) + " dimensions");
       if (defined_by[f.output] != 2) r.fail(n, "function without a dependentVarRef");
+      f.hint_slot = m.n_hints_;
+      m.n_hints_ += static_cast<std::uint32_t>(f.inputs.size());
       m.tables_.push_back(std::move(f));
     }
   }
@@ -716,19 +718,23 @@ std::vector<std::uint32_t> Model::outputs() const {
 
 void Model::reset(double* scratch) const {
   for (std::size_t i = 0; i < vars_.size(); ++i) scratch[i] = vars_[i].initial;
+  for (std::size_t i = vars_.size(); i < scratch_size(); ++i) scratch[i] = 0.0;
 }
 
-double Model::eval_table(const TableFunction& f, const double* vars) const {
+double Model::eval_table(const TableFunction& f, const double* vars, double* hints) const {
   TableND::AxisPoint at[TableND::kMaxDims];
   const std::size_t nd = f.inputs.size();
   for (std::size_t k = 0; k < nd; ++k) {
     double x = vars[f.inputs[k]];
-    if (x < f.lo[k]) x = f.lo[k];
+    if (x < f.lo[k]) x = f.lo[k];  // the file's limits (NaN passes to the table: NaN out)
     if (x > f.hi[k]) x = f.hi[k];
     const std::vector<double>& b = f.table->breakpoints(k);
     const std::size_t n = b.size();
-    TableND::locate(b.data(), n, x, at[k]);
-    if (n >= 2) {  // the file's extrapolation: the end segment's line, continued
+    double& hd = hints[f.hint_slot + k];
+    std::uint32_t h = static_cast<std::uint32_t>(hd);
+    const bool outside = TableND::locate_hinted(b.data(), n, x, h, at[k]);
+    hd = static_cast<double>(h);
+    if (outside && n >= 2) {  // the file's extrapolation: the end segment's line, continued
       if (x < b[0] && f.extrap_lo[k]) at[k] = {0, (x - b[0]) / (b[1] - b[0])};
       else if (x > b[n - 1] && f.extrap_hi[k]) at[k] = {n - 2, (x - b[n - 2]) / (b[n - 1] - b[n - 2])};
     }
@@ -738,8 +744,9 @@ double Model::eval_table(const TableFunction& f, const double* vars) const {
 
 void Model::evaluate(double* scratch) const {
   double* stack = scratch + vars_.size();
+  double* hints = stack + max_depth_;
   for (const Step& s : steps_) {
-    scratch[s.dest] = s.table ? eval_table(tables_[s.index], scratch)
+    scratch[s.dest] = s.table ? eval_table(tables_[s.index], scratch, hints)
                               : run_tape(tape_.data() + s.index, s.n, scratch, stack);
   }
 }

@@ -6,7 +6,7 @@
 // A Model is immutable after load and may be shared by runs and threads. evaluate()
 // works on a caller-owned array of scratch_size() doubles: the first variables().size()
 // hold the variables (inputs set by the caller, the rest computed), the remainder is
-// the expression stack. It does not allocate or look up a name.
+// the expression stack and table search hints. It does not allocate or look up a name.
 //
 // Anything the reader does not support (ungridded tables, non-linear interpolation,
 // an unknown MathML element...) throws LoadError naming the element and its line.
@@ -43,6 +43,7 @@ struct TableFunction {
   std::vector<double> lo, hi;         // the independentVarRef min/max (+-inf when absent)
   std::vector<std::uint8_t> extrap_lo, extrap_hi;  // linear extrapolation allowed below/above
   std::uint32_t output = 0;
+  std::uint32_t hint_slot = 0;  // first of its inputs.size() search hints in the scratch array
   std::string table_id;  // the gtID (or the function name for an anonymous table)
 };
 
@@ -74,7 +75,9 @@ class Model {
   // empty if the variable has none.
   const std::string& infix(std::uint32_t var) const { return infix_[var]; }
 
-  std::size_t scratch_size() const { return vars_.size() + max_depth_; }
+  // Variables, then the expression stack, then one search hint per table axis (the segment
+  // found last time, kept as a double: a flight condition moves little between passes).
+  std::size_t scratch_size() const { return vars_.size() + max_depth_ + n_hints_; }
   // Sets every non-input variable to its initial value (constants) in scratch.
   void reset(double* scratch) const;
   // Computes every computed variable from the inputs already in scratch[0..].
@@ -87,7 +90,7 @@ class Model {
     std::uint32_t n;      // tape length
     std::uint32_t dest;
   };
-  double eval_table(const TableFunction& f, const double* vars) const;
+  double eval_table(const TableFunction& f, const double* vars, double* hints) const;
 
   std::string file_, title_;
   std::vector<Variable> vars_;
@@ -97,6 +100,7 @@ class Model {
   std::vector<std::string> infix_;
   std::vector<CheckCase> checks_;
   std::uint32_t max_depth_ = 0;
+  std::uint32_t n_hints_ = 0;
 };
 
 }  // namespace arfds::daveml

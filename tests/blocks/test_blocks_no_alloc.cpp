@@ -56,6 +56,13 @@ blocks:
   - {name: tf, type: transfer_function, inputs: {u: g}, params: {num: [1, 2], den: [1, 3, 5, 2]}}
   - {name: ml, type: modlag, inputs: {u: g}, params: {gain: 10, rate_min: -5, rate_max: 5, min: -1, max: 1}}
   - {name: udc, type: up_down_counter, inputs: {yaw_neg: ab, yaw_pos: one, roll_neg: ab, roll_pos: one}}
+  - {name: ck, type: clock}
+  - {name: stp, type: step, params: {time: 1}}
+  - {name: rmp, type: ramp, params: {slope: 2}}
+  - {name: sin1, type: sine, params: {amplitude: 1, frequency: 0.5}}
+  - {name: pul, type: pulse, params: {period: 0.5, width: 0.1}}
+  - {name: wn, type: noise, params: {sigma: 1, period: 0.04}}
+  - {name: bln, type: noise, params: {kind: band_limited, psd: 1, period: 0.08}}
 )Y");
   for (Scheme sc : {Scheme::RK4, Scheme::AM4}) {
     Simulation sim(d);

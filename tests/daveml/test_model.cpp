@@ -10,7 +10,9 @@
 #include "../common/alloc_counter.hpp"
 #include "daveml/model.hpp"
 #include "daveml_test_util.hpp"
+#include "engine/diagram.hpp"
 #include "engine/error.hpp"
+#include "engine/simulation.hpp"
 
 using namespace arfds;
 using daveml::Model;
@@ -178,4 +180,24 @@ TEST_CASE("evaluating the F-16 aero model allocates nothing", "[daveml][alloc]")
   }
   test::g_counting = false;
   CHECK(test::g_allocs.load() == 0);
+}
+
+TEST_CASE("the daveml block allocates nothing per step", "[daveml][alloc]") {
+  if (!test::kAllocCounting) {
+    WARN("SKIPPED: allocation counting is off under AddressSanitizer");
+    return;
+  }
+  const auto d = Diagram::load_string("diagram: t\nblocks:\n  - {name: a, type: sine, params: {amplitude: 20, frequency: 0.3}}\n"
+                                      "  - {name: v, type: constant, params: {value: 300}}\n"
+                                      "  - {name: m, type: daveml, params: {file: \"" + test::daveml_dir() +
+                                      "/F16_aero.dml\"}, inputs: {alpha: a, beta: a, vt: v}}\n");
+  Simulation sim(d);
+  sim.start();
+  sim.step();
+  test::g_allocs = 0;
+  test::g_counting = true;
+  for (int i = 0; i < 200; ++i) sim.step();
+  test::g_counting = false;
+  CHECK(test::g_allocs.load() == 0);
+  CHECK(std::isfinite(sim.signal("m.cx")));
 }

@@ -1,0 +1,25 @@
+// ramp: y = initial + slope * max(0, t - start).
+#include <algorithm>
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class Ramp final : public Block {
+ public:
+  explicit Ramp(BlockSetup& s)
+      : y_(s.output("y")),
+        slope_(s.param("slope", "1/s", "rate of change (units of y per second)")),
+        start_(s.param("start", "s", "time the ramp starts", 0.0)),
+        initial_(s.param("initial", "-", "value until the start", 0.0)) {}
+  void output(Context& c) const override {
+    out(c, y_, param(c, initial_) + param(c, slope_) * std::max(0.0, c.t - param(c, start_)));
+  }
+ private:
+  std::uint32_t y_, slope_, start_, initial_;
+};
+ARFDS_REGISTER_BLOCK(Ramp, "ramp", "y = initial + slope*max(0, t - start)",
+    (std::vector<ParamDoc>{{"slope", "1/s", "units of y per second", "required"},
+                           {"start", "s", "time the ramp starts", "0"},
+                           {"initial", "-", "value until the start", "0"}}),
+    (std::vector<std::string>{}), (std::vector<std::string>{"y"}))
+}  // namespace arfds

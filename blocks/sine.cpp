@@ -1,0 +1,27 @@
+// sine: y = bias + amplitude * sin(2 pi frequency t + phase).
+#include <cmath>
+#include "engine/block.hpp"
+#include "engine/block_setup.hpp"
+#include "engine/registry.hpp"
+namespace arfds {
+class Sine final : public Block {
+ public:
+  explicit Sine(BlockSetup& s)
+      : y_(s.output("y")),
+        amp_(s.param("amplitude", "-", "amplitude (units of y)")),
+        f_(s.param("frequency", "Hz", "frequency")),
+        phase_(s.param("phase", "rad", "phase at t = 0", 0.0)),
+        bias_(s.param("bias", "-", "offset (units of y)", 0.0)) {}
+  void output(Context& c) const override {
+    out(c, y_, param(c, bias_) + param(c, amp_) * std::sin(2.0 * M_PI * param(c, f_) * c.t + param(c, phase_)));
+  }
+ private:
+  std::uint32_t y_, amp_, f_, phase_, bias_;
+};
+ARFDS_REGISTER_BLOCK(Sine, "sine", "y = bias + amplitude*sin(2*pi*frequency*t + phase)",
+    (std::vector<ParamDoc>{{"amplitude", "-", "units of y", "required"},
+                           {"frequency", "Hz", "frequency", "required"},
+                           {"phase", "rad", "phase at t = 0", "0"},
+                           {"bias", "-", "offset, units of y", "0"}}),
+    (std::vector<std::string>{}), (std::vector<std::string>{"y"}))
+}  // namespace arfds

@@ -34,11 +34,13 @@ inline constexpr std::array<MassParamSpec, 7> kMassParams{{
 
 using MassParamIds = std::array<std::uint32_t, kMassParams.size()>;
 
-inline MassParamIds declare_mass_params(BlockSetup& s) {
+// `optional_all`: the block takes its mass properties from inputs this run (rigid_body_6dof's
+// mass_slug...), so none of the parameters is required (they default to 0, unused).
+inline MassParamIds declare_mass_params(BlockSetup& s, bool optional_all = false) {
   MassParamIds ids{};
   for (std::size_t i = 0; i < kMassParams.size(); ++i) {
     const MassParamSpec& p = kMassParams[i];
-    ids[i] = p.required ? s.param(p.name, p.unit, p.meaning) : s.param(p.name, p.unit, p.meaning, 0.0);
+    ids[i] = p.required && !optional_all ? s.param(p.name, p.unit, p.meaning) : s.param(p.name, p.unit, p.meaning, 0.0);
   }
   return ids;
 }

@@ -129,8 +129,22 @@ class RigidBody6Dof final : public Block {
         l_(s.input("L_ftlbf", SigType::Real, false)),
         m_(s.input("M_ftlbf", SigType::Real, false)),
         n_(s.input("N_ftlbf", SigType::Real, false)),
-        mass_(declare_mass_params(s)),
+        mass_(declare_mass_params(s, connects(s, kMassInputs[0]))),
         spherical_(s.param("LOGIC2", "bool", "1 replaces the Earth by the listing's spherical one (LOGIC(2), 000750)", 0.0)) {
+    // Mass properties from signals (a vehicle whose mass changes: daveml inertia models,
+    // propellant tables). mass_slug needs the three moments of inertia with it; products
+    // of inertia not connected come from EXY, EXZ, EYZ.
+    for (std::size_t i = 0; i < kMassInputs.size(); ++i)
+      if (auto id = s.optional_input(kMassInputs[i], SigType::Real, false)) {
+        mass_in_[i] = *id;
+        mass_in_set_[i] = true;
+      }
+    has_mass_inputs_ = mass_in_set_[0];
+    for (std::size_t i = 1; i < 4; ++i)
+      if (mass_in_set_[i] != has_mass_inputs_)
+        s.fail("connect mass_slug, Ixx_slugft2, Iyy_slugft2 and Izz_slugft2 together (or none, for WEIGHT, EX, EY, EZ)");
+    for (std::size_t i = 4; i < kMassInputs.size(); ++i)
+      if (mass_in_set_[i] && !has_mass_inputs_) s.fail(std::string(kMassInputs[i]) + " needs mass_slug and the moments of inertia connected");
     const std::string convention = s.text("initial_conditions", "listing");
     if (convention == "geodetic_ned") geodetic_ = true;
     else if (convention != "listing")
@@ -180,7 +194,7 @@ class RigidBody6Dof final : public Block {
     w.spherical = param(c, spherical_) != 0.0;
     w.cached = false;  // a restarted run may have new parameters (winds) at the same (t, state)
     try {
-      w.mass = mass_properties(c, mass_);
+      if (!has_mass_inputs_) w.mass = mass_properties(c, mass_);
       if (geodetic_) {
         physics::GeodeticInitialConditions g;
         g.t_s = param(c, ic_[kTic]);
@@ -257,7 +271,24 @@ class RigidBody6Dof final : public Block {
     const physics::BodyLoads loads{in(c, fx_), in(c, fy_), in(c, fz_),
                                    in(c, l_),  in(c, m_),  in(c, n_)};
     physics::RigidBodyState xd;
-    physics::compute_derivatives(work<Work>(c).mass, s, k, loads, xd);
+    if (has_mass_inputs_) {
+      // Mass properties of this pass. The equations stay those of a rigid body of the
+      // pass's mass and inertia: F = m dv/dt with the thrust (momentum flux included) among
+      // the forces, and I dw/dt + w x (I w) = M without the dI/dt w and jet-damping terms,
+      // which largely cancel for a rocket (docs/vehicles.md, "Changing mass").
+      const auto in_or = [&](std::size_t i, double p) { return mass_in_set_[i] ? in(c, mass_in_[i]) : p; };
+      physics::MassProperties mp;
+      try {
+        mp = physics::MassProperties::from(in(c, mass_in_[0]), in(c, mass_in_[1]), in(c, mass_in_[2]), in(c, mass_in_[3]),
+                                           in_or(4, param(c, mass_[4])), in_or(5, param(c, mass_[5])),
+                                           in_or(6, param(c, mass_[6])));
+      } catch (const std::invalid_argument& e) {
+        throw RunError("block '" + path() + "': t = " + std::to_string(c.t) + " s: mass inputs: " + e.what());
+      }
+      physics::compute_derivatives(mp, s, k, loads, xd);
+    } else {
+      physics::compute_derivatives(work<Work>(c).mass, s, k, loads, xd);
+    }
     double* out = xdot(c);
     for (std::size_t i = 0; i < xd.size(); ++i) out[i] = xd[i];
   }
@@ -315,8 +346,17 @@ class RigidBody6Dof final : public Block {
   }
   const physics::WindProfile* profile_ptr() const { return profile_.empty() ? nullptr : &profile_; }
 
+  static bool connects(const BlockSetup& s, const char* port) {
+    const YAML::Node ins = s.node()["inputs"];
+    return ins && ins.IsMap() && ins[port];
+  }
+  static constexpr std::array<const char*, 7> kMassInputs{"mass_slug",   "Ixx_slugft2", "Iyy_slugft2", "Izz_slugft2",
+                                                          "Ixy_slugft2", "Ixz_slugft2", "Iyz_slugft2"};
   std::uint32_t fx_, fy_, fz_, l_, m_, n_;
   MassParamIds mass_;
+  std::array<std::uint32_t, 7> mass_in_{};
+  std::array<bool, 7> mass_in_set_{};
+  bool has_mass_inputs_ = false;
   std::uint32_t spherical_;
   std::array<std::uint32_t, kIcParams.size()> ic_{};
   std::array<std::uint32_t, kOutputs.size()> y_{};
@@ -352,7 +392,9 @@ ARFDS_REGISTER_BLOCK(RigidBody6Dof, "rigid_body_6dof",
     "velocity and position). Inputs: total non-gravitational body-axis force at the CG "
     "(lbf) and moment about the CG (ft-lbf); these do not feed through to the outputs.",
     param_docs(),
-    (std::vector<std::string>{"Fx_lbf", "Fy_lbf", "Fz_lbf", "L_ftlbf", "M_ftlbf", "N_ftlbf"}),
+    (std::vector<std::string>{"Fx_lbf", "Fy_lbf", "Fz_lbf", "L_ftlbf", "M_ftlbf", "N_ftlbf",
+                              "optional mass_slug, Ixx_slugft2, Iyy_slugft2, Izz_slugft2 (together; replace WEIGHT, EX, EY, EZ), "
+                              "Ixy_slugft2, Ixz_slugft2, Iyz_slugft2 (replace EXY, EXZ, EYZ): mass properties per pass"}),
     output_names())
 
 }  // namespace arfds

@@ -1,8 +1,8 @@
 // daveml: a DAVE-ML model (daveml/model.hpp) as one block.
 //   {name: aero, type: daveml, params: {file: F16_aero.dml}, inputs: {vt: airspeed, alpha: aoa}}
-// Input ports are the file's isInput variables, output ports its isOutput variables, both
-// by varID, with the file's units on the outputs. An input left unconnected holds the
-// file's initialValue. The model is parsed once per diagram load and shared by all runs;
+// Input ports are the file's isInput variables and constants, output ports its isOutput
+// variables, both by varID, with the file's units on the outputs. An input left
+// unconnected holds the file's initialValue. The model is parsed once per diagram load and shared by all runs;
 // each run owns a scratch array (variables + expression stack) made in init().
 #include <memory>
 #include <optional>
@@ -22,8 +22,13 @@ class DavemlBlock final : public Block {
     s.output_depends_on(OutputDependence::InputsOnly);
     const auto file = s.resolve_path(s.text("file"));
     model_ = s.shared<daveml::Model>(file.string(), [&] { return daveml::Model::load(file.string()); });
-    for (const auto v : model_->inputs()) {
-      if (auto id = s.optional_input(model_->variables()[v].id)) ins_.push_back({*id, v});
+    // Ports: every variable the file does not compute -- its isInput variables and its
+    // constants, which some files use as inputs without flagging them (twostage_inertia.dml's
+    // stagedFlag and fuel used). Unconnected, each holds its initialValue.
+    const auto& vars = model_->variables();
+    for (std::uint32_t v = 0; v < vars.size(); ++v) {
+      if (vars[v].computed) continue;
+      if (auto id = s.optional_input(vars[v].id)) ins_.push_back({*id, v});
     }
     for (const auto v : model_->outputs()) {
       const auto& var = model_->variables()[v];
@@ -55,7 +60,7 @@ class DavemlBlock final : public Block {
 
 ARFDS_REGISTER_BLOCK(DavemlBlock, "daveml", "a DAVE-ML (AIAA S-119) model: tables and MathML calculations from a .dml file",
     (std::vector<ParamDoc>{{"file", "-", ".dml file (relative to the diagram)", "required"}}),
-    (std::vector<std::string>{"the file's isInput variables by varID (unconnected: initialValue)"}),
+    (std::vector<std::string>{"the file's isInput variables and constants by varID (unconnected: initialValue)"}),
     (std::vector<std::string>{"the file's isOutput variables by varID, in the file's units"}))
 
 }  // namespace arfds

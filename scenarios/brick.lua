@@ -33,6 +33,10 @@ local columns = {
   {"aero_bodyMoment_ftlbf_L", "roll_moment"}, {"aero_bodyMoment_ftlbf_M", "pitch_moment"},
   {"aero_bodyMoment_ftlbf_N", "yaw_moment"},
   {"mach", "airdata.mach"}, {"dynamicPressure_lbf_ft2", "airdata.qbar_lbf_ft2"},
+  -- frames (not NESC columns; compare.py ignores them)
+  {"p_e_rad_s", "frames.p_e_rad_s"}, {"q_e_rad_s", "frames.q_e_rad_s"}, {"r_e_rad_s", "frames.r_e_rad_s"},
+  {"p_n_rad_s", "frames.p_n_rad_s"}, {"q_n_rad_s", "frames.q_n_rad_s"}, {"r_n_rad_s", "frames.r_n_rad_s"},
+  {"gamma_gd_deg", "frames.gamma_gd_deg"}, {"gamma_gc_deg", "frames.gamma_gc_deg"},
 }
 local signals, names = {}, {}
 for k, c in ipairs(columns) do names[k], signals[k] = c[1], c[2] end

@@ -3,7 +3,7 @@ doc: >
   NASA's tumbling brick (the NESC check cases' brick, NASA/TM-2015-218675) built from its
   DAVE-ML files: brick_inertia.dml gives the mass and inertia, read as signals by the rigid
   body; brick_aero.dml gives the reference area and lengths, a constant CD and the damping
-  moment coefficients from the body rates. Forces: drag along the air-relative velocity;
+  moment coefficients from the body rates relative to the air (the Earth: still air). Forces: drag along the air-relative velocity;
   moments L = qbar S b Cl, M = qbar S c Cm, N = qbar S b Cn about the CG (the file's
   reference point is the CG: brick_inertia.dml's DXCG..DZCG are 0). AERO scales all of it
   (0: the torque-free brick of NESC Atmos_02). The airspeed the rate terms divide by is at
@@ -25,7 +25,13 @@ blocks:
   - name: aero
     type: daveml
     params: {file: brick_aero.dml}
-    inputs: {VRW: vrw, PB: body.p_rel_rad_s, QB: body.q_rel_rad_s, RB: body.r_rel_rad_s}
+    inputs: {VRW: vrw, PB: frames.p_e_rad_s, QB: frames.q_e_rad_s, RB: frames.r_e_rad_s}
+  - name: frames                        # Earth-relative rates (= air-relative: still air), flight path
+    type: local_frame_kinematics
+    inputs: {p_rad_s: body.p_rad_s, q_rad_s: body.q_rad_s, r_rad_s: body.r_rad_s,
+             lat_gd_deg: body.lat_gd_deg, lon_deg: body.lon_deg, height_ft: body.height_gd_ft,
+             vn_ft_s: body.vn_ft_s, ve_ft_s: body.ve_ft_s, vd_ft_s: body.vd_ft_s,
+             roll_deg: body.roll_ned_deg, pitch_deg: body.pitch_ned_deg, yaw_deg: body.yaw_ned_deg}
   - name: body
     type: rigid_body_6dof
     inputs: {Fx_lbf: fx, Fy_lbf: fy, Fz_lbf: fz, L_ftlbf: roll_moment, M_ftlbf: pitch_moment, N_ftlbf: yaw_moment,

@@ -103,9 +103,66 @@ TEST_CASE("two-stage rocket (DAVE-ML): mass = liftoff mass - propellant burned",
   s.options().steps_per_second = 10;
   s.start();
   const double mdot = 17.0e6 / (360.0 * 9.8066);  // the file's g0
-  for (double t : {10.0, 50.0, 100.0}) {
+  for (double t : {10.0, 20.0, 35.0}) {  // stage 1's 180,000 kg last 37.4 s
     s.run_until(t);
     CHECK(s.signal("used") == Approx(mdot * t).epsilon(1e-12));
     CHECK(s.signal("inertia.XMASS") == Approx(314000.0 - s.signal("used")).epsilon(1e-12));
   }
+}
+
+TEST_CASE("moment_transfer: moments about the aerodynamic reference point moved to the CG", "[propulsion][frames]") {
+  // Lift (body -z) of 1000 lbf with the CG 1 ft ahead of the reference point: a nose-down
+  // 1000 ft-lbf about the CG; a side force of 200 lbf with the CG 0.5 ft below the
+  // reference: roll moment r x F with r = (0, 0, -0.5) -> L = -ry Fz... = 0.5 * 200 = +100.
+  const auto d = Diagram::load_string(R"Y(diagram: t
+blocks:
+  - {name: fx, type: constant, params: {value: 0}}
+  - {name: fy, type: constant, params: {value: 200}}
+  - {name: fz, type: constant, params: {value: -1000}}
+  - {name: m0, type: constant, params: {value: 50}}
+  - {name: dz, type: constant, params: {value: 0.5}}
+  - {name: mt, type: moment_transfer, inputs: {Fx_lbf: fx, Fy_lbf: fy, Fz_lbf: fz, L_ftlbf: m0, M_ftlbf: m0, N_ftlbf: m0, dz_ft: dz},
+     params: {dx_ft: 1.0}}
+)Y");
+  Simulation s(d);
+  s.evaluate();
+  // r = -(1, 0, 0.5); r x F = (ry Fz - rz Fy, rz Fx - rx Fz, rx Fy - ry Fx)
+  CHECK(s.signal("mt.L_ftlbf") == Approx(50 + (0 * -1000 - (-0.5) * 200)));
+  CHECK(s.signal("mt.M_ftlbf") == Approx(50 + ((-0.5) * 0 - (-1.0) * (-1000))));
+  CHECK(s.signal("mt.N_ftlbf") == Approx(50 + ((-1.0) * 200 - 0 * 0)));
+  CHECK(s.signal("mt.M_ftlbf") == Approx(50 - 1000));  // nose down: the CG ahead is stabilising
+  CHECK(s.signal("mt.Fz_lbf") == -1000);
+}
+
+TEST_CASE("two-stage rocket staging: stage 1 burns out, the vehicle drops to stage 2's mass", "[propulsion][daveml]") {
+  // Stage 1 fires while its fuel lasts (180,000 kg at 17 MN, Isp 360 s: 37.4 s); staging at
+  // 40 s sets stagedFlag and lights stage 2 (5 MN, Isp 390 s: 80,000 kg last 61.2 s).
+  // twostage_inertia.dml then gives stage 2's mass, 99,000 kg less the stage-2 fuel burned.
+  const std::string dir = test::daveml_dir();
+  const auto diag = Diagram::load_string("diagram: t\nblocks:\n"
+      "  - {name: cap1, type: constant, params: {value: 180000}}\n"
+      "  - {name: s1on, type: compare, inputs: {a: used1, b: cap1}, params: {op: lt}}\n"
+      "  - {name: staged, type: step, params: {time: 40}}\n"
+      "  - {name: s1, type: switch, inputs: {cond: s1on, a: one, b: zero}}\n"
+      "  - {name: one, type: constant, params: {value: 1}}\n"
+      "  - {name: zero, type: constant, params: {value: 0}}\n"
+      "  - {name: prop1, type: daveml, params: {file: \"" + dir + "/twostage_prop.dml\"}, inputs: {stg1firing: s1}}\n"
+      "  - {name: prop2, type: daveml, params: {file: \"" + dir + "/twostage_prop.dml\"}, inputs: {stg2firing: staged}}\n"
+      "  - {name: used1, type: integrator, inputs: {u: prop1.mdot}}\n"
+      "  - {name: used2, type: integrator, inputs: {u: prop2.mdot}}\n"
+      "  - {name: inertia, type: daveml, params: {file: \"" + dir + "/twostage_inertia.dml\"},"
+      " inputs: {stagedFlag: staged, stg1fuelUsed: used1, stg2fuelUsed: used2}}\n");
+  Simulation s(diag);
+  s.options().scheme = Scheme::RK4;
+  s.options().steps_per_second = 10;
+  s.start();
+  const double mdot1 = 17.0e6 / (360.0 * 9.8066), mdot2 = 5.0e6 / (390.0 * 9.8066);
+  s.run_until(30.0);
+  CHECK(s.signal("inertia.XMASS") == Approx(314000.0 - mdot1 * 30.0).epsilon(1e-12));
+  s.run_until(39.0);  // burnt out (within one step of the 180,000 kg), not yet staged
+  CHECK(s.signal("used1") == Approx(180000.0).margin(mdot1 * 0.1));
+  CHECK(s.signal("inertia.XMASS") == Approx(134000.0).margin(mdot1 * 0.1));
+  s.run_until(100.0);  // staged at 40 s: stage 2 alone, 60 s of its burn
+  CHECK(s.signal("used2") == Approx(mdot2 * 60.0).margin(mdot2 * 0.1));
+  CHECK(s.signal("inertia.XMASS") == Approx(99000.0 - s.signal("used2")).epsilon(1e-12));
 }

@@ -235,9 +235,14 @@ std::string Reader::compile(const pugi::xml_node& n, std::vector<Op>& ops) {
     if (type == "e-notation") {
       const pugi::xml_node sep = n.child("sep");
       if (!sep) fail(n, "e-notation without <sep/>");
-      const double mant = std::strtod(trim(n.first_child().value()).c_str(), nullptr);
-      const double ex = std::strtod(trim(sep.next_sibling().value()).c_str(), nullptr);
-      v = mant * std::pow(10.0, ex);
+      auto num = [&](const std::string& t) {
+        char* end = nullptr;
+        const double x = std::strtod(t.c_str(), &end);
+        if (t.empty() || *end != '\0' || !std::isfinite(x)) fail(n, "e-notation needs <cn>mantissa<sep/>exponent</cn>");
+        return x;
+      };
+      v = num(trim(n.first_child().value())) * std::pow(10.0, num(trim(sep.next_sibling().value())));
+      if (!std::isfinite(v)) fail(n, "e-notation value is not finite");
     } else if (type.empty() || type == "real" || type == "integer" || type == "double") {
       const auto vals = numbers(n);
       if (vals.size() != 1) fail(n, "expected one number");

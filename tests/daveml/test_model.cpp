@@ -161,6 +161,7 @@ TEST_CASE("unsupported or wrong constructs name the element and its line", "[dav
              Catch::Contains("depends on itself"));
   CHECK_THAT(msg("<DAVEfunc><variableDef"), Catch::Contains("bad.dml:1:") && Catch::Contains("XML"));
   CHECK_THAT(msg(file("<variableDef name=\"q\" varID=\"q\" initialValue=\"1e400\"/>\n")), Catch::Contains("not a finite number"));
+  CHECK_THAT(msg(file(calc("<cn type=\"e-notation\">1<sep/></cn>"))), Catch::Contains("bad.dml:6:") && Catch::Contains("e-notation"));
   CHECK_THROWS_AS(Model::load("/nonexistent/x.dml"), LoadError);
 }
 

@@ -34,11 +34,25 @@ inline constexpr std::array<MassParamSpec, 7> kMassParams{{
 
 using MassParamIds = std::array<std::uint32_t, kMassParams.size()>;
 
-inline MassParamIds declare_mass_params(BlockSetup& s) {
+// `optional_all`: the block takes its mass properties from inputs this run (rigid_body_6dof's
+// mass_slug...), so none of the parameters is required (they default to 0, unused).
+// `inputs_allowed`: the block's registration used mass_param_docs(true).
+inline MassParamIds declare_mass_params(BlockSetup& s, bool optional_all = false, bool inputs_allowed = false) {
   MassParamIds ids{};
   for (std::size_t i = 0; i < kMassParams.size(); ++i) {
     const MassParamSpec& p = kMassParams[i];
-    ids[i] = s.param(p.name);
+    if (!p.required) {
+      ids[i] = s.param(p.name);
+    } else if (!inputs_allowed) {
+      ids[i] = s.param(p.name);
+    } else {
+      // Declared with pd::run_from (mass_param_docs(true)): required unless the mass
+      // properties come from inputs this run.
+      if (!optional_all && !s.has(p.name))
+        s.fail(std::string("missing parameter '") + p.name + "' (" + p.meaning + ", " + p.unit +
+               "; or connect mass_slug and the moments of inertia)");
+      ids[i] = s.param(p.name, 0.0);
+    }
   }
   return ids;
 }
@@ -50,10 +64,16 @@ inline physics::MassProperties mass_properties(const Context& c, const MassParam
   return physics::MassProperties::from(p(0) / physics::kLbmPerSlug, p(1), p(2), p(3), p(4), p(5), p(6));
 }
 
-inline std::vector<ParamDoc> mass_param_docs() {
+// `inputs_allowed`: the block can take its mass properties from inputs instead, so the
+// required ones are required only when those inputs are not connected.
+inline std::vector<ParamDoc> mass_param_docs(bool inputs_allowed = false) {
   std::vector<ParamDoc> v;
-  for (const MassParamSpec& p : kMassParams)
-    v.push_back(p.required ? pd::run(p.name, p.unit, p.meaning) : pd::run(p.name, p.unit, p.meaning, 0.0));
+  for (const MassParamSpec& p : kMassParams) {
+    if (!p.required) v.push_back(pd::run(p.name, p.unit, p.meaning, 0.0));
+    else if (inputs_allowed)
+      v.push_back(pd::run_from(p.name, p.unit, p.meaning, "required unless mass_slug and the inertias are inputs"));
+    else v.push_back(pd::run(p.name, p.unit, p.meaning));
+  }
   return v;
 }
 

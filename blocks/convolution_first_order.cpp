@@ -12,6 +12,7 @@
 #include "blocks/convolution.hpp"
 #include "blocks/taylor_input.hpp"
 #include "engine/block.hpp"
+#include "engine/discrete_state.hpp"
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
 namespace arfds {
@@ -96,6 +97,14 @@ class ConvolutionFirstOrder final : public Block {
     st.x_base = st.x1;
     st.in.commit();
   }
+  // x(t_k) and the input terms kept from the last major pass (u, u', u'' and the past
+  // values the backward differences use), for linear analysis (engine/discrete_state.hpp).
+  static std::size_t discrete_state(const Block& b, Context& c, double** out, std::size_t max) {
+    auto& st = static_cast<const ConvolutionFirstOrder&>(b).work<State>(c);
+    double* p[] = {&st.x_base, &st.in.u_base, &st.in.ud_base, &st.in.udd_base, &st.in.u1, &st.in.u2};
+    for (std::size_t i = 0; i < 6 && i < max; ++i) out[i] = p[i];
+    return 6;
+  }
  private:
   bool feedthrough_;
   std::uint32_t u_;
@@ -107,6 +116,7 @@ class ConvolutionFirstOrder final : public Block {
   conv::FirstOrderForm form_ = conv::FirstOrderForm::Gain;
   conv::Reconstruction rec_ = conv::Reconstruction::Start;
 };
+const DiscreteStateRegistrar convolution_first_order_discrete_state{"convolution_first_order", &ConvolutionFirstOrder::discrete_state};
 ARFDS_REGISTER_BLOCK(ConvolutionFirstOrder, "convolution_first_order",
     "first-order transfer function by convolution (appendix D, table DI)",
     (std::vector<ParamDoc>{{"form", "-", "1/(s+W) | K/(s+W) | Ks/(s+W) | K(As+B)/(s+W)", "K/(s+W)"},

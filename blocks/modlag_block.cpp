@@ -5,6 +5,7 @@
 // The first step has no past command: UPAST = u (no slope) -- the listing starts from 0.
 #include "blocks/modlag.hpp"
 #include "engine/block.hpp"
+#include "engine/discrete_state.hpp"
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
 namespace arfds {
@@ -57,12 +58,21 @@ class ModlagBlock final : public Block {
     st.upast = st.u;
     st.started = 1;
   }
+  // Position, past command and rate (the rate output is the last step's), for linear
+  // analysis (engine/discrete_state.hpp).
+  static std::size_t discrete_state(const Block& b, Context& c, double** out, std::size_t max) {
+    auto& st = static_cast<const ModlagBlock&>(b).work<State>(c);
+    double* p[] = {&st.y, &st.upast, &st.rate};
+    for (std::size_t i = 0; i < 3 && i < max; ++i) out[i] = p[i];
+    return 3;
+  }
  private:
   static double nl_clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
   std::uint32_t u_;
   std::optional<std::uint32_t> rmin_in_, rmax_in_;
   std::uint32_t y_, rate_, gain_, rmin_, rmax_, pmin_, pmax_, init_;
 };
+const DiscreteStateRegistrar modlag_discrete_state{"modlag", &ModlagBlock::discrete_state};
 ARFDS_REGISTER_BLOCK(ModlagBlock, "modlag", "actuator lag with rate and position limits (MODLAG)",
     (std::vector<ParamDoc>{{"gain", "1/s", "lag gain", "required"},
                            {"rate_min", "units/s", "lower rate limit (or input rate_min)", "-1e30"},

@@ -1,5 +1,6 @@
 // sample_hold: y = u while trigger is true, else the value held when it was last true.
 #include "engine/block.hpp"
+#include "engine/discrete_state.hpp"
 #include "engine/block_setup.hpp"
 #include "engine/registry.hpp"
 namespace arfds {
@@ -23,9 +24,15 @@ class SampleHold final : public Block {
     out(c, y_, y);
   }
   void update(Context& c) const override { auto& st = work<State>(c); st.held = st.pending; }
+  // Its discrete state for linear analysis (engine/discrete_state.hpp).
+  static std::size_t discrete_state(const Block& b, Context& c, double** out, std::size_t max) {
+    if (max > 0) out[0] = &static_cast<const SampleHold&>(b).work<State>(c).held;
+    return 1;
+  }
  private:
   std::uint32_t u_, trig_, y_, init_;
 };
+const DiscreteStateRegistrar sample_hold_discrete_state{"sample_hold", &SampleHold::discrete_state};
 ARFDS_REGISTER_BLOCK(SampleHold, "sample_hold", "y = u while trigger, else held",
     (std::vector<ParamDoc>{{"initial", "-", "output before the first trigger", "0"}}),
     (std::vector<std::string>{"u", "trigger (bool)"}), (std::vector<std::string>{"y"}))

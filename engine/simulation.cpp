@@ -63,6 +63,7 @@ void Simulation::override_signal(std::uint32_t id, double value) {
   signal_overridden_[id] = 1;
   override_sig_.push_back(id);
   override_val_.push_back(value);
+  override_computed_.push_back(value);
   block_overridden_[producer] = 1;
   // A block fixed for the run is not evaluated per pass, and a common subexpression
   // stands for another: plan the passes again at the next major pass.
@@ -76,6 +77,7 @@ void Simulation::release_signal(std::uint32_t id) {
     if (override_sig_[k] == id) {
       override_sig_.erase(override_sig_.begin() + static_cast<long>(k));
       override_val_.erase(override_val_.begin() + static_cast<long>(k));
+      override_computed_.erase(override_computed_.begin() + static_cast<long>(k));
       break;
     }
   const int producer = diagram_->signals()[id].producer;
@@ -87,8 +89,48 @@ void Simulation::release_signal(std::uint32_t id) {
 
 void Simulation::apply_overrides(std::size_t block) {
   for (std::size_t k = 0; k < override_sig_.size(); ++k)
-    if (diagram_->signals()[override_sig_[k]].producer == static_cast<int>(block))
+    if (diagram_->signals()[override_sig_[k]].producer == static_cast<int>(block)) {
+      if (ctx_.pass == 0) override_computed_[k] = ctx_.sig[override_sig_[k]];
       ctx_.sig[override_sig_[k]] = override_val_[k];
+    }
+}
+
+double Simulation::computed_value(std::uint32_t id) const {
+  for (std::size_t k = 0; k < override_sig_.size(); ++k)
+    if (override_sig_[k] == id) return override_computed_[k];
+  return ctx_.sig.at(id);
+}
+
+Simulation::Snapshot Simulation::snapshot() const {
+  Snapshot s;
+  s.t = ctx_.t;
+  s.step = ctx_.step;
+  s.sig = ctx_.sig;
+  s.params = ctx_.params;
+  s.x = ctx_.x;
+  s.xdot = ctx_.xdot;
+  s.work = ctx_.work.storage;
+  s.fhist = fhist_;
+  s.nhist = nhist_;
+  s.major_done = major_done_;
+  return s;
+}
+
+void Simulation::restore(const Snapshot& s) {
+  if (s.sig.size() != ctx_.sig.size() || s.x.size() != ctx_.x.size() ||
+      s.work.size() != ctx_.work.storage.size() || s.params.size() != ctx_.params.size())
+    throw RunError("restore: the snapshot is of another run");
+  ctx_.t = s.t;
+  ctx_.step = s.step;
+  ctx_.pass = 0;
+  std::copy(s.sig.begin(), s.sig.end(), ctx_.sig.begin());
+  std::copy(s.params.begin(), s.params.end(), ctx_.params.begin());
+  std::copy(s.x.begin(), s.x.end(), ctx_.x.begin());
+  std::copy(s.xdot.begin(), s.xdot.end(), ctx_.xdot.begin());
+  std::copy(s.work.begin(), s.work.end(), ctx_.work.storage.begin());
+  std::copy(s.fhist.begin(), s.fhist.end(), fhist_.begin());
+  nhist_ = s.nhist;
+  major_done_ = s.major_done;
 }
 
 int Simulation::passes_per_step() const {

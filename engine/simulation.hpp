@@ -104,6 +104,25 @@ class Simulation {
   // Called after every major pass (recording, stop conditions, progress).
   void set_observer(std::function<void(const Simulation&)> f) { observer_ = std::move(f); }
 
+  // Linear analysis (linear/): the values of a run between steps, to come back to after
+  // trying a perturbed step. restore() keeps the buffers' addresses (per-run objects are bound
+  // to them) and the overrides in force; the run must be the one the snapshot came from.
+  struct Snapshot {
+    double t = 0.0;
+    std::int64_t step = 0;
+    std::vector<double> sig, params, x, xdot, fhist;
+    std::vector<std::max_align_t> work;
+    int nhist = 0;
+    bool major_done = false;
+  };
+  Snapshot snapshot() const;
+  void restore(const Snapshot& s);
+  // Evaluate the major pass again at the current state (after the state was changed by hand).
+  void reevaluate() { major_done_ = false; evaluate(); }
+  // The value the producing block computed for a forced signal at the last major pass,
+  // before the override replaced it (the return of a loop broken there); the signal's own
+  // value when it is not forced.
+  double computed_value(std::uint32_t id) const;
   const Context& context() const { return ctx_; }
   Context& context() { return ctx_; }
   std::int64_t steps_taken() const { return ctx_.step; }
@@ -183,6 +202,7 @@ class Simulation {
   std::vector<unsigned char> block_overridden_;
   std::vector<std::uint32_t> override_sig_;
   std::vector<double> override_val_;
+  std::vector<double> override_computed_;  // per override: the block's value at the last major pass
   std::vector<unsigned char> signal_overridden_;
 
   // Integrator buffers.

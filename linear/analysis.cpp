@@ -1,0 +1,151 @@
+#include "linear/analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unsupported/Eigen/MatrixFunctions>
+
+namespace arfds::linear {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+std::vector<Mode> modes(const LinearModel& m, std::size_t shape_terms) {
+  std::vector<Mode> out;
+  if (m.A.rows() == 0) return out;
+  Eigen::EigenSolver<Eigen::MatrixXd> es(m.A, true);
+  if (es.info() != Eigen::Success) throw LinearError("the eigenvalue computation did not converge");
+  const auto ev = es.eigenvalues();
+  const auto V = es.eigenvectors();
+  for (Eigen::Index k = 0; k < ev.size(); ++k) {
+    const cd lam = ev[k];
+    if (lam.imag() < 0) continue;
+    Mode md;
+    md.eigenvalue = lam;
+    if (m.h_s > 0) {
+      if (std::abs(lam) == 0.0) {
+        md.deadbeat = true;
+        md.s = cd(-std::numeric_limits<double>::infinity(), 0);
+      } else {
+        md.s = std::log(lam) / m.h_s;
+      }
+    } else {
+      md.s = lam;
+    }
+    md.wn_rad_s = md.deadbeat ? std::numeric_limits<double>::infinity() : std::abs(md.s);
+    md.zeta = md.deadbeat ? 1.0 : (md.wn_rad_s > 0 ? -md.s.real() / md.wn_rad_s : 1.0);
+    const Eigen::VectorXcd v = V.col(k);
+    const double vmax = v.cwiseAbs().maxCoeff();
+    std::vector<std::pair<std::size_t, double>> comp;
+    for (Eigen::Index i = 0; i < v.size(); ++i) comp.emplace_back(static_cast<std::size_t>(i), std::abs(v[i]) / vmax);
+    std::sort(comp.begin(), comp.end(), [](auto& a, auto& b) { return a.second > b.second; });
+    comp.resize(std::min(shape_terms, comp.size()));
+    md.shape = comp;
+    out.push_back(md);
+  }
+  std::sort(out.begin(), out.end(), [](const Mode& a, const Mode& b) { return a.wn_rad_s < b.wn_rad_s; });
+  return out;
+}
+
+cd frequency_response(const LinearModel& m, std::size_t in, std::size_t out, double w) {
+  const Eigen::Index n = m.A.rows();
+  const cd s = m.h_s > 0 ? std::exp(cd(0, w * m.h_s)) : cd(0, w);
+  Eigen::MatrixXcd M = -m.A.cast<cd>();
+  M.diagonal().array() += s;
+  const Eigen::VectorXcd b = m.B.col(static_cast<Eigen::Index>(in)).cast<cd>();
+  cd g = m.D(static_cast<Eigen::Index>(out), static_cast<Eigen::Index>(in));
+  if (n > 0) {
+    const Eigen::VectorXcd x = M.partialPivLu().solve(b);
+    g += (m.C.row(static_cast<Eigen::Index>(out)).cast<cd>() * x)(0);
+  }
+  return g;
+}
+
+LinearModel c2d_zoh(const LinearModel& m, double h) {
+  if (m.h_s > 0) throw LinearError("c2d_zoh: the model is already discrete");
+  if (!(h > 0) || !std::isfinite(h)) throw LinearError("c2d_zoh: the interval must be > 0");
+  const Eigen::Index n = m.A.rows(), nu = m.B.cols();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + nu, n + nu);
+  M.topLeftCorner(n, n) = m.A * h;
+  M.topRightCorner(n, nu) = m.B * h;
+  const Eigen::MatrixXd E = M.exp();
+  LinearModel d = m;
+  d.A = E.topLeftCorner(n, n);
+  d.B = E.topRightCorner(n, nu);
+  d.h_s = h;
+  return d;
+}
+
+Margins loop_margins(const LinearModel& m, std::size_t in, std::size_t out, double w_min, double w_max, int points) {
+  if (in >= m.inputs.size() || out >= m.outputs.size()) throw LinearError("loop_margins: no such input or output");
+  if (!(w_min > 0) || !(w_max > w_min) || points < 2) throw LinearError("loop_margins: need 0 < w_min < w_max");
+  if (m.h_s > 0) w_max = std::min(w_max, kPi / m.h_s * (1 - 1e-9));
+  Margins r;
+  r.w_min = w_min;
+  r.w_max = w_max;
+  auto L = [&](double w) { return -frequency_response(m, in, out, w); };
+  auto gain_f = [&](double w) { return std::log(std::abs(L(w))); };  // 0 at a gain crossover
+  // Phase crossover: Im L = 0 with Re L < 0.
+  auto im_f = [&](double w) { return L(w).imag(); };
+  auto bisect = [&](auto f, double a, double b) {
+    double fa = f(a);
+    for (int i = 0; i < 60; ++i) {
+      const double c = std::sqrt(a * b);
+      const double fc = f(c);
+      if ((fa < 0) == (fc < 0)) {
+        a = c;
+        fa = fc;
+      } else {
+        b = c;
+      }
+    }
+    return std::sqrt(a * b);
+  };
+  double wp = w_min;
+  cd Lp = L(wp);
+  for (int k = 1; k < points; ++k) {
+    const double w = w_min * std::pow(w_max / w_min, static_cast<double>(k) / (points - 1));
+    const cd Lw = L(w);
+    if ((std::abs(Lp) < 1) != (std::abs(Lw) < 1)) {
+      const double wc = bisect(gain_f, wp, w);
+      double pm = std::arg(L(wc)) * 180 / kPi + 180;
+      while (pm > 180) pm -= 360;
+      while (pm <= -180) pm += 360;
+      r.gain_crossovers.push_back({wc, pm});
+    }
+    if ((Lp.imag() < 0) != (Lw.imag() < 0) && (Lp.real() < 0 || Lw.real() < 0)) {
+      const double wc = bisect(im_f, wp, w);
+      const cd Lc = L(wc);
+      if (Lc.real() < 0) r.phase_crossovers.push_back({wc, -20 * std::log10(std::abs(Lc))});
+    }
+    wp = w;
+    Lp = Lw;
+  }
+  r.gain_margin_db = std::numeric_limits<double>::infinity();
+  for (const auto& c : r.phase_crossovers)
+    if (std::fabs(c.value) < std::fabs(r.gain_margin_db)) {
+      r.gain_margin_db = c.value;
+      r.gm_w_rad_s = c.w_rad_s;
+    }
+  r.phase_margin_deg = std::numeric_limits<double>::infinity();
+  for (const auto& c : r.gain_crossovers)
+    if (std::fabs(c.value) < std::fabs(r.phase_margin_deg)) {
+      r.phase_margin_deg = c.value;
+      r.pm_w_rad_s = c.w_rad_s;
+    }
+  // Closed loop u = y + v: (I - D) u = C x + v.
+  const auto ii = static_cast<Eigen::Index>(in), oo = static_cast<Eigen::Index>(out);
+  const double dd = 1.0 - m.D(oo, ii);
+  if (dd != 0.0) {
+    const Eigen::MatrixXd Acl = m.A + m.B.col(ii) * m.C.row(oo) / dd;
+    const Eigen::VectorXcd ev = Acl.eigenvalues();
+    bool stable = true;
+    for (Eigen::Index k = 0; k < ev.size(); ++k)
+      stable &= m.h_s > 0 ? std::abs(ev[k]) < 1.0 : ev[k].real() < 0.0;
+    r.closed_loop_stable = stable;
+  }
+  return r;
+}
+
+}  // namespace arfds::linear

@@ -62,6 +62,50 @@ cd frequency_response(const LinearModel& m, std::size_t in, std::size_t out, dou
   return g;
 }
 
+FrequencyEvaluator::FrequencyEvaluator(const LinearModel& m, std::size_t in, std::size_t out)
+    : d_(m.D(static_cast<Eigen::Index>(out), static_cast<Eigen::Index>(in))), h_s_(m.h_s) {
+  const Eigen::Index n = m.A.rows();
+  if (n > 0) {
+    Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(m.A);
+    H_ = hd.matrixH();
+    const Eigen::MatrixXd Q = hd.matrixQ();
+    b_ = Q.transpose() * m.B.col(static_cast<Eigen::Index>(in));
+    c_ = (m.C.row(static_cast<Eigen::Index>(out)) * Q).transpose();
+  }
+  M_.resize(n, n);
+  y_.resize(n);
+}
+
+cd FrequencyEvaluator::operator()(double w) const {
+  const Eigen::Index n = H_.rows();
+  if (n == 0) return d_;
+  const cd s = h_s_ > 0 ? std::exp(cd(0, w * h_s_)) : cd(0, w);
+  // (sI - H) y = b by Gaussian elimination with partial pivoting on the Hessenberg form.
+  M_ = -H_.cast<cd>();
+  M_.diagonal().array() += s;
+  y_ = b_.cast<cd>();
+  for (Eigen::Index k = 0; k + 1 < n; ++k) {
+    if (std::abs(M_(k + 1, k)) > std::abs(M_(k, k))) {
+      M_.row(k).segment(k, n - k).swap(M_.row(k + 1).segment(k, n - k));
+      std::swap(y_[k], y_[k + 1]);
+    }
+    if (M_(k, k) == cd(0)) continue;
+    const cd f = M_(k + 1, k) / M_(k, k);
+    if (f != cd(0)) {
+      M_.row(k + 1).segment(k, n - k) -= f * M_.row(k).segment(k, n - k);
+      y_[k + 1] -= f * y_[k];
+    }
+  }
+  for (Eigen::Index k = n - 1; k >= 0; --k) {
+    cd acc = y_[k];
+    for (Eigen::Index j = k + 1; j < n; ++j) acc -= M_(k, j) * y_[j];
+    y_[k] = acc / M_(k, k);
+  }
+  cd g = d_;
+  for (Eigen::Index i = 0; i < n; ++i) g += c_[i] * y_[i];
+  return g;
+}
+
 LinearModel c2d_zoh(const LinearModel& m, double h) {
   if (m.h_s > 0) throw LinearError("c2d_zoh: the model is already discrete");
   if (!(h > 0) || !std::isfinite(h)) throw LinearError("c2d_zoh: the interval must be > 0");
@@ -84,7 +128,8 @@ Margins loop_margins(const LinearModel& m, std::size_t in, std::size_t out, doub
   Margins r;
   r.w_min = w_min;
   r.w_max = w_max;
-  auto L = [&](double w) { return -frequency_response(m, in, out, w); };
+  const FrequencyEvaluator G(m, in, out);
+  auto L = [&](double w) { return -G(w); };
   auto gain_f = [&](double w) { return std::log(std::abs(L(w))); };  // 0 at a gain crossover
   // Phase crossover: Im L = 0 with Re L < 0.
   auto im_f = [&](double w) { return L(w).imag(); };
@@ -122,29 +167,40 @@ Margins loop_margins(const LinearModel& m, std::size_t in, std::size_t out, doub
     wp = w;
     Lp = Lw;
   }
-  r.gain_margin_db = std::numeric_limits<double>::infinity();
-  for (const auto& c : r.phase_crossovers)
-    if (std::fabs(c.value) < std::fabs(r.gain_margin_db)) {
+  const double inf = std::numeric_limits<double>::infinity();
+  r.gain_margin_db = inf;
+  r.gain_reduction_margin_db = -inf;
+  for (const auto& c : r.phase_crossovers) {
+    if (c.value >= 0 && c.value < r.gain_margin_db) {
       r.gain_margin_db = c.value;
       r.gm_w_rad_s = c.w_rad_s;
     }
-  r.phase_margin_deg = std::numeric_limits<double>::infinity();
+    if (c.value < 0 && c.value > r.gain_reduction_margin_db) {
+      r.gain_reduction_margin_db = c.value;
+      r.gmr_w_rad_s = c.w_rad_s;
+    }
+  }
+  r.phase_margin_deg = inf;
   for (const auto& c : r.gain_crossovers)
     if (std::fabs(c.value) < std::fabs(r.phase_margin_deg)) {
       r.phase_margin_deg = c.value;
       r.pm_w_rad_s = c.w_rad_s;
     }
-  // Closed loop u = y + v: (I - D) u = C x + v.
+  double lmax = 0;
+  for (int k = 0; k < 50; ++k) lmax = std::max(lmax, std::abs(L(w_min * std::pow(w_max / w_min, k / 49.0))));
+  r.active = lmax > 1e-12;
+  auto count_unstable = [&](const Eigen::MatrixXd& A) {
+    const Eigen::VectorXcd ev = A.eigenvalues();
+    int n = 0;
+    for (Eigen::Index k = 0; k < ev.size(); ++k) n += m.h_s > 0 ? std::abs(ev[k]) > 1.0 + 1e-9 : ev[k].real() > 1e-9;
+    return n;
+  };
+  r.unstable_open = count_unstable(m.A);
+  // Closed loop u = y + v: (1 - D) u = C x + v.
   const auto ii = static_cast<Eigen::Index>(in), oo = static_cast<Eigen::Index>(out);
   const double dd = 1.0 - m.D(oo, ii);
-  if (dd != 0.0) {
-    const Eigen::MatrixXd Acl = m.A + m.B.col(ii) * m.C.row(oo) / dd;
-    const Eigen::VectorXcd ev = Acl.eigenvalues();
-    bool stable = true;
-    for (Eigen::Index k = 0; k < ev.size(); ++k)
-      stable &= m.h_s > 0 ? std::abs(ev[k]) < 1.0 : ev[k].real() < 0.0;
-    r.closed_loop_stable = stable;
-  }
+  r.unstable_closed = dd != 0.0 ? count_unstable(m.A + m.B.col(ii) * m.C.row(oo) / dd) : -1;
+  r.closed_loop_stable = r.unstable_closed == 0;
   return r;
 }
 

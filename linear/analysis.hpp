@@ -30,6 +30,21 @@ std::vector<Mode> modes(const LinearModel& m, std::size_t shape_terms = 4);
 // to one output.
 cd frequency_response(const LinearModel& m, std::size_t in, std::size_t out, double w_rad_s);
 
+// The same for many frequencies: A reduced once to Hessenberg form H = Q^T A Q, each
+// frequency then an O(n^2) solve.
+class FrequencyEvaluator {
+ public:
+  FrequencyEvaluator(const LinearModel& m, std::size_t in, std::size_t out);
+  cd operator()(double w_rad_s) const;
+
+ private:
+  Eigen::MatrixXd H_;
+  Eigen::VectorXd b_, c_;
+  double d_ = 0, h_s_ = 0;
+  mutable Eigen::MatrixXcd M_;
+  mutable Eigen::VectorXcd y_;
+};
+
 // The zero-order-hold equivalent of a continuous model at interval h (matrix exponential).
 LinearModel c2d_zoh(const LinearModel& m, double h_s);
 
@@ -40,10 +55,16 @@ struct Crossing {
 struct Margins {
   std::vector<Crossing> gain_crossovers;   // |L| = 1: phase margin = 180 + arg L (deg)
   std::vector<Crossing> phase_crossovers;  // arg L = -180: gain margin = -20 log10 |L| (dB)
-  // The smallest margins (+inf when there is no crossover); with several crossovers the
-  // gain margin is the one nearest 0 dB (a reduction or an increase of gain).
-  double gain_margin_db = 0, gm_w_rad_s = 0, phase_margin_deg = 0, pm_w_rad_s = 0;
-  bool closed_loop_stable = false;  // the loop closed (u = y) has all roots stable
+  // The smallest margins (+inf when there is no crossover): the gain increase to the
+  // nearest phase crossover above 0 dB, the gain reduction to the nearest below (-inf when
+  // none: a loop not conditionally stable), the phase margin smallest in size.
+  double gain_margin_db = 0, gm_w_rad_s = 0, gain_reduction_margin_db = 0, gmr_w_rad_s = 0;
+  double phase_margin_deg = 0, pm_w_rad_s = 0;
+  bool active = true;  // |L| > 0 somewhere: false inside a dead band or an inactive regime
+  // Roots outside the stability boundary (|z| > 1, Re s > 0, beyond 1e-9) of the open loop
+  // (the loop broken) and of the closed loop (u = y).
+  int unstable_open = 0, unstable_closed = 0;
+  bool closed_loop_stable = false;  // unstable_closed == 0
   double w_min = 0, w_max = 0;      // the band searched
 };
 // The loop broken at input `in` whose return is output `out` (negative feedback

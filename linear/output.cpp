@@ -1,0 +1,222 @@
+#include "linear/output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace arfds::linear {
+
+namespace {
+std::string g17(double v) {
+  if (!std::isfinite(v)) return v > 0 ? "\"inf\"" : (v < 0 ? "\"-inf\"" : "\"nan\"");
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+std::string csvnum(double v) {
+  if (!std::isfinite(v)) return v > 0 ? "inf" : (v < 0 ? "-inf" : "nan");
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+std::string matrix_json(const Eigen::MatrixXd& M) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    s += i ? ",\n    [" : "\n    [";
+    for (Eigen::Index j = 0; j < M.cols(); ++j) s += (j ? "," : "") + g17(M(i, j));
+    s += "]";
+  }
+  return s + "]";
+}
+std::string names_json(const std::vector<std::string>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", \"" : "\"") + json_escape(v[i]) + "\"";
+  return s + "]";
+}
+}  // namespace
+
+void write_file_atomic(const std::filesystem::path& p, const std::string& text) {
+  const auto tmp = p.string() + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    if (!f) throw LinearError("cannot write " + tmp);
+    f << text;
+    f.close();
+    if (!f) throw LinearError("cannot write " + tmp);
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, p, ec);
+  if (ec) throw LinearError("cannot rename " + tmp + " to " + p.string() + ": " + ec.message());
+}
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      o += b;
+    } else {
+      o += c;
+    }
+  }
+  return o;
+}
+
+std::string model_json(const LinearModel& m, const std::vector<Mode>& md) {
+  std::ostringstream o;
+  o << "{\n  \"t_s\": " << g17(m.t_s) << ",\n  \"kind\": \"" << (m.h_s > 0 ? "discrete" : "continuous")
+    << "\",\n  \"h_s\": " << g17(m.h_s) << ",\n  \"states\": " << names_json(m.states)
+    << ",\n  \"inputs\": " << names_json(m.inputs) << ",\n  \"outputs\": " << names_json(m.outputs)
+    << ",\n  \"A\": " << matrix_json(m.A) << ",\n  \"B\": " << matrix_json(m.B) << ",\n  \"C\": " << matrix_json(m.C)
+    << ",\n  \"D\": " << matrix_json(m.D) << ",\n  \"x0\": " << matrix_json(m.x0.transpose())
+    << ",\n  \"u0\": " << matrix_json(m.u0.transpose()) << ",\n  \"y0\": " << matrix_json(m.y0.transpose())
+    << ",\n  \"modes\": [";
+  for (std::size_t k = 0; k < md.size(); ++k) {
+    const Mode& e = md[k];
+    o << (k ? ",\n    " : "\n    ") << "{\"re\": " << g17(e.eigenvalue.real()) << ", \"im\": " << g17(e.eigenvalue.imag())
+      << ", \"s_re\": " << g17(e.s.real()) << ", \"s_im\": " << g17(e.s.imag()) << ", \"wn_rad_s\": " << g17(e.wn_rad_s)
+      << ", \"zeta\": " << g17(e.zeta) << ", \"shape\": [";
+    for (std::size_t i = 0; i < e.shape.size(); ++i)
+      o << (i ? ", " : "") << "{\"state\": \"" << json_escape(m.states[e.shape[i].first]) << "\", \"rel\": " << g17(e.shape[i].second)
+        << "}";
+    o << "]}";
+  }
+  o << "],\n  \"warnings\": " << names_json(m.warnings) << "\n}\n";
+  return o.str();
+}
+
+std::string modes_text(const LinearModel& m, const std::vector<Mode>& md) {
+  std::ostringstream o;
+  char b[256];
+  std::snprintf(b, sizeof b, "%-28s %-28s %12s %9s  %s\n", m.h_s > 0 ? "eigenvalue z" : "eigenvalue s",
+                "s (1/s)", "wn (rad/s)", "zeta", "states it moves (relative size)");
+  o << b;
+  std::size_t fast = 0;
+  for (const auto& e : md) {
+    // Discrete roots within 1e-3 of z = 0 (deadbeat memories: stored inputs, past values;
+    // a defective root at 0 splits into such a ring in floating point) on one line.
+    if (m.h_s > 0 && std::abs(e.eigenvalue) < 1e-3) {
+      ++fast;
+      continue;
+    }
+    char ev[64], s[64];
+    std::snprintf(ev, sizeof ev, "%.6g%+.6gi", e.eigenvalue.real(), e.eigenvalue.imag());
+    std::snprintf(s, sizeof s, "%.6g%+.6gi", e.s.real(), e.s.imag());
+    std::snprintf(b, sizeof b, "%-28s %-28s %12.6g %9.4f  ", ev, s, e.wn_rad_s, e.zeta);
+    o << b;
+    for (std::size_t i = 0; i < e.shape.size(); ++i) {
+      std::snprintf(b, sizeof b, "%s%s (%.2g)", i ? ", " : "", m.states[e.shape[i].first].c_str(), e.shape[i].second);
+      o << b;
+    }
+    o << "\n";
+  }
+  if (fast) o << fast << (fast == 1 ? " root" : " roots") << " with |z| < 1e-3 (deadbeat: stored inputs and past values)\n";
+  return o.str();
+}
+
+std::string margins_csv(const std::vector<MarginRow>& rows) {
+  std::string s =
+      "t_s,mach,qbar_psf,loop,active,gain_margin_db,gm_w_rad_s,gain_reduction_margin_db,gmr_w_rad_s,phase_margin_deg,"
+      "pm_w_rad_s,unstable_open,unstable_closed,nonlinear_warnings\n";
+  for (const auto& r : rows)
+    s += csvnum(r.t_s) + "," + csvnum(r.mach) + "," + csvnum(r.qbar_psf) + "," + r.loop + "," + (r.m.active ? "1" : "0") + "," +
+         csvnum(r.m.gain_margin_db) + "," + csvnum(r.m.gm_w_rad_s) + "," + csvnum(r.m.gain_reduction_margin_db) + "," +
+         csvnum(r.m.gmr_w_rad_s) + "," + csvnum(r.m.phase_margin_deg) + "," + csvnum(r.m.pm_w_rad_s) + "," +
+         std::to_string(r.m.unstable_open) + "," + std::to_string(r.m.unstable_closed) + "," + std::to_string(r.warnings) + "\n";
+  return s;
+}
+
+std::string margins_json(const std::vector<MarginRow>& rows) {
+  std::ostringstream o;
+  o << "{\"rows\": [";
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto& r = rows[k];
+    o << (k ? ",\n  " : "\n  ") << "{\"t_s\": " << g17(r.t_s) << ", \"mach\": " << g17(r.mach) << ", \"qbar_psf\": " << g17(r.qbar_psf)
+      << ", \"loop\": \"" << json_escape(r.loop) << "\", \"gain_margin_db\": " << g17(r.m.gain_margin_db)
+      << ", \"gm_w_rad_s\": " << g17(r.m.gm_w_rad_s) << ", \"phase_margin_deg\": " << g17(r.m.phase_margin_deg)
+      << ", \"gain_reduction_margin_db\": " << g17(r.m.gain_reduction_margin_db) << ", \"gmr_w_rad_s\": " << g17(r.m.gmr_w_rad_s)
+      << ", \"pm_w_rad_s\": " << g17(r.m.pm_w_rad_s) << ", \"active\": " << (r.m.active ? "true" : "false")
+      << ", \"unstable_open\": " << r.m.unstable_open << ", \"unstable_closed\": " << r.m.unstable_closed
+      << ", \"nonlinear_warnings\": " << r.warnings << ", \"gain_crossovers\": [";
+    for (std::size_t i = 0; i < r.m.gain_crossovers.size(); ++i)
+      o << (i ? ", " : "") << "{\"w_rad_s\": " << g17(r.m.gain_crossovers[i].w_rad_s) << ", \"pm_deg\": " << g17(r.m.gain_crossovers[i].value) << "}";
+    o << "], \"phase_crossovers\": [";
+    for (std::size_t i = 0; i < r.m.phase_crossovers.size(); ++i)
+      o << (i ? ", " : "") << "{\"w_rad_s\": " << g17(r.m.phase_crossovers[i].w_rad_s) << ", \"gm_db\": " << g17(r.m.phase_crossovers[i].value) << "}";
+    o << "]}";
+  }
+  o << "\n]}\n";
+  return o.str();
+}
+
+std::string margins_svg(const std::vector<MarginRow>& rows, const std::string& title) {
+  const double W = 900, Hp = 260, left = 70, right = 160, top = 40, gap = 60;
+  double t0 = 1e300, t1 = -1e300;
+  for (const auto& r : rows) {
+    t0 = std::min(t0, r.t_s);
+    t1 = std::max(t1, r.t_s);
+  }
+  if (!(t1 > t0)) t1 = t0 + 1;
+  std::map<std::string, std::vector<const MarginRow*>> by_loop;
+  for (const auto& r : rows) by_loop[r.loop].push_back(&r);
+  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+  std::ostringstream o;
+  const double Ht = top + 2 * Hp + gap + 50;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << Ht << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  o << "<text x=\"" << left << "\" y=\"22\" font-size=\"15\">" << json_escape(title) << "</text>\n";
+  // Panel p: 0 gain margin (dB, clipped to [-20, 40]), 1 phase margin (deg, [-90, 180]).
+  for (int p = 0; p < 2; ++p) {
+    const double y0 = top + p * (Hp + gap), lo = p == 0 ? -20 : -90, hi = p == 0 ? 40 : 180;
+    const double pw = W - left - right;
+    auto X = [&](double t) { return left + (t - t0) / (t1 - t0) * pw; };
+    auto Y = [&](double v) { return y0 + Hp - (std::min(std::max(v, lo), hi) - lo) / (hi - lo) * Hp; };
+    o << "<rect x=\"" << left << "\" y=\"" << y0 << "\" width=\"" << pw << "\" height=\"" << Hp << "\" fill=\"none\" stroke=\"#444\"/>\n";
+    const double step = p == 0 ? 10 : 30;
+    for (double v = lo; v <= hi + 1e-9; v += step) {
+      o << "<line x1=\"" << left << "\" x2=\"" << left + pw << "\" y1=\"" << Y(v) << "\" y2=\"" << Y(v) << "\" stroke=\""
+        << (v == 0 ? "#000" : "#ddd") << "\"/>\n";
+      o << "<text x=\"" << left - 6 << "\" y=\"" << Y(v) + 4 << "\" text-anchor=\"end\">" << v << "</text>\n";
+    }
+    for (int k = 0; k <= 10; ++k) {
+      const double t = t0 + (t1 - t0) * k / 10;
+      char b[32];
+      std::snprintf(b, sizeof b, "%.0f", t);
+      o << "<text x=\"" << X(t) << "\" y=\"" << y0 + Hp + 16 << "\" text-anchor=\"middle\">" << b << "</text>\n";
+    }
+    o << "<text x=\"16\" y=\"" << y0 + Hp / 2 << "\" transform=\"rotate(-90 16 " << y0 + Hp / 2 << ")\" text-anchor=\"middle\">"
+      << (p == 0 ? "gain margin (dB)" : "phase margin (deg)") << "</text>\n";
+    int c = 0;
+    for (const auto& [loop, pts] : by_loop) {
+      std::string path;
+      bool pen = false;
+      for (const MarginRow* r : pts) {
+        const double v = p == 0 ? r->m.gain_margin_db : r->m.phase_margin_deg;
+        if (!std::isfinite(v)) {
+          pen = false;
+          continue;
+        }
+        char b[64];
+        std::snprintf(b, sizeof b, "%s%.2f,%.2f ", pen ? "L" : "M", X(r->t_s), Y(v));
+        path += b;
+        pen = true;
+      }
+      o << "<path d=\"" << path << "\" fill=\"none\" stroke=\"" << colours[c % 6] << "\" stroke-width=\"1.6\"/>\n";
+      if (p == 0)
+        o << "<text x=\"" << left + pw + 10 << "\" y=\"" << y0 + 16 + 16 * c << "\" fill=\"" << colours[c % 6] << "\">" << json_escape(loop)
+          << "</text>\n";
+      ++c;
+    }
+  }
+  o << "<text x=\"" << left + (W - left - right) / 2 << "\" y=\"" << Ht - 10 << "\" text-anchor=\"middle\">time (s); "
+    << "no point: no crossover (infinite margin)</text>\n</svg>\n";
+  return o.str();
+}
+
+}  // namespace arfds::linear

@@ -1,0 +1,30 @@
+// Files the linear commands write: JSON of a linear model and its modes, CSV and JSON of
+// margins along a trajectory, and an SVG plot of margins against time. Each file is
+// written to a temporary name and renamed, so a failure leaves no half-written file.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "linear/analysis.hpp"
+
+namespace arfds::linear {
+
+void write_file_atomic(const std::filesystem::path& p, const std::string& text);
+std::string json_escape(const std::string& s);
+std::string model_json(const LinearModel& m, const std::vector<Mode>& md);
+std::string modes_text(const LinearModel& m, const std::vector<Mode>& md);
+
+struct MarginRow {
+  double t_s = 0, mach = 0, qbar_psf = 0;
+  std::string loop;
+  Margins m;
+  std::size_t warnings = 0;
+};
+std::string margins_csv(const std::vector<MarginRow>& rows);
+std::string margins_json(const std::vector<MarginRow>& rows);
+// Gain margin (dB) and phase margin (deg) against time, one line per loop.
+std::string margins_svg(const std::vector<MarginRow>& rows, const std::string& title);
+
+}  // namespace arfds::linear

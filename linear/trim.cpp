@@ -1,0 +1,131 @@
+#include "linear/trim.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace arfds::linear {
+
+TrimResult trim(OperatingPoint& op, const TrimSpec& spec) {
+  const Diagram& d = op.diagram();
+  Simulation& sim = op.sim();
+  if (spec.free.empty() || spec.equations.empty()) throw LinearError("trim needs at least one free signal and one equation");
+  std::vector<std::uint32_t> fid, eid, forced;
+  for (const auto& f : spec.free) {
+    fid.push_back(real_signal(d, f.signal, "free"));
+    if (!std::isfinite(f.lo) || !std::isfinite(f.hi) || !std::isfinite(f.initial) || !(f.lo <= f.hi))
+      throw LinearError("free signal '" + f.signal + "': bounds must be finite with lower <= upper");
+  }
+  for (const auto& e : spec.equations) {
+    eid.push_back(real_signal(d, e.signal, "equation"));
+    if (!std::isfinite(e.target) || !(e.tolerance > 0)) throw LinearError("equation '" + e.signal + "': target and tolerance must be finite, tolerance > 0");
+  }
+  for (const auto& [name, v] : spec.force) {
+    forced.push_back(real_signal(d, name, "forced"));
+    if (!std::isfinite(v)) throw LinearError("forced signal '" + name + "' must be finite");
+  }
+  const auto n = static_cast<Eigen::Index>(fid.size()), m = static_cast<Eigen::Index>(eid.size());
+  Eigen::VectorXd lo(n), hi(n), x(n), tol(m);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    lo[j] = spec.free[static_cast<std::size_t>(j)].lo;
+    hi[j] = spec.free[static_cast<std::size_t>(j)].hi;
+    x[j] = std::min(std::max(spec.free[static_cast<std::size_t>(j)].initial, lo[j]), hi[j]);
+  }
+  for (Eigen::Index i = 0; i < m; ++i) tol[i] = spec.equations[static_cast<std::size_t>(i)].tolerance;
+  auto F = [&](const Eigen::VectorXd& v) {
+    op.restore();
+    for (std::size_t k = 0; k < forced.size(); ++k) sim.override_signal(forced[k], spec.force[k].second);
+    for (Eigen::Index j = 0; j < n; ++j) sim.override_signal(fid[static_cast<std::size_t>(j)], v[j]);
+    sim.reevaluate();
+    Eigen::VectorXd r(m);
+    for (Eigen::Index i = 0; i < m; ++i)
+      r[i] = sim.computed_value(eid[static_cast<std::size_t>(i)]) - spec.equations[static_cast<std::size_t>(i)].target;
+    if (!r.allFinite()) throw LinearError("an equation is not finite at the trial point");
+    return r;
+  };
+  auto jac = [&](const Eigen::VectorXd& v) {
+    Eigen::MatrixXd J(m, n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double dv = 1e-6 * std::max(std::fabs(v[j]), 1.0);
+      Eigen::VectorXd a = v, b = v;
+      a[j] = std::min(v[j] + dv, hi[j]);
+      b[j] = std::max(v[j] - dv, lo[j]);
+      if (a[j] == b[j]) {
+        J.col(j).setZero();
+        continue;
+      }
+      J.col(j) = (F(a) - F(b)) / (a[j] - b[j]);
+    }
+    return J;
+  };
+  auto cond = [](const Eigen::MatrixXd& J) {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+    const auto s = svd.singularValues();
+    const double smin = s[s.size() - 1];
+    return smin > 0 ? s[0] / smin : std::numeric_limits<double>::infinity();
+  };
+  auto met = [&](const Eigen::VectorXd& r) { return (r.cwiseAbs().array() <= tol.array()).all(); };
+
+  TrimResult res;
+  Eigen::VectorXd r = F(x);
+  Eigen::MatrixXd J = jac(x);
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (J.col(j).cwiseAbs().maxCoeff() == 0.0)
+      throw LinearError("the trim Jacobian is singular: free signal '" + spec.free[static_cast<std::size_t>(j)].signal +
+                        "' changes no equation at the start point");
+  double lambda = 1e-3;
+  int it = 0;
+  while (!met(r) && it < spec.max_iterations) {
+    ++it;
+    const Eigen::MatrixXd JtJ = J.transpose() * J;
+    const Eigen::VectorXd g = J.transpose() * r;
+    bool improved = false;
+    while (lambda < 1e12) {
+      Eigen::MatrixXd M = JtJ;
+      M.diagonal() += lambda * (JtJ.diagonal().array() + 1e-12).matrix();
+      Eigen::VectorXd step = M.ldlt().solve(-g);
+      Eigen::VectorXd xn = (x + step).cwiseMax(lo).cwiseMin(hi);
+      const Eigen::VectorXd rn = F(xn);
+      if (rn.squaredNorm() < r.squaredNorm()) {
+        x = xn;
+        r = rn;
+        lambda = std::max(lambda / 3, 1e-12);
+        improved = true;
+        break;
+      }
+      lambda *= 4;
+    }
+    if (!improved) break;
+    J = jac(x);
+  }
+  res.iterations = it;
+  res.converged = met(r);
+  res.condition = cond(J);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    res.values.push_back(x[j]);
+    res.at_bound.push_back(x[j] <= lo[j] || x[j] >= hi[j]);
+  }
+  for (Eigen::Index i = 0; i < m; ++i) res.residuals.push_back(r[i]);
+  if (!res.converged) {
+    Eigen::Index worst = 0;
+    (r.cwiseAbs().array() / tol.array()).maxCoeff(&worst);
+    std::ostringstream o;
+    o.precision(6);
+    o << "trim not found after " << it << " iterations: equation '" << spec.equations[static_cast<std::size_t>(worst)].signal
+      << "' = " << spec.equations[static_cast<std::size_t>(worst)].target << " misses by " << r[worst] << " (tolerance "
+      << tol[worst] << ")";
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (res.at_bound[static_cast<std::size_t>(j)])
+        o << "; free '" << spec.free[static_cast<std::size_t>(j)].signal << "' is at its bound " << x[j];
+    res.message = o.str();
+  }
+  op.restore();
+  for (auto id : fid)
+    if (!op.is_held(id)) sim.release_signal(id);
+  for (auto id : forced)
+    if (!op.is_held(id)) sim.release_signal(id);
+  return res;
+}
+
+}  // namespace arfds::linear

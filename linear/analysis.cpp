@@ -188,11 +188,15 @@ Margins loop_margins(const LinearModel& m, std::size_t in, std::size_t out, doub
     }
   double lmax = 0;
   for (int k = 0; k < 50; ++k) lmax = std::max(lmax, std::abs(L(w_min * std::pow(w_max / w_min, k / 49.0))));
-  r.active = lmax > 1e-12;
+  r.active = lmax > 1e-6;  // a loop gain below 1e-6 everywhere is no loop
+  // Roots growing faster than kGrowth (1 %/s): slower ones are trajectory modes (speed,
+  // flight-path angle, heading) that the held guidance would fly, not the autopilot's.
+  constexpr double kGrowth = 0.01;
   auto count_unstable = [&](const Eigen::MatrixXd& A) {
     const Eigen::VectorXcd ev = A.eigenvalues();
     int n = 0;
-    for (Eigen::Index k = 0; k < ev.size(); ++k) n += m.h_s > 0 ? std::abs(ev[k]) > 1.0 + 1e-9 : ev[k].real() > 1e-9;
+    for (Eigen::Index k = 0; k < ev.size(); ++k)
+      n += m.h_s > 0 ? std::abs(ev[k]) > std::exp(kGrowth * m.h_s) : ev[k].real() > kGrowth;
     return n;
   };
   r.unstable_open = count_unstable(m.A);

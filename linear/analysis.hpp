@@ -60,9 +60,9 @@ struct Margins {
   // none: a loop not conditionally stable), the phase margin smallest in size.
   double gain_margin_db = 0, gm_w_rad_s = 0, gain_reduction_margin_db = 0, gmr_w_rad_s = 0;
   double phase_margin_deg = 0, pm_w_rad_s = 0;
-  bool active = true;  // |L| > 0 somewhere: false inside a dead band or an inactive regime
-  // Roots outside the stability boundary (|z| > 1, Re s > 0, beyond 1e-9) of the open loop
-  // (the loop broken) and of the closed loop (u = y).
+  bool active = true;  // |L| > 1e-6 somewhere: false inside a dead band or an inactive regime
+  // Roots growing faster than 1 %/s (Re s > 0.01 1/s, |z| > exp(0.01 h)) of the open loop
+  // (the loop broken) and of the closed loop (u = y); slower ones are trajectory modes.
   int unstable_open = 0, unstable_closed = 0;
   bool closed_loop_stable = false;  // unstable_closed == 0
   double w_min = 0, w_max = 0;      // the band searched

@@ -59,7 +59,9 @@ const char* kMarginsHelp =
     "margins and crossovers (docs/linear.md). Along the trajectory every N s from T0 to T1,\n"
     "skipping points where the q-bar signal is below Q psf. Writes DIR/margins.csv,\n"
     "DIR/margins.json, DIR/margins.svg (margins against time) and with --bode\n"
-    "DIR/bode_<loop>_<t>.csv (frequency, magnitude dB, phase deg) at each point.\n"
+    "DIR/bode_<loop>_<t>.csv (frequency, magnitude dB, phase deg) at each point. The\n"
+    "sweep ends with the trajectory (--stop); a run failing on the way keeps the points\n"
+    "before it in the files and exits 1.\n"
     "\n"
     "  -b, --break SIG       a loop's break signal (repeatable)\n"
     "  -t, --at T            one time\n"
@@ -272,13 +274,16 @@ int cmd_margins(int argc, char** argv) {
     std::vector<MarginRow> rows;
     std::size_t points = 0;
     std::string ended;
+    bool failed = false;
     for (std::size_t k = 0; k < times.size(); ++k) {
       if (k) {
         try {
           op.advance_to(times[k]);
         } catch (const LinearError& e) {
-          if (std::string(e.what()).find("past the end of the trajectory") == std::string::npos) throw;
-          ended = e.what();  // the sweep ends with the trajectory
+          // The sweep ends with the trajectory; a run that fails on the way (a departure
+          // ending in a numerical fault) keeps the points before it and exits 1.
+          failed = std::string(e.what()).find("past the end of the trajectory") == std::string::npos;
+          ended = e.what();
           break;
         }
       }
@@ -331,14 +336,14 @@ int cmd_margins(int argc, char** argv) {
       }
     }
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
-    if (!ended.empty()) std::printf("the sweep stops: %s\n", ended.c_str());
+    if (!ended.empty()) std::printf("the sweep stops%s: %s\n", failed ? " (the trajectory failed)" : "", ended.c_str());
     std::printf("%zu points, %zu loop analyses in %.2f s\n", points, rows.size(), secs);
     if (!cm.out.empty()) {
       write_file_atomic(fs::path(cm.out) / "margins.csv", margins_csv(rows));
       write_file_atomic(fs::path(cm.out) / "margins.json", margins_json(rows));
       write_file_atomic(fs::path(cm.out) / "margins.svg", margins_svg(rows, d->name() + ": loop margins along the trajectory"));
     }
-    return kOk;
+    return failed ? kFailure : kOk;
   } catch (const LoadError& e) {
     std::cerr << e.what() << "\n";
     return kInput;

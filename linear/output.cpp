@@ -169,6 +169,7 @@ std::string margins_svg(const std::vector<MarginRow>& rows, const std::string& t
   std::ostringstream o;
   const double Ht = top + 2 * Hp + gap + 50;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << Ht << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  o << "<!-- inactive loops (zero loop gain) and loops without a crossover have no point -->\n";
   o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   o << "<text x=\"" << left << "\" y=\"22\" font-size=\"15\">" << json_escape(title) << "</text>\n";
   // Panel p: 0 gain margin (dB, clipped to [-20, 40]), 1 phase margin (deg, [-90, 180]).
@@ -190,7 +191,7 @@ std::string margins_svg(const std::vector<MarginRow>& rows, const std::string& t
       std::snprintf(b, sizeof b, "%.0f", t);
       o << "<text x=\"" << X(t) << "\" y=\"" << y0 + Hp + 16 << "\" text-anchor=\"middle\">" << b << "</text>\n";
     }
-    o << "<text x=\"16\" y=\"" << y0 + Hp / 2 << "\" transform=\"rotate(-90 16 " << y0 + Hp / 2 << ")\" text-anchor=\"middle\">"
+    o << "<text x=\"30\" y=\"" << y0 + Hp / 2 << "\" transform=\"rotate(-90 30 " << y0 + Hp / 2 << ")\" text-anchor=\"middle\">"
       << (p == 0 ? "gain margin (dB)" : "phase margin (deg)") << "</text>\n";
     int c = 0;
     for (const auto& [loop, pts] : by_loop) {
@@ -206,8 +207,9 @@ std::string margins_svg(const std::vector<MarginRow>& rows, const std::string& t
         std::snprintf(b, sizeof b, "%s%.2f,%.2f ", pen ? "L" : "M", X(r->t_s), Y(v));
         path += b;
         pen = true;
+        o << "<circle cx=\"" << X(r->t_s) << "\" cy=\"" << Y(v) << "\" r=\"2.2\" fill=\"" << colours[c % 6] << "\"/>\n";
       }
-      o << "<path d=\"" << path << "\" fill=\"none\" stroke=\"" << colours[c % 6] << "\" stroke-width=\"1.6\"/>\n";
+      o << "<path d=\"" << path << "\" fill=\"none\" stroke=\"" << colours[c % 6] << "\" stroke-width=\"1.4\"/>\n";
       if (p == 0)
         o << "<text x=\"" << left + pw + 10 << "\" y=\"" << y0 + 16 + 16 * c << "\" fill=\"" << colours[c % 6] << "\">" << json_escape(loop)
           << "</text>\n";
@@ -215,7 +217,7 @@ std::string margins_svg(const std::vector<MarginRow>& rows, const std::string& t
     }
   }
   o << "<text x=\"" << left + (W - left - right) / 2 << "\" y=\"" << Ht - 10 << "\" text-anchor=\"middle\">time (s); "
-    << "no point: no crossover (infinite margin)</text>\n</svg>\n";
+    << "no point: loop inactive or no crossover (infinite margin)</text>\n</svg>\n";
   return o.str();
 }
 

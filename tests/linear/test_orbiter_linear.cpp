@@ -110,3 +110,58 @@ TEST_CASE("orbiter sampled closed-loop model against the simulated perturbation 
   WARN("model against the run: largest difference " << err << " deg/s for a response of " << amp << " deg/s");
   CHECK(err < 0.02 * amp);
 }
+
+// The Dutch roll of the linearised airframe against the four-state lateral approximation
+// (beta, p, r, phi) in body axes built from the diagram's aero derivatives at the flight
+// condition: beta' = Yb beta + sin(alpha) p - cos(alpha) r + (g cos(theta) / V) phi,
+// [Ixx -Ixz; -Ixz Izz] [p'; r'] = qbar S b [Cl; Cn], phi' = p + tan(theta) r.
+TEST_CASE("orbiter Dutch roll against the lateral approximation from the aero derivatives", "[linear][orbiter]") {
+  auto d = Diagram::load(kOrbiter);
+  for (double t : {1500.0, 1800.0}) {
+    OperatingPoint op(d, entry_at(t));
+    const LinearModel air = linearize_continuous(op, {}, {"body.q_deg_s"});
+    const LinearModel der = linearize_continuous(
+        op, {"body.beta_deg", "body.beta_rad", "body.p_rad_s", "body.r_rad_s"}, {"aero.Cl", "aero.Cn", "aero.CY"});
+    auto per_rad = [&](int row) { return der.D(row, 0) * kRtd + der.D(row, 1); };
+    const double clb = per_rad(0), cnb = per_rad(1), cyb = per_rad(2);
+    const double clp = der.D(0, 2), clr = der.D(0, 3), cnp = der.D(1, 2), cnr = der.D(1, 3);
+    Simulation& sim = op.sim();
+    op.restore();
+    const double qbar = sim.signal("qbar_psf"), V = sim.signal("body.V_ft_s");
+    const double alpha = sim.signal("body.alpha_rad"), theta = sim.signal("body.theta_deg") / kRtd;
+    auto P = [&](const char* n) { return sim.param(*d->find_param(n)); };
+    const double S = P("S"), b = P("SPAN"), m = P("WEIGHT") / 32.174, Ixx = P("EX"), Izz = P("EZ"), Ixz = P("EXZ");
+    Eigen::Matrix2d I;
+    I << Ixx, -Ixz, -Ixz, Izz;
+    const Eigen::Matrix2d Ii = I.inverse();
+    const double qsb = qbar * S * b;
+    // rows p', r' per (beta, p, r)
+    Eigen::Matrix<double, 2, 3> mom;
+    mom << clb, clp, clr, cnb, cnp, cnr;
+    const Eigen::Matrix<double, 2, 3> acc = Ii * (qsb * mom);
+    Eigen::Matrix4d A;
+    A << qbar * S * cyb / (m * V), std::sin(alpha), -std::cos(alpha), 32.174 * std::cos(theta) / V,
+        acc(0, 0), acc(0, 1), acc(0, 2), 0,
+        acc(1, 0), acc(1, 1), acc(1, 2), 0,
+        0, 1, std::tan(theta), 0;
+    LinearModel lat;
+    lat.A = A;
+    lat.states = {"beta", "p", "r", "phi"};
+    const auto ml = modes(lat);
+    const Mode* dr_approx = nullptr;
+    for (const auto& e : ml)
+      if (e.eigenvalue.imag() > 0) dr_approx = &e;
+    REQUIRE(dr_approx);
+    // The linearised airframe's complex mode nearest it.
+    const Mode* dr = nullptr;
+    const auto ma = modes(air, 12);
+    for (const auto& e : ma)
+      if (e.eigenvalue.imag() > 0 && (!dr || std::abs(e.eigenvalue - dr_approx->eigenvalue) < std::abs(dr->eigenvalue - dr_approx->eigenvalue)))
+        dr = &e;
+    REQUIRE(dr);
+    WARN("t = " << t << " s: Dutch roll wn " << dr->wn_rad_s << " rad/s zeta " << dr->zeta << " (approximation "
+                << dr_approx->wn_rad_s << ", " << dr_approx->zeta << "); Cn_beta " << cnb << " Cl_beta " << clb << " /rad");
+    CHECK(dr->wn_rad_s == Approx(dr_approx->wn_rad_s).epsilon(0.05));
+    CHECK(dr->zeta == Approx(dr_approx->zeta).margin(0.03));
+  }
+}

@@ -263,7 +263,9 @@ int cmd_margins(int argc, char** argv) {
   }
   try {
     auto d = load(argv[optind]);
-    for (const auto& b : breaks) real_signal(*d, b, "break");
+    for (const auto& b : breaks)
+      if (d->signals()[real_signal(*d, b, "break")].producer < 0)
+        throw LinearError("break signal '" + b + "' is a free input: no block computes it, so there is no loop to break there");
     const auto qid = real_signal(*d, qsig, "q-bar");
     const auto mid = real_signal(*d, msig, "Mach");
     if (!cm.out.empty()) make_dir(cm.out);

@@ -58,6 +58,9 @@ TEST_CASE("arfds linearize and margins refuse bad input clearly", "[linear][cli]
   o = run("margins " + kOrbiter + kEntry + "--break autopilot.elevator.qbar_lt_2 --at 1500 --out " + dir);
   CHECK(o.rc == 3);
   CHECK_THAT(o.text, Catch::Contains("is not real"));
+  o = run("margins " + std::string(ARFDS_SOURCE_DIR) + "/tests/linear/free_input.yaml --break u --at 0 --out " + dir);
+  CHECK(o.rc == 3);
+  CHECK_THAT(o.text, Catch::Contains("is a free input"));
   o = run("linearize " + kOrbiter + kEntry + "--at 5000 --input autopilot.elevator.dlec.y --output body.q_deg_s --out " + dir);
   CHECK(o.rc == 3);
   CHECK_THAT(o.text, Catch::Contains("past the end of the trajectory"));

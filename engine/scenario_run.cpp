@@ -334,6 +334,7 @@ void ScenarioRun::open_outputs() {
 
 void ScenarioRun::reset() {
   if (sim_.started()) throw RunError("run '" + name_ + "' was already reset (started)");
+  if (hooks_ && hooks_->before_reset) hooks_->before_reset(*this);
   apply_switch_parameters();
   sim_.start();
   open_outputs();
@@ -492,6 +493,7 @@ RunResult ScenarioRun::go(double t_max) {
           f();
         }
       }
+      if (hooks_ && hooks_->between_steps && !stop_requested_) hooks_->between_steps(*this);
       const bool user_quit = !stop_requested_ && t + h <= t_max + tol && single && !hooks_->prompt(*this);
       if (user_quit) stop("user");
       // The run ends at the last step not after t_max.

@@ -42,6 +42,13 @@ struct RunHooks {
   // Called between steps (throttle it yourself).
   std::function<void(const ScenarioRun&)> progress;
   bool check_only = false;  // `arfds check`: start and hold only, no integration
+  // A front end that steers runs live (`arfds console`). before_reset: at reset(), before
+  // the run parameters are applied (set parameters here; they win over the script's).
+  // between_steps: after the commands at t_n (step 3), before the end checks; it may set
+  // inputs, override or release signals, log, stop() the run, or block (hold). Commands
+  // from outside thus take effect between steps only, never inside one.
+  std::function<void(ScenarioRun&)> before_reset;
+  std::function<void(ScenarioRun&)> between_steps;
   // Wall-clock limit (`arfds run --time-limit S`): go() checks it every 1024
   // steps and throws TimeLimitError(time_limit_message(time_limit_s)).
   std::optional<std::chrono::steady_clock::time_point> deadline;

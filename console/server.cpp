@@ -78,6 +78,7 @@ struct Server::Impl {
 
     http.set_payload_max_length(8192);
     http.set_keep_alive_max_count(1000);
+    http.set_keep_alive_timeout(1);  // Ctrl-C: idle connections close within a second
     // Every request: the token first (403 without it), and never a cache.
     http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
       res.set_header("Cache-Control", "no-store");

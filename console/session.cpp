@@ -156,6 +156,7 @@ void Session::run_take() {
   so.limits.instructions = 0;  // the console session is open-ended (the operator stops it)
   so.hooks.before_reset = [this](ScenarioRun& r) { before_reset(r); };
   so.hooks.between_steps = [this](ScenarioRun& r) { between_steps(r); };
+  so.hooks.after_stop = [this](const ScenarioRun& r) { publish(r, true); };
   ScenarioOutcome o = run_scenario(opt_.script, so);
   if (!recording_) {
     std::error_code ec;

@@ -524,6 +524,7 @@ RunResult ScenarioRun::go(double t_max) {
       }
     }
     r.steps = sim_.steps_taken();
+    if (hooks_ && hooks_->after_stop) hooks_->after_stop(*this);
     std::vector<std::pair<std::string, double>> vals = r.values;
     log_at(r.t_s, "stop", r.stop_reason, vals);
     r.table_clamps = collect_findings();

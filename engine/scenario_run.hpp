@@ -49,6 +49,9 @@ struct RunHooks {
   // from outside thus take effect between steps only, never inside one.
   std::function<void(ScenarioRun&)> before_reset;
   std::function<void(ScenarioRun&)> between_steps;
+  // After a stop (any reason but a fault), at the last step's state, before the files are
+  // committed: the front end's last look at the run.
+  std::function<void(const ScenarioRun&)> after_stop;
   // Wall-clock limit (`arfds run --time-limit S`): go() checks it every 1024
   // steps and throws TimeLimitError(time_limit_message(time_limit_s)).
   std::optional<std::chrono::steady_clock::time_point> deadline;

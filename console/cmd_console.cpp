@@ -28,7 +28,7 @@ volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
 const char* kUsage =
-    "usage: arfds console SCENARIO.lua [--port N] [--bind ADDR] [--out DIR] [--open]\n"
+    "usage: arfds console SCENARIO.lua [--port N] [--bind ADDR] [--out DIR] [--refresh HZ] [--open]\n"
     "\n"
     "Serve a live control station for the scenario: RESET / HOLD / OPERATE, speed, switches,\n"
     "parameters, overrides, a digital display, event lights, a strip chart, RECORD / ERASE.\n"
@@ -37,6 +37,7 @@ const char* kUsage =
     "  --bind ADDR   address to listen on (default 127.0.0.1; anything else is reachable\n"
     "                from other machines: a warning is printed)\n"
     "  --out DIR     recorded takes go to DIR/take-NNN (default ./console-runs)\n"
+    "  --refresh HZ  telemetry frames per second to the page (default 25, 1-100)\n"
     "  --open        open the page in a browser (xdg-open)\n";
 
 int cmd_console(int argc, char** argv) {
@@ -44,13 +45,15 @@ int cmd_console(int argc, char** argv) {
                                     {"bind", required_argument, nullptr, 'b'},
                                     {"out", required_argument, nullptr, 'o'},
                                     {"open", no_argument, nullptr, 'O'},
+                                    {"refresh", required_argument, nullptr, 'r'},
                                     {"help", no_argument, nullptr, 'h'},
                                     {nullptr, 0, nullptr, 0}};
   arfds::console::ServerOptions so;
   fs::path out = "console-runs";
   bool open = false;
+  double refresh_hz = 25.0;
   optind = 1;
-  for (int c; (c = getopt_long(argc, argv, "p:b:o:Oh", longopts, nullptr)) != -1;) {
+  for (int c; (c = getopt_long(argc, argv, "p:b:o:Or:h", longopts, nullptr)) != -1;) {
     switch (c) {
       case 'p': {
         char* end = nullptr;
@@ -65,6 +68,15 @@ int cmd_console(int argc, char** argv) {
       case 'b': so.bind = optarg; break;
       case 'o': out = optarg; break;
       case 'O': open = true; break;
+      case 'r': {
+        char* end = nullptr;
+        refresh_hz = std::strtod(optarg, &end);
+        if (!end || *end || !(refresh_hz >= 1.0 && refresh_hz <= 100.0)) {
+          std::fprintf(stderr, "arfds console: --refresh must be 1-100 frames per second, not '%s'\n", optarg);
+          return 2;
+        }
+        break;
+      }
       case 'h': std::fputs(kUsage, stdout); return 0;
       default: std::fputs(kUsage, stderr); return 2;
     }
@@ -90,6 +102,7 @@ int cmd_console(int argc, char** argv) {
   arfds::console::SessionOptions o;
   o.script = fs::absolute(script).lexically_normal();
   o.out_dir = fs::absolute(out).lexically_normal();
+  o.publish_hz = refresh_hz;
   arfds::console::Session session(o);
   try {
     session.start();

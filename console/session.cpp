@@ -138,6 +138,8 @@ void Session::run_take() {
   steps_to_go_ = 0;
   anchored_ = false;
   overruns_ = 0;
+  operate_s_ = 0;
+  operating_ = false;
   take_changes_.clear();
   take_params_.clear();
   ended_ = false;
@@ -156,7 +158,10 @@ void Session::run_take() {
   so.limits.instructions = 0;  // the console session is open-ended (the operator stops it)
   so.hooks.before_reset = [this](ScenarioRun& r) { before_reset(r); };
   so.hooks.between_steps = [this](ScenarioRun& r) { between_steps(r); };
-  so.hooks.after_stop = [this](const ScenarioRun& r) { publish(r, true); };
+  so.hooks.after_stop = [this](const ScenarioRun& r) {
+    operate_clock(false);
+    publish(r, true);
+  };
   ScenarioOutcome o = run_scenario(opt_.script, so);
   if (!recording_) {
     std::error_code ec;
@@ -310,14 +315,17 @@ void Session::apply(ScenarioRun& run, const Command& c) {
       case Kind::Hold:
         mode_ = Mode::Hold;
         anchored_ = false;
+        operate_clock(false);
         break;
       case Kind::Operate:
         mode_ = Mode::Operate;
+        operate_clock(true);
         anchored_ = false;
         steps_to_go_ = 0;
         break;
       case Kind::Step:
         mode_ = Mode::Hold;
+        operate_clock(false);
         steps_to_go_ = c.count;
         break;
       case Kind::Speed:
@@ -415,6 +423,13 @@ void Session::apply(ScenarioRun& run, const Command& c) {
   }
 }
 
+void Session::operate_clock(bool on) {
+  const auto now = Clock::now();
+  if (operating_) operate_s_ += std::chrono::duration<double>(now - operate_since_).count();
+  operating_ = on;
+  operate_since_ = now;
+}
+
 void Session::add_log(Change c) {
   std::lock_guard<std::mutex> lk(mu_);
   log_.push_back(std::move(c));
@@ -432,6 +447,7 @@ void Session::publish(const ScenarioRun& run, bool force) {
   s += mode_name(mode_.load());
   s += "\",\"t\":" + num(run.time()) + ",\"step\":" + std::to_string(run.sim().steps_taken()) +
        ",\"overruns\":" + std::to_string(overruns_) + ",\"speed\":" + num(speed_) +
+       ",\"operate_s\":" + num(operate_s_ + (operating_ ? std::chrono::duration<double>(now - operate_since_).count() : 0.0)) +
        ",\"rec\":" + (recording_ ? "true" : "false") + ",\"take\":" + std::to_string(take_number_) +
        ",\"run\":" + quote(run.name());
   std::lock_guard<std::mutex> lk(mu_);

@@ -141,6 +141,11 @@ class Session {
   double anchor_t_ = 0;
   bool anchored_ = false;
   std::int64_t overruns_ = 0;
+  // Wall-clock seconds spent in OPERATE this take (the page's achieved rate, the benchmark).
+  double operate_s_ = 0;
+  std::chrono::steady_clock::time_point operate_since_;
+  bool operating_ = false;
+  void operate_clock(bool on);
   std::chrono::steady_clock::time_point last_publish_;
   std::atomic<std::uint64_t> seq_{0};
   std::string frame_json_;

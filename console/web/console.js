@@ -5,11 +5,11 @@
   const token = new URLSearchParams(location.search).get("token") || "";
   const q = (extra) => "?token=" + encodeURIComponent(token) + (extra || "");
   const $ = (id) => document.getElementById(id);
-  const STRIP_POINTS = 750;     // per channel: 30 s at 25 frames/s
+  const STRIP_POINTS = 400;     // per channel: 16 s at 25 frames/s
   const st = {
     client: "", control: false, params: {}, signals: {}, values: {}, panel: null,
     watch: [], index: {}, wgen: -1, frames: 0, take: -1, lastT: -Infinity,
-    strip: [], xyHV: [], xyTrack: [], mode: "", log: 0, stripDraws: 0,
+    strip: [], xyHV: [], xyTrack: [], firstLit: {}, mode: "", log: 0, stripDraws: 0,
   };
   window.arfdsConsole = st;  // for tests and the curious
 
@@ -203,8 +203,9 @@
   function makeGraph(ch, i) {
     if (ch.g) ch.g.destroy();
     ch.g = new Dygraph(ch.el, [[0, null]], {
-      labels: ["t [s]", ch.signal ? `${i + 1}: ${ch.signal} [${unitOf(ch.signal)}]` : `${i + 1}: -`],
-      legend: "always", labelsDivWidth: 240, axisLabelFontSize: 9, xAxisHeight: 14, yAxisLabelWidth: 44,
+      labels: ["t [s]", ch.signal ? `${ch.signal} [${unitOf(ch.signal)}]` : "-"],
+      ylabel: ch.signal ? `${i + 1}  [${unitOf(ch.signal)}]` : `${i + 1}`, yLabelWidth: 12, axisLabelWidth: 40,
+      legend: "never", axisLabelFontSize: 9, xAxisHeight: 14, yAxisLabelWidth: 44,
       strokeWidth: 1.2, colors: ["#1346a8"], animatedZooms: false, interactionModel: {},
       labelsSeparateLines: false, drawGrid: true, gridLineColor: "#d4d4c8",
     });
@@ -252,6 +253,7 @@
       st.take = f.take;
       st.strip.forEach((c) => (c.data = []));
       st.xyHV = []; st.xyTrack = [];
+      st.firstLit = {};
     }
     const newPoint = f.t !== st.lastT;
     st.lastT = f.t;
@@ -266,7 +268,11 @@
     $("btn-record").classList.toggle("active", !!f.rec);
     $("btn-record").textContent = f.rec ? "RECORD OFF" : "RECORD";
     if (f.control !== st.control) setControl(!!f.control);
-    if (st.lights) st.lights.forEach((l, i) => $("light-" + i).classList.toggle("on", lit(l, val(f, l.signal))));
+    if (st.lights) st.lights.forEach((l, i) => {
+      const on = lit(l, val(f, l.signal));
+      $("light-" + i).classList.toggle("on", on);
+      if (on && l.num && !(l.num in st.firstLit)) st.firstLit[l.num] = f.t;  // when each light first lit
+    });
     document.querySelectorAll("#display td.v").forEach((td) => (td.textContent = fmt(val(f, td.dataset.signal))));
     if (newPoint && f.v.length) {
       for (const ch of st.strip) {
@@ -289,6 +295,7 @@
     for (const ch of st.strip)
       if (ch.signal && ch.data.length) ch.g.updateOptions({file: ch.data});
     st.stripDraws++;
+    if (st.stripDraws % 3) return;  // the X-Y plots at a third of the strip chart's rate
     drawXY($("xy-hv"), st.xyHV, "V [ft/s]", "h [ft]");
     const rw = st.panel.runway;
     drawXY($("xy-track"), st.xyTrack, "longitude [deg]", "latitude [deg]", rw ? [rw.lon_deg, rw.lat_deg] : null);

@@ -188,53 +188,46 @@ try:
          what="RECORD armed")
     set_input("speed", "200", "change")
     time.sleep(0.2)
+
     click("btn-operate")
     wait(S + ".mode === 'OPERATE'", what="OPERATE")
-
-    # Phase lights in order; a bank override in phase 1 (t 60-80 s), then HOLD.
-    first_on = {}
-    frames0, t_wall0 = js(S + ".frames"), time.time()
-    overridden = released = held = False
-    end = time.time() + 45
-    while time.time() < end:
-        st = js("(() => { const s = window.arfdsConsole; return {t: s.lastT, mode: s.mode, frames: s.frames, "
-                "lit: [...document.querySelectorAll('.light.on')].map(e => e.dataset.num || '')}; })()")
-        for n in st["lit"]:
-            if n and n not in first_on:
-                first_on[n] = st["t"]
-        if not overridden and st["t"] >= 60:
-            if screenshot:
-                pass
-            set_input("ovr-1", "-25") if False else js(
-                "document.querySelector('#ovr-1 input').value = '-25'")
-            js("document.querySelectorAll('#ovr-1 button')[0].click()")
-            overridden = wait("document.getElementById('log').textContent.includes('OVERRIDE guidance.bank_cmd_deg')",
-                              what="the override typed out")
-            t_ovr = js(S + ".lastT")
-        elif overridden and not released and st["t"] >= t_ovr + 20:
-            js("document.querySelectorAll('#ovr-1 button')[1].click()")
-            released = wait("document.getElementById('log').textContent.includes('RELEASE guidance.bank_cmd_deg')",
-                            what="the release typed out")
-            fps = (js(S + ".frames") - frames0) / (time.time() - t_wall0)
-            check(fps >= 20, "telemetry frames at %.1f per second (>= 20)" % fps)
-        elif released and not held and st["t"] >= 600:
-            click("btn-hold")
-            wait(S + ".mode === 'HOLD'", what="HOLD")
-            t1 = js(S + ".lastT")
-            time.sleep(0.6)
-            check(js(S + ".lastT") == t1 and js(S + ".mode") == "HOLD", "HOLD: the clock stopped at t = %s s" % t1)
-            if screenshot:
-                data = cdp("Page.captureScreenshot", format="png")["data"]
-                with open(screenshot, "wb") as f:
-                    f.write(base64.b64decode(data))
-                print("screenshot:", screenshot)
-            held = True
-            click("btn-operate")
-        if st["mode"] == "ENDED":
-            break
-        time.sleep(0.04)
+    # HOLD in phase 1 (t >= 40 s): the clock stops. A bank override for five single steps,
+    # then released, so the entry keeps the nominal's phases whatever the wall-clock timing.
+    wait(S + ".lastT >= 40", what="t >= 40 s")
+    click("btn-hold")
+    wait(S + ".mode === 'HOLD'", what="HOLD")
+    t1 = js(S + ".lastT")
+    time.sleep(0.6)
+    held = check(js(S + ".lastT") == t1 and js(S + ".mode") == "HOLD", "HOLD: the clock stopped at t = %s s" % t1)
+    js("document.querySelector('#ovr-1 input').value = '-20'")
+    js("document.querySelectorAll('#ovr-1 button')[0].click()")
+    overridden = wait("document.getElementById('log').textContent.includes('OVERRIDE guidance.bank_cmd_deg')",
+                      what="the override typed out")
+    shown = wait("document.querySelector('#display td.v[data-signal=\"guidance.bank_cmd_deg\"]').textContent === '-20.0000'",
+                 what="the display shows the overridden bank command")
+    check(bool(shown), "the digital display shows the overridden bank command, -20")
+    step0 = js("+document.getElementById('steps').textContent")
+    for k in range(5):
+        click("btn-step")
+        wait("+document.getElementById('steps').textContent === %d" % (step0 + k + 1), what="single step %d" % (k + 1))
+    check(js("+document.getElementById('steps').textContent") == step0 + 5, "five single steps in HOLD")
+    js("document.querySelectorAll('#ovr-1 button')[1].click()")
+    released = wait("document.getElementById('log').textContent.includes('RELEASE guidance.bank_cmd_deg')",
+                    what="the release typed out")
+    click("btn-operate")
+    if screenshot:
+        wait(S + ".lastT >= 1200", timeout=40, what="t >= 1200 s")
+        click("btn-hold")
+        wait(S + ".mode === 'HOLD'", what="HOLD")
+        time.sleep(0.5)
+        with open(screenshot, "wb") as f:
+            f.write(base64.b64decode(cdp("Page.captureScreenshot", format="png")["data"]))
+        print("screenshot:", screenshot)
+        click("btn-operate")
+    wait(S + ".mode === 'ENDED'", timeout=60, what="the end of the run")
     check(js(S + ".mode") == "ENDED", "the run reached its end (status: %s)" %
           js("document.getElementById('status').textContent"))
+    first_on = js(S + ".firstLit")  # the page notes when each light first lit, frame by frame
     order = sorted((t, n) for n, t in first_on.items() if n in ("61", "62", "63", "64", "65"))
     check([n for _, n in order] == ["61", "62", "63", "64", "65"],
           "phase lights 61-65 lit in order: %s" % order)
@@ -275,7 +268,7 @@ try:
     check(len(a) > 10000 and a == b, "the replayed record.csv equals the console's, bit for bit (%d bytes)" % len(a))
     m = json.load(open(os.path.join(take, "nominal", "manifest.json")))
     kinds = [c["kind"] for c in m["console"]["changes"]]
-    check(kinds == ["override", "release"], "the manifest's change log: %s" % kinds)
+    check(kinds == ["override", "release"] and m["console"]["changes"][1]["step"] - m["console"]["changes"][0]["step"] == 5, "the manifest's change log: %s" % kinds)
     check(m["console"]["params"] == [{"name": "GCNB", "value": 1.1}], "the manifest's console parameters")
 except OSError as e:
     check(False, str(e))

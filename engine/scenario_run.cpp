@@ -406,6 +406,7 @@ void ScenarioRun::open_outputs() {
 
 void ScenarioRun::reset() {
   if (sim_.started()) throw RunError("run '" + name_ + "' was already reset (started)");
+  if (hooks_ && hooks_->before_reset) hooks_->before_reset(*this);
   apply_switch_parameters();
   sim_.start();
   open_outputs();
@@ -573,6 +574,7 @@ RunResult ScenarioRun::go(double t_max) {
           f();
         }
       }
+      if (hooks_ && hooks_->between_steps && !stop_requested_) hooks_->between_steps(*this);
       const bool user_quit = !stop_requested_ && t + h <= t_max + tol && single && !hooks_->prompt(*this);
       if (user_quit) stop("user");
       // The run ends at the last step not after t_max.
@@ -604,6 +606,7 @@ RunResult ScenarioRun::go(double t_max) {
       }
     }
     r.steps = sim_.steps_taken();
+    if (hooks_ && hooks_->after_stop) hooks_->after_stop(*this);
     std::vector<std::pair<std::string, double>> vals = r.values;
     log_at(r.t_s, "stop", r.stop_reason, vals);
     r.table_clamps = collect_findings();

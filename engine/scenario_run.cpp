@@ -251,6 +251,7 @@ void ScenarioRun::log(const std::string& kind, const std::string& text,
 
 void ScenarioRun::log_at(double t, const std::string& kind, const std::string& text,
                          const std::vector<std::pair<std::string, double>>& values) {
+  if (hooks_ && hooks_->event) hooks_->event(*this, t, kind, text, values);
   if (events_.is_open())
     events_.add(t, kind, text, values);
   else
@@ -406,7 +407,7 @@ bool ScenarioRun::check_stops(RunResult& r) {
   // Linear interpolation of the chosen signals between t_{n-1} and t_n.
   for (std::size_t i = 0; i < chosen_.size(); ++i)
     tmp_[i] = best_interp ? prev_[i] + best_f * (cur_[i] - prev_[i]) : cur_[i];
-  if (csv_.is_open() && (csv_.rows() == 0 || csv_.last_time() < best_t)) csv_.row(best_t, tmp_.data());
+  if (row_pending(best_t)) write_row(best_t, tmp_.data());
   for (std::size_t i = 0; i < chosen_.size(); ++i)
     r.values.emplace_back(chosen_names_[i], tmp_[i]);
   return true;
@@ -451,7 +452,7 @@ RunResult ScenarioRun::go(double t_max) {
       const double t = sim_.time();
       gather(cur_);
       if (check_stops(r)) break;
-      if (csv_.is_open() && schedule_.due(t, h)) csv_.row(t, cur_.data());
+      if (recording() && schedule_.due(t, h)) write_row(t, cur_.data());
       // Commands, by index: a command may add commands.
       for (std::size_t i = 0; i < timed_.size() && !stop_requested_; ++i) {
         if (timed_[i].t_next > t + tol) continue;
@@ -500,7 +501,7 @@ RunResult ScenarioRun::go(double t_max) {
         r.t_s = t;
         for (std::size_t i = 0; i < chosen_.size(); ++i)
           r.values.emplace_back(chosen_names_[i], cur_[i]);
-        if (csv_.is_open() && (csv_.rows() == 0 || csv_.last_time() < t)) csv_.row(t, cur_.data());
+        if (row_pending(t)) write_row(t, cur_.data());
         break;
       }
       if (hooks_ && hooks_->progress) hooks_->progress(*this);
@@ -538,7 +539,7 @@ RunResult ScenarioRun::go(double t_max) {
       f.steps = sim_.steps_taken();
       if (have_good) {
         for (std::size_t i = 0; i < chosen_.size(); ++i) f.values.emplace_back(chosen_names_[i], prev_[i]);
-        if (csv_.is_open() && (csv_.rows() == 0 || csv_.last_time() < t_good)) csv_.row(t_good, prev_.data());
+        if (row_pending(t_good)) write_row(t_good, prev_.data());
       }
       log_at(sim_.time(), "fault", e.what(), f.values);
       f.table_clamps = collect_findings();
@@ -618,6 +619,13 @@ void ScenarioRun::finish_files(const RunResult& r, const std::string& fault) {
   m.fault = fault;
   if (!r.table_clamps.empty()) m.table_clamps_json = findings_json(r.table_clamps);
   write_manifest(out_dir_ / "manifest.json", m);
+}
+
+void ScenarioRun::write_row(double t, const double* values) {
+  if (csv_.is_open()) csv_.row(t, values);
+  if (hooks_ && hooks_->row && !recorded_.empty()) hooks_->row(*this, t, values);
+  ++rows_;
+  last_row_t_ = t;
 }
 
 void ScenarioRun::abandon_files() {

@@ -46,6 +46,13 @@ struct RunHooks {
   // steps and throws TimeLimitError(time_limit_message(time_limit_s)).
   std::optional<std::chrono::steady_clock::time_point> deadline;
   double time_limit_s = 0.0;
+  // What the run writes to its files, as it writes it, whether or not it writes files
+  // (front ends that keep results in memory: python/). row: the recorded signals
+  // (record()'s order) at t_s; event: each event-log entry.
+  std::function<void(const ScenarioRun&, double t_s, const double* values)> row;
+  std::function<void(const ScenarioRun&, double t_s, const std::string& kind, const std::string& text,
+                     const std::vector<std::pair<std::string, double>>& values)>
+      event;
 };
 
 struct RunResult {
@@ -194,6 +201,10 @@ class ScenarioRun {
   void finish_files(const RunResult& r, const std::string& fault = "");
   std::vector<Finding> collect_findings() const;
   void abandon_files();
+  // A history row: to record.csv and RunHooks::row. A row at t is written once (rows_, last_row_t_).
+  bool recording() const { return csv_.is_open() || (hooks_ && hooks_->row && !recorded_.empty()); }
+  bool row_pending(double t) const { return recording() && (rows_ == 0 || last_row_t_ < t); }
+  void write_row(double t, const double* values);
 
   std::string name_;
   Simulation sim_;
@@ -211,6 +222,8 @@ class ScenarioRun {
   RecordSchedule schedule_;
   std::optional<double> every_s_;
   CsvRecorder csv_;
+  std::int64_t rows_ = 0;
+  double last_row_t_ = 0.0;
   EventLog events_;
 
   std::vector<Stop> stops_;

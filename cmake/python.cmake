@@ -1,0 +1,77 @@
+# The Python module `arfds` (python/, docs/python.md): pybind11 bindings (python/src) and a
+# pure-Python package around them (python/arfds), laid out in ${CMAKE_BINARY_DIR}/python so
+# that `PYTHONPATH=build/python /usr/bin/python3 -c "import arfds"` works. Built against
+# Debian's Python 3.11 (/usr/bin/python3), whatever `python3` comes first on PATH.
+option(ARFDS_PYTHON "Build the Python module (needs pybind11-dev, python3-dev, python3-numpy)" ON)
+if(NOT ARFDS_PYTHON)
+  return()
+endif()
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 3.11 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "arfds python: no Python 3 development files or pybind11; module not built")
+  return()
+endif()
+
+# A shared object needs position-independent code: the layers again, compiled with -fPIC
+# into objects of their own (the programs keep their position-dependent objects).
+set(arfds_py_layers)
+set(prev "")
+foreach(layer engine blocks models/physics models/orbiter)
+  string(REPLACE "/" "_" lname ${layer})
+  file(GLOB_RECURSE lsrcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  add_library(arfds_py_${lname} OBJECT EXCLUDE_FROM_ALL ${lsrcs})
+  target_include_directories(arfds_py_${lname} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  set_target_properties(arfds_py_${lname} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  # Calls inside the module bind locally, as in the programs (no interposition of its symbols).
+  target_compile_options(arfds_py_${lname} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+  if(prev)
+    target_link_libraries(arfds_py_${lname} PUBLIC ${prev})
+  else()
+    # What arfds_engine links and defines (CMakeLists.txt).
+    target_link_libraries(arfds_py_engine PUBLIC yaml-cpp Eigen3::Eigen PkgConfig::LUA Threads::Threads)
+    target_compile_definitions(arfds_py_engine PUBLIC ARFDS_VERSION="${PROJECT_VERSION}")
+    if(ARFDS_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+      target_link_libraries(arfds_py_engine PUBLIC ${ARFDS_LIBMVEC})
+      target_compile_definitions(arfds_py_engine PUBLIC ARFDS_HAVE_LIBMVEC=1)
+    endif()
+  endif()
+  if(lname STREQUAL "blocks")
+    target_link_libraries(arfds_py_blocks PUBLIC PkgConfig::MUPARSER)
+  endif()
+  set(prev arfds_py_${lname})
+  list(APPEND arfds_py_layers arfds_py_${lname})
+endforeach()
+
+file(GLOB arfds_py_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/src/*.cpp)
+pybind11_add_module(arfds_python MODULE ${arfds_py_srcs})
+# Linked directly, an object library's objects are part of the module (the block types'
+# registration objects included).
+target_link_libraries(arfds_python PRIVATE ${arfds_py_layers})
+target_include_directories(arfds_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(arfds_python PROPERTIES OUTPUT_NAME _arfds
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/arfds)
+
+# The pure-Python package beside the extension (copied at build time, so edits show).
+file(GLOB arfds_py_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/arfds/*.py)
+set(arfds_py_copied)
+foreach(f ${arfds_py_files})
+  get_filename_component(fn ${f} NAME)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/python/arfds/${fn}
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${CMAKE_BINARY_DIR}/python/arfds/${fn}
+                     DEPENDS ${f})
+  list(APPEND arfds_py_copied ${CMAKE_BINARY_DIR}/python/arfds/${fn})
+endforeach()
+add_custom_target(arfds_python_package ALL DEPENDS ${arfds_py_copied})
+add_dependencies(arfds_python arfds_python_package)
+
+# pytest (python/tests) under ctest (python/run_tests.py says how a sanitizer build runs it).
+add_test(NAME python COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_tests.py
+         --pypath ${CMAKE_BINARY_DIR}/python --tests ${CMAKE_CURRENT_SOURCE_DIR}/python/tests
+         --arfds $<TARGET_FILE:arfds> --src ${CMAKE_CURRENT_SOURCE_DIR}
+         --work ${CMAKE_BINARY_DIR}/python-tests --sanitize ${ARFDS_SANITIZE} --cxx ${CMAKE_CXX_COMPILER})
+set_tests_properties(python PROPERTIES LABELS python TIMEOUT 600 SKIP_RETURN_CODE 77)

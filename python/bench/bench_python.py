@@ -1,0 +1,58 @@
+"""Benchmarks of the Python module (figures in docs/python.md, "Speed"):
+
+1. the nominal entry flown through Python as bench/bench_nominal.cpp flies it (25 steps/s,
+   RK2, ten signals recorded at 1 Hz into memory, to the interface): the median of the
+   wall times of go(), to compare with bench_nominal's BM_NominalEntry;
+2. to_pandas() of an every-step nominal history (about 47,000 rows x 70 signals).
+
+    PYTHONPATH=build/python /usr/bin/python3 python/bench/bench_python.py [repeats]
+"""
+import os
+import statistics
+import sys
+import time
+
+import arfds
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+NAMES = ["h_ft", "V_fps", "phase", "range_nmi", "qbar_psf", "body.alpha_deg", "body.phi_deg",
+         "body.beta_deg", "guidance.alpha_cmd_deg", "guidance.bank_cmd_deg"]
+
+
+def nominal(model, names, every):
+    run = model.run(steps_per_second=25, scheme="RK2")
+    run.record(names, every=every)
+    run.stop_when("interface", {"all": [{"signal": "h_ft", "below": 70000},
+                                        {"signal": "V_fps", "below": 1500}]})
+    run.stop_when("impact", signal="h_ft", below=0)
+    return run
+
+
+def main(repeats=15):
+    model = arfds.load(os.path.join(ROOT, "models", "orbiter", "orbiter.yaml"))
+    times = []
+    for _ in range(repeats):
+        run = nominal(model, NAMES, 1.0)
+        t0 = time.perf_counter()
+        res = run.go(3000)
+        times.append(time.perf_counter() - t0)
+    steps = res.summary["steps"]
+    print(f"nominal via Python go(): median {statistics.median(times) * 1e3:.1f} ms, "
+          f"min {min(times) * 1e3:.1f} ms over {repeats} runs ({steps} steps, {len(res)} rows)")
+
+    names = sorted(n for n, u in model.signals.items() if u != "-")[:70]
+    res = nominal(model, names, 0).go(3000)
+    pt = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        df = res.to_pandas()
+        pt.append(time.perf_counter() - t0)
+    print(f"to_pandas() of {df.shape[0]} rows x {df.shape[1] - 1} signals: median "
+          f"{statistics.median(pt) * 1e3:.2f} ms, max {max(pt) * 1e3:.2f} ms")
+    t0 = time.perf_counter()
+    df.sum()
+    print(f"(df.sum() after it: {(time.perf_counter() - t0) * 1e3:.2f} ms)")
+
+
+if __name__ == "__main__":
+    main(*[int(a) for a in sys.argv[1:2]])

@@ -1,0 +1,379 @@
+#include "python/src/run.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <csignal>
+#include <exception>
+#include <mutex>
+
+#include "engine/error.hpp"
+#include "python/src/errors.hpp"
+
+namespace arfds::py {
+
+namespace {
+
+// ---- SIGINT during go() -------------------------------------------------------------------
+// Python's own SIGINT handler only notes the signal; the Python code that raises
+// KeyboardInterrupt cannot run while go() holds no GIL. While a go() runs on the main thread,
+// this handler takes SIGINT instead: it sets a flag the run checks between steps (the
+// progress hook), the run stops at that check, the previous handler is put back and the
+// signal handed to Python (PyErr_SetInterruptEx), which raises KeyboardInterrupt.
+std::atomic<bool> g_sigint{false};
+std::mutex g_sig_mutex;
+struct sigaction g_old_action;
+int g_watchers = 0;
+
+extern "C" void on_sigint(int) { g_sigint.store(true, std::memory_order_relaxed); }
+
+}  // namespace
+
+SigintWatchScope::SigintWatchScope(bool on) : on_(on) {
+    if (!on_) return;
+    std::lock_guard<std::mutex> lock(g_sig_mutex);
+    if (g_watchers++ == 0) {
+      g_sigint.store(false);
+      struct sigaction a {};
+      a.sa_handler = on_sigint;
+      sigemptyset(&a.sa_mask);
+      sigaction(SIGINT, &a, &g_old_action);
+    }
+}
+
+SigintWatchScope::~SigintWatchScope() {
+    if (!on_) return;
+    std::lock_guard<std::mutex> lock(g_sig_mutex);
+    if (--g_watchers == 0) sigaction(SIGINT, &g_old_action, nullptr);
+}
+
+namespace {
+
+// The main thread, with Python's default SIGINT handler (KeyboardInterrupt) in place: a
+// handler the user set to ignore or to a function of theirs is left alone.
+bool watch_sigint() {
+  auto threading = pyb::module_::import("threading");
+  if (!threading.attr("current_thread")().is(threading.attr("main_thread")())) return false;
+  auto signal = pyb::module_::import("signal");
+  return signal.attr("getsignal")(SIGINT).is(signal.attr("default_int_handler"));
+}
+
+double finite_arg(pyb::handle v, const std::string& what) {
+  if (!PyFloat_Check(v.ptr()) && !PyLong_Check(v.ptr()) && !PyBool_Check(v.ptr()))
+    throw pyb::type_error(what + " must be a number, not " + std::string(pyb::str(v.get_type().attr("__name__"))));
+  const double d = v.cast<double>();
+  if (!std::isfinite(d)) throw pyb::value_error(what + " must be finite, not " + std::string(pyb::str(v)));
+  return d;
+}
+
+}  // namespace
+
+bool sigint_tripped() { return g_sigint.load(std::memory_order_relaxed); }
+
+PyRun::PyRun(std::shared_ptr<const Diagram> d, std::string name)
+    : run_(std::make_unique<ScenarioRun>(std::move(d), std::move(name))) {
+  hooks_.row = [this](const ScenarioRun&, double t, const double* v) {
+    rows_.push_back(t);
+    rows_.insert(rows_.end(), v, v + rec_names_.size());
+  };
+  hooks_.event = [this](const ScenarioRun&, double t, const std::string& kind, const std::string& text,
+                        const std::vector<std::pair<std::string, double>>& values) {
+    events_.push_back(Event{t, kind, text, values});
+  };
+  hooks_.progress = [this](const ScenarioRun&) {
+    if (main_thread_ && g_sigint.load(std::memory_order_relaxed)) run_->stop("interrupted");
+  };
+  run_->set_hooks(&hooks_);
+}
+
+PyRun::~PyRun() = default;
+
+std::uint32_t PyRun::signal_id(const std::string& name) const {
+  const auto s = run_->diagram().find_signal(name);
+  if (!s) throw pyb::key_error("unknown signal '" + name + "' in model '" + run_->diagram().name() + "'");
+  return *s;
+}
+
+pyb::handle PyRun::keep(pyb::object fn) {
+  if (!PyCallable_Check(fn.ptr()))
+    throw pyb::type_error("expected a function, not " + std::string(pyb::str(fn.get_type().attr("__name__"))));
+  keep_.push_back(std::move(fn));
+  return keep_.back();
+}
+
+void PyRun::call(pyb::handle fn) {
+  pyb::gil_scoped_acquire gil;
+  fn(self_);
+}
+
+void PyRun::record(const std::vector<std::string>& signals, std::optional<double> every) {
+  for (const auto& s : signals) signal_id(s);
+  if (every && (!std::isfinite(*every) || *every < 0.0))
+    throw pyb::value_error("record(every=...) must be >= 0 s and finite (0 = every step)");
+  run_->record(signals, every);
+  rec_names_ = signals;
+  rec_units_.clear();
+  for (const auto& s : signals) {
+    const std::string& u = run_->diagram().signals()[signal_id(s)].unit;
+    rec_units_.push_back(u.empty() ? "-" : u);  // as record.csv's header writes it
+  }
+}
+
+void PyRun::report(const std::vector<std::string>& signals) {
+  for (const auto& s : signals) signal_id(s);
+  run_->report(signals);
+}
+
+void PyRun::set(const std::string& name, double v) {
+  if (!run_->diagram().find_param(name) && !run_->diagram().find_signal(name))
+    throw pyb::key_error("unknown parameter or input '" + name + "' in model '" + run_->diagram().name() + "'");
+  if (!std::isfinite(v)) throw pyb::value_error("'" + name + "' must be finite");
+  run_->set(name, v);
+}
+
+double PyRun::get(const std::string& name) const {
+  if (auto s = run_->diagram().find_signal(name)) return run_->sim().signal(*s);
+  if (auto p = run_->diagram().find_param(name)) return run_->sim().param(*p);
+  throw pyb::key_error("unknown signal or parameter '" + name + "' in model '" + run_->diagram().name() + "'");
+}
+
+void PyRun::override_signal(const std::string& name, double v) {
+  signal_id(name);
+  if (!std::isfinite(v)) throw pyb::value_error("override '" + name + "': value must be finite");
+  run_->override_signal(name, v);
+}
+
+void PyRun::release(const std::string& name) {
+  signal_id(name);
+  run_->release_signal(name);
+}
+
+void PyRun::at(double t, pyb::object fn) {
+  if (!std::isfinite(t)) throw pyb::value_error("at(t, fn): t must be finite");
+  const pyb::handle f = keep(std::move(fn));
+  run_->at(t, [this, f] { call(f); });
+}
+
+void PyRun::every(double dt, pyb::object fn) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw pyb::value_error("every(dt, fn): dt must be > 0 s and finite");
+  const pyb::handle f = keep(std::move(fn));
+  run_->every(dt, [this, f] { call(f); });
+}
+
+// {"signal": NAME, "below"|"above": v [, "scale": k]} or {"all": [{...}, ...]}.
+std::vector<ScenarioRun::StopTerm> PyRun::terms(pyb::handle spec, const std::string& what,
+                                                bool with_scale) const {
+  if (!pyb::isinstance<pyb::dict>(spec))
+    throw pyb::type_error(what + ": expected a function or a dict {'signal': name, 'below'|'above': value}");
+  const auto d = pyb::reinterpret_borrow<pyb::dict>(spec);
+  auto one = [&](const pyb::dict& t, const std::string& where) {
+    for (auto kv : t) {
+      const std::string k = pyb::str(kv.first);
+      if (k != "signal" && k != "below" && k != "above" && !(with_scale && k == "scale"))
+        throw pyb::value_error(what + where + ": unknown key '" + k + "' (signal, below, above" +
+                               (with_scale ? ", scale" : "") + ")");
+    }
+    if (!t.contains("signal") || !pyb::isinstance<pyb::str>(t["signal"]))
+      throw pyb::type_error(what + where + ": 'signal' must be a signal name");
+    ScenarioRun::StopTerm term;
+    term.signal = t["signal"].cast<std::string>();
+    signal_id(term.signal);
+    const bool below = t.contains("below"), above = t.contains("above");
+    if (below == above) throw pyb::value_error(what + where + ": give exactly one of below, above");
+    term.dir = below ? ScenarioRun::Crossing::Below : ScenarioRun::Crossing::Above;
+    term.threshold = finite_arg(t[below ? "below" : "above"], what + where + " threshold");
+    if (t.contains("scale")) {
+      term.scale = finite_arg(t["scale"], what + where + " scale");
+      if (!(term.scale > 0.0)) throw pyb::value_error(what + where + ": scale must be > 0");
+    }
+    return term;
+  };
+  std::vector<ScenarioRun::StopTerm> out;
+  if (d.contains("all")) {
+    if (d.size() != 1) throw pyb::value_error(what + ": {'all': [...]} takes no other keys");
+    const pyb::object all = d["all"];
+    if (!pyb::isinstance<pyb::list>(all) && !pyb::isinstance<pyb::tuple>(all))
+      throw pyb::type_error(what + ": 'all' must be a list of thresholds");
+    std::size_t i = 0;
+    for (auto t : all) {
+      ++i;
+      if (!pyb::isinstance<pyb::dict>(t)) throw pyb::type_error(what + " all[" + std::to_string(i - 1) + "]: expected a dict");
+      out.push_back(one(pyb::reinterpret_borrow<pyb::dict>(t), " all[" + std::to_string(i - 1) + "]"));
+    }
+    if (out.empty()) throw pyb::value_error(what + ": 'all' is empty");
+  } else {
+    out.push_back(one(d, ""));
+  }
+  return out;
+}
+
+void PyRun::when(pyb::object cond, pyb::object fn) {
+  if (PyCallable_Check(cond.ptr())) {
+    const pyb::handle c = keep(std::move(cond));
+    const pyb::handle f = keep(std::move(fn));
+    run_->when(
+        [this, c] {
+          pyb::gil_scoped_acquire gil;
+          return pyb::bool_(c(self_)).cast<bool>();
+        },
+        [this, f] { call(f); });
+    return;
+  }
+  auto ts = terms(cond, "when", false);
+  const pyb::handle f = keep(std::move(fn));
+  run_->when_signals(ts, [this, f] { call(f); });
+}
+
+void PyRun::on_change(const std::string& signal, pyb::object fn) {
+  signal_id(signal);
+  const pyb::handle f = keep(std::move(fn));
+  run_->on_change(signal, [this, f](double now, std::optional<double> old) {
+    pyb::gil_scoped_acquire gil;
+    f(self_, now, old ? pyb::object(pyb::float_(*old)) : pyb::object(pyb::none()));
+  });
+}
+
+void PyRun::stop_when(const std::string& name, pyb::object cond) {
+  if (name.empty()) throw pyb::value_error("stop_when: the condition needs a name");
+  if (PyCallable_Check(cond.ptr())) {
+    const pyb::handle c = keep(std::move(cond));
+    run_->stop_when(name, [this, c, name] {
+      pyb::gil_scoped_acquire gil;
+      const pyb::object g = c(self_);
+      if (PyBool_Check(g.ptr())) return g.ptr() == Py_True ? 0.0 : 1.0;
+      if (PyFloat_Check(g.ptr()) || PyLong_Check(g.ptr())) return g.cast<double>();
+      throw pyb::type_error("stop condition '" + name + "' must return a bool or a number, not " +
+                            std::string(pyb::str(g.get_type().attr("__name__"))));
+    });
+    return;
+  }
+  run_->stop_when_all(name, terms(cond, "stop_when '" + name + "'", true));
+}
+
+void PyRun::log(const std::string& text, pyb::object values) {
+  std::vector<std::pair<std::string, double>> vals;
+  if (!values.is_none()) {
+    if (!pyb::isinstance<pyb::dict>(values)) throw pyb::type_error("log(text, values): values must be a dict {name: number}");
+    for (auto kv : pyb::reinterpret_borrow<pyb::dict>(values))
+      vals.emplace_back(pyb::str(kv.first), finite_arg(kv.second, "log value '" + std::string(pyb::str(kv.first)) + "'"));
+    std::sort(vals.begin(), vals.end());
+  }
+  run_->log("script", text, vals);
+}
+
+void PyRun::set_output(const std::string& dir) { run_->set_output(dir, ""); }
+
+void PyRun::reset() {
+  pyb::gil_scoped_release nogil;
+  run_->reset();
+}
+
+void PyRun::hold() {
+  if (run_->finished()) throw RunError("run '" + name() + "' has finished; make a new run with model.run()");
+  pyb::gil_scoped_release nogil;
+  run_->hold();
+}
+
+void PyRun::step(long n) {
+  if (n < 0) throw pyb::value_error("step(n): n must be >= 0");
+  if (flying_) throw RunError("run '" + name() + "': step() from inside go()");
+  if (run_->finished()) throw RunError("run '" + name() + "' has finished; make a new run with model.run()");
+  pyb::gil_scoped_release nogil;
+  if (!run_->sim().started()) run_->reset();
+  run_->sim().evaluate();
+  for (long i = 0; i < n; ++i) {
+    run_->sim().step();
+    run_->sim().evaluate();
+  }
+}
+
+pyb::object PyRun::make_result(bool interrupted) {
+  const std::size_t ncols = 1 + rec_names_.size();
+  auto* data = new std::vector<double>(std::move(rows_));
+  rows_.clear();
+  pyb::capsule owner(data, [](void* p) { delete static_cast<std::vector<double>*>(p); });
+  const auto nrows = static_cast<pyb::ssize_t>(data->size() / ncols);
+  pyb::array_t<double> arr({nrows, static_cast<pyb::ssize_t>(ncols)},
+                           {static_cast<pyb::ssize_t>(ncols * sizeof(double)), static_cast<pyb::ssize_t>(sizeof(double))},
+                           data->data(), owner);
+  pyb::list columns, units;
+  columns.append("t");
+  units.append("s");
+  for (std::size_t i = 0; i < rec_names_.size(); ++i) {
+    columns.append(rec_names_[i]);
+    units.append(rec_units_[i]);
+  }
+  pyb::list events;
+  for (const auto& e : events_) {
+    pyb::dict v;
+    for (const auto& [k, x] : e.values) v[pyb::str(k)] = x;
+    events.append(pyb::make_tuple(e.t, e.kind, e.text, v));
+  }
+  events_.clear();
+  pyb::dict summary;
+  summary["run"] = name();
+  summary["interrupted"] = interrupted;
+  return pyb::module_::import("arfds._results").attr("Result")(arr, columns, units, events, summary);
+}
+
+pyb::object PyRun::go(double t_max) {
+  if (std::isnan(t_max)) throw pyb::value_error("go(t_max): t_max must be a number, not NaN");
+  bool idle = false;
+  if (!flying_.compare_exchange_strong(idle, true))
+    throw RunError("run '" + name() + "' is already flying (go() from a command, or from another thread)");
+  struct Landed {
+    std::atomic<bool>& f;
+    ~Landed() { f = false; }
+  } landed{flying_};
+  self_ = pyb::cast(this, pyb::return_value_policy::reference);
+  main_thread_ = watch_sigint();
+  RunResult r;
+  std::exception_ptr err;
+  bool interrupted = false;
+  {
+    SigintWatchScope watch(main_thread_);
+    pyb::gil_scoped_release nogil;
+    try {
+      r = run_->go(t_max);
+    } catch (...) {
+      err = std::current_exception();
+    }
+    interrupted = main_thread_ && g_sigint.load() && r.stop_reason == "interrupted";
+  }
+  self_ = pyb::none();
+  if (err) {
+    try {
+      std::rethrow_exception(err);
+    } catch (const NumericalFault& e) {
+      result_ = make_result(false);
+      pyb::dict s = result_.attr("summary");
+      s["stop_reason"] = "fault";
+      s["fault"] = std::string(e.what());
+      s["steps"] = run_->sim().steps_taken();
+      raise(run_fault(e.what(), result_));
+    }
+  }
+  result_ = make_result(interrupted);
+  pyb::dict s = result_.attr("summary");
+  s["stop_reason"] = r.stop_reason;
+  s["t"] = r.t_s;
+  s["interpolated"] = r.interpolated;
+  s["steps"] = r.steps;
+  s["overruns"] = r.overruns;
+  pyb::dict vals;
+  for (const auto& [k, v] : r.values) vals[pyb::str(k)] = v;
+  s["values"] = vals;
+  pyb::list clamps;
+  for (const auto& f : r.table_clamps) clamps.append(describe_finding(f));
+  s["table_clamps"] = clamps;
+  if (interrupted) {
+    // The signal, handed back to Python: its handler raises KeyboardInterrupt here.
+    PyErr_SetInterruptEx(SIGINT);
+    if (PyErr_CheckSignals() != 0) throw pyb::error_already_set();
+  }
+  return result_;
+}
+
+}  // namespace arfds::py

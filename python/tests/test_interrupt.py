@@ -1,0 +1,55 @@
+"""Ctrl-C stops a long go() between two steps: KeyboardInterrupt, the history kept up to
+that step, and Python's own SIGINT handling back in place."""
+import os
+import signal
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import arfds
+
+
+def test_keyboard_interrupt_stops_go_within_a_step(orbiter):
+    run = orbiter.run(steps_per_second=25, scheme="RK2")
+    run.record(["h_ft"], every=0)
+    # Ctrl-C once the run is under way (its commands see the time).
+    sent = {}
+
+    def ctrl_c(r):
+        sent["t"] = r.time
+        threading.Thread(target=lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+
+    run.at(40.0, ctrl_c)
+    t0 = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        run.go(1e9)   # no stop condition: it would fly until impact and beyond
+    wall = time.monotonic() - t0
+    res = run.result
+    assert res.summary["interrupted"] and res.summary["stop_reason"] == "interrupted"
+    # Stopped at the check after the signal came: a few steps after t = 40 s at most.
+    h = 1.0 / 25.0
+    assert sent["t"] == pytest.approx(40.0)
+    assert 40.0 <= res.summary["t"] <= 40.0 + 50 * h
+    assert res.history["t"][-1] == res.summary["t"]
+    assert np.all(np.diff(res.history["t"]) > 0)
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert wall < 60
+    # The process and the model are fine afterwards.
+    r2 = orbiter.run()
+    r2.record(["h_ft"], every=0)
+    assert len(r2.go(1.0)) == 26
+
+
+def test_keyboard_interrupt_stops_run_scenario(tmp_path):
+    from conftest import NOMINAL
+
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        # The nominal flown 1000 times over would take minutes.
+        for _ in range(1000):
+            arfds.run_scenario(NOMINAL, out=str(tmp_path / "x"))
+    timer.join()
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler

@@ -46,7 +46,11 @@ def test_record_every_and_schemes(growth):
     run.record(["x"], every=0.5)
     res = run.go(2.0)
     np.testing.assert_allclose(res.history["t"], [0.0, 0.5, 1.0, 1.5, 2.0], atol=1e-12)
-    np.testing.assert_allclose(res.history["x"], np.exp(-2.0 * res.history["t"]), rtol=1e-9)
+    # RK4 multiplies x by exactly 1 + z + z^2/2 + z^3/6 + z^4/24 per step (z = hK).
+    z = -2.0 / 100
+    rk4 = 1 + z + z ** 2 / 2 + z ** 3 / 6 + z ** 4 / 24
+    np.testing.assert_allclose(res.history["x"], rk4 ** np.array([0, 50, 100, 150, 200]), rtol=1e-13)
+    np.testing.assert_allclose(res.history["x"], np.exp(-2.0 * res.history["t"]), rtol=1e-8)
     with pytest.raises(arfds.ScenarioError, match="whole number of steps"):
         r = growth.run(steps_per_second=25)
         r.record(["x"], every=0.03)
@@ -114,10 +118,15 @@ def test_when_on_change_every_log(growth):
     run.when({"signal": "x", "below": 0.5}, lambda r: r.log("below half", {"x": r["x"]}))
     run.when(lambda r: r["x"] < 0.25, lambda r: r.stop("quarter"))
     run.every(0.5, lambda r: seen.append(r.time))
-    run.on_change("x", lambda r, new, old: None)
+    changes = []
+    run.on_change("x", lambda r, new, old: changes.append((new, old)))
     res = run.go(100)
     assert res.summary["stop_reason"] == "quarter"
-    assert seen[:3] == pytest.approx([0.0, 0.5, 1.0])
+    # h = 0.04 s: the first checks at or after 0, 0.5, 1.0 s.
+    assert seen[:3] == pytest.approx([0.0, 0.52, 1.0])
+    assert changes[0] == (1.0, None)
+    assert all(changes[i][1] == changes[i - 1][0] for i in range(1, len(changes)))
+    assert changes[-1][0] < 0.25 <= changes[-2][0]
     logs = res.events[res.events.kind == "script"]
     assert list(logs["text"]) == ["below half"]
     assert logs["values"].iloc[0]["x"] <= 0.5

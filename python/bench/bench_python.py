@@ -2,7 +2,8 @@
 
 1. the nominal entry flown through Python as bench/bench_nominal.cpp flies it (25 steps/s,
    RK2, ten signals recorded at 1 Hz into memory, to the interface): the median of the
-   wall times of go(), to compare with bench_nominal's BM_NominalEntry;
+   CPU times (time.thread_time: go() runs on the calling thread) and wall times of go(), to
+   compare with bench_nominal's BM_NominalEntry (its "CPU" and "Time" columns);
 2. to_pandas() of an every-step nominal history (about 47,000 rows x 70 signals).
 
     PYTHONPATH=build/python /usr/bin/python3 python/bench/bench_python.py [repeats]
@@ -30,16 +31,22 @@ def nominal(model, names, every):
 
 def main(repeats=15):
     model = arfds.load(os.path.join(ROOT, "models", "orbiter", "orbiter.yaml"))
-    times = []
+    times, cpu = [], []
     for _ in range(repeats):
         run = nominal(model, NAMES, 1.0)
-        t0 = time.perf_counter()
+        c0, t0 = time.thread_time(), time.perf_counter()
         res = run.go(3000)
         times.append(time.perf_counter() - t0)
+        cpu.append(time.thread_time() - c0)
     steps = res.summary["steps"]
-    print(f"nominal via Python go(): median {statistics.median(times) * 1e3:.1f} ms, "
-          f"min {min(times) * 1e3:.1f} ms over {repeats} runs ({steps} steps, {len(res)} rows)")
+    print(f"nominal via Python go(): CPU median {statistics.median(cpu) * 1e3:.1f} ms (min "
+          f"{min(cpu) * 1e3:.1f}), wall median {statistics.median(times) * 1e3:.1f} ms, over {repeats} "
+          f"runs ({steps} steps, {len(res)} rows)")
 
+    t0 = time.perf_counter()
+    import pandas  # noqa: F401  (once per process; not part of to_pandas())
+
+    print(f"import pandas: {(time.perf_counter() - t0) * 1e3:.0f} ms (once)")
     names = sorted(n for n, u in model.signals.items() if u != "-")[:70]
     res = nominal(model, names, 0).go(3000)
     pt = []

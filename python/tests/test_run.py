@@ -229,3 +229,20 @@ def test_output_folder_like_the_cli(growth, tmp_path):
     vals = np.array([[float(v) for v in line.split(",")] for line in text[1:]])
     np.testing.assert_array_equal(vals, res.array)
     assert (tmp_path / "files" / "manifest.json").exists()
+
+
+def test_report_and_run_state(growth):
+    run = growth.run(name="reported")
+    assert run.name == "reported" and not run.started and not run.finished and run.result is None
+    run.report(["g"])
+    res = run.go(0.4)
+    assert res.summary["values"]["g"] == pytest.approx(-heun(10), rel=1e-14)
+    assert res.summary["run"] == "reported" and len(res) == 0  # nothing recorded
+    assert run.time == pytest.approx(0.4)
+
+
+def test_go_from_inside_a_command_is_refused(growth):
+    run = growth.run()
+    run.at(0.2, lambda r: r.go(5))
+    with pytest.raises(arfds.ScenarioError, match="already flying"):
+        run.go(1)

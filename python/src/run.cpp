@@ -38,6 +38,7 @@ SigintWatchScope::SigintWatchScope(bool on) : on_(on) {
       g_sigint.store(false);
       struct sigaction a {};
       a.sa_handler = on_sigint;
+      a.sa_flags = SA_RESTART;  // other threads' system calls carry on
       sigemptyset(&a.sa_mask);
       sigaction(SIGINT, &a, &g_old_action);
     }

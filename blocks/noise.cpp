@@ -23,15 +23,15 @@ class Noise final : public Block {
     double scale;  // standard deviation of a sample
   };
   explicit Noise(BlockSetup& s) {
-    const std::string kind = s.text("kind", "white");
+    const std::string kind = s.text("kind");
     if (kind != "white" && kind != "band_limited") s.fail("noise kind '" + kind + "': white or band_limited");
     band_ = kind == "band_limited";
     y_ = s.output("y");
-    mean_ = s.param("mean", "-", "mean (units of y)", 0.0);
-    if (band_) level_ = s.param("psd", "-", "power spectral density (units of y squared per Hz)");
-    else level_ = s.param("sigma", "-", "standard deviation of a sample (units of y)");
-    period_ = s.param("period", "s", "sample (hold) time");
-    seed_ = s.param("seed", "-", "stream seed (any number; each value gives its own stream)", 1.0);
+    mean_ = s.param("mean");
+    if (band_) level_ = s.param("psd");
+    else level_ = s.param("sigma");
+    period_ = s.param("period");
+    seed_ = s.param("seed");
     s.work<State>();
   }
   void init(Context& c, double) const override {
@@ -65,11 +65,11 @@ class Noise final : public Block {
   std::uint32_t y_ = 0, mean_ = 0, level_ = 0, period_ = 0, seed_ = 0;
 };
 ARFDS_REGISTER_BLOCK(Noise, "noise", "seeded Gaussian noise held per sample: white (sigma) or band_limited (psd)",
-    (std::vector<ParamDoc>{{"kind", "-", "white or band_limited", "white"},
-                           {"sigma", "-", "white: standard deviation of a sample", "required for white"},
-                           {"psd", "-", "band_limited: power spectral density, units^2/Hz", "required for band_limited"},
-                           {"period", "s", "sample (hold) time", "required"},
-                           {"mean", "-", "mean", "0"},
-                           {"seed", "-", "stream seed", "1"}}),
+    (std::vector<ParamDoc>{pd::text("kind", "white (sigma) or band_limited (psd)", "white").one_of({"white", "band_limited"}),
+                           pd::run("mean", "-", "mean (units of y)", 0.0),
+                           pd::run("psd", "-", "band_limited only: power spectral density (units of y squared per Hz)"),
+                           pd::run("sigma", "-", "white only: standard deviation of a sample (units of y)"),
+                           pd::run("period", "s", "sample (hold) time"),
+                           pd::run("seed", "-", "stream seed (any number; each value gives its own stream)", 1.0)}),
     (std::vector<std::string>{}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

@@ -11,10 +11,10 @@ class Pulse final : public Block {
  public:
   explicit Pulse(BlockSetup& s)
       : y_(s.output("y")),
-        amp_(s.param("amplitude", "-", "pulse height (units of y)", 1.0)),
-        period_(s.param("period", "s", "time from one pulse's start to the next")),
-        width_(s.param("width", "s", "duration of each pulse")),
-        delay_(s.param("delay", "s", "start of the first pulse", 0.0)) {}
+        amp_(s.param("amplitude")),
+        period_(s.param("period")),
+        width_(s.param("width")),
+        delay_(s.param("delay")) {}
   void init(Context& c, double) const override {
     const double p = param(c, period_), w = param(c, width_);
     if (!(p > 0.0) || !std::isfinite(p) || !(w >= 0.0) || !(w <= p))
@@ -33,9 +33,9 @@ class Pulse final : public Block {
   std::uint32_t y_, amp_, period_, width_, delay_;
 };
 ARFDS_REGISTER_BLOCK(Pulse, "pulse", "y = amplitude while (t - delay) mod period < width, t >= delay; else 0",
-    (std::vector<ParamDoc>{{"amplitude", "-", "pulse height", "1"},
-                           {"period", "s", "pulse start to pulse start", "required"},
-                           {"width", "s", "duration of each pulse (<= period)", "required"},
-                           {"delay", "s", "start of the first pulse", "0"}}),
+    (std::vector<ParamDoc>{pd::run("amplitude", "-", "pulse height (units of y)", 1.0),
+                           pd::run("period", "s", "time from one pulse's start to the next"),
+                           pd::run("width", "s", "duration of each pulse"),
+                           pd::run("delay", "s", "start of the first pulse", 0.0)}),
     (std::vector<std::string>{}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

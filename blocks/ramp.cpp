@@ -8,9 +8,9 @@ class Ramp final : public Block {
  public:
   explicit Ramp(BlockSetup& s)
       : y_(s.output("y")),
-        slope_(s.param("slope", "1/s", "rate of change (units of y per second)")),
-        start_(s.param("start", "s", "time the ramp starts", 0.0)),
-        initial_(s.param("initial", "-", "value until the start", 0.0)) {}
+        slope_(s.param("slope")),
+        start_(s.param("start")),
+        initial_(s.param("initial")) {}
   void output(Context& c) const override {
     out(c, y_, param(c, initial_) + param(c, slope_) * std::max(0.0, c.t - param(c, start_)));
   }
@@ -18,8 +18,8 @@ class Ramp final : public Block {
   std::uint32_t y_, slope_, start_, initial_;
 };
 ARFDS_REGISTER_BLOCK(Ramp, "ramp", "y = initial + slope*max(0, t - start)",
-    (std::vector<ParamDoc>{{"slope", "1/s", "units of y per second", "required"},
-                           {"start", "s", "time the ramp starts", "0"},
-                           {"initial", "-", "value until the start", "0"}}),
+    (std::vector<ParamDoc>{pd::run("slope", "1/s", "rate of change (units of y per second)"),
+                           pd::run("start", "s", "time the ramp starts", 0.0),
+                           pd::run("initial", "-", "value until the start", 0.0)}),
     (std::vector<std::string>{}), (std::vector<std::string>{"y"}))
 }  // namespace arfds

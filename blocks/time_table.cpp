@@ -34,6 +34,6 @@ class TimeTable final : public Block {
   std::uint32_t y_ = 0;
 };
 ARFDS_REGISTER_BLOCK(TimeTable, "time_table", "y(t) from a CSV time series, linear in t, held outside it",
-    (std::vector<ParamDoc>{{"file", "-", "CSV `time_s,value` (relative to the diagram)", "required"}}),
+    (std::vector<ParamDoc>{pd::path("file", "CSV `time_s,value` (relative to the diagram)")}),
     (std::vector<std::string>{}), (std::vector<std::string>{"y (the file's # units:)"}))
 }  // namespace arfds

@@ -32,9 +32,9 @@ class LocalFrameKinematics final : public Block {
   explicit LocalFrameKinematics(BlockSetup& s) {
     for (std::size_t i = 0; i < 12; ++i) in_[i] = s.input(kIn[i]);
     for (std::size_t i = 0; i < 17; ++i) out_[i] = s.output(kOut[i], SigType::Real, kOutUnit[i]);
-    a_ = s.param("equatorial_radius_ft", "ft", "ellipsoid equatorial radius (WGS-84)", 20925646.32546);
-    finv_ = s.param("flattening_inverse", "-", "1/f of the ellipsoid (WGS-84; 0 = sphere)", 298.257223563);
-    omega_ = s.param("omega_rad_s", "rad/s", "Earth's rotation rate (WGS-84)", 7.292115e-5);
+    a_ = s.param("equatorial_radius_ft");
+    finv_ = s.param("flattening_inverse");
+    omega_ = s.param("omega_rad_s");
     s.output_depends_on(OutputDependence::InputsOnly);
   }
   void output(Context& c) const override {
@@ -84,9 +84,9 @@ class LocalFrameKinematics final : public Block {
 ARFDS_REGISTER_BLOCK(LocalFrameKinematics, "local_frame_kinematics",
     "Earth-relative and local-geodetic body rates, the local frame's rotation rates, geodetic and geocentric "
     "flight-path angle and heading, from the rigid body's inertial rates and geodetic outputs",
-    (std::vector<ParamDoc>{{"equatorial_radius_ft", "ft", "ellipsoid", "20925646.32546 (WGS-84)"},
-                           {"flattening_inverse", "-", "1/f, 0 = sphere", "298.257223563"},
-                           {"omega_rad_s", "rad/s", "Earth rotation rate", "7.292115e-5"}}),
+    (std::vector<ParamDoc>{pd::run("equatorial_radius_ft", "ft", "ellipsoid equatorial radius (WGS-84)", 20925646.32546),
+                           pd::run("flattening_inverse", "-", "1/f of the ellipsoid (WGS-84; 0 = sphere)", 298.257223563),
+                           pd::run("omega_rad_s", "rad/s", "Earth's rotation rate (WGS-84)", 7.292115e-5)}),
     (std::vector<std::string>{"p_rad_s", "q_rad_s", "r_rad_s (inertial body rates)", "lat_gd_deg", "lon_deg", "height_ft",
                               "vn_ft_s", "ve_ft_s", "vd_ft_s (Earth-relative, geodetic NED)",
                               "roll_deg", "pitch_deg", "yaw_deg (Euler 3-2-1 from geodetic NED)"}),

@@ -21,7 +21,7 @@ class MomentTransfer final : public Block {
       f_[i] = s.input(std::string(f[i]) + "_lbf");
       m_[i] = s.input(std::string(m[i]) + "_ftlbf");
       d_in_[i] = s.optional_input(std::string(d[i]) + "_ft");
-      d_[i] = s.param(std::string(d[i]) + "_ft", "ft", "CG position relative to the reference point (body axes), when not an input", 0.0);
+      d_[i] = s.param(std::string(d[i]) + "_ft");
     }
     for (int i = 0; i < 3; ++i) yf_[i] = s.output(std::string(f[i]) + "_lbf", SigType::Real, "lbf");
     for (int i = 0; i < 3; ++i) ym_[i] = s.output(std::string(m[i]) + "_ftlbf", SigType::Real, "ft-lbf");
@@ -46,7 +46,9 @@ class MomentTransfer final : public Block {
 }  // namespace
 ARFDS_REGISTER_BLOCK(MomentTransfer, "moment_transfer",
     "forces and moments about a reference point moved to the CG: M_cg = M_ref + (ref - cg) x F",
-    (std::vector<ParamDoc>{{"dx_ft, dy_ft, dz_ft", "ft", "CG relative to the reference point, body axes (or inputs of those names)", "0"}}),
+    (std::vector<ParamDoc>{pd::run("dx_ft", "ft", "CG x relative to the reference point (body axes), when not an input", 0.0),
+                           pd::run("dy_ft", "ft", "CG y relative to the reference point (body axes), when not an input", 0.0),
+                           pd::run("dz_ft", "ft", "CG z relative to the reference point (body axes), when not an input", 0.0)}),
     (std::vector<std::string>{"Fx_lbf, Fy_lbf, Fz_lbf", "L_ftlbf, M_ftlbf, N_ftlbf (about the reference point)",
                               "optional dx_ft, dy_ft, dz_ft"}),
     (std::vector<std::string>{"Fx_lbf, Fy_lbf, Fz_lbf", "L_ftlbf, M_ftlbf, N_ftlbf (about the CG)"}))

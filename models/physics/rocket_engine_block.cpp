@@ -38,10 +38,10 @@ class RocketEngine final : public Block {
     propellant_ = s.optional_input("propellant_slug");
     read(s, thrust_, "thrust_lbf", "thrust_file", "lbf", "thrust at full throttle");
     read(s, isp_, "isp_s", "isp_file", "s", "specific impulse");
-    ignition_ = s.param("ignition_s", "s", "ignition time", 0.0);
-    rx_ = s.param("x_ft", "ft", "thrust point ahead of the CG (body x)", 0.0);
-    ry_ = s.param("y_ft", "ft", "thrust point right of the CG (body y)", 0.0);
-    rz_ = s.param("z_ft", "ft", "thrust point below the CG (body z)", 0.0);
+    ignition_ = s.param("ignition_s");
+    rx_ = s.param("x_ft");
+    ry_ = s.param("y_ft");
+    rz_ = s.param("z_ft");
     t_ = s.output("thrust_lbf", SigType::Real, "lbf");
     mdot_ = s.output("mdot_slug_s", SigType::Real, "slug/s");
     fx_ = s.output("Fx_lbf", SigType::Real, "lbf");
@@ -91,7 +91,9 @@ class RocketEngine final : public Block {
           s.fail(std::string(file_key) + ": the table's axis '" + a + "' needs that input connected");
       }
     } else {
-      d.value_param = s.param(key, unit, meaning);
+      // Declared pd::run_from: required unless the table is given.
+      if (!s.has(key)) s.fail(std::string("missing parameter '") + key + "' (" + meaning + ", " + unit + ") or '" + file_key + "'");
+      d.value_param = s.param(key, 0.0);
     }
   }
   double eval(const Context& c, const Data& d, double since) const {
@@ -116,10 +118,14 @@ class RocketEngine final : public Block {
 ARFDS_REGISTER_BLOCK(RocketEngine, "rocket_engine",
     "rocket engine from data: thrust and Isp (constants or tables in time_s, throttle, altitude_ft, mach), "
     "mdot = T/(Isp g0), force along body +x at (x, y, z) from the CG and its moment about the CG",
-    (std::vector<ParamDoc>{{"thrust_lbf | thrust_file", "lbf", "thrust (full throttle), constant or CSV table", "required"},
-                           {"isp_s | isp_file", "s", "specific impulse, constant or CSV table", "required"},
-                           {"ignition_s", "s", "ignition time (time_s axis counts from it)", "0"},
-                           {"x_ft, y_ft, z_ft", "ft", "thrust point relative to the CG, body axes", "0"}}),
+    (std::vector<ParamDoc>{pd::run_from("thrust_lbf", "lbf", "thrust (full throttle), constant", "thrust_file when given"),
+                           pd::path("thrust_file", "CSV table of thrust_lbf in time_s, throttle, altitude_ft, mach (instead of thrust_lbf)", ""),
+                           pd::run_from("isp_s", "s", "specific impulse, constant", "isp_file when given"),
+                           pd::path("isp_file", "CSV table of isp_s in time_s, throttle, altitude_ft, mach (instead of isp_s)", ""),
+                           pd::run("ignition_s", "s", "ignition time (time_s axis counts from it)", 0.0),
+                           pd::run("x_ft", "ft", "thrust point ahead of the CG (body x)", 0.0),
+                           pd::run("y_ft", "ft", "thrust point right of the CG (body y)", 0.0),
+                           pd::run("z_ft", "ft", "thrust point below the CG (body z)", 0.0)}),
     (std::vector<std::string>{"optional throttle (-), altitude_ft, mach, enable (0 = off), propellant_slug (<= 0: off)"}),
     (std::vector<std::string>{"thrust_lbf", "mdot_slug_s", "Fx_lbf", "Fy_lbf", "Fz_lbf", "L_ftlbf", "M_ftlbf", "N_ftlbf"}))
 }  // namespace arfds

@@ -179,6 +179,6 @@ endif()
 
 # Feature areas keep their build rules in cmake/ (regression suite, run report, Monte Carlo,
 # fuzzing); each file is optional so an area can be added without touching this one.
-foreach(area regression report montecarlo fuzz)
+foreach(area regression report montecarlo fuzz editing)
   include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${area}.cmake OPTIONAL)
 endforeach()

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <string>
 
+#include "apps/check_watch.hpp"
 #include "apps/commands.hpp"
 #include "engine/diagram.hpp"
 #include "engine/registry.hpp"
@@ -67,6 +68,7 @@ const char* kRunHelp =
 
 const char* kCheckHelp =
     "usage: arfds check FILE.yaml|FILE.lua\n"
+    "       arfds check --watch FILE...   check again on every save of a file or what it includes\n"
     "\n"
     "Validate a diagram (load it and resolve its rates at the default step) or a\n"
     "scenario (compile it and run it without integrating, collecting unknown\n"
@@ -283,13 +285,28 @@ int check_diagram(const std::string& file) {
   return kOk;
 }
 
+int check_file(const std::string& file);
+
 int cmd_check(int argc, char** argv) {
   if (wants_help(argc, argv)) {
     std::cout << kCheckHelp;
     return kOk;
   }
-  if (argc != 2) return usage(kCheckHelp, "check: give exactly one file");
-  const std::string file = argv[1];
+  std::vector<std::string> files;
+  bool watch = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--watch") watch = true;
+    else files.push_back(argv[i]);
+  }
+  if (watch) {
+    if (files.empty()) return usage(kCheckHelp, "check --watch: give the files to watch");
+    return app::watch_checks(files, check_file);
+  }
+  if (files.size() != 1) return usage(kCheckHelp, "check: give exactly one file");
+  return check_file(files[0]);
+}
+
+int check_file(const std::string& file) {
   if (!ends_with(file, ".lua")) return check_diagram(file);
   ScenarioOptions opts;
   opts.check_only = true;

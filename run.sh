@@ -9,7 +9,7 @@ cd "$(dirname "$0")"
 
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev liblua5.4-dev catch2
           libmuparser-dev libbenchmark-dev graphviz python3 libjs-dygraphs gnuplot-nox chromium
-          openmpi-bin libopenmpi-dev)
+          openmpi-bin libopenmpi-dev libpugixml-dev)
 
 install_packages() {
   [ "${ARFDS_NO_INSTALL:-0}" = 1 ] && return 0

@@ -19,6 +19,7 @@
 #include "engine/scenario_host.hpp"
 #include "engine/scenario_run.hpp"
 #include "report/src/report.hpp"
+#include "engine/units.hpp"
 
 namespace fs = std::filesystem;
 using namespace arfds;
@@ -58,6 +59,10 @@ const char* kRunHelp =
     "                     signals and wait for Enter (c = continue, q = stop)\n"
     "  -P, --no-plot      no run report (report.html; `arfds plot`)\n"
     "  -G, --images       also draw the report's PNG/SVG images with gnuplot (plots/)\n"
+    "  -S, --set NAME=VALUE[UNIT]\n"
+    "                     set parameter NAME in every run (after the script's own values);\n"
+    "                     a unit is converted to the parameter's (--set XOFF=12in), one of\n"
+    "                     another kind is refused; recorded in the manifest (command_line_set)\n"
     "  -t, --time-limit S wall-clock limit for the whole script, in seconds (default: none)\n"
     "  -I, --instruction-limit N\n"
     "                     Lua instructions the script may execute (default 1e9; 0 = none);\n"
@@ -176,6 +181,7 @@ int cmd_run(int argc, char** argv) {
                                     {"single-step", no_argument, nullptr, 's'},
                                     {"no-plot", no_argument, nullptr, 'P'},
                                     {"images", no_argument, nullptr, 'G'},
+                                    {"set", required_argument, nullptr, 'S'},
                                     {"time-limit", required_argument, nullptr, 't'},
                                     {"instruction-limit", required_argument, nullptr, 'I'},
                                     {"memory-limit", required_argument, nullptr, 'M'},
@@ -192,7 +198,7 @@ int cmd_run(int argc, char** argv) {
     return *s && !*end && std::isfinite(v) && v >= 0.0;
   };
   double v = 0.0;
-  for (int c; (c = getopt_long(argc, argv, "o:qrsPGt:I:M:h", longopts, nullptr)) != -1;) {
+  for (int c; (c = getopt_long(argc, argv, "o:qrsPGS:t:I:M:h", longopts, nullptr)) != -1;) {
     switch (c) {
       case 't':
         if (!number(optarg, v) || v <= 0.0) return usage(kRunHelp, "run: --time-limit takes seconds > 0");
@@ -214,6 +220,17 @@ int cmd_run(int argc, char** argv) {
       case 's': opts.hooks.single_step = true; break;
       case 'P': no_plot = true; break;
       case 'G': images = true; break;
+      case 'S': {
+        const std::string a = optarg;
+        const auto eq = a.find('=');
+        RunHooks::SetParam sp;
+        if (eq == std::string::npos || eq == 0 || !parse_value_with_unit(a.substr(eq + 1), sp.value, sp.unit))
+          return usage(kRunHelp, "run: --set takes NAME=VALUE[UNIT], e.g. --set XOFF=12in (got '" + a + "')");
+        sp.name = a.substr(0, eq);
+        sp.given = a.substr(eq + 1);
+        opts.hooks.set_params.push_back(sp);
+        break;
+      }
       case 'h': std::cout << kRunHelp; return kOk;
       default: return usage(kRunHelp, std::string("run: unknown or incomplete option '") + argv[optind - 1] + "'");
     }

@@ -10,18 +10,19 @@
 namespace {
 
 const char* kPlotHelp =
-    "usage: arfds plot RUN_DIR [RUN_DIR...] [--no-images] [--gnuplot PROGRAM] [--quiet]\n"
+    "usage: arfds plot RUN_DIR [--no-images] [--gnuplot PROGRAM] [--quiet]\n"
+    "       arfds plot RUN_DIR RUN_DIR... --out DIR [...]\n"
     "\n"
-    "Write the run report into the first RUN_DIR (a run's folder: record.csv,\n"
+    "Write the run report into RUN_DIR (a run's folder: record.csv, steps.f64,\n"
     "events.jsonl, manifest.json, as `arfds run` writes them under --out DIR):\n"
-    "  report.html      one self-contained page: the 16 strip-chart channels against\n"
-    "                   time with event markers, altitude and drag against velocity,\n"
-    "                   the ground track, RCS jets and fuel; zoom with the mouse\n"
+    "  report.html      one self-contained page: the strip chart and cross-plots the\n"
+    "                   scenario chose (run:report{}), peaks, events; zoom with the mouse\n"
     "  plots/*.png,svg  the same charts drawn by gnuplot, for documents\n"
-    "Several RUN_DIRs are overlaid in one report, each named by its run name and\n"
-    "what differs between the runs. A channel a run did not record is shown as\n"
-    "\"not recorded\".\n"
+    "Several RUN_DIRs are overlaid in one report in the folder --out DIR (never in a\n"
+    "run's own folder), each run named by its run name and what differs between the\n"
+    "runs. A channel a run did not record is shown as \"not recorded\".\n"
     "\n"
+    "  -o, --out DIR       the report's folder (required for several runs)\n"
     "  --no-images         only report.html\n"
     "  --gnuplot PROGRAM   gnuplot program (default: gnuplot on PATH)\n"
     "  -q, --quiet         no summary lines\n"
@@ -29,6 +30,7 @@ const char* kPlotHelp =
 
 int cmd_plot(int argc, char** argv) {
   static const option longopts[] = {{"no-images", no_argument, nullptr, 'n'},
+                                    {"out", required_argument, nullptr, 'o'},
                                     {"gnuplot", required_argument, nullptr, 'g'},
                                     {"quiet", no_argument, nullptr, 'q'},
                                     {"help", no_argument, nullptr, 'h'},
@@ -36,10 +38,11 @@ int cmd_plot(int argc, char** argv) {
   arfds::report::ReportOptions opt;
   optind = 0;
   opterr = 0;
-  for (int c; (c = getopt_long(argc, argv, "qh", longopts, nullptr)) != -1;) {
+  for (int c; (c = getopt_long(argc, argv, "o:qh", longopts, nullptr)) != -1;) {
     switch (c) {
       case 'n': opt.images = false; break;
       case 'g': opt.gnuplot = optarg; break;
+      case 'o': opt.out_dir = optarg; break;
       case 'q': opt.quiet = true; break;
       case 'h': std::cout << kPlotHelp; return 0;
       default:

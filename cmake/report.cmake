@@ -54,6 +54,13 @@ if(_report_tests)
     ARFDS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     ARFDS_BINARY="$<TARGET_FILE:arfds>")
   add_dependencies(test_report arfds)
+  # The diagram SVG test reads the SVG back with pugixml (Debian libpugixml-dev).
+  find_package(pugixml QUIET)
+  if(pugixml_FOUND)
+    target_link_libraries(test_report PRIVATE pugixml::pugixml)
+  else()
+    message(WARNING "report: pugixml not found (apt-get install libpugixml-dev): test_report will not build")
+  endif()
   add_test(NAME report COMMAND test_report --order decl)
   set_tests_properties(report PROPERTIES LABELS report TIMEOUT 600)
 endif()

@@ -1,7 +1,11 @@
 #include "engine/scenario_dot.hpp"
 
+#include <cstdio>
 #include <map>
+#include <set>
 #include <vector>
+
+#include "engine/block.hpp"
 
 namespace arfds {
 
@@ -11,9 +15,139 @@ std::string dot_quote(const std::string& s) {
   std::string o = "\"";
   for (char c : s) {
     if (c == '"' || c == '\\') o.push_back('\\');
-    o.push_back(c == '\n' ? ' ' : c);
+    if (c == '\n') {
+      o += "\\n";
+      continue;
+    }
+    o.push_back(c);
   }
   return o + "\"";
+}
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+std::string leaf(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+// The value after `key:` in a block's YAML parameters (config_key: "type\nfolder\nYAML"),
+// up to the next ',' / '}' / line end outside brackets; "" when absent.
+std::string yaml_value(const std::string& cfg, const std::string& key) {
+  const auto a = cfg.find(key + ":");
+  if (a == std::string::npos) return "";
+  std::size_t i = a + key.size() + 1, depth = 0;
+  std::string v;
+  for (; i < cfg.size(); ++i) {
+    const char c = cfg[i];
+    if (c == '[') ++depth;
+    if (c == ']' && depth) --depth;
+    if (!depth && (c == ',' || c == '}' || c == '\n')) break;
+    v.push_back(c);
+  }
+  while (!v.empty() && (v.front() == ' ' || v.front() == '"')) v.erase(v.begin());
+  while (!v.empty() && (v.back() == ' ' || v.back() == '"')) v.pop_back();
+  return v;
+}
+
+// A block's numeric parameters by name and value ("min = -2"), the name without the
+// block's own path (a diagram parameter keeps its name: "value = DELEIC = 1").
+std::map<std::string, std::string> params_of(const Diagram& d, std::size_t b) {
+  std::map<std::string, std::string> m;
+  const std::string prefix = d.blocks()[b]->path() + ".";
+  auto text = [](const ParamInfo& p) {
+    return num(p.default_value) + (p.unit.empty() || p.unit == "-" ? "" : " " + p.unit);
+  };
+  for (const ParamInfo& p : d.params().all())  // the block's own: PATH.key
+    if (p.name.rfind(prefix, 0) == 0 && p.name.find('.', prefix.size()) == std::string::npos)
+      m[p.name.substr(prefix.size())] = text(p);
+  for (auto id : d.block_params(b)) {  // run parameters it uses (e.g. a sampling period)
+    const ParamInfo& p = d.params().all()[id];
+    if (p.name.rfind(prefix, 0) != 0) m[p.name] = text(p);
+  }
+  return m;
+}
+
+std::string get(const std::map<std::string, std::string>& m, const std::string& k) {
+  const auto it = m.find(k);
+  return it == m.end() ? "?" : it->second;
+}
+
+// The node of one block, drawn as in a control block diagram (figures B1-B10): sums as
+// circles with their signs, gains as triangles with their value, limiters, dead bands,
+// hysteresis and lookups with an icon and their limits, switches with their condition.
+std::string block_node(const Diagram& d, std::size_t b, const std::string& ind) {
+  const Block& blk = *d.blocks()[b];
+  const std::string& type = blk.type();
+  const std::string name = leaf(blk.path());
+  const auto ps = params_of(d, b);
+  const std::string cfg = d.config_key(b);
+  std::string shape = "box", label, style;
+  auto sig = [&](std::size_t k) {
+    const auto& in = d.block_inputs(b);
+    return k < in.size() ? leaf_signal(d, in[k]) : std::string("?");
+  };
+  if (type == "sum") {
+    shape = "circle";
+    std::string signs = yaml_value(cfg, "signs");
+    if (signs.empty()) signs = std::string(d.block_inputs(b).size(), '+');
+    std::string s;
+    for (char c : signs) s += std::string(s.empty() ? "" : " ") + (c == '-' ? "\u2212" : "+");
+    label = "\u03a3\n" + s;
+    const std::string gains = yaml_value(cfg, "gains"), bias = yaml_value(cfg, "bias");
+    std::string x = name;
+    if (!gains.empty()) x += "\ngains " + gains;
+    if (!bias.empty()) x += "\nbias " + bias;
+    return ind + "b" + std::to_string(b) + " [id=" + dot_quote("block:" + blk.path()) + ", shape=circle, label=" +
+           dot_quote(label) + ", xlabel=" + dot_quote(x) + ", tooltip=" + dot_quote(blk.path() + " (sum)") + "];\n";
+  }
+  if (type == "gain") {
+    shape = "triangle";
+    style = ", orientation=-90";
+    label = "k = " + get(ps, "k");
+  } else if (type == "product") {
+    shape = "circle";
+    label = "\u00d7";
+  } else if (type == "limiter") {
+    label = name + "\n_/\u203e limit\n[" + get(ps, "min") + ", " + get(ps, "max") + "]";
+  } else if (type == "deadband") {
+    label = name + "\n_/ /\u203e dead band\n\u00b1" + get(ps, "width");
+  } else if (type == "hysteresis" || type == "quantizer_hysteresis") {
+    label = name + "\n\u2290\u228f hysteresis";
+    for (const auto& [k, v] : ps) label += "\n" + k + " = " + v;
+  } else if (type == "lookup" || type == "schedule") {
+    label = name + "\n\u2591 table (" + type + ")";
+    const std::string pts = yaml_value(cfg, "points");
+    if (!pts.empty()) label += "\n" + pts;
+  } else if (type == "switch") {
+    shape = "diamond";
+    label = name + "\nif " + sig(0) + "\nthen " + sig(1) + "\nelse " + sig(2);
+  } else if (type == "constant") {
+    shape = "box";
+    style = ", style=rounded";
+    label = get(ps, "value");
+    if (label == "?") label = name;  // value: a diagram parameter (resolved at load)
+  } else if (type == "integrator") {
+    label = name + "\nk / s";
+    for (const auto& [k, v] : ps) label += "\n" + k + " = " + v;
+  } else if (type == "transfer_function" || type == "convolution_first_order" || type == "convolution_second_order" ||
+             type == "modlag") {
+    label = name + "\n" + type + " (s)";
+    for (const auto& [k, v] : ps) label += "\n" + k + " = " + v;
+  } else if (type == "compare" || type == "logic") {
+    shape = "box";
+    style = ", style=rounded";
+    label = name + "\n" + yaml_value(cfg, "op");
+  } else {
+    label = name + "\n" + type;
+    for (const auto& [k, v] : ps) label += "\n" + k + " = " + v;
+  }
+  return ind + "b" + std::to_string(b) + " [id=" + dot_quote("block:" + blk.path()) + ", shape=" + shape + style +
+         ", label=" + dot_quote(label) + ", tooltip=" + dot_quote(blk.path() + " (" + type + ")") + "];\n";
 }
 
 // Subsystem tree: prefix -> blocks directly inside it and child prefixes.
@@ -27,20 +161,19 @@ void emit(const Diagram& d, const Cluster& c, const std::string& prefix, int dep
   for (const auto& [name, child] : c.children) {
     const std::string full = prefix.empty() ? name : prefix + "." + name;
     out += ind + "subgraph " + dot_quote("cluster_" + full) + " {\n";
-    out += ind + "  label=" + dot_quote(name) + ";\n";
+    out += ind + "  id=" + dot_quote("subsystem:" + full) + ";\n  label=" + dot_quote(name) + ";\n";
     emit(d, child, full, depth + 1, out);
     out += ind + "}\n";
   }
-  for (auto b : c.blocks) {
-    const auto& blk = *d.blocks()[b];
-    const auto dot = blk.path().rfind('.');
-    const std::string leaf = dot == std::string::npos ? blk.path() : blk.path().substr(dot + 1);
-    out += ind + "b" + std::to_string(b) + " [label=" + dot_quote(leaf + "\n" + blk.type()) +
-           ", tooltip=" + dot_quote(blk.path()) + "];\n";
-  }
+  for (auto b : c.blocks) out += block_node(d, b, ind);
 }
 
 }  // namespace
+
+std::string leaf_signal(const Diagram& d, std::uint32_t s) {
+  const std::string& n = d.signals()[s].name;
+  return n.size() > 2 && n.compare(n.size() - 2, 2, ".y") == 0 ? leaf(n.substr(0, n.size() - 2)) : leaf(n);
+}
 
 std::string diagram_to_dot(const Diagram& d) {
   Cluster root;
@@ -57,11 +190,46 @@ std::string diagram_to_dot(const Diagram& d) {
   std::string out = "digraph " + dot_quote(d.name().empty() ? "diagram" : d.name()) + " {\n";
   out += "  rankdir=LR;\n  node [shape=box, fontname=\"Helvetica\", fontsize=10];\n";
   out += "  edge [fontname=\"Helvetica\", fontsize=8];\n";
+  // The diagram's inputs (signals no block produces) as ports on the left.
+  std::set<std::uint32_t> inputs;
+  for (std::size_t b = 0; b < d.blocks().size(); ++b)
+    for (auto s : d.block_inputs(b))
+      if (d.signals()[s].producer < 0) inputs.insert(s);
+  out += "  { rank=source;\n";
+  for (auto s : inputs) {
+    const auto& si = d.signals()[s];
+    out += "    in" + std::to_string(s) + " [id=" + dot_quote("input:" + si.name) + ", shape=cds, style=filled, fillcolor=\"#e8f0ff\", label=" +
+           dot_quote(si.name + (si.unit.empty() || si.unit == "-" ? "" : " [" + si.unit + "]")) + "];\n";
+  }
+  out += "  }\n";
+  // Its outputs (exported names: a name without '.' that is not a block's own) on the right.
+  std::vector<std::pair<std::string, std::uint32_t>> outputs;
+  for (const auto& n : d.signal_names()) {
+    if (n.find('.') != std::string::npos) continue;
+    const auto s = d.find_signal(n);
+    if (!s || d.signals()[*s].producer < 0) continue;
+    if (d.blocks()[static_cast<std::size_t>(d.signals()[*s].producer)]->path() == n) continue;
+    outputs.emplace_back(n, *s);
+  }
+  out += "  { rank=sink;\n";
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    out += "    out_" + std::to_string(i) + " [id=" + dot_quote("output:" + outputs[i].first) +
+           ", shape=cds, style=filled, fillcolor=\"#fff0e0\", label=" + dot_quote(outputs[i].first) + "];\n";
+  out += "  }\n";
   emit(d, root, "", 1, out);
   for (const auto& e : d.edges()) {
-    out += "  b" + std::to_string(e.from) + " -> b" + std::to_string(e.to) +
-           " [label=" + dot_quote(d.signals()[e.signal].name) + (e.feedthrough ? "" : ", style=dashed") + "];\n";
+    out += "  b" + std::to_string(e.from) + " -> b" + std::to_string(e.to) + " [id=" +
+           dot_quote("edge:" + d.signals()[e.signal].name + ":" + d.blocks()[e.to]->path()) +
+           ", label=" + dot_quote(leaf_signal(d, e.signal)) + (e.feedthrough ? "" : ", style=dashed") + "];\n";
   }
+  for (std::size_t b = 0; b < d.blocks().size(); ++b)
+    for (auto s : d.block_inputs(b))
+      if (d.signals()[s].producer < 0)
+        out += "  in" + std::to_string(s) + " -> b" + std::to_string(b) + " [id=" +
+               dot_quote("edge:" + d.signals()[s].name + ":" + d.blocks()[b]->path()) + "];\n";
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    out += "  b" + std::to_string(d.signals()[outputs[i].second].producer) + " -> out_" + std::to_string(i) + " [id=" +
+           dot_quote("edge:" + outputs[i].first) + "];\n";
   return out + "}\n";
 }
 

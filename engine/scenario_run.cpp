@@ -1,5 +1,7 @@
 #include "engine/scenario_run.hpp"
 
+#include "engine/units.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -404,8 +406,28 @@ void ScenarioRun::open_outputs() {
   }
 }
 
+void ScenarioRun::apply_command_line_sets() {
+  if (!hooks_ || hooks_->set_params.empty()) return;
+  std::string j;
+  for (const auto& sp : hooks_->set_params) {
+    const auto id = diagram().find_param(sp.name);
+    if (!id) throw RunError("--set " + sp.name + "=" + sp.given + ": no parameter '" + sp.name + "' in model '" +
+                            diagram().name() + "'");
+    const std::string& unit = diagram().params().all()[*id].unit;
+    const auto v = convert_unit(sp.value, sp.unit, unit);
+    if (!v)
+      throw RunError("--set " + sp.name + "=" + sp.given + ": '" + sp.unit + "' cannot be converted to " + sp.name +
+                     "'s unit '" + unit + "'");
+    sim_.set_param(*id, *v);
+    j += std::string(j.empty() ? "" : ", ") + "{\"name\": " + json::quote(sp.name) + ", \"given\": " +
+         json::quote(sp.given) + ", \"value\": " + json::number(*v) + ", \"unit\": " + json::quote(unit) + "}";
+  }
+  set_json_ = "[" + j + "]";
+}
+
 void ScenarioRun::reset() {
   if (sim_.started()) throw RunError("run '" + name_ + "' was already reset (started)");
+  apply_command_line_sets();
   apply_switch_parameters();
   sim_.start();
   open_outputs();
@@ -709,6 +731,7 @@ void ScenarioRun::finish_files(const RunResult& r, const std::string& fault) {
     m.extra.emplace_back("step_record", sr + "]}");
   }
   if (!report_json_.empty()) m.extra.emplace_back("report", report_json_);
+  if (!set_json_.empty()) m.extra.emplace_back("command_line_set", set_json_);
   m.result_json = r.to_json();
   m.fault = fault;
   if (!r.table_clamps.empty()) m.table_clamps_json = findings_json(r.table_clamps);

@@ -46,6 +46,14 @@ struct RunHooks {
   // steps and throws TimeLimitError(time_limit_message(time_limit_s)).
   std::optional<std::chrono::steady_clock::time_point> deadline;
   double time_limit_s = 0.0;
+  // `arfds run --set NAME=VALUE[UNIT]`: parameters set in every run as it starts (after
+  // the script's own values), converted to the parameter's unit (engine/units.hpp).
+  struct SetParam {
+    std::string name, given;  // given: the text after '=' as typed
+    double value = 0.0;
+    std::string unit;  // "" = in the parameter's unit
+  };
+  std::vector<SetParam> set_params;
 };
 
 struct RunResult {
@@ -243,6 +251,8 @@ class ScenarioRun {
   std::int64_t step_rows_ = 0;
   double step_last_t_ = 0.0;
   std::string report_json_;  // set_report_layout, as JSON ("" = none)
+  std::string set_json_;     // the --set overrides applied, as JSON ("" = none)
+  void apply_command_line_sets();
   void gather_steps(std::vector<double>& into) const;
   void step_row(double t_s, const double* values);
   void flush_steps();

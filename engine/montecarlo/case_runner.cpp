@@ -263,6 +263,22 @@ Row CaseRunner::run(const StudySpec& spec, std::uint64_t seed, std::uint64_t k, 
   } else {
     row.ok = true;
     row.reason = last->result.stop_reason;
+    // success.limits: the first metric outside its limits fails the run (by name order).
+    const auto columns = spec.metric_columns();
+    const std::size_t first_metric = spec.dispersions.size();
+    for (const auto& lim : spec.limits) {
+      const auto at = std::find(columns.begin(), columns.end(), lim.metric) - columns.begin();
+      const double v = row.values[first_metric + static_cast<std::size_t>(at)];
+      std::string why;
+      if (std::isnan(v)) why = "limit: " + lim.metric + " is NaN";
+      else if (v > lim.max) why = "limit: " + lim.metric + " > " + format_double(lim.max);
+      else if (v < lim.min) why = "limit: " + lim.metric + " < " + format_double(lim.min);
+      if (!why.empty()) {
+        row.ok = false;
+        row.reason = why;
+        break;
+      }
+    }
   }
 
   // Free the case's runs (each holds a Simulation) so memory stays flat, then

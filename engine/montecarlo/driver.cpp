@@ -241,8 +241,10 @@ StudyOutcome run_study(const StudyOptions& o, Distributed* dist) {
           const std::size_t n = ++finished;
           if (o.progress && (n % 10 == 0 || n == pending.size())) {
             const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-            std::fprintf(stderr, "\rmontecarlo: %zu/%zu runs, %zu failed, %.1f s", n, pending.size(),
-                         failures.load(), s);
+            // Remaining: the mean time per run so far times the runs left.
+            const double left = s / static_cast<double>(n) * static_cast<double>(pending.size() - n);
+            std::fprintf(stderr, "\rmontecarlo: %zu/%zu runs, %zu failed, %.1f s elapsed, %.1f s remaining  ", n,
+                         pending.size(), failures.load(), s, left);
           }
         }
       } catch (const std::exception& e) {

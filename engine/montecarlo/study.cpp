@@ -236,7 +236,15 @@ std::string StudySpec::to_json() const {
   for (std::size_t i = 0; i < outside.size(); ++i)
     s += (i ? ", " : "") + json::quote(outside[i].label) + ": {\"signal\": " + json::quote(outside[i].signal) +
          ", \"min\": " + json::number(outside[i].min) + ", \"max\": " + json::number(outside[i].max) + "}";
-  return s + "}, \"success\": " + list(success) + "}";
+  s += "}, \"success\": " + list(success);
+  if (!limits.empty()) {
+    s += ", \"limits\": {";
+    for (std::size_t i = 0; i < limits.size(); ++i)
+      s += (i ? ", " : "") + json::quote(limits[i].metric) + ": {\"min\": " + json::number(limits[i].min) +
+           ", \"max\": " + json::number(limits[i].max) + "}";
+    s += "}";
+  }
+  return s + "}";
 }
 
 StudySpec read_study(lua_State* L, int idx) {
@@ -318,7 +326,62 @@ StudySpec read_study(lua_State* L, int idx) {
     lua_pop(L, 1);
   }
   lua_pop(L, 1);
-  s.success = str_list(L, idx, "success", "study");
+  lua_getfield(L, idx, "success");
+  const int sc = lua_gettop(L);
+  bool table_form = false;
+  if (lua_istable(L, sc)) {  // (lua_getfield on a number would raise a Lua error)
+    lua_getfield(L, sc, "stop");
+    table_form = !lua_isnil(L, -1);
+    lua_pop(L, 1);
+  }
+  if (!table_form) {
+    lua_pop(L, 1);
+    s.success = str_list(L, idx, "success", "study");
+  } else {
+    // success = {stop = {...}, limits = {metric = {min =, max =}}}
+    lua_pushnil(L);
+    while (lua_next(L, sc)) {
+      const std::string key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?";
+      lua_pop(L, 1);
+      if (key != "stop" && key != "limits")
+        throw RunError("study.success: unknown field '" + key + "' (known: stop, limits)");
+    }
+    s.success = str_list(L, sc, "stop", "study.success");
+    lua_getfield(L, sc, "limits");
+    if (!lua_isnil(L, -1)) {
+      if (!lua_istable(L, -1)) throw RunError("study.success.limits must be {metric = {min =, max =}}");
+      const int t = lua_gettop(L);
+      const auto columns = s.metric_columns();
+      lua_pushnil(L);
+      while (lua_next(L, t)) {
+        if (lua_type(L, -2) != LUA_TSTRING || !lua_istable(L, -1))
+          throw RunError("study.success.limits must be {metric = {min =, max =}}");
+        MetricLimit m;
+        m.metric = lua_tostring(L, -2);
+        const std::string what = "study.success.limits." + m.metric;
+        if (std::find(columns.begin(), columns.end(), m.metric) == columns.end()) {
+          std::string known;
+          for (const auto& c : columns) known += (known.empty() ? "" : ", ") + c;
+          throw RunError(what + ": not a metric of the study (metrics: " + known + ")");
+        }
+        const int e = lua_gettop(L);
+        lua_pushnil(L);
+        while (lua_next(L, e)) {
+          const std::string key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?";
+          lua_pop(L, 1);
+          if (key != "min" && key != "max") throw RunError(what + ": unknown field '" + key + "' (known: min, max)");
+        }
+        m.min = num_field(L, e, "min", what, false, -HUGE_VAL);
+        m.max = num_field(L, e, "max", what, false, HUGE_VAL);
+        if (!(m.min <= m.max)) throw RunError(what + ": min <= max required");
+        s.limits.push_back(m);
+        lua_pop(L, 1);
+      }
+      std::sort(s.limits.begin(), s.limits.end(),
+                [](const MetricLimit& a, const MetricLimit& b) { return a.metric < b.metric; });
+    }
+    lua_pop(L, 2);
+  }
   if (s.success.empty()) throw RunError("study.success must list the stop reasons that count as success, e.g. {\"interface\"}");
   return s;
 }

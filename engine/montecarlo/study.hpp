@@ -3,11 +3,13 @@
 //   { dispersions = {NAME = dist, ...},          -- montecarlo.normal(...) etc.
 //     metrics = {final = {...}, peak = {...}, peak_abs = {...},
 //                time_outside = {label = {signal = S, min = a, max = b}}},
-//     success = {"interface", ...},              -- stop reasons that are not failures
+//     success = {"interface", ...},              -- stop reasons that are not failures, or
+//     success = {stop = {"interface"}, limits = {range_nmi = {max = 30}, ...}},
 //     case = function(c) ... return run:go(t_max) end }
 // and this is what the engine takes from it. Knows nothing about any vehicle.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -23,12 +25,20 @@ struct OutsideMetric {
   double min = 0.0, max = 0.0;  // "saturated" while signal <= min or >= max
 };
 
+// A pass/fail criterion on a metric column: a run whose value is below min or above
+// max (or NaN) fails with the reason "limit: <metric> > <max>" (or "< <min>").
+struct MetricLimit {
+  std::string metric;  // a metric column (metric_columns())
+  double min = -HUGE_VAL, max = HUGE_VAL;
+};
+
 struct StudySpec {
   std::vector<Dispersion> dispersions;  // sorted by name (the column order)
   std::vector<std::string> final_signals;  // values at the stop (the run's result)
   std::vector<std::string> peak, peak_abs;
   std::vector<OutsideMetric> outside;
   std::vector<std::string> success;  // stop reasons counted as success
+  std::vector<MetricLimit> limits;   // success.limits, by metric name
 
   // Metric columns after the inputs, in a fixed order.
   std::vector<std::string> metric_columns() const;

@@ -17,6 +17,9 @@ struct ReportOptions {
   bool images = true;            // PNG + SVG through gnuplot (skipped, with a note, if absent)
   std::string gnuplot = "gnuplot";  // program name or path
   bool quiet = false;            // no "wrote ..." lines on stdout
+  // Where the report goes: "" = the run's own folder (one run only). An overlay of
+  // several runs goes into a folder of its own, never over a run's own report.
+  std::filesystem::path out_dir;
 };
 
 struct ReportFiles {
@@ -29,7 +32,8 @@ struct ReportFiles {
 // when the charting library was not built in.
 std::string render_html(const std::vector<RunData>& runs, const Layout& layout);
 
-// Reads the runs, writes DIR0/report.html and DIR0/plots/*. Throws ReportError.
+// Reads the runs, writes OUT/report.html and OUT/plots/* (OUT: opt.out_dir, or the one
+// run's folder). Throws ReportError; several runs without out_dir is an error.
 ReportFiles write_report(const std::vector<std::filesystem::path>& run_dirs, const ReportOptions& opt = {});
 
 // For `arfds run`: the report of one finished run (images: also the gnuplot ones). Prints a one-line error on

@@ -274,7 +274,7 @@ void load_manifest(const fs::path& file, RunData& run) {
           for (const auto& y : ys->arr)
             if (y.kind == Json::String) pn.ys.push_back(y.str);
         if (pn.ys.empty() || pn.x.empty() || pn.id.empty()) fail(file, 1, "report panel '" + pn.id + "' needs an id, x and ys");
-        pn.y_label = pn.ys.size() == 1 ? pn.ys[0] : pn.title;
+        pn.y_label = pn.ys.size() == 1 ? pn.ys[0] : "";  // several: the legend names them, the axis has the unit
         if (const Json* pt = p.find("point"); pt && pt->kind == Json::Object) {
           pn.has_point = true;
           pn.point_x = pt->get_number("x", 0.0);

@@ -5,7 +5,7 @@
 --   arfds montecarlo scenarios/dispersions/entry_dispersions.lua --runs 1000 --seed 1 --out runs/mc
 --
 -- Each case flies to the terminal-area interface (h < 70,000 ft and V < 1,500 ft/s)
--- or stops on impact or at 3,000 s; only "interface" counts as a success.
+-- or stops on impact or at 3,000 s; a success is "interface" with range_nmi <= 30.
 -- The 1-sigma values are illustrative, not a certified dispersion set. Every case flies
 -- the nominal's RK2 at 25 steps/s: the integration scheme is a solver setting, not an
 -- uncertainty of the vehicle or its environment (scenarios/regression/rk4.lua checks it).
@@ -54,7 +54,9 @@ return {
       right_elevon_sat = {signal = "autopilot.deler_deg", min = -34.99, max = 19.99},
     },
   },
-  success = {"interface"},
+  -- A success reaches the interface within 30 nmi of the runway (range to go at the
+  -- interface); the failures are counted by reason in summary.json and the report.
+  success = {stop = {"interface"}, limits = {range_nmi = {max = 30}}},
   case = function(c)
     local run = model:run{name = c.name, params = c.params}
     if c.history then run:record{signals = history_signals} end

@@ -108,8 +108,9 @@ int main(int argc, char** argv) {
   check(attr(cst, "data-charts") == "20", "cut run: the other 20 charts drawn");
 
   // Two runs overlaid: the nominal and the cut one.
-  check(sh(arfds + " plot --quiet --no-images " + cut.string() + " " + run.string()) == 0, "arfds plot on two runs");
-  const Page two = load(chromium, work, cut / "report.html", "two");
+  check(sh(arfds + " plot --quiet --no-images " + cut.string() + " " + run.string() + " --out " + (work / "two").string()) == 0,
+        "arfds plot on two runs");
+  const Page two = load(chromium, work, work / "two" / "report.html", "two");
   check(attr(tag_with_id(two.dom, "status"), "data-state") == "ok", "two runs: page status ok");
   check(attr(tag_with_id(two.dom, "strip-8"), "data-state") == "drawn", "two runs: aileron drawn from the run that has it");
 

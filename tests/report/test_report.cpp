@@ -47,15 +47,15 @@ const report::Layout& orbiter_layout() {
                {"body.r_deg_s", "yaw rate r"}, {"body.beta_deg", "sideslip beta"},
                {"body.gamma_deg", "flight path gamma"}};
     l.panels = {
-        {"h_v", "Altitude against velocity", "V_fps", "V_fps", {"h_ft"}, "h_ft"},
+        {"h_v", "Altitude against velocity", "V_fps", "V_fps", {"h_ft"}, "h_ft", false, 0, 0, ""},
         {"drag_v", "Drag acceleration against velocity, with the guidance reference", "V_fps", "V_fps",
-         {"guidance.drag_fps2", "guidance.drag_ref_fps2"}, "drag"},
+         {"guidance.drag_fps2", "guidance.drag_ref_fps2"}, "drag", false, 0, 0, ""},
         {"track", "Ground track to the runway", "body.lon_deg", "body.lon_deg", {"body.lat_gc_deg"},
          "body.lat_gc_deg", true, -120.5338, 34.55577617, "runway"},
         {"jets", "RCS jets firing", "t", "time",
          {"autopilot.rolp", "autopilot.roln", "autopilot.pitp", "autopilot.pitn", "autopilot.yawp", "autopilot.yawn"},
-         "jets"},
-        {"fuel", "RCS fuel used", "t", "time", {"rcs.FUELUSE"}, "rcs.FUELUSE"},
+         "jets", false, 0, 0, ""},
+        {"fuel", "RCS fuel used", "t", "time", {"rcs.FUELUSE"}, "rcs.FUELUSE", false, 0, 0, ""},
     };
     return l;
   }();
@@ -233,9 +233,15 @@ TEST_CASE("report: two runs overlay, labelled by what differs between them") {
   report::ReportOptions opt;
   opt.images = false;
   opt.quiet = true;
+  // An overlay goes into its own folder, never over a run's own report.
+  CHECK_THROWS_WITH(report::write_report({a, b}, opt), Catch::Contains("needs its own folder (--out DIR)"));
+  opt.out_dir = a;
+  CHECK_THROWS_WITH(report::write_report({a, b}, opt), Catch::Contains("is one of the runs' folders"));
+  opt.out_dir = a.parent_path() / "overlay_ab";
   report::write_report({a, b}, opt);
-  CHECK_FALSE(fs::exists(b / "report.html"));  // written into the first folder only
-  const tj::Value d = page_data(slurp(a / "report.html"));
+  CHECK_FALSE(fs::exists(a / "report.html"));
+  CHECK_FALSE(fs::exists(b / "report.html"));
+  const tj::Value d = page_data(slurp(opt.out_dir / "report.html"));
   REQUIRE(d["runs"].arr.size() == 2);
   CHECK(d["runs"][0]["label"].str == "nominal (scheme = RK2, GCNB = 1)");
   CHECK(d["runs"][1]["label"].str == "rk4_gcnb (scheme = RK4, GCNB = 1.2)");

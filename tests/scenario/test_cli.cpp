@@ -144,7 +144,12 @@ TEST_CASE("arfds diagram draws DOT and SVG", "[cli][dot]") {
   CHECK_THAT(dot, Contains("digraph \"fall\"") && Contains("scn_integrator") && Contains("accel.y"));
   // accel -> velocity: the integrator does not feed u straight through.
   CHECK_THAT(dot, Contains("style=dashed"));
-  CHECK(std::count(dot.begin(), dot.end(), '>') == static_cast<long>(d->edges().size()));
+  // Block-to-block edges, plus one from an input port per use and one to each output port.
+  std::size_t arrows = 0, ids = 0;
+  for (auto p = dot.find(" -> "); p != std::string::npos; p = dot.find(" -> ", p + 1)) ++arrows;
+  for (auto p = dot.find("[id=\"edge:"); p != std::string::npos; p = dot.find("[id=\"edge:", p + 1)) ++ids;
+  CHECK(arrows >= d->edges().size());
+  CHECK(ids == arrows);
   const auto r = cli(w, "diagram cli_model.yaml --format dot");
   CHECK(r.rc == 0);
   CHECK_THAT(r.out, Contains("digraph \"cli_model\""));

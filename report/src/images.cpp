@@ -76,7 +76,40 @@ void write_data(const RunData& r, const Layout& layout, const fs::path& file) {
   std::vector<std::size_t> next;  // a print channel's next row on its own time column
   for (const auto& s : sigs) cols.push_back(r.channel(s));
   next.assign(cols.size(), 0);
+  // Every-step data is thinned for gnuplot: every k-th row (about 2,000) and, for each
+  // strip channel, the rows of the minimum and maximum of each of 400 bins, so that the
+  // images keep every peak while drawing a few thousand points rather than every step.
+  std::vector<char> keep(grid.size(), grid.size() <= 4000 ? 1 : 0);
+  if (grid.size() > 4000) {
+    const std::size_t n = grid.size(), k = (n + 1999) / 2000, bin = (n + 399) / 400;
+    for (std::size_t i = 0; i < n; i += k) keep[i] = 1;
+    keep[n - 1] = 1;
+    for (const auto& ch : layout.strip) {
+      const Channel* c = r.channel(ch.signal);
+      if (!r.every_step(c)) continue;
+      for (std::size_t a = 0; a < n; a += bin) {
+        std::size_t lo = a, hi = a;
+        for (std::size_t i = a; i < std::min(n, a + bin); ++i) {
+          if (c->s[i] < c->s[lo]) lo = i;
+          if (c->s[i] > c->s[hi]) hi = i;
+        }
+        keep[lo] = keep[hi] = 1;
+      }
+    }
+  }
   for (std::size_t i = 0; i < grid.size(); ++i) {
+    if (!keep[i] && &grid == &r.step_t_s) {
+      // a print-list sample at this time is still written
+      bool print = false;
+      for (std::size_t k = 0; k < cols.size() && !print; ++k)
+        if (cols[k] && &r.time_of(cols[k]) != &grid) {
+          const auto& tc = r.time_of(cols[k]);
+          std::size_t& j = next[k];
+          while (j < tc.size() && tc[j] < grid[i]) ++j;
+          print = j < tc.size() && tc[j] == grid[i];
+        }
+      if (!print) continue;
+    }
     o << num(grid[i]);
     for (std::size_t k = 0; k < cols.size(); ++k) {
       const Channel* c = cols[k];

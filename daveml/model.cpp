@@ -517,8 +517,8 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
     const pugi::xml_node dt = g.child("dataTable");
     if (!dt) r.fail(g, "griddedTableDef without dataTable");
     std::vector<double> vals = r.numbers(dt);
-    std::size_t want = 1;
-    for (const auto& id : refs) want *= bps[id].size();
+    std::size_t want = 1;  // stops growing past the values given (no overflow on absurd grids)
+    for (const auto& id : refs) want = want > vals.size() ? want : want * bps[id].size();
     if (vals.size() != want)
       r.fail(dt, "has " + std::to_string(vals.size()) + " values; the breakpoints make a grid of " + std::to_string(want));
     return std::make_pair(refs, vals);

@@ -19,6 +19,7 @@ local run = model:run{
 run:record{signals = {"body.height_gd_ft", "body.V_ft_s", "body.pitch_ned_deg", "pitch_cmd", "inertia.XMASS",
                       "used1_kg", "used2_kg", "prop.thrust", "frames.gamma_gd_deg", "staged"}, every = 0.1}
 local result = run:go(300.0)
+if (result.steps or 0) == 0 then return result end  -- `arfds check`: nothing was flown
 local x, y, z = run:get("body.x_ft"), run:get("body.y_ft"), run:get("body.z_ft")
 local vx, vy, vz = run:get("body.vx_ft_s"), run:get("body.vy_ft_s"), run:get("body.vz_ft_s")
 local mu, re = 1.407644175720511e16, 20925646.32546            -- WGS-84, ft^3/s^2 and ft

@@ -15,7 +15,9 @@
 
 #include "../physics/csv_reader.hpp"
 #include "daveml_test_util.hpp"
+#include "engine/diagram.hpp"
 #include "engine/scenario_host.hpp"
+#include "engine/simulation.hpp"
 
 namespace fs = std::filesystem;
 
@@ -77,6 +79,30 @@ TEST_CASE("Earth-relative and local-frame body rates against NASA's Euler-angle 
   }
   std::printf("frames: %d rows; worst |w_b/n - Euler-rate w_b/n| = %.3g rad/s, |p_e - (p - C_bn w_ei)| = %.3g rad/s, "
               "|gamma - asin(hdot/v)| = %.3g deg; inertial p against it: %.3g rad/s\n", compared, worst_n, worst_e, worst_g, worst_i);
+  // Geocentric flight-path angle: the angle of the Earth-relative velocity (here from fourth-
+  // order differences of our own ECEF positions) above the plane normal to the radius.
+  const int gx = ours.column("gePosition_ft_X"), gy = ours.column("gePosition_ft_Y"), gz = ours.column("gePosition_ft_Z");
+  const int ogc = ours.column("gamma_gc_deg");
+  double worst_gc = 0;
+  for (std::size_t i = 2; i + 2 < ours.rows.size(); ++i) {
+    const auto &a2 = ours.rows[i - 2], &a = ours.rows[i - 1], &b = ours.rows[i], &c = ours.rows[i + 1], &c2 = ours.rows[i + 2];
+    const double h = 0.01;
+    double v[3], rr[3];
+    const int cols[3] = {gx, gy, gz};
+    for (int k = 0; k < 3; ++k) {
+      v[k] = (-c2[cols[k]] + 8 * c[cols[k]] - 8 * a[cols[k]] + a2[cols[k]]) / (12 * h);
+      rr[k] = b[cols[k]];
+    }
+    const double rn = std::sqrt(rr[0] * rr[0] + rr[1] * rr[1] + rr[2] * rr[2]);
+    const double radial = (v[0] * rr[0] + v[1] * rr[1] + v[2] * rr[2]) / rn;
+    double hz[3];
+    for (int k = 0; k < 3; ++k) hz[k] = v[k] - radial * rr[k] / rn;
+    const double speed_h = std::sqrt(hz[0] * hz[0] + hz[1] * hz[1] + hz[2] * hz[2]);
+    if (std::sqrt(radial * radial + speed_h * speed_h) < 50.0) continue;
+    worst_gc = std::max(worst_gc, std::fabs(b[ogc] - std::atan2(radial, speed_h) / d2r));
+  }
+  std::printf("frames: |gamma_gc - angle of d(ECEF)/dt above the local horizontal| = %.3g deg\n", worst_gc);
+  CHECK(worst_gc < 1e-4);
   CHECK(compared > 1000);
   // The rates are ~0.6 rad/s; the Earth's rate, 7.3e-5 rad/s, is what separates w_b/n from
   // w_b/i here: the inertial rate misses by about that, the block's by a fifth of it.
@@ -85,4 +111,31 @@ TEST_CASE("Earth-relative and local-frame body rates against NASA's Euler-angle 
   CHECK(worst_e < 1e-12);
   CHECK(worst_g < 1e-3);
   fs::remove_all(out);
+}
+
+TEST_CASE("geocentric against geodetic flight-path angle at 45 deg latitude", "[daveml][frames]") {
+  // Straight up along the ellipsoid normal at 45 deg N, sea level: geodetic gamma 90 deg;
+  // the radius is tilted from the normal by lat_gd - lat_gc, with tan(lat_gc) =
+  // (1 - e^2) tan(lat_gd) at h = 0 (0.1924 deg, the textbook 11.5 arcmin), so the geocentric
+  // gamma is 90 deg less that, heading north (the normal leans poleward of the radius).
+  const auto d = arfds::Diagram::load_string(R"Y(diagram: t
+blocks:
+  - {name: z, type: constant, params: {value: 0}}
+  - {name: lat, type: constant, params: {value: 45}}
+  - {name: up, type: constant, params: {value: -100}}
+  - {name: f, type: local_frame_kinematics, inputs: {p_rad_s: z, q_rad_s: z, r_rad_s: z, lat_gd_deg: lat, lon_deg: z,
+     height_ft: z, vn_ft_s: z, ve_ft_s: z, vd_ft_s: up, roll_deg: z, pitch_deg: z, yaw_deg: z}}
+)Y");
+  arfds::Simulation s(d);
+  s.evaluate();
+  const double f = 1 / 298.257223563, e2 = f * (2 - f);
+  const double delta = 45.0 - std::atan((1 - e2) * std::tan(M_PI / 4)) * 180 / M_PI;
+  CHECK(delta == Approx(0.1924).margin(1e-4));
+  CHECK(s.signal("f.gamma_gd_deg") == Approx(90.0).margin(1e-12));
+  CHECK(s.signal("f.lat_gc_deg") == Approx(45.0 - delta).margin(1e-10));
+  CHECK(s.signal("f.gamma_gc_deg") == Approx(90.0 - delta).margin(1e-10));
+  CHECK(s.signal("f.chi_gc_deg") == Approx(0.0).margin(1e-10));
+  // The local frame's rotation at rest is the Earth's: (Omega cos lat, 0, -Omega sin lat).
+  CHECK(s.signal("f.wni_n_rad_s") == Approx(7.292115e-5 * std::cos(M_PI / 4)).epsilon(1e-12));
+  CHECK(s.signal("f.wni_d_rad_s") == Approx(-7.292115e-5 * std::sin(M_PI / 4)).epsilon(1e-12));
 }

@@ -46,7 +46,9 @@ class LocalFrameKinematics final : public Block {
     const double sl = std::sin(lat), cl = std::cos(lat);
     const double w = 1.0 - e2 * sl * sl;
     const double rn = a / std::sqrt(w), rm = a * (1.0 - e2) / (w * std::sqrt(w));
-    const double lat_dot = vn / (rm + h), lon_dot = ve / ((rn + h) * cl);
+    // At a pole longitude is undefined and its rate unbounded: taken as 0 there (the
+    // NESC Euler angles are singular there too).
+    const double lat_dot = vn / (rm + h), lon_dot = std::fabs(cl) > 1e-12 ? ve / ((rn + h) * cl) : 0.0;
     const double wne[3] = {lon_dot * cl, -lat_dot, -lon_dot * sl};
     const double wei[3] = {om * cl, 0.0, -om * sl};
     // C_bn: 3-2-1 Euler angles from NED to body.

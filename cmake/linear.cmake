@@ -16,3 +16,7 @@ if(_linear_tests)
   add_test(NAME linear COMMAND test_linear --order decl)
   set_tests_properties(linear PROPERTIES LABELS linear TIMEOUT 600)
 endif()
+# bench/bench_linear.cpp (built with ARFDS_BENCH) needs the library too.
+if(TARGET bench_linear)
+  target_link_libraries(bench_linear PRIVATE arfds_linear)
+endif()

@@ -59,7 +59,8 @@ const char* kMarginsHelp =
     "margins and crossovers (docs/linear.md). Along the trajectory every N s from T0 to T1,\n"
     "skipping points where the q-bar signal is below Q psf. Writes DIR/margins.csv,\n"
     "DIR/margins.json, DIR/margins.svg (margins against time) and with --bode\n"
-    "DIR/bode_<loop>_<t>.csv (frequency, magnitude dB, phase deg) at each point. The\n"
+    "DIR/bode_<loop>_<t>.csv (frequency, magnitude dB, phase deg) and .svg (Bode and\n"
+    "Nichols charts) at each point. The\n"
     "sweep ends with the trajectory (--stop); a run failing on the way keeps the points\n"
     "before it in the files and exits 1.\n"
     "\n"
@@ -313,6 +314,7 @@ int cmd_margins(int argc, char** argv) {
         if (bode && !cm.out.empty()) {
           const FrequencyEvaluator G(m, 0, 0);
           std::string s = "w_rad_s,mag_db,phase_deg\n";
+          std::vector<double> ws, mags, phs;
           double unwrap = 0, prev = 0;
           for (int i = 0; i < 400; ++i) {
             const double w = 1e-2 * std::pow(std::min(1e3, 3.14159265358979 / m.h_s) / 1e-2, i / 399.0);
@@ -326,6 +328,9 @@ int cmd_margins(int argc, char** argv) {
             char line[128];
             std::snprintf(line, sizeof line, "%.8g,%.8g,%.8g\n", w, 20 * std::log10(std::abs(L)), prev);
             s += line;
+            ws.push_back(w);
+            mags.push_back(20 * std::log10(std::abs(L)));
+            phs.push_back(prev);
           }
           std::string name = b;
           for (auto& ch : name)
@@ -333,6 +338,8 @@ int cmd_margins(int argc, char** argv) {
           char tb[32];
           std::snprintf(tb, sizeof tb, "%.2f", r.t_s);
           write_file_atomic(fs::path(cm.out) / ("bode_" + name + "_" + tb + ".csv"), s);
+          write_file_atomic(fs::path(cm.out) / ("bode_" + name + "_" + tb + ".svg"),
+                            bode_svg(ws, mags, phs, b + " broken, t = " + std::string(tb) + " s: Bode and Nichols"));
         }
         rows.push_back(std::move(r));
       }

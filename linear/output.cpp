@@ -221,4 +221,69 @@ std::string margins_svg(const std::vector<MarginRow>& rows, const std::string& t
   return o.str();
 }
 
+std::string bode_svg(const std::vector<double>& w, const std::vector<double>& mag, const std::vector<double>& ph,
+                     const std::string& title) {
+  std::ostringstream o;
+  const double W = 1000, H = 360, left = 60, top = 40, pw = 400, ph_h = 120, gap = 40;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
+    << "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  o << "<text x=\"" << left << "\" y=\"20\" font-size=\"14\">" << json_escape(title) << "</text>\n";
+  if (w.size() < 2) return o.str() + "</svg>\n";
+  auto finite_range = [](const std::vector<double>& v, double& lo, double& hi) {
+    lo = 1e300;
+    hi = -1e300;
+    for (double x : v)
+      if (std::isfinite(x)) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    if (!(hi > lo)) {
+      lo -= 1;
+      hi += 1;
+    }
+  };
+  double mlo, mhi, plo, phi;
+  finite_range(mag, mlo, mhi);
+  finite_range(ph, plo, phi);
+  const double lw0 = std::log10(w.front()), lw1 = std::log10(w.back());
+  // panel: x values, y values, ranges, box position
+  auto panel = [&](const std::vector<double>& xs, bool logx, double x0, double x1, const std::vector<double>& ys, double y0,
+                   double y1, double bx, double by, double bw, double bh, const char* xl, const char* yl, double yref) {
+    auto X = [&](double x) { return bx + ((logx ? std::log10(x) : x) - x0) / (x1 - x0) * bw; };
+    auto Y = [&](double y) { return by + bh - (y - y0) / (y1 - y0) * bh; };
+    o << "<rect x=\"" << bx << "\" y=\"" << by << "\" width=\"" << bw << "\" height=\"" << bh << "\" fill=\"none\" stroke=\"#444\"/>\n";
+    if (yref >= y0 && yref <= y1)
+      o << "<line x1=\"" << bx << "\" x2=\"" << bx + bw << "\" y1=\"" << Y(yref) << "\" y2=\"" << Y(yref) << "\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
+    std::string path;
+    bool pen = false;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      if (!std::isfinite(xs[i]) || !std::isfinite(ys[i])) {
+        pen = false;
+        continue;
+      }
+      char b[64];
+      std::snprintf(b, sizeof b, "%s%.2f,%.2f ", pen ? "L" : "M", X(xs[i]), Y(ys[i]));
+      path += b;
+      pen = true;
+    }
+    o << "<path d=\"" << path << "\" fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\"/>\n";
+    char b[64];
+    std::snprintf(b, sizeof b, "%.3g", logx ? std::pow(10, x0) : x0);
+    o << "<text x=\"" << bx << "\" y=\"" << by + bh + 13 << "\">" << b << "</text>\n";
+    std::snprintf(b, sizeof b, "%.3g", logx ? std::pow(10, x1) : x1);
+    o << "<text x=\"" << bx + bw << "\" y=\"" << by + bh + 13 << "\" text-anchor=\"end\">" << b << "</text>\n";
+    o << "<text x=\"" << bx + bw / 2 << "\" y=\"" << by + bh + 13 << "\" text-anchor=\"middle\">" << xl << "</text>\n";
+    std::snprintf(b, sizeof b, "%.3g", y1);
+    o << "<text x=\"" << bx - 4 << "\" y=\"" << by + 9 << "\" text-anchor=\"end\">" << b << "</text>\n";
+    std::snprintf(b, sizeof b, "%.3g", y0);
+    o << "<text x=\"" << bx - 4 << "\" y=\"" << by + bh << "\" text-anchor=\"end\">" << b << "</text>\n";
+    o << "<text x=\"" << bx + 4 << "\" y=\"" << by + 12 << "\">" << yl << "</text>\n";
+  };
+  panel(w, true, lw0, lw1, mag, mlo, mhi, left, top, pw, ph_h, "w (rad/s)", "|L| (dB)", 0.0);
+  panel(w, true, lw0, lw1, ph, plo, phi, left, top + ph_h + gap, pw, ph_h, "w (rad/s)", "phase (deg)", -180.0);
+  panel(ph, false, plo, phi, mag, mlo, mhi, left + pw + 80, top, 440, 2 * ph_h + gap, "phase (deg): Nichols", "|L| (dB)", 0.0);
+  o << "</svg>\n";
+  return o.str();
+}
+
 }  // namespace arfds::linear

@@ -27,4 +27,9 @@ std::string margins_json(const std::vector<MarginRow>& rows);
 // Gain margin (dB) and phase margin (deg) against time, one line per loop.
 std::string margins_svg(const std::vector<MarginRow>& rows, const std::string& title);
 
+// The open loop at one point: Bode (|L| dB and phase against log w) and Nichols (|L| dB
+// against phase) charts. w in rad/s, phase unwrapped in deg.
+std::string bode_svg(const std::vector<double>& w, const std::vector<double>& mag_db, const std::vector<double>& phase_deg,
+                     const std::string& title);
+
 }  // namespace arfds::linear

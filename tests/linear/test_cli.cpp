@@ -48,6 +48,7 @@ TEST_CASE("arfds margins writes CSV, JSON and SVG along the entry", "[linear][cl
   CHECK(std::filesystem::exists(dir + "/margins.json"));
   CHECK(std::filesystem::exists(dir + "/margins.svg"));
   CHECK(std::filesystem::exists(dir + "/bode_autopilot_elevator_dlec_y_1500.00.csv"));
+  CHECK(std::filesystem::exists(dir + "/bode_autopilot_elevator_dlec_y_1500.00.svg"));
 }
 
 TEST_CASE("arfds linearize and margins refuse bad input clearly", "[linear][cli][errors]") {

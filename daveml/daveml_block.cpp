@@ -34,7 +34,7 @@ class DavemlBlock final : public Block {
       const auto& var = model_->variables()[v];
       outs_.push_back({s.output(var.id, SigType::Real, var.units), v});
     }
-    s.per_run_object();
+    s.per_run_object<std::vector<double>>();
   }
   void init(Context& c, double) const override {
     auto scratch = std::make_shared<std::vector<double>>(model_->scratch_size(), 0.0);

@@ -53,3 +53,16 @@ def test_keyboard_interrupt_stops_run_scenario(tmp_path):
             arfds.run_scenario(NOMINAL, out=str(tmp_path / "x"))
     timer.join()
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_a_handler_of_ones_own_is_left_alone(orbiter):
+    got = []
+    old = signal.signal(signal.SIGINT, lambda s, f: got.append(s))
+    try:
+        run = orbiter.run(steps_per_second=25, scheme="RK2")
+        run.at(10.0, lambda r: os.kill(os.getpid(), signal.SIGINT))
+        res = run.go(20.0)
+        assert res.summary["stop_reason"] == "t_max"  # not stopped
+        assert got == [signal.SIGINT]                 # the user's handler ran
+    finally:
+        signal.signal(signal.SIGINT, old)

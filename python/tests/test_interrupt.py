@@ -19,7 +19,7 @@ def test_keyboard_interrupt_stops_go_within_a_step(orbiter):
 
     def ctrl_c(r):
         sent["t"] = r.time
-        threading.Thread(target=lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+        os.kill(os.getpid(), signal.SIGINT)  # delivered before kill() returns (POSIX)
 
     run.at(40.0, ctrl_c)
     t0 = time.monotonic()
@@ -28,10 +28,11 @@ def test_keyboard_interrupt_stops_go_within_a_step(orbiter):
     wall = time.monotonic() - t0
     res = run.result
     assert res.summary["interrupted"] and res.summary["stop_reason"] == "interrupted"
-    # Stopped at the check after the signal came: a few steps after t = 40 s at most.
+    # The signal came during the check at t = 40 s: one more step, and the run stops at the
+    # next check.
     h = 1.0 / 25.0
     assert sent["t"] == pytest.approx(40.0)
-    assert 40.0 <= res.summary["t"] <= 40.0 + 50 * h
+    assert res.summary["t"] == pytest.approx(40.0 + h, abs=1e-9)
     assert res.history["t"][-1] == res.summary["t"]
     assert np.all(np.diff(res.history["t"]) > 0)
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
@@ -66,3 +67,19 @@ def test_a_handler_of_ones_own_is_left_alone(orbiter):
         assert got == [signal.SIGINT]                 # the user's handler ran
     finally:
         signal.signal(signal.SIGINT, old)
+
+
+def test_keyboard_interrupt_from_another_thread(orbiter):
+    # SIGINT at any moment of the flight (a timer thread), as a Ctrl-C at the terminal.
+    run = orbiter.run(steps_per_second=25, scheme="RK2")
+    run.record(["h_ft"], every=1.0)
+    sent = []
+    timer = threading.Timer(0.3, lambda: (sent.append(time.monotonic()), os.kill(os.getpid(), signal.SIGINT)))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        run.go(1e9)
+    caught = time.monotonic()
+    timer.join()
+    assert run.result.summary["stop_reason"] == "interrupted"
+    assert 0.0 < run.result.summary["t"] < 1e9
+    assert caught - sent[0] < 2.0  # a step takes microseconds; this bounds scheduling noise

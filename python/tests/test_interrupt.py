@@ -73,6 +73,7 @@ def test_keyboard_interrupt_from_another_thread(orbiter):
     # SIGINT at any moment of the flight (a timer thread), as a Ctrl-C at the terminal.
     run = orbiter.run(steps_per_second=25, scheme="RK2")
     run.record(["h_ft"], every=1.0)
+    run.every(1.0, lambda r: time.sleep(0.001))  # at most ~1,000 s of flight per s: far from impact at 0.3 s
     sent = []
     timer = threading.Timer(0.3, lambda: (sent.append(time.monotonic()), os.kill(os.getpid(), signal.SIGINT)))
     timer.start()
@@ -81,5 +82,5 @@ def test_keyboard_interrupt_from_another_thread(orbiter):
     caught = time.monotonic()
     timer.join()
     assert run.result.summary["stop_reason"] == "interrupted"
-    assert 0.0 < run.result.summary["t"] < 1e9
+    assert 0.0 < run.result.summary["t"] < 1500.0
     assert caught - sent[0] < 2.0  # a step takes microseconds; this bounds scheduling noise

@@ -44,15 +44,16 @@ def test_keyboard_interrupt_stops_go_within_a_step(orbiter):
 
 
 def test_keyboard_interrupt_stops_run_scenario(tmp_path):
-    from conftest import NOMINAL
+    from conftest import DATA
 
     timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    t0 = time.monotonic()
     timer.start()
     with pytest.raises(KeyboardInterrupt):
-        # The nominal flown 1000 times over would take minutes.
-        for _ in range(1000):
-            arfds.run_scenario(NOMINAL, out=str(tmp_path / "x"))
+        arfds.run_scenario(os.path.join(DATA, "long.lua"), out=str(tmp_path / "x"))
     timer.join()
+    assert time.monotonic() - t0 < 10.0   # the run alone would take minutes
+    assert not (tmp_path / "x").exists()  # a failed script leaves no output
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
 
 

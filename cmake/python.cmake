@@ -3,17 +3,16 @@
 # that `PYTHONPATH=build/python /usr/bin/python3 -c "import arfds"` works. Built against
 # Debian's Python 3.11 (/usr/bin/python3), whatever `python3` comes first on PATH.
 option(ARFDS_PYTHON "Build the Python module (needs pybind11-dev, python3-dev, python3-numpy)" ON)
-# A sanitizer build instruments the module but not Debian's python3, which would need the
-# sanitizer runtimes preloaded into the interpreter (python/run_tests.py --sanitize ON does
-# that). That way is not what CI runs: by default a sanitizer build leaves the module out and
-# its `python` test reports itself skipped, with the reason. The Python tests run in the
-# Release build; the engine under them is the sanitizers' C++ tests' engine.
-option(ARFDS_PYTHON_SANITIZED "In a sanitizer build, build the module too and run its tests with the runtimes preloaded" OFF)
+# A sanitizer build instruments the module but not Debian's python3: its tests run with the
+# ASan and UBSan runtimes preloaded into the interpreter (python/run_tests.py --sanitize ON).
+# ARFDS_PYTHON_SANITIZED=OFF leaves the module out of a sanitizer build instead; its `python`
+# test then reports itself skipped, with the reason.
+option(ARFDS_PYTHON_SANITIZED "In a sanitizer build, build the module too and run its tests with the runtimes preloaded" ON)
 if(NOT ARFDS_PYTHON)
   return()
 endif()
 if(ARFDS_SANITIZE AND NOT ARFDS_PYTHON_SANITIZED)
-  add_test(NAME python COMMAND sh -c "echo 'SKIP: the Python module is not built in sanitizer builds (Debian python3 is not instrumented; -DARFDS_PYTHON_SANITIZED=ON preloads the runtimes); its tests run in the Release build'; exit 77")
+  add_test(NAME python COMMAND sh -c "echo 'SKIP: the Python module is not built in sanitizer builds with -DARFDS_PYTHON_SANITIZED=OFF; its tests run in the Release build'; exit 77")
   set_tests_properties(python PROPERTIES LABELS python SKIP_RETURN_CODE 77)
   return()
 endif()

@@ -11,7 +11,7 @@
 
 #include "engine/scenario_host.hpp"
 #include "engine/scenario_run.hpp"
-#include "tools/report/report.hpp"
+#include "report/src/report.hpp"
 
 namespace arfds::console {
 

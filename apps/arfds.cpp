@@ -45,6 +45,7 @@ const char* kMainHelp =
 const char* kRunHelp =
     "usage: arfds run SCENARIO.lua [--out DIR] [--quiet] [--realtime] [--single-step]\n"
     "                 [--time-limit S] [--instruction-limit N] [--memory-limit MB]\n"
+    "                 [--output-limit MB]\n"
     "\n"
     "Run a scenario script (docs/scenarios.md). Output goes to DIR (default\n"
     "./out/<scenario name>): results.json and, per run, record.csv, events.jsonl\n"
@@ -57,12 +58,17 @@ const char* kRunHelp =
     "  -s, --single-step  function switch 3: before every step print the chosen\n"
     "                     signals and wait for Enter (c = continue, q = stop)\n"
     "  -P, --no-plot      no run report (report.html, strip-chart images; `arfds plot`)\n"
-    "  -t, --time-limit S wall-clock limit for the whole script, in seconds (default: none)\n"
+    "  -t, --time-limit S wall-clock limit for the whole script, in seconds\n"
+    "                     (default 3600; 0 = none)\n"
     "  -I, --instruction-limit N\n"
     "                     Lua instructions the script may execute (default 1e9; 0 = none);\n"
     "                     integration inside run:go is not counted\n"
     "  -M, --memory-limit MB\n"
-    "                     memory the script's Lua state may hold (default 1024; 0 = none)\n"
+    "                     memory the script's Lua state and its runs may hold\n"
+    "                     (default 1024; 0 = none)\n"
+    "  -B, --output-limit MB\n"
+    "                     bytes the script may write: records, event logs, io writes\n"
+    "                     (default 2048; 0 = none)\n"
     "  -h, --help         this text\n";
 
 const char* kCheckHelp =
@@ -151,10 +157,12 @@ struct SingleStep {
   bool free_running = false;
   bool operator()(const ScenarioRun& r) {
     if (free_running) return true;
-    std::printf("[%s] t = %.17g s", r.name().c_str(), r.time());
+    // One signal a line, 10 significant digits (70 signals at 17 digits on one line could
+    // not be read); the files keep every digit.
+    std::printf("[%s] t = %.10g s\n", r.name().c_str(), r.time());
     for (auto id : r.chosen_signals())
-      std::printf("  %s = %.17g", r.diagram().signals()[id].name.c_str(), r.sim().signal(id));
-    std::printf("   (Enter: step, c: continue, q: stop) ");
+      std::printf("  %s = %.10g\n", r.diagram().signals()[id].name.c_str(), r.sim().signal(id));
+    std::printf("(Enter: step, c: continue, q: stop) ");
     std::fflush(stdout);
     char buf[64];
     if (!std::fgets(buf, sizeof buf, stdin)) {
@@ -177,6 +185,7 @@ int cmd_run(int argc, char** argv) {
                                     {"time-limit", required_argument, nullptr, 't'},
                                     {"instruction-limit", required_argument, nullptr, 'I'},
                                     {"memory-limit", required_argument, nullptr, 'M'},
+                                    {"output-limit", required_argument, nullptr, 'B'},
                                     {"help", no_argument, nullptr, 'h'},
                                     {nullptr, 0, nullptr, 0}};
   ScenarioOptions opts;
@@ -190,10 +199,10 @@ int cmd_run(int argc, char** argv) {
     return *s && !*end && std::isfinite(v) && v >= 0.0;
   };
   double v = 0.0;
-  for (int c; (c = getopt_long(argc, argv, "o:qrsPt:I:M:h", longopts, nullptr)) != -1;) {
+  for (int c; (c = getopt_long(argc, argv, "o:qrsPt:I:M:B:h", longopts, nullptr)) != -1;) {
     switch (c) {
       case 't':
-        if (!number(optarg, v) || v <= 0.0) return usage(kRunHelp, "run: --time-limit takes seconds > 0");
+        if (!number(optarg, v)) return usage(kRunHelp, "run: --time-limit takes seconds >= 0 (0 = none)");
         opts.time_limit_s = v;
         break;
       case 'I':
@@ -205,6 +214,11 @@ int cmd_run(int argc, char** argv) {
         if (!number(optarg, v) || v != std::floor(v) || v > 1.6e13)
           return usage(kRunHelp, "run: --memory-limit takes a whole number of MB >= 0");
         opts.limits.memory_bytes = static_cast<std::size_t>(v) << 20;
+        break;
+      case 'B':
+        if (!number(optarg, v) || v != std::floor(v) || v > 1.6e13)
+          return usage(kRunHelp, "run: --output-limit takes a whole number of MB >= 0");
+        opts.limits.output_bytes = static_cast<std::uint64_t>(v) << 20;
         break;
       case 'o': opts.out_dir = optarg; break;
       case 'q': opts.quiet = true; break;
@@ -244,9 +258,12 @@ int cmd_run(int argc, char** argv) {
     std::printf("output: %s\n", o.out_dir.c_str());
   }
   // The run report (docs/report.md): report.html and strip-chart images per run.
+  // A report that cannot be written (a full disk) fails the command.
+  int rc = kOk;
   if (!no_plot)
-    for (const auto& r : o.runs) report::write_run_report(o.out_dir / r.name, opts.quiet);
-  return kOk;
+    for (const auto& r : o.runs)
+      if (report::write_run_report(o.out_dir / r.name, opts.quiet) != 0) rc = kRunFailure;
+  return rc;
 }
 
 // ---- check ----------------------------------------------------------------------
@@ -429,15 +446,35 @@ int cmd_params(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  if (argc < 2) return usage(kMainHelp, "no command");
-  const std::string cmd = argv[1];
-  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-    std::cout << kMainHelp;
-    if (!app::commands().empty()) {
-      std::cout << "\nmore commands:\n";
-      for (const auto& [name, c] : app::commands()) std::printf("  %-20s  %s\n", name.c_str(), c.summary.c_str());
+// The top-level help and every registered command (`arfds` alone, `arfds help`).
+void print_main_help(std::ostream& o) {
+  o << kMainHelp;
+  if (!app::commands().empty()) {
+    o << "\nmore commands:\n";
+    for (const auto& [name, c] : app::commands()) {
+      char b[256];
+      std::snprintf(b, sizeof b, "  %-20s  %s\n", name.c_str(), c.summary.c_str());
+      o << b;
     }
+  }
+}
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << "arfds: no command\n\n";
+    print_main_help(std::cerr);
+    return kUsage;
+  }
+  std::string cmd = argv[1];
+  // `arfds help COMMAND` is `arfds COMMAND --help`.
+  static char help_flag[] = "--help";
+  if (cmd == "help" && argc >= 3) {
+    cmd = argv[2];
+    argv[1] = argv[2];
+    argv[2] = help_flag;
+  }
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    print_main_help(std::cout);
     return kOk;
   }
   if (cmd == "--version") {

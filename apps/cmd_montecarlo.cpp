@@ -2,6 +2,8 @@
 // shards of one into its result files). docs/montecarlo.md.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -21,23 +23,27 @@ using namespace arfds;
 namespace {
 
 constexpr int kUsage = 2;
+// More runs than this is a typo (2^32 + 1 once allocated 4 GB before failing).
+constexpr std::uint64_t kMaxRuns = 10'000'000;
 
 const char* kHelp =
     "usage: arfds montecarlo SCENARIO.lua --runs N --seed S [--jobs J] [--only K,...]\n"
     "                        [--shard i/N] [--keep-history K,...] [--out DIR] [--quiet]\n"
-    "                        [--no-plot | --no-images]\n"
+    "                        [--case-time-limit S] [--no-plot | --no-images]\n"
     "\n"
     "Run a dispersion study (docs/montecarlo.md): the scenario returns a study table\n"
     "with its dispersions, metrics, success stop reasons and a case function. Run K's\n"
     "inputs come from (S, K) alone, so --only K reproduces it bit for bit.\n"
     "\n"
-    "  -n, --runs N           number of runs (indices 0 .. N-1)\n"
+    "  -n, --runs N           number of runs (indices 0 .. N-1; at most 10^7)\n"
     "  -S, --seed S           study seed (unsigned 64-bit)\n"
     "  -j, --jobs J           worker threads (default: hardware threads)\n"
     "      --only K,...       re-run just these runs (always recomputed)\n"
     "      --shard i/N        run indices k with k mod N = i-1 (i = 1..N), for batch\n"
     "                         schedulers; combine with `arfds montecarlo-merge`\n"
     "      --keep-history K,...  keep these runs' time histories (DIR/history/runK)\n"
+    "      --case-time-limit S  wall clock per run, seconds (default 600; 0 = none);\n"
+    "                         a run past it is a failed row, the study goes on\n"
     "  -o, --out DIR          study folder (default ./out/<scenario>-mc); an interrupted\n"
     "                         study resumes there without redoing finished runs\n"
     "  -q, --quiet            no progress line; the script's print() silenced\n"
@@ -133,7 +139,8 @@ int cmd_montecarlo(int argc, char** argv) {
       std::fputs(kHelp, stdout);
       return 0;
     } else if (a == "-n" || a == "--runs") {
-      if (!value(v) || !parse_u64(v.c_str(), o.runs) || o.runs == 0) return usage("--runs takes a count > 0", kHelp);
+      if (!value(v) || !parse_u64(v.c_str(), o.runs) || o.runs == 0 || o.runs > kMaxRuns)
+        return usage("--runs takes a count from 1 to " + std::to_string(kMaxRuns), kHelp);
       have_runs = true;
     } else if (a == "-S" || a == "--seed") {
       if (!value(v) || !parse_u64(v.c_str(), o.seed)) return usage("--seed takes an unsigned integer", kHelp);
@@ -148,6 +155,12 @@ int cmd_montecarlo(int argc, char** argv) {
       std::vector<std::uint64_t> ks;
       if (!value(v) || !parse_list(v, ks)) return usage("--keep-history takes run indices K,L,...", kHelp);
       o.keep_history.insert(ks.begin(), ks.end());
+    } else if (a == "--case-time-limit") {
+      char* end = nullptr;
+      const double s = value(v) ? std::strtod(v.c_str(), &end) : -1.0;
+      if (v.empty() || !end || *end || !(s >= 0.0) || !std::isfinite(s))
+        return usage("--case-time-limit takes seconds >= 0 (0 = none)", kHelp);
+      o.case_time_limit_s = s;
     } else if (a == "--shard") {
       std::uint64_t si, sn;
       const auto slash = value(v) ? v.find('/') : std::string::npos;
@@ -174,8 +187,15 @@ int cmd_montecarlo(int argc, char** argv) {
   }
   if (pos.size() != 1) return usage("give one scenario file", kHelp);
   if (!have_runs || !have_seed) return usage("--runs and --seed are required", kHelp);
-  for (auto k : o.only)
+  for (std::size_t i = 0; i < o.only.size(); ++i) {
+    const auto k = o.only[i];
     if (k >= o.runs) return usage("--only " + std::to_string(k) + ": runs are 0.." + std::to_string(o.runs - 1), kHelp);
+    if (std::find(o.only.begin(), o.only.begin() + static_cast<std::ptrdiff_t>(i), k) != o.only.begin() + static_cast<std::ptrdiff_t>(i))
+      return usage("--only lists run " + std::to_string(k) + " more than once", kHelp);
+  }
+  for (auto k : o.keep_history)
+    if (k >= o.runs)
+      return usage("--keep-history " + std::to_string(k) + ": runs are 0.." + std::to_string(o.runs - 1), kHelp);
   if (!o.only.empty() && o.shard_n) return usage("--only and --shard do not go together", kHelp);
   o.script = pos[0];
   if (o.out_dir.empty()) o.out_dir = fs::path("out") / (fs::path(o.script).stem().string() + "-mc");

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "engine/error.hpp"
+#include "engine/input_file.hpp"
 
 namespace arfds {
 
@@ -87,6 +88,7 @@ void TableND::finish() {
 }
 
 TableND TableND::load_csv(const std::string& path) {
+  if (const std::string what = input_file_problem(path); !what.empty()) fail_at(path, 0, "cannot open table file: " + what);
   {
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
@@ -129,6 +131,8 @@ TableND TableND::load_csv(const std::string& path) {
       ncol = cells.size();
       for (std::size_t k = 0; k + 1 < ncol; ++k) {
         if (cells[k].empty()) fail_at(path, lineno, "empty column name in header");
+        if (std::find(t.names_.begin(), t.names_.end(), cells[k]) != t.names_.end())
+          fail_at(path, lineno, "column name '" + std::string(cells[k].substr(0, 60)) + "' appears twice in the header");
         t.names_.emplace_back(cells[k]);
       }
       continue;
@@ -147,7 +151,10 @@ TableND TableND::load_csv(const std::string& path) {
       auto [p, ec] = std::from_chars(b, e, row[k]);
       if (ec != std::errc() || p != e || !std::isfinite(row[k]))
         fail_at(path, lineno, "field " + std::to_string(k + 1) + " ('" +
-                                  std::string(cells[k]) + "') is not a finite number");
+                                  (cells[k].size() > 40 ? std::string(cells[k].substr(0, 40)) + "...' of " +
+                                                              std::to_string(cells[k].size()) + " characters"
+                                                        : std::string(cells[k]) + "'") +
+                                  ") is not a finite number");
     }
     row_line.push_back(lineno);
   }

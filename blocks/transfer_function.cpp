@@ -2,6 +2,11 @@
 // into first- and second-order sections run in parallel by convolution (appendix D:
 // "break them down by partial fractions ... solve the resulting systems by parallel
 // programming"). Timing and input reconstruction as convolution_first_order.
+// Direct feedthrough only when the output at a pass reads that pass's input: a proper,
+// not strictly proper, num/den (deg num = deg den: a direct term) or reconstruction b or
+// c. A strictly proper one with case a outputs its states alone, so it breaks an
+// algebraic loop as convolution_first_order's K/(s+W) does; its input is read in sample().
+// A zero leading denominator coefficient is refused (it silently lowered the order).
 #include "blocks/convolution.hpp"
 #include "blocks/partial_fractions.hpp"
 #include "blocks/taylor_input.hpp"
@@ -20,15 +25,21 @@ class TransferFunction final : public Block {
     conv::TaylorInput in;
     double inv_h;
   };
-  explicit TransferFunction(BlockSetup& s)
-      : u_(s.input("u")), y_(s.output("y")), nterm_(static_cast<int>(s.constant("nterm", "-", 1.0))) {
+  explicit TransferFunction(BlockSetup& s) : nterm_(static_cast<int>(s.constant("nterm", "-", 1.0))) {
     s.output_depends_on(OutputDependence::DiscreteState);
     try {
-      pf_ = conv::split_transfer_function(s.reals("num"), s.reals("den"));
+      const std::vector<double> den = s.reals("den");
+      if (!den.empty() && den.front() == 0.0)
+        s.fail("den's leading coefficient is 0: give the denominator from its highest nonzero power "
+               "(a leading 0 would silently lower the order)");
+      pf_ = conv::split_transfer_function(s.reals("num"), den);
       rec_ = conv::parse_reconstruction(s.text("reconstruction", "a"));
     } catch (const std::invalid_argument& e) {
       s.fail(e.what());
     }
+    feedthrough_ = pf_.direct != 0.0 || rec_ != conv::Reconstruction::Start;
+    u_ = s.input("u", SigType::Real, feedthrough_);
+    y_ = s.output("y");
     if (pf_.first.size() > kMax1 || pf_.second.size() > kMax2)
       s.fail("too many sections (at most 16 real roots and 8 complex pairs)");
     if (nterm_ < 1 || nterm_ > 3) s.fail("nterm must be 1, 2 or 3");
@@ -36,6 +47,7 @@ class TransferFunction final : public Block {
       s.fail("reconstructions b and c are defined with u' = u'' = 0 (appendix D): use nterm 1");
     s.work<State>();
     s.uses_update();
+    s.uses_sample();
   }
   void init(Context& c, double period_s) const override {
     auto& st = work<State>(c);
@@ -51,22 +63,26 @@ class TransferFunction final : public Block {
   }
   void output(Context& c) const override {
     auto& st = work<State>(c);
-    const double u = in(c, u_);
+    // Only read when the block feeds through (otherwise the value may be stale).
+    const double u = feedthrough_ ? in(c, u_) : 0.0;
     const std::size_t n1 = pf_.first.size(), n2 = pf_.second.size();
-    if (c.major()) {
-      if (st.in.n_hist > 0) {
-        const double ur = conv::reconstructed_input(rec_, st.in.u_base, u);
-        for (std::size_t i = 0; i < n1; ++i)
-          st.x1[i] = conv::convo1(st.pq1[i], nterm_, st.x1_base[i], ur, st.in.ud_base, st.in.udd_base);
-        for (std::size_t i = 0; i < n2; ++i)
-          st.x2[i] = conv::convo2(st.pq2[i], nterm_, st.x2_base[i], ur, st.in.ud_base, st.in.udd_base);
-      }
-      st.in.sample(u, nullptr, nullptr, st.inv_h);
+    if (c.major() && st.in.n_hist > 0) {
+      const double ur = conv::reconstructed_input(rec_, st.in.u_base, u);
+      for (std::size_t i = 0; i < n1; ++i)
+        st.x1[i] = conv::convo1(st.pq1[i], nterm_, st.x1_base[i], ur, st.in.ud_base, st.in.udd_base);
+      for (std::size_t i = 0; i < n2; ++i)
+        st.x2[i] = conv::convo2(st.pq2[i], nterm_, st.x2_base[i], ur, st.in.ud_base, st.in.udd_base);
     }
     double y = pf_.direct * u;
     for (std::size_t i = 0; i < n1; ++i) y += pf_.first[i].K * st.x1[i];
     for (std::size_t i = 0; i < n2; ++i) y += pf_.second[i].b1 * st.x2[i].x2 + pf_.second[i].b0 * st.x2[i].x1;
     out(c, y_, y);
+  }
+  // The input for the next step, after every output() of the major pass (as before, when
+  // output() sampled it: the same value, since the producer ran first).
+  void sample(Context& c) const override {
+    auto& st = work<State>(c);
+    st.in.sample(in(c, u_), nullptr, nullptr, st.inv_h);
   }
   void update(Context& c) const override {
     auto& st = work<State>(c);
@@ -75,7 +91,8 @@ class TransferFunction final : public Block {
     st.in.commit();
   }
  private:
-  std::uint32_t u_, y_;
+  bool feedthrough_ = true;
+  std::uint32_t u_ = 0, y_ = 0;
   int nterm_;
   conv::PartialFractions pf_;  // load-time realisation, immutable
   conv::Reconstruction rec_ = conv::Reconstruction::Start;

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "engine/block_setup.hpp"
+#include "engine/did_you_mean.hpp"
+#include "engine/input_file.hpp"
 #include "engine/registry.hpp"
 #include "engine/yaml_util.hpp"
 #include <yaml-cpp/depthguard.h>
@@ -16,7 +18,9 @@ namespace arfds {
 namespace {
 
 constexpr int kMaxIncludeDepth = 32;
-constexpr std::uintmax_t kMaxFileBytes = kMaxInputFileBytes;  // a diagram file larger than this is refused
+// A diagram file larger than this is refused: yaml-cpp holds ~100x the text (a 50 MB file
+// of 785,836 blocks took 5.8 GB). The largest diagram of this repository is under 20 kB.
+constexpr std::uintmax_t kMaxFileBytes = kMaxDiagramFileBytes;
 
 const std::set<std::string> kDiagramKeys = {"diagram", "doc",     "parameters", "parameters_from", "inputs",
                                             "blocks",  "outputs", "subsystems", "rate"};
@@ -27,10 +31,37 @@ std::string nesting_message(const YAML::DeepRecursion& e) {
   return "YAML nesting deeper than " + std::to_string(e.depth()) + " levels (lists or maps inside each other)";
 }
 
+// yaml-cpp keeps every entry of a map with a repeated key, and lookups find the first:
+// a second `k:` was silently ignored. Refused here, at the repeated key. Aliases make
+// the tree a graph that can expand exponentially ("billion laughs"): the walk counts the
+// nodes it visits and stops at kMaxYamlNodes.
+constexpr std::size_t kMaxYamlNodes = 5'000'000;
+void refuse_duplicate_keys(const YAML::Node& n, const std::string& file, std::size_t& visited) {
+  if (++visited > kMaxYamlNodes)
+    throw LoadError({file, n.Mark().line + 1, n.Mark().column + 1}, "",
+                    "the YAML expands to more than " + std::to_string(kMaxYamlNodes) + " nodes (aliases?)");
+  if (n.IsSequence()) {
+    for (const auto& c : n) refuse_duplicate_keys(c, file, visited);
+  } else if (n.IsMap()) {
+    std::set<std::string> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const YAML::Node k = it->first;
+      if (k.IsScalar() && !seen.insert(k.Scalar()).second)
+        throw LoadError({file, k.Mark().line + 1, k.Mark().column + 1}, "",
+                        "key '" + k.Scalar().substr(0, 60) + "' appears twice in the same map");
+      refuse_duplicate_keys(it->second, file, visited);
+    }
+  }
+}
+void refuse_duplicate_keys(const YAML::Node& root, const std::string& file) {
+  std::size_t visited = 0;
+  refuse_duplicate_keys(root, file, visited);
+}
+
 YAML::Node parse_yaml_file(const std::filesystem::path& file) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw LoadError({file.string(), 0, 0}, "", "cannot open YAML file (no such file)");
+  if (const std::string what = input_file_problem(file.string()); !what.empty())
+    throw LoadError({file.string(), 0, 0}, "", "cannot open YAML file: " + what);
   const auto size = std::filesystem::file_size(file, ec);
   if (ec) throw LoadError({file.string(), 0, 0}, "", "cannot read YAML file: " + ec.message());
   if (size > kMaxFileBytes)
@@ -42,7 +73,9 @@ YAML::Node parse_yaml_file(const std::filesystem::path& file) {
   std::stringstream ss;
   ss << in.rdbuf();
   try {
-    return YAML::Load(ss.str());
+    YAML::Node root = YAML::Load(ss.str());
+    refuse_duplicate_keys(root, file.string());
+    return root;
   } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is "bad file"
     throw LoadError({file.string(), e.mark.line + 1, e.mark.column + 1}, "", nesting_message(e));
   } catch (const YAML::Exception& e) {
@@ -81,6 +114,7 @@ std::shared_ptr<Diagram> DiagramBuilder::build_string(const std::string& yaml,
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
+    refuse_duplicate_keys(root, name);
   } catch (const YAML::DeepRecursion& e) {
     throw LoadError({name, e.mark.line + 1, e.mark.column + 1}, "", nesting_message(e));
   } catch (const YAML::Exception& e) {
@@ -264,6 +298,10 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
       if (!names.insert(nm).second) fail(sn["name"], file, "", "duplicate name '" + nm + "'");
       if (!sn["file"] || !sn["file"].IsScalar()) fail(sn, file, prefix + nm, "a subsystem needs a 'file'");
       const auto sub_path = (std::filesystem::path(file).parent_path() / sn["file"].Scalar()).lexically_normal();
+      // An include fan-out (each file including the next twice) grows as 2^depth.
+      if (next_scope_ >= static_cast<int>(kMaxSubsystemInstances))
+        fail(sn, file, prefix + nm,
+             "more than " + std::to_string(kMaxSubsystemInstances) + " subsystem instances in the expanded diagram");
       if (depth + 1 > kMaxIncludeDepth)
         fail(sn, file, prefix + nm, "subsystems nested deeper than " + std::to_string(kMaxIncludeDepth));
       const std::string canon = std::filesystem::weakly_canonical(sub_path).string();
@@ -310,6 +348,9 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
   if (const YAML::Node& blocks = doc["blocks"]) {
     if (!blocks.IsSequence()) fail(blocks, file, "", "'blocks' must be a list");
     for (const auto& bn : blocks) {
+      // Outside the try: `arfds check` collects block errors, but this one ends the load.
+      if (blocks_.size() + failed_blocks_.size() >= kMaxDiagramBlocks)
+        fail(bn, file, "", "more than " + std::to_string(kMaxDiagramBlocks) + " blocks in the expanded diagram");
       try {
         build_block(bn, file, scope, names);
       } catch (const LoadError& e) {
@@ -459,7 +500,7 @@ std::string DiagramBuilder::suggestions(int scope, const std::string& ref) const
   const std::string& prefix = scopes_[scope].prefix;
   const std::string head = ref.substr(0, ref.find('.'));
   const std::string tail = ref.substr(ref.rfind('.') + 1);
-  std::vector<std::string> found;
+  std::vector<std::string> found, locals;
   auto consider = [&](const std::string& full) {
     if (full.compare(0, prefix.size(), prefix) != 0) return;
     const std::string local = full.substr(prefix.size());
@@ -467,9 +508,11 @@ std::string DiagramBuilder::suggestions(int scope, const std::string& ref) const
     const std::string lh = local.substr(0, local.find('.'));
     const std::string lt = local.substr(local.rfind('.') + 1);
     if (lh == head || lt == tail) found.push_back(local);
+    locals.push_back(local);
   };
   for (const auto& [n, _] : produced_) { (void)_; consider(n); }
   for (const auto& [n, _] : aliases_) { (void)_; consider(n); }
+  for (auto& n : near_names(ref, locals)) found.push_back(std::move(n));  // 'onw' for 'one' 
   std::sort(found.begin(), found.end());
   found.erase(std::unique(found.begin(), found.end()), found.end());
   if (found.empty()) return "";

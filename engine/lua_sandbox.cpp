@@ -2,6 +2,7 @@
 
 #include <lua.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "engine/error.hpp"
+#include "engine/input_file.hpp"
 
 namespace arfds {
 
@@ -33,8 +35,18 @@ const SandboxPaths& paths_of(lua_State* L) {
 bool replace_path_arg(lua_State* L, int arg, bool write) {
   bool ok = true;
   try {
-    const std::string in = lua_tostring(L, arg);
+    std::size_t n = 0;
+    const char* s = lua_tolstring(L, arg, &n);
+    const std::string in(s, n);
+    if (in.find('\0') != std::string::npos)
+      throw RunError("scenario sandbox: the path '" + std::string(s) + "...' contains a NUL byte");
     const fs::path r = write ? sandbox_write_path(paths_of(L), in) : sandbox_read_path(paths_of(L), in);
+    if (!write) {
+      // Reading a FIFO blocks in open() (outside every limit); a device never ends.
+      const std::string what = input_file_problem(r.string());
+      if (!what.empty() && what != "no such file")
+        throw RunError("scenario sandbox: reading '" + in + "': " + what);
+    }
     lua_pushstring(L, r.c_str());
     lua_replace(L, arg);
   } catch (const std::exception& e) {
@@ -201,6 +213,93 @@ void remove_field(lua_State* L, int table, const char* name) {
   lua_setfield(L, table, name);
 }
 
+// setmetatable(t, mt) with mt carrying a __gc field: refused. Lua runs finalizers with hooks
+// off (lgc.c GCTM), so a loop in one escaped the instruction budget and the time limit, and
+// the state's close ran it again in `arfds check` and `arfds params`. (A __gc added to mt
+// later is never called: Lua marks an object for finalization only here.)
+int safe_setmetatable(lua_State* L) {
+  if (lua_type(L, 2) == LUA_TTABLE) {
+    lua_pushliteral(L, "__gc");
+    const int t = lua_rawget(L, 2);
+    lua_pop(L, 1);
+    if (t != LUA_TNIL)
+      return luaL_error(L, "setmetatable: __gc finalizers are not available in a scenario "
+                           "(they would run outside the instruction budget and the time limit)");
+  }
+  return call_original(L);
+}
+
+SandboxPaths& sandbox_of(lua_State* L);
+
+// Charge `n` units of C-side work (a loop inside a library function, which the count hook
+// never sees) to the instruction budget; raise the budget error when it would pass it.
+void charge_instructions(lua_State* L, double n) {
+  SandboxPaths& p = sandbox_of(L);
+  const std::uint64_t lim = p.limits.instructions;
+  if (lim == 0) return;
+  if (n > static_cast<double>(lim) || p.usage.instructions + static_cast<std::uint64_t>(n) > lim) {
+    char what[256];
+    std::snprintf(what, sizeof what, "%s", instruction_budget_message(lim).c_str());
+    luaL_error(L, "%s", what);
+  }
+  p.usage.instructions += static_cast<std::uint64_t>(n);
+}
+
+// table.move(a1, f, e, t [, a2]): e - f + 1 element moves, charged to the budget
+// (table.move(t, 1, 2^50, 2) looped in C for days).
+int safe_table_move(lua_State* L) {
+  const lua_Integer f = luaL_checkinteger(L, 2);
+  const lua_Integer e = luaL_checkinteger(L, 3);
+  if (e >= f) charge_instructions(L, static_cast<double>(e) - static_cast<double>(f) + 1.0);
+  return call_original(L);
+}
+
+// string.rep(s, n [, sep]): Lua's loop runs n times even when s and sep are empty
+// (string.rep("", 2^50) looped in C); the result is "" then, without the loop.
+int safe_string_rep(lua_State* L) {
+  std::size_t l = 0, lsep = 0;
+  luaL_checklstring(L, 1, &l);
+  const lua_Integer n = luaL_checkinteger(L, 2);
+  luaL_optlstring(L, 3, "", &lsep);
+  if (l + lsep == 0 || n <= 0) {
+    lua_pushliteral(L, "");
+    return 1;
+  }
+  return call_original(L);  // Lua's size check and the memory cap bound the copies
+}
+
+// io.write(...) and file:write(...): the bytes go to the output budget first (a script
+// once wrote 100 MB/s into --out with no limit). Numbers are charged as 32 bytes.
+int safe_write(lua_State* L) {
+  OutputBudget* b = current_output_budget();
+  if (b) {
+    std::size_t n = 0;
+    for (int i = 1; i <= lua_gettop(L); ++i) {
+      if (lua_type(L, i) == LUA_TSTRING) {
+        std::size_t l = 0;
+        lua_tolstring(L, i, &l);
+        n += l;
+      } else if (lua_type(L, i) == LUA_TNUMBER) {
+        n += 32;
+      }
+    }
+    bool over = false;
+    {
+      try {
+        b->charge(n);
+      } catch (const std::exception&) {
+        over = true;
+      }
+    }
+    if (over) {
+      char what[256];
+      std::snprintf(what, sizeof what, "%s", output_limit_message(b->limit).c_str());
+      return luaL_error(L, "%s", what);
+    }
+  }
+  return call_original(L);
+}
+
 // ---- limits ------------------------------------------------------------------
 
 constexpr int kHookEvery = 10000;  // instructions between hook calls
@@ -266,6 +365,29 @@ std::string instruction_budget_message(std::uint64_t limit) {
          " instructions (raise it with arfds run --instruction-limit N)";
 }
 
+void sandbox_charge_engine_bytes(lua_State* L, std::size_t bytes) {
+  SandboxPaths& p = sandbox_of(L);
+  const std::size_t cap = p.limits.memory_bytes;
+  auto over = [&] { return cap > 0 && (bytes > cap || p.usage.bytes > cap - bytes); };
+  if (over()) lua_gc(L, LUA_GCCOLLECT);  // unreachable runs give their bytes back
+  if (over()) {
+    char what[200];
+    std::snprintf(what, sizeof what,
+                  "not enough memory: a new run needs %zu bytes beyond the %zu MB memory limit "
+                  "(raise it with --memory-limit MB)",
+                  bytes, cap >> 20);
+    luaL_error(L, "%s", what);
+  }
+  p.usage.bytes += bytes;
+  if (p.usage.bytes > p.usage.peak_bytes) p.usage.peak_bytes = p.usage.bytes;
+  lua_gc(L, LUA_GCSTEP, static_cast<int>(std::min<std::size_t>(bytes >> 10, 1 << 20)));
+}
+
+void sandbox_release_engine_bytes(lua_State* L, std::size_t bytes) {
+  SandboxPaths& p = sandbox_of(L);
+  p.usage.bytes -= std::min(bytes, p.usage.bytes);
+}
+
 void sandbox_reset_budget(lua_State* L) {
   sandbox_of(L).usage.instructions = 0;
   lua_sethook(L, budget_hook, LUA_MASKCOUNT, kHookEvery);
@@ -290,7 +412,21 @@ fs::path sandbox_write_path(const SandboxPaths& p, const std::string& path) {
 
 int lua_traceback_handler(lua_State* L) {
   const char* msg = lua_tostring(L, 1);
-  if (!msg) msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+  if (!msg && luaL_getmetafield(L, 1, "__tostring") != LUA_TNIL) {
+    // error(obj) with a __tostring: its text, where it was raised (level 0 is this
+    // handler, 1 the C function `error`, 2 its caller: the place error("text") names).
+    lua_pop(L, 1);
+    luaL_where(L, 2);
+    luaL_tolstring(L, 1, nullptr);
+    lua_concat(L, 2);
+    msg = lua_tostring(L, -1);
+  }
+  if (!msg) {
+    luaL_where(L, 2);
+    lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+    lua_concat(L, 2);
+    msg = lua_tostring(L, -1);
+  }
   if (std::strstr(msg, "stack traceback:")) return 1;  // a nested run already added one
   luaL_traceback(L, L, msg, 1);
   return 1;
@@ -298,6 +434,7 @@ int lua_traceback_handler(lua_State* L) {
 
 lua_State* new_sandboxed_state(SandboxPaths& paths) {
   paths.usage = SandboxUsage{};
+  paths.output = OutputBudget{paths.limits.output_bytes, 0};
   lua_State* L = lua_newstate(capped_alloc, &paths);
   if (!L) throw RunError("cannot create a Lua state (out of memory)");
   lua_atpanic(L, panic);
@@ -323,6 +460,12 @@ lua_State* new_sandboxed_state(SandboxPaths& paths) {
   lua_pushcclosure(L, safe_dofile, 1);
   lua_setfield(L, G, "dofile");
 
+  wrap(L, G, "setmetatable", safe_setmetatable, p);
+  lua_getglobal(L, "table");
+  wrap(L, lua_gettop(L), "move", safe_table_move, p);
+  lua_getglobal(L, "string");
+  wrap(L, lua_gettop(L), "rep", safe_string_rep, p);
+
   lua_getglobal(L, "io");
   const int IO = lua_gettop(L);
   remove_field(L, IO, "popen");
@@ -331,6 +474,11 @@ lua_State* new_sandboxed_state(SandboxPaths& paths) {
   wrap(L, IO, "lines", safe_io_lines, p);
   wrap(L, IO, "input", safe_io_input, p);
   wrap(L, IO, "output", safe_io_output, p);
+  wrap(L, IO, "write", safe_write, p);
+  luaL_getmetatable(L, LUA_FILEHANDLE);
+  lua_getfield(L, -1, "__index");  // the file methods
+  wrap(L, lua_gettop(L), "write", safe_write, p);
+  lua_pop(L, 2);
 
   lua_getglobal(L, "os");
   const int OS = lua_gettop(L);

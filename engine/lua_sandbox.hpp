@@ -26,6 +26,8 @@
 #include <optional>
 #include <string>
 
+#include "engine/recorder.hpp"
+
 struct lua_State;
 
 namespace arfds {
@@ -37,7 +39,10 @@ struct SandboxLimits {
   // The real scenarios use at most 5e7 (docs/hardening.md); 1e9 is about 7 s
   // of a tight Lua loop on the (shared) development machine.
   static constexpr std::uint64_t kDefaultInstructions = 1'000'000'000;
+  // Bytes written into the output folder (records, event logs, the script's own files).
+  static constexpr std::uint64_t kDefaultOutputBytes = std::uint64_t{2} << 30;  // 2 GiB
   std::size_t memory_bytes = kDefaultMemoryBytes;
+  std::uint64_t output_bytes = kDefaultOutputBytes;
   std::uint64_t instructions = kDefaultInstructions;
   // Wall clock: past it the hook raises "time limit of <time_limit_s> s reached".
   std::optional<std::chrono::steady_clock::time_point> deadline;
@@ -56,11 +61,20 @@ struct SandboxPaths {
   std::filesystem::path out_dir;     // absolute, canonical; created before the script runs
   SandboxLimits limits;
   SandboxUsage usage;
+  OutputBudget output;  // limit from limits.output_bytes; charged while an OutputBudgetScope names it
 };
 
 // A new state with the safe libraries and the limits of `paths.limits`;
 // `paths` must outlive it (the allocator and the hook keep their counts in it).
 lua_State* new_sandboxed_state(SandboxPaths& paths);
+
+// Count `bytes` of C++ memory a Lua object holds (a run's simulation) against the state's
+// memory cap, as if Lua had allocated them: the collector then frees unreachable runs at
+// the pace of their real size, and the cap covers them. Past the cap (after a full
+// collection) raises "not enough memory: ...". Release with sandbox_release_engine_bytes
+// (from the object's __gc).
+void sandbox_charge_engine_bytes(lua_State* L, std::size_t bytes);
+void sandbox_release_engine_bytes(lua_State* L, std::size_t bytes);
 
 // Zero the instruction count and re-arm the hook (a Monte Carlo worker's state
 // runs many cases: the budget is per case).

@@ -48,7 +48,14 @@ struct LuaRun {
 };
 struct RunUd {
   LuaRun* r;
+  std::size_t engine_bytes;  // charged to the sandbox's memory cap until __gc
 };
+
+// What a run holds on the C++ side, roughly (its simulation's per-signal, per-block
+// and state arrays), for the memory cap and the collector's pace.
+std::size_t run_engine_bytes(const Diagram& d) {
+  return 16384 + 64 * d.signals().size() + 512 * d.blocks().size() + 96 * d.n_cstate() + 2 * d.work_bytes();
+}
 
 // Run f (C++ work that must not raise Lua errors); turn exceptions into a Lua
 // error at the caller's file:line after every C++ local has been destroyed.
@@ -103,7 +110,7 @@ LuaRun* check_run(lua_State* L, int i) {
 
 bool has_signal(lua_State* L, const Diagram& d, const std::string& s) {
   if (d.find_signal(s)) return true;
-  return soft_fail(L, "unknown signal '" + s + "' in model '" + d.name() + "'");
+  return soft_fail(L, "unknown signal '" + s + "' in model '" + d.name() + "'" + name_suggestions(d, s));
 }
 
 // ---- script callbacks ---------------------------------------------------------
@@ -305,7 +312,13 @@ int l_model_run(lua_State* L) {
   lua_settop(L, 2);
   auto* ud = static_cast<RunUd*>(lua_newuserdatauv(L, sizeof(RunUd), 0));
   ud->r = nullptr;
+  ud->engine_bytes = 0;
   luaL_setmetatable(L, kRunMeta);
+  {
+    const std::size_t bytes = run_engine_bytes(*m->diagram);
+    sandbox_charge_engine_bytes(L, bytes);  // may raise "not enough memory" (no C++ locals live)
+    ud->engine_bytes = bytes;
+  }
   const int opts = 2;
   return protect(L, [&] {
     LuaHost* h = host_of(L);
@@ -313,9 +326,11 @@ int l_model_run(lua_State* L) {
     if (lua_istable(L, opts)) {
       lua_getfield(L, opts, "name");
       if (!lua_isnil(L, -1)) {
-        if (lua_type(L, -1) != LUA_TSTRING || !valid_run_name(lua_tostring(L, -1)))
+        std::size_t n = 0;
+        const char* p = lua_type(L, -1) == LUA_TSTRING ? lua_tolstring(L, -1, &n) : nullptr;
+        if (!p || !valid_run_name(std::string(p, n)))  // the whole string: a NUL is not cut off
           throw RunError("run name must be letters, digits, '_', '-' or '.'");
-        name = lua_tostring(L, -1);
+        name.assign(p, n);
       }
       lua_pop(L, 1);
     }
@@ -352,7 +367,8 @@ int l_model_run(lua_State* L) {
             if (run.diagram().find_param(pn) || run.diagram().find_signal(pn))
               run.set(pn, pv);
             else
-              soft_fail(L, "unknown parameter '" + pn + "' in model '" + run.diagram().name() + "'");
+              soft_fail(L, "unknown parameter '" + pn + "' in model '" + run.diagram().name() + "'" +
+                           name_suggestions(run.diagram(), pn));
             lua_pop(L, 1);
           }
         }
@@ -469,7 +485,8 @@ int l_run_get(lua_State* L) {
       }
       lua_pushnumber(L, r->run->get(n));
     } else {
-      soft_fail(L, std::string("unknown signal or parameter '") + n + "' in model '" + d.name() + "'");
+      soft_fail(L, std::string("unknown signal or parameter '") + n + "' in model '" + d.name() + "'" +
+                       name_suggestions(d, n));
       lua_pushnumber(L, 0.0);
     }
     return 1;
@@ -732,6 +749,11 @@ int l_run_name(lua_State* L) {
 
 int l_run_go(lua_State* L) {
   LuaRun* r = check_run(L, 1);
+  // go() without t_max ends only at a stop condition: without one it would never end.
+  // (go(math.huge) says "until stopped" on purpose; the time limit still bounds it.)
+  if (lua_isnoneornil(L, 2) && !r->run->has_stop_conditions())
+    return luaL_error(L, "run:go(): no t_max and no stop condition, so the run would never end "
+                         "(give go(t_max) in seconds, or run:stop_when(...) first)");
   const double t_max = luaL_optnumber(L, 2, HUGE_VAL);
   lua_settop(L, 1);
   return protect(L, [&] {
@@ -767,6 +789,8 @@ int l_run_gc(lua_State* L) {
     delete ud->r;
     ud->r = nullptr;
   }
+  sandbox_release_engine_bytes(L, ud->engine_bytes);
+  ud->engine_bytes = 0;
   return 0;
 }
 
@@ -804,7 +828,9 @@ void json_table(lua_State* L, int idx, std::string& out, int depth) {
   while (lua_next(L, idx)) {
     ++count;
     if (lua_type(L, -2) == LUA_TSTRING) {
-      keys.emplace_back(lua_tostring(L, -2));
+      std::size_t kn = 0;
+      const char* kp = lua_tolstring(L, -2, &kn);
+      keys.emplace_back(kp, kn);  // a NUL inside the key is kept
     } else if (lua_type(L, -2) == LUA_TNUMBER) {
       lua_pushvalue(L, -2);
       keys.emplace_back(lua_tostring(L, -1));
@@ -827,7 +853,7 @@ void json_table(lua_State* L, int idx, std::string& out, int depth) {
   out += '{';
   bool first = true;
   for (const auto& k : keys) {
-    lua_pushstring(L, k.c_str());
+    lua_pushlstring(L, k.data(), k.size());
     lua_rawget(L, idx);
     if (lua_isnil(L, -1)) {  // a numeric key: look it up as a number
       lua_pop(L, 1);
@@ -853,7 +879,12 @@ void json_value(lua_State* L, int idx, std::string& out, int depth) {
       else
         out += json::number(lua_tonumber(L, idx));
       break;
-    case LUA_TSTRING: out += json::quote(lua_tostring(L, idx)); break;
+    case LUA_TSTRING: {  // with its length: a NUL inside is kept (as \u0000)
+      std::size_t n = 0;
+      const char* p = lua_tolstring(L, idx, &n);
+      out += json::quote(std::string(p, n));
+      break;
+    }
     case LUA_TTABLE: json_table(L, idx, out, depth); break;
     default: out += json::quote(std::string("<") + luaL_typename(L, idx) + ">"); break;
   }

@@ -20,11 +20,44 @@
 namespace arfds {
 
 namespace json {
+namespace {
+// Length of the well-formed UTF-8 sequence at s[i] (RFC 3629: no overlongs, no
+// surrogates, at most U+10FFFF), or 0 when it is not one.
+std::size_t utf8_length(const std::string& s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  std::size_t n;
+  unsigned char lo = 0x80, hi = 0xBF;
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c >= 0xE0 && c <= 0xEF) n = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+  else if (c >= 0xF0 && c <= 0xF4) n = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+  else return 0;
+  if (i + n > s.size()) return 0;
+  if (b(i + 1) < lo || b(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k)
+    if (b(i + k) < 0x80 || b(i + k) > 0xBF) return 0;
+  return n;
+}
+}  // namespace
+
+// Bytes that are not UTF-8 become U+FFFD (one per byte), so the output is always valid
+// JSON; NUL and the other control characters are \u escapes.
 std::string quote(const std::string& s) {
   std::string o;
   o.reserve(s.size() + 2);
   o.push_back('"');
-  for (unsigned char c : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x80) {
+      const std::size_t n = utf8_length(s, i);
+      if (n == 0) {
+        o += "\\ufffd";
+      } else {
+        o.append(s, i, n);
+        i += n - 1;
+      }
+      continue;
+    }
     switch (c) {
       case '"': o += "\\\""; break;
       case '\\': o += "\\\\"; break;
@@ -79,22 +112,44 @@ AtomicFile& AtomicFile::operator=(AtomicFile&& o) noexcept {
   return *this;
 }
 
+namespace {
+thread_local OutputBudget* t_output_budget = nullptr;
+}
+
+void OutputBudget::charge(std::size_t n) {
+  if (limit > 0 && (n > limit || used > limit - n)) throw RunError(output_limit_message(limit));
+  used += n;
+}
+
+OutputBudget* current_output_budget() { return t_output_budget; }
+
+std::string output_limit_message(std::uint64_t limit) {
+  return "output limit of " + std::to_string(limit >> 20) + " MB reached (" + std::to_string(limit) +
+         " bytes written into the output folder; raise it with --output-limit MB, 0 = none)";
+}
+
+OutputBudgetScope::OutputBudgetScope(OutputBudget* b) : prev_(t_output_budget) { t_output_budget = b; }
+OutputBudgetScope::~OutputBudgetScope() { t_output_budget = prev_; }
+
 void AtomicFile::write(const char* data, std::size_t n) {
   if (!f_) throw RunError("write to a closed output file '" + final_.string() + "'");
+  if (t_output_budget) t_output_budget->charge(n);
   if (std::fwrite(data, 1, n, f_) != n)
     throw RunError("cannot write '" + partial_.string() + "': " + std::strerror(errno));
 }
 
 void AtomicFile::commit() {
   if (!f_) return;
-  const bool ok = std::fflush(f_) == 0;
-  std::fclose(f_);
+  // A full disk shows at the flush or the close: either failing, the file is removed.
+  bool ok = std::fflush(f_) == 0;
+  int err = ok ? 0 : errno;
+  if (std::fclose(f_) != 0 && ok) ok = false, err = errno;
   f_ = nullptr;
   std::error_code ec;
   if (ok) std::filesystem::rename(partial_, final_, ec);
   if (!ok || ec) {
     std::filesystem::remove(partial_, ec);
-    throw RunError("cannot finish '" + final_.string() + "'");
+    throw RunError("cannot finish '" + final_.string() + "': " + (ok ? ec.message() : std::string(std::strerror(err))));
   }
 }
 

@@ -28,6 +28,27 @@ std::string format_double(double v);
 // about 3x faster than snprintf in the recorder, which writes every value this way.
 void append_double(std::string& out, double v);
 
+// Bytes a script (or one Monte Carlo case) may write into its output folder, counted by
+// every AtomicFile::write and the sandbox's io writes on the thread that set it
+// (OutputBudgetScope). Past the limit the write throws RunError(output_limit_message).
+struct OutputBudget {
+  std::uint64_t limit = 0;  // 0 = none
+  std::uint64_t used = 0;
+  void charge(std::size_t n);  // throws RunError past the limit
+};
+OutputBudget* current_output_budget();
+std::string output_limit_message(std::uint64_t limit);
+class OutputBudgetScope {
+ public:
+  explicit OutputBudgetScope(OutputBudget* b);
+  ~OutputBudgetScope();
+  OutputBudgetScope(const OutputBudgetScope&) = delete;
+  OutputBudgetScope& operator=(const OutputBudgetScope&) = delete;
+
+ private:
+  OutputBudget* prev_;
+};
+
 // A file written under `<final>.partial` and renamed to `<final>` by commit().
 // Destroyed without commit(), it removes the partial file.
 class AtomicFile {

@@ -4,14 +4,18 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
+#include <fstream>
 #include <mutex>
 #include <thread>
+#include <vector>
 
+#include "engine/input_file.hpp"
 #include "engine/recorder.hpp"
 
 namespace arfds {
@@ -113,13 +117,85 @@ void remove_stale_staging(const fs::path& dir, const std::string& prefix) {
   }
 }
 
-// An existing output folder is replaced only if it is empty or an earlier
-// arfds output (it has results.json): never a user's unrelated folder.
-bool replaceable(const fs::path& dir) {
+// The marker an output folder gets: its first line, then the names of the entries arfds
+// wrote there, one a line. Only a folder whose every entry is listed is replaced.
+constexpr const char* kMarkerName = ".arfds-output";
+constexpr const char* kMarkerHeader = "arfds output folder; entries written by arfds:";
+constexpr const char* kInnerStaging = ".arfds-staging-";
+
+std::vector<std::string> read_marker(const fs::path& dir, bool& ok) {
+  std::vector<std::string> names;
+  std::ifstream in(dir / kMarkerName, std::ios::binary);
+  std::string line;
+  ok = in && std::getline(in, line) && line == kMarkerHeader;
+  if (ok)
+    while (std::getline(in, line))
+      if (!line.empty()) names.push_back(line);
+  return names;
+}
+
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> v;
   std::error_code ec;
-  if (!fs::exists(dir, ec)) return true;
-  if (!fs::is_directory(dir, ec)) return false;
-  return fs::is_empty(dir, ec) || fs::exists(dir / "results.json", ec);
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+    v.push_back(it->path().filename().string());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// "" when `dir` may be replaced: it does not exist, is empty, or is an arfds output
+// (its marker lists every entry). Else why not.
+std::string not_replaceable(const fs::path& dir) {
+  std::error_code ec;
+  const auto st = fs::status(dir, ec);
+  if (!fs::exists(st)) return "";
+  if (!fs::is_directory(st)) return "it exists and is not a folder";
+  const auto have = entries(dir);
+  if (have.empty()) return "";
+  bool ok = false;
+  const auto listed = read_marker(dir, ok);
+  if (!ok)
+    return std::string("it exists and was not written by arfds (no ") + kMarkerName + " marker listing its files)";
+  for (const auto& n : have) {
+    if (n == kMarkerName || n.rfind(kInnerStaging, 0) == 0) continue;
+    if (std::find(listed.begin(), listed.end(), n) == listed.end())
+      return "it holds '" + n + "', which arfds did not write";
+  }
+  return "";
+}
+
+void write_marker(const fs::path& dir, const std::vector<std::string>& names) {
+  std::string text = std::string(kMarkerHeader) + "\n";
+  for (const auto& n : names) text += n + "\n";
+  AtomicFile m(dir / kMarkerName);
+  m.write(text);
+  m.commit();
+}
+
+// Moves the staged output into `final`. A new folder: one rename. An existing one (an
+// earlier arfds output, perhaps a mount point, which cannot be renamed or removed):
+// the staging folder is inside it, so each entry moves within one file system; the
+// marker always covers every entry present, so an interrupted move leaves a folder
+// the next run may still replace.
+void commit_output(const fs::path& staging, const fs::path& final, bool inside) {
+  std::vector<std::string> fresh;
+  for (const auto& n : entries(staging))
+    if (n != kMarkerName) fresh.push_back(n);
+  if (!inside) {
+    write_marker(staging, fresh);
+    fs::rename(staging, final);
+    return;
+  }
+  bool ok = false;
+  std::vector<std::string> old = read_marker(final, ok);
+  std::vector<std::string> both = old;
+  for (const auto& n : fresh)
+    if (std::find(both.begin(), both.end(), n) == both.end()) both.push_back(n);
+  write_marker(final, both);
+  for (const auto& n : old) fs::remove_all(final / n);
+  for (const auto& n : fresh) fs::rename(staging / n, final / n);
+  write_marker(final, fresh);
+  fs::remove_all(staging);
 }
 
 }  // namespace
@@ -128,13 +204,14 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
   ScenarioOutcome out;
   std::error_code ec;
   const fs::path s = fs::absolute(script, ec);
-  if (ec || !fs::is_regular_file(s, ec)) {
+  if (const std::string what = ec ? std::string("no such file") : input_file_problem(s.string()); !what.empty()) {
     out.exit_code = 3;
-    out.error = script.string() + ": error: no such scenario file";
+    out.error = script.string() + ": error: cannot open the scenario file: " + what;
     return out;
   }
   LuaHost host;
   StagingDir staging;
+  bool staging_inside = false;  // the output folder exists: staged inside it
   try {
     host.script = fs::canonical(s);
     host.paths.script_dir = host.script.parent_path();
@@ -159,16 +236,21 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
     } else {
       host.final_out = fs::weakly_canonical(
           opts.out_dir.empty() ? fs::current_path() / "out" / host.script.stem() : fs::absolute(opts.out_dir));
-      if (!replaceable(host.final_out)) {
+      if (const std::string why = not_replaceable(host.final_out); !why.empty()) {
         out.exit_code = 3;
-        out.error = host.final_out.string() +
-                    ": error: output folder exists and is not an arfds output (no results.json); "
-                    "refusing to replace it";
+        out.error = host.final_out.string() + ": error: output folder not replaced: " + why +
+                    "; give an empty or new folder";
         return out;
       }
       fs::create_directories(host.final_out.parent_path());
       remove_stale_staging(host.final_out.parent_path(), "." + host.final_out.filename().string() + ".partial-");
-      staging.path = host.final_out.parent_path() / ("." + host.final_out.filename().string() + ".partial-" + tag);
+      staging_inside = fs::is_directory(host.final_out);
+      if (staging_inside) {
+        remove_stale_staging(host.final_out, kInnerStaging);
+        staging.path = host.final_out / (kInnerStaging + tag);
+      } else {
+        staging.path = host.final_out.parent_path() / ("." + host.final_out.filename().string() + ".partial-" + tag);
+      }
     }
     fs::remove_all(staging.path);
     fs::create_directories(staging.path);
@@ -197,6 +279,7 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
     return out;
   }
   lua_State* L = lua.L;
+  OutputBudgetScope output_budget(&host.paths.output);
   open_arfds_api(L, &host);
   if (opts.quiet) {
     lua_pushcfunction(L, silent_print);
@@ -242,8 +325,7 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
     AtomicFile r(staging.path / "results.json");
     r.write((keep_fault ? "{\"error\": " + json::quote(out.error) + "}" : out.results_json) + "\n");
     r.commit();
-    if (fs::exists(host.final_out)) fs::remove_all(host.final_out);
-    fs::rename(staging.path, host.final_out);
+    commit_output(staging.path, host.final_out, staging_inside);
     staging.keep = true;
     out.out_dir = host.final_out;
     out.partial_output = keep_fault;

@@ -38,7 +38,10 @@ struct ScenarioOptions {
   bool check_only = false;  // validate: collect problems, integrate nothing, write nothing
   bool quiet = false;       // the script's print() prints nothing
   SandboxLimits limits;     // memory and instruction budget (deadline: from time_limit_s)
-  double time_limit_s = 0.0;  // wall clock for the whole script; 0 = none
+  // Wall clock for the whole script, seconds; 0 = none. The default ends a script that
+  // would otherwise never end (a loop in C code, a run without a stop) with a message.
+  static constexpr double kDefaultTimeLimitSeconds = 3600.0;
+  double time_limit_s = kDefaultTimeLimitSeconds;
 };
 
 // Seconds past the time limit after which the watchdog ends the process.

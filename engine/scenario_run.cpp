@@ -6,6 +6,8 @@
 #include <limits>
 #include <thread>
 
+#include "engine/did_you_mean.hpp"
+
 namespace arfds {
 
 namespace {
@@ -76,6 +78,8 @@ ScenarioRun::~ScenarioRun() { abandon_files(); }
 void ScenarioRun::set_steps_per_second(double v) {
   if (sim_.started()) throw RunError("steps_per_second is set before the run starts");
   if (!(v > 0.0) || !std::isfinite(v)) throw RunError("steps_per_second must be > 0");
+  if (v > kMaxStepsPerSecond)
+    throw RunError("steps_per_second = " + format_double(v) + " is above the limit of 1e6 (a step shorter than 1 us)");
   steps_per_second_ = v;
 }
 void ScenarioRun::set_scheme(Scheme s) {
@@ -107,18 +111,35 @@ void ScenarioRun::set(const std::string& name, double value) {
     if (sim_.started()) log("set", name, {{name, value}});
     return;
   }
-  throw RunError("unknown parameter or input '" + name + "' in model '" + diagram().name() + "'");
+  throw RunError("unknown parameter or input '" + name + "' in model '" + diagram().name() + "'" +
+                 name_suggestions(diagram(), name));
+}
+
+std::string name_suggestions(const Diagram& d, const std::string& name) {
+  std::vector<std::string> names;
+  for (const auto& s : d.signals()) names.push_back(s.name);
+  for (const auto& p : d.params().all()) names.push_back(p.name);
+  return did_you_mean(name, names);
 }
 
 double ScenarioRun::get(const std::string& name) const {
-  if (auto s = diagram().find_signal(name)) return sim_.signal(*s);
+  if (auto s = diagram().find_signal(name)) {
+    // reset() computes the initial state, not the block outputs (hold() and go() do):
+    // reading one before would give 0, silently.
+    if (!evaluated_ && diagram().signals()[*s].producer >= 0)
+      throw RunError("get('" + name + "'): block outputs are computed by run:hold() or run:go(), not by reset(); "
+                     "call run:hold() first");
+    return sim_.signal(*s);
+  }
   if (auto p = diagram().find_param(name)) return sim_.param(*p);
-  throw RunError("unknown signal or parameter '" + name + "' in model '" + diagram().name() + "'");
+  throw RunError("unknown signal or parameter '" + name + "' in model '" + diagram().name() + "'" +
+                 name_suggestions(diagram(), name));
 }
 
 std::uint32_t ScenarioRun::signal_id(const std::string& name) const {
   auto s = diagram().find_signal(name);
-  if (!s) throw RunError("unknown signal '" + name + "' in model '" + diagram().name() + "'");
+  if (!s)
+    throw RunError("unknown signal '" + name + "' in model '" + diagram().name() + "'" + name_suggestions(diagram(), name));
   return *s;
 }
 
@@ -343,6 +364,7 @@ void ScenarioRun::reset() {
 void ScenarioRun::hold() {
   if (!sim_.started()) reset();
   sim_.evaluate();
+  evaluated_ = true;
 }
 
 void ScenarioRun::gather(std::vector<double>& into) const {
@@ -439,6 +461,7 @@ RunResult ScenarioRun::go(double t_max) {
   try {
     if (!sim_.started()) reset();
     sim_.evaluate();
+    evaluated_ = true;
     const double h = sim_.context().h;
     const auto fs3 = diagram().find_param("FS3");
     const bool single = hooks_ && hooks_->prompt &&
@@ -458,6 +481,14 @@ RunResult ScenarioRun::go(double t_max) {
         Command f = timed_[i].f;
         if (timed_[i].dt > 0.0) {
           Timed& e = timed_[i];
+          // The next period after t, counted in O(1): a loop of one period at a time spun
+          // for ever on every(1e-300). A count past 2^53 periods is not a time any more.
+          const double due = std::floor((t + tol - e.t_first) / e.dt) + 1.0;
+          if (!(due < 9007199254740992.0))
+            throw RunError("every(dt): dt = " + format_double(e.dt) + " s is too short: more than 2^53 periods by t = " +
+                           format_double(t) + " s");
+          // Jump to just below the answer (rounding may be off by one); the loop finishes exactly.
+          e.count = std::max(e.count, static_cast<std::int64_t>(due) - 2);
           while (e.t_next <= t + tol) e.t_next = e.t_first + static_cast<double>(++e.count) * e.dt;
         } else {
           timed_[i].t_next = std::numeric_limits<double>::infinity();

@@ -65,6 +65,9 @@ struct RunResult {
 // One line for a Finding: "block 'aero.cl': table 'CL' (CL.csv): 12 lookups
 // clamped, first at t = 3 s; mach [-] above 30 by up to 2.5".
 std::string describe_finding(const Finding& f);
+
+// " (did you mean: ...)" with the model's signals and parameters near `name`, or "".
+std::string name_suggestions(const Diagram& d, const std::string& name);
 // The manifest's "table_clamps" array.
 std::string findings_json(const std::vector<Finding>& f);
 
@@ -141,6 +144,7 @@ class ScenarioRun {
   // event, manifest stop_reason "fault" and "fault": message), then it rethrows.
   RunResult go(double t_max_s);
   bool finished() const { return finished_; }
+  bool has_stop_conditions() const { return !stops_.empty(); }
   double time() const { return sim_.time(); }
   const std::vector<std::uint32_t>& chosen_signals() const { return chosen_; }
   // Parameters changed from the diagram's defaults, for listings.
@@ -228,6 +232,7 @@ class ScenarioRun {
   bool stop_requested_ = false;
   std::string stop_reason_;
   bool finished_ = false;
+  bool evaluated_ = false;  // block outputs computed (hold() or go()): get() may read them
   bool in_go_ = false;
 };
 

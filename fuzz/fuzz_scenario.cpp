@@ -228,6 +228,9 @@ int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   o.quiet = true;
   o.limits.memory_bytes = kLuaMemLimit;
   o.limits.instructions = kInstructionBudget;
+  // A run without end (go(1e9)) integrates outside the instruction budget: the wall clock
+  // ends it well inside libFuzzer's -timeout=10 (the watchdog, at 2 + 5 s, too).
+  o.time_limit_s = 2.0;
   g_in_script = true;
   const arfds::ScenarioOutcome r = arfds::run_scenario(w.scen / "fuzz.lua", o);
   g_in_script = false;
@@ -247,6 +250,13 @@ int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   for (const auto& e : fs::directory_iterator(w.root / "out"))
     if (e.path().filename().string().find(".partial-") != std::string::npos) {
       std::fprintf(stderr, "staging folder left behind: %s\n", e.path().c_str());
+      std::abort();
+    }
+  // An existing output folder is staged inside itself (engine/scenario_host.cpp).
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(w.out, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+    if (it->path().filename().string().rfind(".arfds-staging-", 0) == 0) {
+      std::fprintf(stderr, "staging folder left behind: %s\n", it->path().c_str());
       std::abort();
     }
   return 0;

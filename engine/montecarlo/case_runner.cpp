@@ -3,9 +3,11 @@
 #include <lua.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
+#include "engine/input_file.hpp"
 #include "engine/lua_scenario.hpp"
 #include "engine/lua_sandbox.hpp"
 
@@ -91,6 +93,7 @@ struct CaseRunner::Impl {
   lua_State* L = nullptr;
   int study_ref = LUA_NOREF;
   Tracker tracker;
+  double case_time_limit_s = 0.0;
   ~Impl() {
     if (L) lua_close(L);
   }
@@ -100,7 +103,9 @@ CaseRunner::CaseRunner(const fs::path& script, const fs::path& work_dir, const M
     : p_(std::make_unique<Impl>()) {
   LuaHost& h = p_->host;
   std::error_code ec;
-  if (!fs::is_regular_file(script, ec)) throw StudyLoadError(script.string() + ": error: no such scenario file", 3);
+  (void)ec;
+  if (const std::string what = input_file_problem(script.string()); !what.empty())
+    throw StudyLoadError(script.string() + ": error: cannot open the scenario file: " + what, 3);
   h.script = fs::canonical(script);
   h.paths.script_dir = h.script.parent_path();
   fs::create_directories(work_dir);
@@ -131,6 +136,8 @@ CaseRunner::CaseRunner(const fs::path& script, const fs::path& work_dir, const M
 }
 
 CaseRunner::~CaseRunner() = default;
+
+void CaseRunner::set_case_time_limit(double seconds) { p_->case_time_limit_s = seconds; }
 
 const ModelMap& CaseRunner::models() const { return p_->host.models; }
 
@@ -183,6 +190,20 @@ Row CaseRunner::run(const StudySpec& spec, std::uint64_t seed, std::uint64_t k, 
   h.run_counter = 0;
 
   sandbox_reset_budget(L);  // the instruction budget is per case
+  h.paths.output.used = 0;  // and the output budget
+  OutputBudgetScope output_budget(&h.paths.output);
+  // So is the wall clock: the Lua hook and run:go both check this deadline.
+  h.hooks.deadline.reset();
+  h.paths.limits.deadline.reset();
+  if (p.case_time_limit_s > 0.0) {
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(p.case_time_limit_s));
+    h.hooks.deadline = deadline;
+    h.hooks.time_limit_s = p.case_time_limit_s;
+    h.paths.limits.deadline = deadline;
+    h.paths.limits.time_limit_s = p.case_time_limit_s;
+  }
 
   Row row;
   row.run = k;

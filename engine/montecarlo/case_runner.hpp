@@ -50,6 +50,10 @@ class CaseRunner {
   Row run(const StudySpec& spec, std::uint64_t seed, std::uint64_t run,
           const std::filesystem::path& history_dir);
 
+  // Wall-clock limit per case, seconds (0 = none): past it the case is a failed row
+  // ("error: ... time limit of S s reached"), and the study goes on.
+  void set_case_time_limit(double seconds);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> p_;

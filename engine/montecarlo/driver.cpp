@@ -142,6 +142,7 @@ StudyOutcome run_study(const StudyOptions& o, Distributed* dist) {
   try {
     fs::create_directories(dir);
     probe = std::make_unique<CaseRunner>(o.script, work / "w0", ModelMap{}, o.quiet);
+    probe->set_case_time_limit(o.case_time_limit_s);
     spec = probe->read_spec();
     id = identity(o.script, spec, o.runs, o.seed);
     if (fs::exists(dir / "study.json")) {
@@ -224,6 +225,7 @@ StudyOutcome run_study(const StudyOptions& o, Distributed* dist) {
         CaseRunner* r = probe.get();
         if (w > 0) {
           own = std::make_unique<CaseRunner>(o.script, work / ("w" + std::to_string(w)), probe->models(), true);
+          own->set_case_time_limit(o.case_time_limit_s);
           r = own.get();
         }
         for (;;) {

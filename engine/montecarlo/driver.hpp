@@ -25,6 +25,9 @@ struct StudyOptions {
   std::set<std::uint64_t> keep_history;
   bool quiet = false;       // the script's print() prints nothing
   bool progress = false;    // a progress line on stderr
+  // Wall clock per case, seconds; 0 = none. A case past it is a failed row.
+  static constexpr double kDefaultCaseTimeLimitSeconds = 600.0;
+  double case_time_limit_s = kDefaultCaseTimeLimitSeconds;
 };
 
 struct StudyOutcome {

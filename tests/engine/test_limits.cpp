@@ -1,11 +1,21 @@
-// Limits on absurd-but-finite rates (docs/hardening.md, "Guarantees"): a sampling period of
-// 2^32 steps or more, and an integration rate above kMaxStepsPerSecond, are RunErrors that
-// name the block and the numbers, never a wrapped cast (SIGFPE) or a run that never advances.
+// Limits on absurd-but-finite input (docs/hardening.md, "Guarantees"): a sampling period of
+// 2^32 steps or more and an integration rate above kMaxStepsPerSecond are RunErrors that
+// name the block and the numbers (never a wrapped cast, SIGFPE, or a run that never
+// advances); the loader's bounds on the expanded diagram, file types, repeated keys and
+// misspelt signal names.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "engine/diagram.hpp"
+#include "engine/error.hpp"
+#include "engine/input_file.hpp"
 #include "engine/simulation.hpp"
 
 using namespace arfds;
@@ -58,4 +68,80 @@ TEST_CASE("an integration rate above 1e6 steps/s is refused with the number", "[
   Simulation ok(d);
   ok.options().steps_per_second = 1e6;
   CHECK_NOTHROW(ok.start());
+}
+
+// ---- loader limits (issue 28, findings 5, 6, 13) ------------------------------------
+
+namespace {
+struct TempDir {
+  std::filesystem::path p;
+  TempDir() {
+    static int n = 0;
+    p = std::filesystem::temp_directory_path() /
+        ("arfds_limits_" + std::to_string(::getpid()) + "_" + std::to_string(++n));
+    std::filesystem::remove_all(p);
+    std::filesystem::create_directories(p);
+  }
+  ~TempDir() { std::filesystem::remove_all(p); }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(p / name) << text; }
+};
+}  // namespace
+
+TEST_CASE("an include fan-out is stopped at the subsystem-instance limit", "[limits][loader]") {
+  // f0 includes f1 twice, f1 includes f2 twice, ...: 2^31 instances at 31 levels once ran
+  // out of memory in `check`. Refused at 4096 instances, quickly.
+  TempDir t;
+  const int levels = 31;
+  for (int i = 0; i < levels; ++i)
+    t.write("f" + std::to_string(i) + ".yaml",
+            "diagram: f\nblocks:\n  - {name: c, type: constant, params: {value: 1}}\nsubsystems:\n"
+            "  - {name: a, file: f" + std::to_string(i + 1) + ".yaml}\n"
+            "  - {name: b, file: f" + std::to_string(i + 1) + ".yaml}\n");
+  t.write("f" + std::to_string(levels) + ".yaml",
+          "diagram: leaf\nblocks:\n  - {name: c, type: constant, params: {value: 1}}\n");
+  const auto t0 = std::chrono::steady_clock::now();
+  CHECK_THROWS_WITH(Diagram::load(t.p / "f0.yaml"), Catch::Contains("more than 4096 subsystem instances"));
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 30);
+  // 10 levels (2047 instances) still load.
+  t.write("f10.yaml", "diagram: leaf\nblocks:\n  - {name: c, type: constant, params: {value: 1}}\n");
+  auto d = Diagram::load(t.p / "f0.yaml");
+  CHECK(d->blocks().size() == 2047);
+}
+
+TEST_CASE("a diagram over the block limit or the file-size limit is refused", "[limits][loader]") {
+  std::string big = "diagram: big\nblocks:\n";
+  for (std::size_t i = 0; i <= kMaxDiagramBlocks; ++i) big += "- {name: c" + std::to_string(i) + ", type: constant}\n";
+  // That text is > 2 MiB: the size limit speaks first from a file ...
+  TempDir t;
+  t.write("big.yaml", big);
+  CHECK_THROWS_WITH(Diagram::load(t.p / "big.yaml"), Catch::Contains("bytes; the limit is 2097152"));
+  // ... and the block limit from a string.
+  CHECK_THROWS_WITH(Diagram::load_string(big), Catch::Contains("more than 100000 blocks"));
+}
+
+TEST_CASE("only regular files are read; the message says what the path is", "[limits][loader]") {
+  TempDir t;
+  REQUIRE(::mkfifo((t.p / "fifo.csv").c_str(), 0600) == 0);
+  std::filesystem::create_directories(t.p / "dir.yaml");
+  t.write("lk.yaml", "diagram: lk\ninputs: [x]\nblocks:\n  - {name: l, type: lookup, inputs: [x], params: {file: fifo.csv}}\n");
+  const auto t0 = std::chrono::steady_clock::now();
+  CHECK_THROWS_WITH(Diagram::load(t.p / "lk.yaml"), Catch::Contains("a FIFO (named pipe), not a regular file"));
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 10);
+  CHECK_THROWS_WITH(Diagram::load(t.p / "dir.yaml"), Catch::Contains("a directory, not a file"));
+  CHECK_THROWS_WITH(Diagram::load("/dev/zero"), Catch::Contains("a character device, not a regular file"));
+  CHECK_THROWS_WITH(Diagram::load(t.p / "none.yaml"), Catch::Contains("no such file"));
+}
+
+TEST_CASE("a repeated YAML key is refused at the repeat", "[limits][loader]") {
+  CHECK_THROWS_WITH(Diagram::load_string("diagram: d\nblocks:\n  - {name: c, type: constant, params: {value: 1, value: 2}}\n",
+                                         "dup.yaml"),
+                    Catch::Contains("dup.yaml:3:") && Catch::Contains("key 'value' appears twice"));
+  CHECK_THROWS_WITH(Diagram::load_string("diagram: d\nblocks: []\ndiagram: e\n", "dup2.yaml"),
+                    Catch::Contains("dup2.yaml:3:1") && Catch::Contains("key 'diagram' appears twice"));
+}
+
+TEST_CASE("an unknown signal gets did-you-mean suggestions by spelling", "[limits][loader]") {
+  CHECK_THROWS_WITH(Diagram::load_string("diagram: d\nblocks:\n  - {name: one, type: constant, params: {value: 1}}\n"
+                                         "  - {name: g, type: gain, inputs: {u: onw}, params: {k: 2}}\n"),
+                    Catch::Contains("unknown signal 'onw'") && Catch::Contains("did you mean: one"));
 }

@@ -49,7 +49,7 @@ TEST_CASE("exit codes and help", "[cli]") {
   CHECK(cli(w, "diagram cli_model.yaml --format png").rc == 2);
   const auto missing = cli(w, "run nothere.lua");
   CHECK(missing.rc == 3);
-  CHECK_THAT(missing.err, Contains("no such scenario file"));
+  CHECK_THAT(missing.err, Contains("cannot open the scenario file: no such file"));
 }
 
 TEST_CASE("arfds run writes the output folder; a failing script leaves none", "[cli]") {

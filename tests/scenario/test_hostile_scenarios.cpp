@@ -266,7 +266,8 @@ TEST_CASE("the instruction budget is exact to the hook interval, configurable, a
   CHECK_THAT(c.err, Contains("instruction budget of 100000"));
   CHECK(arfds_cli(w, "run cli.lua --instruction-limit 1e9 --out ../out/cli --no-plot", 60).rc == 0);
   CHECK(arfds_cli(w, "run cli.lua --instruction-limit -5 --out ../out/cli", 60).rc == 2);
-  CHECK(arfds_cli(w, "run cli.lua --time-limit 0 --out ../out/cli", 60).rc == 2);
+  CHECK(arfds_cli(w, "run cli.lua --time-limit -1 --out ../out/cli", 60).rc == 2);
+  CHECK(arfds_cli(w, "run cli.lua --time-limit 0 --out ../out/cli --no-plot", 60).rc == 0);  // 0 = none
   CHECK(arfds_cli(w, "run cli.lua --time-limit abc --out ../out/cli", 60).rc == 2);
   CHECK(arfds_cli(w, "run cli.lua --memory-limit 1.5 --out ../out/cli", 60).rc == 2);
   // The real scenarios stay far below the default budget (each < 5e7 instructions,
@@ -286,8 +287,10 @@ TEST_CASE("the memory cap is configurable and a pure-Lua loop obeys the time lim
   CHECK(r.exit_code == 0);
   CHECK(r.results_json == "10000000");
   w.write("m.lua", "return #string.rep('x', 100000000)\n");
-  CHECK_THAT(arfds_cli(w, "run m.lua --memory-limit 64 --out ../out/m", 60).err, Contains("not enough memory"));
-  CHECK(arfds_cli(w, "run m.lua --memory-limit 256 --out ../out/m --no-plot", 60).rc == 0);
+  // Beside w.out(), not inside it: w.out() is replaced by the runs below, and an entry
+  // its marker does not list would keep it from being replaced.
+  CHECK_THAT(arfds_cli(w, "run m.lua --memory-limit 64 --out ../cli_out/m", 60).err, Contains("not enough memory"));
+  CHECK(arfds_cli(w, "run m.lua --memory-limit 256 --out ../cli_out/m --no-plot", 60).rc == 0);
 
   // No instruction budget: only the wall clock stops this loop, through the Lua hook.
   ScenarioOptions t;

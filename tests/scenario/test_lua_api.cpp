@@ -285,18 +285,23 @@ TEST_CASE("run modes: reset computes initial conditions, hold evaluates without 
 local m = arfds.load("fall.yaml")
 local r = m:run{params = {H0_FT = 2000, ["velocity.x0"] = 7}}
 r:reset()
-local before = r:get("h_ft")
+local ok_before, before = pcall(r.get, r, "h_ft")
+local param_before = r:get("H0_FT")
 r:hold()
 local held, v_held, t_held = r:get("h_ft"), r:get("V_fps"), r:time()
 r:hold()
 local ok_set, err_set = pcall(function() r:set("H0_FT", 1) end)
 local res = r:go(1)
-return {before = before, held = held, v_held = v_held, t_held = t_held, t_after = r:time(),
+return {before_refused = not ok_before, before = before, param_before = param_before, held = held, v_held = v_held, t_held = t_held, t_after = r:time(),
         steps = res.steps, set_refused = not ok_set, err_set = err_set}
 )");
   REQUIRE(o.exit_code == 0);
   const auto j = test_json::parse(o.results_json);
-  CHECK(j["before"].num == 0);     // reset: nothing evaluated yet
+  // reset: block outputs not computed yet; reading one is an error (it once gave 0), a
+  // parameter reads fine.
+  CHECK(j["before_refused"].b);
+  CHECK_THAT(j["before"].str, Contains("get('h_ft'): block outputs are computed by run:hold() or run:go()"));
+  CHECK(j["param_before"].num == 2000);
   CHECK(j["held"].num == 2000);    // hold: outputs at the initial state
   CHECK(j["v_held"].num == 7);     // integrator initial condition
   CHECK(j["t_held"].num == 0);     // and no time passes

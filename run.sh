@@ -65,7 +65,7 @@ case "${1:-}" in
     # The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer.
     install_packages
     build build-asan -DARFDS_SANITIZE=ON -DARFDS_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
-    (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
        ctest --output-on-failure)
     ;;
   *)

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <string>
 
+#include "blocks/table_nd.hpp"
 #include "engine/diagram.hpp"
 #include "engine/error.hpp"
 #include "engine/input_file.hpp"
@@ -144,4 +145,20 @@ TEST_CASE("an unknown signal gets did-you-mean suggestions by spelling", "[limit
   CHECK_THROWS_WITH(Diagram::load_string("diagram: d\nblocks:\n  - {name: one, type: constant, params: {value: 1}}\n"
                                          "  - {name: g, type: gain, inputs: {u: onw}, params: {k: 2}}\n"),
                     Catch::Contains("unknown signal 'onw'") && Catch::Contains("did you mean: one"));
+}
+
+TEST_CASE("a table with a repeated column name is refused; a long bad field is not echoed whole", "[limits][loader]") {
+  TempDir t;
+  t.write("dup.csv", "mach,mach,value\n0,0,1\n0,1,2\n1,0,3\n1,1,4\n");
+  CHECK_THROWS_WITH(TableND::load_csv((t.p / "dup.csv").string()),
+                    Catch::Contains("dup.csv:1") && Catch::Contains("column name 'mach' appears twice"));
+  t.write("long.csv", "mach,value\n0,1\n1," + std::string(100000, 'x') + "\n");
+  try {
+    TableND::load_csv((t.p / "long.csv").string());
+    FAIL("no error");
+  } catch (const LoadError& e) {
+    const std::string m = e.what();
+    CHECK_THAT(m, Catch::Contains("long.csv:3") && Catch::Contains("of 100000 characters"));
+    CHECK(m.size() < 400);
+  }
 }

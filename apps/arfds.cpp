@@ -233,8 +233,10 @@ int cmd_run(int argc, char** argv) {
   Progress progress;
   SingleStep stepper;
   const bool tty = ::isatty(STDOUT_FILENO) != 0;
-  if (tty && !opts.quiet && !opts.hooks.single_step)
+  if (tty && !opts.quiet && !opts.hooks.single_step) {
     opts.hooks.progress = [&progress](const ScenarioRun& r) { progress(r); };
+    opts.before_print = [&progress] { progress.clear(); };
+  }
   opts.hooks.prompt = [&stepper](const ScenarioRun& r) { return stepper(r); };
   const ScenarioOutcome o = run_scenario(argv[optind], opts);
   progress.clear();

@@ -26,6 +26,16 @@ namespace {
 
 int silent_print(lua_State*) { return 0; }
 
+// print(...) after ScenarioOptions::before_print (upvalue 1), then Lua's own (upvalue 2).
+int hooked_print(lua_State* L) {
+  (*static_cast<const std::function<void()>*>(lua_touserdata(L, lua_upvalueindex(1))))();
+  const int n = lua_gettop(L);
+  lua_pushvalue(L, lua_upvalueindex(2));
+  lua_insert(L, 1);
+  lua_call(L, n, 0);
+  return 0;
+}
+
 // Removes the staging folder unless the output was moved into place.
 struct StagingDir {
   fs::path path;
@@ -283,6 +293,11 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
   open_arfds_api(L, &host);
   if (opts.quiet) {
     lua_pushcfunction(L, silent_print);
+    lua_setglobal(L, "print");
+  } else if (opts.before_print) {
+    lua_pushlightuserdata(L, const_cast<std::function<void()>*>(&opts.before_print));
+    lua_getglobal(L, "print");
+    lua_pushcclosure(L, hooked_print, 2);
     lua_setglobal(L, "print");
   }
   lua_pushcfunction(L, lua_traceback_handler);

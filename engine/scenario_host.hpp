@@ -25,6 +25,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,9 @@ struct ScenarioOptions {
   RunHooks hooks;
   bool check_only = false;  // validate: collect problems, integrate nothing, write nothing
   bool quiet = false;       // the script's print() prints nothing
+  // Called before each print() of the script writes (`arfds run` clears its progress
+  // line, which would otherwise fuse with the script's output on a terminal).
+  std::function<void()> before_print;
   SandboxLimits limits;     // memory and instruction budget (deadline: from time_limit_s)
   // Wall clock for the whole script, seconds; 0 = none. The default ends a script that
   // would otherwise never end (a loop in C code, a run without a stop) with a message.

@@ -122,3 +122,28 @@ TEST_CASE("an error object with __tostring gives its text at file:line", "[cli][
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.error, Contains("tbl.lua:2: (error object is a table value)"));
 }
+
+TEST_CASE("on a terminal the progress line is cleared before the script prints", "[cli][progress]") {
+  // `script` (util-linux) gives arfds a terminal; the run is paced (--realtime) so the
+  // progress line is drawn between the prints.
+  Workspace w;
+  w.write("m.yaml", kModel);
+  w.write("p.lua", "local r = arfds.load('m.yaml'):run{steps_per_second = 10}\n"
+                   "r:every(0.5, function() print('hello from the script') end)\nreturn r:go(1.5).t\n");
+  std::string out;
+  const std::string cmd = "cd '" + (w.dir / "scen").string() + "' && script -qec \"'" + ARFDS_BINARY +
+                          "' run p.lua --realtime --no-plot --out ../out\" /dev/null";
+  REQUIRE(sh(cmd, &out) == 0);
+  // Every print starts on a cleared line, never after the progress text.
+  std::size_t n = 0;
+  for (std::size_t at = out.find("hello from the script"); at != std::string::npos;
+       at = out.find("hello from the script", at + 1)) {
+    ++n;
+    const std::size_t nl = out.rfind('\n', at);
+    const std::string before = out.substr(nl == std::string::npos ? 0 : nl + 1, at - (nl == std::string::npos ? 0 : nl + 1));
+    INFO("text before the print on its line: '" << before << "'");
+    CHECK((before.empty() || (before.size() >= 3 && before.compare(before.size() - 3, 3, "\x1b[K") == 0)));
+  }
+  CHECK(n == 4);  // t = 0, 0.5, 1, 1.5 s
+  CHECK_THAT(out, Contains("run1: t ="));
+}

@@ -272,7 +272,7 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
   }
 
   Watchdog watchdog;
-  if (host.hooks.deadline)
+  if (host.hooks.deadline && opts.watchdog)
     watchdog.start(*host.hooks.deadline + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                               std::chrono::duration<double>(kWatchdogGraceSeconds)),
                    host.script.string() + ": error: " + time_limit_message(opts.time_limit_s) +

@@ -46,6 +46,9 @@ struct ScenarioOptions {
   // would otherwise never end (a loop in C code, a run without a stop) with a message.
   static constexpr double kDefaultTimeLimitSeconds = 3600.0;
   double time_limit_s = kDefaultTimeLimitSeconds;
+  // The watchdog (kWatchdogGraceSeconds past the time limit, for C code that never returns
+  // to Lua). A fuzzer turns it off to have its own timeout save the input instead.
+  bool watchdog = true;
 };
 
 // Seconds past the time limit after which the watchdog ends the process.

@@ -229,8 +229,10 @@ int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   o.limits.memory_bytes = kLuaMemLimit;
   o.limits.instructions = kInstructionBudget;
   // A run without end (go(1e9)) integrates outside the instruction budget: the wall clock
-  // ends it well inside libFuzzer's -timeout=10 (the watchdog, at 2 + 5 s, too).
+  // ends it inside libFuzzer's -timeout. No watchdog: a script stuck in C code is then a
+  // libFuzzer timeout, with its input saved (the watchdog's _exit saved nothing).
   o.time_limit_s = 2.0;
+  o.watchdog = false;
   g_in_script = true;
   const arfds::ScenarioOutcome r = arfds::run_scenario(w.scen / "fuzz.lua", o);
   g_in_script = false;

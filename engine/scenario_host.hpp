@@ -25,6 +25,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,8 +38,17 @@ struct ScenarioOptions {
   RunHooks hooks;
   bool check_only = false;  // validate: collect problems, integrate nothing, write nothing
   bool quiet = false;       // the script's print() prints nothing
+  // Called before each print() of the script writes (`arfds run` clears its progress
+  // line, which would otherwise fuse with the script's output on a terminal).
+  std::function<void()> before_print;
   SandboxLimits limits;     // memory and instruction budget (deadline: from time_limit_s)
-  double time_limit_s = 0.0;  // wall clock for the whole script; 0 = none
+  // Wall clock for the whole script, seconds; 0 = none. The default ends a script that
+  // would otherwise never end (a loop in C code, a run without a stop) with a message.
+  static constexpr double kDefaultTimeLimitSeconds = 3600.0;
+  double time_limit_s = kDefaultTimeLimitSeconds;
+  // The watchdog (kWatchdogGraceSeconds past the time limit, for C code that never returns
+  // to Lua). A fuzzer turns it off to have its own timeout save the input instead.
+  bool watchdog = true;
 };
 
 // Seconds past the time limit after which the watchdog ends the process.

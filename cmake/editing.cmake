@@ -6,6 +6,7 @@ target_link_libraries(arfds PRIVATE nlohmann_json::nlohmann_json)
 file(GLOB editing_tsrcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/editing/*.cpp)
 if(editing_tsrcs)
   add_executable(test_editing ${editing_tsrcs} $<TARGET_OBJECTS:arfds_test_main>)
+  arfds_link_all(test_editing)  # the test main prints the build kind (engine/build_info)
   target_link_libraries(test_editing PRIVATE Catch2::Catch2)
   target_include_directories(test_editing PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_editing PRIVATE

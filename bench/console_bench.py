@@ -121,7 +121,7 @@ js("(() => { const e = document.getElementById('speed'); "
    "e.value = '%s'; e.dispatchEvent(new Event('change')); })()" % (speed, speed, speed, speed))
 time.sleep(0.5)
 server_cpu0, browser_cpu0 = cpu_of(server.pid), tree_cpu(browser.pid)
-frames0 = js("window.arfdsConsole.frames")
+frames0, draws0 = js("window.arfdsConsole.frames"), js("window.arfdsConsole.stripDraws")
 wall0 = time.time()
 js("document.getElementById('btn-operate').click()")
 while js("window.arfdsConsole.mode") != "ENDED":
@@ -129,11 +129,9 @@ while js("window.arfdsConsole.mode") != "ENDED":
 wall = time.time() - wall0
 frames = js("window.arfdsConsole.frames") - frames0
 server_cpu, browser_cpu = cpu_of(server.pid) - server_cpu0, tree_cpu(browser.pid) - browser_cpu0
-state = js("(() => { const s = window.arfdsConsole; return {t: s.lastT, "
-           "overruns: +document.getElementById('overruns').textContent, strip_draws: s.stripDraws}; })()")
+state = js("(() => { const s = window.arfdsConsole; return {t: s.lastT, op: s.last.operate_s, "
+           "op_cpu: s.last.operate_cpu_s, overruns: s.last.overruns, late: s.last.late, strip_draws: s.stripDraws}; })()")
 status = js("document.getElementById('status').textContent")
-# The server's own account of the flight: sim time over wall time in OPERATE.
-last = subprocess.run(["true"])
 ws.close()
 browser.terminate()
 browser.wait(10)
@@ -143,8 +141,12 @@ shutil.rmtree(profile, ignore_errors=True)
 shutil.rmtree(work, ignore_errors=True)
 out = {
     "speed": speed, "refresh_hz": float(args.refresh), "status": status,
-    "sim_time_s": state["t"], "wall_s": round(wall, 3), "x_real_time": round(state["t"] / wall, 1),
-    "overruns": state["overruns"], "frames_per_s": round(frames / wall, 1),
+    "sim_time_s": state["t"], "wall_s": round(wall, 3),
+    # The server's own account: sim time over its wall-clock and its run thread's CPU in OPERATE.
+    "operate_wall_s": state["op"], "x_real_time": round(state["t"] / state["op"], 1),
+    "operate_run_thread_cpu_s": state["op_cpu"], "x_real_time_per_cpu": round(state["t"] / state["op_cpu"], 1),
+    "strip_draws_per_s": round((state["strip_draws"] - draws0) / wall, 1),
+    "overruns": state["overruns"], "late_steps_over_1ms": state["late"], "frames_per_s": round(frames / wall, 1),
     "server_cpu_s": round(server_cpu, 3), "sim_cpu_s": round(sim_cpu, 3),
     "server_overhead_pct_of_core": round(100.0 * max(server_cpu - sim_cpu, 0.0) / wall, 3),
     "browser_cpu_s": round(browser_cpu, 2),

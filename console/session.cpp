@@ -1,5 +1,6 @@
 #include "console/session.hpp"
 
+#include <time.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -138,7 +139,9 @@ void Session::run_take() {
   steps_to_go_ = 0;
   anchored_ = false;
   overruns_ = 0;
+  late_ = 0;
   operate_s_ = 0;
+  operate_cpu_s_ = 0;
   operating_ = false;
   take_changes_.clear();
   take_params_.clear();
@@ -281,8 +284,11 @@ void Session::between_steps(ScenarioRun& run) {
         }
         const auto deadline = anchor_wall_ + std::chrono::duration_cast<Clock::duration>(
                                                  std::chrono::duration<double>((run.time() - anchor_t_) / speed_));
+        const auto frame = std::chrono::duration_cast<Clock::duration>(
+            std::chrono::duration<double>(run.sim().context().h / speed_));
+        if (now > deadline + frame) ++overruns_;
         if (now > deadline + std::chrono::milliseconds(1))
-          ++overruns_;
+          ++late_;
         else
           std::this_thread::sleep_until(deadline);
       }
@@ -423,11 +429,24 @@ void Session::apply(ScenarioRun& run, const Command& c) {
   }
 }
 
+namespace {
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
 void Session::operate_clock(bool on) {
   const auto now = Clock::now();
-  if (operating_) operate_s_ += std::chrono::duration<double>(now - operate_since_).count();
+  const double cpu = thread_cpu_s();
+  if (operating_) {
+    operate_s_ += std::chrono::duration<double>(now - operate_since_).count();
+    operate_cpu_s_ += cpu - operate_cpu_since_;
+  }
   operating_ = on;
   operate_since_ = now;
+  operate_cpu_since_ = cpu;
 }
 
 void Session::add_log(Change c) {
@@ -446,8 +465,10 @@ void Session::publish(const ScenarioRun& run, bool force) {
   s += "{\"mode\":\"";
   s += mode_name(mode_.load());
   s += "\",\"t\":" + num(run.time()) + ",\"step\":" + std::to_string(run.sim().steps_taken()) +
-       ",\"overruns\":" + std::to_string(overruns_) + ",\"speed\":" + num(speed_) +
+       ",\"overruns\":" + std::to_string(overruns_) + ",\"late\":" + std::to_string(late_) +
+       ",\"speed\":" + num(speed_) +
        ",\"operate_s\":" + num(operate_s_ + (operating_ ? std::chrono::duration<double>(now - operate_since_).count() : 0.0)) +
+       ",\"operate_cpu_s\":" + num(operate_cpu_s_ + (operating_ ? thread_cpu_s() - operate_cpu_since_ : 0.0)) +
        ",\"rec\":" + (recording_ ? "true" : "false") + ",\"take\":" + std::to_string(take_number_) +
        ",\"run\":" + quote(run.name());
   std::lock_guard<std::mutex> lk(mu_);

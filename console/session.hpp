@@ -140,9 +140,12 @@ class Session {
   std::chrono::steady_clock::time_point anchor_wall_;
   double anchor_t_ = 0;
   bool anchored_ = false;
-  std::int64_t overruns_ = 0;
+  // Overruns: steps finished after the next step's clock pulse (a frame missed, as the RTSS
+  // clock would call for I/O again); late: steps finished more than 1 ms after their own.
+  std::int64_t overruns_ = 0, late_ = 0;
   // Wall-clock seconds spent in OPERATE this take (the page's achieved rate, the benchmark).
   double operate_s_ = 0;
+  double operate_cpu_s_ = 0, operate_cpu_since_ = 0;  // the run thread's CPU time in OPERATE
   std::chrono::steady_clock::time_point operate_since_;
   bool operating_ = false;
   void operate_clock(bool on);

@@ -11,7 +11,8 @@
 //   2. record a CSV row if due (RecordSchedule).
 //   3. commands: at(t) and every(dt), then on_change(signal), then when(cond)
 //      (edge-triggered), each kind in the order declared; stop() from a command
-//      ends the run here.
+//      ends the run here. Then a front end's between_steps hook
+//      (RunHooks), which may also stop the run.
 //   4. the last step not after t_max ends the run ("t_max").
 //   5. pacing (real time), single-step prompt, progress report; then step.
 #pragma once

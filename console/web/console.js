@@ -248,6 +248,7 @@
   let drawPending = false;
   function onFrame(f) {
     st.frames++;
+    st.last = f;
     if (f.w !== st.wgen) refreshWatch();
     if (f.take !== st.take || f.t < st.lastT) {   // a new take: clear the traces
       st.take = f.take;

@@ -5,10 +5,11 @@ DevTools protocol (python3-websocket). Nothing is downloaded.
   browser_test.py ARFDS SOURCE_DIR WORK_DIR [--screenshot PNG]
 
 Flies the nominal entry from the page: RESET; GCNB changed; a bad value refused (the page
-shows the error, the parameter is unchanged); RECORD; OPERATE at x200; the guidance phase
-lights 61-65 light in order; a bank override applied and released; HOLD (the clock stops)
-and OPERATE again; the strip chart drew (its points and its canvas pixels); the take's
-replay.lua, run with `arfds run`, gives its record.csv bit for bit. Also: no token or a
+shows the error, the parameter is unchanged); RECORD; OPERATE at x200; HOLD (the clock
+stops); a bank override shown on the display, five single steps, released; OPERATE to the
+interface; the guidance phase lights 61-65 lit in order; the strip chart drew (its points
+and its canvas pixels); the take's replay.lua, run with `arfds run`, gives its record.csv
+bit for bit. Timing is not asserted here (bench/console_bench.py measures it). Also: no token or a
 wrong token gets 403; a second page is read-only; Ctrl-C ends the server cleanly.
 Exit 77 (skipped) when chromium or python3-websocket is missing.
 """

@@ -173,7 +173,10 @@ void Session::run_take() {
   ended_ = true;
   if (abort_take_) return;
   if (o.exit_code != 0 && !o.partial_output) {
-    status_ = o.error;
+    {
+      std::lock_guard<std::mutex> lk(mu_);
+      status_ = o.error;
+    }
     add_log(Change{0, 0, run_name_, "error", "", 0, 0, false, false, o.error});
     std::lock_guard<std::mutex> lk(mu_);
     if (!ready_) {
@@ -185,8 +188,13 @@ void Session::run_take() {
   }
   std::string end;
   for (const auto& r : o.runs) end += r.name + ": " + r.result.stop_reason + " at t = " + num(r.result.t_s) + " s; ";
-  status_ = end.empty() ? "the scenario finished without a run" : "ended (" + end.substr(0, end.size() - 2) + ")";
-  add_log(Change{0, 0, run_name_, "note", "", 0, 0, false, false, status_});
+  const std::string status =
+      end.empty() ? "the scenario finished without a run" : "ended (" + end.substr(0, end.size() - 2) + ")";
+  {
+    std::lock_guard<std::mutex> lk(mu_);
+    status_ = status;  // read by the stream threads
+  }
+  add_log(Change{0, 0, run_name_, "note", "", 0, 0, false, false, status});
   if (recording_) {
     finish_recorded_take(o.out_dir);
     std::lock_guard<std::mutex> lk(mu_);

@@ -262,6 +262,7 @@
     $("clock").textContent = f.t.toFixed(2);
     $("steps").textContent = f.step;
     $("overruns").textContent = f.overruns;
+    $("late").textContent = f.late;
     $("rate").textContent = f.speed ? "x" + f.speed : "max";
     $("mode").textContent = f.mode + (f.rec ? "  ● RECORDING take " + f.take : "") + "   run " + f.run;
     $("status").textContent = f.mode === "ENDED" ? f.status : "";

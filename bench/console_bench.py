@@ -29,6 +29,7 @@ ap.add_argument("arfds")
 ap.add_argument("src")
 ap.add_argument("--speed", default="1")
 ap.add_argument("--refresh", default="25")
+ap.add_argument("--seconds", type=float, default=0, help="stop (HOLD) after this much wall time; 0 = the whole entry")
 args = ap.parse_args()
 tick = os.sysconf("SC_CLK_TCK")
 work = tempfile.mkdtemp(prefix="arfds_console_bench_")
@@ -125,7 +126,11 @@ frames0, draws0 = js("window.arfdsConsole.frames"), js("window.arfdsConsole.stri
 wall0 = time.time()
 js("document.getElementById('btn-operate').click()")
 while js("window.arfdsConsole.mode") != "ENDED":
-    time.sleep(0.05 if speed == "max" else 2.0)
+    if args.seconds and time.time() - wall0 >= args.seconds:
+        js("document.getElementById('btn-hold').click()")
+        time.sleep(0.3)
+        break
+    time.sleep(0.05 if speed == "max" else 1.0)
 wall = time.time() - wall0
 frames = js("window.arfdsConsole.frames") - frames0
 server_cpu, browser_cpu = cpu_of(server.pid) - server_cpu0, tree_cpu(browser.pid) - browser_cpu0

@@ -139,7 +139,8 @@ target_link_libraries(arfds_orbiter PUBLIC arfds_physics)
 
 # Everything a program needs.
 function(arfds_link_all target)
-  target_link_libraries(${target} PRIVATE arfds_engine arfds_blocks arfds_physics arfds_orbiter)
+  # arfds_daveml: cmake/daveml.cmake (the `daveml` block type, on pugixml).
+  target_link_libraries(${target} PRIVATE arfds_engine arfds_blocks arfds_physics arfds_orbiter arfds_daveml)
 endfunction()
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)

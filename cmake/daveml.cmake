@@ -3,7 +3,7 @@ find_package(pugixml REQUIRED)
 arfds_library(arfds_daveml daveml)
 target_link_libraries(arfds_daveml PUBLIC arfds_blocks pugixml::pugixml)
 # The `daveml` block type and `arfds import daveml` are part of the program.
-target_link_libraries(arfds PRIVATE arfds_daveml)
+# (arfds_link_all links it into every program.)
 
 file(GLOB daveml_tsrcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/daveml/*.cpp)
 add_executable(test_daveml ${daveml_tsrcs} $<TARGET_OBJECTS:arfds_test_main>)

@@ -599,6 +599,13 @@ std::string Session::replay_lua() const {
     s << "  {run = " << quote(c.run) << ", t = " << exact(c.t_s) << ", kind = " << quote(c.kind)
       << ", name = " << quote(c.name) << ", value = " << exact(c.new_value) << "},  -- step " << c.step << "\n";
   s << "}\n"
+       "-- The scenario's modules (require) are found under its own folder, as when it runs.\n"
+       "table.insert(package.searchers, 2, function(name)\n"
+       "  local file = scenario_dir .. name:gsub(\"%.\", \"/\") .. \".lua\"\n"
+       "  local chunk = loadfile(file)\n"
+       "  if not chunk then return \"\\n\\tno file '\" .. file .. \"'\" end\n"
+       "  return chunk, file\n"
+       "end)\n"
        "-- The scenario's relative model paths are relative to its own folder.\n"
        "local load = arfds.load\n"
        "arfds.load = function(file, ...)\n"

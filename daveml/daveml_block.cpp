@@ -60,7 +60,7 @@ class DavemlBlock final : public Block {
 
 ARFDS_REGISTER_BLOCK(DavemlBlock, "daveml", "a DAVE-ML (AIAA S-119) model: tables and MathML calculations from a .dml file",
     (std::vector<ParamDoc>{pd::path("file", ".dml file (relative to the diagram)")}),
-    (std::vector<std::string>{"the file's isInput variables and constants by varID (unconnected: initialValue)"}),
-    (std::vector<std::string>{"the file's isOutput variables by varID, in the file's units"}))
+    (std::vector<std::string>{"varID.. (the file's isInput variables and constants by varID; unconnected: initialValue)"}),
+    (std::vector<std::string>{"varID.. (the file's isOutput variables by varID, in the file's units)"}))
 
 }  // namespace arfds

@@ -1,5 +1,7 @@
 #include "engine/scenario_dot.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -35,8 +37,53 @@ std::string leaf(const std::string& path) {
   return dot == std::string::npos ? path : path.substr(dot + 1);
 }
 
-// The value after `key:` in a block's YAML parameters (config_key: "type\nfolder\nYAML"),
-// up to the next ',' / '}' / line end outside brackets; "" when absent.
+// Diagram::config_key is "type\nfolder\n" and the block's `params:` in the builder's content
+// encoding (append_content_key in engine/diagram_builder.cpp: node type and style digits, an
+// optional tag ended by NUL, then "len:chars" for a scalar or "n[...]" for a sequence or
+// map). This renders that encoding back as flow YAML, "{signs: +-, gains: [1, 0.1]}".
+void render_content(const std::string& k, std::size_t& i, std::string& out) {
+  if (i + 2 > k.size()) return;
+  const int type = k[i] - '0';
+  i += 2;  // type, style
+  if (i < k.size() && k[i] != '[' && !std::isdigit(static_cast<unsigned char>(k[i]))) {
+    const auto nul = k.find('\0', i);  // a tag
+    i = nul == std::string::npos ? k.size() : nul + 1;
+  }
+  std::size_t n = 0;
+  while (i < k.size() && std::isdigit(static_cast<unsigned char>(k[i]))) n = n * 10 + static_cast<std::size_t>(k[i++] - '0');
+  if (type == 2) {  // scalar: "len:chars"
+    if (i < k.size() && k[i] == ':') ++i;
+    out += k.substr(i, n);
+    i = std::min(k.size(), i + n);
+    return;
+  }
+  if (type != 3 && type != 4) return;  // null / undefined
+  if (i < k.size() && k[i] == '[') ++i;
+  out += type == 3 ? "[" : "{";
+  for (std::size_t c = 0; c < n && i < k.size(); ++c) {
+    if (c) out += ", ";
+    render_content(k, i, out);
+    if (type == 4) {
+      out += ": ";
+      render_content(k, i, out);
+    }
+  }
+  if (i < k.size() && k[i] == ']') ++i;
+  out += type == 3 ? "]" : "}";
+}
+
+std::string params_text(const std::string& cfg) {
+  const auto a = cfg.find('\n');
+  const auto b = a == std::string::npos ? a : cfg.find('\n', a + 1);
+  if (b == std::string::npos) return "";
+  std::size_t i = b + 1;
+  std::string out;
+  render_content(cfg, i, out);
+  return out;
+}
+
+// The value after `key:` in a block's YAML parameters (flow YAML, params_text), up to the
+// next ',' / '}' / line end outside brackets; "" when absent.
 std::string yaml_value(const std::string& cfg, const std::string& key) {
   const auto a = cfg.find(key + ":");
   if (a == std::string::npos) return "";
@@ -60,7 +107,9 @@ std::map<std::string, std::string> params_of(const Diagram& d, std::size_t b) {
   std::map<std::string, std::string> m;
   const std::string prefix = d.blocks()[b]->path() + ".";
   auto text = [](const ParamInfo& p) {
-    return num(p.default_value) + (p.unit.empty() || p.unit == "-" ? "" : " " + p.unit);
+    // "-" and "units of u" (the input's own unit) are not units to print.
+    const bool unitless = p.unit.empty() || p.unit == "-" || p.unit.rfind("units", 0) == 0;
+    return num(p.default_value) + (unitless ? "" : " " + p.unit);
   };
   for (const ParamInfo& p : d.params().all())  // the block's own: PATH.key
     if (p.name.rfind(prefix, 0) == 0 && p.name.find('.', prefix.size()) == std::string::npos)
@@ -85,7 +134,7 @@ std::string block_node(const Diagram& d, std::size_t b, const std::string& ind) 
   const std::string& type = blk.type();
   const std::string name = leaf(blk.path());
   const auto ps = params_of(d, b);
-  const std::string cfg = d.config_key(b);
+  const std::string cfg = params_text(d.config_key(b));
   std::string shape = "box", label, style;
   auto sig = [&](std::size_t k) {
     const auto& in = d.block_inputs(b);

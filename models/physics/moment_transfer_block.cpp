@@ -49,7 +49,8 @@ ARFDS_REGISTER_BLOCK(MomentTransfer, "moment_transfer",
     (std::vector<ParamDoc>{pd::run("dx_ft", "ft", "CG x relative to the reference point (body axes), when not an input", 0.0),
                            pd::run("dy_ft", "ft", "CG y relative to the reference point (body axes), when not an input", 0.0),
                            pd::run("dz_ft", "ft", "CG z relative to the reference point (body axes), when not an input", 0.0)}),
-    (std::vector<std::string>{"Fx_lbf, Fy_lbf, Fz_lbf", "L_ftlbf, M_ftlbf, N_ftlbf (about the reference point)",
-                              "optional dx_ft, dy_ft, dz_ft"}),
+    (std::vector<std::string>{"Fx_lbf", "Fy_lbf", "Fz_lbf", "L_ftlbf (about the reference point)",
+                              "M_ftlbf (about the reference point)", "N_ftlbf (about the reference point)",
+                              "dx_ft (optional)", "dy_ft (optional)", "dz_ft (optional)"}),
     (std::vector<std::string>{"Fx_lbf, Fy_lbf, Fz_lbf", "L_ftlbf, M_ftlbf, N_ftlbf (about the CG)"}))
 }  // namespace arfds

@@ -395,8 +395,11 @@ ARFDS_REGISTER_BLOCK(RigidBody6Dof, "rigid_body_6dof",
     "(lbf) and moment about the CG (ft-lbf); these do not feed through to the outputs.",
     param_docs(),
     (std::vector<std::string>{"Fx_lbf", "Fy_lbf", "Fz_lbf", "L_ftlbf", "M_ftlbf", "N_ftlbf",
-                              "optional mass_slug, Ixx_slugft2, Iyy_slugft2, Izz_slugft2 (together; replace WEIGHT, EX, EY, EZ), "
-                              "Ixy_slugft2, Ixz_slugft2, Iyz_slugft2 (replace EXY, EXZ, EYZ): mass properties per pass"}),
+                              // Mass properties per pass, optional: the first four together replace
+                              // WEIGHT, EX, EY, EZ; the products replace EXY, EXZ, EYZ.
+                              "mass_slug (optional)", "Ixx_slugft2 (optional)", "Iyy_slugft2 (optional)",
+                              "Izz_slugft2 (optional)", "Ixy_slugft2 (optional)", "Ixz_slugft2 (optional)",
+                              "Iyz_slugft2 (optional)"}),
     output_names())
 
 }  // namespace arfds

@@ -126,6 +126,7 @@ ARFDS_REGISTER_BLOCK(RocketEngine, "rocket_engine",
                            pd::run("x_ft", "ft", "thrust point ahead of the CG (body x)", 0.0),
                            pd::run("y_ft", "ft", "thrust point right of the CG (body y)", 0.0),
                            pd::run("z_ft", "ft", "thrust point below the CG (body z)", 0.0)}),
-    (std::vector<std::string>{"optional throttle (-), altitude_ft, mach, enable (0 = off), propellant_slug (<= 0: off)"}),
+    (std::vector<std::string>{"throttle (optional, -)", "altitude_ft (optional)", "mach (optional)",
+                              "enable (optional; 0 = off)", "propellant_slug (optional; <= 0: off)"}),
     (std::vector<std::string>{"thrust_lbf", "mdot_slug_s", "Fx_lbf", "Fy_lbf", "Fz_lbf", "L_ftlbf", "M_ftlbf", "N_ftlbf"}))
 }  // namespace arfds

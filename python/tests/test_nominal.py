@@ -14,9 +14,14 @@ def read_csv_exact(path):
     return header, np.array(rows)
 
 
+# scenarios/nominal_entry.lua flies the listing profile (scenarios/regression/lib/profiles.lua).
+LISTING = {"ATMOS3": 1, "PASTL0": 1}
+
+
 def test_nominal_from_python_is_bit_identical_to_arfds_run(orbiter, cli_nominal, tmp_path):
     names = recorded_signals(cli_nominal)
-    run = orbiter.run(name="nominal", steps_per_second=25, scheme="RK2", out=str(tmp_path / "nominal"))
+    run = orbiter.run(name="nominal", steps_per_second=25, scheme="RK2", params=LISTING,
+                      out=str(tmp_path / "nominal"))
     run.record(names)
     interface(run)
     res = run.go(3000)

@@ -61,8 +61,15 @@ if(_report_tests)
   else()
     message(WARNING "report: pugixml not found (apt-get install libpugixml-dev): test_report will not build")
   endif()
-  add_test(NAME report COMMAND test_report --order decl)
+  add_test(NAME report COMMAND test_report --order decl "~[doc_commands]")
   set_tests_properties(report PROPERTIES LABELS report TIMEOUT 600)
+  # The docs' commands (tests/report/test_doc_commands.cpp) fly full entries and studies:
+  # run in the optimised build only; under the sanitizers those code paths have their own
+  # tests and the runs would take minutes.
+  if(NOT ARFDS_SANITIZE)
+    add_test(NAME doc_commands COMMAND test_report "[doc_commands]")
+    set_tests_properties(doc_commands PROPERTIES LABELS report TIMEOUT 900)
+  endif()
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/report/browser_check.cpp)
   add_executable(report_browser_check ${CMAKE_CURRENT_SOURCE_DIR}/tests/report/browser_check.cpp)

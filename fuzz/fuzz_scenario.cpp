@@ -11,8 +11,7 @@
 //
 // Runaway scripts (`while true do end`, string.rep(s, 1e12)) end on the
 // engine's own limits (engine/lua_sandbox.hpp SandboxLimits), set tighter here
-// through ScenarioOptions::limits; they used to be this harness's own
-// luaL_newstate.
+// through ScenarioOptions::limits, so the harness exercises the limits users get.
 #include <dlfcn.h>
 #include <fcntl.h>
 #include <spawn.h>

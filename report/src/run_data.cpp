@@ -357,7 +357,9 @@ RunData load_run(const fs::path& dir) {
   if (run.name.empty()) run.name = fs::absolute(dir).lexically_normal().parent_path().filename().string();
   load_manifest(dir / "manifest.json", run);
   if (!run.step_channels.empty()) load_steps(dir / "steps.f64", run);
-  if (run.step_channels.empty() || fs::exists(dir / "record.csv")) load_csv(dir / "record.csv", run);
+  // A run that recorded nothing (a regression case keeps only its metrics) has no record.csv:
+  // its report has the summary and the events, and no charts.
+  if (fs::exists(dir / "record.csv")) load_csv(dir / "record.csv", run);
   load_events(dir / "events.jsonl", run);
   return run;
 }

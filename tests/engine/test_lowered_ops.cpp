@@ -63,8 +63,17 @@ blocks:
   - {name: vlim, type: variable_limiter, inputs: {u: w, limit: s}}
   - {name: dead, type: deadband, inputs: {u: w}, params: {width: W}}
   - {name: p3, type: product, inputs: [w, s, c], params: {k: 2.0}}
+  - {name: p2, type: product, inputs: [w, s], params: {k: -0.5}}
+  - {name: p1, type: product, inputs: [c], params: {k: 3.0}}
+  - {name: g, type: gain, inputs: {u: w}, params: {k: 1.5}}
+  - {name: lim, type: limiter, inputs: {u: w}, params: {min: -1.0, max: 0.5}}
+  - {name: div, type: divide, inputs: {a: s, b: w}, params: {eps: 0.01}}
+  - {name: sw, type: switch, inputs: {cond: pos, a: w, b: s}}
+  - {name: a1, type: sum, inputs: [c], params: {gains: [0.25], bias: 1.0}}
+  - {name: a3, type: sum, inputs: [w, s, c], params: {signs: "+-+", gains: [1.0, 2.0, 0.5], bias: -0.125}}
   - {name: total, type: sum, inputs: [sd, ta, as, ac, at, at2, sq, ex, lg, lg10, le, ge, and2, and3, or2,
-                                      or3, xor2, xor3, not, max2, max3, min2, min3, abs, vlim, dead, p3]}
+                                      or3, xor2, xor3, not, max2, max3, min2, min3, abs, vlim, dead, p3,
+                                      p2, p1, g, lim, div, sw, a1, a3]}
   - {name: x, type: integrator, inputs: {u: total}}
 )";
 
@@ -99,17 +108,19 @@ TEST_CASE("every lowered operation computes its block's output, on a tape and as
   Simulation sim(Diagram::load_string(kOps));
   sim.options().steps_per_second = 10;
   sim.start();
-  // 36 blocks lowered: all but the clock, the constants (fixed for the run), the 27-input
+  // 44 blocks lowered: all but the clock, the constants (fixed for the run), the 35-input
   // total and the integrator. All of them read the clock, so each pass runs them all, as one
   // tape, interpreted: the program has no compiled code for this diagram.
   const Simulation::PlanStats st = sim.plan_stats();
   CHECK(st.tapes == 2);
-  CHECK(st.tape_ops == 2 * 36);
+  CHECK(st.tape_ops == 2 * 44);
   CHECK(st.compiled_tapes == 0);
   // The emitter writes each operation with its operands as literals.
   const std::string src = compiled_tapes_source(sim.tape_ops(), "the test");
   CHECK(src.find("lowered::atan2(s[") != std::string::npos);
   CHECK(src.find("lowered::deadband(s[") != std::string::npos);
+  CHECK(src.find("lowered::divide(s[") != std::string::npos);
+  CHECK(src.find("lowered::limit(s[") != std::string::npos);
   CHECK(src.find("IN_A") == std::string::npos);
   CHECK(src.find("K_0") == std::string::npos);
 
@@ -153,6 +164,15 @@ TEST_CASE("every lowered operation computes its block's output, on a tape and as
       CHECK(sim.signal("vlim.y") == std::clamp(w, -b, b));
       CHECK(sim.signal("dead.y") == (std::fabs(w) <= 0.75 ? 0.0 : w - std::copysign(0.75, w)));
       CHECK(sim.signal("p3.y") == 2.0 * w * s * c);
+      CHECK(sim.signal("p2.y") == -0.5 * w * s);
+      CHECK(sim.signal("p1.y") == 3.0 * c);
+      CHECK(sim.signal("g.y") == 1.5 * w);
+      CHECK(sim.signal("lim.y") == std::clamp(w, -1.0, 0.5));
+      const double den = std::fabs(w) < 0.01 ? (w < 0.0 ? -0.01 : 0.01) : w;  // sign(0) = +
+      CHECK(sim.signal("div.y") == s / den);
+      CHECK(sim.signal("sw.y") == (pos ? w : s));
+      CHECK(sim.signal("a1.y") == 1.0 + 0.25 * c);
+      CHECK(sim.signal("a3.y") == ((-0.125 + 1.0 * w) + -2.0 * s) + 0.5 * c);  // in input order
     }
     sim.step();
   }

@@ -443,7 +443,7 @@ return r:go(10)
 }
 
 TEST_CASE("report takes a list or {signals = ...}; a table with other keys is an error", "[api][report]") {
-  // A table with named keys used to be ignored silently (the regression suite lost values).
+  // A table with named keys must not be ignored silently (a scenario would lose values).
   Workspace w;
   const auto ok = w.run("rep.lua", R"(
 local m = arfds.load("fall.yaml")

@@ -83,7 +83,7 @@ return b:go(4)
   CHECK(defaults["major"].num > 0);
   // Control laws held at 25 Hz (CONTROL_SAMPLED = 1): their blocks leave the minor pass, so
   // some tapes hold other operations than the file's and run interpreted; the rest are
-  // unchanged and stay compiled (measured: 6 of 8; 5 of 7 before session 9).
+  // unchanged and stay compiled (6 of 8 on the orbiter's plan, 2026-12-23).
   const auto changed = test_json::parse(slurp(run.out_dir / "changed" / "manifest.json"))["plan"];
   CHECK(changed["minor"].num < defaults["minor"].num);
   CHECK(changed["compiled_tapes"].num > 0);

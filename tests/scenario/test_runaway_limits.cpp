@@ -1,4 +1,4 @@
-// Runaways that once got past the limits (issue 28, findings 3-4; docs/hardening.md
+// Runaways that must end on the limits (issue 28, findings 3-4; docs/hardening.md
 // "Guarantees"): Lua finalizers, loops inside C library functions, every(1e-300), an
 // absurd step rate, go() with no end, a Monte Carlo case that never ends, unbounded
 // output and runs whose C++ memory Lua did not see. Cases that could hang run through

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
+#include <optional>
 #include <set>
 #include <vector>
 
 #include "engine/block.hpp"
+#include "engine/yaml_cache.hpp"
 
 namespace arfds {
 
@@ -121,6 +124,122 @@ std::map<std::string, std::string> params_of(const Diagram& d, std::size_t b) {
   return m;
 }
 
+// A polynomial in s, descending powers, as text: "0.5 s + 1", "s² + 2 s + 1" (zero
+// terms left out, unit coefficients shown only on s⁰, minus signs as −).
+std::string poly_text(const std::vector<double>& c) {
+  static const char* const sup[] = {"⁰", "¹", "²", "³", "⁴",
+                                    "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string out;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const double v = c[i];
+    if (v == 0.0) continue;
+    const std::size_t p = c.size() - 1 - i;
+    const double a = v < 0 ? -v : v;
+    out += out.empty() ? (v < 0 ? "−" : "") : (v < 0 ? " − " : " + ");
+    if (p == 0 || a != 1.0) out += num(a) + (p ? " " : "");
+    if (p >= 1) out += "s";
+    if (p >= 2)
+      for (char ch : std::to_string(p)) out += sup[ch - '0'];
+  }
+  return out.empty() ? "0" : out;
+}
+
+// The map node of `n` that starts at (line, column), both from 0.
+std::optional<YAML::Node> node_at(const YAML::Node& n, int line, int column) {
+  if (!n.IsMap() && !n.IsSequence()) return std::nullopt;
+  if (n.IsMap() && n.Mark().line == line && n.Mark().column == column) return n;
+  for (auto it = n.begin(); it != n.end(); ++it)
+    if (auto hit = node_at(n.IsMap() ? it->second : *it, line, column)) return hit;
+  return std::nullopt;
+}
+
+// A linear block's transfer function num(s)/den(s) from its parameters: transfer_function's
+// num and den, the convolution blocks' forms with their K, A, B, C, W, D, E, modlag's
+// gain/(s + gain). nullopt when a coefficient is not a number known at load.
+struct Fraction {
+  std::vector<double> num, den;
+};
+// A block's `params:` map as written in its YAML entry (found by the place its first
+// output was declared); nullopt if there is none.
+std::optional<YAML::Node> params_yaml(const Diagram& d, std::size_t b) {
+  const auto& outs = d.block_outputs(b);
+  if (outs.empty()) return std::nullopt;
+  const SourceLocation& w = d.signals()[outs[0]].where;
+  try {
+    const auto entry = node_at(load_yaml_file_cached(w.file), w.line - 1, w.column - 1);
+    if (!entry) return std::nullopt;
+    const YAML::Node ps = yaml_child(*entry, "params");
+    if (!ps || !ps.IsMap()) return std::nullopt;
+    return ps;
+  } catch (const std::exception&) {
+    return std::nullopt;  // the file cannot be read again
+  }
+}
+
+std::optional<Fraction> transfer_of(const Diagram& d, std::size_t b, const std::string& type) {
+  const std::string prefix = d.blocks()[b]->path() + ".";
+  auto p = [&](const char* k) -> std::optional<double> {
+    const auto id = d.params().find(prefix + k);
+    if (!id) return std::nullopt;
+    return d.params().info(*id).default_value;
+  };
+  if (type == "modlag") {
+    const auto g = p("gain");
+    if (!g) return std::nullopt;
+    return Fraction{{*g}, {1.0, *g}};
+  }
+  const auto ps = params_yaml(d, b);
+  if (!ps) return std::nullopt;
+  if (type == "transfer_function") {
+    try {  // num and den are lists of numbers, kept by the block alone
+      if (!(*ps)["num"] || !(*ps)["den"]) return std::nullopt;
+      Fraction f{(*ps)["num"].as<std::vector<double>>(), (*ps)["den"].as<std::vector<double>>()};
+      if (f.num.empty() || f.den.empty()) return std::nullopt;
+      return f;
+    } catch (const std::exception&) {
+      return std::nullopt;  // not a list of numbers: drawn by name
+    }
+  }
+  const YAML::Node fn = yaml_child(*ps, "form");
+  const std::string form = fn && fn.IsScalar() ? fn.Scalar() : std::string();
+  const double K = p("K").value_or(1.0), A = p("A").value_or(0.0), B = p("B").value_or(type == "convolution_first_order" ? 1.0 : 0.0),
+               C = p("C").value_or(0.0);
+  if (type == "convolution_first_order") {
+    const auto W = p("W");
+    if (!W) return std::nullopt;
+    const std::vector<double> den{1.0, *W};
+    if (form == "1/(s+W)") return Fraction{{1.0}, den};
+    if (form == "Ks/(s+W)") return Fraction{{K, 0.0}, den};
+    if (form == "K(As+B)/(s+W)") return Fraction{{K * A, K * B}, den};
+    if (form.empty() || form == "K/(s+W)") return Fraction{{K}, den};
+    return std::nullopt;
+  }
+  if (type == "convolution_second_order") {
+    const auto D = p("D"), E = p("E");
+    if (!D || !E) return std::nullopt;
+    const std::vector<double> den{1.0, *D, *E};
+    if (form == "1/(s2+Ds+E)") return Fraction{{1.0}, den};
+    if (form == "Ks/(s2+Ds+E)") return Fraction{{K, 0.0}, den};
+    if (form == "Ks2/(s2+Ds+E)") return Fraction{{K, 0.0, 0.0}, den};
+    if (form == "K(s+A)/(s2+Ds+E)") return Fraction{{K, K * A}, den};
+    if (form == "K(As2+Bs+C)/(s2+Ds+E)") return Fraction{{K * A, K * B, K * C}, den};
+    if (form.empty() || form == "K/(s2+Ds+E)") return Fraction{{K}, den};
+  }
+  return std::nullopt;
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '&') o += "&amp;";
+    else if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '"') o += "&quot;";
+    else o.push_back(c);
+  }
+  return o;
+}
+
 std::string get(const std::map<std::string, std::string>& m, const std::string& k) {
   const auto it = m.find(k);
   return it == m.end() ? "?" : it->second;
@@ -185,6 +304,17 @@ std::string block_node(const Diagram& d, std::size_t b, const std::string& ind) 
     for (const auto& [k, v] : ps) label += "\n" + k + " = " + v;
   } else if (type == "transfer_function" || type == "convolution_first_order" || type == "convolution_second_order" ||
              type == "modlag") {
+    if (const auto f = transfer_of(d, b, type)) {
+      // num over den as a fraction (a Graphviz HTML label: the numerator cell ruled below),
+      // then the parameters by name and value.
+      std::string h = "<<table border=\"0\" cellborder=\"0\" cellspacing=\"0\" cellpadding=\"1\"><tr><td>" +
+                      html_escape(name) + "</td></tr><tr><td border=\"1\" sides=\"b\">" + html_escape(poly_text(f->num)) +
+                      "</td></tr><tr><td>" + html_escape(poly_text(f->den)) + "</td></tr>";
+      for (const auto& [k, v] : ps) h += "<tr><td>" + html_escape(k + " = " + v) + "</td></tr>";
+      h += "</table>>";
+      return ind + "b" + std::to_string(b) + " [id=" + dot_quote("block:" + blk.path()) + ", shape=box, label=" + h +
+             ", tooltip=" + dot_quote(blk.path() + " (" + type + ")") + "];\n";
+    }
     label = name + "\n" + type + " (s)";
     for (const auto& [k, v] : ps) label += "\n" + k + " = " + v;
   } else if (type == "compare" || type == "logic") {

@@ -175,6 +175,25 @@ StudySpec CaseRunner::read_spec() const {
   for (const auto& n : sigs)
     if (!any([&](const Diagram& g) { return g.find_signal(n).has_value(); }))
       throw StudyLoadError(where + "metric signal '" + n + "' is not a signal of any model the scenario loads", 3);
+  // Each column's unit: the parameter's or the signal's, from the first model that has it.
+  auto param_unit = [&](const std::string& n) {
+    for (const auto& [k, g] : ms) {
+      if (auto id = g->find_param(n)) return g->params().info(*id).unit;
+      if (auto sig = g->find_signal(n)) return g->signals()[*sig].unit;
+    }
+    return std::string();
+  };
+  auto signal_unit = [&](const std::string& n) {
+    for (const auto& [k, g] : ms)
+      if (auto sig = g->find_signal(n)) return g->signals()[*sig].unit;
+    return std::string();
+  };
+  for (const auto& d : s.dispersions) s.input_units.push_back(param_unit(d.name));
+  s.metric_units = {"s", ""};  // t_s, steps (a count)
+  for (const auto& n : s.final_signals) s.metric_units.push_back(signal_unit(n));
+  for (const auto& n : s.peak) s.metric_units.push_back(signal_unit(n));
+  for (const auto& n : s.peak_abs) s.metric_units.push_back(signal_unit(n));
+  for (std::size_t i = 0; i < s.outside.size(); ++i) s.metric_units.push_back("s");
   return s;
 }
 

@@ -44,6 +44,8 @@ Identity identity(const fs::path& script, const StudySpec& spec, std::uint64_t r
   Identity id;
   id.cols.inputs = spec.input_columns();
   id.cols.metrics = spec.metric_columns();
+  id.cols.input_units = spec.input_units;
+  id.cols.metric_units = spec.metric_units;
   id.runs = runs;
   id.seed = seed;
   char h[32];
@@ -55,10 +57,11 @@ Identity identity(const fs::path& script, const StudySpec& spec, std::uint64_t r
   return id;
 }
 
-// study.columns: seed, runs, then the input and metric names, tab separated.
+// study.columns: seed, runs, then the input and metric names, then their
+// units (one per name, "" for none), tab separated.
 std::string columns_text(const Identity& id) {
   return std::to_string(id.seed) + "\t" + std::to_string(id.runs) + "\n" + join(id.cols.inputs) + "\n" +
-         join(id.cols.metrics) + "\n";
+         join(id.cols.metrics) + "\n" + join(id.cols.input_units) + "\n" + join(id.cols.metric_units) + "\n";
 }
 
 bool read_columns(const fs::path& dir, Identity& id) {
@@ -71,6 +74,11 @@ bool read_columns(const fs::path& dir, Identity& id) {
   id.runs = std::stoull(f[1]);
   id.cols.inputs = split_tabs(l2);
   id.cols.metrics = split_tabs(l3);
+  std::string l4, l5;
+  if (std::getline(in, l4) && std::getline(in, l5)) {
+    id.cols.input_units = split_units(l4, id.cols.inputs.size());
+    id.cols.metric_units = split_units(l5, id.cols.metrics.size());
+  }
   id.json = slurp(dir / "study.json");
   return true;
 }

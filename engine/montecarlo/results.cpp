@@ -231,6 +231,19 @@ double pearson(const std::vector<double>& x, const std::vector<double>& y) {
   return std::clamp(sxy / std::sqrt(sxx * syy), -1.0, 1.0);
 }
 
+std::vector<std::string> split_units(const std::string& s, std::size_t n) {
+  std::vector<std::string> v = split_tabs(s);
+  if (v.empty() && n == 1) v.emplace_back();
+  if (v.size() != n) v.clear();
+  return v;
+}
+
+std::string Columns::unit(std::size_t c) const {
+  if (c < inputs.size()) return c < input_units.size() ? input_units[c] : std::string();
+  c -= inputs.size();
+  return c < metric_units.size() ? metric_units[c] : std::string();
+}
+
 void write_results(const fs::path& dir, const Columns& cols, const std::vector<Row>& rows,
                    std::uint64_t runs_total, std::uint64_t seed) {
   std::vector<std::string> names = cols.inputs;
@@ -253,7 +266,9 @@ void write_results(const fs::path& dir, const Columns& cols, const std::vector<R
   for (std::size_t i = 0; i < ni; ++i) js += (i ? ", " : "") + json::quote(cols.inputs[i]);
   js += "], \"metrics\": [";
   for (std::size_t i = 0; i < cols.metrics.size(); ++i) js += (i ? ", " : "") + json::quote(cols.metrics[i]);
-  js += "], \"rows\": [\n";
+  js += "], \"units\": {";
+  for (std::size_t c = 0; c < names.size(); ++c) js += (c ? ", " : "") + json::quote(names[c]) + ": " + json::quote(cols.unit(c));
+  js += "}, \"rows\": [\n";
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
     js += std::string(k ? ",\n" : "") + "  {\"run\": " + std::to_string(r.run) + ", \"status\": \"" +
@@ -284,14 +299,14 @@ void write_results(const fs::path& dir, const Columns& cols, const std::vector<R
     first = false;
   }
   sm += "},\n \"statistics\": {";
-  std::string hist = "column,bin,lo,hi,count\n";
+  std::string hist = "column,bin,lo,hi,count,unit\n";
   for (std::size_t c = 0; c < names.size(); ++c) {
     std::vector<double> v;
     for (const auto& r : rows)
       if (c < ni || r.ok) v.push_back(r.values[c]);
     const Stats s = stats_of(v);
     sm += std::string(c ? ",\n  " : "\n  ") + json::quote(names[c]) + ": {\"over\": \"" +
-          (c < ni ? "all" : "ok") + "\", \"n\": " + std::to_string(s.n) + ", \"mean\": " + json::number(s.mean) +
+           (c < ni ? "all" : "ok") + "\", \"unit\": " + json::quote(cols.unit(c)) + ", \"n\": " + std::to_string(s.n) + ", \"mean\": " + json::number(s.mean) +
           ", \"sd\": " + json::number(s.sd) + ", \"min\": " + json::number(s.min) + ", \"p01\": " +
           json::number(s.p01) + ", \"p05\": " + json::number(s.p05) + ", \"p50\": " + json::number(s.p50) +
           ", \"p95\": " + json::number(s.p95) + ", \"p99\": " + json::number(s.p99) + ", \"max\": " +
@@ -299,7 +314,7 @@ void write_results(const fs::path& dir, const Columns& cols, const std::vector<R
     const Histogram h = histogram_of(v);
     for (std::size_t b = 0; b < h.count.size(); ++b)
       hist += csv_field(names[c]) + "," + std::to_string(b) + "," + num(h.edges[b]) + "," + num(h.edges[b + 1]) + "," +
-              std::to_string(h.count[b]) + "\n";
+              std::to_string(h.count[b]) + "," + csv_field(cols.unit(c)) + "\n";
   }
   write_file(dir / "summary.json", sm + "\n}}\n");
   write_file(dir / "histograms.csv", hist);

@@ -31,6 +31,9 @@ struct Row {
 // The tab-separated fields of a line (no fields for an empty one): journal lines and
 // study.columns.
 std::vector<std::string> split_tabs(const std::string& s);
+// A units line of study.columns for n columns (a line of n-1 tabs; "" alone is one
+// empty unit when n is 1); empty when its field count is not n.
+std::vector<std::string> split_units(const std::string& s, std::size_t n);
 std::string row_to_line(const Row& r);  // one journal line, with its '\n'
 // Parse one journal line (without '\n'); false for a torn or foreign line.
 bool line_to_row(const std::string& line, std::size_t ncols, Row& out);
@@ -53,10 +56,15 @@ std::map<std::uint64_t, Row> read_journals(const std::filesystem::path& dir, std
 
 struct Columns {
   std::vector<std::string> inputs, metrics;
+  // The unit of each column ("" when it has none: a count, a flag), from the
+  // parameter or signal it is taken from; empty vectors when unknown.
+  std::vector<std::string> input_units, metric_units;
   std::size_t size() const { return inputs.size() + metrics.size(); }
+  std::string unit(std::size_t c) const;  // column c (inputs, then metrics)
 };
 
 // runs.csv, runs.json, summary.json, histograms.csv in `dir` from `rows`
+// (units, where known, in runs.json, summary.json and histograms.csv)
 // (sorted by run); `runs_total` is the study size N.
 void write_results(const std::filesystem::path& dir, const Columns& cols, const std::vector<Row>& rows,
                    std::uint64_t runs_total, std::uint64_t seed);

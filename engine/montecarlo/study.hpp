@@ -39,6 +39,9 @@ struct StudySpec {
   std::vector<OutsideMetric> outside;
   std::vector<std::string> success;  // stop reasons counted as success
   std::vector<MetricLimit> limits;   // success.limits, by metric name
+  // Per column, the unit of the parameter or signal behind it ("" for none),
+  // filled in by CaseRunner::read_spec from the loaded models.
+  std::vector<std::string> input_units, metric_units;
 
   // Metric columns after the inputs, in a fixed order.
   std::vector<std::string> metric_columns() const;

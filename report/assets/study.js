@@ -32,12 +32,19 @@
   }
   function cell(tr, text, cls) { var td = el('td', cls, text); tr.appendChild(td); return td; }
   function link(href, text) { var a = el('a', '', text); a.href = href; return a; }
+  var UNITS = {};
+  // A column's unit from study.columns ('' for none) and its "name [unit]" label.
+  function unit(n) { return UNITS[n] || ''; }
+  function label(n) { return unit(n) ? n + ' [' + unit(n) + ']' : n; }
+  function withUnit(v, n) { return fmt(v) + (unit(n) ? ' ' + unit(n) : ''); }
 
   var charts = 0;
 
   function main() {
     var D = JSON.parse(document.getElementById('arfds-data').textContent);
     var nrows = D.run.length, nfail = D.failed.length;
+    UNITS = D.units || {};
+    var constants = D.constants || {};
     var histHref = {};
     D.history.forEach(function (h) { if (!histHref[h.run]) histHref[h.run] = h.href; });
 
@@ -54,16 +61,16 @@
     // Summary statistics: metrics over the successful runs, then inputs over all.
     var t = el('table', 'grid'); t.id = 'summary-table';
     var head = el('tr');
-    ['column', 'over', 'n', 'mean', 'sd', 'min', 'p01', 'p05', 'p50', 'p95', 'p99', 'max'].forEach(function (h) {
+    ['column', 'unit', 'over', 'n', 'mean', 'sd', 'min', 'p01', 'p05', 'p50', 'p95', 'p99', 'max'].forEach(function (h) {
       head.appendChild(el('th', '', h));
     });
     t.appendChild(head);
     function section(title, names) {
-      var tr = el('tr', 'sep'); var td = cell(tr, title); td.colSpan = 12; t.appendChild(tr);
+      var tr = el('tr', 'sep'); var td = cell(tr, title); td.colSpan = 13; t.appendChild(tr);
       names.forEach(function (n) {
         var s = D.stats[n], r = el('tr');
         r.dataset.col = n;
-        cell(r, n); cell(r, s.over === 'ok' ? 'successful runs' : 'all runs'); cell(r, String(s.n), 'num');
+        cell(r, n); cell(r, unit(n), 'unit'); cell(r, s.over === 'ok' ? 'successful runs' : 'all runs'); cell(r, String(s.n), 'num');
         ['mean', 'sd', 'min', 'p01', 'p05', 'p50', 'p95', 'p99', 'max'].forEach(function (k) { cell(r, fmt(s[k]), 'num'); });
         t.appendChild(r);
       });
@@ -116,25 +123,24 @@
     var hists = document.getElementById('hists');
     D.metrics.forEach(function (m, i) {
       var h = D.histograms[m], box = el('div', 'hist');
-      box.appendChild(el('h3', '', m));
-      var div = el('div', 'chart'); div.id = 'hist-' + i; div.dataset.metric = m;
+      box.appendChild(el('h3', '', label(m)));
+      var div = el('div', 'chart'); div.id = 'hist-' + i; div.dataset.metric = m; div.dataset.unit = unit(m);
       box.appendChild(div); hists.appendChild(box);
       var total = h.count.reduce(function (a, b) { return a + b; }, 0);
       div.dataset.count = String(total);
       div.dataset.bins = String(h.count.length);
       if (!h.count.length) { div.className += ' not-recorded'; div.dataset.state = 'empty'; div.textContent = 'no successful run'; return; }
-      var rows = [];
-      var lo = h.edges[0], hi = h.edges[h.edges.length - 1];
-      if (h.count.length === 1 && !(hi > lo)) {  // a constant metric: one bar around it
-        var d = Math.max(Math.abs(lo) * 0.01, 0.5);
-        rows = [[lo - d, h.count[0]], [lo + d, h.count[0]]];
-      } else {
-        for (var b = 0; b < h.count.length; b++) rows.push([h.edges[b], h.count[b]]);
-        rows.push([hi, h.count[h.count.length - 1]]);
+      if (constants[m]) {  // one value in every successful run: stated, not drawn as a bar
+        div.className = 'constant'; div.dataset.state = 'constant'; div.textContent = m + ' ' + constants[m].text;
+        return;
       }
+      var rows = [];
+      var hi = h.edges[h.edges.length - 1];
+      for (var b = 0; b < h.count.length; b++) rows.push([h.edges[b], h.count[b]]);
+      rows.push([hi, h.count[h.count.length - 1]]);
       new Dygraph(div, rows, {
-        labels: [m, 'runs'], colors: [OK_COLOR], stepPlot: true, fillGraph: true, fillAlpha: 0.4,
-        includeZero: true, xlabel: m, ylabel: 'runs', axisLabelWidth: 55, legend: 'onmouseover', animatedZooms: false
+        labels: [label(m), 'runs'], colors: [OK_COLOR], stepPlot: true, fillGraph: true, fillAlpha: 0.4,
+        includeZero: true, xlabel: label(m), ylabel: 'runs', axisLabelWidth: 55, legend: 'onmouseover', animatedZooms: false
       });
       div.dataset.state = 'drawn';
       charts++;
@@ -156,11 +162,11 @@
     D.scatter.plots.forEach(function (p, k) {
       if (!rowsOf[p.y]) {
         rowsOf[p.y] = el('div', 'metric-row');
-        rowsOf[p.y].appendChild(el('h3', 'metric', p.y));
+        rowsOf[p.y].appendChild(el('h3', 'metric', label(p.y)));
         sc.appendChild(rowsOf[p.y]);
       }
       var box = el('div', 'scatter');
-      box.appendChild(el('h3', '', p.x + (p.r === null ? ' (r undefined)' : ' (r = ' + p.r.toFixed(3) + ')')));
+      box.appendChild(el('h3', '', label(p.x) + (p.r === null ? ' (r undefined)' : ' (r = ' + p.r.toFixed(3) + ')')));
       var div = el('div', 'chart'); div.id = 'scatter-' + k; div.dataset.x = p.x; div.dataset.y = p.y;
       box.appendChild(div); rowsOf[p.y].appendChild(box);
       var xs = D.cols[p.x], ys = D.cols[p.y], pts = [], nok = 0, nf = 0, noValue = [];
@@ -180,8 +186,8 @@
       if (!pts.length) { div.className += ' not-recorded'; div.dataset.state = 'empty'; div.textContent = 'no values'; return; }
       var rows = pts.map(function (q) { return [q.x, q.ok ? q.y : null, q.ok ? null : q.y]; });
       new Dygraph(div, rows, {
-        labels: [p.x, 'ok', 'failed'], colors: [OK_COLOR, FAIL_COLOR], strokeWidth: 0, drawPoints: true,
-        pointSize: 2, highlightCircleSize: 4, xlabel: p.x, ylabel: p.y, axisLabelWidth: 60, legend: 'onmouseover',
+        labels: [label(p.x), 'ok', 'failed'], colors: [OK_COLOR, FAIL_COLOR], strokeWidth: 0, drawPoints: true,
+        pointSize: 2, highlightCircleSize: 4, xlabel: label(p.x), ylabel: label(p.y), axisLabelWidth: 60, legend: 'onmouseover',
         animatedZooms: false, series: { failed: { pointSize: 3.5 } }, xRangePad: 6, yRangePad: 6,
         // Failed runs that have no value of the metric: red ticks at their input on the x axis.
         underlayCallback: function (ctx, area, g) {
@@ -202,8 +208,8 @@
           for (var j = 0; j < pts.length && !q; j++)
             if (pts[j].x === pt.xval && pts[j].y === pt.yval && (pts[j].ok ? 'ok' : 'failed') === pt.name) q = pts[j];
           if (!q) return;
-          info.textContent = 'run ' + q.run + (q.ok ? '' : ' (failed)') + ': ' + p.x + ' = ' + fmt(q.x) + ', ' +
-                             p.y + ' = ' + fmt(q.y);
+          info.textContent = 'run ' + q.run + (q.ok ? '' : ' (failed)') + ': ' + p.x + ' = ' + withUnit(q.x, p.x) + ', ' +
+                             p.y + ' = ' + withUnit(q.y, p.y);
           if (histHref[q.run]) { info.appendChild(document.createTextNode(' ')); info.appendChild(link(histHref[q.run], 'its report')); }
         }
       });
@@ -214,10 +220,10 @@
     // Correlation table: inputs down, metrics across.
     var ct = el('table', 'grid corr'); ct.id = 'corr-table';
     var ch = el('tr'); ch.appendChild(el('th', '', 'input \\ metric'));
-    D.metrics.forEach(function (m) { ch.appendChild(el('th', 'rot', m)); });
+    D.metrics.forEach(function (m) { ch.appendChild(el('th', 'rot', label(m))); });
     ct.appendChild(ch);
     D.inputs.forEach(function (x, i) {
-      var tr = el('tr'); tr.appendChild(el('th', '', x));
+      var tr = el('tr'); tr.appendChild(el('th', '', label(x)));
       D.metrics.forEach(function (m) {
         var r = D.corr[m][i];
         var td = cell(tr, r === null ? '' : r.toFixed(2), 'num');
@@ -229,6 +235,7 @@
     document.getElementById('corr').appendChild(ct);
 
     status.dataset.charts = String(charts);
+    status.dataset.constants = String(Object.keys(constants).length);
     status.dataset.failed = String(nfail);
     if (!errors.length) {
       status.dataset.state = 'ok';

@@ -97,6 +97,38 @@ std::vector<double> StudyData::ok_values(std::size_t col) const {
   return v;
 }
 
+std::string StudyData::unit(std::size_t col) const {
+  if (col < inputs.size()) return col < input_units.size() ? input_units[col] : std::string();
+  col -= inputs.size();
+  return col < metric_units.size() ? metric_units[col] : std::string();
+}
+
+std::string StudyData::label(std::size_t col) const {
+  const std::string& n = col < inputs.size() ? inputs[col] : metrics[col - inputs.size()];
+  const std::string u = unit(col);
+  return u.empty() ? n : n + " [" + u + "]";
+}
+
+std::optional<std::pair<double, std::size_t>> constant_value(const std::vector<double>& v) {
+  std::size_t n = 0;
+  double first = 0.0;
+  for (double x : v) {
+    if (std::isnan(x)) continue;
+    if (n == 0) first = x;
+    else if (!(x == first)) return std::nullopt;
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  return std::make_pair(first, n);
+}
+
+std::string constant_text(double value, const std::string& unit, std::size_t runs) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", value);
+  return std::string("= ") + b + (unit.empty() ? "" : " " + unit) + " in " + (runs == 1 ? "the " : "all ") +
+         std::to_string(runs) + " successful run" + (runs == 1 ? "" : "s");
+}
+
 std::string file_slug(const std::string& name) {
   std::string s;
   for (char c : name) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') ? c : '_';
@@ -121,6 +153,15 @@ StudyData load_study(const fs::path& dir) {
     s.runs_total = std::strtoull(f[1].c_str(), nullptr, 10);
     s.inputs = mc::split_tabs(l2);
     s.metrics = mc::split_tabs(l3);
+    std::string l4, l5;  // units (absent in folders written before units were kept)
+    if (std::getline(in, l4) && std::getline(in, l5)) {
+      s.input_units = mc::split_units(l4, s.inputs.size());
+      s.metric_units = mc::split_units(l5, s.metrics.size());
+      if (s.input_units.size() != s.inputs.size())
+        throw ReportError(colf.string() + ":4: error: " + std::to_string(s.inputs.size()) + " input units expected");
+      if (s.metric_units.size() != s.metrics.size())
+        throw ReportError(colf.string() + ":5: error: " + std::to_string(s.metrics.size()) + " metric units expected");
+    }
   }
   const std::string sj = slurp(dir / "study.json", ok);
   if (ok) {
@@ -275,6 +316,30 @@ std::string study_json(const StudyData& s, const std::vector<HistoryRun>& histor
   o += "],\"cols\":{";
   std::vector<std::string> names = s.inputs;
   names.insert(names.end(), s.metrics.begin(), s.metrics.end());
+  std::string units = ",\"units\":{";
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    if (c) units += ',';
+    put_string(units, names[c]);
+    units += ':';
+    put_string(units, s.unit(c));
+  }
+  units += '}';
+  // Metrics with one value over every successful run: stated, not drawn.
+  std::string constants = ",\"constants\":{";
+  bool first_const = true;
+  for (std::size_t m = 0; m < s.metrics.size(); ++m) {
+    const auto cv = constant_value(s.ok_values(s.inputs.size() + m));
+    if (!cv) continue;
+    if (!first_const) constants += ',';
+    first_const = false;
+    put_string(constants, s.metrics[m]);
+    constants += ":{\"value\":";
+    put_number(constants, cv->first);
+    constants += ",\"runs\":" + std::to_string(cv->second) + ",\"text\":";
+    put_string(constants, constant_text(cv->first, s.unit(s.inputs.size() + m), cv->second));
+    constants += '}';
+  }
+  constants += '}';
   for (std::size_t c = 0; c < names.size(); ++c) {
     if (c) o += ',';
     put_string(o, names[c]);
@@ -319,7 +384,7 @@ std::string study_json(const StudyData& s, const std::vector<HistoryRun>& histor
     put_number(o, picks[k].r);
     o += '}';
   }
-  o += "]},\"history\":[";
+  o += "]}" + units + constants + ",\"history\":[";
   for (std::size_t k = 0; k < history.size(); ++k) {
     o += k ? ",{\"run\":" : "{\"run\":";
     o += std::to_string(history[k].run) + ",\"href\":";
@@ -428,14 +493,17 @@ std::vector<fs::path> write_study_images(const StudyData& s, std::size_t per_met
     for (auto c : h.count) n += c;
     for (int k = 0; k < 2; ++k) {
       term(k, 640, 420, "hist_" + stems[m]);
+      const std::size_t col = s.inputs.size() + m;
       g << "set title " << gq(s.metrics[m] + ": " + std::to_string(n) + " successful runs" +
                               (nfail ? " (" + std::to_string(nfail) + " failed, not counted)" : ""))
-        << "\nset xlabel " << gq(s.metrics[m]) << "\nset ylabel 'runs'\nset yrange [0:*]\nset style fill solid 0.6 border rgb '#1f4e9c'\n";
-      if (h.count.empty()) {
-        g << "set label 99 'no successful run' at graph 0.5, graph 0.5 center\nplot [0:1][0:1] NaN notitle\nunset label 99\n";
-      } else if (h.count.size() == 1) {
-        // A constant metric: one bar of unit width around the value.
-        g << "plot " << gq(hf.string()) << " using 1:3:(1) with boxes lc rgb '#1f4e9c' notitle\n";
+        << "\nset xlabel " << gq(s.label(col)) << "\nset ylabel 'runs'\nset yrange [0:*]\nset style fill solid 0.6 border rgb '#1f4e9c'\n";
+      const auto cv = constant_value(s.ok_values(col));
+      if (h.count.empty() || cv) {
+        // No histogram of nothing, nor of one value: the text says it.
+        const std::string text = cv ? s.metrics[m] + " " + constant_text(cv->first, s.unit(col), cv->second)
+                                    : std::string("no successful run");
+        g << "set label 99 " << gq(text) << " at graph 0.5, graph 0.5 center\nunset xtics\nunset ytics\n"
+          << "plot [0:1][0:1] NaN notitle\nunset label 99\nset xtics\nset ytics\n";
       } else {
         g << "plot " << gq(hf.string()) << " using (($1+$2)/2):3:($2-$1) with boxes lc rgb '#1f4e9c' notitle\n";
       }
@@ -459,8 +527,8 @@ std::vector<fs::path> write_study_images(const StudyData& s, std::size_t per_met
         << "\n";
       for (const auto& p : mine) {
         const int xcol = static_cast<int>(3 + p.input);
-        g << "set title " << gq(s.inputs[p.input] + " (" + r_text(p.r) + ")") << "\nset xlabel " << gq(s.inputs[p.input])
-          << "\nset ylabel " << gq(s.metrics[m]) << "\n";
+        g << "set title " << gq(s.inputs[p.input] + " (" + r_text(p.r) + ")") << "\nset xlabel " << gq(s.label(p.input))
+          << "\nset ylabel " << gq(s.label(s.inputs.size() + m)) << "\n";
         g << "plot " << gq(data.string()) << " using " << xcol << ":(column(2) == 1 ? column(" << ycol
           << ") : 1/0) with points pt 7 ps 0.45 lc rgb '#1f4e9c' " << (nfail ? "title 'ok'" : "notitle");
         if (nfail)

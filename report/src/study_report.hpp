@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct StudyData {
   std::string scenario;                 // from study.json ("" if absent)
   std::uint64_t seed = 0, runs_total = 0;
   std::vector<std::string> inputs, metrics;
+  // Per column, the unit from study.columns ("" for none, or when the folder has no units lines).
+  std::vector<std::string> input_units, metric_units;
   std::vector<std::uint64_t> run;       // per row, in runs.csv order
   std::vector<bool> ok;
   std::vector<std::string> reason;
@@ -33,7 +36,17 @@ struct StudyData {
   std::size_t ncols() const { return inputs.size() + metrics.size(); }
   const std::vector<double>& metric(std::size_t m) const { return cols[inputs.size() + m]; }
   std::vector<double> ok_values(std::size_t col) const;  // the column over the successful runs
+  std::string unit(std::size_t col) const;                // "" for none
+  // "name [unit]" (or the name alone), for axes and headings.
+  std::string label(std::size_t col) const;
 };
+
+// A metric's value when every successful run has the same one (bit for bit),
+// with the number of those runs; nullopt when it varies or no run succeeded.
+std::optional<std::pair<double, std::size_t>> constant_value(const std::vector<double>& ok_values);
+
+// "= 4.2 ft in all 1000 successful runs": how a constant metric is reported.
+std::string constant_text(double value, const std::string& unit, std::size_t runs);
 
 // Reads DIR/runs.csv and DIR/study.columns (DIR/study.json for the scenario).
 // Throws ReportError (`file:line: message`).

@@ -79,14 +79,19 @@ int main(int argc, char** argv) {
   const std::size_t hists = count(p.dom, "id=\"hist-"), scatters = count(p.dom, "id=\"scatter-");
   check(hists == 7, std::to_string(hists) + " histograms (one per outcome metric: t_s, steps and 5 declared)");
   check(scatters > 0, std::to_string(scatters) + " scatter plots");
-  std::size_t drawn = 0;
-  for (std::size_t i = 0; i < hists; ++i)
-    drawn += attr(tag_with_id(p.dom, "hist-" + std::to_string(i)), "data-state") == "drawn";
+  std::size_t drawn = 0, constant = 0;
+  for (std::size_t i = 0; i < hists; ++i) {
+    const std::string state = attr(tag_with_id(p.dom, "hist-" + std::to_string(i)), "data-state");
+    drawn += state == "drawn";
+    constant += state == "constant";  // one value in every successful run: stated, no chart
+  }
+  check(attr(st, "data-constants") == std::to_string(constant), "status says " + attr(st, "data-constants") + " constant metrics");
   for (std::size_t i = 0; i < scatters; ++i) {
     const std::string t = tag_with_id(p.dom, "scatter-" + std::to_string(i));
     drawn += attr(t, "data-state") == "drawn";
   }
-  check(drawn == hists + scatters, std::to_string(drawn) + " of " + std::to_string(hists + scatters) + " charts drawn");
+  check(drawn + constant == hists + scatters,
+        std::to_string(drawn) + " of " + std::to_string(hists + scatters - constant) + " charts drawn");
   check(attr(st, "data-charts") == std::to_string(drawn), "status says " + attr(st, "data-charts") + " charts");
   check(count(p.dom, "<canvas") >= drawn, std::to_string(count(p.dom, "<canvas")) + " canvases in the page");
   // Failed runs are marked: drawn red where they have a value, ticks where not.

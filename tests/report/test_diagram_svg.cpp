@@ -11,8 +11,10 @@
 #include <fstream>
 #include <map>
 #include <pugixml.hpp>
+#include <cstdio>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "tests/report/report_test_util.hpp"
 
@@ -119,4 +121,81 @@ TEST_CASE("diagram svg: the orbiter's included diagrams are nested clusters") {
   CHECK(g.count("subsystem:autopilot"));
   CHECK(g.count("subsystem:autopilot.elevator"));
   CHECK(g.count("block:autopilot.elevator.erralp"));
+}
+
+namespace {
+
+struct Text {
+  std::string s;
+  double y;
+};
+struct TfNode {
+  std::vector<Text> texts;    // in drawing order
+  std::vector<double> rules;  // y of each horizontal line drawn inside the node
+};
+
+// A node's texts and the horizontal lines (Graphviz draws a ruled table cell as a
+// <polyline> of two points at one y) of the SVG group `id`.
+TfNode tf_node(const fs::path& svg, const std::string& id) {
+  pugi::xml_document doc;
+  REQUIRE(doc.load_file(svg.c_str()));
+  const auto g = doc.select_node(("//*[local-name()='g'][@id='" + id + "']").c_str());
+  REQUIRE(g);
+  TfNode n;
+  for (const auto& t : g.node().select_nodes(".//*[local-name()='text']"))
+    n.texts.push_back({t.node().text().get(), t.node().attribute("y").as_double()});
+  for (const auto& l : g.node().select_nodes(".//*[local-name()='polyline']")) {
+    double x0, y0, x1, y1;
+    if (std::sscanf(l.node().attribute("points").value(), "%lf,%lf %lf,%lf", &x0, &y0, &x1, &y1) == 4 && y0 == y1)
+      n.rules.push_back(y0);
+  }
+  return n;
+}
+
+// Numerator text directly over a rule, the denominator directly under it.
+void check_fraction(const TfNode& n, const std::string& num, const std::string& den) {
+  std::size_t k = 0;
+  while (k + 1 < n.texts.size() && n.texts[k].s != num) ++k;
+  REQUIRE(k + 1 < n.texts.size());
+  CHECK(n.texts[k].s == num);
+  CHECK(n.texts[k + 1].s == den);
+  REQUIRE(n.rules.size() == 1);
+  CHECK(n.texts[k].y < n.rules[0]);  // SVG y grows downwards
+  CHECK(n.texts[k + 1].y > n.rules[0]);
+}
+
+}  // namespace
+
+TEST_CASE("diagram svg: transfer functions drawn as num over den in s") {
+  const fs::path dir = arfds::report_test::fresh_dir("arfds_test_diagram_svg", "tf");
+  {
+    std::ofstream y(dir / "tf.yaml");
+    y << "diagram: tf_demo\ninputs: [u]\nblocks:\n"
+         "  - name: lead\n    type: transfer_function\n    inputs: {u: u}\n"
+         "    params: {num: [0.5, 1], den: [1, 2, 1]}\n"
+         "  - {name: lag3, type: transfer_function, inputs: {u: lead.y}, params: {num: [-2], den: [1, 0, 3, -1]}}\n"
+         "  - name: wash\n    type: convolution_first_order\n    inputs: {u: lag3.y}\n"
+         "    params: {form: \"Ks/(s+W)\", W: 0.05, K: 2.5}\n"
+         "  - name: second\n    type: convolution_second_order\n    inputs: {u: wash.y}\n"
+         "    params: {form: \"K(s+A)/(s2+Ds+E)\", K: 2, A: 0.5, D: 1.4, E: 1}\n"
+         "outputs: {y: second.y}\n";
+  }
+  REQUIRE(sh(std::string(ARFDS_BINARY) + " diagram " + (dir / "tf.yaml").string() + " --format svg -o " + (dir / "tf.svg").string()) == 0);
+  // 0.5 s + 1 over s^2 + 2 s + 1, as the YAML's num and den in descending powers.
+  check_fraction(tf_node(dir / "tf.svg", "block:lead"), "0.5 s + 1", "s\u00b2 + 2 s + 1");
+  // Zero terms left out, negative coefficients with a minus sign.
+  check_fraction(tf_node(dir / "tf.svg", "block:lag3"), "\u22122", "s\u00b3 + 3 s \u2212 1");
+  // The convolution blocks' forms with their parameter values: K s / (s + W), K (s + A) / (s^2 + D s + E).
+  const TfNode w = tf_node(dir / "tf.svg", "block:wash");
+  check_fraction(w, "2.5 s", "s + 0.05");
+  check_fraction(tf_node(dir / "tf.svg", "block:second"), "2 s + 1", "s\u00b2 + 1.4 s + 1");
+  // The parameters stay listed by name and value.
+  bool listed = false;
+  for (const auto& t : w.texts) listed |= t.s == "W = 0.05 1/s";
+  CHECK(listed);
+
+  // The orbiter's r' washout (filters.yaml: Ks/(s+W), W = 1) reads s / (s + 1).
+  REQUIRE(sh(std::string(ARFDS_BINARY) + " diagram " + ARFDS_SOURCE_DIR + "/models/orbiter/autopilot/filters.yaml --format svg -o " +
+             (dir / "filters.svg").string()) == 0);
+  check_fraction(tf_node(dir / "filters.svg", "block:f3_rprime_yaw_rcs"), "s", "s + 1");
 }

@@ -237,3 +237,60 @@ TEST_CASE("study report: gnuplot images, and a bad runs.csv gives file:line and 
   CHECK(!fs::exists(bad / "report.html"));
   CHECK(!fs::exists(bad / "plots"));
 }
+
+TEST_CASE("study report: units from study.columns on every column; a constant metric is stated, not drawn",
+          "[study_report]") {
+  const fs::path d = fresh_dir("units");
+  // Inputs x [ft], n [] ; metrics y [deg/s], yc [ft] (4.2 in every successful run; the
+  // failed run's 9 does not count), u [] .
+  std::ofstream(d / "study.columns") << "3\t5\nx\tn\ny\tyc\tu\nft\t\ndeg/s\tft\t\n";
+  {
+    std::ofstream csv(d / "runs.csv");
+    csv << "run,status,reason,x,n,y,yc,u\n";
+    for (int i = 0; i < 4; ++i) csv << i << ",ok,interface," << i << ",1," << i * i << ",4.2," << 7 - i << "\n";
+    csv << "4,fail,impact,5,1,3,9,0\n";
+  }
+  report::StudyReportOptions o;
+  o.quiet = true;
+  o.images = false;
+  report::write_study_report(d, o);
+  const tj::Value D = page_data(slurp(d / "report.html"));
+  CHECK(D["units"]["x"].str == "ft");
+  CHECK(D["units"]["n"].str == "");
+  CHECK(D["units"]["y"].str == "deg/s");
+  CHECK(D["units"]["yc"].str == "ft");
+  CHECK(D["units"]["u"].str == "");
+  CHECK(D["constants"]["yc"]["text"].str == "= 4.2 ft in all 4 successful runs");
+  CHECK(D["constants"]["yc"]["value"].num == 4.2);
+  CHECK(D["constants"]["yc"]["runs"].num == 4);
+  CHECK(!D["constants"].has("y"));
+  CHECK(!D["constants"].has("u"));
+  CHECK(report::constant_text(1e-300, "", 1) == "= 1e-300 in the 1 successful run");
+
+  // The gnuplot images: axes labelled "name [unit]"; the constant metric's figure is
+  // its sentence with no bar.
+  o.images = true;
+  const auto files = report::write_study_report(d, o);
+  if (!files.warnings.empty() && files.images.empty()) {
+    WARN("SKIPPED: gnuplot is not installed (apt-get install gnuplot-nox): " << files.warnings[0]);
+  } else {
+    const std::string hy = slurp(d / "plots/hist_y.svg");
+    CHECK(hy.find("y [deg/s]") != std::string::npos);
+    CHECK(hy.find("<polygon fill = 'rgb( 31,  78, 156)'") != std::string::npos);  // the bars
+    const std::string hc = slurp(d / "plots/hist_yc.svg");
+    CHECK(hc.find("yc = 4.2 ft in all 4 successful runs") != std::string::npos);
+    CHECK(hc.find("<polygon fill = 'rgb( 31,  78, 156)'") == std::string::npos);  // no bar
+    const std::string sc = slurp(d / "plots/scatter_y.svg");
+    CHECK(sc.find("x [ft]") != std::string::npos);
+    CHECK(sc.find("y [deg/s]") != std::string::npos);
+  }
+
+  // A units line that does not match the names is an error naming its line.
+  std::ofstream(d / "study.columns") << "3\t5\nx\tn\ny\tyc\tu\nft\t\ndeg/s\tft\n";
+  try {
+    report::write_study_report(d, o);
+    FAIL("no error for a short units line");
+  } catch (const report::ReportError& e) {
+    CHECK(std::string(e.what()).find("study.columns:5: error: 3 metric units expected") != std::string::npos);
+  }
+}

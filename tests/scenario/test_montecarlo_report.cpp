@@ -16,6 +16,7 @@
 #include <fstream>
 #include <map>
 
+#include "engine/diagram.hpp"
 #include "json_read.hpp"
 #include "failing_study.hpp"
 #include "montecarlo_test_util.hpp"
@@ -140,6 +141,50 @@ TEST_CASE("montecarlo report: histograms and scatter data equal runs.csv; failur
     for (std::size_t b = 0; b < nb; ++b) CHECK(h["count"][b].num == want[b]);
   }
 
+  // Units: each column's is the unit the orbiter's diagram gives its parameter or
+  // signal (a peak, a final value: the signal's; t_s and time_outside: s).
+  {
+    const auto g = Diagram::load(fs::path(ARFDS_SOURCE_DIR) / "models/orbiter/orbiter.yaml");
+    auto sig_unit = [&](const std::string& n) {
+      const auto id = g->find_signal(n);
+      REQUIRE(id);
+      return g->signals()[*id].unit;
+    };
+    for (std::size_t c = 0; c < ni; ++c) {
+      const std::string& n = head[3 + c];
+      const auto pid = g->find_param(n);
+      const std::string want = pid ? g->params().info(*pid).unit : sig_unit(n);
+      INFO(n);
+      CHECK(D["units"][n].str == want);
+    }
+    CHECK(D["units"]["t_s"].str == "s");
+    CHECK(D["units"]["steps"].str == "");
+    CHECK(D["units"]["h_ft"].str == sig_unit("h_ft"));
+    CHECK(D["units"]["peak:qbar_psf"].str == sig_unit("qbar_psf"));
+    CHECK(D["units"]["peak_abs:body.beta_deg"].str == sig_unit("body.beta_deg"));
+    CHECK(D["units"]["time_outside:alpha_hi_s"].str == "s");
+    CHECK(sig_unit("h_ft") == "ft");  // the diagram's own unit, not an empty one
+    CHECK(D["units"]["WEIGHT"].str == "lb");
+    // summary.json and histograms.csv carry them too.
+    const std::string sm = slurp(out / "summary.json");
+    CHECK(sm.find("\"peak:qbar_psf\": {\"over\": \"ok\", \"unit\": \"" + sig_unit("qbar_psf") + "\"") != std::string::npos);
+    const auto hist = csv(slurp(out / "histograms.csv"));
+    REQUIRE(hist.size() > 1);
+    CHECK(hist[0] == std::vector<std::string>{"column", "bin", "lo", "hi", "count", "unit"});
+    for (std::size_t i = 1; i < hist.size(); ++i) CHECK(hist[i][5] == D["units"][hist[i][0]].str);
+  }
+  // Constant metrics: every successful run stops at t_max = 60 s after the same
+  // number of steps; stated as constants, not drawn.
+  {
+    std::size_t ok = 0;
+    for (std::size_t i = 1; i < rows.size(); ++i) ok += rows[i][1] == "ok";
+    CHECK(D["constants"]["t_s"]["value"].num == 60.0);
+    CHECK(D["constants"]["t_s"]["runs"].num == static_cast<double>(ok));
+    CHECK(D["constants"]["t_s"]["text"].str == "= 60 s in all " + std::to_string(ok) + " successful runs");
+    CHECK(D["constants"]["steps"]["text"].str.find(" in all ") != std::string::npos);
+    CHECK(!D["constants"].has("h_ft"));  // varies: a histogram
+  }
+
   // The kept histories: each with its own run report, linked -- every successful
   // run's, and a failed run's whenever its folder was left (a run that failed
   // mid-flight, when the runner writes the files of a run that raised an error).
@@ -162,6 +207,12 @@ TEST_CASE("montecarlo report: histograms and scatter data equal runs.csv; failur
     CHECK(fs::exists(out / "plots/hist_h_ft.png"));
     CHECK(fs::exists(out / "plots/hist_peak_qbar_psf.svg"));
     CHECK(fs::exists(out / "plots/scatter_V_fps.png"));
+    // Axes with units; the constant t_s is a sentence, not a bar.
+    const std::string hv = slurp(out / "plots/hist_V_fps.svg");
+    CHECK(hv.find("V_fps [ft/s]") != std::string::npos);
+    const std::string ht = slurp(out / "plots/hist_t_s.svg");
+    CHECK(ht.find("t_s = 60 s in all ") != std::string::npos);
+    CHECK(ht.find("<polygon fill = 'rgb( 31,  78, 156)'") == std::string::npos);
   }
 }
 

@@ -74,9 +74,8 @@ YAML::Node parse_yaml_file(const std::filesystem::path& file) {
   std::stringstream ss;
   ss << in.rdbuf();
   try {
-    YAML::Node root = load_yaml_cached(ss.str());
-    refuse_duplicate_keys(root, file.string());
-    return root;
+    // The duplicate-key walk depends on the bytes alone: a tree from the cache passed it.
+    return load_yaml_cached_checked(ss.str(), [&](const YAML::Node& root) { refuse_duplicate_keys(root, file.string()); });
   } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is "bad file"
     throw LoadError({file.string(), e.mark.line + 1, e.mark.column + 1}, "", nesting_message(e));
   } catch (const YAML::Exception& e) {

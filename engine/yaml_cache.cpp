@@ -43,6 +43,8 @@ template struct Expose<NodeMemory, &YAML::Node::m_pMemory>;
 
 // The kind names the payload layout; a change to it changes the version here.
 constexpr std::string_view kKind = "yaml-tree/1/yaml-cpp-0.7";
+// Trees stored by load_yaml_cached_checked: the same layout, only trees that passed the check.
+constexpr std::string_view kCheckedKind = "yaml-tree-checked/1/yaml-cpp-0.7";
 // Deeper documents are not cached (yaml-cpp itself refuses nesting past 2000 levels).
 constexpr int kMaxDepth = 1000;
 
@@ -158,6 +160,18 @@ YAML::Node load_yaml_cached(const std::string& text) {
   if (!input_cache::directory().empty()) {
     std::string payload;
     if (encode_yaml_tree(doc, payload)) input_cache::store(kKind, text, payload);
+  }
+  return doc;
+}
+
+YAML::Node load_yaml_cached_checked(const std::string& text, const std::function<void(const YAML::Node&)>& check) {
+  if (auto payload = input_cache::find(kCheckedKind, text))
+    if (auto doc = decode_yaml_tree(*payload)) return *doc;
+  YAML::Node doc = YAML::Load(text);
+  check(doc);  // throws: nothing stored
+  if (!input_cache::directory().empty()) {
+    std::string payload;
+    if (encode_yaml_tree(doc, payload)) input_cache::store(kCheckedKind, text, payload);
   }
   return doc;
 }

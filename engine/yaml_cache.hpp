@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -13,6 +14,12 @@ namespace arfds {
 // YAML::Load(text): throws what it throws. A document parsed before (same bytes) comes from
 // the cache; one parsed now is stored in it.
 YAML::Node load_yaml_cached(const std::string& text);
+
+// load_yaml_cached with `check` (a function of the tree alone, throwing on what it refuses)
+// run on a tree parsed now, before it is stored: only trees that passed it are stored, under
+// their own kind, so a tree from the cache passed it when its bytes were stored and is not
+// checked again.
+YAML::Node load_yaml_cached_checked(const std::string& text, const std::function<void(const YAML::Node&)>& check);
 
 // map[key] (const), the same node for a key that is there and the same invalid "zombie" node
 // (false, naming the key) for one that is not. yaml-cpp formats a missing key through a

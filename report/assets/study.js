@@ -34,7 +34,7 @@
   function link(href, text) { var a = el('a', '', text); a.href = href; return a; }
   var UNITS = {};
   // A column's unit from study.columns ('' for none) and its "name [unit]" label.
-  function unit(n) { return UNITS[n] || ''; }
+  function unit(n) { var u = UNITS[n] || ''; return u === '-' ? '' : u; }  // '-': the model's "no unit"
   function label(n) { return unit(n) ? n + ' [' + unit(n) + ']' : n; }
   function withUnit(v, n) { return fmt(v) + (unit(n) ? ' ' + unit(n) : ''); }
 
@@ -70,7 +70,7 @@
       names.forEach(function (n) {
         var s = D.stats[n], r = el('tr');
         r.dataset.col = n;
-        cell(r, n); cell(r, unit(n), 'unit'); cell(r, s.over === 'ok' ? 'successful runs' : 'all runs'); cell(r, String(s.n), 'num');
+        cell(r, n); cell(r, UNITS[n] || '', 'unit'); cell(r, s.over === 'ok' ? 'successful runs' : 'all runs'); cell(r, String(s.n), 'num');
         ['mean', 'sd', 'min', 'p01', 'p05', 'p50', 'p95', 'p99', 'max'].forEach(function (k) { cell(r, fmt(s[k]), 'num'); });
         t.appendChild(r);
       });

@@ -106,7 +106,7 @@ std::string StudyData::unit(std::size_t col) const {
 std::string StudyData::label(std::size_t col) const {
   const std::string& n = col < inputs.size() ? inputs[col] : metrics[col - inputs.size()];
   const std::string u = unit(col);
-  return u.empty() ? n : n + " [" + u + "]";
+  return u.empty() || u == "-" ? n : n + " [" + u + "]";  // "-": the model's "no unit"
 }
 
 std::optional<std::pair<double, std::size_t>> constant_value(const std::vector<double>& v) {
@@ -125,7 +125,7 @@ std::optional<std::pair<double, std::size_t>> constant_value(const std::vector<d
 std::string constant_text(double value, const std::string& unit, std::size_t runs) {
   char b[40];
   std::snprintf(b, sizeof b, "%.10g", value);
-  return std::string("= ") + b + (unit.empty() ? "" : " " + unit) + " in " + (runs == 1 ? "the " : "all ") +
+  return std::string("= ") + b + (unit.empty() || unit == "-" ? "" : " " + unit) + " in " + (runs == 1 ? "the " : "all ") +
          std::to_string(runs) + " successful run" + (runs == 1 ? "" : "s");
 }
 

@@ -313,3 +313,36 @@ TEST_CASE("the cache stays under its size bound and ARFDS_CACHE=0 writes nothing
   load_yaml_cached("a: 1\n");
   CHECK_FALSE(fs::exists(env.dir));
 }
+
+TEST_CASE("a YAML file with a repeated key is refused warm as cold; only checked trees are stored", "[input_cache]") {
+  CacheEnv env;
+  const fs::path dir = env.dir / "model";
+  fs::create_directories(dir);
+  const fs::path f = dir / "dup.yaml";
+  write_file(f, "diagram: dup\ninputs: [x]\nblocks:\n  - {name: g, type: gain, inputs: {u: x}, params: {k: 2, k: 3}}\n");
+  auto message = [&] {
+    try {
+      Diagram::load(f);
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::size_t before = env.entries().size();
+  const std::string cold = message();
+  CHECK_THAT(cold, Catch::Contains(f.string() + ":4:") && Catch::Contains("appears twice"));
+  CHECK(env.entries().size() == before);  // the refused tree is not stored
+  CHECK(message() == cold);
+  // The same file without the repeat is stored once and loads warm to the same diagram.
+  write_file(f, "diagram: dup\ninputs: [x]\nblocks:\n  - {name: g, type: gain, inputs: {u: x}, params: {k: 3}}\n");
+  const auto a = Diagram::load(f);
+  CHECK(env.entries().size() == before + 1);
+  const auto b = Diagram::load(f);
+  CHECK(a->params().info(*a->find_param("g.k")).default_value == 3.0);
+  CHECK(b->params().info(*b->find_param("g.k")).default_value == 3.0);
+  // The unchecked reader (arfds diagram's) keeps its own entries: a repeated key there is
+  // yaml-cpp's tree, the checked reader still refuses the file.
+  write_file(f, "diagram: dup\ninputs: [x]\nblocks:\n  - {name: g, type: gain, inputs: {u: x}, params: {k: 2, k: 3}}\n");
+  CHECK(load_yaml_file_cached(f.string())["blocks"][0]["params"].size() == 2);
+  CHECK(message() == cold);
+}

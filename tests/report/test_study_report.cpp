@@ -266,6 +266,7 @@ TEST_CASE("study report: units from study.columns on every column; a constant me
   CHECK(!D["constants"].has("y"));
   CHECK(!D["constants"].has("u"));
   CHECK(report::constant_text(1e-300, "", 1) == "= 1e-300 in the 1 successful run");
+  CHECK(report::constant_text(2, "-", 3) == "= 2 in all 3 successful runs");  // "-": no unit
 
   // The gnuplot images: axes labelled "name [unit]"; the constant metric's figure is
   // its sentence with no bar.

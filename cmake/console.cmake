@@ -10,10 +10,14 @@ add_library(arfds_console STATIC ${_console_dir}/protocol.cpp ${_console_dir}/se
 target_include_directories(arfds_console PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(arfds_console PUBLIC arfds_engine arfds_report nlohmann_json::nlohmann_json
                       PkgConfig::HTTPLIB)
-# The command registers itself from a static initialiser: compiled into arfds itself.
-target_sources(arfds PRIVATE ${_console_dir}/cmd_console.cpp)
-target_compile_definitions(arfds PRIVATE ARFDS_CONSOLE_WEB_DIR="${_console_dir}/web")
-target_link_libraries(arfds PRIVATE arfds_console)
+# The command is its own program, arfds-console, which `arfds console` execs
+# (apps/cmd_console_exec.cpp): cpp-httplib and the OpenSSL it initialises at load cost
+# every process about 8 ms of CPU, so only the console loads them.
+add_executable(arfds-console ${_console_dir}/console_main.cpp ${_console_dir}/cmd_console.cpp)
+arfds_link_all(arfds-console)
+target_compile_definitions(arfds-console PRIVATE ARFDS_CONSOLE_WEB_DIR="${_console_dir}/web")
+target_link_libraries(arfds-console PRIVATE arfds_console)
+add_dependencies(arfds arfds-console)
 
 # Tests (label "console"): the protocol and the session (Catch2), and the page in
 # headless chromium driven through its DevTools protocol (skipped, visibly, without

@@ -1,5 +1,6 @@
 #include "daveml/export_yaml.hpp"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -7,6 +8,7 @@
 #include <fstream>
 #include <set>
 #include <system_error>
+#include <utility>
 
 #include "engine/error.hpp"
 
@@ -79,6 +81,15 @@ std::vector<ExportedFile> to_yaml(const Model& m, const std::filesystem::path& o
     if (!vars[v].description.empty()) d += ": " + vars[v].description;
     return ", doc: " + quoted(one_line(d));
   };
+  // minValue / maxValue: a limiter after each limited input (read as <varID>__limit), a
+  // limited constant written already limited, a limited result limited where it is made.
+  auto limited = [&](std::uint32_t w) { return vars[w].min > -DBL_MAX || vars[w].max < DBL_MAX; };
+  auto lim_params = [&](std::uint32_t w) {
+    return "params: {min: " + num(std::max(vars[w].min, -DBL_MAX)) + ", max: " + num(std::min(vars[w].max, DBL_MAX)) + "}";
+  };
+  auto sig = [&](std::uint32_t w) { return vars[w].is_input && limited(w) ? vars[w].id + "__limit" : vars[w].id; };
+  for (const auto v : m.inputs())
+    if (limited(v)) y += "  - {name: " + sig(v) + ", type: limiter, inputs: {u: " + vars[v].id + "}, " + lim_params(v) + units(v) + "}\n";
   std::vector<int> table_of(vars.size(), -1);
   for (std::size_t t = 0; t < m.tables().size(); ++t) table_of[m.tables()[t].output] = static_cast<int>(t);
   std::set<std::string> csv_names;
@@ -87,11 +98,12 @@ std::vector<ExportedFile> to_yaml(const Model& m, const std::filesystem::path& o
     const Variable& var = vars[v];
     if (var.is_input) continue;
     if (!var.computed) {
-      y += "  - {name: " + var.id + ", type: constant, params: {value: " + num(var.initial) + "}" + units(v) + doc(v) + "}\n";
+      y += "  - {name: " + var.id + ", type: constant, params: {value: " + num(std::min(std::max(var.initial, var.min), var.max)) + "}" +
+           units(v) + doc(v) + "}\n";
       continue;
     }
     if (table_of[v] < 0) {
-      const std::string& e = m.infix(v);
+      std::string e = m.infix(v);
       if (!e.empty() && e[0] == '!')
         fail(v, "the calculation uses floor, ceiling, xor, infinity or NaN, which an expression block cannot write; "
                 "use the daveml block instead");
@@ -109,23 +121,29 @@ std::vector<ExportedFile> to_yaml(const Model& m, const std::filesystem::path& o
           }
         }
       }
+      if (limited(v))
+        e = "min(max(" + e + ", " + num(std::max(var.min, -DBL_MAX)) + "), " + num(std::min(var.max, DBL_MAX)) + ")";
       y += "  - {name: " + var.id + ", type: expression, inputs: {";
       first = true;
       for (const auto& r : reads) {
-        y += (first ? "" : ", ") + r + ": " + r;
+        y += (first ? "" : ", ") + r + ": " + sig(*m.find(r));
         first = false;
       }
-      y += "}, params: {expr: " + quoted(e) + "}" + units(v) + doc(v) + "}\n";
+      y += "}, params: {expr: " + quoted(std::as_const(e)) + "}" + units(v) + doc(v) + "}\n";
       continue;
     }
     const TableFunction& f = m.tables()[static_cast<std::size_t>(table_of[v])];
+    if (f.ungridded) fail(v, "function '" + f.name + "' is an ungridded table, which the lookup block cannot read; use the daveml block instead");
     std::vector<std::string> ins;
     for (std::size_t k = 0; k < f.inputs.size(); ++k) {
+      if (f.interp[k] != Interp::Linear)
+        fail(v, "function '" + f.name + "' interpolates other than linearly, which the lookup block cannot; "
+                "use the daveml block instead");
       if (f.extrap_lo[k] || f.extrap_hi[k])
         fail(v, "function '" + f.name + "' extrapolates its table, which the lookup block (clamped) cannot; "
                 "use the daveml block instead");
       const auto& b = f.table->breakpoints(k);
-      std::string in = vars[f.inputs[k]].id;
+      std::string in = sig(f.inputs[k]);
       if (f.lo[k] > b.front() || f.hi[k] < b.back()) {  // the file's limits act inside the table
         const std::string lim = var.id + "__limit" + std::to_string(k + 1);
         y += "  - {name: " + lim + ", type: limiter, inputs: {u: " + in + "}, params: {min: " +
@@ -136,9 +154,11 @@ std::vector<ExportedFile> to_yaml(const Model& m, const std::filesystem::path& o
     }
     std::string csv = stem + "_" + var.id + ".csv";
     if (!csv_names.insert(csv).second) fail(v, "two tables would share the file " + csv);
-    y += "  - {name: " + var.id + ", type: lookup, inputs: [";
+    const std::string look = limited(v) ? var.id + "__table" : var.id;
+    y += "  - {name: " + look + ", type: lookup, inputs: [";
     for (std::size_t k = 0; k < ins.size(); ++k) y += (k ? ", " : "") + ins[k];
     y += "], params: {file: " + csv + "}" + units(v) + doc(v) + "}\n";
+    if (limited(v)) y += "  - {name: " + var.id + ", type: limiter, inputs: {u: " + look + "}, " + lim_params(v) + units(v) + "}\n";
 
     std::string c = "# name: " + var.id + "\n# meaning: " + one_line(var.name + (var.description.empty() ? "" : ": " + var.description)) +
                     "\n# units: " + (var.units.empty() ? "-" : var.units) + "\n# source: " +

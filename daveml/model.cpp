@@ -181,6 +181,27 @@ class Reader {
     }
   };
 
+  // The points of an ungriddedTableDef (each dataPoint: the inputs' coordinates in the
+  // function's order, then the value) made into a table of `dims` inputs.
+  std::shared_ptr<const UngriddedTable> ungridded(const pugi::xml_node& def, std::size_t dims) const {
+    if (dims < 1 || dims > 2)
+      fail(def, "an ungridded table of " + std::to_string(dims) + " inputs; one or two are supported");
+    std::vector<double> pts;
+    for (const auto& dp : def.children()) {
+      if (dp.type() != pugi::node_element || local(dp) != "dataPoint") continue;
+      const auto v = numbers(dp);
+      if (v.size() != dims + 1)
+        fail(dp, "has " + std::to_string(v.size()) + " numbers; " + std::to_string(dims) + " coordinates and a value expected");
+      pts.insert(pts.end(), v.begin(), v.end());
+    }
+    if (pts.empty()) fail(def, "no dataPoint");
+    try {
+      return build_ungridded(std::move(pts), dims);
+    } catch (const std::invalid_argument& e) {
+      fail(def, e.what());
+    }
+  }
+
   // MathML -> tape; returns the infix text (muparser syntax).
   std::string compile(const pugi::xml_node& n, std::vector<Op>& ops);
 
@@ -431,6 +452,24 @@ std::string Reader::compile(const pugi::xml_node& n, std::vector<Op>& ops) {
             "piecewise, lt, leq, gt, geq, eq, neq, and, or, xor, not are)");
 }
 
+// Second derivatives of the natural cubic spline through (b, y) (zero at both ends):
+// the tridiagonal system of continuous slopes, by the Thomas algorithm.
+std::vector<double> natural_spline(const std::vector<double>& b, const std::vector<double>& y) {
+  const std::size_t n = b.size();
+  std::vector<double> m(n, 0.0), c(n, 0.0), d(n, 0.0);
+  if (n < 3) return m;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double h0 = b[i] - b[i - 1], h1 = b[i + 1] - b[i];
+    const double a = h0 / 6.0, diag = (h0 + h1) / 3.0, up = h1 / 6.0;
+    const double rhs = (y[i + 1] - y[i]) / h1 - (y[i] - y[i - 1]) / h0;
+    const double den = diag - a * c[i - 1];
+    c[i] = up / den;
+    d[i] = (rhs - a * d[i - 1]) / den;
+  }
+  for (std::size_t i = n - 1; i-- > 1;) m[i] = d[i] - c[i] * m[i + 1];
+  return m;
+}
+
 // Stack slots a tape needs: a linear walk, which over-counts piecewise branches (safe).
 std::uint32_t depth_of(const std::vector<Op>& ops) {
   long d = 0, m = 0;
@@ -488,6 +527,9 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
       v.initial = r.number_attr(n, "initialValue", 0.0);
       v.has_initial = true;
     }
+    v.min = r.number_attr(n, "minValue", -kInf);
+    v.max = r.number_attr(n, "maxValue", kInf);
+    if (!(v.min <= v.max)) r.fail(n, "minValue is above maxValue");
     v.is_input = static_cast<bool>(n.child("isInput"));
     v.is_output = static_cast<bool>(n.child("isOutput"));
     if (r.ids_.count(v.id)) r.fail(n, "varID '" + v.id + "' is defined twice");
@@ -501,6 +543,7 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
   std::map<std::string, std::string> bp_units;
   std::map<std::string, std::pair<std::vector<std::string>, std::vector<double>>> grids;  // gtID -> (bpIDs, values)
   std::map<std::string, int> grid_lines;
+  std::map<std::string, pugi::xml_node> ungridded;  // utID -> its ungriddedTableDef
 
   auto read_grid = [&](const pugi::xml_node& g) {
     std::vector<std::string> refs;
@@ -543,10 +586,14 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
       grids[id] = read_grid(n);
       grid_lines[id] = r.line(n);
     } else if (tag == "ungriddedTableDef") {
-      r.fail(n, "ungridded tables are not supported");
+      const std::string id = n.attribute("utID").value();
+      if (id.empty()) r.fail(n, "ungriddedTableDef at top level without utID");
+      if (ungridded.count(id)) r.fail(n, "utID '" + id + "' is defined twice");
+      if (!n.find_child([](const pugi::xml_node& c) { return local(c) == "dataPoint"; })) r.fail(n, "no dataPoint");
+      ungridded[id] = n;
     } else if (tag != "fileHeader" && tag != "variableDef" && tag != "function" && tag != "checkData") {
       r.fail(n, "element not supported in <DAVEfunc> (fileHeader, variableDef, breakpointDef, griddedTableDef, "
-                "function, checkData are)");
+                "ungriddedTableDef, function, checkData are)");
     }
   }
   if (const auto h = root.child("fileHeader")) m.title_ = h.attribute("name").value();
@@ -568,6 +615,8 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
     } else if (tag == "function") {
       TableFunction f;
       f.name = n.attribute("name").value();
+      std::vector<pugi::xml_node> ivar_nodes;
+      pugi::xml_node ut;  // an ungridded definition
       for (const auto& c : n.children()) {
         if (c.type() != pugi::node_element) continue;
         const std::string ct = local(c);
@@ -583,8 +632,21 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
           f.extrap_lo.push_back(ex == "min" || ex == "both");
           f.extrap_hi.push_back(ex == "max" || ex == "both");
           const std::string in = c.attribute("interpolate").value();
-          if (!in.empty() && in != "linear")
-            r.fail(c, "interpolate=\"" + in + "\" is not supported (linear is)");
+          Interp how = Interp::Linear;
+          if (in == "discrete") how = Interp::Discrete;
+          else if (in == "floor") how = Interp::Floor;
+          else if (in == "ceiling") how = Interp::Ceiling;
+          else if (in == "cubicSpline") how = Interp::CubicSpline;
+          else if (in == "quadraticSpline")
+            r.fail(c, "interpolate=\"quadraticSpline\" is not supported: DAVE-ML leaves the choice of quadratic "
+                      "open (discrete, floor, ceiling, linear, cubicSpline are)");
+          else if (!in.empty() && in != "linear")
+            r.fail(c, "interpolate=\"" + in + "\" (discrete, floor, ceiling, linear, cubicSpline are allowed)");
+          if (how == Interp::CubicSpline && !ex.empty() && ex != "neither")
+            r.fail(c, "interpolate=\"cubicSpline\" with extrapolate=\"" + ex + "\" is not supported (the natural "
+                      "spline, held at the ends, is)");
+          f.interp.push_back(how);
+          ivar_nodes.push_back(c);
         } else if (ct == "dependentVarRef") {
           const std::string id = c.attribute("varID").value();
           if (!r.ids_.count(id)) r.fail(c, "no variableDef has varID '" + id + "'");
@@ -606,23 +668,51 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
             f.table_id = def.attribute("gtID").value();
             if (f.table_id.empty()) f.table_id = def.attribute("name").value();
             grid = read_grid(def);
+          } else if (dt == "ungriddedTableRef") {
+            f.table_id = def.attribute("utID").value();
+            if (!ungridded.count(f.table_id)) r.fail(def, "no ungriddedTableDef has utID '" + f.table_id + "'");
+            ut = ungridded[f.table_id];
+          } else if (dt == "ungriddedTableDef") {
+            f.table_id = def.attribute("utID").value();
+            if (f.table_id.empty()) f.table_id = def.attribute("name").value();
+            ut = def;
           } else {
-            r.fail(def, "function definitions other than gridded tables are not supported");
+            r.fail(def, "function definitions other than gridded and ungridded tables are not supported");
           }
-          std::vector<std::vector<double>> axes;
-          for (const auto& id : grid.first) axes.push_back(bps[id]);
-          f.table = std::make_shared<const TableND>(TableND::from_grid(grid.first, axes, grid.second));
+          if (!ut) {
+            std::vector<std::vector<double>> axes;
+            for (const auto& id : grid.first) axes.push_back(bps[id]);
+            f.table = std::make_shared<const TableND>(TableND::from_grid(grid.first, axes, grid.second));
+          }
         } else if (ct == "independentVarPts" || ct == "dependentVarPts") {
           r.fail(c, "the simple (DAVE-ML 1) function form is not supported; use griddedTableDef");
         } else if (ct != "description" && ct != "provenance" && ct != "provenanceRef") {
           r.fail(c, "element not supported in <function>");
         }
       }
+      if (ut) {
+        for (std::size_t k = 0; k < f.inputs.size(); ++k) {
+          if (f.extrap_lo[k] || f.extrap_hi[k])
+            r.fail(ivar_nodes[k], "an ungridded table is held at the hull of its points; extrapolate must be neither");
+          if (f.interp[k] != Interp::Linear)
+            r.fail(ivar_nodes[k], "an ungridded table is interpolated linearly (on its triangulation); interpolate must be linear");
+        }
+        f.ungridded = r.ungridded(ut, f.inputs.size());
+        if (defined_by[f.output] != 2) r.fail(n, "function without a dependentVarRef");
+        m.tables_.push_back(std::move(f));
+        continue;
+      }
       if (!f.table) r.fail(n, "function without a functionDefn");
       if (f.inputs.size() != f.table->dims())
         r.fail(n, std::to_string(f.inputs.size()) + " independentVarRefs for a table of " +
                       std::to_string(f.table->dims()) + " dimensions");
       if (defined_by[f.output] != 2) r.fail(n, "function without a dependentVarRef");
+      for (std::size_t k = 0; k < f.inputs.size(); ++k)
+        if (f.interp[k] == Interp::CubicSpline) {
+          if (f.inputs.size() != 1)
+            r.fail(ivar_nodes[k], "interpolate=\"cubicSpline\" is supported on one-dimensional tables only");
+          f.spline_m = natural_spline(f.table->breakpoints(0), f.table->values());
+        }
       f.hint_slot = m.n_hints_;
       m.n_hints_ += static_cast<std::uint32_t>(f.inputs.size());
       m.tables_.push_back(std::move(f));
@@ -631,6 +721,8 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
   for (std::size_t i = 0; i < m.vars_.size(); ++i) {
     m.vars_[i].computed = defined_by[i] != 0;
     if (m.vars_[i].computed) m.vars_[i].is_input = false;
+    if (!m.vars_[i].computed && (m.vars_[i].min > -kInf || m.vars_[i].max < kInf))
+      m.limited_inputs_.push_back(static_cast<std::uint32_t>(i));
   }
 
   // Order: each variable after everything it reads (depth-first, cycles reported).
@@ -655,12 +747,12 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
   for (std::uint32_t v = 0; v < m.vars_.size(); ++v) visit(v);
   for (const auto v : order) {
     if (defined_by[v] == 2) {
-      m.steps_.push_back({true, static_cast<std::uint32_t>(table_of[v]), 0, v});
+      m.steps_.push_back({true, static_cast<std::uint32_t>(table_of[v]), 0, v, m.vars_[v].min, m.vars_[v].max});
     } else {
       const auto start = static_cast<std::uint32_t>(m.tape_.size());
       m.tape_.insert(m.tape_.end(), calcs[v].begin(), calcs[v].end());
       m.max_depth_ = std::max(m.max_depth_, depth_of(calcs[v]));
-      m.steps_.push_back({false, start, static_cast<std::uint32_t>(calcs[v].size()), v});
+      m.steps_.push_back({false, start, static_cast<std::uint32_t>(calcs[v].size()), v, m.vars_[v].min, m.vars_[v].max});
     }
   }
 
@@ -729,6 +821,13 @@ void Model::reset(double* scratch) const {
 double Model::eval_table(const TableFunction& f, const double* vars, double* hints) const {
   TableND::AxisPoint at[TableND::kMaxDims];
   const std::size_t nd = f.inputs.size();
+  if (f.ungridded) {
+    double in[2];
+    for (std::size_t k = 0; k < nd; ++k) in[k] = std::min(std::max(vars[f.inputs[k]], f.lo[k]), f.hi[k]);
+    for (std::size_t k = 0; k < nd; ++k)
+      if (std::isnan(vars[f.inputs[k]])) in[k] = vars[f.inputs[k]];
+    return f.ungridded->eval(in);
+  }
   for (std::size_t k = 0; k < nd; ++k) {
     double x = vars[f.inputs[k]];
     if (x < f.lo[k]) x = f.lo[k];  // the file's limits (NaN passes to the table: NaN out)
@@ -739,9 +838,26 @@ double Model::eval_table(const TableFunction& f, const double* vars, double* hin
     std::uint32_t h = static_cast<std::uint32_t>(hd);
     const bool outside = TableND::locate_hinted(b.data(), n, x, h, at[k]);
     hd = static_cast<double>(h);
-    if (outside && n >= 2) {  // the file's extrapolation: the end segment's line, continued
-      if (x < b[0] && f.extrap_lo[k]) at[k] = {0, (x - b[0]) / (b[1] - b[0])};
-      else if (x > b[n - 1] && f.extrap_hi[k]) at[k] = {n - 2, (x - b[n - 2]) / (b[n - 1] - b[n - 2])};
+    const Interp how = f.interp[k];
+    if (how == Interp::Linear) {
+      if (outside && n >= 2) {  // the file's extrapolation: the end segment's line, continued
+        if (x < b[0] && f.extrap_lo[k]) at[k] = {0, (x - b[0]) / (b[1] - b[0])};
+        else if (x > b[n - 1] && f.extrap_hi[k]) at[k] = {n - 2, (x - b[n - 2]) / (b[n - 1] - b[n - 2])};
+      }
+    } else if (how == Interp::CubicSpline) {
+      if (n < 2 || std::isnan(at[k].frac)) return f.table->eval_located(at);
+      const std::size_t i = at[k].index;
+      const double A = 1.0 - std::min(std::max(at[k].frac, 0.0), 1.0), B = 1.0 - A, h = b[i + 1] - b[i];
+      const double* y = f.table->values().data();
+      return A * y[i] + B * y[i + 1] + ((A * A * A - A) * f.spline_m[i] + (B * B * B - B) * f.spline_m[i + 1]) * h * h / 6.0;
+    } else {  // a breakpoint's value: frac 0 or 1 (extrapolation does not apply)
+      double& fr = at[k].frac;
+      if (!std::isnan(fr)) {
+        fr = std::min(std::max(fr, 0.0), 1.0);
+        if (how == Interp::Discrete) fr = fr >= 0.5 ? 1.0 : 0.0;
+        else if (how == Interp::Floor) fr = fr < 1.0 ? 0.0 : 1.0;
+        else fr = fr > 0.0 ? 1.0 : 0.0;
+      }
     }
   }
   return f.table->eval_located(at);
@@ -750,9 +866,12 @@ double Model::eval_table(const TableFunction& f, const double* vars, double* hin
 void Model::evaluate(double* scratch) const {
   double* stack = scratch + vars_.size();
   double* hints = stack + max_depth_;
+  for (const std::uint32_t i : limited_inputs_)  // minValue / maxValue (NaN passes)
+    scratch[i] = scratch[i] < vars_[i].min ? vars_[i].min : scratch[i] > vars_[i].max ? vars_[i].max : scratch[i];
   for (const Step& s : steps_) {
-    scratch[s.dest] = s.table ? eval_table(tables_[s.index], scratch, hints)
-                              : run_tape(tape_.data() + s.index, s.n, scratch, stack);
+    const double y = s.table ? eval_table(tables_[s.index], scratch, hints)
+                             : run_tape(tape_.data() + s.index, s.n, scratch, stack);
+    scratch[s.dest] = y < s.min ? s.min : y > s.max ? s.max : y;
   }
 }
 

@@ -8,11 +8,12 @@
 // hold the variables (inputs set by the caller, the rest computed), the remainder is
 // the expression stack and table search hints. It does not allocate or look up a name.
 //
-// Anything the reader does not support (ungridded tables, non-linear interpolation,
-// an unknown MathML element...) throws LoadError naming the element and its line.
+// Anything the reader does not support (quadraticSpline, ungridded tables of more than
+// two inputs, an unknown MathML element...) throws LoadError naming the element and its line.
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,8 +33,34 @@ struct Variable {
   bool has_initial = false;
   bool is_input = false, is_output = false;
   bool computed = false;  // defined by a calculation or a function (table)
+  double min = -std::numeric_limits<double>::infinity();  // minValue / maxValue: the value is
+  double max = std::numeric_limits<double>::infinity();   // limited to them (inputs and results)
   int line = 0;
 };
+
+// How a table is read between breakpoints along one axis (independentVarRef `interpolate`).
+// The discrete forms follow DAVE-ML 2.0.2 section 6.3: discrete = nearest breakpoint (a
+// midpoint goes up), floor = the last breakpoint at or below the input, ceiling = the
+// first at or above it. CubicSpline is the natural cubic spline (zero second derivative at
+// both ends), the one the standard suggests; one-dimensional tables only.
+enum class Interp : std::uint8_t { Linear, Discrete, Floor, Ceiling, CubicSpline };
+
+// An ungridded table (ungriddedTableDef): values at scattered points. The standard leaves
+// the interpolation to the tool; this one is piecewise linear on the Delaunay triangulation
+// of the points (in one dimension: between the neighbouring points in order), and outside
+// their convex hull the value at the nearest point of the hull (held, like `neither`).
+struct UngriddedTable {
+  std::size_t dims = 1;               // 1 or 2 inputs
+  std::vector<double> x;              // dims coordinates per point (1-D: increasing)
+  std::vector<double> v;              // the value at each point
+  std::vector<std::uint32_t> tri;     // 2-D: three point indices per triangle
+  std::vector<std::uint32_t> hull;    // 2-D: two point indices per convex-hull edge
+  double lo[2] = {0, 0}, scale[2] = {1, 1};  // 2-D: x holds (input - lo) * scale
+  double eval(const double* in) const;  // in[dims]; allocates nothing; O(points) in 2-D
+};
+// pts: dims coordinates then the value, per point. Throws std::invalid_argument (two
+// points at one place, all points on a line).
+std::shared_ptr<const UngriddedTable> build_ungridded(std::vector<double> pts, std::size_t dims);
 
 // One table lookup: a DAVE-ML <function> whose definition is a gridded table.
 struct TableFunction {
@@ -43,8 +70,11 @@ struct TableFunction {
   std::vector<double> lo, hi;         // the independentVarRef min/max (+-inf when absent)
   std::vector<std::uint8_t> extrap_lo, extrap_hi;  // linear extrapolation allowed below/above
   std::uint32_t output = 0;
+  std::vector<Interp> interp;         // per axis
+  std::vector<double> spline_m;       // CubicSpline: second derivative at each breakpoint
+  std::shared_ptr<const UngriddedTable> ungridded;  // set instead of `table` for one
   std::uint32_t hint_slot = 0;  // first of its inputs.size() search hints in the scratch array
-  std::string table_id;  // the gtID (or the function name for an anonymous table)
+  std::string table_id;  // the gtID or utID (or the function name for an anonymous table)
 };
 
 struct CheckSignal {
@@ -89,6 +119,7 @@ class Model {
     std::uint32_t index;  // into tables_, or into calc_ (tape start)
     std::uint32_t n;      // tape length
     std::uint32_t dest;
+    double min, max;      // the variable's minValue / maxValue
   };
   double eval_table(const TableFunction& f, const double* vars, double* hints) const;
 
@@ -99,6 +130,7 @@ class Model {
   std::vector<Step> steps_;
   std::vector<std::string> infix_;
   std::vector<CheckCase> checks_;
+  std::vector<std::uint32_t> limited_inputs_;  // inputs with a minValue or maxValue
   std::uint32_t max_depth_ = 0;
   std::uint32_t n_hints_ = 0;
 };

@@ -138,7 +138,7 @@ TEST_CASE("unsupported or wrong constructs name the element and its line", "[dav
   };
   // Line 6 is the body's first line (the header takes five).
   CHECK_THAT(msg(file("<ungriddedTableDef utID=\"u\"/>\n")), Catch::Contains("bad.dml:6:") && Catch::Contains("<ungriddedTableDef>") &&
-                                                                  Catch::Contains("not supported"));
+                                                                  Catch::Contains("no dataPoint"));
   CHECK_THAT(msg(file(calc(ap("factorial", X)))), Catch::Contains("bad.dml:6:") && Catch::Contains("<factorial>"));
   CHECK_THAT(msg(file("\n" + calc("<ci>nobody</ci>"))), Catch::Contains("bad.dml:7:") && Catch::Contains("nobody"));
   CHECK_THAT(msg(file(calc(ap("divide", X)))), Catch::Contains("takes 2 arguments"));
@@ -146,10 +146,10 @@ TEST_CASE("unsupported or wrong constructs name the element and its line", "[dav
              Catch::Contains("bad.dml:6:") && Catch::Contains("increase strictly"));
   CHECK_THAT(msg(file(R"X(<variableDef name="z" varID="z"/>
 <breakpointDef bpID="A"><bpVals>0, 1</bpVals></breakpointDef>
-<function name="f"><independentVarRef varID="x" interpolate="cubicSpline"/><dependentVarRef varID="z"/>
+<function name="f"><independentVarRef varID="x" interpolate="quadraticSpline"/><dependentVarRef varID="z"/>
 <functionDefn><griddedTableDef><breakpointRefs><bpRef bpID="A"/></breakpointRefs><dataTable>1 2</dataTable></griddedTableDef></functionDefn></function>
 )X")),
-             Catch::Contains("bad.dml:8:") && Catch::Contains("<independentVarRef>") && Catch::Contains("cubicSpline"));
+             Catch::Contains("bad.dml:8:") && Catch::Contains("<independentVarRef>") && Catch::Contains("quadraticSpline"));
   CHECK_THAT(msg(file(R"X(<variableDef name="z" varID="z"/>
 <breakpointDef bpID="A"><bpVals>0, 1</bpVals></breakpointDef>
 <griddedTableDef gtID="T"><breakpointRefs><bpRef bpID="A"/></breakpointRefs><dataTable>1 2 3</dataTable></griddedTableDef>

@@ -33,7 +33,9 @@ TEST_CASE("two-stage rocket from DAVE-ML flies to orbit from a Lua scenario", "[
   const double mdot1 = 17.0e6 / (360.0 * 9.8066), mdot2 = 5.0e6 / (390.0 * 9.8066), h = 1.0 / 50;
   double worst = 0;
   for (const auto& row : t.rows) {
-    const double want = row[cs] > 0.5 ? 99000.0 - row[c2] : 314000.0 - row[c1];
+    // The fuel used may pass a tank's capacity by part of a step's flow; the file's
+    // remaining fraction is limited to [0, 1] (its minValue / maxValue).
+    const double want = row[cs] > 0.5 ? 99000.0 - std::min(row[c2], 80000.0) : 314000.0 - std::min(row[c1], 180000.0);
     worst = std::max(worst, std::fabs(row[cm] - want) / want);
     if (row[ct] <= 37.0) CHECK(row[c1] == Approx(mdot1 * row[ct]).margin(1e-6));
   }

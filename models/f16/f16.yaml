@@ -4,8 +4,11 @@ doc: >
   F16_prop.dml and F16_inertia.dml: the aerodynamic coefficients in body axes from airspeed,
   alpha, beta, body rates relative to the Earth and the three surfaces; the engine thrust
   from the power lever, altitude and Mach; mass and inertia, and the CG's offset from the
-  aerodynamic reference (35 % MAC) from CG_PCT, which moment_transfer applies. Controls are
-  run parameters (no control laws). Rotating WGS-84 Earth, J2 gravity, 1962 U.S. Standard
+  aerodynamic reference (35 % MAC) from CG_PCT, which moment_transfer applies. The surfaces
+  and power lever are run parameters (FCS = 0) or the outputs of NASA's control laws,
+  F16_control.dml (FCS = 1): LQR stability augmentation (SAS_ON) and the autopilot holding
+  altitude, equivalent airspeed and course (AP_ON), fed back the air data, Euler angles
+  relative to the local geodetic frame and body rates relative to the Earth. Rotating WGS-84 Earth, J2 gravity, 1962 U.S. Standard
   Atmosphere, still air; initial state from the body.ic_* parameters. Files copied unchanged
   from NASA (nasa/simupy-flight NESC_data/All_models).
 parameters:
@@ -14,12 +17,52 @@ parameters:
   RDR_DEG: {value: 0.0, unit: deg, doc: "rudder"}
   PWR_PCT: {value: 20.0, unit: "-", doc: "power lever angle, percent (50 = military, 100 = afterburner)"}
   CG_PCT: {value: 35.0, unit: "-", doc: "CG position, percent of the mean aerodynamic chord"}
+  FCS: {value: 0.0, unit: "-", doc: "1: surfaces and power from F16_control.dml; 0: from EL_DEG..PWR_PCT"}
+  SAS_ON: {value: 1.0, unit: "-", doc: "F16_control.dml sasOn: LQR stability augmentation (1 on)"}
+  AP_ON: {value: 0.0, unit: "-", doc: "F16_control.dml apOn: autopilot (1 on; turns the SAS on too)"}
+  ALT_CMD_FT: {value: 10013.0, unit: ft, doc: "autopilot altitude command (MSL)"}
+  KEAS_CMD_KT: {value: 287.8088596053291, unit: "-", doc: "autopilot equivalent airspeed command, kt"}
+  COURSE_CMD_DEG: {value: 0.0, unit: deg, doc: "autopilot course command, clockwise from north"}
+  LONG_STK_TRIM: {value: 0.1296382327486013, unit: "-", doc: "F16_control.dml longStkTrim: trimmed stick, +aft (el = -25 deg x stick)"}
+  THROTTLE_TRIM: {value: 0.1390191130965607, unit: "-", doc: "F16_control.dml throttleTrim: trimmed throttle, 0-1 (PWR = 100 x throttle)"}
+  DESIGN_ALPHA_DEG: {value: 2.653813535191715, unit: deg, doc: "F16_control.dml trimmedAlpha: the LQR's design angle of attack"}
+  DESIGN_THETA_DEG: {value: 2.653813535191715, unit: deg, doc: "F16_control.dml trimmedTheta: the LQR's design pitch angle"}
+  DESIGN_KEAS_KT: {value: 287.8088596053291, unit: "-", doc: "F16_control.dml trimmedKEAS: the LQR's design equivalent airspeed, kt"}
 blocks:
-  - {name: el, type: constant, params: {value: EL_DEG}}
-  - {name: ail, type: constant, params: {value: AIL_DEG}}
-  - {name: rdr, type: constant, params: {value: RDR_DEG}}
-  - {name: pwr, type: constant, params: {value: PWR_PCT}}
+  - {name: el_deg, type: constant, params: {value: EL_DEG}}
+  - {name: ail_deg, type: constant, params: {value: AIL_DEG}}
+  - {name: rdr_deg, type: constant, params: {value: RDR_DEG}}
+  - {name: pwr_pct, type: constant, params: {value: PWR_PCT}}
   - {name: cg, type: constant, params: {value: CG_PCT}}
+  - {name: fcs_on, type: constant, params: {value: FCS}}
+  - {name: sas_on, type: constant, params: {value: SAS_ON}}
+  - {name: ap_on, type: constant, params: {value: AP_ON}}
+  - {name: alt_cmd, type: constant, params: {value: ALT_CMD_FT}}
+  - {name: keas_cmd, type: constant, params: {value: KEAS_CMD_KT}}
+  - {name: course_cmd, type: constant, params: {value: COURSE_CMD_DEG}}
+  - {name: long_trim, type: constant, params: {value: LONG_STK_TRIM}}
+  - {name: throttle_trim, type: constant, params: {value: THROTTLE_TRIM}}
+  - {name: design_alpha, type: constant, params: {value: DESIGN_ALPHA_DEG}}
+  - {name: design_theta, type: constant, params: {value: DESIGN_THETA_DEG}}
+  - {name: design_keas, type: constant, params: {value: DESIGN_KEAS_KT}}
+  # Equivalent airspeed in knots: V sqrt(rho / rho_SL), rho_SL = 0.0023768907 slug/ft^3
+  # (1962 U.S. Standard Atmosphere), 1 kt = 1.6878098571 ft/s.
+  - {name: keas, type: expression, inputs: {v: body.V_ft_s, rho: atm.rho_slug_ft3},
+     params: {expr: "v * sqrt(rho / 0.0023768907) / 1.6878098571"}}
+  - name: fcs
+    type: daveml
+    params: {file: F16_control.dml}
+    inputs: {sasOn: sas_on, apOn: ap_on, keasCmd: keas_cmd, altCmd: alt_cmd, baseChiCmd: course_cmd,
+             altMsl: body.height_gd_ft, Vequiv: keas, alpha: body.alpha_deg, beta: body.beta_deg,
+             phi: body.roll_ned_deg, theta: body.pitch_ned_deg, psi: body.yaw_ned_deg,
+             pb: frames.p_e_rad_s, qb: frames.q_e_rad_s, rb: frames.r_e_rad_s,
+             longStkTrim: long_trim, throttleTrim: throttle_trim,
+             trimmedAlpha: design_alpha, trimmedTheta: design_theta, trimmedKEAS: design_keas}
+  # The surfaces and power lever: the control laws' when FCS = 1, the run parameters' if not.
+  - {name: el, type: expression, inputs: {f: fcs_on, a: fcs.el, b: el_deg}, params: {expr: "f > 0.5 ? a : b"}, units: {y: deg}}
+  - {name: ail, type: expression, inputs: {f: fcs_on, a: fcs.ail, b: ail_deg}, params: {expr: "f > 0.5 ? a : b"}, units: {y: deg}}
+  - {name: rdr, type: expression, inputs: {f: fcs_on, a: fcs.rdr, b: rdr_deg}, params: {expr: "f > 0.5 ? a : b"}, units: {y: deg}}
+  - {name: pwr, type: expression, inputs: {f: fcs_on, a: fcs.PWR, b: pwr_pct}, params: {expr: "f > 0.5 ? a : b"}}
   - name: inertia
     type: daveml
     params: {file: F16_inertia.dml}

@@ -3,7 +3,9 @@
 // balance with the weight, zero pitching moment, for alpha = pitch, elevator, power), it
 // then flies 10 s as an equilibrium of the 6-DOF: alpha, airspeed, height and pitch rate
 // stay put; the same flight with the elevator 1 deg off trim departs from it (so the check
-// can fail). scenarios/f16.lua flies the trim it finds.
+// can fail). scenarios/f16.lua flies the trim it finds. With F16_control.dml wired in (FCS = 1)
+// the autopilot takes the airplane to a commanded altitude and holds it, the airspeed and
+// the course; held at trim instead, the same start misses the command by far.
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -22,17 +24,19 @@ namespace {
 const fs::path kModel = fs::path(ARFDS_SOURCE_DIR) / "models/f16/f16.yaml";
 constexpr double kV = 500.0, kH = 10000.0, kD2r = M_PI / 180.0;
 
-void set_state(Simulation& s, const std::array<double, 3>& u) {  // u = alpha (deg), el (deg), power (%)
-  s.set_param("body.ic_height_ft", kH);
-  s.set_param("body.ic_vn_ft_s", kV * std::cos(0.0));
+// u = alpha (deg), el (deg), power (%); wings level northward at V (ft/s), height H (ft).
+void set_state(Simulation& s, const std::array<double, 3>& u, double V = kV, double H = kH) {
+  s.set_param("body.ic_height_ft", H);
+  s.set_param("body.ic_vn_ft_s", V);
   s.set_param("body.ic_pitch_deg", u[0]);  // level flight: pitch = alpha, velocity along north
   s.set_param("body.ic_yaw_deg", 0.0);
   s.set_param("EL_DEG", u[1]);
   s.set_param("PWR_PCT", u[2]);
 }
-std::array<double, 3> residual(const std::shared_ptr<const Diagram>& d, const std::array<double, 3>& u) {
+std::array<double, 3> residual(const std::shared_ptr<const Diagram>& d, const std::array<double, 3>& u, double V = kV,
+                               double H = kH) {
   Simulation s(d);
-  set_state(s, u);
+  set_state(s, u, V, H);
   s.start();
   s.evaluate();
   const double W = s.signal("inertia.XMASS") * s.signal("body.gravity_ft_s2");
@@ -40,17 +44,17 @@ std::array<double, 3> residual(const std::shared_ptr<const Diagram>& d, const st
   return {(s.signal("fx") - W * std::sin(th)) / W, (s.signal("fz") + W * std::cos(th)) / W,
           s.signal("cg_moments.M_ftlbf") / 1e5};
 }
-std::array<double, 3> trim(const std::shared_ptr<const Diagram>& d) {
+std::array<double, 3> trim(const std::shared_ptr<const Diagram>& d, double V = kV, double H = kH) {
   std::array<double, 3> u{3.0, -2.0, 20.0};
   const double step[3] = {1e-4, 1e-4, 1e-3};
   for (int it = 0; it < 30; ++it) {
-    const auto r0 = residual(d, u);
+    const auto r0 = residual(d, u, V, H);
     if (std::fabs(r0[0]) + std::fabs(r0[1]) + std::fabs(r0[2]) < 1e-11) break;
     double J[3][3];
     for (int j = 0; j < 3; ++j) {
       auto v = u;
       v[j] += step[j];
-      const auto r = residual(d, v);
+      const auto r = residual(d, v, V, H);
       for (int i = 0; i < 3; ++i) J[i][j] = (r[i] - r0[i]) / step[j];
     }
     // Solve J du = -r0 (Cramer).
@@ -130,4 +134,85 @@ TEST_CASE("F-16 scenario: an elevator doublet from trim (open loop)", "[daveml][
   CHECK(u[1] == Approx(-0.6524).margin(1e-4));
   CHECK(u[2] == Approx(10.899).margin(1e-3));
   fs::remove_all(out);
+}
+
+namespace {
+// The design point of F16_control.dml's gains: 10,013 ft, 565.7 ft/s (Mach 0.525).
+constexpr double kVd = 565.7, kHd = 10013.0;
+struct Hold {
+  double h, keas, course, roll, q;  // at the end: altitude, equivalent airspeed, course, bank, |q|
+  double h_min, h_max;              // over the flight
+};
+// Flies the F-16 from its trim at the design point (pitched d_pitch deg off it) for t_end s
+// with the control laws on (or off), the autopilot commanded to hold alt_cmd and the trim's
+// equivalent airspeed and course.
+Hold fly_fcs(const std::shared_ptr<const Diagram>& d, const std::array<double, 3>& u, double keas_trim, bool fcs,
+             double alt_cmd, double d_pitch, double t_end) {
+  Simulation s(d);
+  set_state(s, u, kVd, kHd);
+  s.set_param("body.ic_pitch_deg", u[0] + d_pitch);
+  s.set_param("FCS", fcs ? 1.0 : 0.0);
+  s.set_param("AP_ON", 1.0);
+  s.set_param("ALT_CMD_FT", alt_cmd);
+  s.set_param("KEAS_CMD_KT", keas_trim);
+  s.set_param("COURSE_CMD_DEG", 0.0);
+  // The control laws' trim references set to this simulation's own trim (F16_control.dml
+  // makes the trimmed stick and throttle inputs for this reason; the design alpha, pitch
+  // and airspeed are its constants, set the same way).
+  s.set_param("LONG_STK_TRIM", -u[1] / 25.0);
+  s.set_param("THROTTLE_TRIM", u[2] / 100.0);
+  s.set_param("DESIGN_ALPHA_DEG", u[0]);
+  s.set_param("DESIGN_THETA_DEG", u[0]);
+  s.set_param("DESIGN_KEAS_KT", keas_trim);
+  s.options().scheme = Scheme::RK4;
+  s.options().steps_per_second = 100;
+  Hold w{0, 0, 0, 0, 0, 1e300, -1e300};
+  s.set_observer([&](const Simulation& x) {
+    const double h = x.signal("body.height_gd_ft");
+    w.h_min = std::min(w.h_min, h);
+    w.h_max = std::max(w.h_max, h);
+  });
+  s.start();
+  s.run_until(t_end);
+  w.h = s.signal("body.height_gd_ft");
+  w.keas = s.signal("keas");
+  w.course = s.signal("frames.chi_gd_deg");
+  w.roll = s.signal("body.roll_ned_deg");
+  w.q = std::fabs(s.signal("frames.q_n_rad_s"));
+  return w;
+}
+}  // namespace
+
+TEST_CASE("F-16 with its control laws (F16_control.dml): the autopilot holds a commanded altitude and airspeed",
+          "[daveml][f16]") {
+  const auto d = Diagram::load(kModel);
+  const auto u = trim(d, kVd, kHd);
+  const auto r = residual(d, u, kVd, kHd);
+  REQUIRE(std::fabs(r[0]) + std::fabs(r[1]) + std::fabs(r[2]) < 1e-9);
+  double keas_trim;
+  {
+    Simulation s(d);
+    set_state(s, u, kVd, kHd);
+    s.start();
+    s.evaluate();
+    keas_trim = s.signal("keas");
+  }
+  std::printf("F-16 trim at the control laws' design point (%.1f ft/s, %.0f ft, %.2f KEAS): alpha %.4f deg, "
+              "elevator %.4f deg, power %.3f %%\n", kVd, kHd, keas_trim, u[0], u[1], u[2]);
+  // Commanded 200 ft above the trim, started 2 deg nose-up of it: after 60 s the altitude,
+  // airspeed and course are the commanded ones and the motion has settled.
+  const double cmd = kHd + 200.0;
+  const Hold c = fly_fcs(d, u, keas_trim, true, cmd, 2.0, 60.0);
+  std::printf("closed loop, 60 s: h - cmd %.3g ft, KEAS - cmd %.3g kt, course %.3g deg, bank %.3g deg, |q| %.3g rad/s; "
+              "h from %.1f to %.1f ft\n", c.h - cmd, c.keas - keas_trim, c.course, c.roll, c.q, c.h_min, c.h_max);
+  CHECK(std::fabs(c.h - cmd) < 2.0);
+  CHECK(std::fabs(c.keas - keas_trim) < 0.5);
+  CHECK(std::fabs(c.course) < 0.1);
+  CHECK(std::fabs(c.roll) < 0.1);
+  CHECK(c.q < 1e-4);
+  CHECK(c.h_max < cmd + 50.0);  // overshoot under a quarter of the step
+  // The same start with the surfaces held at trim (FCS = 0): nothing brings it to the command.
+  const Hold o = fly_fcs(d, u, keas_trim, false, cmd, 2.0, 60.0);
+  std::printf("open loop, 60 s: h - cmd %.3g ft, KEAS - cmd %.3g kt\n", o.h - cmd, o.keas - keas_trim);
+  CHECK(std::fabs(o.h - cmd) > 10 * std::fabs(c.h - cmd) + 50.0);
 }

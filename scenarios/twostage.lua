@@ -1,5 +1,6 @@
 -- NASA's two-stage rocket (models/twostage, from its DAVE-ML files) launched east from
--- 28.5 deg N, 80.6 deg W along its pitch program, staging at 60 s; flown to 300 s (both
+-- 28.5 deg N, 80.6 deg W along its pitch program, separating 22.6 s after stage-1 burnout (at
+-- 60.0 s) onto the upper stage's own aerodynamic data; flown to 300 s (both
 -- stages burnt out at 37.4 s and 121.2 s). At the end the script computes the orbit from
 -- the inertial position and velocity (WGS-84 mu) and fails unless the perigee is above
 -- 100 km.

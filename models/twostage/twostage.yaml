@@ -6,25 +6,30 @@ doc: >
   twostage_aero.dml (the drag coefficient against total angle of attack; the other
   coefficients are left out: the attitude loop below holds the vehicle on its pitch
   program). The files are in SI; gains convert to the rigid body's slug, ft, lbf. Staging is
-  a `step` at T_STAGE: stage 1 fires until its 180,000 kg of fuel are used, stage 2 from
-  T_STAGE until its 80,000 kg are. Attitude: an ideal moment actuator, a PD loop on the Euler
+  an event: stage 1 fires until its 180,000 kg of fuel are used; T_COAST after that
+  burnout (a timer started by it) stage 1 separates: the inertia model's staged flag is
+  set, stage 2 fires until its 80,000 kg are used, and the drag comes from the upper
+  stage's own data set, twostage_stage2_aero.dml (illustrative, not NASA's). Attitude: an ideal moment actuator, a PD loop on the Euler
   pitch from the local geodetic frame against pitch_program.csv (a `time_table`), with
   roll and yaw rates damped. Rotating WGS-84 Earth, J2 gravity, 1962 U.S. Standard
   Atmosphere. Files copied unchanged from NASA (nasa/simupy-flight NESC_data/All_models).
 parameters:
-  T_STAGE: {value: 60.0, unit: s, doc: "staging time: stage 2 separates and ignites"}
+  T_COAST: {value: 22.6, unit: s, doc: "coast from stage-1 burnout to separation and stage-2 ignition"}
   WN: {value: 3.0, unit: rad/s, doc: "attitude loop natural frequency"}
   ZETA: {value: 0.8, unit: "-", doc: "attitude loop damping ratio"}
 blocks:
   # ---- staging and propellant -------------------------------------------------
-  - {name: staged, type: step, params: {time: T_STAGE}}
   - {name: cap1, type: constant, params: {value: 180000}}
+  - {name: burnt1, type: logic, inputs: [fuel1_left], params: {op: not}}
+  - {name: burnt1_r, type: switch, inputs: {cond: burnt1, a: one, b: zero}}
+  - {name: coast_s, type: integrator, inputs: {u: burnt1_r}}          # time since stage-1 burnout
+  - {name: t_coast, type: constant, params: {value: T_COAST}}
+  - {name: staged_b, type: compare, inputs: {a: coast_s, b: t_coast}, params: {op: ge}}
+  - {name: staged, type: switch, inputs: {cond: staged_b, a: one, b: zero}}
   - {name: cap2, type: constant, params: {value: 80000}}
   - {name: fuel1_left, type: compare, inputs: {a: used1_kg, b: cap1}, params: {op: lt}}
   - {name: fuel2_left, type: compare, inputs: {a: used2_kg, b: cap2}, params: {op: lt}}
   - {name: not_staged, type: logic, inputs: [staged_b], params: {op: not}}
-  - {name: staged_b, type: compare, inputs: {a: staged, b: half}, params: {op: gt}}
-  - {name: half, type: constant, params: {value: 0.5}}
   - {name: s1_b, type: logic, inputs: [fuel1_left, not_staged], params: {op: and}}
   - {name: s2_b, type: logic, inputs: [fuel2_left, staged_b], params: {op: and}}
   - {name: s1, type: switch, inputs: {cond: s1_b, a: one, b: zero}}
@@ -49,10 +54,17 @@ blocks:
   - {name: izz, type: gain, inputs: {u: inertia.XIZZ}, params: {k: 0.7375621492772654}}
   - {name: thrust_lbf, type: gain, inputs: {u: prop.thrust}, params: {k: 0.22480894309971047}}      # N -> lbf
   # ---- aerodynamics: drag along the air-relative velocity -----------------------
-  - name: aero
+  # Two data sets, the stack's and the upper stage's: staging switches from one to the other.
+  - name: aero1
     type: daveml
     params: {file: twostage_aero.dml}
     inputs: {alpha: body.alpha_deg, beta: body.beta_deg}
+  - name: aero2
+    type: daveml
+    params: {file: twostage_stage2_aero.dml}
+    inputs: {alpha: body.alpha_deg, beta: body.beta_deg}
+  - {name: cd, type: switch, inputs: {cond: staged_b, a: aero2.totalCoefficientOfDrag, b: aero1.totalCoefficientOfDrag}}
+  - {name: sref_m2, type: switch, inputs: {cond: staged_b, a: aero2.sref, b: aero1.sref}}
   - {name: atm, type: atmosphere_1962, inputs: {altitude_ft: body.height_gd_ft}}
   - name: airdata
     type: air_data
@@ -60,7 +72,7 @@ blocks:
     params: {RNREF: 9.84}
   - name: drag_lbf                      # qbar S CD, S in m^2 -> ft^2
     type: expression
-    inputs: {q: airdata.qbar_lbf_ft2, S: aero.sref, CD: aero.totalCoefficientOfDrag}
+    inputs: {q: airdata.qbar_lbf_ft2, S: sref_m2, CD: cd}
     params: {expr: "q*S*10.763910416709722*CD"}
   - {name: fx, type: expression, inputs: {T: thrust_lbf, D: drag_lbf, u: body.ub_ft_s, V: body.V_ft_s}, params: {expr: "T - (V > 0 ? D*u/V : 0)"}}
   - {name: fy, type: expression, inputs: {D: drag_lbf, v: body.vb_ft_s, V: body.V_ft_s}, params: {expr: "V > 0 ? -D*v/V : 0"}}

@@ -216,3 +216,20 @@ TEST_CASE("F-16 with its control laws (F16_control.dml): the autopilot holds a c
   std::printf("open loop, 60 s: h - cmd %.3g ft, KEAS - cmd %.3g kt\n", o.h - cmd, o.keas - keas_trim);
   CHECK(std::fabs(o.h - cmd) > 10 * std::fabs(c.h - cmd) + 50.0);
 }
+
+TEST_CASE("F-16 scenario: the autopilot climbs 200 ft and holds it", "[daveml][f16]") {
+  const fs::path out = fs::temp_directory_path() / ("arfds_f16ap_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  ScenarioOptions o;
+  o.out_dir = out;
+  o.quiet = true;
+  const auto r = run_scenario(fs::path(ARFDS_SOURCE_DIR) / "scenarios/f16_autopilot.lua", o);
+  INFO(r.error);
+  REQUIRE(r.exit_code == 0);  // the script fails unless the altitude is within 5 ft of the command
+  // The trim the scenario starts from is this test's (to the decimals it writes).
+  const auto u = trim(Diagram::load(kModel), kVd, kHd);
+  CHECK(u[0] == Approx(2.3533).margin(1e-4));
+  CHECK(u[1] == Approx(-0.7393).margin(1e-4));
+  CHECK(u[2] == Approx(12.234).margin(1e-3));
+  fs::remove_all(out);
+}

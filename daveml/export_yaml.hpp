@@ -19,8 +19,9 @@ struct ExportedFile {
 };
 
 // The files, in memory. Throws LoadError (naming the variable's line) for what a
-// diagram cannot say: table extrapolation, floor/ceiling/xor/infinity, a varID that is
-// not an identifier.
+// diagram cannot say: table extrapolation, interpolation other than linear, ungridded
+// tables, floor/ceiling/xor/infinity, a varID that is not an identifier. minValue /
+// maxValue become limiters (or min/max around an expression).
 std::vector<ExportedFile> to_yaml(const Model& m, const std::filesystem::path& out_dir);
 
 // Writes them: each to a temporary name first, renamed only once all are written, so a

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "daveml/export_yaml.hpp"
 #include "daveml/model.hpp"
@@ -78,4 +80,56 @@ TEST_CASE("arfds import daveml from the command line", "[daveml][import]") {
   CHECK(!fs::exists(dir / "out"));
   fs::remove_all(dir);
   fs::remove(dir.string() + ".log");
+}
+
+TEST_CASE("imported YAML keeps minValue / maxValue; ungridded and non-linear tables are refused", "[daveml][import]") {
+  const std::string head =
+      "<?xml version=\"1.0\"?>\n<DAVEfunc>\n<fileHeader name=\"t\"/>\n"
+      "<variableDef name=\"x\" varID=\"x\" units=\"nd\" minValue=\"-1\" maxValue=\"2\"><isInput/></variableDef>\n"
+      "<variableDef name=\"y\" varID=\"y\" units=\"nd\"><isInput/></variableDef>\n";
+  const std::string xml = head +
+      "<variableDef name=\"z\" varID=\"z\" units=\"nd\" maxValue=\"5\"><calculation><math><apply><plus/><ci>x</ci><ci>y</ci>"
+      "</apply></math></calculation><isOutput/></variableDef>\n"
+      "<variableDef name=\"w\" varID=\"w\" units=\"nd\" maxValue=\"15\"><isOutput/></variableDef>\n"
+      "<breakpointDef bpID=\"Y\"><bpVals>0 10</bpVals></breakpointDef>\n"
+      "<function name=\"f\"><independentVarRef varID=\"y\"/><dependentVarRef varID=\"w\"/><functionDefn><griddedTableDef>"
+      "<breakpointRefs><bpRef bpID=\"Y\"/></breakpointRefs><dataTable>0 20</dataTable></griddedTableDef></functionDefn></function>\n"
+      "<variableDef name=\"v\" varID=\"v\" units=\"nd\"><calculation><math><apply><times/><cn>3</cn><ci>x</ci>"
+      "</apply></math></calculation><isOutput/></variableDef>\n</DAVEfunc>\n";
+  const auto m = daveml::Model::parse(xml, "limits.dml");
+  const fs::path dir = scratch_dir("limits");
+  const auto d = Diagram::load(daveml::write_yaml(m, dir));
+  std::vector<double> s(m.scratch_size());
+  m.reset(s.data());
+  for (const auto& xy : {std::pair{1.0, 2.0}, {10.0, 1.0}, {-10.0, 1.0}, {1.0, 9.0}, {0.5, -3.0}}) {
+    Simulation sim(d);
+    sim.set_input(*d->find_signal("x"), xy.first);
+    sim.set_input(*d->find_signal("y"), xy.second);
+    sim.evaluate();
+    s[*m.find("x")] = xy.first;
+    s[*m.find("y")] = xy.second;
+    m.evaluate(s.data());
+    INFO("x = " << xy.first << ", y = " << xy.second);
+    for (const char* out : {"z", "w", "v"}) CHECK(sim.signal(out) == Approx(s[*m.find(out)]).epsilon(1e-14));
+  }
+  CHECK(m.variables()[*m.find("v")].min == -INFINITY);
+  fs::remove_all(dir);
+  // What the lookup block cannot read is refused, naming the variable.
+  auto refused = [&](const std::string& body) -> std::string {
+    try {
+      daveml::to_yaml(daveml::Model::parse(head + body + "</DAVEfunc>\n", "t.dml"), dir);
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  CHECK_THAT(refused("<variableDef name=\"u\" varID=\"u\"/>\n<ungriddedTableDef utID=\"U\"><dataPoint>0 1</dataPoint>"
+                     "<dataPoint>1 2</dataPoint></ungriddedTableDef>\n<function name=\"g\"><independentVarRef varID=\"y\"/>"
+                     "<dependentVarRef varID=\"u\"/><functionDefn><ungriddedTableRef utID=\"U\"/></functionDefn></function>\n"),
+             Catch::Contains("t.dml:6:") && Catch::Contains("'u'") && Catch::Contains("ungridded"));
+  CHECK_THAT(refused("<variableDef name=\"u\" varID=\"u\"/>\n<breakpointDef bpID=\"Y\"><bpVals>0 10</bpVals></breakpointDef>\n"
+                     "<function name=\"g\"><independentVarRef varID=\"y\" interpolate=\"floor\"/><dependentVarRef varID=\"u\"/>"
+                     "<functionDefn><griddedTableDef><breakpointRefs><bpRef bpID=\"Y\"/></breakpointRefs><dataTable>0 20</dataTable>"
+                     "</griddedTableDef></functionDefn></function>\n"),
+             Catch::Contains("t.dml:6:") && Catch::Contains("'u'") && Catch::Contains("linearly"));
 }

@@ -58,6 +58,7 @@ struct UngriddedTable {
   double lo[2] = {0, 0}, scale[2] = {1, 1};  // 2-D: x holds (input - lo) * scale
   double eval(const double* in) const;  // in[dims]; allocates nothing; O(points) in 2-D
 };
+constexpr std::size_t kMaxUngriddedPoints = 4096;  // two-input tables
 // pts: dims coordinates then the value, per point. Throws std::invalid_argument (two
 // points at one place, all points on a line).
 std::shared_ptr<const UngriddedTable> build_ungridded(std::vector<double> pts, std::size_t dims);

@@ -58,6 +58,11 @@ std::shared_ptr<const UngriddedTable> build_ungridded(std::vector<double> pts, s
   }
   if (n < 3 || !(hi[0] > lo[0]) || !(hi[1] > lo[1]))
     throw std::invalid_argument("a two-input ungridded table needs at least three points not on one line");
+  if (!std::isfinite(hi[0] - lo[0]) || !std::isfinite(hi[1] - lo[1]))
+    throw std::invalid_argument("the points' coordinates span more than a double holds");
+  if (n > kMaxUngriddedPoints)  // the triangulation at load is O(n^2), each evaluation O(n)
+    throw std::invalid_argument(std::to_string(n) + " points; at most " + std::to_string(kMaxUngriddedPoints) +
+                                " are supported in a two-input ungridded table");
   for (std::size_t k = 0; k < 2; ++k) u->lo[k] = lo[k], u->scale[k] = 1.0 / (hi[k] - lo[k]);
   std::vector<double> p(2 * (n + 3));
   for (std::size_t i = 0; i < n; ++i)

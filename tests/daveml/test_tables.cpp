@@ -190,6 +190,11 @@ TEST_CASE("ungridded tables: linear on the Delaunay triangulation, held at the h
              Catch::Contains("bad.dml:7:") && Catch::Contains("one line"));
   CHECK_THAT(message(ungridded("<dataPoint>0 0 1</dataPoint>\n<dataPoint>1 2</dataPoint>", two)),
              Catch::Contains("bad.dml:8:") && Catch::Contains("<dataPoint>") && Catch::Contains("2 coordinates and a value"));
+  CHECK_THAT(message(ungridded("<dataPoint>-1e308 0 1</dataPoint><dataPoint>1e308 1 2</dataPoint><dataPoint>0 2 2</dataPoint>", two)),
+             Catch::Contains("bad.dml:7:") && Catch::Contains("span"));
+  std::string many;
+  for (int i = 0; i < 4097; ++i) many += "<dataPoint>" + std::to_string(i % 64) + " " + std::to_string(i / 64) + " 0</dataPoint>";
+  CHECK_THAT(message(ungridded(many, two)), Catch::Contains("bad.dml:7:") && Catch::Contains("at most 4096"));
   CHECK_THAT(message(ungridded("<dataPoint>0 0 0 1</dataPoint>", two + "<independentVarRef varID=\"z\"/>")),
              Catch::Contains("bad.dml:7:") && Catch::Contains("3 inputs"));
   CHECK_THAT(message(ungridded("<dataPoint>0 1</dataPoint>", "\n<independentVarRef varID=\"x\" extrapolate=\"both\"/>")),

@@ -698,6 +698,7 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
             r.fail(ivar_nodes[k], "an ungridded table is interpolated linearly (on its triangulation); interpolate must be linear");
         }
         f.ungridded = r.ungridded(ut, f.inputs.size());
+        f.linear = false;
         if (defined_by[f.output] != 2) r.fail(n, "function without a dependentVarRef");
         m.tables_.push_back(std::move(f));
         continue;
@@ -707,6 +708,8 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
         r.fail(n, std::to_string(f.inputs.size()) + " independentVarRefs for a table of " +
                       std::to_string(f.table->dims()) + " dimensions");
       if (defined_by[f.output] != 2) r.fail(n, "function without a dependentVarRef");
+      for (std::size_t k = 0; k < f.inputs.size(); ++k)
+        if (f.interp[k] != Interp::Linear) f.linear = false;
       for (std::size_t k = 0; k < f.inputs.size(); ++k)
         if (f.interp[k] == Interp::CubicSpline) {
           if (f.inputs.size() != 1)
@@ -747,12 +750,14 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
   for (std::uint32_t v = 0; v < m.vars_.size(); ++v) visit(v);
   for (const auto v : order) {
     if (defined_by[v] == 2) {
-      m.steps_.push_back({true, static_cast<std::uint32_t>(table_of[v]), 0, v, m.vars_[v].min, m.vars_[v].max});
+      m.steps_.push_back({true, static_cast<std::uint32_t>(table_of[v]), 0, v, m.vars_[v].min, m.vars_[v].max,
+                          m.vars_[v].min > -kInf || m.vars_[v].max < kInf});
     } else {
       const auto start = static_cast<std::uint32_t>(m.tape_.size());
       m.tape_.insert(m.tape_.end(), calcs[v].begin(), calcs[v].end());
       m.max_depth_ = std::max(m.max_depth_, depth_of(calcs[v]));
-      m.steps_.push_back({false, start, static_cast<std::uint32_t>(calcs[v].size()), v, m.vars_[v].min, m.vars_[v].max});
+      m.steps_.push_back({false, start, static_cast<std::uint32_t>(calcs[v].size()), v, m.vars_[v].min, m.vars_[v].max,
+                          m.vars_[v].min > -kInf || m.vars_[v].max < kInf});
     }
   }
 
@@ -819,15 +824,9 @@ void Model::reset(double* scratch) const {
 }
 
 double Model::eval_table(const TableFunction& f, const double* vars, double* hints) const {
+  if (!f.linear) [[unlikely]] return eval_table_other(f, vars, hints);
   TableND::AxisPoint at[TableND::kMaxDims];
   const std::size_t nd = f.inputs.size();
-  if (f.ungridded) {
-    double in[2];
-    for (std::size_t k = 0; k < nd; ++k) in[k] = std::min(std::max(vars[f.inputs[k]], f.lo[k]), f.hi[k]);
-    for (std::size_t k = 0; k < nd; ++k)
-      if (std::isnan(vars[f.inputs[k]])) in[k] = vars[f.inputs[k]];
-    return f.ungridded->eval(in);
-  }
   for (std::size_t k = 0; k < nd; ++k) {
     double x = vars[f.inputs[k]];
     if (x < f.lo[k]) x = f.lo[k];  // the file's limits (NaN passes to the table: NaN out)
@@ -838,18 +837,48 @@ double Model::eval_table(const TableFunction& f, const double* vars, double* hin
     std::uint32_t h = static_cast<std::uint32_t>(hd);
     const bool outside = TableND::locate_hinted(b.data(), n, x, h, at[k]);
     hd = static_cast<double>(h);
+    if (outside && n >= 2) {  // the file's extrapolation: the end segment's line, continued
+      if (x < b[0] && f.extrap_lo[k]) at[k] = {0, (x - b[0]) / (b[1] - b[0])};
+      else if (x > b[n - 1] && f.extrap_hi[k]) at[k] = {n - 2, (x - b[n - 2]) / (b[n - 1] - b[n - 2])};
+    }
+  }
+  return f.table->eval_located(at);
+}
+
+// Ungridded tables, and gridded ones with an input not interpolated linearly.
+double Model::eval_table_other(const TableFunction& f, const double* vars, double* hints) const {
+  TableND::AxisPoint at[TableND::kMaxDims];
+  const std::size_t nd = f.inputs.size();
+  if (f.ungridded) {
+    double in[2];
+    for (std::size_t k = 0; k < nd; ++k) {
+      const double x = vars[f.inputs[k]];
+      in[k] = x < f.lo[k] ? f.lo[k] : x > f.hi[k] ? f.hi[k] : x;  // NaN passes: NaN out
+    }
+    return f.ungridded->eval(in);
+  }
+  for (std::size_t k = 0; k < nd; ++k) {
+    double x = vars[f.inputs[k]];
+    if (x < f.lo[k]) x = f.lo[k];
+    if (x > f.hi[k]) x = f.hi[k];
+    const std::vector<double>& b = f.table->breakpoints(k);
+    const std::size_t n = b.size();
+    double& hd = hints[f.hint_slot + k];
+    std::uint32_t h = static_cast<std::uint32_t>(hd);
+    const bool outside = TableND::locate_hinted(b.data(), n, x, h, at[k]);
+    hd = static_cast<double>(h);
     const Interp how = f.interp[k];
     if (how == Interp::Linear) {
-      if (outside && n >= 2) {  // the file's extrapolation: the end segment's line, continued
+      if (outside && n >= 2) {
         if (x < b[0] && f.extrap_lo[k]) at[k] = {0, (x - b[0]) / (b[1] - b[0])};
         else if (x > b[n - 1] && f.extrap_hi[k]) at[k] = {n - 2, (x - b[n - 2]) / (b[n - 1] - b[n - 2])};
       }
-    } else if (how == Interp::CubicSpline) {
+    } else if (how == Interp::CubicSpline) {  // one-dimensional tables only (checked at load)
       if (n < 2 || std::isnan(at[k].frac)) return f.table->eval_located(at);
       const std::size_t i = at[k].index;
-      const double A = 1.0 - std::min(std::max(at[k].frac, 0.0), 1.0), B = 1.0 - A, h = b[i + 1] - b[i];
+      const double A = 1.0 - std::min(std::max(at[k].frac, 0.0), 1.0), B = 1.0 - A, hi = b[i + 1] - b[i];
       const double* y = f.table->values().data();
-      return A * y[i] + B * y[i + 1] + ((A * A * A - A) * f.spline_m[i] + (B * B * B - B) * f.spline_m[i + 1]) * h * h / 6.0;
+      return A * y[i] + B * y[i + 1] + ((A * A * A - A) * f.spline_m[i] + (B * B * B - B) * f.spline_m[i + 1]) * hi * hi / 6.0;
     } else {  // a breakpoint's value: frac 0 or 1 (extrapolation does not apply)
       double& fr = at[k].frac;
       if (!std::isnan(fr)) {
@@ -869,9 +898,10 @@ void Model::evaluate(double* scratch) const {
   for (const std::uint32_t i : limited_inputs_)  // minValue / maxValue (NaN passes)
     scratch[i] = scratch[i] < vars_[i].min ? vars_[i].min : scratch[i] > vars_[i].max ? vars_[i].max : scratch[i];
   for (const Step& s : steps_) {
-    const double y = s.table ? eval_table(tables_[s.index], scratch, hints)
-                             : run_tape(tape_.data() + s.index, s.n, scratch, stack);
-    scratch[s.dest] = y < s.min ? s.min : y > s.max ? s.max : y;
+    double y = s.table ? eval_table(tables_[s.index], scratch, hints)
+                       : run_tape(tape_.data() + s.index, s.n, scratch, stack);
+    if (s.limited) [[unlikely]] y = y < s.min ? s.min : y > s.max ? s.max : y;
+    scratch[s.dest] = y;
   }
 }
 

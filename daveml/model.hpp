@@ -72,6 +72,7 @@ struct TableFunction {
   std::vector<std::uint8_t> extrap_lo, extrap_hi;  // linear extrapolation allowed below/above
   std::uint32_t output = 0;
   std::vector<Interp> interp;         // per axis
+  bool linear = true;                 // gridded, every axis Linear (the fast path)
   std::vector<double> spline_m;       // CubicSpline: second derivative at each breakpoint
   std::shared_ptr<const UngriddedTable> ungridded;  // set instead of `table` for one
   std::uint32_t hint_slot = 0;  // first of its inputs.size() search hints in the scratch array
@@ -121,8 +122,10 @@ class Model {
     std::uint32_t n;      // tape length
     std::uint32_t dest;
     double min, max;      // the variable's minValue / maxValue
+    bool limited;         // either is finite
   };
   double eval_table(const TableFunction& f, const double* vars, double* hints) const;
+  double eval_table_other(const TableFunction& f, const double* vars, double* hints) const;
 
   std::string file_, title_;
   std::vector<Variable> vars_;

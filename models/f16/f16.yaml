@@ -8,8 +8,8 @@ doc: >
   and power lever are run parameters (FCS = 0) or the outputs of NASA's control laws,
   F16_control.dml (FCS = 1): LQR stability augmentation (SAS_ON) and the autopilot holding
   altitude, equivalent airspeed and course (AP_ON), fed back the air data, Euler angles
-  relative to the local geodetic frame and body rates relative to the Earth. Rotating WGS-84 Earth, J2 gravity, 1962 U.S. Standard
-  Atmosphere, still air; initial state from the body.ic_* parameters. Files copied unchanged
+  relative to the local geodetic frame and body rates relative to the Earth. Rotating
+  WGS-84 Earth, J2 gravity, 1962 U.S. Standard Atmosphere, still air; initial state from the body.ic_* parameters. Files copied unchanged
   from NASA (nasa/simupy-flight NESC_data/All_models).
 parameters:
   EL_DEG: {value: 0.0, unit: deg, doc: "elevator, trailing edge down positive"}

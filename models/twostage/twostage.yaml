@@ -12,7 +12,7 @@ doc: >
   stage's own data set, twostage_stage2_aero.dml (illustrative, not NASA's). Attitude: an ideal moment actuator, a PD loop on the Euler
   pitch from the local geodetic frame against pitch_program.csv (a `time_table`), with
   roll and yaw rates damped. Rotating WGS-84 Earth, J2 gravity, 1962 U.S. Standard
-  Atmosphere. Files copied unchanged from NASA (nasa/simupy-flight NESC_data/All_models).
+  Atmosphere. NASA's three files copied unchanged (nasa/simupy-flight NESC_data/All_models).
 parameters:
   T_COAST: {value: 22.6, unit: s, doc: "coast from stage-1 burnout to separation and stage-2 ignition"}
   WN: {value: 3.0, unit: rad/s, doc: "attitude loop natural frequency"}

@@ -154,6 +154,18 @@ TEST_CASE("ungridded tables: linear on the Delaunay triangulation, held at the h
   Eval pl(ungridded(pts, "<independentVarRef varID=\"x\"/><independentVarRef varID=\"y\"/>"));
   for (const auto& q : {std::array<double, 2>{1.0, 1.0}, {2.5, 0.3}, {3.0, 2.0}, {0.5, 1.5}, {2.0, 1.2}})
     CHECK(pl(q[0], q[1]) == Approx(plane(q[0], q[1])).margin(1e-5));  // the points are written to 6 decimals
+  // Points on a regular 6 x 5 grid (every four neighbours on one circle, the degenerate case
+  // of a Delaunay triangulation): the plane again, anywhere inside, no hole.
+  std::string grid;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 5; ++j)
+      grid += "<dataPoint>" + std::to_string(0.5 * i) + " " + std::to_string(0.25 * j) + " " +
+              std::to_string(plane(0.5 * i, 0.25 * j)) + "</dataPoint>";
+  Eval g(ungridded(grid, "<independentVarRef varID=\"x\"/><independentVarRef varID=\"y\"/>"));
+  for (int k = 0; k <= 40; ++k) {
+    const double a = 2.5 * k / 40.0, b = 1.0 * ((k * 7) % 41) / 40.0;
+    CHECK(g(a, b) == Approx(plane(a, b)).margin(1e-5));
+  }
   // A unit square, 1 at (1, 1), 0 at the other corners, 0.5 at the centre: the triangulation
   // is the four triangles about the centre; values by hand from barycentric weights.
   const std::string sq =

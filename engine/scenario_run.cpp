@@ -535,7 +535,11 @@ bool ScenarioRun::check_stops(RunResult& r) {
   return true;
 }
 
-RunResult ScenarioRun::go(double t_max) {
+RunResult ScenarioRun::go(double t_max) { return operate(t_max, -1, false); }
+
+RunResult ScenarioRun::advance(double t_max, std::int64_t max_steps) { return operate(t_max, max_steps, true); }
+
+RunResult ScenarioRun::operate(double t_max, std::int64_t max_steps, bool pause_at_limit) {
   if (finished_) throw RunError("run '" + name_ + "' has finished; make a new run with model:run{}");
   if (in_go_) throw RunError("run:go() called from inside one of its own commands");
   if (std::isnan(t_max)) throw RunError("go(t_max): t_max must be a number");
@@ -552,18 +556,25 @@ RunResult ScenarioRun::go(double t_max) {
   for (std::size_t i = 0; i < reported_.size(); ++i) add(reported_[i], reported_names_[i]);
   for (const auto& s : stops_)
     for (const auto& t : s.terms) add(t.signal, t.signal_name);
-  cur_.assign(chosen_.size(), 0.0);
-  prev_.assign(chosen_.size(), 0.0);
-  tmp_.assign(chosen_.size(), 0.0);
-  step_cur_.assign(step_ids_.size(), 0.0);
-  step_prev_.assign(step_ids_.size(), 0.0);
+  // Resuming a paused run: cur_ holds the chosen signals at this check (taken before its
+  // commands, as the next crossing's interpolation needs); again if a stop added signals.
+  bool resume = paused_;
+  paused_ = false;
+  if (!resume || cur_.size() != chosen_.size()) {
+    cur_.assign(chosen_.size(), 0.0);
+    prev_.assign(chosen_.size(), 0.0);
+    tmp_.assign(chosen_.size(), 0.0);
+    step_cur_.assign(step_ids_.size(), 0.0);
+    step_prev_.assign(step_ids_.size(), 0.0);
+    if (resume) gather(cur_);
+  }
 
   RunResult r;
   bool have_good = false;  // prev_ holds the chosen signals at t_good (a finite state)
   double t_good = 0.0;
   try {
     if (!sim_.started()) reset();
-    sim_.evaluate();
+    if (!resume) sim_.evaluate();  // paused: the outputs are the current state's already
     evaluated_ = true;
     const double h = sim_.context().h;
     const auto fs3 = diagram().find_param("FS3");
@@ -575,6 +586,11 @@ RunResult ScenarioRun::go(double t_max) {
     const double tol = 1e-6 * h;
     for (;;) {
       const double t = sim_.time();
+      // A paused run's check at t is done (advance()): carry on after its commands.
+      if (resume) {
+        resume = false;
+        goto resumed;
+      }
       gather(cur_);
       if (!step_ids_.empty()) gather_steps(step_cur_);
       if (check_stops(r)) break;
@@ -629,8 +645,22 @@ RunResult ScenarioRun::go(double t_max) {
         }
       }
       if (hooks_ && hooks_->between_steps && !stop_requested_) hooks_->between_steps(*this);
+    resumed:
       const bool user_quit = !stop_requested_ && t + h <= t_max + tol && single && !hooks_->prompt(*this);
       if (user_quit) stop("user");
+      if (pause_at_limit && !stop_requested_ && !(hooks_ && hooks_->check_only)) {
+        const bool by_steps = max_steps >= 0 && sim_.steps_taken() - n0 >= max_steps;
+        if (by_steps || t + h > t_max + tol) {
+          r.stop_reason = by_steps ? "steps" : "t_max";
+          r.t_s = t;
+          for (std::size_t i = 0; i < chosen_.size(); ++i) r.values.emplace_back(chosen_names_[i], cur_[i]);
+          r.steps = sim_.steps_taken();
+          r.paused = true;
+          paused_ = true;
+          in_go_ = false;
+          return r;
+        }
+      }
       // The run ends at the last step not after t_max.
       if (stop_requested_ || t + h > t_max + tol || (hooks_ && hooks_->check_only)) {
         r.stop_reason = stop_requested_ ? stop_reason_ : (hooks_ && hooks_->check_only) ? "check" : "t_max";

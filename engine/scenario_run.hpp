@@ -85,6 +85,7 @@ struct RunResult {
   std::vector<std::pair<std::string, double>> values;  // chosen signals at t_s
   // Tables looked up outside their breakpoints (Block::summarize of every block).
   std::vector<Finding> table_clamps;
+  bool paused = false;  // advance() reached its limit: the run goes on at the next go()/advance()
   std::string to_json() const;
 };
 
@@ -191,6 +192,15 @@ class ScenarioRun {
   // files are committed too (rows up to the last finite state, a `fault`
   // event, manifest stop_reason "fault" and "fault": message), then it rethrows.
   RunResult go(double t_max_s);
+  // Operate as go() does, but at the limit -- the last step not after t_max_s, or
+  // max_steps steps from here when max_steps >= 0 -- pause instead of finishing: the
+  // check at that time is done (stop conditions, row, commands), no stop event, no
+  // closing row, the files stay open (stop_reason "t_max" or "steps", paused = true).
+  // The next go() or advance() carries on with the next step, as one go() would have
+  // (the same rows, commands and crossings; one "operate" event per call). A stop
+  // condition, stop() or a fault ends the run as in go().
+  RunResult advance(double t_max_s, std::int64_t max_steps = -1);
+  bool paused() const { return paused_; }
   bool finished() const { return finished_; }
   bool has_stop_conditions() const { return !stops_.empty(); }
   double time() const { return sim_.time(); }
@@ -302,6 +312,8 @@ class ScenarioRun {
   bool finished_ = false;
   bool evaluated_ = false;  // block outputs computed (hold() or go()): get() may read them
   bool in_go_ = false;
+  bool paused_ = false;  // advance() stopped at its limit: the check at time() is done
+  RunResult operate(double t_max_s, std::int64_t max_steps, bool pause_at_limit);
 };
 
 }  // namespace arfds

@@ -94,6 +94,7 @@ struct CaseRunner::Impl {
   int study_ref = LUA_NOREF;
   Tracker tracker;
   double case_time_limit_s = 0.0;
+  std::function<bool()> cancelled;
   ~Impl() {
     if (L) lua_close(L);
   }
@@ -112,7 +113,10 @@ CaseRunner::CaseRunner(const fs::path& script, const fs::path& work_dir, const M
   h.paths.out_dir = fs::canonical(work_dir);
   h.final_out = h.paths.out_dir;
   h.models = models;
-  h.hooks.progress = [this](const ScenarioRun& r) { p_->tracker.observe(r); };
+  h.hooks.progress = [this](const ScenarioRun& r) {
+    if (p_->cancelled && p_->cancelled()) throw RunError("interrupted");
+    p_->tracker.observe(r);
+  };
   p_->L = new_sandboxed_state(h.paths);
   lua_State* L = p_->L;
   open_arfds_api(L, &h);
@@ -138,6 +142,8 @@ CaseRunner::CaseRunner(const fs::path& script, const fs::path& work_dir, const M
 CaseRunner::~CaseRunner() = default;
 
 void CaseRunner::set_case_time_limit(double seconds) { p_->case_time_limit_s = seconds; }
+
+void CaseRunner::set_cancel(std::function<bool()> cancelled) { p_->cancelled = std::move(cancelled); }
 
 const ModelMap& CaseRunner::models() const { return p_->host.models; }
 

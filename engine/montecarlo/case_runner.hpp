@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -53,6 +54,8 @@ class CaseRunner {
   // Wall-clock limit per case, seconds (0 = none): past it the case is a failed row
   // ("error: ... time limit of S s reached"), and the study goes on.
   void set_case_time_limit(double seconds);
+  // Polled between steps: true ends the case being flown with an error ("interrupted").
+  void set_cancel(std::function<bool()> cancelled);
 
  private:
   struct Impl;

@@ -143,6 +143,7 @@ StudyOutcome run_study(const StudyOptions& o, Distributed* dist) {
     fs::create_directories(dir);
     probe = std::make_unique<CaseRunner>(o.script, work / "w0", ModelMap{}, o.quiet);
     probe->set_case_time_limit(o.case_time_limit_s);
+    probe->set_cancel(o.cancelled);
     spec = probe->read_spec();
     id = identity(o.script, spec, o.runs, o.seed);
     if (fs::exists(dir / "study.json")) {
@@ -226,14 +227,16 @@ StudyOutcome run_study(const StudyOptions& o, Distributed* dist) {
         if (w > 0) {
           own = std::make_unique<CaseRunner>(o.script, work / ("w" + std::to_string(w)), probe->models(), true);
           own->set_case_time_limit(o.case_time_limit_s);
+          own->set_cancel(o.cancelled);
           r = own.get();
         }
         for (;;) {
           const std::size_t i = next++;
-          if (i >= pending.size()) break;
+          if (i >= pending.size() || (o.cancelled && o.cancelled())) break;
           const std::uint64_t k = pending[i];
           const fs::path hist = o.keep_history.count(k) ? dir / "history" / run_name(k) : fs::path();
           Row row = r->run(spec, o.seed, k, hist);
+          if (o.cancelled && o.cancelled()) break;  // a case cut short is no result
           journal.append(row);
           if (!row.ok) ++failures;
           {
@@ -270,6 +273,7 @@ StudyOutcome run_study(const StudyOptions& o, Distributed* dist) {
     fs::remove(dir / ".work", ec);  // only when empty (other processes may be working)
   }
   out.ran = finished;
+  if (o.cancelled && o.cancelled()) return fail_all(130, "interrupted");
   local_err = worker_error.empty() ? 0 : 1;
   if (dist && dist->max(local_err)) return fail_all(1, worker_error.empty() ? "another rank failed" : worker_error);
   if (local_err) return fail_all(1, worker_error);

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <set>
 #include <string>
@@ -28,6 +29,10 @@ struct StudyOptions {
   // Wall clock per case, seconds; 0 = none. A case past it is a failed row.
   static constexpr double kDefaultCaseTimeLimitSeconds = 600.0;
   double case_time_limit_s = kDefaultCaseTimeLimitSeconds;
+  // Polled between steps and between cases (any thread): true stops the study -- the
+  // cases in flight are dropped (not journaled), no result files are written, and the
+  // outcome is exit_code 130, error "interrupted". The journal keeps the finished rows.
+  std::function<bool()> cancelled;
 };
 
 struct StudyOutcome {

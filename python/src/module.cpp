@@ -135,20 +135,17 @@ pyb::dict scenario(const std::filesystem::path& script, const std::filesystem::p
   o.out_dir = out;
   o.quiet = quiet;
   o.time_limit_s = time_limit_s;
-  const bool watch = pyb::module_::import("threading").attr("current_thread")().is(
-                         pyb::module_::import("threading").attr("main_thread")()) &&
-                     pyb::module_::import("signal").attr("getsignal")(SIGINT).is(
-                         pyb::module_::import("signal").attr("default_int_handler"));
   // Ctrl-C: the run being flown stops between two steps (the script fails with that error).
-  o.hooks.progress = [watch](const ScenarioRun&) {
-    if (watch && arfds::py::sigint_tripped()) throw RunError("interrupted (SIGINT)");
+  arfds::py::SigintWatchScope scope(arfds::py::watch_sigint());
+  o.hooks.progress = [&scope](const ScenarioRun&) {
+    if (scope.tripped()) throw RunError("interrupted (SIGINT)");
   };
   ScenarioOutcome r;
   {
-    arfds::py::SigintWatchScope scope(watch);
     pyb::gil_scoped_release nogil;
     r = run_scenario(script, o);
   }
+  if (scope.tripped()) arfds::py::raise_keyboard_interrupt();  // the script failed; no output kept
   pyb::dict d;
   d["exit_code"] = r.exit_code;
   d["error"] = r.error;
@@ -156,7 +153,7 @@ pyb::dict scenario(const std::filesystem::path& script, const std::filesystem::p
   d["results_json"] = r.results_json;
   d["out_dir"] = r.out_dir.string();
   d["partial_output"] = r.partial_output;
-  d["interrupted"] = watch && arfds::py::sigint_tripped();
+  d["interrupted"] = scope.tripped();
   pyb::list runs;
   for (const auto& s : r.runs) {
     pyb::dict x;
@@ -192,11 +189,15 @@ pyb::dict montecarlo(const std::filesystem::path& script, std::uint64_t runs, st
   o.quiet = quiet;
   for (auto k : o.only)
     if (k >= runs) throw pyb::value_error("montecarlo: only=" + std::to_string(k) + " is not a run index (0 .. runs-1)");
+  // Ctrl-C: the cases in flight stop between two steps, the workers end, no result files.
+  arfds::py::SigintWatchScope scope(arfds::py::watch_sigint());
+  if (scope.on()) o.cancelled = [&scope] { return scope.tripped(); };
   mc::StudyOutcome r;
   {
     pyb::gil_scoped_release nogil;
     r = mc::run_study(o, nullptr);
   }
+  if (scope.tripped()) arfds::py::raise_keyboard_interrupt();
   pyb::dict d;
   d["exit_code"] = r.exit_code;
   d["error"] = r.error;
@@ -259,8 +260,12 @@ PYBIND11_MODULE(_arfds, m) {
       .def_property_readonly("name", &PyRun::name)
       .def_property_readonly("time", &PyRun::time, "The run's time now (s).")
       .def_property_readonly("started", &PyRun::started, "Reset (initial conditions computed) yet?")
-      .def_property_readonly("finished", &PyRun::finished, "go() has ended (a run flies once).")
-      .def_property_readonly("result", &PyRun::result, "The Result of go() (None before).")
+      .def_property_readonly("finished", &PyRun::finished,
+                             "The run has ended: a stop condition, stop(), Ctrl-C, a fault, or finish().")
+      .def_property_readonly("paused", &PyRun::paused,
+                             "go() or step() reached its limit: the run carries on at the next go() or step().")
+      .def_property_readonly("result", &PyRun::result,
+                             "The run's Result as it is now (None before it has flown): the history so far while paused.")
       .def("record", &PyRun::record, pyb::arg("signals"), pyb::arg("every") = pyb::none(),
            "record(signals, every=None)\n\nKeep these signals' history. every: None = the model's CNGRATE/OFTEN\n"
            "schedule (else every step), 0 = every step, dt > 0 = at multiples of dt s.")
@@ -299,12 +304,17 @@ PYBIND11_MODULE(_arfds, m) {
       .def("reset", &PyRun::reset, "reset(): the run's start: initial conditions computed, nothing integrated.")
       .def("hold", &PyRun::hold, "hold(): evaluate every output at the current state (resets first if needed).")
       .def("step", &PyRun::step, pyb::arg("n") = 1,
-           "step(n=1): before go(), integrate n steps from the current state with no commands, stop conditions\n"
-           "or recording (a manual advance, as in hold); go() then carries on from there.")
+           "step(n=1)\n\nOperate n steps, as go() does (commands, stop conditions, recording), then pause. go() and\n"
+           "step() carry on from there: any sequence of them flies the run one go() would (the same history).\n"
+           "Returns None (run.result builds the Result when asked).")
       .def("go", &PyRun::go, pyb::arg("t_max"),
-           "go(t_max) -> Result\n\nOperate until a stop condition, stop(), or the last step not after t_max s.\n"
-           "Releases the GIL (other threads may fly other runs); Ctrl-C stops it between two steps and raises\n"
-           "KeyboardInterrupt (run.result holds the history so far). A NaN/Inf raises RunFault.")
+           "go(t_max) -> Result\n\nOperate until a stop condition, stop(), or the last step not after t_max s. At t_max the\n"
+           "run pauses (run.paused): go() or step() again carries on, finish() ends it (the files of out=).\n"
+           "Releases the GIL (other threads may fly other runs); Ctrl-C, in any thread, stops it between two\n"
+           "steps and raises KeyboardInterrupt (run.result holds the history so far). A NaN/Inf raises RunFault.")
+      .def("finish", &PyRun::finish,
+           "finish() -> Result\n\nEnd a paused run at its current time, as a go() ending there would: the stop event\n"
+           "('t_max'), the last row, and the files of out= written. On a finished run: its Result.")
       .def("__repr__", [](const PyRun& r) { return "<arfds.Run '" + r.name() + "' t=" + std::to_string(r.time()) + " s>"; });
 
   m.def("_run_scenario", &scenario, pyb::arg("script"), pyb::arg("out"), pyb::arg("quiet"), pyb::arg("time_limit"));

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <csignal>
 #include <exception>
+#include <limits>
 #include <mutex>
 
 #include "engine/error.hpp"
@@ -16,50 +17,82 @@ namespace arfds::py {
 
 namespace {
 
-// ---- SIGINT during go() -------------------------------------------------------------------
+// ---- SIGINT during engine work -------------------------------------------------------------
 // Python's own SIGINT handler only notes the signal; the Python code that raises
-// KeyboardInterrupt cannot run while go() holds no GIL. While a go() runs on the main thread,
-// this handler takes SIGINT instead: it sets a flag the run checks between steps (the
-// progress hook), the run stops at that check, the previous handler is put back and the
-// signal handed to Python (PyErr_SetInterruptEx), which raises KeyboardInterrupt.
-std::atomic<bool> g_sigint{false};
+// KeyboardInterrupt runs in the main thread, and not while it waits for the engine with the
+// GIL released. While any engine work watches (a go(), step(), run_scenario() or
+// montecarlo(), in any thread), this handler takes SIGINT: it counts it -- the work polls the
+// count between steps and stops. When the main thread is itself in such work, that work hands
+// the signal to Python when it has stopped (raise_keyboard_interrupt), so that no Python
+// command it calls meanwhile is interrupted; otherwise the handler calls the one it replaced
+// (Python's) at once, and the main thread raises KeyboardInterrupt as usual.
+std::atomic<std::uint64_t> g_sigints{0};
+std::atomic<int> g_main_watchers{0};
 std::mutex g_sig_mutex;
 struct sigaction g_old_action;
 int g_watchers = 0;
 
-extern "C" void on_sigint(int) { g_sigint.store(true, std::memory_order_relaxed); }
+extern "C" void on_sigint(int sig, siginfo_t* info, void* ctx) {
+  g_sigints.fetch_add(1, std::memory_order_relaxed);
+  if (g_main_watchers.load(std::memory_order_relaxed) > 0) return;
+  const struct sigaction& o = g_old_action;
+  if (o.sa_flags & SA_SIGINFO) {
+    if (o.sa_sigaction) o.sa_sigaction(sig, info, ctx);
+  } else if (o.sa_handler != SIG_DFL && o.sa_handler != SIG_IGN && o.sa_handler) {
+    o.sa_handler(sig);
+  }
+}
 
 }  // namespace
 
+static bool in_main_thread() {
+  auto threading = pyb::module_::import("threading");
+  return threading.attr("current_thread")().is(threading.attr("main_thread")());
+}
+
 SigintWatchScope::SigintWatchScope(bool on) : on_(on) {
-    if (!on_) return;
-    std::lock_guard<std::mutex> lock(g_sig_mutex);
-    if (g_watchers++ == 0) {
-      g_sigint.store(false);
-      struct sigaction a {};
-      a.sa_handler = on_sigint;
-      a.sa_flags = SA_RESTART;  // other threads' system calls carry on
-      sigemptyset(&a.sa_mask);
-      sigaction(SIGINT, &a, &g_old_action);
-    }
+  if (!on_) return;
+  main_ = in_main_thread();
+  std::lock_guard<std::mutex> lock(g_sig_mutex);
+  start_ = g_sigints.load();
+  if (main_) ++g_main_watchers;
+  if (g_watchers++ == 0) {
+    sigaction(SIGINT, nullptr, &g_old_action);
+    struct sigaction a {};
+    a.sa_sigaction = on_sigint;
+    // The flags of the handler replaced (Python's: no SA_RESTART, so a blocking call in the
+    // main thread returns EINTR and Python sees the signal).
+    a.sa_flags = (g_old_action.sa_flags & ~SA_RESETHAND) | SA_SIGINFO;
+    sigemptyset(&a.sa_mask);
+    sigaction(SIGINT, &a, nullptr);
+  }
 }
 
 SigintWatchScope::~SigintWatchScope() {
-    if (!on_) return;
-    std::lock_guard<std::mutex> lock(g_sig_mutex);
-    if (--g_watchers == 0) sigaction(SIGINT, &g_old_action, nullptr);
+  if (!on_) return;
+  std::lock_guard<std::mutex> lock(g_sig_mutex);
+  if (main_) --g_main_watchers;
+  if (--g_watchers == 0) sigaction(SIGINT, &g_old_action, nullptr);
 }
 
-namespace {
+bool SigintWatchScope::tripped() const { return on_ && g_sigints.load(std::memory_order_relaxed) != start_; }
 
-// The main thread, with Python's default SIGINT handler (KeyboardInterrupt) in place: a
-// handler the user set to ignore or to a function of theirs is left alone.
 bool watch_sigint() {
-  auto threading = pyb::module_::import("threading");
-  if (!threading.attr("current_thread")().is(threading.attr("main_thread")())) return false;
   auto signal = pyb::module_::import("signal");
   return signal.attr("getsignal")(SIGINT).is(signal.attr("default_int_handler"));
 }
+
+void raise_keyboard_interrupt() {
+  if (in_main_thread()) {
+    // The signal, handed to Python: its handler raises KeyboardInterrupt here.
+    PyErr_SetInterruptEx(SIGINT);
+    if (PyErr_CheckSignals() != 0) throw pyb::error_already_set();
+  }
+  PyErr_SetNone(PyExc_KeyboardInterrupt);
+  throw pyb::error_already_set();
+}
+
+namespace {
 
 double finite_arg(pyb::handle v, const std::string& what) {
   if (!PyFloat_Check(v.ptr()) && !PyLong_Check(v.ptr()) && !PyBool_Check(v.ptr()))
@@ -70,8 +103,6 @@ double finite_arg(pyb::handle v, const std::string& what) {
 }
 
 }  // namespace
-
-bool sigint_tripped() { return g_sigint.load(std::memory_order_relaxed); }
 
 PyRun::PyRun(std::shared_ptr<const Diagram> d, std::string name)
     : run_(std::make_unique<ScenarioRun>(std::move(d), std::move(name))) {
@@ -84,7 +115,10 @@ PyRun::PyRun(std::shared_ptr<const Diagram> d, std::string name)
     events_.push_back(Event{t, kind, text, values});
   };
   hooks_.progress = [this](const ScenarioRun&) {
-    if (main_thread_ && g_sigint.load(std::memory_order_relaxed)) run_->stop("interrupted");
+    if (watch_ && watch_->tripped()) {
+      interrupted_ = true;
+      run_->stop("interrupted");
+    }
   };
   run_->set_hooks(&hooks_);
 }
@@ -273,27 +307,74 @@ void PyRun::reset() {
 
 void PyRun::hold() {
   if (run_->finished()) throw RunError("run '" + name() + "' has finished; make a new run with model.run()");
+  if (run_->paused()) return;  // operate paused at a check: the outputs are the current state's
   pyb::gil_scoped_release nogil;
   run_->hold();
 }
 
 void PyRun::step(long n) {
   if (n < 0) throw pyb::value_error("step(n): n must be >= 0");
-  if (flying_) throw RunError("run '" + name() + "': step() from inside go()");
-  if (run_->finished()) throw RunError("run '" + name() + "' has finished; make a new run with model.run()");
-  pyb::gil_scoped_release nogil;
-  if (!run_->sim().started()) run_->reset();
-  run_->sim().evaluate();
-  for (long i = 0; i < n; ++i) {
-    run_->sim().step();
-    run_->sim().evaluate();
-  }
+  operate(std::numeric_limits<double>::infinity(), n, false);
 }
 
-pyb::object PyRun::make_result(bool interrupted) {
+pyb::object PyRun::go(double t_max) {
+  if (std::isnan(t_max)) throw pyb::value_error("go(t_max): t_max must be a number, not NaN");
+  operate(t_max, -1, false);
+  return result();
+}
+
+pyb::object PyRun::finish() {
+  if (run_->finished()) return result();
+  if (!run_->paused()) throw RunError("run '" + name() + "': finish() ends a run that go() or step() paused; it has not flown");
+  operate(run_->time(), -1, true);
+  return result();
+}
+
+pyb::object PyRun::result() {
+  if (result_.is_none() && (run_->paused() || run_->finished())) result_ = make_result(run_->finished());
+  return result_;
+}
+
+pyb::dict PyRun::summary_of(const RunResult& r) const {
+  pyb::dict s;
+  s["run"] = name();
+  s["interrupted"] = interrupted_;
+  s["stop_reason"] = r.stop_reason;
+  s["paused"] = r.paused;
+  s["t"] = r.t_s;
+  s["interpolated"] = r.interpolated;
+  s["steps"] = r.steps;
+  s["overruns"] = r.overruns;
+  pyb::dict vals;
+  for (const auto& [k, v] : r.values) vals[pyb::str(k)] = v;
+  s["values"] = vals;
+  if (r.paused) {
+    s["table_clamps"] = pyb::none();  // counted when the run ends
+  } else {
+    pyb::list clamps;
+    for (const auto& f : r.table_clamps) clamps.append(describe_finding(f));
+    s["table_clamps"] = clamps;
+  }
+  return s;
+}
+
+// The Result of the run as it is now. A finished run's rows are handed over (no copy); a
+// paused run's are copied, with the current state's row last when the schedule has none at
+// this time (as a run ending here would have it); the run's own rows go on unchanged.
+pyb::object PyRun::make_result(bool final) {
   const std::size_t ncols = 1 + rec_names_.size();
-  auto* data = new std::vector<double>(std::move(rows_));
-  rows_.clear();
+  std::vector<double>* data;
+  if (final) {
+    data = new std::vector<double>(std::move(rows_));
+    rows_.clear();
+  } else {
+    data = new std::vector<double>(rows_);
+    const bool due = !rec_names_.empty() && (data->empty() || (*data)[data->size() - ncols] < last_.t_s);
+    if (due && last_.values.size() >= rec_names_.size()) {
+      data->push_back(last_.t_s);
+      for (std::size_t i = 0; i < rec_names_.size(); ++i) data->push_back(last_.values[i].second);
+    }
+  }
   pyb::capsule owner(data, [](void* p) { delete static_cast<std::vector<double>*>(p); });
   const auto nrows = static_cast<pyb::ssize_t>(data->size() / ncols);
   pyb::array_t<double> arr({nrows, static_cast<pyb::ssize_t>(ncols)},
@@ -312,69 +393,56 @@ pyb::object PyRun::make_result(bool interrupted) {
     for (const auto& [k, x] : e.values) v[pyb::str(k)] = x;
     events.append(pyb::make_tuple(e.t, e.kind, e.text, v));
   }
-  events_.clear();
-  pyb::dict summary;
-  summary["run"] = name();
-  summary["interrupted"] = interrupted;
-  return pyb::module_::import("arfds._results").attr("Result")(arr, columns, units, events, summary);
+  if (final) events_.clear();
+  return pyb::module_::import("arfds._results").attr("Result")(arr, columns, units, events, summary_of(last_));
 }
 
-pyb::object PyRun::go(double t_max) {
-  if (std::isnan(t_max)) throw pyb::value_error("go(t_max): t_max must be a number, not NaN");
+void PyRun::operate(double t_max, long max_steps, bool finish) {
+  if (run_->finished()) throw RunError("run '" + name() + "' has finished; make a new run with model.run()");
   bool idle = false;
   if (!flying_.compare_exchange_strong(idle, true))
-    throw RunError("run '" + name() + "' is already flying (go() from a command, or from another thread)");
+    throw RunError("run '" + name() + "' is already flying (go() or step() from a command, or from another thread)");
   struct Landed {
     std::atomic<bool>& f;
     ~Landed() { f = false; }
   } landed{flying_};
   self_ = pyb::cast(this, pyb::return_value_policy::reference);
-  main_thread_ = watch_sigint();
+  result_ = pyb::none();
   RunResult r;
   std::exception_ptr err;
-  bool interrupted = false;
+  bool tripped = false;
   {
-    SigintWatchScope watch(main_thread_);
+    SigintWatchScope watch(watch_sigint());
+    watch_ = &watch;
     pyb::gil_scoped_release nogil;
     try {
-      r = run_->go(t_max);
+      r = finish ? run_->go(t_max) : run_->advance(t_max, max_steps);
     } catch (...) {
       err = std::current_exception();
     }
-    interrupted = main_thread_ && g_sigint.load() && r.stop_reason == "interrupted";
+    watch_ = nullptr;
+    tripped = watch.tripped();
   }
   self_ = pyb::none();
   if (err) {
     try {
       std::rethrow_exception(err);
     } catch (const NumericalFault& e) {
-      result_ = make_result(false);
+      last_ = RunResult{};
+      last_.stop_reason = "fault";
+      last_.t_s = run_->time();
+      result_ = make_result(true);
       pyb::dict s = result_.attr("summary");
-      s["stop_reason"] = "fault";
       s["fault"] = std::string(e.what());
       s["steps"] = run_->sim().steps_taken();
       raise(run_fault(e.what(), result_));
     }
   }
-  result_ = make_result(interrupted);
-  pyb::dict s = result_.attr("summary");
-  s["stop_reason"] = r.stop_reason;
-  s["t"] = r.t_s;
-  s["interpolated"] = r.interpolated;
-  s["steps"] = r.steps;
-  s["overruns"] = r.overruns;
-  pyb::dict vals;
-  for (const auto& [k, v] : r.values) vals[pyb::str(k)] = v;
-  s["values"] = vals;
-  pyb::list clamps;
-  for (const auto& f : r.table_clamps) clamps.append(describe_finding(f));
-  s["table_clamps"] = clamps;
-  if (interrupted) {
-    // The signal, handed back to Python: its handler raises KeyboardInterrupt here.
-    PyErr_SetInterruptEx(SIGINT);
-    if (PyErr_CheckSignals() != 0) throw pyb::error_already_set();
+  last_ = std::move(r);
+  if (tripped) {
+    result_ = make_result(run_->finished());
+    raise_keyboard_interrupt();  // run.result holds the history up to the stop
   }
-  return result_;
 }
 
 }  // namespace arfds::py

@@ -45,9 +45,11 @@ class PyRun {
   void hold();
   void step(long n);
   pyb::object go(double t_max);
-  pyb::object result() const { return result_; }
+  pyb::object finish();
+  pyb::object result();
   double time() const { return run_->time(); }
   bool finished() const { return run_->finished(); }
+  bool paused() const { return run_->paused(); }
   bool started() const { return run_->sim().started(); }
 
  private:
@@ -55,7 +57,11 @@ class PyRun {
   std::vector<ScenarioRun::StopTerm> terms(pyb::handle spec, const std::string& what, bool with_scale) const;
   pyb::handle keep(pyb::object fn);  // hold a reference for the run's life; borrowed handle back
   void call(pyb::handle fn);         // fn(run), with the GIL
-  pyb::object make_result(bool interrupted);
+  // Operate: the engine's advance (pause at the limit) or go (finish); the GIL released,
+  // SIGINT watched. Keeps the outcome in last_; a finished run's Result in result_.
+  void operate(double t_max, long max_steps, bool finish);
+  pyb::object make_result(bool final);
+  pyb::dict summary_of(const RunResult& r) const;
 
   std::unique_ptr<ScenarioRun> run_;
   RunHooks hooks_;
@@ -70,24 +76,37 @@ class PyRun {
     std::vector<std::pair<std::string, double>> values;
   };
   std::vector<Event> events_;
-  bool main_thread_ = false;  // this go() watches SIGINT
+  const class SigintWatchScope* watch_ = nullptr;  // the operate in progress watches SIGINT
   std::atomic<bool> flying_{false};
-  pyb::object result_ = pyb::none();
+  RunResult last_;           // the engine's outcome of the last operate
+  bool interrupted_ = false;  // the run was stopped by SIGINT
+  pyb::object result_ = pyb::none();  // the Result of the run as it is now (None: to be made)
 };
 
-// SIGINT while a go() runs on the main thread: a flag the run checks between steps.
-bool sigint_tripped();
-// Takes SIGINT (sets the flag) while it lives, when `on`; then puts the previous handler
-// back (the caller hands a SIGINT that came to Python, which raises KeyboardInterrupt).
+// Whether SIGINT should stop engine work started now, in this thread (any thread): Python's
+// default SIGINT handler is in place (a handler of the user's own, or SIG_IGN, is left alone).
+// Needs the GIL.
+bool watch_sigint();
+// While it lives (when `on`), a SIGINT sets a flag that the engine work of this scope polls
+// between steps (tripped()), and is then passed on to the handler it found (Python's, which
+// raises KeyboardInterrupt in the main thread). Scopes in several threads share one
+// handler; the last to end puts the previous one back.
 class SigintWatchScope {
  public:
   explicit SigintWatchScope(bool on);
   ~SigintWatchScope();
   SigintWatchScope(const SigintWatchScope&) = delete;
   SigintWatchScope& operator=(const SigintWatchScope&) = delete;
+  bool on() const { return on_; }
+  bool tripped() const;  // a SIGINT since this scope began
 
  private:
   bool on_;
+  bool main_ = false;  // in the main thread
+  std::uint64_t start_ = 0;
 };
+// After engine work stopped by a SIGINT: raise KeyboardInterrupt in this thread (in the
+// main thread through Python's own handler, as a Ctrl-C there does). Needs the GIL.
+[[noreturn]] void raise_keyboard_interrupt();
 
 }  // namespace arfds::py

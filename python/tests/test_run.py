@@ -38,7 +38,8 @@ def test_history_is_the_analytic_rk2_solution(growth):
     assert res.summary["stop_reason"] == "t_max"
     assert res.summary["steps"] == 50
     assert res.summary["values"]["x"] == x[-1]
-    assert run.finished and run.result is res
+    assert run.paused and not run.finished and run.result is res  # at t_max: paused
+    assert run.finish().summary["stop_reason"] == "t_max" and run.finished
 
 
 def test_record_every_and_schemes(growth):
@@ -100,7 +101,8 @@ def test_at_override_release_and_events(growth):
     run.record(["x", "g"], every=0)
     run.at(0.4, lambda r: r.override("g", 0.0))   # x holds still from t = 0.4 s
     run.at(0.8, lambda r: r.release("g"))
-    res = run.go(1.2)
+    run.go(1.2)
+    res = run.finish()
     x = res.history["x"]
     i04, i08 = 10, 20
     assert np.all(x[i04 + 1:i08 + 1] == x[i04 + 1])
@@ -139,12 +141,15 @@ def test_reset_hold_step_then_go(growth):
     assert run.started and run.time == 0.0
     run.hold()
     assert run.get("x") == 1.0
-    run.step(10)
+    run.step(10)  # ten operate steps: recorded, then paused
+    assert run.paused and not run.finished
     assert run.time == pytest.approx(0.4)
     assert run["x"] == pytest.approx(heun(10), rel=1e-14)
     res = run.go(0.8)
-    assert res.history["t"][0] == pytest.approx(0.4)
-    assert res.history["x"][-1] == pytest.approx(heun(20), rel=1e-14)
+    assert res.history["t"][0] == 0.0 and len(res) == 21
+    np.testing.assert_allclose(res.history["x"], [heun(n) for n in range(21)], rtol=1e-14)
+    run.finish()
+    assert run.finished and not run.paused
     with pytest.raises(arfds.ScenarioError, match="finished"):
         run.step(1)
     with pytest.raises(arfds.ScenarioError, match="finished"):
@@ -223,7 +228,9 @@ def test_run_fault_names_time_signal_block(growth):
 def test_output_folder_like_the_cli(growth, tmp_path):
     run = growth.run(name="files", out=str(tmp_path / "files"))
     run.record(["x"], every=0)
-    res = run.go(0.2)
+    run.go(0.2)
+    assert not (tmp_path / "files" / "record.csv").exists()  # paused: nothing committed yet
+    res = run.finish()
     text = (tmp_path / "files" / "record.csv").read_text().splitlines()
     assert text[0].startswith("t [s],x")
     vals = np.array([[float(v) for v in line.split(",")] for line in text[1:]])

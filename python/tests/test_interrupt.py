@@ -85,3 +85,121 @@ def test_keyboard_interrupt_from_another_thread(orbiter):
     assert run.result.summary["stop_reason"] == "interrupted"
     assert 0.0 < run.result.summary["t"] < 1500.0
     assert caught - sent[0] < 2.0  # a step takes microseconds; this bounds scheduling noise
+
+
+def test_ctrl_c_reaches_a_run_in_another_thread(orbiter):
+    # The run flies in a worker thread; the main thread waits in Python. Ctrl-C stops the run
+    # between two steps (KeyboardInterrupt out of the worker's go()) and, as always, raises
+    # KeyboardInterrupt in the main thread.
+    from conftest import interface
+
+    run = orbiter.run(steps_per_second=25, scheme="RK2")
+    run.record(["h_ft"], every=1.0)
+    interface(run)  # without the signal the run ends at the interface (~1,878 s)
+    run.every(1.0, lambda r: time.sleep(0.001))  # at most ~1,000 s of flight per s
+    under_way = threading.Event()
+    run.at(5.0, lambda r: under_way.set())
+    out = {}
+
+    def fly():
+        try:
+            run.go(1e9)
+        except BaseException as e:  # noqa: B036 -- the test looks at what came out
+            out["exc"] = e
+        out["done"] = time.monotonic()
+
+    def ctrl_c():
+        under_way.wait(30)
+        out["sent"] = time.monotonic()
+        os.kill(os.getpid(), signal.SIGINT)
+
+    worker = threading.Thread(target=fly)
+    sender = threading.Thread(target=ctrl_c)
+    worker.start()
+    sender.start()
+    with pytest.raises(KeyboardInterrupt):
+        for _ in range(3000):
+            time.sleep(0.01)
+    worker.join()
+    sender.join()
+    assert isinstance(out.get("exc"), KeyboardInterrupt)
+    s = run.result.summary
+    assert s["stop_reason"] == "interrupted" and s["interrupted"] and run.finished
+    assert 5.0 < s["t"] < 1800.0
+    assert out["done"] - out["sent"] < 2.0
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_ctrl_c_during_step_pauses_nothing_and_keeps_the_run(orbiter):
+    # step() watches SIGINT as go() does: the run stops at the next check.
+    run = orbiter.run(steps_per_second=25, scheme="RK2")
+    run.record(["h_ft"], every=0)
+    run.at(2.0, lambda r: os.kill(os.getpid(), signal.SIGINT))
+    with pytest.raises(KeyboardInterrupt):
+        run.step(1000)
+    assert run.finished and run.result.summary["stop_reason"] == "interrupted"
+    assert run.result.summary["t"] == pytest.approx(2.0 + 1.0 / 25.0, abs=1e-9)
+
+
+def _native_threads(at_most=0):
+    """Threads of this process that are not Python threads (a study's workers; a BLAS's
+    pool), waiting a moment for them to be at_most (a joined thread's task may linger)."""
+    for _ in range(100):
+        n = len(os.listdir("/proc/self/task")) - threading.active_count()
+        if n <= at_most:
+            break
+        time.sleep(0.01)
+    return n
+
+
+@pytest.mark.parametrize("where", ["main", "thread"])
+def test_ctrl_c_stops_montecarlo(tmp_path, where):
+    from conftest import SRC
+
+    study = os.path.join(SRC, "scenarios", "dispersions", "entry_dispersions.lua")
+    folder = tmp_path / "study"
+    out = {}
+    native0 = _native_threads()
+
+    def study_run():
+        t0 = time.monotonic()
+        try:
+            arfds.montecarlo(study, runs=2000, seed=1, jobs=2, out=str(folder))  # minutes, whole
+        except BaseException as e:  # noqa: B036
+            out["exc"] = e
+        out["wall"] = time.monotonic() - t0
+        out["done"] = time.monotonic()
+
+    def ctrl_c():
+        time.sleep(1.5)  # the study under way (its first runs journaled)
+        out["sent"] = time.monotonic()
+        os.kill(os.getpid(), signal.SIGINT)
+
+    sender = threading.Thread(target=ctrl_c)
+    sender.start()
+    if where == "main":
+        study_run()
+    else:
+        worker = threading.Thread(target=study_run)
+        worker.start()
+        with pytest.raises(KeyboardInterrupt):  # the main thread's own, as always
+            for _ in range(6000):
+                time.sleep(0.01)
+        worker.join()
+    sender.join()
+    assert isinstance(out.get("exc"), KeyboardInterrupt)
+    assert out["done"] - out["sent"] < 2.0  # the cases in flight stop between two steps
+    assert _native_threads(native0) == native0  # the study's worker threads have ended
+    # No result files; the journal holds whole rows only (a resumed study starts from them).
+    assert not (folder / "runs.csv").exists() and not (folder / "summary.json").exists()
+    assert not (folder / ".work").exists()
+    lines = []
+    for j in (folder / "journal").iterdir():
+        text = j.read_text()
+        assert text == "" or text.endswith("\n")
+        lines += text.splitlines()
+    fields = [line.split("\t") for line in lines]
+    assert all(f[0] == "R" and len(f) == 5 + int(f[4]) for f in fields)
+    runs = [int(f[1]) for f in fields]
+    assert len(set(runs)) == len(runs) < 2000
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler

@@ -11,6 +11,8 @@ cd "$(dirname "$0")"
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev liblua5.4-dev catch2
           libmuparser-dev libbenchmark-dev graphviz python3 libjs-dygraphs gnuplot-nox chromium
           openmpi-bin libopenmpi-dev libpugixml-dev libcpp-httplib-dev nlohmann-json3-dev python3-websocket python3-dev pybind11-dev python3-numpy python3-pandas python3-pytest python3-matplotlib python3-yaml python3-jsonschema)
+# `pip install --no-build-isolation ./python` (docs/python.md) and its test.
+packages+=(python3-pip python3-setuptools python3-wheel python3-venv)
 
 install_packages() {
   [ "${ARFDS_NO_INSTALL:-0}" = 1 ] && return 0

@@ -36,6 +36,13 @@ def test_dispersion_histogram(tmp_path):
     assert (tmp_path / "h.png").stat().st_size > 5000
 
 
+def test_pause_and_step(tmp_path):
+    lines = run([os.path.join(EX, "pause_and_step.py")], tmp_path).splitlines()
+    assert lines[0].startswith("t = 400.00 s:") and lines[0].endswith("paused True")
+    assert [l.split()[2] for l in lines[1:6]] == ["400.20", "400.40", "400.60", "400.80", "401.00"]
+    assert lines[6].startswith("stop 'interface' at t = 1877.") and lines[6].endswith("finished True")
+
+
 def test_notebook_cells_run(tmp_path):
     with open(os.path.join(EX, "nominal.ipynb")) as f:
         nb = json.load(f)

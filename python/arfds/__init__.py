@@ -6,10 +6,12 @@
 
 load(file) -> Model            Model.parameters, .signals, .check(), .run(...) -> Run
 Run: record, report, set, get, override, release, at, every, when, on_change,
-     stop_when, stop, log, reset, hold, step, go(t_max) -> Result
+     stop_when, stop, log, reset, hold, step(n), go(t_max) -> Result, finish()
+     (go() and step() pause at their limit; the next go() or step() carries on)
 Result: history (NumPy arrays), array, to_pandas(), events, summary
 run_scenario(script, out=None) -> ScenarioResult
 montecarlo(script, runs, seed, jobs=2, out=None) -> pandas DataFrame (the runs table)
+Ctrl-C stops go(), step(), run_scenario() and montecarlo() in any thread (KeyboardInterrupt).
 Exceptions: DiagramError, ScenarioError, RunFault (and TypeError, KeyError, ValueError).
 docs/python.md has the whole API.
 """

@@ -16,8 +16,9 @@ class Result:
     columns   ["t", signal names...] (plain names, as given to record())
     units     dict name -> unit ("s" for t; "-" for a signal without one, as record.csv)
     events    the event log as a DataFrame: t, kind, text, values (dict)
-    summary   dict: run, stop_reason, t (s), interpolated, steps, overruns, values (the
-              recorded, reported and stop signals at the stop), table_clamps, interrupted
+    summary   dict: run, stop_reason, paused, t (s), interpolated, steps, overruns, values
+              (the recorded, reported and stop signals at the stop), table_clamps (None
+              while paused), interrupted
     """
 
     def __init__(self, array, columns, units, events, summary):

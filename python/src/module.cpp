@@ -145,6 +145,7 @@ pyb::dict scenario(const std::filesystem::path& script, const std::filesystem::p
     pyb::gil_scoped_release nogil;
     r = run_scenario(script, o);
   }
+  scope.end();
   if (scope.tripped()) arfds::py::raise_keyboard_interrupt();  // the script failed; no output kept
   pyb::dict d;
   d["exit_code"] = r.exit_code;
@@ -197,6 +198,7 @@ pyb::dict montecarlo(const std::filesystem::path& script, std::uint64_t runs, st
     pyb::gil_scoped_release nogil;
     r = mc::run_study(o, nullptr);
   }
+  scope.end();
   if (scope.tripped()) arfds::py::raise_keyboard_interrupt();
   pyb::dict d;
   d["exit_code"] = r.exit_code;

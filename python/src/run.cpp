@@ -68,8 +68,11 @@ SigintWatchScope::SigintWatchScope(bool on) : on_(on) {
   }
 }
 
-SigintWatchScope::~SigintWatchScope() {
-  if (!on_) return;
+SigintWatchScope::~SigintWatchScope() { end(); }
+
+void SigintWatchScope::end() {
+  if (!on_ || ended_) return;
+  ended_ = true;
   std::lock_guard<std::mutex> lock(g_sig_mutex);
   if (main_) --g_main_watchers;
   if (--g_watchers == 0) sigaction(SIGINT, &g_old_action, nullptr);
@@ -421,6 +424,7 @@ void PyRun::operate(double t_max, long max_steps, bool finish) {
       err = std::current_exception();
     }
     watch_ = nullptr;
+    watch.end();  // first: a SIGINT from here on goes to Python's handler, none is lost
     tripped = watch.tripped();
   }
   self_ = pyb::none();

@@ -98,11 +98,13 @@ class SigintWatchScope {
   SigintWatchScope(const SigintWatchScope&) = delete;
   SigintWatchScope& operator=(const SigintWatchScope&) = delete;
   bool on() const { return on_; }
-  bool tripped() const;  // a SIGINT since this scope began
+  bool tripped() const;  // a SIGINT since this scope began (also after end())
+  void end();            // stop watching now (the destructor does it otherwise)
 
  private:
   bool on_;
   bool main_ = false;  // in the main thread
+  bool ended_ = false;
   std::uint64_t start_ = 0;
 };
 // After engine work stopped by a SIGINT: raise KeyboardInterrupt in this thread (in the

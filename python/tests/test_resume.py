@@ -136,3 +136,15 @@ def test_nominal_in_pieces_is_the_nominal(orbiter):
     assert res.summary["t"] == ref.summary["t"] and res.summary["values"] == ref.summary["values"]
     np.testing.assert_array_equal(res.array, ref.array)
     assert without_operate(res.events) == without_operate(ref.events)
+
+
+def test_a_paused_run_freed_leaves_no_files(growth, tmp_path):
+    import gc
+
+    run = growth.run(name="left", out=str(tmp_path / "left"))
+    run.record(["x"], every=0)
+    run.go(1.0)
+    assert not (tmp_path / "left" / "record.csv").exists()
+    del run
+    gc.collect()
+    assert list((tmp_path / "left").iterdir()) == []  # the partial files abandoned

@@ -16,6 +16,7 @@
 #include "apps/commands.hpp"
 #include "engine/build_info.hpp"
 #include "engine/diagram.hpp"
+#include "engine/load_warnings.hpp"
 #include "engine/registry.hpp"
 #include "engine/scenario_dot.hpp"
 #include "engine/scenario_host.hpp"
@@ -59,7 +60,9 @@ const char* kRunHelp =
     "  -q, --quiet        no progress line, no summary, script print() silenced\n"
     "  -r, --realtime     pace steps at the step rate; count overruns\n"
     "  -s, --single-step  function switch 3: before every step print the chosen\n"
-    "                     signals and wait for Enter (c = continue, q = stop)\n"
+    "                     signals and wait for Enter (c = continue, q = end the\n"
+    "                     scenario: that run stops, the script goes no further and\n"
+    "                     the output so far is kept, exit 0)\n"
     "  -P, --no-plot      no run report (report.html; `arfds plot`)\n"
     "  -G, --images       also draw the report's PNG/SVG images with gnuplot (plots/)\n"
     "  -S, --set NAME=VALUE[UNIT]\n"
@@ -85,7 +88,10 @@ const char* kCheckHelp =
     "\n"
     "Validate a diagram (load it and resolve its rates at the default step) or a\n"
     "scenario (compile it and run it without integrating, collecting unknown\n"
-    "parameters and signals). Prints every problem; exit 3 if there is one.\n";
+    "parameters and signals). Prints every problem and the models' warnings (an\n"
+    "unstable transfer function); exits as `arfds run` would for the same file: 3 for\n"
+    "an input error (a diagram, table, name or value that is wrong), 1 for an error the\n"
+    "script raises itself, 0 when there is no problem (warnings do not count).\n";
 
 const char* kDiagramHelp =
     "usage: arfds diagram FILE.yaml [--format dot|svg] [--output FILE]\n"
@@ -171,7 +177,7 @@ struct SingleStep {
     std::printf("[%s] t = %.10g s\n", r.name().c_str(), r.time());
     for (auto id : r.chosen_signals())
       std::printf("  %s = %.10g\n", r.diagram().signals()[id].name.c_str(), r.sim().signal(id));
-    std::printf("(Enter: step, c: continue, q: stop) ");
+    std::printf("(Enter: step, c: continue, q: end the scenario) ");
     std::fflush(stdout);
     char buf[64];
     if (!std::fgets(buf, sizeof buf, stdin)) {
@@ -261,6 +267,10 @@ int cmd_run(int argc, char** argv) {
     opts.before_print = [&progress] { progress.clear(); };
   }
   opts.hooks.prompt = [&stepper](const ScenarioRun& r) { return stepper(r); };
+  opts.on_warning = [&progress](const std::string& w) {
+    progress.clear();
+    std::cerr << w << "\n";
+  };
   const ScenarioOutcome o = run_scenario(argv[optind], opts);
   progress.clear();
   if (o.exit_code != 0) {
@@ -271,6 +281,7 @@ int cmd_run(int argc, char** argv) {
                 << o.out_dir.string() << "\n";
     return o.exit_code;
   }
+  if (o.quit) std::cerr << kUserQuitMessage << " (the output so far is kept)\n";
   if (!opts.quiet) {
     for (const auto& r : o.runs) {
       std::printf("%s: %s at t = %.17g s%s, %lld steps", r.name.c_str(), r.result.stop_reason.c_str(),
@@ -320,6 +331,7 @@ int check_diagram(const std::string& file) {
       std::cerr << p.where.str() << ": error: parameter '" << p.name << "' has no unit\n";
       ++problems;
     }
+  for (const auto& w : load_warnings(d)) std::cerr << w << "\n";
   if (problems) return kInputError;
   std::printf("%s: ok: %zu blocks, %zu signals, %zu parameters, %zu free inputs\n", file.c_str(),
               d->blocks().size(), d->signals().size(), d->params().size(), d->free_inputs().size());
@@ -355,8 +367,9 @@ int check_file(const std::string& file) {
   const ScenarioOutcome o = run_scenario(file, opts);
   for (const auto& p : o.problems) std::cerr << p << "\n";
   if (o.exit_code != 0 && o.problems.empty()) std::cerr << o.error << "\n";
+  for (const auto& w : o.warnings) std::cerr << w << "\n";
   if (o.exit_code == 0) std::printf("%s: ok: %zu models, %zu runs\n", file.c_str(), o.models.size(), o.runs.size());
-  return o.exit_code == 0 ? kOk : kInputError;
+  return o.exit_code;  // as `arfds run` would exit: 3 input error, 1 an error the script raised
 }
 
 // ---- diagram --------------------------------------------------------------------

@@ -14,6 +14,7 @@
 
 #include "apps/commands.hpp"
 #include "engine/montecarlo/distributed.hpp"
+#include "engine/montecarlo/case_runner.hpp"
 #include "engine/montecarlo/driver.hpp"
 #include "report/src/study_report.hpp"
 
@@ -55,7 +56,10 @@ const char* kHelp =
     "histograms.csv, study.json, journal/, and the study report: report.html\n"
     "(statistics, failures, histograms, scatter plots, correlations) and\n"
     "plots/*.png, *.svg. Failed runs are rows, not errors: exit 0\n"
-    "unless the study itself cannot run (1) or its input is wrong (3); 2 usage.\n";
+    "unless the study itself cannot run (1) or its input is wrong (3); 2 usage.\n"
+    "A run still in C code (a backtracking string.find) 1-5 s past --case-time-limit\n"
+    "is a failed row too, but its thread cannot be stopped: once the rest are done\n"
+    "and the files written, the process exits 1.\n";
 
 const char* kMergeHelp =
     "usage: arfds montecarlo-merge DIR... [--out OUT] [--no-plot | --no-images] [--quiet]\n"
@@ -216,7 +220,22 @@ int cmd_montecarlo(int argc, char** argv) {
     if (dist->rank() != 0) o.progress = false;
   }
   const auto r = mc::run_study(o, dist.get());
-  return finish(r, fs::absolute(o.out_dir).lexically_normal(), plot, dist ? dist->rank() : 0);
+  const int rc = finish(r, fs::absolute(o.out_dir).lexically_normal(), plot, dist ? dist->rank() : 0);
+  if (!r.stuck.empty()) {
+    // Their threads cannot be stopped: the rows and files are written, so end here.
+    std::string names;
+    for (std::size_t i = 0; i < r.stuck.size() && i < 10; ++i) names += (i ? ", " : "") + mc::run_name(r.stuck[i]);
+    if (r.stuck.size() > 10) names += ", ...";
+    std::fprintf(stderr,
+                 "arfds: montecarlo: %zu case(s) still running in C code past --case-time-limit (%s): "
+                 "written as failed rows (a resume does not run them again); the process ends without "
+                 "waiting for them (exit 1)\n",
+                 r.stuck.size(), names.c_str());
+    std::fflush(stdout);
+    std::fflush(stderr);
+    ::_exit(rc != 0 ? rc : 1);
+  }
+  return rc;
 }
 
 int cmd_merge(int argc, char** argv) {

@@ -40,8 +40,8 @@ void split_commas(std::string_view line, std::vector<std::string_view>& out) {
 // The payload layout's name and version (TableND::cache_payload).
 constexpr std::string_view kCacheKind = "csv-table/1";
 
-[[noreturn]] void fail_at(const std::string& file, int line, const std::string& msg) {
-  throw LoadError(SourceLocation{file, line, line > 0 ? 1 : 0}, "", msg);
+[[noreturn]] void fail_at(const std::string& file, int line, const std::string& msg, int column = 1) {
+  throw LoadError(SourceLocation{file, line, line > 0 ? column : 0}, "", msg);
 }
 
 }  // namespace
@@ -172,7 +172,8 @@ TableND TableND::load_csv(const std::string& path) {
                                   (cells[k].size() > 40 ? std::string(cells[k].substr(0, 40)) + "...' of " +
                                                               std::to_string(cells[k].size()) + " characters"
                                                         : std::string(cells[k]) + "'") +
-                                  ") is not a finite number");
+                                  ") is not a finite number",
+                static_cast<int>(cells[k].data() - line.data()) + 1);  // the field's column
     }
     row_line.push_back(lineno);
   }

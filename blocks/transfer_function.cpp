@@ -12,6 +12,8 @@
 #include "blocks/taylor_input.hpp"
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
+#include "engine/load_warnings.hpp"
+#include "engine/recorder.hpp"
 #include "engine/registry.hpp"
 namespace arfds {
 class TransferFunction final : public Block {
@@ -37,6 +39,14 @@ class TransferFunction final : public Block {
     } catch (const std::invalid_argument& e) {
       s.fail(e.what());
     }
+    // A root of den with a positive real part: K/(s+W) with W < 0; (s^2 + D s + E) with
+    // D < 0 (a pair, or two real roots summing > 0) or E < 0 (real roots of both signs).
+    for (const auto& f : pf_.first)
+      if (f.W < 0.0) load_warning("unstable: den has the root " + format_double(-f.W) + " (positive real part)");
+    for (const auto& q : pf_.second)
+      if (q.D < 0.0 || q.E < 0.0)
+        load_warning("unstable: den has roots of s^2 + " + format_double(q.D) + " s + " + format_double(q.E) +
+               " with a positive real part");
     feedthrough_ = pf_.direct != 0.0 || rec_ != conv::Reconstruction::Start;
     u_ = s.input("u", SigType::Real, feedthrough_);
     y_ = s.output("y");

@@ -99,7 +99,8 @@ std::optional<std::uint32_t> BlockSetup::optional_input(const std::string& port,
     const YAML::Node wild = yaml_child(ins, "*");
     if (!wild) return std::nullopt;
     if (!wild.IsScalar()) fail(wild, "'*' must name a block or subsystem whose outputs feed ports of the same name");
-    if (!builder_.can_resolve(wild.Scalar() + "." + port)) return std::nullopt;
+    if (!builder_.can_resolve(wild.Scalar() + "." + port) && !builder_.is_failed_reference(wild.Scalar()))
+      return std::nullopt;
     return connect(port, YAML::Node(wild.Scalar() + "." + port), type, feedthrough);
   }
   if (next_list_index_ < ins.size()) {

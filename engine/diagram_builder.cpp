@@ -1,4 +1,5 @@
 #include "engine/diagram_builder.hpp"
+#include "engine/load_warnings.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -152,8 +153,10 @@ std::shared_ptr<Diagram> DiagramBuilder::build_string(const std::string& yaml,
 
 void DiagramBuilder::run(const YAML::Node& root, const std::string& file) {
   if (!root.IsMap()) fail(root, file, "", "a diagram file must be a map (diagram:, blocks:, ...)");
+  LoadWarningSink warnings;
   for (Mode m : {Mode::Discover, Mode::Build}) {
     mode_ = m;
+    warnings.clear();  // the build pass meets the same blocks as discovery: keep its own
     d_ = std::make_shared<Diagram>();
     d_->file_ = file;
     d_->name_ = root["diagram"] && root["diagram"].IsScalar() ? root["diagram"].Scalar() : "";
@@ -176,6 +179,7 @@ void DiagramBuilder::run(const YAML::Node& root, const std::string& file) {
   }
   if (!errors_.empty()) throw LoadErrors(errors_);
   sort_and_finish();
+  warnings.keep(d_);
 }
 
 void DiagramBuilder::declare_parameters(const YAML::Node& params, const std::string& file) {
@@ -417,6 +421,7 @@ void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, 
   const std::string name = bn["name"].Scalar();
   const std::string path = prefix + name;
   if (!names.insert(name).second) fail(bn["name"], file, path, "duplicate name '" + name + "'");
+  if (LoadWarningSink* w = LoadWarningSink::current()) w->block(location(bn, file).str(), path);
   if (!bn["type"] || !bn["type"].IsScalar()) fail(bn, file, path, "a block needs a 'type'");
   const std::string type = bn["type"].Scalar();
   const BlockTypeInfo* info = BlockRegistry::instance().find(type);
@@ -644,8 +649,19 @@ void DiagramBuilder::reserve_state(std::size_t n_cstate, std::size_t work_bytes,
 }
 
 bool DiagramBuilder::refers_to_failed(const std::string& full) const {
-  for (const auto& f : failed_blocks_)
-    if (full == f || full.compare(0, f.size() + 1, f + ".") == 0) return true;
+  // Through subsystem-input aliases too: a subsystem's input bound to a failed block's
+  // output is that block's error (a NaN in its table is then the only one reported).
+  std::string name = full;
+  for (int depth = 0; depth <= 64; ++depth) {
+    for (const auto& f : failed_blocks_)
+      if (name == f || name.compare(0, f.size() + 1, f + ".") == 0) return true;
+    const auto it = aliases_.find(name);
+    if (it == aliases_.end()) return false;
+    const std::string& ref = it->second.ref;
+    if (it->second.scope < 0) name = ref;
+    else if (!ref.empty() && ref[0] == '/') name = ref.substr(1);
+    else name = scopes_[static_cast<std::size_t>(it->second.scope)].prefix + ref;
+  }
   return false;
 }
 

@@ -51,6 +51,11 @@ class DiagramBuilder {
   bool can_resolve(const std::string& ref) const {
     return mode_ == Mode::Discover || resolve(current_scope_, ref).has_value();
   }
+  // `arfds check` (collecting errors): `ref` names (an output of) a block that failed to
+  // load, whose error is the one to report.
+  bool is_failed_reference(const std::string& ref) const {
+    return collect_ && mode_ == Mode::Build && refers_to_failed(scopes_[current_scope_].prefix + ref);
+  }
   SourceLocation location(const YAML::Node& n, const std::string& file) const;
   // BlockSetup::shared: objects loaded for blocks, by type and key, for this load.
   std::shared_ptr<const void> find_shared(const std::string& key) const {

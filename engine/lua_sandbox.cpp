@@ -304,6 +304,18 @@ int safe_write(lua_State* L) {
 
 constexpr int kHookEvery = 10000;  // instructions between hook calls
 
+// "file:line" of the innermost Lua function running in L (nothing if none). Called from
+// the allocator: lua_getstack and lua_getinfo("Sl") read the call chain and allocate
+// nothing ("f" and "L" would push or build tables).
+void note_position(lua_State* L, char* out, std::size_t size) {
+  lua_Debug ar;
+  for (int level = 0; level < 200 && lua_getstack(L, level, &ar); ++level) {
+    if (!lua_getinfo(L, "Sl", &ar) || ar.currentline <= 0) continue;
+    std::snprintf(out, size, "%s:%d", ar.short_src, ar.currentline);
+    return;
+  }
+}
+
 // lua_Alloc with a cap: growth past limits.memory_bytes is refused (returns
 // NULL), which Lua turns into its "not enough memory" error. Shrinking and
 // freeing always succeed, as Lua requires.
@@ -316,7 +328,10 @@ void* capped_alloc(void* ud, void* ptr, std::size_t osize, std::size_t nsize) {
     return nullptr;
   }
   const std::size_t cap = p->limits.memory_bytes;
-  if (nsize > osize && cap > 0 && (nsize - osize > cap || p->usage.bytes > cap - (nsize - osize))) return nullptr;
+  if (nsize > osize && cap > 0 && (nsize - osize > cap || p->usage.bytes > cap - (nsize - osize))) {
+    if (!p->usage.refused_at[0] && p->state) note_position(p->state, p->usage.refused_at, sizeof p->usage.refused_at);
+    return nullptr;
+  }
   void* q = std::realloc(ptr, nsize);
   if (q) {
     p->usage.bytes = p->usage.bytes - osize + nsize;
@@ -337,7 +352,9 @@ void budget_hook(lua_State* L, lua_Debug*) {
   char what[256];
   {
     std::string m;  // destroyed before lua_error's longjmp
-    if (p.limits.instructions > 0 && p.usage.instructions > p.limits.instructions)
+    if (!p.abort_message.empty())
+      m = p.abort_message;
+    else if (p.limits.instructions > 0 && p.usage.instructions > p.limits.instructions)
       m = instruction_budget_message(p.limits.instructions);
     else if (p.limits.deadline && std::chrono::steady_clock::now() > *p.limits.deadline)
       m = time_limit_message(p.limits.time_limit_s);
@@ -390,7 +407,13 @@ void sandbox_release_engine_bytes(lua_State* L, std::size_t bytes) {
 
 void sandbox_reset_budget(lua_State* L) {
   sandbox_of(L).usage.instructions = 0;
+  sandbox_of(L).usage.refused_at[0] = 0;
   lua_sethook(L, budget_hook, LUA_MASKCOUNT, kHookEvery);
+}
+
+void sandbox_abort(lua_State* L, const std::string& message) {
+  sandbox_of(L).abort_message = message;
+  lua_sethook(L, budget_hook, LUA_MASKCOUNT, 1);
 }
 
 fs::path sandbox_read_path(const SandboxPaths& p, const std::string& path) {
@@ -408,6 +431,30 @@ fs::path sandbox_write_path(const SandboxPaths& p, const std::string& path) {
     throw RunError("scenario sandbox: writing '" + path +
                    "' is not allowed (a scenario writes only inside its output directory)");
   return r;
+}
+
+namespace {
+// "chunk:123: ..." (Lua's own position prefix).
+bool has_position(const char* m) {
+  const char* c = std::strchr(m, ':');
+  if (!c || c == m || !std::isdigit(static_cast<unsigned char>(c[1]))) return false;
+  ++c;
+  while (std::isdigit(static_cast<unsigned char>(*c))) ++c;
+  return *c == ':';
+}
+}  // namespace
+
+std::string sandbox_error_text(lua_State* L, int status, const char* fallback) {
+  const char* m = lua_tostring(L, -1);
+  std::string text = m ? m : fallback;
+  if (status != LUA_ERRMEM) return text;
+  const SandboxPaths& p = sandbox_of(L);
+  std::string s = p.usage.refused_at[0] ? std::string(p.usage.refused_at) + ": " : std::string();
+  s += text;
+  if (p.limits.memory_bytes > 0)
+    s += " (the scenario's memory limit of " + std::to_string(p.limits.memory_bytes >> 20) +
+         " MB; raise it with --memory-limit MB)";
+  return s;
 }
 
 int lua_traceback_handler(lua_State* L) {
@@ -428,6 +475,16 @@ int lua_traceback_handler(lua_State* L) {
     msg = lua_tostring(L, -1);
   }
   if (std::strstr(msg, "stack traceback:")) return 1;  // a nested run already added one
+  // An error raised inside a C function ("C stack overflow" in string.gsub, "resulting
+  // string too large" in string.rep) has no position: give the innermost Lua line's.
+  if (!has_position(msg)) {
+    lua_Debug ar;
+    for (int level = 1; lua_getstack(L, level, &ar); ++level)
+      if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0) {
+        msg = lua_pushfstring(L, "%s:%d: %s", ar.short_src, ar.currentline, msg);
+        break;
+      }
+  }
   luaL_traceback(L, L, msg, 1);
   return 1;
 }
@@ -437,6 +494,7 @@ lua_State* new_sandboxed_state(SandboxPaths& paths) {
   paths.output = OutputBudget{paths.limits.output_bytes, 0};
   lua_State* L = lua_newstate(capped_alloc, &paths);
   if (!L) throw RunError("cannot create a Lua state (out of memory)");
+  paths.state = L;
   lua_atpanic(L, panic);
   lua_sethook(L, budget_hook, LUA_MASKCOUNT, kHookEvery);
   static const luaL_Reg libs[] = {{LUA_GNAME, luaopen_base},          {LUA_LOADLIBNAME, luaopen_package},

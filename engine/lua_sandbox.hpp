@@ -54,6 +54,9 @@ struct SandboxUsage {
   std::size_t bytes = 0;
   std::uint64_t instructions = 0;  // counted in steps of the hook interval
   std::size_t peak_bytes = 0;
+  // Where the script was ("file:line") when the allocator first refused memory: Lua raises
+  // "not enough memory" without position or message handler (sandbox_error_text adds it).
+  char refused_at[200] = {0};
 };
 
 struct SandboxPaths {
@@ -62,6 +65,8 @@ struct SandboxPaths {
   SandboxLimits limits;
   SandboxUsage usage;
   OutputBudget output;  // limit from limits.output_bytes; charged while an OutputBudgetScope names it
+  std::string abort_message;  // set by sandbox_abort: the hook raises it at every instruction
+  lua_State* state = nullptr;  // the main thread (new_sandboxed_state), for refused_at
 };
 
 // A new state with the safe libraries and the limits of `paths.limits`;
@@ -80,9 +85,19 @@ void sandbox_release_engine_bytes(lua_State* L, std::size_t bytes);
 // runs many cases: the budget is per case).
 void sandbox_reset_budget(lua_State* L);
 
+// End the script: from now on the hook raises `message` at every instruction, so a
+// pcall in the script cannot keep it going (q at the single-step prompt). The caller
+// raises the first error itself.
+void sandbox_abort(lua_State* L, const std::string& message);
+
 // The message the hook raises past the budget (the time limit's is
 // time_limit_message, engine/error.hpp).
 std::string instruction_budget_message(std::uint64_t limit);
+
+// The text of the error a protected call of `L` left on the stack top with `status`:
+// for LUA_ERRMEM, which Lua raises bare, "file:line: not enough memory (...)" with the
+// script's position when memory was refused and the limit.
+std::string sandbox_error_text(lua_State* L, int status, const char* fallback);
 
 // A pcall message handler that appends a traceback (once).
 int lua_traceback_handler(lua_State* L);

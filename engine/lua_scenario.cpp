@@ -1,4 +1,5 @@
 #include "engine/lua_scenario.hpp"
+#include "engine/load_warnings.hpp"
 
 #include <lua.hpp>
 
@@ -72,6 +73,12 @@ int protect(lua_State* L, F&& f) {
     lua_pushstring(L, e.what());
     lua_concat(L, 2);
   } catch (const std::exception& e) {
+    // A call the API refuses outside run:go (a wrong name, value or option) is an input
+    // error (exit 3), as `arfds check` reports it; what fails while a run integrates is not.
+    LuaHost* h = host_of(L);
+    if (h->go_depth == 0 && dynamic_cast<const RunError*>(&e) && !dynamic_cast<const NumericalFault*>(&e) &&
+        !dynamic_cast<const TimeLimitError*>(&e))
+      h->input_error = true;
     luaL_where(L, 1);
     lua_pushstring(L, e.what());
     lua_concat(L, 2);
@@ -225,7 +232,13 @@ int l_load(lua_State* L) {
     std::error_code ec;
     const fs::path key = fs::weakly_canonical(p, ec);
     auto it = h->models.find(key.string());
-    if (it == h->models.end()) it = h->models.emplace(key.string(), Diagram::load(p)).first;
+    if (it == h->models.end()) {
+      it = h->models.emplace(key.string(), Diagram::load(p)).first;
+      for (const auto& w : load_warnings(it->second)) {  // once per model file and script
+        h->warnings.push_back(w);
+        if (h->on_warning) h->on_warning(w);
+      }
+    }
     ud->diagram = it->second;
     return 1;
   });
@@ -881,7 +894,7 @@ int l_run_go(lua_State* L) {
                          "(give go(t_max) in seconds, or run:stop_when(...) first)");
   const double t_max = luaL_optnumber(L, 2, HUGE_VAL);
   lua_settop(L, 1);
-  return protect(L, [&] {
+  const int n = protect(L, [&] {
     lua_State* prev = r->active;
     r->active = L;
     struct Restore {
@@ -890,6 +903,11 @@ int l_run_go(lua_State* L) {
       ~Restore() { r->active = prev; }
     } restore{r, prev};
     LuaHost* h = host_of(L);
+    struct InGo {
+      LuaHost* h;
+      explicit InGo(LuaHost* x) : h(x) { ++h->go_depth; }
+      ~InGo() { --h->go_depth; }
+    } in_go(h);
     RunResult res;
     try {
       res = r->run->go(t_max);
@@ -905,6 +923,15 @@ int l_run_go(lua_State* L) {
     push_result(L, s);
     return 1;
   });
+  LuaHost* h = host_of(L);
+  if (h->runs.empty() || h->runs.back().result.stop_reason != "user") return n;
+  // q at the single-step prompt ends the whole scenario, not just this run.
+  h->user_quit = true;
+  sandbox_abort(L, kUserQuitMessage);
+  luaL_where(L, 1);
+  lua_pushstring(L, kUserQuitMessage);
+  lua_concat(L, 2);
+  return lua_error(L);
 }
 
 int l_run_gc(lua_State* L) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -38,10 +39,16 @@ struct LuaHost {
   std::filesystem::path final_out;  // where the staged output will be moved
   RunHooks hooks;
   bool check_only = false;  // `arfds check`: collect problems, integrate nothing
-  bool input_error = false; // a diagram failed to load (exit code 3)
+  bool input_error = false; // a diagram failed to load, or an API call was refused outside go (exit code 3)
+  int go_depth = 0;         // inside run:go (its errors are run failures, exit code 1)
   // The last NumericalFault a run's go() raised (as the script saw it): when
   // the script fails with it, the host keeps the output (scenario_host.hpp).
   std::string fault_error;
+  // q at the single-step prompt: the run stopped ("user") and the script is ended; the
+  // host keeps the output (scenario_host.hpp).
+  bool user_quit = false;
+  std::vector<std::string> warnings;  // the loaded models' Diagram::warnings()
+  std::function<void(const std::string&)> on_warning;  // called as each is found
   std::vector<std::string> problems;
   std::vector<ScenarioRunSummary> runs;
   std::map<std::string, std::shared_ptr<const Diagram>> models;  // by canonical file
@@ -49,6 +56,9 @@ struct LuaHost {
   std::set<std::string> run_names;
   int run_counter = 0;
 };
+
+// The error that ends a script after q at the single-step prompt.
+inline constexpr const char* kUserQuitMessage = "q at the single-step prompt ended the scenario";
 
 // Install the global `arfds` table; `host` must outlive the state.
 void open_arfds_api(lua_State* L, LuaHost* host);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "engine/input_file.hpp"
+#include "engine/montecarlo/study.hpp"
 #include "engine/recorder.hpp"
 
 namespace arfds {
@@ -34,6 +35,17 @@ int hooked_print(lua_State* L) {
   lua_insert(L, 1);
   lua_call(L, n, 0);
   return 0;
+}
+
+// The script returned a Monte Carlo study table ({dispersions = ..., case = function}).
+bool is_study(lua_State* L, int idx) {
+  if (!lua_istable(L, idx)) return false;
+  lua_getfield(L, idx, "case");
+  const bool fn = lua_isfunction(L, -1);
+  lua_getfield(L, idx < 0 ? idx - 1 : idx, "dispersions");
+  const bool tab = lua_istable(L, -1);
+  lua_pop(L, 2);
+  return fn && tab;
 }
 
 // Removes the staging folder unless the output was moved into place.
@@ -228,6 +240,7 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
     host.check_only = opts.check_only;
     host.hooks = opts.hooks;
     host.hooks.check_only = opts.check_only;
+    host.on_warning = opts.on_warning;
     host.paths.limits = opts.limits;
     if (opts.time_limit_s > 0.0) {
       const auto deadline = std::chrono::steady_clock::now() +
@@ -291,6 +304,8 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
   lua_State* L = lua.L;
   OutputBudgetScope output_budget(&host.paths.output);
   open_arfds_api(L, &host);
+  // A Monte Carlo study script (`arfds montecarlo`) checks and runs its top level too.
+  mc::open_montecarlo_api(L);
   if (opts.quiet) {
     lua_pushcfunction(L, silent_print);
     lua_setglobal(L, "print");
@@ -307,9 +322,23 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
     out.error = lua_tostring(L, -1) ? lua_tostring(L, -1) : "cannot load the scenario";
   } else {
     st = lua_pcall(L, 0, 1, 1);
-    if (st != LUA_OK) {
+    if (st != LUA_OK && host.user_quit) {
+      // q at the single-step prompt: the output so far is kept, as after a normal end.
+      const ScenarioRunSummary& q = host.runs.back();
+      out.quit = true;
+      out.results_json = "{\"quit\": " + json::quote(kUserQuitMessage) + ", \"run\": " + json::quote(q.name) +
+                         ", \"stop_reason\": \"user\", \"t\": " + format_double(q.result.t_s) +
+                         ", \"steps\": " + std::to_string(q.result.steps) + "}";
+    } else if (st != LUA_OK) {
       out.exit_code = host.input_error ? 3 : 1;
-      out.error = lua_tostring(L, -1) ? lua_tostring(L, -1) : "scenario failed";
+      out.error = sandbox_error_text(L, st, "scenario failed");
+    } else if (opts.check_only && is_study(L, -1)) {
+      // The study table `arfds montecarlo` reads (its names are checked by that command).
+      try {
+        (void)mc::read_study(L, lua_gettop(L));
+      } catch (const std::exception& e) {
+        host.problems.push_back(host.script.string() + ": error: " + e.what());
+      }
     } else {
       try {
         out.results_json = lua_to_json(L, -1);
@@ -321,6 +350,7 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
   }
   out.runs = host.runs;
   out.problems = host.problems;
+  out.warnings = host.warnings;
   out.run_params = host.run_params;
   for (const auto& [file, d] : host.models) out.models.emplace_back(file, d);
   lua.close();  // unfinished runs drop their partial files here

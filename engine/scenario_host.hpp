@@ -41,6 +41,9 @@ struct ScenarioOptions {
   // Called before each print() of the script writes (`arfds run` clears its progress
   // line, which would otherwise fuse with the script's output on a terminal).
   std::function<void()> before_print;
+  // Called with each warning of a model the script loads, once per model (`arfds run`
+  // prints it on stderr at once); ScenarioOutcome::warnings has them all.
+  std::function<void(const std::string&)> on_warning;
   SandboxLimits limits;     // memory and instruction budget (deadline: from time_limit_s)
   // Wall clock for the whole script, seconds; 0 = none. The default ends a script that
   // would otherwise never end (a loop in C code, a run without a stop) with a message.
@@ -58,9 +61,11 @@ struct ScenarioOutcome {
   int exit_code = 0;  // 0 ok, 1 run failure, 3 input error
   std::string error;  // file:line: message, with a traceback
   std::vector<std::string> problems;  // check mode: every problem found
+  std::vector<std::string> warnings;  // the loaded models' warnings (Diagram::warnings)
   std::string results_json;           // the script's return value
   std::filesystem::path out_dir;      // where the output went ("" = none)
   bool partial_output = false;        // exit_code 1, but a fault's output was kept in out_dir
+  bool quit = false;  // q at the single-step prompt ended the script: exit 0, output kept
   std::vector<ScenarioRunSummary> runs;
   std::vector<std::pair<std::string, std::shared_ptr<const Diagram>>> models;  // file, diagram
   std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>> run_params;

@@ -124,8 +124,8 @@ CaseRunner::CaseRunner(const fs::path& script, const fs::path& work_dir, const M
   lua_pushcfunction(L, lua_traceback_handler);
   if (luaL_loadfilex(L, h.script.c_str(), "t") != LUA_OK)
     throw StudyLoadError(lua_tostring(L, -1) ? lua_tostring(L, -1) : "cannot load the scenario", 3);
-  if (lua_pcall(L, 0, 1, 1) != LUA_OK)
-    throw StudyLoadError(lua_tostring(L, -1) ? lua_tostring(L, -1) : "the scenario failed", h.input_error ? 3 : 1);
+  if (const int st = lua_pcall(L, 0, 1, 1); st != LUA_OK)
+    throw StudyLoadError(sandbox_error_text(L, st, "the scenario failed"), h.input_error ? 3 : 1);
   if (!lua_istable(L, -1))
     throw StudyLoadError(h.script.string() +
                              ": error: a Monte Carlo scenario returns its study table "
@@ -245,9 +245,10 @@ Row CaseRunner::run(const StudySpec& spec, std::uint64_t seed, std::uint64_t k, 
     lua_rawseti(L, -2, static_cast<lua_Integer>(i + 1));
   }
   lua_setfield(L, -2, "report");
-  const bool ok = lua_pcall(L, 1, 0, handler) == LUA_OK;
+  const int status = lua_pcall(L, 1, 0, handler);
+  const bool ok = status == LUA_OK;
   std::string error;
-  if (!ok) error = lua_tostring(L, -1) ? lua_tostring(L, -1) : "error in the case function";
+  if (!ok) error = sandbox_error_text(L, status, "error in the case function");
   lua_settop(L, 0);
 
   const double nan = std::nan("");

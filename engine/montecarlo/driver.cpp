@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -12,8 +14,10 @@
 #include <thread>
 
 #include "engine/diagram.hpp"
+#include "engine/error.hpp"
 #include "engine/montecarlo/case_runner.hpp"
 #include "engine/recorder.hpp"
+#include "engine/scenario_host.hpp"
 
 namespace arfds::mc {
 
@@ -94,6 +98,99 @@ std::vector<Row> sorted_rows(const std::map<std::uint64_t, Row>& m) {
   v.reserve(m.size());
   for (const auto& [k, r] : m) v.push_back(r);
   return v;
+}
+
+// A worker thread's current case, read by the watchdog (under Pool::m).
+struct Slot {
+  bool busy = false, abandoned = false;
+  std::uint64_t k = 0;
+  std::chrono::steady_clock::time_point since;
+};
+
+// What the worker threads share, on the heap: a worker stuck in C code that never returns
+// to Lua cannot be stopped, only abandoned, and its thread holds this (and its Lua state)
+// alive after run_study returns; the process then ends (StudyOutcome::stuck).
+struct Pool {
+  fs::path script, work, dir;
+  std::uint64_t seed = 0;
+  std::set<std::uint64_t> keep_history;
+  double case_time_limit_s = 0.0;
+  bool progress = false;
+  std::chrono::steady_clock::time_point wall0;
+  StudySpec spec;
+  ModelMap models;
+  std::unique_ptr<CaseRunner> probe;  // worker 0's runner (it loaded the models)
+  std::vector<std::uint64_t> pending;
+  std::atomic<std::size_t> next{0};
+  Journal journal;
+  std::mutex m;  // guards everything below
+  std::condition_variable cv;
+  std::vector<std::unique_ptr<Slot>> slots;
+  std::size_t live = 0;  // workers neither finished nor abandoned
+  std::map<std::uint64_t, Row> mine;
+  std::size_t finished = 0, failures = 0;
+  std::string worker_error;
+
+  void record(Row row) {
+    journal.append(row);  // durable: a resume takes the row and does not run the case again
+    std::lock_guard<std::mutex> g(m);
+    if (!row.ok) ++failures;
+    mine.emplace(row.run, std::move(row));
+    const std::size_t n = ++finished;
+    if (progress && (n % 10 == 0 || n == pending.size())) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      // Remaining: the mean time per run so far times the runs left.
+      const double left = s / static_cast<double>(n) * static_cast<double>(pending.size() - n);
+      std::fprintf(stderr, "\rmontecarlo: %zu/%zu runs, %zu failed, %.1f s elapsed, %.1f s remaining  ", n,
+                   pending.size(), failures, s, left);
+    }
+  }
+};
+
+// Seconds past a case's time limit before the watchdog gives it up: 5 s
+// (kWatchdogGraceSeconds), less for limits under 5 s, never under 1 s.
+double watchdog_grace_seconds(double limit_s) { return std::min(kWatchdogGraceSeconds, std::max(1.0, limit_s)); }
+
+// Worker `w`: cases from P->pending until none are left. Worker 0 uses the probe's runner.
+void work_cases(std::shared_ptr<Pool> P, unsigned w, Slot* slot) {
+  try {
+    std::unique_ptr<CaseRunner> own;
+    CaseRunner* r = P->probe.get();
+    if (w > 0) {
+      own = std::make_unique<CaseRunner>(P->script, P->work / ("w" + std::to_string(w)), P->models, true);
+      own->set_case_time_limit(P->case_time_limit_s);
+      r = own.get();
+    }
+    for (;;) {
+      const std::size_t i = P->next++;
+      if (i >= P->pending.size()) break;
+      const std::uint64_t k = P->pending[i];
+      {
+        std::lock_guard<std::mutex> g(P->m);
+        slot->busy = true;
+        slot->k = k;
+        slot->since = std::chrono::steady_clock::now();
+      }
+      const fs::path hist = P->keep_history.count(k) ? P->dir / "history" / run_name(k) : fs::path();
+      Row row = r->run(P->spec, P->seed, k, hist);
+      {
+        std::lock_guard<std::mutex> g(P->m);
+        if (slot->abandoned) return;  // the watchdog wrote this case's row
+        slot->busy = false;
+      }
+      P->record(std::move(row));
+    }
+  } catch (const std::exception& e) {
+    std::lock_guard<std::mutex> g(P->m);
+    if (slot->abandoned) return;
+    if (P->worker_error.empty()) P->worker_error = e.what();
+    P->next = P->pending.size();  // stop the others at their next case
+  }
+  {
+    std::lock_guard<std::mutex> g(P->m);
+    --P->live;
+  }
+  P->cv.notify_all();
 }
 
 }  // namespace
@@ -210,65 +307,93 @@ StudyOutcome run_study(const StudyOptions& o, Distributed* dist) {
   }
   if (rank != 0) out.resumed = 0;
 
-  Journal journal;
+  auto P = std::make_shared<Pool>();
+  P->script = o.script;
+  P->work = work;
+  P->dir = dir;
+  P->seed = o.seed;
+  P->keep_history = o.keep_history;
+  P->case_time_limit_s = o.case_time_limit_s;
+  P->progress = o.progress;
+  P->wall0 = wall0;
+  P->spec = spec;
+  P->models = probe->models();
+  P->probe = std::move(probe);
+  P->pending = std::move(pending);
   unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(1, pending.size())));
-  std::map<std::uint64_t, Row> mine;
-  std::mutex mine_m;
-  std::atomic<std::size_t> next{0}, finished{0}, failures{0};
-  std::string worker_error;
+  jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(1, P->pending.size())));
+  std::vector<std::uint64_t> stuck;
   try {
-    journal.open(dir / "journal" / (tag + ".tsv"));
-    auto worker = [&](unsigned w) {
-      try {
-        std::unique_ptr<CaseRunner> own;
-        CaseRunner* r = probe.get();
-        if (w > 0) {
-          own = std::make_unique<CaseRunner>(o.script, work / ("w" + std::to_string(w)), probe->models(), true);
-          own->set_case_time_limit(o.case_time_limit_s);
-          r = own.get();
-        }
-        for (;;) {
-          const std::size_t i = next++;
-          if (i >= pending.size()) break;
-          const std::uint64_t k = pending[i];
-          const fs::path hist = o.keep_history.count(k) ? dir / "history" / run_name(k) : fs::path();
-          Row row = r->run(spec, o.seed, k, hist);
-          journal.append(row);
-          if (!row.ok) ++failures;
-          {
-            std::lock_guard<std::mutex> lock(mine_m);
-            mine.emplace(k, std::move(row));
-          }
-          const std::size_t n = ++finished;
-          if (o.progress && (n % 10 == 0 || n == pending.size())) {
-            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-            // Remaining: the mean time per run so far times the runs left.
-            const double left = s / static_cast<double>(n) * static_cast<double>(pending.size() - n);
-            std::fprintf(stderr, "\rmontecarlo: %zu/%zu runs, %zu failed, %.1f s elapsed, %.1f s remaining  ", n,
-                         pending.size(), failures.load(), s, left);
-          }
-        }
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(mine_m);
-        if (worker_error.empty()) worker_error = e.what();
-        next = pending.size();  // stop the others at their next case
-      }
+    P->journal.open(dir / "journal" / (tag + ".tsv"));
+    std::vector<std::thread> threads;
+    std::unique_lock<std::mutex> lk(P->m);
+    auto spawn = [&](unsigned w) {
+      P->slots.push_back(std::make_unique<Slot>());
+      ++P->live;
+      threads.emplace_back(work_cases, P, w, P->slots.back().get());
     };
-    std::vector<std::thread> pool;
-    for (unsigned w = 1; w < jobs; ++w) pool.emplace_back(worker, w);
-    worker(0);
-    for (auto& t : pool) t.join();
-    if (o.progress && !pending.empty()) std::fprintf(stderr, "\n");
+    for (unsigned w = 0; w < jobs; ++w) spawn(w);
+    unsigned next_worker = jobs;
+    // The watchdog: a case still running `grace` past its time limit is stuck in C code
+    // that never returns to Lua (the hook and run:go end every other case at the limit).
+    // Its row is written as a failure, its thread abandoned, and a new worker takes its
+    // place; the process ends once the rest are done (StudyOutcome::stuck).
+    const double limit = o.case_time_limit_s;
+    const auto after = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(limit + watchdog_grace_seconds(limit)));
+    while (P->live > 0) {
+      if (limit <= 0.0) {
+        P->cv.wait(lk);
+        continue;
+      }
+      P->cv.wait_for(lk, std::chrono::milliseconds(100));
+      const auto now = std::chrono::steady_clock::now();
+      for (std::size_t s = 0; s < P->slots.size(); ++s) {
+        Slot& sl = *P->slots[s];
+        if (!sl.busy || sl.abandoned || now < sl.since + after) continue;
+        sl.abandoned = true;
+        --P->live;
+        stuck.push_back(sl.k);
+        Row row;
+        row.run = sl.k;
+        row.ok = false;
+        row.reason = "error: " + time_limit_message(limit) + ": stuck in C code (string.find?) that does not return to Lua, " +
+                     format_double(watchdog_grace_seconds(limit)) + " s past the limit; the case was abandoned";
+        row.values = draw_inputs(P->spec.dispersions, P->seed, sl.k);
+        row.values.resize(ncols, std::nan(""));
+        lk.unlock();
+        P->record(std::move(row));
+        lk.lock();
+        if (P->next < P->pending.size() && P->worker_error.empty()) spawn(next_worker++);
+      }
+    }
+    lk.unlock();
+    for (std::size_t s = 0; s < threads.size(); ++s) {
+      if (P->slots[s]->abandoned) threads[s].detach();  // it keeps P alive
+      else threads[s].join();
+    }
+    if (o.progress && !P->pending.empty()) std::fprintf(stderr, "\n");
   } catch (const std::exception& e) {
-    worker_error = e.what();
+    std::lock_guard<std::mutex> g(P->m);
+    P->worker_error = e.what();
   }
-  probe.reset();
+  std::string worker_error;
+  std::map<std::uint64_t, Row> mine;
+  std::size_t finished = 0;
+  {
+    std::lock_guard<std::mutex> g(P->m);
+    worker_error = P->worker_error;
+    finished = P->finished;
+    mine = P->mine;
+  }
+  if (stuck.empty()) P->probe.reset();  // else the abandoned thread may be using it
   {
     std::error_code ec;
     fs::remove_all(work, ec);
     fs::remove(dir / ".work", ec);  // only when empty (other processes may be working)
   }
+  std::sort(stuck.begin(), stuck.end());
+  out.stuck = stuck;
   out.ran = finished;
   local_err = worker_error.empty() ? 0 : 1;
   if (dist && dist->max(local_err)) return fail_all(1, worker_error.empty() ? "another rank failed" : worker_error);

@@ -36,6 +36,10 @@ struct StudyOutcome {
   std::uint64_t ran = 0, resumed = 0, failures = 0, rows = 0;
   bool complete = false;
   double wall_s = 0.0;
+  // Cases still running in C code (a backtracking string.find) past their time limit
+  // plus a grace: each is a failed row in the journal and the result files, but its
+  // thread cannot be stopped; the caller must end the process (_exit), non-zero.
+  std::vector<std::uint64_t> stuck;
 };
 
 StudyOutcome run_study(const StudyOptions& o, Distributed* dist);

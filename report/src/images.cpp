@@ -10,11 +10,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -126,6 +128,7 @@ void write_data(const RunData& r, const Layout& layout, const fs::path& file) {
     }
     o << '\n';
   }
+  o.flush();  // a full disk shows here, not when the stream closes unchecked
   if (!o) throw ReportError(file.string() + ": error: cannot write plot data");
 }
 
@@ -343,6 +346,17 @@ void run_gnuplot(const std::string& gnuplot, const fs::path& script, const fs::p
   if (!err.empty()) throw ReportError(err);
 }
 
+// A PNG ends with its IEND chunk (length 0, "IEND", CRC AE 42 60 82); an SVG with </svg>.
+static bool image_complete(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (p.extension() == ".png")
+    return s.size() >= 12 && s.compare(s.size() - 12, 12, std::string("\0\0\0\0IEND\xae\x42\x60\x82", 12)) == 0;
+  std::size_t n = s.size();
+  while (n > 0 && std::isspace(static_cast<unsigned char>(s[n - 1]))) --n;
+  return n >= 6 && s.compare(n - 6, 6, "</svg>") == 0;
+}
+
 std::vector<fs::path> write_images(const std::vector<RunData>& runs, const Layout& layout, const fs::path& out_dir,
                                    const std::string& gnuplot, bool& missing) {
   missing = false;
@@ -363,6 +377,7 @@ std::vector<fs::path> write_images(const std::vector<RunData>& runs, const Layou
     log[i] = tmp / ("gnuplot" + std::to_string(i) + ".log");
     std::ofstream o(script[i], std::ios::binary);
     o << scripts[i];
+    o.flush();
     if (!o) throw ReportError(script[i].string() + ": error: cannot write the gnuplot script");
   }
   // Start both (the second only if the first started), then wait for every one started,
@@ -390,17 +405,26 @@ std::vector<fs::path> write_images(const std::vector<RunData>& runs, const Layou
     return {};
   }
   std::vector<fs::path> out;
-  fs::create_directories(out_dir);
   std::vector<std::string> stems;
   if (strip_drawn(runs, layout)) stems.push_back("strip");
   for (const auto& p : layout.panels)
     if (panel_drawn(runs, p)) stems.push_back(p.id);
   if (stems.empty()) return {};
+  // Every image checked before any is moved: gnuplot exits 0 when a write fails (a full
+  // disk), and a truncated image must not reach the output folder.
   for (const auto& s : stems)
     for (const char* ext : {".png", ".svg"}) {
-      const fs::path from = tmp / (s + ext), to = out_dir / (s + ext);
+      const fs::path from = tmp / (s + ext);
       if (!fs::exists(from)) throw ReportError("arfds plot: error: gnuplot did not write " + from.filename().string());
-      fs::rename(from, to);
+      if (!image_complete(from))
+        throw ReportError("arfds plot: error: gnuplot wrote an incomplete " + from.filename().string() +
+                          " (a full disk?); no images were kept");
+    }
+  fs::create_directories(out_dir);
+  for (const auto& s : stems)
+    for (const char* ext : {".png", ".svg"}) {
+      const fs::path to = out_dir / (s + ext);
+      fs::rename(tmp / (s + ext), to);
       out.push_back(to);
     }
   return out;

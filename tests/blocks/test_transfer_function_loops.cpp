@@ -9,6 +9,7 @@
 
 #include "engine/diagram.hpp"
 #include "engine/error.hpp"
+#include "engine/load_warnings.hpp"
 #include "engine/simulation.hpp"
 
 using namespace arfds;
@@ -59,4 +60,29 @@ TEST_CASE("a transfer_function with a direct term in a loop is an algebraic loop
 TEST_CASE("a zero leading denominator coefficient is refused", "[transfer_function]") {
   CHECK_THROWS_WITH(Diagram::load_string(loop("[1]", "[0, 1, 1]")),
                     Catch::Contains("block 'tf'") && Catch::Contains("leading coefficient is 0"));
+}
+
+// An unstable transfer function (a root of den with a positive real part) loads with a
+// warning at its block, which `arfds check` and `arfds run` print; a stable or marginal one
+// (a root at 0: an integrator) gets none. Roots by hand: s - 2 -> 2; s^2 - 2s + 5 -> 1 +- 2i;
+// s^2 - 1 -> +-1; s^2 + 3s + 2 -> -1, -2; s^2 + 2s + 5 -> -1 +- 2i; s (den [1, 0]) -> 0.
+TEST_CASE("an unstable transfer_function loads with a warning naming the block", "[transfer_function][warning]") {
+  auto warnings = [](const std::string& den) {
+    const auto d = Diagram::load_string("diagram: w\nblocks:\n  - {name: r, type: constant, params: {value: 1}}\n"
+                                        "  - {name: tf, type: transfer_function, inputs: {u: r}, params: {num: [1], den: " +
+                                            den + "}}\n",
+                                        "w.yaml");
+    return load_warnings(d);
+  };
+  for (const char* unstable : {"[1, -2]", "[1, -2, 5]", "[1, 0, -1]", "[1, 1, -2]"}) {
+    INFO(unstable);
+    const auto w = warnings(unstable);
+    REQUIRE(w.size() >= 1);
+    CHECK_THAT(w[0], Catch::Contains("w.yaml:4:5: warning: block 'tf': unstable: den has"));
+  }
+  CHECK_THAT(warnings("[1, -2]")[0], Catch::Contains("the root 2 (positive real part)"));
+  for (const char* stable : {"[1, 2]", "[1, 3, 2]", "[1, 2, 5]", "[1, 0]"}) {
+    INFO(stable);
+    CHECK(warnings(stable).empty());
+  }
 }

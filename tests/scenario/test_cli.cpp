@@ -92,6 +92,51 @@ TEST_CASE("--single-step waits for Enter before each step and q stops", "[cli]")
   CHECK(m["options"]["single_step"].b);
 }
 
+// q ends the whole scenario: nothing the script does after the quit run happens (no
+// second run, no print, a pcall around go() does not keep it going); the output so far is
+// kept and the exit is 0.
+TEST_CASE("q at the --single-step prompt ends the whole scenario", "[cli]") {
+  Workspace w;
+  w.write("two_runs.lua",
+          "local m = arfds.load('cli_model.yaml')\n"
+          "local r = m:run{name = 'first'}\n"
+          "local ok = pcall(r.go, r, 3)\n"
+          "print('after the first run', ok)\n"
+          "local r2 = m:run{name = 'second'}\n"
+          "r2:go(3)\n"
+          "print('after the second run')\n"
+          "return {done = true}\n");
+  const auto r = cli(w, "run two_runs.lua --single-step --no-plot --out " + w.out().string(), "\n\nq\n");
+  INFO(r.out + r.err);
+  CHECK(r.rc == 0);
+  CHECK(r.out.find("after the") == std::string::npos);
+  CHECK(r.out.find("[second]") == std::string::npos);
+  CHECK_THAT(r.err, Contains("q at the single-step prompt ended the scenario"));
+  const auto res = test_json::parse(slurp(w.out() / "results.json"));
+  CHECK(res["stop_reason"].str == "user");
+  CHECK(res["run"].str == "first");
+  CHECK(res["steps"].num == 2);  // two Enters, then q
+  CHECK(std::filesystem::exists(w.out() / "first/manifest.json"));
+  CHECK_FALSE(std::filesystem::exists(w.out() / "second"));
+}
+
+// A Monte Carlo study script checks: `montecarlo` is there in check mode too, and the
+// study table it returns is read as `arfds montecarlo` reads it.
+TEST_CASE("arfds check takes a Monte Carlo study script", "[cli][check]") {
+  Workspace w;
+  const auto ok = cli(w, "check " + std::string(ARFDS_SOURCE_DIR) + "/scenarios/dispersions/entry_dispersions.lua");
+  INFO(ok.out + ok.err);
+  CHECK(ok.rc == 0);
+  CHECK_THAT(ok.out, Contains("entry_dispersions.lua: ok"));
+  w.write("bad_study.lua",
+          "local m = arfds.load('cli_model.yaml')\n"
+          "return {dispersions = {K_GAIN = montecarlo.normal(1, 0.1)}, success = {},\n"
+          "        case = function(c) return m:run{params = c.params}:go(1) end}\n");
+  const auto bad = cli(w, "check bad_study.lua");
+  CHECK(bad.rc == 3);
+  CHECK_THAT(bad.err, Contains("bad_study.lua: error: study.success must list the stop reasons"));
+}
+
 TEST_CASE("--realtime paces the run at the step rate", "[cli]") {
   Workspace w;
   const auto t0 = std::chrono::steady_clock::now();

@@ -157,7 +157,7 @@ TEST_CASE("threshold tables and on_change refuse mistakes with the script's line
   };
   SECTION("a misspelt key") {
     const auto o = fails("k1.lua", "r:when({signal = 'h_ft', bellow = 950}, function() end)");
-    CHECK(o.exit_code == 1);
+    CHECK(o.exit_code == 3);  // an API call refused outside go: an input error, as check says
     CHECK_THAT(o.error, Contains("k1.lua:2:") && Contains("unknown key 'bellow'"));
   }
   SECTION("scale means nothing in when") {
@@ -275,7 +275,7 @@ return r:go(2)
   const auto m = test_json::parse(slurp(w.out() / "run1/manifest.json"));
   CHECK(m["options"]["scheme"].str == "AM2");
   const auto bad = w.run("iskem.lua", "local r = arfds.load('fall.yaml'):run{params = {ISKEM = 7}}\nreturn r:go(1)\n");
-  CHECK(bad.exit_code == 1);
+  CHECK(bad.exit_code == 3);
   CHECK_THAT(bad.error, Contains("ISKEM must be 1"));
 }
 
@@ -338,12 +338,12 @@ TEST_CASE("script mistakes name the script's file and line", "[api][errors]") {
   Workspace w;
   SECTION("unknown parameter") {
     const auto o = w.run("e1.lua", "local m = arfds.load('fall.yaml')\nlocal r = m:run{params = {NOPE = 1}}\n");
-    CHECK(o.exit_code == 1);
+    CHECK(o.exit_code == 3);  // input errors, as `arfds check` reports them
     CHECK_THAT(o.error, Contains("e1.lua:2:") && Contains("unknown parameter 'NOPE'"));
   }
   SECTION("unknown signal") {
     const auto o = w.run("e2.lua", "local r = arfds.load('fall.yaml'):run{}\nr:record{signals = {'h_ft', 'alt'}}\n");
-    CHECK(o.exit_code == 1);
+    CHECK(o.exit_code == 3);
     CHECK_THAT(o.error, Contains("e2.lua:2:") && Contains("unknown signal 'alt'"));
   }
   SECTION("unknown run option") {

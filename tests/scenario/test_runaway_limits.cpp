@@ -209,6 +209,58 @@ TEST_CASE("montecarlo: a case past its time limit is a failed row; the study fin
   CHECK(ok_rows == 2);
 }
 
+// A case in C code that never returns to Lua (the Lua hook cannot fire there, and run:go
+// is not running): the study's watchdog writes it as a failed row 1 s past a 1 s limit, a
+// new worker flies the other cases, the result files and the journal are written, and the
+// process exits 1 (the stuck thread cannot be stopped). A resume does not run it again.
+TEST_CASE("montecarlo: a case stuck in C code is a failed row; the study is written and exits 1",
+          "[limits][montecarlo]") {
+  using namespace arfds::montecarlo_test;
+  Dir d;
+  write(d.p / "m.yaml",
+        "diagram: m\nparameters:\n  V: {value: 1, unit: \"-\", doc: rate}\nblocks:\n"
+        "  - {name: c, type: constant, params: {value: V}}\n"
+        "  - {name: i, type: integrator, inputs: {u: c}, params: {k: 1, initial: 0}}\noutputs:\n  y: i.y\n");
+  write(d.p / "study.lua",
+        "local model = arfds.load('m.yaml')\n"
+        "return {\n"
+        "  dispersions = {V = montecarlo.uniform(1, 2)},\n"
+        "  metrics = {final = {'y'}},\n"
+        "  success = {'t_max'},\n"
+        "  case = function(c)\n"
+        "    local run = model:run{name = c.name, params = c.params}\n"
+        "    run:report(c.report)\n"
+        "    if c.index == 0 then string.find(string.rep('a', 1e5), '.-.-.-.-.-b') end\n"
+        "    return run:go(1)\n"
+        "  end,\n"
+        "}\n");
+  const std::string args = "--runs 3 --seed 1 --jobs 1 --case-time-limit 1 --no-plot --quiet --out " + (d.p / "mc").string();
+  std::string log;
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = sh("timeout -s KILL 60 " + mc_cmd(d.p / "study.lua", args), &log);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  INFO(log);
+  CHECK(rc == 1);
+  CHECK(wall < 30);  // 1 s limit + 1 s grace, then the two other cases
+  CHECK_THAT(log, Contains("run000000") && Contains("process ends"));
+  const std::string csv = slurp(d.p / "mc" / "runs.csv");
+  INFO(csv);
+  CHECK_THAT(csv, Contains("0,fail,\"error: time limit of 1 s reached: stuck in C code (string.find?)"));
+  std::size_t ok_rows = 0;
+  for (const auto& l : lines(csv)) ok_rows += l.find(",t_max") != std::string::npos;
+  CHECK(ok_rows == 2);  // --jobs 1: the worker that replaced the stuck one flew them
+  for (const char* f : {"runs.json", "summary.json", "histograms.csv", "study.json"}) CHECK(fs::exists(d.p / "mc" / f));
+  CHECK_FALSE(fs::exists(d.p / "mc" / ".work"));
+  for (const auto& e : fs::recursive_directory_iterator(d.p / "mc"))
+    CHECK(e.path().filename().string().find(".partial") == std::string::npos);
+  // The journal holds the row: a resume runs nothing, exits 0, and keeps the same files.
+  const int rc2 = sh(mc_cmd(d.p / "study.lua", args), &log);
+  INFO(log);
+  CHECK(rc2 == 0);
+  CHECK_THAT(log, Contains("ran 0 now, 3 from the journal"));
+  CHECK(slurp(d.p / "mc" / "runs.csv") == csv);
+}
+
 TEST_CASE("montecarlo: absurd run counts and repeated or out-of-range indices are usage errors", "[limits][montecarlo]") {
   using namespace arfds::montecarlo_test;
   Dir d;

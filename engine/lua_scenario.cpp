@@ -76,9 +76,10 @@ int protect(lua_State* L, F&& f) {
     // A call the API refuses outside run:go (a wrong name, value or option) is an input
     // error (exit 3), as `arfds check` reports it; what fails while a run integrates is not.
     LuaHost* h = host_of(L);
-    if (h->go_depth == 0 && dynamic_cast<const RunError*>(&e) && !dynamic_cast<const NumericalFault*>(&e) &&
-        !dynamic_cast<const TimeLimitError*>(&e))
+    if (h->go_depth == 0 && !h->failed_in_go && dynamic_cast<const RunError*>(&e) &&
+        !dynamic_cast<const NumericalFault*>(&e) && !dynamic_cast<const TimeLimitError*>(&e))
       h->input_error = true;
+    if (h->go_depth == 0) h->failed_in_go = false;
     luaL_where(L, 1);
     lua_pushstring(L, e.what());
     lua_concat(L, 2);
@@ -912,9 +913,13 @@ int l_run_go(lua_State* L) {
     try {
       res = r->run->go(t_max);
     } catch (const NumericalFault& e) {
+      h->failed_in_go = true;
       luaL_where(L, 1);  // the message protect() will raise
       h->fault_error = std::string(lua_tostring(L, -1)) + e.what();
       lua_pop(L, 1);
+      throw;
+    } catch (const std::exception&) {
+      h->failed_in_go = true;  // a run failure, not an input error (protect())
       throw;
     }
     ScenarioRunSummary s{r->run->name(), std::move(res), r->final_dir};

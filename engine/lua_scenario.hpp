@@ -41,6 +41,7 @@ struct LuaHost {
   bool check_only = false;  // `arfds check`: collect problems, integrate nothing
   bool input_error = false; // a diagram failed to load, or an API call was refused outside go (exit code 3)
   int go_depth = 0;         // inside run:go (its errors are run failures, exit code 1)
+  bool failed_in_go = false;  // the error protect() is raising came out of run:go
   // The last NumericalFault a run's go() raised (as the script saw it): when
   // the script fails with it, the host keeps the output (scenario_host.hpp).
   std::string fault_error;

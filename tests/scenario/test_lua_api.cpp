@@ -275,7 +275,7 @@ return r:go(2)
   const auto m = test_json::parse(slurp(w.out() / "run1/manifest.json"));
   CHECK(m["options"]["scheme"].str == "AM2");
   const auto bad = w.run("iskem.lua", "local r = arfds.load('fall.yaml'):run{params = {ISKEM = 7}}\nreturn r:go(1)\n");
-  CHECK(bad.exit_code == 3);
+  CHECK(bad.exit_code == 1);  // found when go() starts
   CHECK_THAT(bad.error, Contains("ISKEM must be 1"));
 }
 

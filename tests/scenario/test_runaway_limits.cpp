@@ -87,7 +87,7 @@ TEST_CASE("every(dt) with a dt far below the step is an error, not a spin", "[li
   w.write("m.yaml", kModel);
   w.write("every.lua", "local r = arfds.load('m.yaml'):run{}\nr:every(1e-300, function() end)\nreturn r:go(1)\n");
   const auto c = arfds_cli(w, "run every.lua --out ../out/every", 30);
-  CHECK(c.rc == 1);
+  CHECK(c.rc == 1);  // refused when go() starts: a run failure
   CHECK_THAT(c.err, Contains("every(dt): dt = 1e-300 s is too short"));
   // A dt shorter than the step, but countable, fires once a step (as before); a dt of
   // 3 steps fires every third step.

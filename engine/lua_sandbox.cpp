@@ -307,13 +307,20 @@ constexpr int kHookEvery = 10000;  // instructions between hook calls
 // "file:line" of the innermost Lua function running in L (nothing if none). Called from
 // the allocator: lua_getstack and lua_getinfo("Sl") read the call chain and allocate
 // nothing ("f" and "L" would push or build tables).
+// Lua 5.4.6 turns the stack pointers into offsets while it reallocates the stack (relstack),
+// so the call chain cannot be read from inside that allocation there; 5.4.0-5.4.5 allocate
+// the new stack first and keep the old one valid (Debian 12 has 5.4.4).
 void note_position(lua_State* L, char* out, std::size_t size) {
+#if LUA_VERSION_RELEASE_NUM >= 50406
+  (void)L, (void)out, (void)size;
+#else
   lua_Debug ar;
   for (int level = 0; level < 200 && lua_getstack(L, level, &ar); ++level) {
     if (!lua_getinfo(L, "Sl", &ar) || ar.currentline <= 0) continue;
     std::snprintf(out, size, "%s:%d", ar.short_src, ar.currentline);
     return;
   }
+#endif
 }
 
 // lua_Alloc with a cap: growth past limits.memory_bytes is refused (returns

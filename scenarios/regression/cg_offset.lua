@@ -18,7 +18,7 @@ local all, asserts = {}, {}
 for _, yoff in ipairs({0.5, 1.0}) do
   local name = string.format("yoff_%g", yoff)
   local acc = {trim = 0, off = 0, ud = 0, n = 0, ud_min = math.huge, ud_max = -math.huge}
-  local m = entry.fly(model, {name = name, params = {YOFF = yoff}, setup = function(run)
+  local m, first = entry.fly(model, {name = name, params = {YOFF = yoff}, setup = function(run)
     run:every(1.0, function(r)
       local t = r:time()
       if t < T0 or t > T1 then return end
@@ -33,6 +33,7 @@ for _, yoff in ipairs({0.5, 1.0}) do
   m["trim.delanud_min_deg"], m["trim.delanud_max_deg"] = acc.ud_min, acc.ud_max
   m["trim.moment_ratio"] = acc.trim / acc.off      -- GCLDA = 1 in these runs
   metrics.prefixed(name, m, all)
+  entry.append(asserts, first)
   asserts[#asserts + 1] = {name .. "/trim.moment_ratio < 0", m["trim.moment_ratio"] < 0,
     string.format("aileron trim moment / offset moment = %.3f (must oppose: < 0)", m["trim.moment_ratio"])}
   asserts[#asserts + 1] = {name .. "/trim.delanud_mean_deg non-zero", math.abs(m["trim.delanud_mean_deg"]) > 0.1,

@@ -104,3 +104,43 @@ TEST_CASE("MODLAG rate limits changed mid-run take effect at once", "[modlag]") 
   for (int k = 0; k < 50; ++k) m.step(100.0, lim);
   CHECK(m.y == Approx(1.0 + 8.0 * 0.5).epsilon(1e-12));
 }
+
+TEST_CASE("MODLAG 10-unit steps at the orbiter's 25 steps/s: the rate limit on, off, on again",
+          "[modlag]") {
+  // The listing's sequence (000012-000121) worked by hand for a constant command u after a
+  // step: the rate branch is chosen on the error at t_k, so while G (u - y_k) is beyond the
+  // rate limit R the step is exactly R h (even the step that ends inside the linear band);
+  // inside the band the command rate is zero and the step is the exact lag,
+  // y_{k+1} = u - (u - y_k) e^{-G h}. Elevon gain G = 10/s (006166), h = 0.04 s, R = 20 deg/s:
+  // 10 deg up for 1 s, back to 0 for 1 s, so the limit switches on, off, on and off.
+  const double G = 10.0, h = 0.04, R = 20.0;
+  const ModlagLimits lim{-R, R, -35.0, 20.0};
+  Runner m{G, h};
+  double expect = 0.0, u_prev = 0.0;
+  int limited_steps = 0, lag_steps = 0, switches = 0;
+  bool was_limited = false;
+  for (int k = 0; k < 50; ++k) {
+    const double u = k < 25 ? 10.0 : 0.0;
+    const double e = G * (u - expect);
+    const bool limited = std::fabs(e) >= R;
+    if (limited) {
+      expect += (e > 0 ? R : -R) * h;
+      ++limited_steps;
+    } else {
+      // The first step after the command moves has a command rate: never inside the band
+      // here (the step is 10 units, G*10 = 100 > R).
+      REQUIRE(u == u_prev);
+      expect = u - (u - expect) * std::exp(-G * h);
+      ++lag_steps;
+    }
+    if (limited != was_limited) ++switches;
+    was_limited = limited;
+    m.step(u, lim);
+    u_prev = u;
+    INFO("k " << k << " u " << u << (limited ? " rate limited" : " lag"));
+    REQUIRE(m.y == Approx(expect).epsilon(1e-12).margin(1e-12));
+  }
+  CHECK(switches == 4);
+  CHECK(limited_steps == 21);   // 0.8 deg a step: 11 up (to 8.8), 10 down (from 9.99 to 1.99)
+  CHECK(lag_steps >= 2 * 10);
+}

@@ -105,3 +105,31 @@ TEST_CASE("B3(b) turn coordination: EDELA1 switch, GKDA, hysteresis type 2, DELA
     f.step();
   }
 }
+
+TEST_CASE("B3(b) hysteresis switches on at 0.2 and off at 0.05 deg/s, either sign (005137-005163)",
+          "[autopilot][b3]") {
+  // EDELA2 walked to 1e-6 deg/s either side of each threshold: off stays off just below the
+  // on point and comes on just above it; on stays on just above the off point and goes off
+  // just below it.
+  Figure f("b3_aileron.yaml");
+  const double alpha = 30., rpri = 2., d = 1e-6;
+  f.set({{"qbar_psf", 40.}, {"mach", 10.}, {"alpha_deg", alpha}, {"errphi_deg", 0.},
+         {"p_deg_s", 0.}, {"r_prime_deg_s", rpri}, {"beta_washout_deg", 0.}, {"delanud_deg", 0.}});
+  const double base = rpri / std::tan(alpha * kDtr);
+  struct Point { double e; bool on; };
+  for (double s : {1.0, -1.0}) {
+    for (Point p : {Point{0.2 - d, false}, Point{0.2 + d, true}, Point{0.05 + d, true},
+                    Point{0.05 - d, false}, Point{0.1, false}, Point{0.2 - d, false}}) {
+      f.set("p_deg_s", base - s * p.e);
+      f.evaluate();
+      const double ee = f.get("edela2_deg_s");
+      INFO("sign " << s << ", EDELA2 = " << ee << ", expected " << (p.on ? "on" : "off"));
+      REQUIRE(ee == Approx(s * p.e).margin(1e-9));
+      CHECK(f.get("ermp_deg_s") == (p.on ? ee : 0.0));
+      f.step();
+    }
+    f.set("p_deg_s", base);   // back to zero: off
+    f.evaluate();
+    f.step();
+  }
+}

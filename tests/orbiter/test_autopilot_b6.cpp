@@ -104,3 +104,27 @@ TEST_CASE("B6 RATLIMR is 10 deg/s per control cycle at any step (000620 RATLIMR 
     CHECK(f.get("delrc_deg") == Approx(delrc_listing(ey5, 0., 0., 10. * h)));
   }
 }
+
+TEST_CASE("B6 rudder command held at its +-22.8 deg position limit (6575)", "[autopilot][b6]") {
+  // The rudder near +-22.6 deg and a command far beyond it: the rate limit lets DELR +- 0.4
+  // through (23.0), then the position limit cuts it to +-22.8.
+  const double ratlimr = 10. * 0.04;
+  for (double side : {1.0, -1.0}) {
+    Figure f("b6_rudder.yaml");
+    const double vr = 2200., batadt = -3.15 * side, delr = 22.6 * side;
+    f.set({{"qbar_psf", 200.}, {"alpha_deg", 10.}, {"mach", 3.}, {"vr_ft_s", vr},
+           {"beta_dot_deg_s", batadt}, {"ay_lag_ft_s", 0.}, {"delr_deg", delr},
+           {"beta_deg", 0.}, {"chr_per_deg", 0.}, {"chb_per_deg", 0.}});
+    f.evaluate();
+    const double ey5 = gkr_listing(vr) * 3.4 * batadt;
+    INFO("side " << side << ", unlimited command " << -ey5 << " deg");
+    REQUIRE(std::fabs(ey5) > 22.8 + ratlimr);
+    CHECK(f.get("delrc_deg") == Approx(22.8 * side).epsilon(1e-12));
+    CHECK(f.get("delrc_deg") == Approx(delrc_listing(ey5, 0., delr, ratlimr)).epsilon(1e-12));
+    // Inside the limit the rate limit alone acts: 0.4 deg a cycle from 20 deg.
+    f.step();
+    f.set("delr_deg", 20.0 * side);
+    f.evaluate();
+    CHECK(f.get("delrc_deg") == Approx((20.0 + ratlimr) * side).epsilon(1e-12));
+  }
+}

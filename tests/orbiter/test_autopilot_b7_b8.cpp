@@ -84,3 +84,51 @@ TEST_CASE("B8 roll RCS: ERROLL, 2/4 jets, latch band .05-.2, off above 10 psf", 
     f.step();
   }
 }
+
+// At the thresholds: each value exactly at a threshold (inputs chosen so the figure's
+// arithmetic is exact) and 1e-6 either side, from both latch states and both signs.
+TEST_CASE("B7 pitch RCS at its thresholds: off at .2, on at .25, off above 20 psf", "[autopilot][b7]") {
+  Figure f("b7_pitch_rcs.yaml");
+  PitchListing ref;
+  const double d = 1e-6;
+  struct In { double piterr, qb; int jets; };   // PITP - PITN the listing gives
+  for (double s : {1.0, -1.0}) {
+    for (const In& in : std::vector<In>{{.25 - d, 10., 0}, {.25, 10., 2}, {.2 + d, 10., 2}, {.2, 10., 0},
+                                        {.2 + d, 10., 0}, {.25 + d, 10., 2}, {.25 + d, 20., 2},
+                                        {.25 + d, 20. + d, 0}, {.2 + d, 10., 0}}) {
+      f.set({{"erralp_deg", s * in.piterr}, {"q_washout_deg_s", 0.}, {"qbar_psf", in.qb}});
+      f.evaluate();
+      const double jets = ref(in.qb, s * in.piterr);
+      INFO("PITERR " << s * in.piterr << " qbar " << in.qb);
+      REQUIRE(jets == s * in.jets);   // the listing's logic, as written out above
+      CHECK(f.get("pitp") == (jets > 0 ? jets : 0.));
+      CHECK(f.get("pitn") == (jets < 0 ? -jets : 0.));
+      f.step();
+    }
+  }
+}
+
+TEST_CASE("B8 roll RCS at its thresholds: off at .05, on at .2, 4 jets above 1, off above 10 psf",
+          "[autopilot][b8]") {
+  Figure f("b8_roll_rcs.yaml");
+  RollListing ref;
+  const double d = 1e-6;
+  struct In { double erroll, qb; int jets; };
+  for (double s : {1.0, -1.0}) {
+    for (const In& in : std::vector<In>{{.2 - d, 5., 0}, {.2, 5., 2}, {.05 + d, 5., 2}, {.05, 5., 0},
+                                        {.05 + d, 5., 0}, {.2 + d, 5., 2}, {1., 5., 2}, {1. + d, 5., 4},
+                                        {1. + d, 10., 4}, {1. + d, 10. + d, 0}}) {
+      // R' = 0 and no washed-out beta: ERROLL = -P exactly (004112-004116).
+      f.set({{"beta_washout_deg", 0.}, {"alpha_deg", 40.}, {"r_prime_deg_s", 0.},
+             {"p_deg_s", -s * in.erroll}, {"qbar_psf", in.qb}});
+      f.evaluate();
+      const double jets = ref(in.qb, s * in.erroll);
+      INFO("ERROLL " << s * in.erroll << " qbar " << in.qb);
+      REQUIRE(f.get("erroll_deg_s") == s * in.erroll);
+      REQUIRE(jets == s * in.jets);
+      CHECK(f.get("rolp") == (jets > 0 ? jets : 0.));
+      CHECK(f.get("roln") == (jets < 0 ? -jets : 0.));
+      f.step();
+    }
+  }
+}

@@ -102,3 +102,37 @@ TEST_CASE("B9(b) EYA equations, thresholds .05/.2/.5/1/1.5, 2 jets below 20 psf"
        {30., 10., 10., 0., 0., 0., 0.2, 0.1, 0.},      // ERRYAW -0.544: 2 jets
        {19., 3., 10., 0., 0., 0., -0.2, -0.05, 0.}});  // alpha 19 still (b): +
 }
+
+// At the thresholds: each value exactly at a threshold (inputs chosen so the figure's
+// arithmetic is exact: ERRYAW = -4 X6 in (a), -2 R' in (b)) and 1e-6 either side, from both
+// latch states and both signs; then the regime boundaries alpha 10 and 18, M 5, q-bar 20.
+TEST_CASE("B9(a) yaw RCS at its thresholds .5/1/1.5/2/2.5 and alpha 10", "[autopilot][b9]") {
+  const double d = 1e-6;
+  for (double s : {1.0, -1.0}) {
+    std::vector<In> seq;
+    for (double e : {.5, .5 + d, 1., 1. - d, .5 + d, .5, 1.5, 1.5 + d, 2., 2. + d, 2.5, 2.5 + d})
+      seq.push_back({12., 3., 50., 0., -s * e / 4., 0., 0., 0., 0.});
+    seq.push_back({10., 3., 50., 0., -s * 2.5 / 4., 0., 0., 0., 0.});       // alpha 10: (a) runs
+    seq.push_back({10. - d, 3., 50., 0., -s * 2.5 / 4., 0., 0., 0., 0.});   // below: off
+    run(seq);
+  }
+}
+
+TEST_CASE("B9(b) yaw RCS at its thresholds .05/.2/.5/1/1.5, q-bar 20, and the (a)/(b) boundary",
+          "[autopilot][b9]") {
+  const double d = 1e-6;
+  for (double s : {1.0, -1.0}) {
+    std::vector<In> seq;
+    for (double e : {.05, .05 + d, .2, .2 - d, .05 + d, .05, .5, .5 + d, 1., 1. + d, 1.5, 1.5 + d})
+      seq.push_back({30., 10., 25., 0., 0., 0., -s * e / 2., 0., 0.});
+    seq.push_back({30., 10., 20., 0., 0., 0., -s * (1.5 + d) / 2., 0., 0.});       // q-bar 20: 4 jets
+    seq.push_back({30., 10., 20. - d, 0., 0., 0., -s * (1.5 + d) / 2., 0., 0.});   // below: 2
+    // alpha 18 and M 5 belong to (a) (EY4 = 3 BATADT - 4 X6 = 2.6: 4 jets); just above, (b)
+    // (ERRYAW = -2 R' = 0: off).
+    seq.push_back({18., 5., 50., 0., -0.65, 0., 0., 0., 0.});
+    seq.push_back({18. + d, 5., 50., 0., -0.65, 0., 0., 0., 0.});
+    seq.push_back({18., 5., 50., 0., -0.65, 0., 0., 0., 0.});
+    seq.push_back({18., 5. + d, 50., 0., -0.65, 0., 0., 0., 0.});
+    run(seq);
+  }
+}

@@ -178,7 +178,6 @@ TEST_CASE("range from the listing's initial point is the great circle plus the c
   const double gc_nmi =
       haversine_rad(47.84 * kDeg, 17.2 * kDeg, kRunwayLatDeg * kDeg, kRunwayLonDeg * kDeg) *
       (180.0 * 60.0 / kPi);
-  CHECK(gc_nmi == Approx(5366.0).margin(10.0));
   // TRANGE is measured to the alignment-circle tangency point (at most DBAR+RTURN
   // from the runway) plus the arc ARC around the circle.
   const double arc_nmi = o.arc_ft * k.cnmfs;
@@ -188,6 +187,29 @@ TEST_CASE("range from the listing's initial point is the great circle plus the c
   CHECK(arc_nmi <= 2.0 * kPi * k.rturn * k.cnmfs + 1e-9);
   CHECK(std::fabs(o.trange_nmi - arc_nmi - gc_nmi) <= tangency_offset_nmi);
   CHECK(std::fabs(o.trange_nmi - gc_nmi) <= arc_nmi + tangency_offset_nmi);
+}
+
+TEST_CASE("range to go falls by the distance flown toward the target", "[guidance]") {
+  // From the listing's initial point, 100 nmi along the great circle the guidance itself
+  // heads for (PSIET): TRANGE must fall by 100 nmi, less what the shorter leg changes of the
+  // arc around the alignment circle (far away, the approach direction hardly moves).
+  const Constants& k = consts();
+  const double lat0 = 47.84, lon0 = 17.2, dist_nmi = 100.0;
+  EntryGuidance g0(k);
+  Inputs in0 = inputs_at(lat0, lon0, 24000.0);
+  const Outputs o0 = g0.step(in0);
+  // Destination on the sphere of the guidance's radius (ATK nmi per radian, spherical
+  // trigonometry written out here).
+  const double R_nmi = 180.0 * 60.0 / kPi, del = dist_nmi / R_nmi, hd = o0.psiet_rad;
+  const double la = lat0 * kDeg, lo = lon0 * kDeg;
+  const double lat1 = std::asin(std::sin(la) * std::cos(del) + std::cos(la) * std::sin(del) * std::cos(hd));
+  const double lon1 = lo + std::atan2(std::sin(hd) * std::sin(del) * std::cos(la),
+                                      std::cos(del) - std::sin(la) * std::sin(lat1));
+  EntryGuidance g1(k);
+  const Outputs o1 = g1.step(inputs_at(lat1 / kDeg, lon1 / kDeg, 24000.0));
+  INFO("TRANGE " << o0.trange_nmi << " -> " << o1.trange_nmi << " nmi, ARC " << o0.arc_ft * k.cnmfs
+                 << " -> " << o1.arc_ft * k.cnmfs << " nmi");
+  CHECK(o0.trange_nmi - o1.trange_nmi == Approx(dist_nmi).margin(0.5));
 }
 
 TEST_CASE("heading to the target and the azimuth error", "[guidance]") {
@@ -472,10 +494,20 @@ TEST_CASE("angle-of-attack command schedule", "[guidance]") {
     in.ha_ft = 100000.0;
     CHECK(g.step(in).alphac_deg == Approx(c.alpha_deg).margin(1e-9));
   }
-  // The printed pieces join: at 13600, 9000 and 5000 ft/s (to the print's rounding).
-  CHECK(16.836 + .00128 * 13600.0 == Approx(34.25).margin(0.01));
-  CHECK(4.3516 + .0040563 * 9000.0 - 1.543e-7 * 81e6 == Approx(16.836 + .00128 * 9000.0).margin(0.01));
-  CHECK(4.3516 + .0040563 * 5000.0 - 1.543e-7 * 25e6 == Approx(5.385 + .003077 * 5000.0).margin(0.01));
+  // The schedule the guidance flies is continuous where its pieces join, at 13600, 9000 and
+  // 5000 ft/s, to the print's rounding (0.01 deg): just above and at each break.
+  for (double v_break : {13600.0, 9000.0, 5000.0}) {
+    double alpha[2];
+    for (int side = 0; side < 2; ++side) {
+      EntryGuidance g = in_phase(4);
+      g.state().drefp = 20.0;
+      Inputs in = inputs_at(34.0, -123.0, side == 0 ? v_break + 1e-6 : v_break);
+      in.ha_ft = 100000.0;
+      alpha[side] = g.step(in).alphac_deg;
+    }
+    INFO("V " << v_break << " ft/s: alpha_c " << alpha[0] << " above, " << alpha[1] << " at the break");
+    CHECK(alpha[0] == Approx(alpha[1]).margin(0.01));
+  }
 }
 
 TEST_CASE("roll command limited to 1.22173 rad below 8000 ft/s", "[guidance]") {

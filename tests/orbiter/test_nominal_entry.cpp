@@ -34,9 +34,38 @@ TEST_CASE("nominal entry: the guidance phases in the report's order, then the in
   }
   std::printf("interface: t = %.2f s h = %.0f ft V = %.1f ft/s range to go %.2f nmi\n", r.interface.t,
               r.interface.h, r.interface.v, r.interface.range);
-  // The terminal-area interface: ~70,000 ft at 1,500 ft/s (the report: 21.3 km, 457 m/s).
-  CHECK(r.interface.h > 55000);
-  CHECK(r.interface.h < 70000);
+  // The stop is the later of h < 70,000 ft and V < 1,500 ft/s: on the nominal the speed is
+  // the later (the last sample is the first below 1,500 ft/s), so the height is an outcome.
+  REQUIRE(r.samples.size() >= 2);
+  CHECK(r.samples[r.samples.size() - 2].v >= 1500);
+  CHECK(r.interface.v < 1500);
+  // The report's terminal-area interface (p. 2): 70,000 ft at 1,490 ft/s. This entry reaches
+  // 1,500 ft/s at 67,355 ft (3.8 % lower; it passes 70,000 ft at about 1,640 ft/s): within
+  // 5 % of the report's height.
+  double v_at_70k = 0;
+  for (std::size_t k = 1; k < r.samples.size(); ++k) {
+    const auto &a = r.samples[k - 1], &b = r.samples[k];
+    if (a.h >= 70000 && b.h < 70000) v_at_70k = a.v + (b.v - a.v) * (a.h - 70000) / (a.h - b.h);
+  }
+  std::printf("V at 70,000 ft: %.1f ft/s (the report: 1,490 ft/s)\n", v_at_70k);
+  CHECK(r.interface.h == Approx(70000).epsilon(0.05));
+}
+
+TEST_CASE("nominal entry: the work-energy balance (first principles, no baseline)", "[entry]") {
+  // Earth-fixed energy changes only by the work of the aerodynamic force (Coriolis does no
+  // work; gravity and the centrifugal term are in the potential; the RCS adds moments only).
+  // The trapezoid rule on once-a-step samples leaves about 2e-8 of the change (RK2, 25
+  // steps/s); a wrong force, gravity or integrator term leaves far more.
+  const auto& r = nominal();
+  REQUIRE(r.reached_interface);
+  double work = 0;
+  for (std::size_t k = 1; k < r.samples.size(); ++k)
+    work += 0.5 * (r.samples[k].t - r.samples[k - 1].t) * (r.samples[k].power + r.samples[k - 1].power);
+  const double de = r.samples.back().energy - r.samples.front().energy;
+  std::printf("energy change %.6g ft^2/s^2, aerodynamic work %.6g: residual %.3g\n", de, work,
+              std::abs(de - work) / std::abs(de));
+  CHECK(de < 0);
+  CHECK(std::abs(de - work) <= 5e-5 * std::abs(de));
 }
 
 TEST_CASE("nominal entry: alpha tracks its command, sideslip stays small", "[entry]") {

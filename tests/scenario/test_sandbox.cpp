@@ -70,6 +70,21 @@ TEST_CASE("scripts cannot load native code or modules from outside their folder"
   CHECK(w.run("dbg.lua", "return debug == nil").results_json == "true");
 }
 
+TEST_CASE("a sibling whose name starts with the output folder's is outside it", "[sandbox]") {
+  // The output folder is <dir>/out; <dir>/out2 and <dir>/out.bak share its name as a prefix
+  // of characters, not of path components: writing there is refused.
+  Workspace w;
+  std::filesystem::create_directories(w.dir / "out2");
+  const std::string sib = (w.dir / "out2" / "evil.txt").string();
+  const std::string bak = (w.dir / "out.bak").string();
+  expect_refused(w, "io.open('" + sib + "', 'w')", "writing '" + sib + "' is not allowed");
+  expect_refused(w, "io.open('../out2/evil.txt', 'w')", "is not allowed");
+  expect_refused(w, "io.open('" + bak + "', 'w')", "is not allowed");
+  expect_refused(w, "os.rename('" + sib + "', 'x.txt')", "is not allowed");
+  CHECK_FALSE(std::filesystem::exists(w.dir / "out2" / "evil.txt"));
+  CHECK_FALSE(std::filesystem::exists(w.dir / "out.bak"));
+}
+
 TEST_CASE("scripts write only inside their output directory", "[sandbox]") {
   Workspace w;
   const auto victim = w.dir / "victim.txt";

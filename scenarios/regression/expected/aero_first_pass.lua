@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["interface.V_fps"] = 1500,
   ["interface.delanud_deg"] = -0.9082715137710219,
   ["interface.h_ft"] = 67357.83432274894,
   ["interface.range_nmi"] = 24.426748678924184,

@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["yoff_0.5/interface.V_fps"] = 1500,
   ["yoff_0.5/interface.delanud_deg"] = -3.58196249302217,
   ["yoff_0.5/interface.h_ft"] = 67185.40663208156,
   ["yoff_0.5/interface.range_nmi"] = 24.344838094600195,
@@ -26,7 +25,6 @@ return {
   ["yoff_0.5/trim.delanud_mean_deg"] = -3.3428356456525345,
   ["yoff_0.5/trim.delanud_min_deg"] = -3.8819624930221703,
   ["yoff_0.5/trim.moment_ratio"] = -0.8206659292681022,
-  ["yoff_1/interface.V_fps"] = 1500,
   ["yoff_1/interface.delanud_deg"] = -3.500000000000003,
   ["yoff_1/interface.h_ft"] = 66840.51504255962,
   ["yoff_1/interface.range_nmi"] = 24.151317811439988,

@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["interface.V_fps"] = 1500,
   ["interface.delanud_deg"] = -0.8142600078118397,
   ["interface.h_ft"] = 67262.29536675815,
   ["interface.range_nmi"] = 24.33998400003665,

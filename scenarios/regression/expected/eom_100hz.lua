@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["interface.V_fps"] = 1500,
   ["interface.delanud_deg"] = -0.819837866819327,
   ["interface.h_ft"] = 67348.56728077622,
   ["interface.range_nmi"] = 24.42570439112135,

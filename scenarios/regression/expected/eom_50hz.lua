@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["interface.V_fps"] = 1500,
   ["interface.delanud_deg"] = -1.0108380013714189,
   ["interface.h_ft"] = 67357.1217741616,
   ["interface.range_nmi"] = 24.42778305910911,

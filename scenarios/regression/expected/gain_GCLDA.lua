@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["GCLDA_0.5/interface.V_fps"] = 1500,
   ["GCLDA_0.5/interface.delanud_deg"] = -1.1039280017364375,
   ["GCLDA_0.5/interface.h_ft"] = 67235.87141671592,
   ["GCLDA_0.5/interface.range_nmi"] = 24.415320828136327,
@@ -23,7 +22,6 @@ return {
   ["GCLDA_0.5/saturation.rudder_s"] = 0.28,
   ["GCLDA_0.5/stop_reason"] = "interface",
   ["GCLDA_0.5/survived"] = true,
-  ["GCLDA_1.5/interface.V_fps"] = 1500,
   ["GCLDA_1.5/interface.delanud_deg"] = -0.49705393885988436,
   ["GCLDA_1.5/interface.h_ft"] = 67433.70072436174,
   ["GCLDA_1.5/interface.range_nmi"] = 24.440079278045836,

@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["GCMQ_0.5/interface.V_fps"] = 1500,
   ["GCMQ_0.5/interface.delanud_deg"] = -0.9158237017843717,
   ["GCMQ_0.5/interface.h_ft"] = 67355.46713523817,
   ["GCMQ_0.5/interface.range_nmi"] = 24.429646292592498,
@@ -23,7 +22,6 @@ return {
   ["GCMQ_0.5/saturation.rudder_s"] = 1.2800000000000005,
   ["GCMQ_0.5/stop_reason"] = "interface",
   ["GCMQ_0.5/survived"] = true,
-  ["GCMQ_1.5/interface.V_fps"] = 1500,
   ["GCMQ_1.5/interface.delanud_deg"] = -0.9074399821989246,
   ["GCMQ_1.5/interface.h_ft"] = 67352.76153830352,
   ["GCMQ_1.5/interface.range_nmi"] = 24.426554186050843,

@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["GCNB_0.5/interface.V_fps"] = 1500,
   ["GCNB_0.5/interface.delanud_deg"] = -0.9001830271014276,
   ["GCNB_0.5/interface.h_ft"] = 67344.12100163067,
   ["GCNB_0.5/interface.range_nmi"] = 24.422445926969953,
@@ -23,7 +22,6 @@ return {
   ["GCNB_0.5/saturation.rudder_s"] = 1.3600000000000005,
   ["GCNB_0.5/stop_reason"] = "interface",
   ["GCNB_0.5/survived"] = true,
-  ["GCNB_1.5/interface.V_fps"] = 1500,
   ["GCNB_1.5/interface.delanud_deg"] = -0.8671815530513685,
   ["GCNB_1.5/interface.h_ft"] = 67361.19709263027,
   ["GCNB_1.5/interface.range_nmi"] = 24.429305232437542,

@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["GCNDA_0.5/interface.V_fps"] = 1500,
   ["GCNDA_0.5/interface.delanud_deg"] = -1.0207348859464667,
   ["GCNDA_0.5/interface.h_ft"] = 67373.31764243926,
   ["GCNDA_0.5/interface.range_nmi"] = 24.429567945284024,
@@ -23,7 +22,6 @@ return {
   ["GCNDA_0.5/saturation.rudder_s"] = 1.1200000000000003,
   ["GCNDA_0.5/stop_reason"] = "interface",
   ["GCNDA_0.5/survived"] = true,
-  ["GCNDA_1.5/interface.V_fps"] = 1500,
   ["GCNDA_1.5/interface.delanud_deg"] = -0.6244445729427776,
   ["GCNDA_1.5/interface.h_ft"] = 67352.0311899254,
   ["GCNDA_1.5/interface.range_nmi"] = 24.428824573140933,

@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["interface.V_fps"] = 1500,
   ["interface.delanud_deg"] = -0.9087069153254735,
   ["interface.h_ft"] = 67361.41451603507,
   ["interface.range_nmi"] = 24.42950439642676,

@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0 (Release build).
 return {
-  ["interface.V_fps"] = 1500,
   ["interface.delanud_deg"] = -0.8124683016081719,
   ["interface.h_ft"] = 67355.01322133123,
   ["interface.range_nmi"] = 24.426131734863496,

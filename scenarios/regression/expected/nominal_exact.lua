@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["interface.V_fps"] = 1500,
   ["interface.delanud_deg"] = -0.8087523712852224,
   ["interface.h_ft"] = 67386.68755730965,
   ["interface.range_nmi"] = 24.435482363028505,

@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["interface.V_fps"] = 1500,
   ["interface.delanud_deg"] = -1.0091950591441359,
   ["interface.h_ft"] = 67353.7064921186,
   ["interface.range_nmi"] = 24.42646266799017,

@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["interface.V_fps"] = 1500,
   ["interface.delanud_deg"] = -0.8112589103891673,
   ["interface.h_ft"] = 66707.94106260125,
   ["interface.range_nmi"] = 24.030085844039313,

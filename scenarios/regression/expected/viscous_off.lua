@@ -3,7 +3,6 @@
 -- scenarios/regression/lib/tolerances.lua (docs/regression.md).
 -- Engine arfds 0.1.0.
 return {
-  ["interface.V_fps"] = 1500,
   ["interface.delanud_deg"] = -0.7037982169454374,
   ["interface.h_ft"] = 67909.83054466941,
   ["interface.range_nmi"] = 24.54784894077365,

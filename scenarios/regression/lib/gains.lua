@@ -11,10 +11,11 @@ M.VALUES = {0.5, 1.5}
 
 function M.case(gain)
   local model = arfds.load(entry.MODEL)
-  local all = {}
+  local all, asserts = {}, {}
   for _, v in ipairs(M.VALUES) do
     local name = string.format("%s_%g", gain, v)
-    local m = entry.fly(model, {name = name, params = {[gain] = v}})
+    local m, a = entry.fly(model, {name = name, params = {[gain] = v}})
+    entry.append(asserts, a)   -- the energy balance holds to the end of any run
     local survived = m.stop_reason == "interface"
     if not survived then
       m = {stop_reason = m.stop_reason, ["end.t_s"] = m["interface.t_s"]}
@@ -25,7 +26,7 @@ function M.case(gain)
   local t = {}
   for k, v in pairs(tol.baseline) do t[k] = v end
   t["end.t_s"] = {abs = 1.0}
-  return check.run("gain_" .. gain, all, t)
+  return check.run("gain_" .. gain, all, t, nil, asserts)
 end
 
 return M

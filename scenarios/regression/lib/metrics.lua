@@ -89,7 +89,9 @@ function M.track(run, steps_per_second)
     m["stop_reason"] = result.stop_reason
     m["interface.t_s"] = result.t
     m["interface.h_ft"] = result.h_ft
-    m["interface.V_fps"] = result.V_fps
+    -- V at the interface is the stop's threshold, not an outcome: kept for the crossing
+    -- assertion (lib/entry.lua), not a metric.
+    self.interface_V_fps = result.V_fps
     m["interface.range_nmi"] = result.range_nmi
     m["rcs_fuel_lb"] = result["rcs.FUELUSE"]
     m["interface.delanud_deg"] = result["autopilot.up_down_counter.delanud.y"]

@@ -10,6 +10,7 @@ local metrics = require "lib.metrics"
 local check = require "lib.check"
 local tol = require "lib.tolerances"
 local entry = require "lib.entry"
+local energy = require "lib.energy"
 local M = {}
 M.WINDOW_S = 60.0
 
@@ -17,6 +18,7 @@ local function fly_step(model, spec)
   local sps = 25
   local run = metrics.entry_run(model, {name = spec.name, steps_per_second = sps})
   local h = 1.0 / sps
+  local balance = energy.track(run, h)   -- from first principles, to the end of the window
   local target, y0, t_last_out, peak, last
   local band
   run:at(spec.t, function(r)
@@ -48,18 +50,20 @@ local function fly_step(model, spec)
     ["step.overshoot_pct"] = 100 * math.max(0, peak) / math.abs(d0),
     ["step.settling_s"] = t_last_out - spec.t,
     ["step.final_error_deg"] = last - target,
-  }
+  }, balance:assertion(spec.name)
 end
 
 -- case: name; specs: list of {name, t, delta, toward_level (delta toward wings level)}; cmd, meas: signals; band_min: deg.
 function M.case(case, cmd, meas, band_min, specs)
   local model = arfds.load(entry.MODEL)
-  local all = {}
+  local all, asserts = {}, {}
   for _, s in ipairs(specs) do
     s.cmd, s.meas, s.band_min = cmd, meas, band_min
-    metrics.prefixed(s.name, fly_step(model, s), all)
+    local m, balance = fly_step(model, s)
+    metrics.prefixed(s.name, m, all)
+    asserts[#asserts + 1] = balance
   end
-  return check.run(case, all, tol.baseline)
+  return check.run(case, all, tol.baseline, nil, asserts)
 end
 
 return M

@@ -15,7 +15,6 @@ local M = {}
 M.baseline = {
   ["interface.t_s"] = {abs = 1.0},
   ["interface.h_ft"] = {abs = 30},
-  ["interface.V_fps"] = {abs = 0.01},
   ["interface.range_nmi"] = {abs = 0.01},
   ["rcs_fuel_lb"] = {abs = 5, rel = 0.05},
   ["peak.qbar_psf"] = {rel = 0.005},
@@ -31,12 +30,28 @@ M.baseline = {
   ["step.*"] = {abs = 0.01},            -- other step-response numbers, deg
 }
 
+-- The nominal (regression.nominal) against its own baseline, tighter: a change of outcome of
+-- 0.14 s at the interface or 0.5 lb of RCS fuel fails. Above the round-off spread proper: the
+-- initial state moved by 1-4 units in the last place (_roundoff_ensemble.lua, 12 runs) moves
+-- the interface by 3.4e-8 s, 1.1e-4 ft and 1.4e-8 nmi, and the fuel, phase changes and
+-- saturation times not at all. Below the 1e-11 sensitivity above: a platform whose libm
+-- rounds differently may have to re-baseline (tools/rebaseline, after review).
+M.nominal = {}
+for k, v in pairs(M.baseline) do M.nominal[k] = v end
+M.nominal["interface.t_s"] = {abs = 0.1}
+M.nominal["interface.h_ft"] = {abs = 5}
+M.nominal["interface.range_nmi"] = {abs = 0.002}
+M.nominal["rcs_fuel_lb"] = {abs = 0.4}
+M.nominal["peak.qbar_psf"] = {abs = 0.05}
+M.nominal["phase.t_change.*"] = {abs = 0.1}   -- 2 steps of 0.04 s
+M.nominal["phase.t_change.3"] = {abs = 0.1}
+M.nominal["saturation.*"] = {abs = 0.1}
+
 -- The step-size study: a run with another scheme or step against RK2 at 25 Hz. What the
 -- trajectory must keep (the report: RK2 at 1/25 s "provided accurate results").
 M.study = {
   ["interface.t_s"] = {abs = 3.0},
   ["interface.h_ft"] = {abs = 1000},
-  ["interface.V_fps"] = {abs = 0.01},
   ["interface.range_nmi"] = {abs = 0.5},
   ["rcs_fuel_lb"] = {rel = 0.10},
   ["peak.qbar_psf"] = {rel = 0.02},
@@ -51,7 +66,7 @@ M.study = {
   ["saturation.any_s"] = {abs = 5.0},
   ["saturation.rudder_s"] = {abs = 1.0},
 }
-M.STUDY_METRICS = {"stop_reason", "interface.t_s", "interface.h_ft", "interface.V_fps",
+M.STUDY_METRICS = {"stop_reason", "interface.t_s", "interface.h_ft",
   "interface.range_nmi", "rcs_fuel_lb", "peak.qbar_psf", "peak.shr_btu_ft2_s",
   "peak.abs_beta_deg", "phase.sequence", "phase.t_change.1", "phase.t_change.2",
   "phase.t_change.3", "phase.t_change.4", "saturation.left_elevon_s",

@@ -4,6 +4,7 @@
 
 #include <lua.hpp>
 
+#include "engine/lua_sandbox.hpp"
 #include "json_read.hpp"
 #include "scenario_test_util.hpp"
 
@@ -83,6 +84,19 @@ TEST_CASE("a sibling whose name starts with the output folder's is outside it", 
   expect_refused(w, "os.rename('" + sib + "', 'x.txt')", "is not allowed");
   CHECK_FALSE(std::filesystem::exists(w.dir / "out2" / "evil.txt"));
   CHECK_FALSE(std::filesystem::exists(w.dir / "out.bak"));
+  // The check itself, with the output folder the sandbox is given (a run gives it its
+  // staging folder, whose name the script does not know): <dir>/out, beside <dir>/out2.
+  std::filesystem::create_directories(w.dir / "out");
+  SandboxPaths p;
+  p.script_dir = std::filesystem::canonical(w.dir / "scen");
+  p.out_dir = std::filesystem::canonical(w.dir / "out");
+  for (const std::string& bad : {sib, (w.dir / "out2").string(), bak, std::string("../out2/evil.txt"),
+                                 std::string("../out.bak"), (w.dir / "out").string()}) {
+    INFO(bad);
+    CHECK_THROWS_WITH(sandbox_write_path(p, bad), Contains("is not allowed"));
+  }
+  CHECK(sandbox_write_path(p, "ok.txt") == p.out_dir / "ok.txt");
+  CHECK(sandbox_write_path(p, (w.dir / "out" / "sub" / "ok.txt").string()) == p.out_dir / "sub" / "ok.txt");
 }
 
 TEST_CASE("scripts write only inside their output directory", "[sandbox]") {

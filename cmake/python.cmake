@@ -26,35 +26,17 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   return()
 endif()
 
-# A shared object needs position-independent code: the layers again, compiled with -fPIC
-# into objects of their own (the programs keep their position-dependent objects).
-set(arfds_py_layers)
-set(prev "")
-foreach(layer engine blocks models/physics models/orbiter)
-  string(REPLACE "/" "_" lname ${layer})
-  file(GLOB_RECURSE lsrcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
-  add_library(arfds_py_${lname} OBJECT EXCLUDE_FROM_ALL ${lsrcs})
-  target_include_directories(arfds_py_${lname} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  set_target_properties(arfds_py_${lname} PROPERTIES POSITION_INDEPENDENT_CODE ON
-                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  # Calls inside the module bind locally, as in the programs (no interposition of its symbols).
-  target_compile_options(arfds_py_${lname} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
-  if(prev)
-    target_link_libraries(arfds_py_${lname} PUBLIC ${prev})
-  else()
-    # What arfds_engine links and defines (CMakeLists.txt).
-    target_link_libraries(arfds_py_engine PUBLIC yaml-cpp Eigen3::Eigen PkgConfig::LUA Threads::Threads)
-    target_compile_definitions(arfds_py_engine PUBLIC ARFDS_VERSION="${PROJECT_VERSION}")
-    if(ARFDS_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-      target_link_libraries(arfds_py_engine PUBLIC ${ARFDS_LIBMVEC})
-      target_compile_definitions(arfds_py_engine PUBLIC ARFDS_HAVE_LIBMVEC=1)
-    endif()
-  endif()
-  if(lname STREQUAL "blocks")
-    target_link_libraries(arfds_py_blocks PUBLIC PkgConfig::MUPARSER)
-  endif()
-  set(prev arfds_py_${lname})
-  list(APPEND arfds_py_layers arfds_py_${lname})
+# A shared object needs position-independent code: the layers' object libraries are compiled
+# with -fPIC (their own objects, shared with the programs, which are position-independent
+# executables anyway on Debian), hidden visibility, and calls that bind locally
+# (-fno-semantic-interposition), so the module reuses them instead of compiling the layers a
+# second time. bench_nominal's instruction count shows the programs' speed unchanged
+# (docs/python.md).
+set(arfds_py_layers arfds_engine arfds_blocks arfds_physics arfds_orbiter)
+set_target_properties(${arfds_py_layers} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+foreach(layer ${arfds_py_layers})
+  target_compile_options(${layer} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 endforeach()
 
 file(GLOB arfds_py_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/src/*.cpp)

@@ -12,6 +12,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 option(ARFDS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARFDS_TSAN "Build with ThreadSanitizer (cmake/tsan.cmake: the threaded tests, test_tsan)" OFF)
 option(ARFDS_BENCH "Build the Google Benchmark programs" ON)
 option(ARFDS_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
 option(ARFDS_LTO "Link-time optimisation of Release builds" ON)
@@ -19,7 +20,7 @@ option(ARFDS_LTO "Link-time optimisation of Release builds" ON)
 # file: aero forces, kinematics, atmosphere); link-time inlining removes those calls. On the
 # nominal entry it saves 8% of the instructions with the same results bit for bit (SSE2
 # arithmetic either way: no FMA contraction is enabled).
-if(ARFDS_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT ARFDS_SANITIZE AND NOT ARFDS_FUZZ)
+if(ARFDS_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT ARFDS_SANITIZE AND NOT ARFDS_TSAN AND NOT ARFDS_FUZZ)
   include(CheckIPOSupported)
   check_ipo_supported(RESULT arfds_ipo_ok OUTPUT arfds_ipo_msg LANGUAGES CXX)
   if(arfds_ipo_ok)
@@ -78,6 +79,11 @@ if(ARFDS_SANITIZE)
   add_compile_definitions(ARFDS_CHECKED_CASTS)
 endif()
 
+if(ARFDS_TSAN)
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
+endif()
+
 if(ARFDS_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)  # a UBSan report ends the run: a finding
@@ -123,6 +129,9 @@ elseif(ARFDS_PGO_USE)
 endif()
 if(ARFDS_SANITIZE)
   string(APPEND arfds_build_kind "+ASan+UBSan")
+endif()
+if(ARFDS_TSAN)
+  string(APPEND arfds_build_kind "+TSan")
 endif()
 if(ARFDS_FUZZ)
   string(APPEND arfds_build_kind "+fuzz")
@@ -202,6 +211,6 @@ endif()
 
 # Feature areas keep their build rules in cmake/ (regression suite, run report, Monte Carlo,
 # fuzzing); each file is optional so an area can be added without touching this one.
-foreach(area regression report montecarlo fuzz daveml linear console python editing)
+foreach(area regression report montecarlo fuzz daveml linear console python editing tsan)
   include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${area}.cmake OPTIONAL)
 endforeach()

@@ -2,7 +2,8 @@
 # One entry point for a fresh Debian 12 machine:
 #   ./run.sh nominal   install what is needed, build, fly the nominal entry (outputs in runs/nominal)
 #   ./run.sh test      install what is needed, build, run every test
-#   ./run.sh sanitize  the same tests built with ASan + UBSan (CI runs it after `test`)
+#   ./run.sh sanitize  the same tests built with ASan + UBSan, and the threaded ones with TSan
+#                      (CI runs it after `test`)
 # Set ARFDS_NO_INSTALL=1 to skip the apt-get step (packages already there), ARFDS_PGO=1 for
 # the profile-guided build (below).
 set -euo pipefail
@@ -62,14 +63,20 @@ case "${1:-}" in
   test)
     install_packages
     build_release
-    (cd build && ctest --output-on-failure)
+    (cd build && ctest --output-on-failure -j"$(nproc)")
     ;;
   sanitize)
-    # The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer.
+    # The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer (line
+    # tables only, -g1: the reports' stacks keep file:line), then the threaded tests under
+    # ThreadSanitizer (cmake/tsan.cmake: only test_tsan is built in build-tsan).
     install_packages
-    build build-asan -DARFDS_SANITIZE=ON -DARFDS_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    build build-asan -DARFDS_SANITIZE=ON -DARFDS_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+          -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
     (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-       ctest --output-on-failure)
+       ctest --output-on-failure -j"$(nproc)")
+    ARFDS_TARGETS=test_tsan build build-tsan -DARFDS_TSAN=ON -DARFDS_BENCH=OFF -DARFDS_PYTHON=OFF \
+          -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
+    (cd build-tsan && ctest --output-on-failure -R '^tsan$')
     ;;
   *)
     echo "usage: ./run.sh nominal | test | sanitize" >&2

@@ -622,7 +622,9 @@ namespace {
 // Bit 63 of the result is set when any of v[0..n) is NaN or infinite (see check_finite).
 // Integer AND/ADD/OR only, so the AVX-512 and AVX2 clones (picked at load time where the
 // CPU has them) give the same answer as the SSE2 one, eight or four doubles at a time.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+// Not under ThreadSanitizer: the clones' resolver runs during relocation, before the TSan
+// runtime is up, and its instrumented code crashes there.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 std::uint64_t exponent_carry(const double* v, std::size_t n) {

@@ -48,7 +48,16 @@ Eigen::VectorXd read_outputs(const Simulation& sim, const Io& io) {
   return y;
 }
 
-std::vector<std::string> state_names(const Diagram& d) {
+std::vector<std::string> state_names(const Diagram& d) { return continuous_state_names(d); }
+
+void check_finite(const Eigen::MatrixXd& m, const char* what) {
+  if (!m.allFinite())
+    throw LinearError(std::string("the ") + what + " matrix has non-finite entries: the diagram is not differentiable here");
+}
+
+}  // namespace
+
+std::vector<std::string> continuous_state_names(const Diagram& d) {
   std::vector<std::string> n(d.n_cstate());
   for (const auto& b : d.blocks())
     if (b->has_derivatives())
@@ -57,12 +66,13 @@ std::vector<std::string> state_names(const Diagram& d) {
   return n;
 }
 
-void check_finite(const Eigen::MatrixXd& m, const char* what) {
-  if (!m.allFinite())
-    throw LinearError(std::string("the ") + what + " matrix has non-finite entries: the diagram is not differentiable here");
+long continuous_state_index(const Diagram& d, const std::string& name) {
+  if (name.size() < 5 || name.back() != ']' || name.find(".x[") == std::string::npos) return -1;
+  const auto names = continuous_state_names(d);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<long>(i);
+  return -1;
 }
-
-}  // namespace
 
 LinearModel linearize_continuous(OperatingPoint& op, const std::vector<std::string>& inputs,
                                  const std::vector<std::string>& outputs, const LinearizeOptions& opt) {

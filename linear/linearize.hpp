@@ -35,6 +35,11 @@ struct LinearizeOptions {
   int steps_per_sample = 1;  // discrete model: integration steps per sample
 };
 
+// "BLOCK.x[I]" for each continuous state, in the diagram's state order.
+std::vector<std::string> continuous_state_names(const Diagram& d);
+// The index of continuous state `name` ("BLOCK.x[I]"), or -1 when it names none.
+long continuous_state_index(const Diagram& d, const std::string& name);
+
 LinearModel linearize_continuous(OperatingPoint& op, const std::vector<std::string>& inputs,
                                  const std::vector<std::string>& outputs, const LinearizeOptions& opt = {});
 LinearModel linearize_discrete(OperatingPoint& op, const std::vector<std::string>& inputs,

@@ -5,26 +5,60 @@
 #include <limits>
 #include <sstream>
 
+#include "linear/linearize.hpp"
+
 namespace arfds::linear {
+
+namespace {
+// A free or forced value: a signal (forced) or a continuous state (written into x).
+struct Target {
+  std::uint32_t signal = 0;
+  long state = -1;
+};
+Target resolve_value(const Diagram& d, const std::string& name, const char* role) {
+  Target t;
+  t.state = continuous_state_index(d, name);
+  if (t.state < 0) t.signal = real_signal(d, name, role);
+  return t;
+}
+constexpr const char* kRate = "d/dt:";
+}  // namespace
 
 TrimResult trim(OperatingPoint& op, const TrimSpec& spec) {
   const Diagram& d = op.diagram();
   Simulation& sim = op.sim();
   if (spec.free.empty() || spec.equations.empty()) throw LinearError("trim needs at least one free signal and one equation");
-  std::vector<std::uint32_t> fid, eid, forced;
+  std::vector<Target> fid, forced;
+  std::vector<Target> eid;  // state >= 0: the derivative of that state
   for (const auto& f : spec.free) {
-    fid.push_back(real_signal(d, f.signal, "free"));
+    fid.push_back(resolve_value(d, f.signal, "free"));
     if (!std::isfinite(f.lo) || !std::isfinite(f.hi) || !std::isfinite(f.initial) || !(f.lo <= f.hi))
       throw LinearError("free signal '" + f.signal + "': bounds must be finite with lower <= upper");
   }
   for (const auto& e : spec.equations) {
-    eid.push_back(real_signal(d, e.signal, "equation"));
+    Target t;
+    if (e.signal.rfind(kRate, 0) == 0) {
+      const std::string st = e.signal.substr(std::string(kRate).size());
+      t.state = continuous_state_index(d, st);
+      if (t.state < 0)
+        throw LinearError("equation '" + e.signal + "': '" + st + "' is not a continuous state of diagram '" + d.name() +
+                          "' (write d/dt:BLOCK.x[I])");
+    } else {
+      t.signal = real_signal(d, e.signal, "equation");
+    }
+    eid.push_back(t);
     if (!std::isfinite(e.target) || !(e.tolerance > 0)) throw LinearError("equation '" + e.signal + "': target and tolerance must be finite, tolerance > 0");
   }
   for (const auto& [name, v] : spec.force) {
-    forced.push_back(real_signal(d, name, "forced"));
+    forced.push_back(resolve_value(d, name, "forced"));
     if (!std::isfinite(v)) throw LinearError("forced signal '" + name + "' must be finite");
   }
+  auto put = [&](const Target& t, double v) {
+    if (t.state >= 0)
+      sim.context().x[static_cast<std::size_t>(t.state)] = v;
+    else
+      sim.override_signal(t.signal, v);
+  };
   const auto n = static_cast<Eigen::Index>(fid.size()), m = static_cast<Eigen::Index>(eid.size());
   Eigen::VectorXd lo(n), hi(n), x(n), tol(m);
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -35,12 +69,15 @@ TrimResult trim(OperatingPoint& op, const TrimSpec& spec) {
   for (Eigen::Index i = 0; i < m; ++i) tol[i] = spec.equations[static_cast<std::size_t>(i)].tolerance;
   auto F = [&](const Eigen::VectorXd& v) {
     op.restore();
-    for (std::size_t k = 0; k < forced.size(); ++k) sim.override_signal(forced[k], spec.force[k].second);
-    for (Eigen::Index j = 0; j < n; ++j) sim.override_signal(fid[static_cast<std::size_t>(j)], v[j]);
+    for (std::size_t k = 0; k < forced.size(); ++k) put(forced[k], spec.force[k].second);
+    for (Eigen::Index j = 0; j < n; ++j) put(fid[static_cast<std::size_t>(j)], v[j]);
     sim.reevaluate();
     Eigen::VectorXd r(m);
-    for (Eigen::Index i = 0; i < m; ++i)
-      r[i] = sim.computed_value(eid[static_cast<std::size_t>(i)]) - spec.equations[static_cast<std::size_t>(i)].target;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const Target& t = eid[static_cast<std::size_t>(i)];
+      const double y = t.state >= 0 ? sim.context().xdot[static_cast<std::size_t>(t.state)] : sim.computed_value(t.signal);
+      r[i] = y - spec.equations[static_cast<std::size_t>(i)].target;
+    }
     if (!r.allFinite()) throw LinearError("an equation is not finite at the trial point");
     return r;
   };
@@ -121,10 +158,9 @@ TrimResult trim(OperatingPoint& op, const TrimSpec& spec) {
     res.message = o.str();
   }
   op.restore();
-  for (auto id : fid)
-    if (!op.is_held(id)) sim.release_signal(id);
-  for (auto id : forced)
-    if (!op.is_held(id)) sim.release_signal(id);
+  for (const auto* list : {&fid, &forced})
+    for (const auto& t : *list)
+      if (t.state < 0 && !op.is_held(t.signal)) sim.release_signal(t.signal);
   return res;
 }
 

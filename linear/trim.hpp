@@ -1,6 +1,11 @@
-// Trim: values of chosen signals (controls, forced within bounds) that make chosen outputs
-// of the diagram equal their targets at an operating point, by Levenberg-Marquardt on the
-// diagram's own major-pass evaluation, the Jacobian by central differences.
+// Trim: values of chosen signals (controls, forced within bounds) and continuous states that
+// make chosen outputs and state derivatives of the diagram equal their targets at an
+// operating point, by Levenberg-Marquardt on the diagram's own major-pass evaluation, the
+// Jacobian by central differences.
+//
+// Names: a signal ("autopilot.dele_deg"); a continuous state "BLOCK.x[I]" (the block's I-th
+// state, as linear models name them) as a free or forced value; "d/dt:BLOCK.x[I]" as an
+// equation, the derivative the block computes for that state.
 #pragma once
 
 #include <string>
@@ -11,18 +16,18 @@
 namespace arfds::linear {
 
 struct TrimFree {
-  std::string signal;
+  std::string signal;  // a signal or a continuous state BLOCK.x[I]
   double lo = -1e300, hi = 1e300, initial = 0.0;
 };
 struct TrimEquation {
-  std::string signal;
+  std::string signal;  // a signal, or d/dt:BLOCK.x[I] for a state derivative
   double target = 0.0;
   double tolerance = 1e-9;  // |output - target| that counts as met
 };
 struct TrimSpec {
   std::vector<TrimFree> free;
   std::vector<TrimEquation> equations;
-  std::vector<std::pair<std::string, double>> force;  // signals held at given values
+  std::vector<std::pair<std::string, double>> force;  // signals or states held at given values
   int max_iterations = 50;
 };
 struct TrimResult {

@@ -5,6 +5,7 @@
 #include "blocks/taylor_input.hpp"
 #include "engine/block.hpp"
 #include "engine/block_setup.hpp"
+#include "engine/discrete_state.hpp"
 #include "engine/registry.hpp"
 namespace arfds {
 namespace {
@@ -92,6 +93,14 @@ class ConvolutionSecondOrder final : public Block {
     st.x_base = st.x;
     st.in.commit();
   }
+  // x(t_k) = (x1, x2) and the input terms kept from the last major pass (u, u', u'' and the
+  // past values the backward differences use), for linear analysis (engine/discrete_state.hpp).
+  static std::size_t discrete_state(const Block& b, Context& c, double** out, std::size_t max) {
+    auto& st = static_cast<const ConvolutionSecondOrder&>(b).work<State>(c);
+    double* p[] = {&st.x_base.x1, &st.x_base.x2, &st.in.u_base, &st.in.ud_base, &st.in.udd_base, &st.in.u1, &st.in.u2};
+    for (std::size_t i = 0; i < 7 && i < max; ++i) out[i] = p[i];
+    return 7;
+  }
  private:
   bool feedthrough_;
   std::uint32_t u_;
@@ -103,6 +112,7 @@ class ConvolutionSecondOrder final : public Block {
   conv::SecondOrderForm form_ = conv::SecondOrderForm::Gain;
   conv::Reconstruction rec_ = conv::Reconstruction::Start;
 };
+const DiscreteStateRegistrar convolution_second_order_discrete_state{"convolution_second_order", &ConvolutionSecondOrder::discrete_state};
 ARFDS_REGISTER_BLOCK(ConvolutionSecondOrder, "convolution_second_order",
     "second-order transfer function by convolution (appendix D, table DII)",
     (std::vector<ParamDoc>{pd::text("form", "1/(s2+Ds+E) | K/(s2+Ds+E) | Ks/(s2+Ds+E) | Ks2/(s2+Ds+E) | K(s+A)/(s2+Ds+E) | K(As2+Bs+C)/(s2+Ds+E)", "K/(s2+Ds+E)"),

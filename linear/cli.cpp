@@ -177,6 +177,7 @@ int cmd_linearize(int argc, char** argv) {
     const std::string table = modes_text(m, md);
     std::fputs(table.c_str(), stdout);
     for (const auto& w : m.warnings) std::printf("warning: %s\n", w.c_str());
+    for (const auto& hb : m.held) std::printf("held: %s\n", hb.c_str());
     if (!cm.out.empty()) {
       make_dir(cm.out);
       write_file_atomic(fs::path(cm.out) / "linear.json", model_json(m, md));

@@ -50,6 +50,18 @@ Eigen::VectorXd read_outputs(const Simulation& sim, const Io& io) {
 
 std::vector<std::string> state_names(const Diagram& d) { return continuous_state_names(d); }
 
+// Why a block's memory is held rather than linearised.
+std::string held_reason(const std::string& type) {
+  if (type == "hysteresis" || type == "quantizer_hysteresis")
+    return "piecewise constant (a latched branch: zero slope inside the band, a jump at its edges), held, not linearised";
+  if (type == "up_down_counter")
+    return "piecewise constant (an integer count that moves in whole steps), held, not linearised";
+  if (type == "entry_guidance")
+    return "its persistent variables (phase, filters, latches) are held; hold its commands (--hold) so that it does not "
+           "answer the perturbations";
+  return "its memory is held at the operating point (the type registers no discrete state)";
+}
+
 void check_finite(const Eigen::MatrixXd& m, const char* what) {
   if (!m.allFinite())
     throw LinearError(std::string("the ") + what + " matrix has non-finite entries: the diagram is not differentiable here");
@@ -149,7 +161,10 @@ LinearModel linearize_discrete(OperatingPoint& op, const std::vector<std::string
   const auto& table = discrete_state_table();
   for (const auto& b : d.blocks()) {
     auto it = table.find(b->type());
-    if (it == table.end()) continue;
+    if (it == table.end()) {
+      if (b->has_update() || b->has_sample()) m.held.push_back(b->path() + " (" + b->type() + "): " + held_reason(b->type()));
+      continue;
+    }
     double* p[16];
     const std::size_t n = it->second(*b, sim.context(), p, 16);
     for (std::size_t i = 0; i < n && i < 16; ++i) {

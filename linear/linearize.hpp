@@ -26,6 +26,9 @@ struct LinearModel {
   // Variables whose one-sided differences disagree: a limit, a switch, a dead band or a
   // table corner lies within the perturbation (the model is not valid there).
   std::vector<std::string> warnings;
+  // Blocks whose memory from step to step is not a state of this model but held at the
+  // operating point, each "PATH (TYPE): why" (discrete model; engine/discrete_state.hpp).
+  std::vector<std::string> held;
   double t_s = 0.0;  // time of the operating point
 };
 

@@ -87,7 +87,7 @@ std::string model_json(const LinearModel& m, const std::vector<Mode>& md) {
         << "}";
     o << "]}";
   }
-  o << "],\n  \"warnings\": " << names_json(m.warnings) << "\n}\n";
+  o << "],\n  \"warnings\": " << names_json(m.warnings) << ",\n  \"held\": " << names_json(m.held) << "\n}\n";
   return o.str();
 }
 

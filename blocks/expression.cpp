@@ -37,6 +37,8 @@ class Expression final : public Block {
       throw RunError("block '" + path() + "': " + e.GetMsg());
     }
   }
+  // The parser and its variables are set from the inputs at every pass (Simulation::snapshot).
+  ObjectState object_state() const override { return ObjectState::Scratch; }
   void output(Context& c) const override {
     auto* comp = object<Compiled>(c);
     for (std::size_t i = 0; i < u_.size(); ++i) comp->vars[i] = in(c, u_[i]);

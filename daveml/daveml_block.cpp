@@ -41,6 +41,9 @@ class DavemlBlock final : public Block {
     model_->reset(scratch->data());
     set_object(c, scratch);
   }
+  // The scratch holds the function's variables, set from the inputs and computed again at
+  // every pass: nothing carries from one pass to the next (Simulation::snapshot).
+  ObjectState object_state() const override { return ObjectState::Scratch; }
   void output(Context& c) const override {
     double* v = object<std::vector<double>>(c)->data();
     for (const auto& p : ins_) v[p.var] = in(c, p.sig);

@@ -108,6 +108,17 @@ class Block {
   // the major pass (no allocation per step); allocate only here.
   virtual void summarize(const Context& /*ctx*/, std::vector<Finding>& /*out*/) const {}
 
+  // Per-run objects (BlockSetup::per_run_object) and Simulation::snapshot()/restore()
+  // (linear analysis). Scratch: the object keeps nothing from one pass to the next (a
+  // compiled parser, an input buffer); Copied: save_object() returns a copy of what it keeps
+  // and restore_object() puts one back; Uncopied (the default): a snapshot cannot carry it,
+  // and Snapshot::uncopied names the block.
+  enum class ObjectState { Scratch, Copied, Uncopied };
+  virtual ObjectState object_state() const { return ObjectState::Uncopied; }
+  virtual std::shared_ptr<void> save_object(const Context& /*ctx*/) const { return nullptr; }
+  virtual void restore_object(Context& /*ctx*/, const void* /*saved*/) const {}
+  bool has_object() const { return object_slot_ != static_cast<std::size_t>(-1); }
+
   // Identification, for messages: the block's full path ("autopilot.elevator.kalpha").
   const std::string& path() const { return names_ ? names_->path : no_name(); }
   const std::string& type() const { return names_ ? names_->type : no_name(); }

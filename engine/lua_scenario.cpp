@@ -936,6 +936,20 @@ int l_run_tostring(lua_State* L) {
   return 1;
 }
 
+std::map<std::string, LuaModelMethod>& model_extensions() {
+  static std::map<std::string, LuaModelMethod> m;
+  return m;
+}
+int call_model_extension(lua_State* L, const char* name) {
+  ModelUd* m = check_model(L, 1);
+  const auto it = model_extensions().find(name);
+  if (it == model_extensions().end())
+    throw RunError(std::string("model:") + name + " is not available in this program (it is linear/'s, linked into arfds)");
+  return it->second(L, m->diagram, host_of(L)->check_only);
+}
+int l_model_trim(lua_State* L) { return call_model_extension(L, "trim"); }
+int l_model_linearize(lua_State* L) { return call_model_extension(L, "linearize"); }
+
 int l_model_name(lua_State* L) {
   lua_pushstring(L, check_model(L, 1)->diagram->name().c_str());
   return 1;
@@ -1023,12 +1037,15 @@ std::string lua_to_json(lua_State* L, int index) {
   return s;
 }
 
+void set_lua_model_method(const std::string& name, LuaModelMethod fn) { model_extensions()[name] = fn; }
+
 void open_arfds_api(lua_State* L, LuaHost* host) {
   lua_pushlightuserdata(L, host);
   lua_setfield(L, LUA_REGISTRYINDEX, kHostKey);
 
   static const luaL_Reg model_methods[] = {{"run", l_model_run}, {"params", l_params},
                                            {"signals", l_signals}, {"name", l_model_name},
+                                           {"trim", l_model_trim}, {"linearize", l_model_linearize},
                                            {nullptr, nullptr}};
   luaL_newmetatable(L, kModelMeta);
   luaL_newlib(L, model_methods);

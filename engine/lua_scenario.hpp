@@ -57,4 +57,12 @@ void open_arfds_api(lua_State* L, LuaHost* host);
 // objects with sorted keys; numbers %.17g; functions and userdata as strings.
 std::string lua_to_json(lua_State* L, int index);
 
+// Model methods that a layer above the engine provides (linear/: model:trim and
+// model:linearize, registered from its static initialisers): called with the model's diagram
+// and whether the script is only being checked (`arfds check`); the method's arguments are
+// at stack index 2 on; they return their Lua results and throw RunError for bad input. A
+// method no layer provides raises "not available in this program".
+using LuaModelMethod = int (*)(lua_State* L, const std::shared_ptr<const Diagram>& diagram, bool check_only);
+void set_lua_model_method(const std::string& name, LuaModelMethod fn);
+
 }  // namespace arfds

@@ -113,6 +113,17 @@ Simulation::Snapshot Simulation::snapshot() const {
   s.fhist = fhist_;
   s.nhist = nhist_;
   s.major_done = major_done_;
+  const auto& blocks = diagram().blocks();
+  s.objects.resize(blocks.size());
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    const Block& b = *blocks[i];
+    if (!b.has_object()) continue;
+    switch (b.object_state()) {
+      case Block::ObjectState::Scratch: break;
+      case Block::ObjectState::Copied: s.objects[i] = b.save_object(ctx_); break;
+      case Block::ObjectState::Uncopied: s.uncopied.push_back(b.path()); break;
+    }
+  }
   return s;
 }
 
@@ -131,6 +142,9 @@ void Simulation::restore(const Snapshot& s) {
   std::copy(s.fhist.begin(), s.fhist.end(), fhist_.begin());
   nhist_ = s.nhist;
   major_done_ = s.major_done;
+  const auto& blocks = diagram().blocks();
+  for (std::size_t i = 0; i < blocks.size() && i < s.objects.size(); ++i)
+    if (s.objects[i]) blocks[i]->restore_object(ctx_, s.objects[i].get());
 }
 
 int Simulation::passes_per_step() const {

@@ -119,6 +119,10 @@ class Simulation {
     std::vector<std::max_align_t> work;
     int nhist = 0;
     bool major_done = false;
+    // Per-run objects: copies from Block::save_object (by block, empty where none), and
+    // the paths of blocks whose objects keep state a snapshot cannot carry.
+    std::vector<std::shared_ptr<void>> objects;
+    std::vector<std::string> uncopied;
   };
   Snapshot snapshot() const;
   void restore(const Snapshot& s);

@@ -8,6 +8,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <functional>
+#include <initializer_list>
+#include <optional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -30,6 +33,7 @@ const char* kCommon =
     "                        after that is refused (repeatable)\n"
     "      --hold SIG        force SIG to its value at the operating point (repeatable;\n"
     "                        e.g. guidance.alpha_cmd_deg, guidance.bank_cmd_deg)\n"
+    "  -t, --at T            time on the trajectory, s (default t0)\n"
     "  -o, --out DIR         output folder (created; default: print only)\n";
 
 const char* kLinearizeHelp =
@@ -44,7 +48,6 @@ const char* kLinearizeHelp =
     "Prints the modes (eigenvalues, frequency, damping, the states each moves); writes\n"
     "DIR/linear.json (A, B, C, D, operating point, modes, warnings) and DIR/modes.txt.\n"
     "\n"
-    "  -t, --at T            time on the trajectory, s\n"
     "  -i, --input SIG       an input (repeatable)\n"
     "  -y, --output SIG      an output (repeatable)\n"
     "  -d, --discrete        the sampled system\n"
@@ -65,7 +68,6 @@ const char* kMarginsHelp =
     "before it in the files and exits 1.\n"
     "\n"
     "  -b, --break SIG       a loop's break signal (repeatable)\n"
-    "  -t, --at T            one time\n"
     "      --from T0, --to T1, --every N   times along the trajectory, s\n"
     "      --min-qbar Q      skip points below Q psf (signal --qbar-signal, default qbar_psf)\n"
     "      --qbar-signal S, --mach-signal S  (defaults qbar_psf, mach)\n"
@@ -81,29 +83,69 @@ bool parse_double(const char* s, double& v) {
 struct Common {
   OperatingPointSpec spec;
   std::string out;
-  bool ok = true;
-  std::string error;
 };
 
-bool common_opt(int c, Common& cm) {
-  switch (c) {
-    case 's': {
-      const std::string a = optarg;
-      const auto k = a.find('=');
-      double v;
-      if (k == std::string::npos || k == 0 || !parse_double(a.c_str() + k + 1, v)) {
-        cm.ok = false;
-        cm.error = "--set takes NAME=VALUE with a finite number, not '" + a + "'";
-        return true;
+int usage(const char* help, const std::string& msg);
+
+// The options every linear command takes (--set, --stop, --hold, --out, --at, --help) added
+// to a command's own: one getopt table per command, one place for the shared ones. `own`
+// handles the command's options and returns "" or what is wrong with one. Returns -1 to go
+// on (cm and file filled) or the exit code (help printed, or a usage error).
+using OwnOption = std::function<std::string(int c, const char* arg)>;
+int parse_command(int argc, char** argv, const char* name, const char* help, std::vector<option> longopts,
+                  std::string shortopts, const OwnOption& own, Common& cm, std::string& file) {
+  for (const option& o : std::initializer_list<option>{{"set", required_argument, nullptr, 's'},
+                                                       {"stop", required_argument, nullptr, 'S'},
+                                                       {"hold", required_argument, nullptr, 'H'},
+                                                       {"out", required_argument, nullptr, 'o'},
+                                                       {"at", required_argument, nullptr, 't'},
+                                                       {"help", no_argument, nullptr, 'h'}})
+    longopts.push_back(o);
+  longopts.push_back({nullptr, 0, nullptr, 0});
+  shortopts += "s:o:t:h";
+  const std::string me = std::string(name) + ": ";
+  optind = 0;
+  opterr = 0;
+  for (int c; (c = getopt_long(argc, argv, shortopts.c_str(), longopts.data(), nullptr)) != -1;) {
+    switch (c) {
+      case 's': {
+        const std::string a = optarg;
+        const auto k = a.find('=');
+        double v;
+        if (k == std::string::npos || k == 0 || !parse_double(a.c_str() + k + 1, v))
+          return usage(help, me + "--set takes NAME=VALUE with a finite number, not '" + a + "'");
+        cm.spec.params.emplace_back(a.substr(0, k), v);
+        break;
       }
-      cm.spec.params.emplace_back(a.substr(0, k), v);
-      return true;
+      case 'S': cm.spec.stop.emplace_back(optarg); break;
+      case 'H': cm.spec.hold.emplace_back(optarg); break;
+      case 'o': cm.out = optarg; break;
+      case 't': {
+        double v;
+        if (!parse_double(optarg, v)) return usage(help, me + "--at takes a finite time in s");
+        cm.spec.at_s = v;
+        break;
+      }
+      case 'h': std::cout << help << kCommon; return kOk;
+      case '?':
+      case ':': return usage(help, me + "unknown option or missing value: " + argv[optind - 1]);
+      default: {
+        const std::string e = own(c, optarg);
+        if (!e.empty()) return usage(help, me + e);
+      }
     }
-    case 'S': cm.spec.stop.emplace_back(optarg); return true;
-    case 'H': cm.spec.hold.emplace_back(optarg); return true;
-    case 'o': cm.out = optarg; return true;
-    default: return false;
   }
+  if (optind + 1 != argc) return usage(help, me + "give one DIAGRAM.yaml");
+  file = argv[optind];
+  return -1;
+}
+
+// --sample-steps K
+std::string sample_steps(const char* arg, LinearizeOptions& lo) {
+  double v;
+  if (!parse_double(arg, v) || v < 1 || v > 100000 || v != std::floor(v)) return "--sample-steps takes a whole number 1..100000";
+  lo.steps_per_sample = static_cast<int>(v);
+  return "";
 }
 
 int usage(const char* help, const std::string& msg) {
@@ -122,47 +164,30 @@ void make_dir(const std::string& d) {
 }  // namespace
 
 int cmd_linearize(int argc, char** argv) {
-  static const option longopts[] = {{"at", required_argument, nullptr, 't'},
-                                    {"input", required_argument, nullptr, 'i'},
-                                    {"output", required_argument, nullptr, 'y'},
-                                    {"discrete", no_argument, nullptr, 'd'},
-                                    {"sample-steps", required_argument, nullptr, 'k'},
-                                    {"set", required_argument, nullptr, 's'},
-                                    {"stop", required_argument, nullptr, 'S'},
-                                    {"hold", required_argument, nullptr, 'H'},
-                                    {"out", required_argument, nullptr, 'o'},
-                                    {"help", no_argument, nullptr, 'h'},
-                                    {nullptr, 0, nullptr, 0}};
   Common cm;
+  std::string file;
   std::vector<std::string> ins, outs;
   bool discrete = false;
   LinearizeOptions lo;
-  optind = 0;
-  opterr = 0;
-  for (int c; (c = getopt_long(argc, argv, "t:i:y:dk:s:o:h", longopts, nullptr)) != -1;) {
-    double v;
-    if (common_opt(c, cm)) continue;
-    switch (c) {
-      case 't':
-        if (!parse_double(optarg, v)) return usage(kLinearizeHelp, "linearize: --at takes a finite time in s");
-        cm.spec.at_s = v;
-        break;
-      case 'i': ins.emplace_back(optarg); break;
-      case 'y': outs.emplace_back(optarg); break;
-      case 'd': discrete = true; break;
-      case 'k':
-        if (!parse_double(optarg, v) || v < 1 || v > 100000 || v != std::floor(v))
-          return usage(kLinearizeHelp, "linearize: --sample-steps takes a whole number 1..100000");
-        lo.steps_per_sample = static_cast<int>(v);
-        break;
-      case 'h': std::cout << kLinearizeHelp << kCommon; return kOk;
-      default: return usage(kLinearizeHelp, std::string("linearize: unknown option ") + argv[optind - 1]);
-    }
-  }
-  if (!cm.ok) return usage(kLinearizeHelp, "linearize: " + cm.error);
-  if (optind + 1 != argc) return usage(kLinearizeHelp, "linearize: give one DIAGRAM.yaml");
+  const int rc = parse_command(argc, argv, "linearize", kLinearizeHelp,
+                               {{"input", required_argument, nullptr, 'i'},
+                                {"output", required_argument, nullptr, 'y'},
+                                {"discrete", no_argument, nullptr, 'd'},
+                                {"sample-steps", required_argument, nullptr, 'k'}},
+                               "i:y:dk:",
+                               [&](int c, const char* arg) -> std::string {
+                                 switch (c) {
+                                   case 'i': ins.emplace_back(arg); return "";
+                                   case 'y': outs.emplace_back(arg); return "";
+                                   case 'd': discrete = true; return "";
+                                   case 'k': return sample_steps(arg, lo);
+                                 }
+                                 return "unknown option";
+                               },
+                               cm, file);
+  if (rc >= 0) return rc;
   try {
-    auto d = load(argv[optind]);
+    auto d = load(file);
     const auto t0 = std::chrono::steady_clock::now();
     OperatingPoint op(d, cm.spec);
     const auto t1 = std::chrono::steady_clock::now();
@@ -197,62 +222,50 @@ int cmd_linearize(int argc, char** argv) {
 }
 
 int cmd_margins(int argc, char** argv) {
-  static const option longopts[] = {{"break", required_argument, nullptr, 'b'},
-                                    {"at", required_argument, nullptr, 't'},
-                                    {"from", required_argument, nullptr, 'F'},
-                                    {"to", required_argument, nullptr, 'T'},
-                                    {"every", required_argument, nullptr, 'E'},
-                                    {"min-qbar", required_argument, nullptr, 'Q'},
-                                    {"qbar-signal", required_argument, nullptr, 'q'},
-                                    {"mach-signal", required_argument, nullptr, 'm'},
-                                    {"sample-steps", required_argument, nullptr, 'k'},
-                                    {"bode", no_argument, nullptr, 'B'},
-                                    {"set", required_argument, nullptr, 's'},
-                                    {"stop", required_argument, nullptr, 'S'},
-                                    {"hold", required_argument, nullptr, 'H'},
-                                    {"out", required_argument, nullptr, 'o'},
-                                    {"help", no_argument, nullptr, 'h'},
-                                    {nullptr, 0, nullptr, 0}};
   Common cm;
+  std::string file;
   std::vector<std::string> breaks;
-  std::optional<double> at, from, to, every;
+  std::optional<double> from, to, every;
   double min_qbar = -1e300;
   std::string qsig = "qbar_psf", msig = "mach";
   bool bode = false;
   LinearizeOptions lo;
-  optind = 0;
-  opterr = 0;
-  for (int c; (c = getopt_long(argc, argv, "b:t:k:s:o:h", longopts, nullptr)) != -1;) {
-    double v;
-    if (common_opt(c, cm)) continue;
-    switch (c) {
-      case 'b': breaks.emplace_back(optarg); break;
-      case 't':
-      case 'F':
-      case 'T':
-      case 'E':
-      case 'Q':
-        if (!parse_double(optarg, v)) return usage(kMarginsHelp, "margins: a time, interval or q-bar must be a finite number");
-        if (c == 'Q')
-          min_qbar = v;
-        else
-          (c == 't' ? at : c == 'F' ? from : c == 'T' ? to : every) = v;
-        break;
-      case 'q': qsig = optarg; break;
-      case 'm': msig = optarg; break;
-      case 'B': bode = true; break;
-      case 'k':
-        if (!parse_double(optarg, v) || v < 1 || v > 100000 || v != std::floor(v))
-          return usage(kMarginsHelp, "margins: --sample-steps takes a whole number 1..100000");
-        lo.steps_per_sample = static_cast<int>(v);
-        break;
-      case 'h': std::cout << kMarginsHelp << kCommon; return kOk;
-      default: return usage(kMarginsHelp, std::string("margins: unknown option ") + argv[optind - 1]);
-    }
-  }
-  if (!cm.ok) return usage(kMarginsHelp, "margins: " + cm.error);
-  if (optind + 1 != argc) return usage(kMarginsHelp, "margins: give one DIAGRAM.yaml");
+  const int rc = parse_command(argc, argv, "margins", kMarginsHelp,
+                               {{"break", required_argument, nullptr, 'b'},
+                                {"from", required_argument, nullptr, 'F'},
+                                {"to", required_argument, nullptr, 'T'},
+                                {"every", required_argument, nullptr, 'E'},
+                                {"min-qbar", required_argument, nullptr, 'Q'},
+                                {"qbar-signal", required_argument, nullptr, 'q'},
+                                {"mach-signal", required_argument, nullptr, 'm'},
+                                {"sample-steps", required_argument, nullptr, 'k'},
+                                {"bode", no_argument, nullptr, 'B'}},
+                               "b:k:",
+                               [&](int c, const char* arg) -> std::string {
+                                 double v;
+                                 switch (c) {
+                                   case 'b': breaks.emplace_back(arg); return "";
+                                   case 'F':
+                                   case 'T':
+                                   case 'E':
+                                   case 'Q':
+                                     if (!parse_double(arg, v)) return "a time, interval or q-bar must be a finite number";
+                                     if (c == 'Q')
+                                       min_qbar = v;
+                                     else
+                                       (c == 'F' ? from : c == 'T' ? to : every) = v;
+                                     return "";
+                                   case 'q': qsig = arg; return "";
+                                   case 'm': msig = arg; return "";
+                                   case 'B': bode = true; return "";
+                                   case 'k': return sample_steps(arg, lo);
+                                 }
+                                 return "unknown option";
+                               },
+                               cm, file);
+  if (rc >= 0) return rc;
   if (breaks.empty()) return usage(kMarginsHelp, "margins: give at least one --break SIGNAL");
+  const std::optional<double> at = cm.spec.at_s;
   std::vector<double> times;
   if (at) {
     times.push_back(*at);
@@ -264,7 +277,7 @@ int cmd_margins(int argc, char** argv) {
     return usage(kMarginsHelp, "margins: give --at T or --from, --to and --every");
   }
   try {
-    auto d = load(argv[optind]);
+    auto d = load(file);
     for (const auto& b : breaks)
       if (d->signals()[real_signal(*d, b, "break")].producer < 0)
         throw LinearError("break signal '" + b + "' is a free input: no block computes it, so there is no loop to break there");
@@ -381,10 +394,10 @@ const char* kTrimHelp =
     "the values, residuals, iterations and the Jacobian's condition number; writes\n"
     "DIR/trim.json. A trim not found says which equation missed and by how much (exit 1).\n"
     "\n"
-    "  -f, --free SIG:LO:HI[:X0]  a control (repeatable)\n"
-    "  -z, --zero SIG[=TARGET]    an equation (repeatable)\n"
-    "  -F, --force SIG=VALUE      hold a signal at a value: the condition (repeatable)\n"
-    "  -t, --at T                 time on the trajectory, s\n"
+    "  -f, --free SIG:LO:HI[:X0]  a control or a continuous state BLOCK.x[I] (repeatable)\n"
+    "  -z, --zero SIG[=TARGET]    an equation (repeatable); SIG may be d/dt:BLOCK.x[I], the\n"
+    "                             derivative of a continuous state\n"
+    "  -F, --force SIG=VALUE      hold a signal or state at a value: the condition (repeatable)\n"
     "      --tol E                |residual| that counts as met (default 1e-9)\n"
     "      --max-iter N           iterations (default 50)\n";
 
@@ -397,84 +410,71 @@ bool split_assign(const std::string& a, std::string& name, double& v) {
 }  // namespace
 
 int cmd_trim(int argc, char** argv) {
-  static const option longopts[] = {{"free", required_argument, nullptr, 'f'},
-                                    {"zero", required_argument, nullptr, 'z'},
-                                    {"force", required_argument, nullptr, 'F'},
-                                    {"at", required_argument, nullptr, 't'},
-                                    {"tol", required_argument, nullptr, 'E'},
-                                    {"max-iter", required_argument, nullptr, 'N'},
-                                    {"set", required_argument, nullptr, 's'},
-                                    {"stop", required_argument, nullptr, 'S'},
-                                    {"hold", required_argument, nullptr, 'H'},
-                                    {"out", required_argument, nullptr, 'o'},
-                                    {"help", no_argument, nullptr, 'h'},
-                                    {nullptr, 0, nullptr, 0}};
   Common cm;
+  std::string file;
   TrimSpec ts;
   double tol = 1e-9;
-  optind = 0;
-  opterr = 0;
-  for (int c; (c = getopt_long(argc, argv, "f:z:F:t:s:o:h", longopts, nullptr)) != -1;) {
-    double v;
-    if (common_opt(c, cm)) continue;
-    switch (c) {
-      case 'f': {
-        std::vector<std::string> parts;
-        std::string a = optarg;
-        for (std::size_t p = 0;;) {
-          const auto q = a.find(':', p);
-          parts.push_back(a.substr(p, q == std::string::npos ? std::string::npos : q - p));
-          if (q == std::string::npos) break;
-          p = q + 1;
+  const int rc = parse_command(
+      argc, argv, "trim", kTrimHelp,
+      {{"free", required_argument, nullptr, 'f'},
+       {"zero", required_argument, nullptr, 'z'},
+       {"force", required_argument, nullptr, 'F'},
+       {"tol", required_argument, nullptr, 'E'},
+       {"max-iter", required_argument, nullptr, 'N'}},
+      "f:z:F:",
+      [&](int c, const char* arg) -> std::string {
+        double v;
+        const std::string a = arg ? arg : "";
+        switch (c) {
+          case 'f': {
+            std::vector<std::string> parts;
+            for (std::size_t p = 0;;) {
+              const auto q = a.find(':', p);
+              parts.push_back(a.substr(p, q == std::string::npos ? std::string::npos : q - p));
+              if (q == std::string::npos) break;
+              p = q + 1;
+            }
+            TrimFree f;
+            if ((parts.size() != 3 && parts.size() != 4) || parts[0].empty() || !parse_double(parts[1].c_str(), f.lo) ||
+                !parse_double(parts[2].c_str(), f.hi) || (parts.size() == 4 && !parse_double(parts[3].c_str(), f.initial)))
+              return "--free takes SIG:LO:HI[:X0] with finite numbers, not '" + a + "'";
+            f.signal = parts[0];
+            if (parts.size() == 3) f.initial = 0.5 * (f.lo + f.hi);
+            ts.free.push_back(f);
+            return "";
+          }
+          case 'z': {
+            TrimEquation e;
+            if (a.find('=') != std::string::npos) {
+              if (!split_assign(a, e.signal, e.target)) return "--zero takes SIG or SIG=TARGET, not '" + a + "'";
+            } else {
+              e.signal = a;
+            }
+            ts.equations.push_back(e);
+            return "";
+          }
+          case 'F': {
+            std::string name;
+            if (!split_assign(a, name, v)) return "--force takes SIG=VALUE, not '" + a + "'";
+            ts.force.emplace_back(name, v);
+            return "";
+          }
+          case 'E':
+            if (!parse_double(arg, v) || !(v > 0)) return "--tol takes a number > 0";
+            tol = v;
+            return "";
+          case 'N':
+            if (!parse_double(arg, v) || v < 1 || v > 1e6 || v != std::floor(v)) return "--max-iter takes a whole number 1..1e6";
+            ts.max_iterations = static_cast<int>(v);
+            return "";
         }
-        TrimFree f;
-        if ((parts.size() != 3 && parts.size() != 4) || parts[0].empty() || !parse_double(parts[1].c_str(), f.lo) ||
-            !parse_double(parts[2].c_str(), f.hi) || (parts.size() == 4 && !parse_double(parts[3].c_str(), f.initial)))
-          return usage(kTrimHelp, "trim: --free takes SIG:LO:HI[:X0] with finite numbers, not '" + a + "'");
-        f.signal = parts[0];
-        if (parts.size() == 3) f.initial = 0.5 * (f.lo + f.hi);
-        ts.free.push_back(f);
-        break;
-      }
-      case 'z': {
-        TrimEquation e;
-        std::string a = optarg;
-        if (a.find('=') != std::string::npos) {
-          if (!split_assign(a, e.signal, e.target)) return usage(kTrimHelp, "trim: --zero takes SIG or SIG=TARGET, not '" + a + "'");
-        } else {
-          e.signal = a;
-        }
-        ts.equations.push_back(e);
-        break;
-      }
-      case 'F': {
-        std::string name;
-        if (!split_assign(optarg, name, v)) return usage(kTrimHelp, std::string("trim: --force takes SIG=VALUE, not '") + optarg + "'");
-        ts.force.emplace_back(name, v);
-        break;
-      }
-      case 't':
-        if (!parse_double(optarg, v)) return usage(kTrimHelp, "trim: --at takes a finite time in s");
-        cm.spec.at_s = v;
-        break;
-      case 'E':
-        if (!parse_double(optarg, v) || !(v > 0)) return usage(kTrimHelp, "trim: --tol takes a number > 0");
-        tol = v;
-        break;
-      case 'N':
-        if (!parse_double(optarg, v) || v < 1 || v > 1e6 || v != std::floor(v))
-          return usage(kTrimHelp, "trim: --max-iter takes a whole number 1..1e6");
-        ts.max_iterations = static_cast<int>(v);
-        break;
-      case 'h': std::cout << kTrimHelp << kCommon; return kOk;
-      default: return usage(kTrimHelp, std::string("trim: unknown option ") + argv[optind - 1]);
-    }
-  }
-  if (!cm.ok) return usage(kTrimHelp, "trim: " + cm.error);
-  if (optind + 1 != argc) return usage(kTrimHelp, "trim: give one DIAGRAM.yaml");
+        return "unknown option";
+      },
+      cm, file);
+  if (rc >= 0) return rc;
   for (auto& e : ts.equations) e.tolerance = tol;
   try {
-    auto d = load(argv[optind]);
+    auto d = load(file);
     OperatingPoint op(d, cm.spec);
     const TrimResult r = trim(op, ts);
     std::printf("%s at t = %.6g s: %s in %d iterations, Jacobian condition %.4g\n", d->name().c_str(), op.time(),

@@ -101,6 +101,13 @@ void OperatingPoint::hold_and_snap() {
   for (auto id : hold_) sim_.override_signal(id, sim_.computed_value(id));
   sim_.reevaluate();
   snap_ = sim_.snapshot();
+  // Every perturbed evaluation must start from the same per-run state.
+  if (!snap_.uncopied.empty()) {
+    std::string names;
+    for (const auto& n : snap_.uncopied) names += (names.empty() ? "'" : ", '") + n + "'";
+    throw LinearError("block " + names + " keeps state in a per-run object that a snapshot cannot copy (Block::save_object): "
+                      "perturbed runs would not start from the same state");
+  }
 }
 
 void OperatingPoint::advance_to(double t_s) {

@@ -75,6 +75,77 @@ function Model:signals() end
 ---@return string
 function Model:name() end
 
+---Options of `model:trim{...}` and `model:linearize{...}`: the operating point (docs/linear.md).
+---@class arfds.OperatingPointOptions
+---@field at? number time on the trajectory, s (default t0)
+---@field params? table<string, number|boolean> run parameters
+---@field stop? string[] "SIG<V" / "SIG>V": the trajectory ends when all hold
+---@field hold? string[] signals forced to their value at the operating point
+
+---Options of `model:trim{...}`; any other key is an error.
+---@class arfds.TrimOptions: arfds.OperatingPointOptions
+---@field free {[1]: string, [2]: number, [3]: number, [4]: number?}[] {signal or state BLOCK.x[I], lower, upper, initial (default the middle)}
+---@field equations (string|{[1]: string, [2]: number?, [3]: number?})[] a signal or "d/dt:BLOCK.x[I]", or {name, target (0), tolerance (1e-9)}
+---@field force? table<string, number> signals or states held at values: the condition
+---@field max_iterations? integer default 50
+
+---What `model:trim` returns.
+---@class arfds.TrimResult
+---@field converged boolean
+---@field iterations integer
+---@field condition number the Jacobian's condition number at the result
+---@field t number s, the operating point
+---@field message string when not converged: the equation that missed and by how much
+---@field values table<string, number> per free signal
+---@field at_bound table<string, boolean> per free signal
+---@field residuals table<string, number> per equation: value - target
+
+---Trim: the free signals and states (within bounds) that bring the equations to their
+---targets, by Levenberg-Marquardt on the diagram's own evaluation. Flies its own run.
+---@param options arfds.TrimOptions
+---@return arfds.TrimResult
+function Model:trim(options) end
+
+---Options of `model:linearize{...}`; any other key is an error.
+---@class arfds.LinearizeOptions: arfds.OperatingPointOptions
+---@field inputs? string[] signals forced as inputs
+---@field outputs? string[] signals read as outputs
+---@field discrete? boolean the sampled system (default: continuous)
+---@field sample_steps? integer integration steps per sample (discrete)
+
+---A mode of a linear model.
+---@class arfds.Mode
+---@field re number eigenvalue (s, or z for a sampled model)
+---@field im number
+---@field s_re number the equivalent continuous root
+---@field s_im number
+---@field wn number natural frequency, rad/s
+---@field zeta number damping ratio
+---@field deadbeat boolean z = 0
+
+---What `model:linearize` returns: x' (or z(k+1)) = A x + B u, y = C x + D u.
+---@class arfds.LinearModel
+---@field A number[][]
+---@field B number[][]
+---@field C number[][]
+---@field D number[][]
+---@field states string[]
+---@field inputs string[]
+---@field outputs string[]
+---@field x0 number[]
+---@field u0 number[]
+---@field y0 number[]
+---@field h number s, the sample interval (0: continuous)
+---@field t number s, the operating point
+---@field warnings string[] entries not in the linear range
+---@field held string[] blocks whose memory is held, with why
+---@field modes arfds.Mode[]
+
+---Linearise about a point of the model's run (central differences). Flies its own run.
+---@param options arfds.LinearizeOptions
+---@return arfds.LinearModel
+function Model:linearize(options) end
+
 ---One run of a model.
 ---@class arfds.Run
 local Run = {}

@@ -51,7 +51,7 @@ Eigen::VectorXd read_outputs(const Simulation& sim, const Io& io) {
 std::vector<std::string> state_names(const Diagram& d) { return continuous_state_names(d); }
 
 // Why a block's memory is held rather than linearised.
-std::string held_reason(const std::string& type) {
+std::string held_reason(const std::string& type, bool continuous) {
   if (type == "hysteresis" || type == "quantizer_hysteresis")
     return "piecewise constant (a latched branch: zero slope inside the band, a jump at its edges), held, not linearised";
   if (type == "up_down_counter")
@@ -59,6 +59,9 @@ std::string held_reason(const std::string& type) {
   if (type == "entry_guidance")
     return "its persistent variables (phase, filters, latches) are held; hold its commands (--hold) so that it does not "
            "answer the perturbations";
+  if (continuous)
+    return "its continuous states are in the model; what it keeps from step to step beside them is held (the type "
+           "registers no discrete state)";
   return "its memory is held at the operating point (the type registers no discrete state)";
 }
 
@@ -162,7 +165,10 @@ LinearModel linearize_discrete(OperatingPoint& op, const std::vector<std::string
   for (const auto& b : d.blocks()) {
     auto it = table.find(b->type());
     if (it == table.end()) {
-      if (b->has_update() || b->has_sample()) m.held.push_back(b->path() + " (" + b->type() + "): " + held_reason(b->type()));
+      // Memory from step to step: what a sample or update keeps, or the guidance's state
+      // (it runs its own sampling inside the work area).
+      if (b->has_update() || b->has_sample() || b->type() == "entry_guidance")
+        m.held.push_back(b->path() + " (" + b->type() + "): " + held_reason(b->type(), b->has_derivatives()));
       continue;
     }
     double* p[16];

@@ -42,6 +42,15 @@ class CopiedSum final : public ObjectSum {
   std::shared_ptr<void> save_object(const Context& c) const override { return std::make_shared<Acc>(*object<Acc>(c)); }
   void restore_object(Context& c, const void* saved) const override { *object<Acc>(c) = *static_cast<const Acc*>(saved); }
 };
+// A negative control: says Copied but puts nothing back.
+class ForgetfulSum final : public ObjectSum {
+ public:
+  using ObjectSum::ObjectSum;
+  ObjectState object_state() const override { return ObjectState::Copied; }
+  std::shared_ptr<void> save_object(const Context& c) const override { return std::make_shared<Acc>(*object<Acc>(c)); }
+};
+ARFDS_REGISTER_BLOCK(ForgetfulSum, "test_object_sum_forgetful", "running sum in a per-run object (never restored)",
+                     (std::vector<ParamDoc>{}), (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
 ARFDS_REGISTER_BLOCK(CopiedSum, "test_object_sum_copied", "running sum in a per-run object (copied by snapshots)",
                      (std::vector<ParamDoc>{}), (std::vector<std::string>{"u"}), (std::vector<std::string>{"y"}))
 ARFDS_REGISTER_BLOCK(ObjectSum, "test_object_sum", "running sum in a per-run object (not copied)",
@@ -88,6 +97,9 @@ TEST_CASE("snapshots carry state kept in per-run objects", "[linear][snapshot]")
   REQUIRE(m.D.size() == 1);
   CHECK(m.D(0, 0) == 0.0);
   CHECK(m.y0[0] == 0.0);
+  // The control: the same block whose object is never restored carries the sum over.
+  OperatingPoint bad(sum_diagram("test_object_sum_forgetful"), spec);
+  CHECK(linearize_discrete(bad, {"u"}, {"acc.y"}).D(0, 0) == Approx(-0.5));
 }
 
 TEST_CASE("a block whose per-run object a snapshot cannot copy is refused", "[linear][snapshot][errors]") {

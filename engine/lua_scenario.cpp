@@ -788,10 +788,29 @@ void report_layout(lua_State* L, LuaRun* r) {
   r->run->record_every_step(extra);
 }
 
+LuaRunMargins& run_margins_extension() {
+  static LuaRunMargins fn = nullptr;
+  return fn;
+}
+
 int l_run_report(lua_State* L) {
   LuaRun* r = check_run(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
   return protect(L, [&] {
+    lua_getfield(L, 2, "margins");
+    const bool margins = !lua_isnil(L, -1);
+    if (margins) {
+      // run:report{margins = {...}}: loop margins along this run's trajectory (linear/).
+      if (!lua_istable(L, -1)) throw RunError("report: margins = {breaks = {...}, ...}");
+      if (!run_margins_extension())
+        throw RunError("run:report{margins} is not available in this program (it is linear/'s, linked into arfds)");
+      const std::shared_ptr<const Diagram> d(std::shared_ptr<const Diagram>{}, &r->run->diagram());
+      LuaHost* h = host_of(L);
+      run_margins_extension()(L, lua_gettop(L), d, r->run->changed_params(), h->paths.out_dir / r->run->name(), h->check_only);
+      lua_pop(L, 1);
+      return 0;
+    }
+    lua_pop(L, 1);
     for (const char* k : {"strip", "xy", "every_step"}) {
       lua_getfield(L, 2, k);
       const bool layout = !lua_isnil(L, -1);
@@ -1038,6 +1057,7 @@ std::string lua_to_json(lua_State* L, int index) {
 }
 
 void set_lua_model_method(const std::string& name, LuaModelMethod fn) { model_extensions()[name] = fn; }
+void set_lua_run_margins(LuaRunMargins fn) { run_margins_extension() = fn; }
 
 void open_arfds_api(lua_State* L, LuaHost* host) {
   lua_pushlightuserdata(L, host);

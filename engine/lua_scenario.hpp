@@ -65,4 +65,13 @@ std::string lua_to_json(lua_State* L, int index);
 using LuaModelMethod = int (*)(lua_State* L, const std::shared_ptr<const Diagram>& diagram, bool check_only);
 void set_lua_model_method(const std::string& name, LuaModelMethod fn);
 
+// run:report{margins = {...}} (linear/): called with the options table at stack index
+// `opts`, the run's diagram and changed parameters, and its output folder, where it writes
+// its files (margins.svg is shown in the run report, docs/report.md). Throws RunError for bad
+// input. Unset: run:report{margins} raises "not available in this program".
+using LuaRunMargins = void (*)(lua_State* L, int opts, const std::shared_ptr<const Diagram>& diagram,
+                               const std::vector<std::pair<std::string, double>>& params,
+                               const std::filesystem::path& dir, bool check_only);
+void set_lua_run_margins(LuaRunMargins fn);
+
 }  // namespace arfds

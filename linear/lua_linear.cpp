@@ -4,6 +4,7 @@
 // untouched. Results are plain tables.
 #include <lua.hpp>
 
+#include <filesystem>
 #include <set>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "engine/error.hpp"
 #include "engine/lua_scenario.hpp"
 #include "linear/analysis.hpp"
+#include "linear/output.hpp"
 #include "linear/trim.hpp"
 
 namespace arfds::linear {
@@ -294,10 +296,96 @@ int lua_linearize(lua_State* L, const std::shared_ptr<const Diagram>& d, bool ch
   return 1;
 }
 
+// run:report{margins = {breaks = {...}, from, to, every, min_qbar, hold, stop,
+// sample_steps, qbar_signal, mach_signal}}: the loops' margins along the run's trajectory (a
+// run of the same model with the run's parameters), written to the run folder as
+// margins.csv, margins.json and margins.svg, which the run report shows.
+void lua_run_margins(lua_State* L, int t, const std::shared_ptr<const Diagram>& d,
+                     const std::vector<std::pair<std::string, double>>& params, const std::filesystem::path& dir,
+                     bool check_only) {
+  const std::string what = "report{margins}";
+  check_keys(L, t, what, {"breaks", "from", "to", "every", "min_qbar", "hold", "stop", "sample_steps", "qbar_signal", "mach_signal"});
+  const auto breaks = strings(L, t, "breaks", what);
+  if (breaks.empty()) fail(what, "give breaks = {SIGNAL, ...}");
+  auto num = [&](const char* k, double dflt, bool required) {
+    lua_getfield(L, t, k);
+    if (lua_isnil(L, -1)) {
+      lua_pop(L, 1);
+      if (required) fail(what, std::string("give ") + k);
+      return dflt;
+    }
+    const double v = number_at(L, -1, what, k);
+    lua_pop(L, 1);
+    return v;
+  };
+  auto str = [&](const char* k, const char* dflt) {
+    lua_getfield(L, t, k);
+    const std::string v = lua_isnil(L, -1) ? dflt : string_at(L, -1, what, k);
+    lua_pop(L, 1);
+    return v;
+  };
+  const double from = num("from", 0, true), to = num("to", 0, true), every = num("every", 0, true);
+  const double min_qbar = num("min_qbar", -1e300, false);
+  LinearizeOptions lo;
+  const double k = num("sample_steps", 1, false);
+  if (!(k >= 1 && k <= 100000) || k != static_cast<double>(static_cast<int>(k))) fail(what, "sample_steps must be a whole number 1 .. 100000");
+  lo.steps_per_sample = static_cast<int>(k);
+  if (!(every > 0) || to < from || (to - from) / every > 1e5) fail(what, "need every > 0, to >= from and at most 1e5 points");
+  const std::string qsig = str("qbar_signal", "qbar_psf"), msig = str("mach_signal", "mach");
+  OperatingPointSpec spec;
+  spec.params = params;
+  spec.stop = strings(L, t, "stop", what);
+  spec.hold = strings(L, t, "hold", what);
+  spec.at_s = from;
+  if (check_only) return;
+  std::vector<MarginRow> rows;
+  try {
+    for (const auto& b : breaks)
+      if (d->signals()[real_signal(*d, b, "break")].producer < 0)
+        throw LinearError("break signal '" + b + "' is a free input: no block computes it, so there is no loop to break there");
+    const auto qid = real_signal(*d, qsig, "q-bar");
+    const auto mid = real_signal(*d, msig, "Mach");
+    OperatingPoint op(d, spec);
+    for (std::size_t i = 0;; ++i) {
+      if (i) {
+        const double ti = from + every * static_cast<double>(i);
+        if (ti > to + 1e-9 * every) break;
+        try {
+          op.advance_to(ti);
+        } catch (const LinearError&) {
+          break;  // the trajectory ended (or failed): the points before it are kept
+        }
+      }
+      const double qbar = op.sim().signal(qid);
+      if (qbar < min_qbar) continue;
+      for (const auto& b : breaks) {
+        const LinearModel m = linearize_discrete(op, {b}, {b}, lo);
+        MarginRow r;
+        r.t_s = op.time();
+        r.mach = op.sim().signal(mid);
+        r.qbar_psf = qbar;
+        r.loop = b;
+        r.m = loop_margins(m, 0, 0, 1e-3, 1e3, 400);
+        r.warnings = m.warnings.size();
+        rows.push_back(std::move(r));
+      }
+    }
+    std::filesystem::create_directories(dir);
+    write_file_atomic(dir / "margins.csv", margins_csv(rows));
+    write_file_atomic(dir / "margins.json", margins_json(rows));
+    write_file_atomic(dir / "margins.svg", margins_svg(rows, d->name() + ": loop margins along the trajectory"));
+  } catch (const LinearError& e) {
+    fail(what, e.what());
+  } catch (const std::filesystem::filesystem_error& e) {
+    fail(what, e.what());
+  }
+}
+
 const struct Registrar {
   Registrar() {
     set_lua_model_method("trim", &lua_trim);
     set_lua_model_method("linearize", &lua_linearize);
+    set_lua_run_margins(&lua_run_margins);
   }
 } registrar;
 

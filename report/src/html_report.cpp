@@ -287,6 +287,13 @@ std::string render_html(const std::vector<RunData>& runs, const Layout& layout) 
     if (key == "SYNC_JS") return script_text(sync);
     if (key == "REPORT_JS") return std::string(asset("report.js"));
     if (key == "DATA") return data_json(runs, layout);
+    if (key == "MARGINS") {  // run:report{margins}: each run's margins.svg
+      std::string o;
+      for (const auto& r : runs)
+        if (!r.margins_svg.empty())
+          o += "<h2 id=\"margins\">Loop margins: " + html_text(r.name) + "</h2>\n<figure class=\"margins\">" + r.margins_svg + "</figure>\n";
+      return o;
+    }
     return std::nullopt;
   });
 }

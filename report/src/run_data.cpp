@@ -359,6 +359,14 @@ RunData load_run(const fs::path& dir) {
   if (!run.step_channels.empty()) load_steps(dir / "steps.f64", run);
   if (run.step_channels.empty() || fs::exists(dir / "record.csv")) load_csv(dir / "record.csv", run);
   load_events(dir / "events.jsonl", run);
+  if (fs::is_regular_file(dir / "margins.svg", ec)) {
+    std::ifstream f(dir / "margins.svg", std::ios::binary);
+    std::ostringstream text;
+    text << f.rdbuf();
+    // Only a drawing this program wrote: an <svg> element, nothing that could run a script.
+    const std::string svg = text.str();
+    if (svg.rfind("<svg", 0) == 0 && svg.find("<script") == std::string::npos) run.margins_svg = svg;
+  }
   return run;
 }
 

@@ -73,6 +73,8 @@ struct RunData {
   std::vector<RunParam> params;
   std::vector<std::pair<std::string, std::string>> options;  // name, value as text
   std::vector<std::string> notes;  // files missing (events, manifest), said in the report
+  // margins.svg (run:report{margins}, docs/linear.md): loop margins along the run, shown inline.
+  std::string margins_svg;
 
   // The signal's best record: every step when it was, else record.csv's column;
   // nullptr = not recorded.

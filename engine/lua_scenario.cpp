@@ -961,10 +961,12 @@ std::map<std::string, LuaModelMethod>& model_extensions() {
 }
 int call_model_extension(lua_State* L, const char* name) {
   ModelUd* m = check_model(L, 1);
-  const auto it = model_extensions().find(name);
-  if (it == model_extensions().end())
-    throw RunError(std::string("model:") + name + " is not available in this program (it is linear/'s, linked into arfds)");
-  return it->second(L, m->diagram, host_of(L)->check_only);
+  return protect(L, [&] {
+    const auto it = model_extensions().find(name);
+    if (it == model_extensions().end())
+      throw RunError(std::string("model:") + name + " is not available in this program (it is linear/'s, linked into arfds)");
+    return it->second(L, m->diagram, host_of(L)->check_only);
+  });
 }
 int l_model_trim(lua_State* L) { return call_model_extension(L, "trim"); }
 int l_model_linearize(lua_State* L) { return call_model_extension(L, "linearize"); }

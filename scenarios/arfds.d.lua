@@ -202,8 +202,23 @@ function Run:stop(reason) end
 ---@param options arfds.RecordOptions
 function Run:record(options) end
 
----Add signals to the result besides the recorded ones: `report{"a", "b"}` or `report{signals = {...}}`.
----@param signals string[]|{signals: string[]}
+---Options of `run:report{margins = {...}}` (docs/linear.md): loop margins along this run's
+---trajectory, written to its folder and shown in its report.html. Call after `run:go`.
+---@class arfds.MarginsOptions
+---@field breaks string[] break signals, one loop each
+---@field from number s
+---@field to number s
+---@field every number s between points
+---@field min_qbar? number psf: skip points below
+---@field hold? string[] signals held at each point (the guidance commands)
+---@field stop? string[] "SIG<V" / "SIG>V": where the trajectory ends
+---@field sample_steps? integer integration steps per control sample
+---@field qbar_signal? string default qbar_psf
+---@field mach_signal? string default mach
+
+---Add signals to the result besides the recorded ones: `report{"a", "b"}` or `report{signals = {...}}`;
+---or `report{margins = {...}}`: loop margins in the run report.
+---@param signals string[]|{signals: string[]}|{margins: arfds.MarginsOptions}
 function Run:report(signals) end
 
 ---Add a `script` event to the event log.

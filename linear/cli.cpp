@@ -325,36 +325,7 @@ int cmd_margins(int argc, char** argv) {
                       r.t_s, r.mach, r.qbar_psf, b.c_str(), r.m.gain_margin_db, r.m.gm_w_rad_s, r.m.gain_reduction_margin_db,
                       r.m.gmr_w_rad_s, r.m.phase_margin_deg, r.m.pm_w_rad_s, r.m.unstable_open, r.m.unstable_closed,
                       r.warnings ? ("  (" + std::to_string(r.warnings) + " nonlinear warnings)").c_str() : "");
-        if (bode && !cm.out.empty()) {
-          const FrequencyEvaluator G(m, 0, 0);
-          std::string s = "w_rad_s,mag_db,phase_deg\n";
-          std::vector<double> ws, mags, phs;
-          double unwrap = 0, prev = 0;
-          for (int i = 0; i < 400; ++i) {
-            const double w = 1e-2 * std::pow(std::min(1e3, 3.14159265358979 / m.h_s) / 1e-2, i / 399.0);
-            const cd L = -G(w);
-            double ph = std::arg(L) * 180 / 3.14159265358979323846;
-            if (i) {
-              while (ph + unwrap - prev > 180) unwrap -= 360;
-              while (ph + unwrap - prev < -180) unwrap += 360;
-            }
-            prev = ph + unwrap;
-            char line[128];
-            std::snprintf(line, sizeof line, "%.8g,%.8g,%.8g\n", w, 20 * std::log10(std::abs(L)), prev);
-            s += line;
-            ws.push_back(w);
-            mags.push_back(20 * std::log10(std::abs(L)));
-            phs.push_back(prev);
-          }
-          std::string name = b;
-          for (auto& ch : name)
-            if (ch == '.' || ch == '/') ch = '_';
-          char tb[32];
-          std::snprintf(tb, sizeof tb, "%.2f", r.t_s);
-          write_file_atomic(fs::path(cm.out) / ("bode_" + name + "_" + tb + ".csv"), s);
-          write_file_atomic(fs::path(cm.out) / ("bode_" + name + "_" + tb + ".svg"),
-                            bode_svg(ws, mags, phs, b + " broken, t = " + std::string(tb) + " s: Bode and Nichols"));
-        }
+        if (bode && !cm.out.empty()) write_bode_files(cm.out, m, b, r.t_s);
         rows.push_back(std::move(r));
       }
     }

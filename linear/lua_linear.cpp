@@ -4,6 +4,7 @@
 // untouched. Results are plain tables.
 #include <lua.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -304,7 +305,8 @@ void lua_run_margins(lua_State* L, int t, const std::shared_ptr<const Diagram>& 
                      const std::vector<std::pair<std::string, double>>& params, const std::filesystem::path& dir,
                      bool check_only) {
   const std::string what = "report{margins}";
-  check_keys(L, t, what, {"breaks", "from", "to", "every", "min_qbar", "hold", "stop", "sample_steps", "qbar_signal", "mach_signal"});
+  check_keys(L, t, what,
+             {"breaks", "from", "to", "every", "min_qbar", "hold", "stop", "sample_steps", "qbar_signal", "mach_signal", "bode_at"});
   const auto breaks = strings(L, t, "breaks", what);
   if (breaks.empty()) fail(what, "give breaks = {SIGNAL, ...}");
   auto num = [&](const char* k, double dflt, bool required) {
@@ -337,6 +339,18 @@ void lua_run_margins(lua_State* L, int t, const std::shared_ptr<const Diagram>& 
   spec.stop = strings(L, t, "stop", what);
   spec.hold = strings(L, t, "hold", what);
   spec.at_s = from;
+  // bode_at = {T, ...}: Bode and Nichols charts at the sweep points at those times.
+  std::vector<double> bode_at;
+  lua_getfield(L, t, "bode_at");
+  if (!lua_isnil(L, -1)) {
+    if (!lua_istable(L, -1)) fail(what, "bode_at must be a list of times, s");
+    for (lua_Integer i = 1; i <= static_cast<lua_Integer>(lua_rawlen(L, -1)); ++i) {
+      lua_rawgeti(L, -1, i);
+      bode_at.push_back(number_at(L, -1, what, "bode_at[" + std::to_string(i) + "]"));
+      lua_pop(L, 1);
+    }
+  }
+  lua_pop(L, 1);
   if (check_only) return;
   std::vector<MarginRow> rows;
   try {
@@ -345,6 +359,7 @@ void lua_run_margins(lua_State* L, int t, const std::shared_ptr<const Diagram>& 
         throw LinearError("break signal '" + b + "' is a free input: no block computes it, so there is no loop to break there");
     const auto qid = real_signal(*d, qsig, "q-bar");
     const auto mid = real_signal(*d, msig, "Mach");
+    std::filesystem::create_directories(dir);
     OperatingPoint op(d, spec);
     for (std::size_t i = 0;; ++i) {
       if (i) {
@@ -367,10 +382,14 @@ void lua_run_margins(lua_State* L, int t, const std::shared_ptr<const Diagram>& 
         r.loop = b;
         r.m = loop_margins(m, 0, 0, 1e-3, 1e3, 400);
         r.warnings = m.warnings.size();
+        for (double tb : bode_at)
+          if (std::fabs(tb - r.t_s) <= 0.5 * every) {
+            write_bode_files(dir, m, b, r.t_s);
+            break;
+          }
         rows.push_back(std::move(r));
       }
     }
-    std::filesystem::create_directories(dir);
     write_file_atomic(dir / "margins.csv", margins_csv(rows));
     write_file_atomic(dir / "margins.json", margins_json(rows));
     write_file_atomic(dir / "margins.svg", margins_svg(rows, d->name() + ": loop margins along the trajectory"));

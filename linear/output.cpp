@@ -1,5 +1,6 @@
 #include "linear/output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -284,6 +285,37 @@ std::string bode_svg(const std::vector<double>& w, const std::vector<double>& ma
   panel(ph, false, plo, phi, mag, mlo, mhi, left + pw + 80, top, 440, 2 * ph_h + gap, "phase (deg): Nichols", "|L| (dB)", 0.0);
   o << "</svg>\n";
   return o.str();
+}
+
+void write_bode_files(const std::filesystem::path& dir, const LinearModel& m, const std::string& loop, double t_s) {
+  const FrequencyEvaluator G(m, 0, 0);
+  std::string s = "w_rad_s,mag_db,phase_deg\n";
+  std::vector<double> ws, mags, phs;
+  double unwrap = 0, prev = 0;
+  for (int i = 0; i < 400; ++i) {
+    const double w = 1e-2 * std::pow(std::min(1e3, 3.14159265358979 / m.h_s) / 1e-2, i / 399.0);
+    const cd L = -G(w);
+    double ph = std::arg(L) * 180 / 3.14159265358979323846;
+    if (i) {
+      while (ph + unwrap - prev > 180) unwrap -= 360;
+      while (ph + unwrap - prev < -180) unwrap += 360;
+    }
+    prev = ph + unwrap;
+    char line[128];
+    std::snprintf(line, sizeof line, "%.8g,%.8g,%.8g\n", w, 20 * std::log10(std::abs(L)), prev);
+    s += line;
+    ws.push_back(w);
+    mags.push_back(20 * std::log10(std::abs(L)));
+    phs.push_back(prev);
+  }
+  std::string name = loop;
+  for (auto& ch : name)
+    if (ch == '.' || ch == '/') ch = '_';
+  char tb[32];
+  std::snprintf(tb, sizeof tb, "%.2f", t_s);
+  write_file_atomic(dir / ("bode_" + name + "_" + tb + ".csv"), s);
+  write_file_atomic(dir / ("bode_" + name + "_" + tb + ".svg"),
+                    bode_svg(ws, mags, phs, loop + " broken, t = " + std::string(tb) + " s: Bode and Nichols"));
 }
 
 }  // namespace arfds::linear

@@ -32,4 +32,8 @@ std::string margins_svg(const std::vector<MarginRow>& rows, const std::string& t
 std::string bode_svg(const std::vector<double>& w, const std::vector<double>& mag_db, const std::vector<double>& phase_deg,
                      const std::string& title);
 
+// The open loop L = -G of a model broken at `loop` (input 0 to output 0) on 400 log-spaced
+// frequencies from 0.01 rad/s to min(1e3, Nyquist): DIR/bode_<loop>_<t>.csv and .svg.
+void write_bode_files(const std::filesystem::path& dir, const LinearModel& m, const std::string& loop, double t_s);
+
 }  // namespace arfds::linear

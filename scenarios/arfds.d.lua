@@ -215,6 +215,7 @@ function Run:record(options) end
 ---@field sample_steps? integer integration steps per control sample
 ---@field qbar_signal? string default qbar_psf
 ---@field mach_signal? string default mach
+---@field bode_at? number[] s: Bode and Nichols charts at the sweep points nearest these times
 
 ---Add signals to the result besides the recorded ones: `report{"a", "b"}` or `report{signals = {...}}`;
 ---or `report{margins = {...}}`: loop margins in the run report.

@@ -291,7 +291,10 @@ std::string render_html(const std::vector<RunData>& runs, const Layout& layout) 
       std::string o;
       for (const auto& r : runs)
         if (!r.margins_svg.empty())
+        {
           o += "<h2 id=\"margins\">Loop margins: " + html_text(r.name) + "</h2>\n<figure class=\"margins\">" + r.margins_svg + "</figure>\n";
+          for (const auto& b : r.bode_svgs) o += "<figure class=\"bode\">" + b + "</figure>\n";
+        }
       return o;
     }
     return std::nullopt;

@@ -359,13 +359,24 @@ RunData load_run(const fs::path& dir) {
   if (!run.step_channels.empty()) load_steps(dir / "steps.f64", run);
   if (run.step_channels.empty() || fs::exists(dir / "record.csv")) load_csv(dir / "record.csv", run);
   load_events(dir / "events.jsonl", run);
-  if (fs::is_regular_file(dir / "margins.svg", ec)) {
-    std::ifstream f(dir / "margins.svg", std::ios::binary);
+  // Only drawings this program wrote: an <svg> element, nothing that could run a script.
+  auto drawing = [](const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
     std::ostringstream text;
     text << f.rdbuf();
-    // Only a drawing this program wrote: an <svg> element, nothing that could run a script.
     const std::string svg = text.str();
-    if (svg.rfind("<svg", 0) == 0 && svg.find("<script") == std::string::npos) run.margins_svg = svg;
+    return svg.rfind("<svg", 0) == 0 && svg.find("<script") == std::string::npos ? svg : std::string();
+  };
+  if (fs::is_regular_file(dir / "margins.svg", ec)) {
+    run.margins_svg = drawing(dir / "margins.svg");
+    std::vector<fs::path> bode;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("bode_", 0) == 0 && e.path().extension() == ".svg") bode.push_back(e.path());
+    }
+    std::sort(bode.begin(), bode.end());
+    for (const auto& p : bode)
+      if (auto svg = drawing(p); !svg.empty()) run.bode_svgs.push_back(std::move(svg));
   }
   return run;
 }

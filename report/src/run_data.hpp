@@ -75,6 +75,7 @@ struct RunData {
   std::vector<std::string> notes;  // files missing (events, manifest), said in the report
   // margins.svg (run:report{margins}, docs/linear.md): loop margins along the run, shown inline.
   std::string margins_svg;
+  std::vector<std::string> bode_svgs;  // bode_*.svg beside it (run:report{margins = {bode_at}}), by name
 
   // The signal's best record: every step when it was, else record.csv's column;
   // nullptr = not recorded.

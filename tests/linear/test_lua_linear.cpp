@@ -79,4 +79,9 @@ TEST_CASE("run:report{margins} puts the margins chart in report.html", "[linear]
   CHECK(page.find("</svg>", svg) < end);
   CHECK(page.find("autopilot.elevator.dlec.y", svg) < end);
   CHECK(page.find("@@MARGINS@@") == std::string::npos);
+  // The Bode and Nichols charts at 1530 s, the same file the command writes with --bode.
+  CHECK(std::filesystem::exists(dir / "entry" / "bode_autopilot_elevator_dlec_y_1530.00.svg"));
+  const auto bode = page.find("<figure class=\"bode\"><svg", end);
+  REQUIRE(bode != std::string::npos);
+  CHECK(page.find("t = 1530.00 s: Bode and Nichols", bode) != std::string::npos);
 }

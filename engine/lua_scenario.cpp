@@ -802,10 +802,29 @@ void report_layout(lua_State* L, LuaRun* r) {
   r->run->record_every_step(extra);
 }
 
+LuaRunMargins& run_margins_extension() {
+  static LuaRunMargins fn = nullptr;
+  return fn;
+}
+
 int l_run_report(lua_State* L) {
   LuaRun* r = check_run(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
   return protect(L, [&] {
+    lua_getfield(L, 2, "margins");
+    const bool margins = !lua_isnil(L, -1);
+    if (margins) {
+      // run:report{margins = {...}}: loop margins along this run's trajectory (linear/).
+      if (!lua_istable(L, -1)) throw RunError("report: margins = {breaks = {...}, ...}");
+      if (!run_margins_extension())
+        throw RunError("run:report{margins} is not available in this program (it is linear/'s, linked into arfds)");
+      const std::shared_ptr<const Diagram> d(std::shared_ptr<const Diagram>{}, &r->run->diagram());
+      LuaHost* h = host_of(L);
+      run_margins_extension()(L, lua_gettop(L), d, r->run->changed_params(), h->paths.out_dir / r->run->name(), h->check_only);
+      lua_pop(L, 1);
+      return 0;
+    }
+    lua_pop(L, 1);
     for (const char* k : {"strip", "xy", "every_step"}) {
       lua_getfield(L, 2, k);
       const bool layout = !lua_isnil(L, -1);
@@ -968,6 +987,22 @@ int l_run_tostring(lua_State* L) {
   return 1;
 }
 
+std::map<std::string, LuaModelMethod>& model_extensions() {
+  static std::map<std::string, LuaModelMethod> m;
+  return m;
+}
+int call_model_extension(lua_State* L, const char* name) {
+  ModelUd* m = check_model(L, 1);
+  return protect(L, [&] {
+    const auto it = model_extensions().find(name);
+    if (it == model_extensions().end())
+      throw RunError(std::string("model:") + name + " is not available in this program (it is linear/'s, linked into arfds)");
+    return it->second(L, m->diagram, host_of(L)->check_only);
+  });
+}
+int l_model_trim(lua_State* L) { return call_model_extension(L, "trim"); }
+int l_model_linearize(lua_State* L) { return call_model_extension(L, "linearize"); }
+
 int l_model_name(lua_State* L) {
   lua_pushstring(L, check_model(L, 1)->diagram->name().c_str());
   return 1;
@@ -1055,12 +1090,16 @@ std::string lua_to_json(lua_State* L, int index) {
   return s;
 }
 
+void set_lua_model_method(const std::string& name, LuaModelMethod fn) { model_extensions()[name] = fn; }
+void set_lua_run_margins(LuaRunMargins fn) { run_margins_extension() = fn; }
+
 void open_arfds_api(lua_State* L, LuaHost* host) {
   lua_pushlightuserdata(L, host);
   lua_setfield(L, LUA_REGISTRYINDEX, kHostKey);
 
   static const luaL_Reg model_methods[] = {{"run", l_model_run}, {"params", l_params},
                                            {"signals", l_signals}, {"name", l_model_name},
+                                           {"trim", l_model_trim}, {"linearize", l_model_linearize},
                                            {nullptr, nullptr}};
   luaL_newmetatable(L, kModelMeta);
   luaL_newlib(L, model_methods);

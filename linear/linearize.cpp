@@ -48,13 +48,21 @@ Eigen::VectorXd read_outputs(const Simulation& sim, const Io& io) {
   return y;
 }
 
-std::vector<std::string> state_names(const Diagram& d) {
-  std::vector<std::string> n(d.n_cstate());
-  for (const auto& b : d.blocks())
-    if (b->has_derivatives())
-      for (std::size_t i = 0; i < b->n_cstate(); ++i)
-        n[b->cstate_offset() + i] = b->path() + ".x[" + std::to_string(i) + "]";
-  return n;
+std::vector<std::string> state_names(const Diagram& d) { return continuous_state_names(d); }
+
+// Why a block's memory is held rather than linearised.
+std::string held_reason(const std::string& type, bool continuous) {
+  if (type == "hysteresis" || type == "quantizer_hysteresis")
+    return "piecewise constant (a latched branch: zero slope inside the band, a jump at its edges), held, not linearised";
+  if (type == "up_down_counter")
+    return "piecewise constant (an integer count that moves in whole steps), held, not linearised";
+  if (type == "entry_guidance")
+    return "its persistent variables (phase, filters, latches) are held; hold its commands (--hold) so that it does not "
+           "answer the perturbations";
+  if (continuous)
+    return "its continuous states are in the model; what it keeps from step to step beside them is held (the type "
+           "registers no discrete state)";
+  return "its memory is held at the operating point (the type registers no discrete state)";
 }
 
 void check_finite(const Eigen::MatrixXd& m, const char* what) {
@@ -63,6 +71,23 @@ void check_finite(const Eigen::MatrixXd& m, const char* what) {
 }
 
 }  // namespace
+
+std::vector<std::string> continuous_state_names(const Diagram& d) {
+  std::vector<std::string> n(d.n_cstate());
+  for (const auto& b : d.blocks())
+    if (b->has_derivatives())
+      for (std::size_t i = 0; i < b->n_cstate(); ++i)
+        n[b->cstate_offset() + i] = b->path() + ".x[" + std::to_string(i) + "]";
+  return n;
+}
+
+long continuous_state_index(const Diagram& d, const std::string& name) {
+  if (name.size() < 5 || name.back() != ']' || name.find(".x[") == std::string::npos) return -1;
+  const auto names = continuous_state_names(d);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<long>(i);
+  return -1;
+}
 
 LinearModel linearize_continuous(OperatingPoint& op, const std::vector<std::string>& inputs,
                                  const std::vector<std::string>& outputs, const LinearizeOptions& opt) {
@@ -139,7 +164,13 @@ LinearModel linearize_discrete(OperatingPoint& op, const std::vector<std::string
   const auto& table = discrete_state_table();
   for (const auto& b : d.blocks()) {
     auto it = table.find(b->type());
-    if (it == table.end()) continue;
+    if (it == table.end()) {
+      // Memory from step to step: what a sample or update keeps, or the guidance's state
+      // (it runs its own sampling inside the work area).
+      if (b->has_update() || b->has_sample() || b->type() == "entry_guidance")
+        m.held.push_back(b->path() + " (" + b->type() + "): " + held_reason(b->type(), b->has_derivatives()));
+      continue;
+    }
     double* p[16];
     const std::size_t n = it->second(*b, sim.context(), p, 16);
     for (std::size_t i = 0; i < n && i < 16; ++i) {

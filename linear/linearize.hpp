@@ -26,6 +26,9 @@ struct LinearModel {
   // Variables whose one-sided differences disagree: a limit, a switch, a dead band or a
   // table corner lies within the perturbation (the model is not valid there).
   std::vector<std::string> warnings;
+  // Blocks whose memory from step to step is not a state of this model but held at the
+  // operating point, each "PATH (TYPE): why" (discrete model; engine/discrete_state.hpp).
+  std::vector<std::string> held;
   double t_s = 0.0;  // time of the operating point
 };
 
@@ -34,6 +37,11 @@ struct LinearizeOptions {
   double floor = 1.0;
   int steps_per_sample = 1;  // discrete model: integration steps per sample
 };
+
+// "BLOCK.x[I]" for each continuous state, in the diagram's state order.
+std::vector<std::string> continuous_state_names(const Diagram& d);
+// The index of continuous state `name` ("BLOCK.x[I]"), or -1 when it names none.
+long continuous_state_index(const Diagram& d, const std::string& name);
 
 LinearModel linearize_continuous(OperatingPoint& op, const std::vector<std::string>& inputs,
                                  const std::vector<std::string>& outputs, const LinearizeOptions& opt = {});

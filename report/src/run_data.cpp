@@ -361,6 +361,25 @@ RunData load_run(const fs::path& dir) {
   // its report has the summary and the events, and no charts.
   if (fs::exists(dir / "record.csv")) load_csv(dir / "record.csv", run);
   load_events(dir / "events.jsonl", run);
+  // Only drawings this program wrote: an <svg> element, nothing that could run a script.
+  auto drawing = [](const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::ostringstream text;
+    text << f.rdbuf();
+    const std::string svg = text.str();
+    return svg.rfind("<svg", 0) == 0 && svg.find("<script") == std::string::npos ? svg : std::string();
+  };
+  if (fs::is_regular_file(dir / "margins.svg", ec)) {
+    run.margins_svg = drawing(dir / "margins.svg");
+    std::vector<fs::path> bode;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("bode_", 0) == 0 && e.path().extension() == ".svg") bode.push_back(e.path());
+    }
+    std::sort(bode.begin(), bode.end());
+    for (const auto& p : bode)
+      if (auto svg = drawing(p); !svg.empty()) run.bode_svgs.push_back(std::move(svg));
+  }
   return run;
 }
 

@@ -9,16 +9,24 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
+# What `./run.sh nominal` needs: the compiler, the libraries arfds links, the report's
+# charting script, gnuplot and graphviz for the README's image and diagram examples, and
+# Open MPI (arfds is built with it when it is there, so every build gets the same program).
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev liblua5.4-dev catch2
-          libmuparser-dev libbenchmark-dev graphviz python3 libjs-dygraphs gnuplot-nox chromium
-          openmpi-bin libopenmpi-dev libpugixml-dev libcpp-httplib-dev nlohmann-json3-dev python3-websocket python3-dev pybind11-dev python3-numpy python3-pandas python3-pytest python3-matplotlib python3-yaml python3-jsonschema)
-# `pip install --no-build-isolation ./python` (docs/python.md) and its test.
-packages+=(python3-pip python3-setuptools python3-wheel python3-venv)
+          libmuparser-dev graphviz python3 libjs-dygraphs gnuplot-nox
+          openmpi-bin libopenmpi-dev libpugixml-dev libcpp-httplib-dev nlohmann-json3-dev)
+# What only the tests and the Python module need (`test`, `sanitize`): benchmarks, headless
+# chromium for the page tests, the module's build and test tools, the pip install's test.
+test_packages=(libbenchmark-dev chromium python3-websocket python3-dev pybind11-dev python3-numpy
+               python3-pandas python3-pytest python3-matplotlib python3-yaml python3-jsonschema
+               python3-pip python3-setuptools python3-wheel python3-venv)
 
+# install_packages [test]: the first result's packages, and with `test` the tests' too.
 install_packages() {
   [ "${ARFDS_NO_INSTALL:-0}" = 1 ] && return 0
-  local missing=()
-  for p in "${packages[@]}"; do
+  local missing=() wanted=("${packages[@]}")
+  [ "${1:-}" = test ] && wanted+=("${test_packages[@]}")
+  for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -63,7 +71,7 @@ case "${1:-}" in
     ./build/arfds run scenarios/nominal_entry.lua --out runs/nominal
     ;;
   test)
-    install_packages
+    install_packages test
     build_release
     (cd build && ctest --output-on-failure -j"$(nproc)")
     ;;
@@ -71,7 +79,7 @@ case "${1:-}" in
     # The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer (line
     # tables only, -g1: the reports' stacks keep file:line), then the threaded tests under
     # ThreadSanitizer (cmake/tsan.cmake: only test_tsan is built in build-tsan).
-    install_packages
+    install_packages test
     build build-asan -DARFDS_SANITIZE=ON -DARFDS_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
           -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
     (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -124,6 +124,9 @@ DiagramView view(const YAML::Node& doc, const std::string& file) {
   if (const YAML::Node p = doc["parameters"]; p && p.IsMap())
     for (auto it = p.begin(); it != p.end(); ++it) d.parameters[it->first.Scalar()] = canon(it->second);
   if (const YAML::Node pf = doc["parameters_from"]) d.parameters["(parameters_from)"] = canon(pf);
+  if (const YAML::Node ro = doc["run_options"]; ro && ro.IsMap())
+    for (auto it = ro.begin(); it != ro.end(); ++it)
+      d.parameters["(run_options " + it->first.Scalar() + ")"] = canon(it->second);
   if (const YAML::Node o = doc["outputs"]; o && o.IsMap())
     for (auto it = o.begin(); it != o.end(); ++it) d.outputs[it->first.Scalar()] = canon(it->second);
   if (const YAML::Node i = doc["inputs"]; i && i.IsSequence())

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "apps/commands.hpp"
+#include "engine/diagram.hpp"
 #include "engine/registry.hpp"
 
 namespace {
@@ -29,6 +30,20 @@ constexpr const char* kHelp =
     "  required), input ports and outputs. schemas/diagram.schema.json is this output.\n";
 
 constexpr const char* kIdentifier = "^[A-Za-z_][A-Za-z0-9_]*$";
+
+// The top-level `run_options:` section: each run option (engine/diagram.hpp kRunOptionKeys)
+// names the run parameter it is taken from.
+Json run_options_schema() {
+  Json props = Json::object();
+  for (const auto& k : arfds::kRunOptionKeys)
+    props[k.key] = Json{{"type", "string"}, {"pattern", kIdentifier},
+                        {"description", std::string("a run parameter; its value is the ") + k.meaning}};
+  return Json{{"type", "object"},
+              {"description", "run options taken from run parameters (top-level diagram only): OPTION: PARAMETER"},
+              {"additionalProperties", false},
+              {"properties", props}};
+}
+
 // block.port, an input name, sub.export; a leading / names a top-level signal.
 constexpr const char* kSignal = "^/?[A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)*$";
 
@@ -234,7 +249,8 @@ Json diagram_schema() {
       {"outputs", {{"type", "object"}, {"description", "export: signal"},
                    {"propertyNames", {{"pattern", kIdentifier}}}, {"additionalProperties", def_ref("signal")}}},
       {"subsystems", {{"type", "array"}, {"items", def_ref("subsystem")}}},
-      {"rate", def_ref("rate")}};
+      {"rate", def_ref("rate")},
+      {"run_options", run_options_schema()}};
   s["definitions"] = defs;
   return s;
 }

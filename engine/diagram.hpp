@@ -37,6 +37,36 @@ struct RateSpec {
   std::optional<std::uint32_t> when_param;    // if set and 0 at run start: Continuous
 };
 
+// Run options a model takes from its run parameters, as its top-level `run_options:`
+// section maps them (docs/diagrams.md): `steps_per_second: IDELT` makes IDELT the run's
+// steps per second. An option the section does not map keeps RunOptions' default (or what
+// the run is given); a parameter the section does not name is an ordinary parameter.
+struct RunOptionParams {
+  std::optional<std::uint32_t> steps_per_second;         // h = 1/value s
+  std::optional<std::uint32_t> scheme;                   // 1 RK2, 2 RK4, 3 AM2, 4 AM4
+  std::optional<std::uint32_t> predictor_only;           // != 0: Adams-Moulton predictor only
+  std::optional<std::uint32_t> t0;                       // start time, s
+  std::optional<std::uint32_t> single_step;              // != 0: the console steps one at a time
+  std::optional<std::uint32_t> record_every_step_until;  // s; with record_every
+  std::optional<std::uint32_t> record_every;             // s; with record_every_step_until
+};
+struct RunOptionKey {
+  const char* key;      // as written under run_options:
+  const char* meaning;  // for `arfds schema` and messages
+  std::optional<std::uint32_t> RunOptionParams::*member;
+};
+inline constexpr RunOptionKey kRunOptionKeys[] = {
+    {"steps_per_second", "integration steps per second (h = 1/value s)", &RunOptionParams::steps_per_second},
+    {"scheme", "integration scheme (1 RK2, 2 RK4, 3 AM2, 4 AM4)", &RunOptionParams::scheme},
+    {"predictor_only", "Adams-Moulton predictor-only switch (non-zero: on)", &RunOptionParams::predictor_only},
+    {"t0", "start time, s", &RunOptionParams::t0},
+    {"single_step", "console single-step switch (non-zero: on)", &RunOptionParams::single_step},
+    {"record_every_step_until", "time until which every step is recorded, s (with record_every)",
+     &RunOptionParams::record_every_step_until},
+    {"record_every", "recording interval after that time, s (with record_every_step_until)",
+     &RunOptionParams::record_every},
+};
+
 class Diagram {
  public:
   // Load a YAML diagram file (and the files it includes). Throws LoadError.
@@ -53,6 +83,7 @@ class Diagram {
   const std::vector<RateSpec>& rates() const { return rates_; }  // per block
   const std::vector<SignalInfo>& signals() const { return signals_; }
   const ParamTable& params() const { return params_; }
+  const RunOptionParams& run_option_params() const { return run_option_params_; }
   std::size_t n_cstate() const { return n_cstate_; }
   std::size_t work_bytes() const { return work_bytes_; }
   std::size_t n_objects() const { return n_objects_; }
@@ -97,6 +128,7 @@ class Diagram {
   std::unordered_map<std::string, std::uint32_t> signal_index_;  // includes aliases
   std::unordered_map<std::string, std::size_t> block_index_;
   ParamTable params_;
+  RunOptionParams run_option_params_;
   std::vector<Edge> edges_;
   std::vector<unsigned char> reads_free_input_;  // per block
   std::vector<std::string> config_keys_;

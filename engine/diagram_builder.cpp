@@ -24,7 +24,7 @@ constexpr int kMaxIncludeDepth = 32;
 constexpr std::uintmax_t kMaxFileBytes = kMaxDiagramFileBytes;
 
 const std::set<std::string> kDiagramKeys = {"diagram", "doc",     "parameters", "parameters_from", "inputs",
-                                            "blocks",  "outputs", "subsystems", "rate"};
+                                            "blocks",  "outputs", "subsystems", "rate", "run_options"};
 const std::set<std::string> kBlockKeys = {"name", "type", "inputs", "params", "rate", "units", "doc"};
 const std::set<std::string> kSubsystemKeys = {"name", "file", "inputs", "rate", "doc"};
 
@@ -217,6 +217,34 @@ void DiagramBuilder::declare_parameters(const YAML::Node& params, const std::str
   }
 }
 
+void DiagramBuilder::parse_run_options(const YAML::Node& ro, const std::string& file, int depth) {
+  if (depth > 0) fail(ro, file, "", "'run_options' belongs in the top-level diagram, not in a subsystem file");
+  if (!ro.IsMap()) fail(ro, file, "", "'run_options' must be a map OPTION: RUN_PARAMETER (e.g. steps_per_second: IDELT)");
+  std::vector<std::string> keys;
+  for (const auto& k : kRunOptionKeys) keys.emplace_back(k.key);
+  for (auto it = ro.begin(); it != ro.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    const RunOptionKey* k = nullptr;
+    for (const auto& c : kRunOptionKeys)
+      if (key == c.key) k = &c;
+    if (!k) {
+      std::string all;
+      for (const auto& c : keys) all += (all.empty() ? "" : ", ") + c;
+      fail(it->first, file, "", "unknown run option '" + key + "'" + did_you_mean(key, keys) + " (options: " + all + ")");
+    }
+    const YAML::Node v = it->second;
+    if (!v.IsScalar() || !is_identifier(v.Scalar()))
+      fail(v, file, "", "run option '" + key + "' must name a run parameter");
+    if (mode_ != Mode::Build) continue;
+    const auto id = d_->params_.find(v.Scalar());
+    if (!id) fail(v, file, "", "run option '" + key + "': unknown run parameter '" + v.Scalar() + "'");
+    d_->run_option_params_.*(k->member) = *id;
+  }
+  if (mode_ == Mode::Build &&
+      d_->run_option_params_.record_every_step_until.has_value() != d_->run_option_params_.record_every.has_value())
+    fail(ro, file, "", "run options 'record_every_step_until' and 'record_every' go together: give both or neither");
+}
+
 RateSpec DiagramBuilder::parse_rate(const YAML::Node& n, const std::string& file) const {
   RateSpec r;
   auto param_or_number = [&](const YAML::Node& v, const char* what) -> std::pair<double, std::optional<std::uint32_t>> {
@@ -270,7 +298,8 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
     if (!kDiagramKeys.count(key))
       fail(it->first, file, "",
            "unknown key '" + key +
-               "' (a diagram has diagram, doc, parameters, inputs, blocks, outputs, subsystems, rate)");
+               "' (a diagram has diagram, doc, parameters, parameters_from, inputs, blocks, outputs, subsystems, rate, "
+               "run_options)");
   }
   const std::string prefix = scopes_[scope].prefix;
   declare_parameters(yaml_child(doc, "parameters"), file);
@@ -291,6 +320,7 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
       }
     }
   }
+  if (const YAML::Node& ro = yaml_child(doc, "run_options")) parse_run_options(ro, file, depth);
   // A file's own `rate:` wins over the rate its includer gives the subsystem.
   if (yaml_child(doc, "rate")) scopes_[scope].default_rate = parse_rate(yaml_child(doc, "rate"), file);
 

@@ -91,6 +91,8 @@ class DiagramBuilder {
   void build_block(const YAML::Node& bn, const std::string& file, int scope,
                    std::set<std::string>& names);
   RateSpec parse_rate(const YAML::Node& n, const std::string& file) const;
+  // The top-level `run_options:` section (Diagram::run_option_params).
+  void parse_run_options(const YAML::Node& ro, const std::string& file, int depth);
   void label_units(const YAML::Node& units, const std::string& file, const std::string& path);
   std::optional<std::uint32_t> lookup(const std::string& full, int depth) const;
   std::optional<std::uint32_t> resolve(int scope, const std::string& ref, int depth = 0) const;

@@ -355,41 +355,42 @@ std::vector<std::pair<std::string, double>> ScenarioRun::changed_params() const 
 
 // ---- modes ----------------------------------------------------------------------
 
-// Listing names for run options, when a model declares them as parameters:
-// IDELT steps per second, ISKEM scheme, FS2 predictor only, TIC start time.
-// An option given explicitly to the run wins and is copied into the parameter,
-// so the manifest's parameter list and options agree.
+// Run options from the run parameters the diagram's `run_options:` section names
+// (Diagram::run_option_params). An option given explicitly to the run wins and is copied
+// into the parameter, so the manifest's parameter list and options agree.
 void ScenarioRun::apply_switch_parameters() {
   RunOptions& o = sim_.options();
-  if (auto id = diagram().find_param("IDELT")) {
+  const RunOptionParams& m = diagram().run_option_params();
+  if (auto id = m.steps_per_second) {
     if (steps_per_second_) sim_.set_param(*id, *steps_per_second_);
     o.steps_per_second = sim_.param(*id);
   } else if (steps_per_second_) {
     o.steps_per_second = *steps_per_second_;
   }
-  if (auto id = diagram().find_param("ISKEM")) {
+  if (auto id = m.scheme) {
     if (scheme_) sim_.set_param(*id, static_cast<double>(static_cast<int>(*scheme_)));
     const double k = sim_.param(*id);
     if (k != 1.0 && k != 2.0 && k != 3.0 && k != 4.0)
-      throw RunError("ISKEM must be 1 (RK2), 2 (RK4), 3 (AM2) or 4 (AM4), not " + format_double(k));
+      throw RunError(diagram().params().all()[*id].name + " must be 1 (RK2), 2 (RK4), 3 (AM2) or 4 (AM4), not " +
+                     format_double(k) + " (it is the model's run option 'scheme')");
     o.scheme = static_cast<Scheme>(static_cast<int>(k));
   } else if (scheme_) {
     o.scheme = *scheme_;
   }
-  if (auto id = diagram().find_param("FS2")) {
+  if (auto id = m.predictor_only) {
     if (predictor_only_) sim_.set_param(*id, *predictor_only_ ? 1.0 : 0.0);
     o.predictor_only = sim_.param(*id) != 0.0;
   } else if (predictor_only_) {
     o.predictor_only = *predictor_only_;
   }
-  if (auto id = diagram().find_param("TIC")) {
+  if (auto id = m.t0) {
     if (t0_) sim_.set_param(*id, *t0_);
     o.t0_s = sim_.param(*id);
   } else if (t0_) {
     o.t0_s = *t0_;
   }
   if (hooks_ && hooks_->single_step)
-    if (auto id = diagram().find_param("FS3")) sim_.set_param(*id, 1.0);
+    if (auto id = m.single_step) sim_.set_param(*id, 1.0);
 }
 
 void ScenarioRun::open_outputs() {
@@ -401,8 +402,8 @@ void ScenarioRun::open_outputs() {
                      format_double(h) + " s)");
     schedule_ = RecordSchedule{-std::numeric_limits<double>::infinity(), *every_s_};
   } else {
-    auto c = diagram().find_param("CNGRATE");
-    auto o = diagram().find_param("OFTEN");
+    auto c = diagram().run_option_params().record_every_step_until;
+    auto o = diagram().run_option_params().record_every;
     schedule_ = (c && o) ? RecordSchedule{sim_.param(*c), sim_.param(*o)} : RecordSchedule{0.0, 0.0};
   }
   if (out_dir_.empty() || (hooks_ && hooks_->check_only)) return;
@@ -566,7 +567,7 @@ RunResult ScenarioRun::go(double t_max) {
     sim_.evaluate();
     evaluated_ = true;
     const double h = sim_.context().h;
-    const auto fs3 = diagram().find_param("FS3");
+    const auto fs3 = diagram().run_option_params().single_step;
     const bool single = hooks_ && hooks_->prompt &&
                         (hooks_->single_step || (fs3 && sim_.param(*fs3) != 0.0));
     log("operate", "t_max = " + format_double(t_max) + " s");

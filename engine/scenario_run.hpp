@@ -37,7 +37,7 @@ class ScenarioRun;
 // What the command line adds to every run of a scenario.
 struct RunHooks {
   bool realtime = false;     // pace steps at the step rate (wall clock)
-  bool single_step = false;  // prompt before every step (also when FS3 != 0)
+  bool single_step = false;  // prompt before every step (also when the model's run option single_step is non-zero)
   // Single-step prompt: return false to stop the run ("user").
   std::function<bool(const ScenarioRun&)> prompt;
   // Called between steps (throttle it yourself).
@@ -119,8 +119,8 @@ class ScenarioRun {
   double get(const std::string& name) const;  // a signal, else a parameter
   void set_output(std::filesystem::path dir, std::string scenario_file);
   void set_hooks(const RunHooks* hooks) { hooks_ = hooks; }
-  // Record these signals; every_s: nullopt = CNGRATE/OFTEN when the model
-  // has them (else every step), 0 = every step, > 0 = at multiples of every_s.
+  // Record these signals; every_s: nullopt = the model's run options
+  // record_every_step_until / record_every when it maps them (else every step), 0 = every step, > 0 = at multiples of every_s.
   // columns: CSV headers, one per signal, in place of `name [unit]` (empty = none);
   // time_column: header of the time column in place of `t [s]` (empty = default).
   void record(const std::vector<std::string>& signals, std::optional<double> every_s,

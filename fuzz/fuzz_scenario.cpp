@@ -88,6 +88,7 @@ parameters:
   IDELT: {value: 10, unit: 1/s, doc: steps per second}
   CNGRATE: {value: 1.0, unit: s, doc: record every step until this time}
   OFTEN: {value: 2.0, unit: s, doc: then every OFTEN seconds}
+run_options: {steps_per_second: IDELT, record_every_step_until: CNGRATE, record_every: OFTEN}
 inputs: [cmd]
 blocks:
   - {name: sink, type: constant, params: {value: -30}}

@@ -47,16 +47,18 @@ OperatingPoint::OperatingPoint(std::shared_ptr<const Diagram> d, const Operating
   }
   for (const auto& s : spec.stop) stop_.push_back(parse_stop(dg, s));
   for (const auto& s : spec.hold) hold_.push_back(real_signal(dg, s, "held"));
-  // The listing's run options when the model declares them (as ScenarioRun does).
+  // The run options the model's `run_options:` section maps (as ScenarioRun does).
   RunOptions& o = sim_.options();
-  if (auto id = dg.find_param("IDELT")) o.steps_per_second = sim_.param(*id);
-  if (auto id = dg.find_param("ISKEM")) {
+  const RunOptionParams& m = dg.run_option_params();
+  if (auto id = m.steps_per_second) o.steps_per_second = sim_.param(*id);
+  if (auto id = m.scheme) {
     const double k = sim_.param(*id);
-    if (k != 1.0 && k != 2.0 && k != 3.0 && k != 4.0) throw LinearError("ISKEM must be 1, 2, 3 or 4");
+    if (k != 1.0 && k != 2.0 && k != 3.0 && k != 4.0)
+      throw LinearError(dg.params().all()[*id].name + " must be 1, 2, 3 or 4 (the model's run option 'scheme')");
     o.scheme = static_cast<Scheme>(static_cast<int>(k));
   }
-  if (auto id = dg.find_param("FS2")) o.predictor_only = sim_.param(*id) != 0.0;
-  if (auto id = dg.find_param("TIC")) o.t0_s = sim_.param(*id);
+  if (auto id = m.predictor_only) o.predictor_only = sim_.param(*id) != 0.0;
+  if (auto id = m.t0) o.t0_s = sim_.param(*id);
   try {
     sim_.start();
   } catch (const std::exception& e) {

@@ -9,6 +9,10 @@ doc: "Orbiter automatic entry: environment, aerodynamics, guidance, autopilot, a
 parameters_from:
   - {file: data/vehicle.yaml, sections: [mass_properties, reference_geometry, cg_offsets]}
   - {file: data/run_parameters.yaml, sections: [aero_gains, initial_conditions, switches, integration, recording, guidance, listing_choices]}
+# The listing's names for the run options (INTEG(3), INTEG(4), function switches 2 and 3,
+# TABLE(15)-(17)): a scenario's `steps_per_second`, `scheme`, ... are copied into them.
+run_options: {steps_per_second: IDELT, scheme: ISKEM, predictor_only: FS2, single_step: FS3, t0: TIC,
+              record_every_step_until: CNGRATE, record_every: OFTEN}
 blocks:
   # ---- equations of motion (001260-001717, 005352-005760) ----
   - name: body

@@ -39,6 +39,7 @@ diagram: pi_loop_sampled
 parameters:
   IDELT: {value: 100, unit: 1/s, doc: steps per second}
   ISKEM: {value: 2, unit: "-", doc: RK4}
+run_options: {steps_per_second: IDELT, scheme: ISKEM}
 blocks:
   - {name: e, type: gain, inputs: {u: x2}, params: {k: -1}, rate: {sampled: 0.04}}
   - {name: s, type: sum, inputs: [acc, e], params: {gains: [1, 0.04]}, rate: {sampled: 0.04}}

@@ -17,6 +17,7 @@ diagram: oscillator
 parameters:
   IDELT: {value: 100, unit: 1/s, doc: steps per second}
   ISKEM: {value: 2, unit: "-", doc: RK4}
+run_options: {steps_per_second: IDELT, scheme: ISKEM}
 blocks:
   - {name: acc, type: sum, inputs: [x, v], params: {gains: [4, 0.4], signs: "--"}}
   - {name: v, type: integrator, inputs: {u: acc}}

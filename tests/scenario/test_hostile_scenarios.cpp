@@ -65,6 +65,7 @@ const char* kSqrtModel = R"YAML(diagram: sqrt_fall
 parameters:
   H0: {value: 1.05, unit: ft, doc: initial height}
   IDELT: {value: 10, unit: 1/s, doc: steps per second}
+run_options: {steps_per_second: IDELT}
 blocks:
   - {name: sink, type: constant, params: {value: -1}}
   - {name: h, type: integrator, inputs: {u: sink}, params: {k: 1, initial: H0}}

@@ -22,6 +22,7 @@ namespace {
 const char* kModel = R"YAML(diagram: clamp
 parameters:
   IDELT: {value: 10, unit: 1/s, doc: steps per second}
+run_options: {steps_per_second: IDELT}
 inputs: [m]
 blocks:
   - {name: one, type: constant, params: {value: 1}}

@@ -9,6 +9,7 @@ parameters:
   OFTEN: {value: 2.0, unit: s, doc: then record every OFTEN seconds}
   IDELT: {value: 25, unit: 1/s, doc: steps per second}
   ISKEM: {value: 1, unit: "-", doc: "integration scheme 1 RK2, 2 RK4, 3 AM2, 4 AM4"}
+run_options: {steps_per_second: IDELT, scheme: ISKEM, record_every_step_until: CNGRATE, record_every: OFTEN}
 inputs: [cmd]
 blocks:
   - {name: clock, type: scn_clock}

@@ -139,8 +139,10 @@ target_link_libraries(arfds_orbiter PUBLIC arfds_physics)
 
 # Everything a program needs.
 function(arfds_link_all target)
-  # arfds_daveml: cmake/daveml.cmake (the `daveml` block type, on pugixml).
-  target_link_libraries(${target} PRIVATE arfds_engine arfds_blocks arfds_physics arfds_orbiter arfds_daveml)
+  # arfds_daveml: cmake/daveml.cmake (the `daveml` block type, on pugixml); arfds_orbiter_tapes:
+  # cmake/codegen.cmake (the orbiter's compiled tapes, generated at build time).
+  target_link_libraries(${target} PRIVATE arfds_engine arfds_blocks arfds_physics arfds_orbiter arfds_daveml
+                        arfds_orbiter_tapes)
 endfunction()
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
@@ -169,11 +171,6 @@ foreach(area engine blocks physics orbiter scenario)
     set_tests_properties(${area} PROPERTIES LABELS ${area} TIMEOUT 1200)
   endif()
 endforeach()
-# The orbiter's compiled tapes are what `arfds codegen` writes today (engine/compiled_tapes.hpp).
-add_test(NAME codegen_current COMMAND ${CMAKE_COMMAND} -DARFDS=$<TARGET_FILE:arfds>
-         -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/orbiter_tapes.cpp
-         -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/codegen_current.cmake)
-set_tests_properties(codegen_current PROPERTIES LABELS engine TIMEOUT 300)
 
 if(ARFDS_BENCH)
   find_package(benchmark QUIET)
@@ -202,6 +199,6 @@ endif()
 
 # Feature areas keep their build rules in cmake/ (regression suite, run report, Monte Carlo,
 # fuzzing); each file is optional so an area can be added without touching this one.
-foreach(area regression report montecarlo fuzz daveml linear console python editing)
+foreach(area codegen layering regression report montecarlo fuzz daveml linear console python editing)
   include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${area}.cmake OPTIONAL)
 endforeach()

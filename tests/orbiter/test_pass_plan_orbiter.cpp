@@ -48,7 +48,7 @@ TEST_CASE("the orbiter flies the same bit for bit with and without the pass plan
 }
 
 // The plan's runs of lowered blocks (sums, gains, limiters...) run as tapes: compiled code
-// built from models/orbiter/generated/orbiter_tapes.cpp, or interpreted. Both compute what
+// generated at build time (cmake/codegen.cmake), or interpreted. Both compute what
 // the blocks compute one call at a time, bit for bit.
 TEST_CASE("the orbiter's compiled tapes compute what its blocks do, bit for bit", "[plan][orbiter]") {
   std::size_t n_compiled = 0, n_interpreted = 0, n_drawn = 0;
@@ -56,8 +56,8 @@ TEST_CASE("the orbiter's compiled tapes compute what its blocks do, bit for bit"
   const auto with_code = fly(true, Scheme::RK2, 400.0, n_compiled, true, &compiled);
   const auto with_interpreter = fly(true, Scheme::RK2, 400.0, n_interpreted, false, &interpreted);
   const auto drawn = fly(false, Scheme::RK2, 400.0, n_drawn, true, &drawn_stats);
-  // The generated file matches this plan (the codegen_current test keeps it so): every tape
-  // runs compiled code, and they hold most of the small blocks.
+  // The file the build generates from this diagram matches this plan: every tape runs
+  // compiled code, and they hold most of the small blocks.
   CHECK(compiled.tapes > 0);
   CHECK(compiled.compiled_tapes == compiled.tapes);
   CHECK(compiled.tape_ops >= 100);

@@ -54,14 +54,15 @@ return r:go(120)
 }
 
 TEST_CASE("the manifest gives the pass plan, and the nominal's tapes all ran compiled", "[recorder][manifest]") {
-  // The reference: the tapes and operations `arfds codegen` wrote into the checked-in file
-  // (its table of CompiledTape entries, one line each: {kOpsN, ops, tapeN}).
-  std::ifstream gen(std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/generated/orbiter_tapes.cpp");
+  // The reference: the tapes and operations the build's generator wrote into the file built
+  // into the program (cmake/codegen.cmake; its table of CompiledTape entries, one line
+  // each: {.ops = kOpsN, .n_ops = ops, .fn = tapeN}).
+  std::ifstream gen(ARFDS_ORBITER_TAPES_CPP);
   REQUIRE(gen.good());
   int tapes = 0, ops = 0;
   for (std::string line; std::getline(gen, line);) {
     int k = 0, n = 0;
-    if (std::sscanf(line.c_str(), " {kOps%d, %d, tape", &k, &n) == 2) {
+    if (std::sscanf(line.c_str(), " {.ops = kOps%d, .n_ops = %d, .fn = tape", &k, &n) == 2) {
       ++tapes;
       ops += n;
     }

@@ -11,7 +11,7 @@
 // (AB2 predictor, trapezoidal corrector), 4 Adams-Moulton 4th order (AB4 /
 // AM4), the AM schemes self-starting with RK steps of their order;
 // predictor_only (function switch 2) drops the corrector pass.
-// What each pass evaluates is planned per run (plan_passes in simulation.cpp, from
+// What each pass evaluates is planned per run (plan_passes in pass_plan.cpp, from
 // each block's OutputDependence): fixed blocks, minor-pass skips, common subexpressions.
 #pragma once
 

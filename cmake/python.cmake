@@ -32,8 +32,9 @@ endif()
 # (-fno-semantic-interposition), so the module reuses them instead of compiling the layers a
 # second time. bench_nominal's instruction count shows the programs' speed unchanged
 # (docs/python.md).
-# arfds_daveml: the `daveml` block type (cmake/daveml.cmake), as every program links it.
-set(arfds_py_layers arfds_engine arfds_blocks arfds_physics arfds_orbiter arfds_daveml)
+# arfds_daveml: the `daveml` block type (cmake/daveml.cmake); arfds_orbiter_tapes: the orbiter's
+# compiled tapes, generated at build time (cmake/codegen.cmake); as every program links them.
+set(arfds_py_layers arfds_engine arfds_blocks arfds_physics arfds_orbiter arfds_daveml arfds_orbiter_tapes)
 set_target_properties(${arfds_py_layers} PROPERTIES POSITION_INDEPENDENT_CODE ON
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 foreach(layer ${arfds_py_layers})

@@ -30,6 +30,8 @@ ap.add_argument("src")
 ap.add_argument("--speed", default="1")
 ap.add_argument("--refresh", default="25")
 ap.add_argument("--seconds", type=float, default=0, help="stop (HOLD) after this much wall time; 0 = the whole entry")
+ap.add_argument("--rt", type=int, default=0,
+                help="run the console server (not the browser) at this SCHED_FIFO priority (chrt -f); 0 = normal")
 args = ap.parse_args()
 tick = os.sysconf("SC_CLK_TCK")
 work = tempfile.mkdtemp(prefix="arfds_console_bench_")
@@ -75,7 +77,9 @@ subprocess.run([args.arfds, "run", scenario, "--out", os.path.join(work, "plain"
 r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
 sim_cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
 
-server = subprocess.Popen([args.arfds, "console", scenario, "--out", os.path.join(work, "takes"),
+rt_prefix = ["chrt", "-f", str(args.rt)] if args.rt > 0 else []
+load0 = os.getloadavg()
+server = subprocess.Popen(rt_prefix + [args.arfds, "console", scenario, "--out", os.path.join(work, "takes"),
                            "--refresh", args.refresh], stdout=subprocess.PIPE, text=True)
 url = None
 while not url:
@@ -155,5 +159,7 @@ out = {
     "server_cpu_s": round(server_cpu, 3), "sim_cpu_s": round(sim_cpu, 3),
     "server_overhead_pct_of_core": round(100.0 * max(server_cpu - sim_cpu, 0.0) / wall, 3),
     "browser_cpu_s": round(browser_cpu, 2),
+    "server_sched_fifo_priority": args.rt,
+    "load_average_start": [round(x, 2) for x in load0], "load_average_end": [round(x, 2) for x in os.getloadavg()],
 }
 print(json.dumps(out, indent=1))

@@ -154,10 +154,8 @@ Parsed parse_command(const std::string& body, const Catalogue& cat) {
 
 std::string check_mode(const Command& c, Mode m) {
   switch (c.kind) {
-    case Kind::Set:
-      if (m != Mode::Reset)
-        return "parameters change in RESET only (they set the initial conditions and the run's "
-               "tables); press RESET, change it, then OPERATE";
+    case Kind::Set:  // in HOLD and OPERATE a live change, which the run may still refuse
+      if (m == Mode::Ended) return "the run has ended: press RESET for a new one";
       return "";
     case Kind::Operate:
     case Kind::Step:
@@ -172,7 +170,7 @@ std::string check_mode(const Command& c, Mode m) {
       if (m == Mode::Ended) return "the run has ended: press RESET for a new one";
       return "";
     case Kind::Record:
-      if (c.on && m != Mode::Reset) return "recording starts in RESET (a take runs from its initial conditions): press RESET, then RECORD";
+      if (c.on && m == Mode::Ended) return "the run has ended: press RESET, then RECORD";
       return "";
     case Kind::Erase:
       if (m == Mode::Operate) return "ERASE in RESET, HOLD or after the run, not during OPERATE";

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -145,8 +146,10 @@ void Session::run_take() {
   operating_ = false;
   take_changes_.clear();
   take_params_.clear();
+  take_record_from_.clear();
   ended_ = false;
   fs::path out;
+  take_in_scratch_ = !recording_;
   if (recording_) {
     char b[32];
     std::snprintf(b, sizeof b, "take-%03d", take_number_);
@@ -166,9 +169,22 @@ void Session::run_take() {
     publish(r, true);
   };
   ScenarioOutcome o = run_scenario(opt_.script, so);
-  if (!recording_) {
+  if (!recording_ || (take_in_scratch_ && abort_take_)) {
     std::error_code ec;
     fs::remove_all(out, ec);
+  } else if (take_in_scratch_) {
+    // RECORD began during the take: its files move from the scratch folder to take-NNN.
+    std::error_code ec;
+    fs::rename(out, take_dir_, ec);
+    if (ec) {
+      add_log(Change{0, 0, run_name_, "error", "", 0, 0, false, false,
+                     "could not move the take to " + take_dir_.string() + ": " + ec.message()});
+      fs::remove_all(out, ec);
+      std::lock_guard<std::mutex> lk(mu_);
+      recording_ = false;
+    } else {
+      o.out_dir = take_dir_;
+    }
   }
   ended_ = true;
   if (abort_take_) return;
@@ -217,6 +233,8 @@ void Session::before_reset(ScenarioRun& run) {
     }
   take_params_.emplace_back(run.name(), applied);
   run_name_ = run.name();
+  // Not recording: the run writes nothing until RECORD opens its recording.
+  if (!recording_) run.record_after(std::numeric_limits<double>::infinity());
   std::lock_guard<std::mutex> lk(mu_);
   if (!ready_) {
     // The catalogue: the first run's model.
@@ -347,11 +365,25 @@ void Session::apply(ScenarioRun& run, const Command& c) {
         anchored_ = false;
         break;
       case Kind::Record:
-        if (c.on && !recording_) {
+        if (c.on && !recording_ && mode_.load() == Mode::Reset) {
           std::lock_guard<std::mutex> lk(mu_);
           recording_ = true;
           ++take_number_;
           abort_take_ = true;  // the take restarts from its initial conditions, into a run folder
+        } else if (c.on && !recording_) {
+          // HOLD or OPERATE: the run records from here on (rows after t_n), into take-NNN.
+          run.record_after(t);
+          {
+            std::lock_guard<std::mutex> lk(mu_);
+            recording_ = true;
+            ++take_number_;
+            char b[32];
+            std::snprintf(b, sizeof b, "take-%03d", take_number_);
+            take_dir_ = opt_.out_dir / b;
+          }
+          take_record_from_.push_back(RecordFrom{run.name(), t, n});
+          add_log(Change{t, n, run.name(), "note", "", 0, 0, false, false,
+                         "RECORD from t = " + num(t) + " s (step " + std::to_string(n) + ")"});
         } else if (!c.on && recording_) {
           if (n == 0 && mode_.load() == Mode::Reset) {
             std::lock_guard<std::mutex> lk(mu_);
@@ -377,6 +409,19 @@ void Session::apply(ScenarioRun& run, const Command& c) {
         break;
       }
       case Kind::Set: {
+        if (mode_.load() != Mode::Reset) {
+          // HOLD or OPERATE: a live change from this step on, or the engine's refusal.
+          const double old = run.sim().param(*run.diagram().find_param(c.name));
+          run.set(c.name, c.value);
+          bool found = false;
+          for (auto& [name, v] : params_)
+            if (name == c.name) v = c.value, found = true;
+          if (!found) params_.emplace_back(c.name, c.value);
+          Change ch{t, n, run.name(), "set", c.name, old, c.value, true, true, ""};
+          take_changes_.push_back(ch);
+          add_log(ch);
+          break;
+        }
         double old = 0;
         bool found = false;
         for (auto& [name, v] : params_)
@@ -464,8 +509,16 @@ void Session::add_log(Change c) {
 
 void Session::publish(const ScenarioRun& run, bool force) {
   const auto now = Clock::now();
-  if (!force && now - last_publish_ < std::chrono::duration<double>(1.0 / opt_.publish_hz)) return;
-  last_publish_ = now;
+  // Frames on a fixed wall-clock grid (next_publish_ += period), each sent when the clock is
+  // within half a period of its slot: at x1 and a refresh equal to the step rate every step
+  // is sent, however its wake-up jitters (spacing them a full period apart from the last one
+  // sent skipped the steps that woke a little early, a third of them). Behind by more than a
+  // period (a hold, a slow step): the grid starts again from now.
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / opt_.publish_hz));
+  if (!force) {  // forced frames (commands, single steps) leave the grid alone
+    if (now < next_publish_ - period / 2) return;
+    next_publish_ = now - next_publish_ > period ? now + period : next_publish_ + period;
+  }
   for (std::size_t i = 0; i < watch_ids_.size(); ++i)
     values_[i] = watch_ids_[i] == UINT32_MAX ? NAN : run.sim().signal(watch_ids_[i]);
   std::string s;
@@ -546,6 +599,9 @@ void Session::finish_recorded_take(const fs::path& dir) {
       if (r == run)
         for (const auto& [n, v] : list) ps.push_back({{"name", n}, {"value", v}});
     con["params"] = ps;
+    con["record_from"] = "reset";
+    for (const auto& r : take_record_from_)
+      if (r.run == run) con["record_from"] = {{"t_s", r.t_s}, {"step", r.step}};
     nlohmann::ordered_json cs = nlohmann::ordered_json::array();
     for (const auto& c : take_changes_) {
       if (c.run != run) continue;
@@ -594,6 +650,9 @@ std::string Session::replay_lua() const {
     for (const auto& [n, v] : list) s << "{" << quote(n) << ", " << exact(v) << "}, ";
     s << "},\n";
   }
+  s << "}\n-- RECORD during the take: the run recorded only after this time.\nlocal record_after = {\n";
+  for (const auto& r : take_record_from_)
+    s << "  [" << quote(r.run) << "] = " << exact(r.t_s) << ",  -- step " << r.step << "\n";
   s << "}\nlocal changes = {\n";
   for (const auto& c : take_changes_)
     s << "  {run = " << quote(c.run) << ", t = " << exact(c.t_s) << ", kind = " << quote(c.kind)
@@ -617,12 +676,13 @@ std::string Session::replay_lua() const {
        "  if prepared[r] then return end\n"
        "  prepared[r] = true\n"
        "  for _, p in ipairs(params[r:name()] or {}) do r:set(p[1], p[2]) end\n"
+       "  if record_after[r:name()] then r:record_after(record_after[r:name()]) end\n"
        "  for _, c in ipairs(changes) do\n"
        "    if c.run == r:name() then\n"
        "      r:at(c.t, function(run)\n"
        "        if c.kind == \"override\" then run:override(c.name, c.value)\n"
        "        elseif c.kind == \"release\" then run:release(c.name)\n"
-       "        elseif c.kind == \"input\" then run:set(c.name, c.value)\n"
+       "        elseif c.kind == \"input\" or c.kind == \"set\" then run:set(c.name, c.value)\n"
        "        elseif c.kind == \"stop\" then run:stop(c.name) end\n"
        "      end)\n"
        "    end\n"

@@ -8,9 +8,13 @@
 //
 // RESET (or a parameter change in RESET) abandons the take in progress and starts the
 // script again: its runs reset with the current parameters and wait, nothing integrated.
-// RECORD (in RESET) restarts the take with its output in <session>/take-NNN; the take
-// ends at the scenario's own stop, at RECORD off, or at Ctrl-C (the run stopped as
-// "operator", its files committed as `arfds run` commits them).
+// In HOLD and OPERATE a parameter changes live (Simulation::set_param_live), or is refused
+// with the engine's reason. RECORD in RESET restarts the take with its output in
+// <session>/take-NNN; in HOLD or OPERATE it opens the run's recording from that step
+// (ScenarioRun::record_after; an unrecorded take writes its files, headers only, to a
+// scratch folder, which becomes take-NNN). The take ends at the scenario's own stop, at
+// RECORD off, or at Ctrl-C (the run stopped as "operator", its files committed as
+// `arfds run` commits them).
 #pragma once
 
 #include <atomic>
@@ -127,6 +131,14 @@ class Session {
   // This take's changes (replay.lua), and the session's log (the page).
   std::vector<Change> take_changes_;
   std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>> take_params_;
+  // RECORD in HOLD or OPERATE: the run (by name) recorded only after this time and step.
+  struct RecordFrom {
+    std::string run;
+    double t_s = 0;
+    std::int64_t step = 0;
+  };
+  std::vector<RecordFrom> take_record_from_;
+  bool take_in_scratch_ = false;  // this take's files are in the scratch folder
   std::vector<Change> log_;
 
   // Streamed signals (ids in the current run's diagram) and their names.
@@ -149,7 +161,7 @@ class Session {
   std::chrono::steady_clock::time_point operate_since_;
   bool operating_ = false;
   void operate_clock(bool on);
-  std::chrono::steady_clock::time_point last_publish_;
+  std::chrono::steady_clock::time_point next_publish_;  // the next frame's slot (publish)
   std::atomic<std::uint64_t> seq_{0};
   std::string frame_json_;
   std::string run_name_;

@@ -164,6 +164,8 @@ void DiagramBuilder::run(const YAML::Node& root, const std::string& file) {
     blocks_.clear();
     rates_.clear();
     block_where_.clear();
+    block_keys_.clear();    // per block, as blocks_: the build walk's, not discovery's too
+    block_params_.clear();
     inputs_.clear();
     n_cstate_ = work_bytes_ = n_objects_ = 0;
     if (m == Mode::Build) {

@@ -632,6 +632,17 @@ int l_run_stop(lua_State* L) {
   });
 }
 
+// run:record_after(t): rows, step rows and events only after t (a recording begun mid-run).
+int l_run_record_after(lua_State* L) {
+  LuaRun* r = check_run(L, 1);
+  const double t = luaL_checknumber(L, 2);
+  return protect(L, [&] {
+    if (std::isnan(t)) throw RunError("record_after(t): t must be a number");
+    r->run->record_after(t);
+    return 0;
+  });
+}
+
 int l_run_record(lua_State* L) {
   LuaRun* r = check_run(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
@@ -1045,6 +1056,7 @@ void open_arfds_api(lua_State* L, LuaHost* host) {
       {"override", l_run_override},
       {"release", l_run_release}, {"stop_when", l_run_stop_when}, {"stop", l_run_stop},
       {"record", l_run_record},   {"report", l_run_report}, {"log", l_run_log},
+      {"record_after", l_run_record_after},
       {"reset", l_run_reset},     {"hold", l_run_hold},     {"go", l_run_go},
       {"time", l_run_time},       {"name", l_run_name},     {"params", l_params},
       {nullptr, nullptr}};

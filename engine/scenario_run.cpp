@@ -100,9 +100,13 @@ void ScenarioRun::set_t0(double t0) {
 
 void ScenarioRun::set(const std::string& name, double value) {
   if (auto p = diagram().find_param(name)) {
-    if (sim_.started())
-      throw RunError("parameter '" + name + "' is set before the run starts (reset), not during it");
     if (!std::isfinite(value)) throw RunError("parameter '" + name + "' must be finite");
+    if (sim_.started()) {  // between steps: a live change (engine/live_param.cpp), logged
+      const double old = sim_.param(*p);
+      sim_.set_param_live(*p, value);
+      log("param", name, {{"old", old}, {"new", value}});
+      return;
+    }
     sim_.set_param(*p, value);
     return;
   }
@@ -229,7 +233,7 @@ void ScenarioRun::gather_steps(std::vector<double>& into) const {
 // Rows gather in step_row_ (about 256 KiB) and go to the file a buffer at a time: one
 // write call per ~1,000 steps rather than one per step.
 void ScenarioRun::step_row(double t, const double* v) {
-  if (!steps_file_.is_open() || (step_rows_ > 0 && !(step_last_t_ < t))) return;
+  if (!steps_file_.is_open() || (step_rows_ > 0 && !(step_last_t_ < t)) || gated(t)) return;
   const std::size_t w = step_ids_.size() + 1;
   if (step_fill_ + w > step_row_.size()) flush_steps();
   double* row = step_row_.data() + step_fill_;
@@ -339,6 +343,7 @@ void ScenarioRun::log(const std::string& kind, const std::string& text,
 void ScenarioRun::log_at(double t, const std::string& kind, const std::string& text,
                          const std::vector<std::pair<std::string, double>>& values) {
   if (hooks_ && hooks_->event) hooks_->event(*this, t, kind, text, values);
+  if (gated(t)) return;
   if (events_.is_open())
     events_.add(t, kind, text, values);
   else
@@ -774,6 +779,7 @@ void ScenarioRun::finish_files(const RunResult& r, const std::string& fault) {
 }
 
 void ScenarioRun::write_row(double t, const double* values) {
+  if (gated(t)) return;
   if (csv_.is_open()) csv_.row(t, values);
   if (hooks_ && hooks_->row && !recorded_.empty()) hooks_->row(*this, t, values);
   ++rows_;

@@ -114,7 +114,8 @@ class ScenarioRun {
   void set_scheme(Scheme s);
   void set_predictor_only(bool v);
   void set_t0(double t0_s);
-  // A run parameter (before start), or a free input signal (any time).
+  // A run parameter (before start; between steps a live change, Simulation::set_param_live,
+  // logged as a `param` event), or a free input signal (any time).
   void set(const std::string& name, double value);
   double get(const std::string& name) const;  // a signal, else a parameter
   void set_output(std::filesystem::path dir, std::string scenario_file);
@@ -125,6 +126,10 @@ class ScenarioRun {
   // time_column: header of the time column in place of `t [s]` (empty = default).
   void record(const std::vector<std::string>& signals, std::optional<double> every_s,
               const std::vector<std::string>& columns = {}, const std::string& time_column = {});
+  // Write history rows (record.csv, RunHooks::row), step rows and events only at times
+  // after t_s: a recording begun during the run (`arfds console`, RECORD in HOLD or
+  // OPERATE). Before start or between steps; +infinity records nothing.
+  void record_after(double t_s) { record_after_ = t_s; }
   // Report these signals in the result (besides the recorded ones).
   void report(const std::vector<std::string>& signals);
   // Record these signals at every step (the strip-chart recorder, driven by the DACs
@@ -302,6 +307,8 @@ class ScenarioRun {
   bool finished_ = false;
   bool evaluated_ = false;  // block outputs computed (hold() or go()): get() may read them
   bool in_go_ = false;
+  std::optional<double> record_after_;  // record_after(): nothing is written at or before it
+  bool gated(double t) const { return record_after_ && !(t > *record_after_); }
 };
 
 }  // namespace arfds

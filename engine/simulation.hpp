@@ -84,6 +84,15 @@ class Simulation {
   void set_param(std::uint32_t id, double value);
   void set_param(const std::string& name, double value);  // throws RunError for unknown names
   double param(std::uint32_t id) const { return ctx_.params[id]; }
+  // ---- between steps: a parameter changed live (engine/live_param.cpp) -------
+  // Sets the parameter from the next pass on, re-deriving what each block that reads it
+  // computed from it at reset (its init() run again on copies of the run, with the old and
+  // the new value: the words that differ take the new value, the rest of the block's state
+  // is kept), then plans the passes again. Throws RunError, the run unchanged, when the
+  // parameter cannot change live: it sets a block's rate, a continuous state's initial
+  // value or discrete state that has moved since reset, a block's per-run object, or is
+  // read by no block (a run option such as IDELT). Before start(): set_param().
+  void set_param_live(std::uint32_t id, double value);
 
   // ---- reset: allocate, resolve rates, init blocks (initial conditions) ----
   void start();

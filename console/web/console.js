@@ -310,7 +310,7 @@
     else if (e.kind === "input") line += `INPUT ${e.name}  ${fmt(e.old)} -> ${e.new}`;
     else if (e.kind === "release") line += `RELEASE ${e.name}`;
     else if (e.kind === "stop") line += `STOP (${e.name})`;
-    else if (e.kind === "error") { line += `REFUSED: ${e.text}`; showError(e.text); }
+    else if (e.kind === "error") { line += `REFUSED: ${e.text}`; showError(e.text); refreshSwitches(); }
     else line += e.text || e.kind;
     el.textContent += line + "\n";
     el.scrollTop = el.scrollHeight;

@@ -4,7 +4,8 @@ DevTools protocol (python3-websocket). Nothing is downloaded.
 
   browser_test.py ARFDS SOURCE_DIR WORK_DIR [--screenshot PNG]
 
-Flies the nominal entry from the page: RESET; GCNB changed; a bad value refused (the page
+Flies the nominal entry from the page: RESET; GCNB changed (in RESET, and live in HOLD; a
+parameter that cannot change live refused with the reason); a bad value refused (the page
 shows the error, the parameter is unchanged); RECORD; OPERATE at x200; HOLD (the clock
 stops); a bank override shown on the display, five single steps, released; OPERATE to the
 interface; the guidance phase lights 61-65 lit in order; the strip chart drew (its points
@@ -207,6 +208,20 @@ try:
     shown = wait("document.querySelector('#display td.v[data-signal=\"guidance.bank_cmd_deg\"]').textContent === '-20.0000'",
                  what="the display shows the overridden bank command")
     check(bool(shown), "the digital display shows the overridden bank command, -20")
+    # A parameter changed live in HOLD (typed out), and one that cannot change live (the
+    # initial altitude, an initial condition): the page shows the engine's reason.
+    set_input("param-search", "GCNB")
+    set_input("param-value", "1.05")
+    click("param-set")
+    live = wait("document.getElementById('log').textContent.includes('SET GCNB  1.1 -> 1.05')",
+                what="the live GCNB change typed out")
+    check(bool(live) and js(S + ".values.GCNB") == 1.05, "GCNB changed live in HOLD to 1.05")
+    set_input("param-search", "HAIC")
+    set_input("param-value", "300000")
+    click("param-set")
+    refused = wait("document.getElementById('error').textContent.includes('HAIC')", what="HAIC refused")
+    check(bool(refused) and "change it in RESET" in js("document.getElementById('error').textContent"),
+          "a parameter that cannot change live is refused on the page: %s" % js("document.getElementById('error').textContent"))
     step0 = js("+document.getElementById('steps').textContent")
     for k in range(5):
         click("btn-step")
@@ -269,7 +284,9 @@ try:
     check(len(a) > 10000 and a == b, "the replayed record.csv equals the console's, bit for bit (%d bytes)" % len(a))
     m = json.load(open(os.path.join(take, "nominal", "manifest.json")))
     kinds = [c["kind"] for c in m["console"]["changes"]]
-    check(kinds == ["override", "release"] and m["console"]["changes"][1]["step"] - m["console"]["changes"][0]["step"] == 5, "the manifest's change log: %s" % kinds)
+    ch = m["console"]["changes"]
+    check(kinds == ["set", "override", "release"] and ch[0]["step"] == ch[1]["step"] and ch[2]["step"] - ch[1]["step"] == 5,
+          "the manifest's change log: %s" % kinds)
     check(m["console"]["params"] == [{"name": "GCNB", "value": 1.1}], "the manifest's console parameters")
 except OSError as e:
     check(False, str(e))

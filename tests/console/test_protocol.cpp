@@ -104,15 +104,15 @@ TEST_CASE("console protocol: what each mode allows") {
   auto cmd = [](const std::string& b) { return *parse_command(b, cat()).command; };
   const Command set = cmd(R"({"cmd":"set","name":"GCNB","value":2})");
   CHECK(check_mode(set, Mode::Reset).empty());
-  CHECK_FALSE(check_mode(set, Mode::Hold).empty());
-  CHECK_FALSE(check_mode(set, Mode::Operate).empty());
+  CHECK(check_mode(set, Mode::Hold).empty());  // a live change (the run may refuse it)
+  CHECK(check_mode(set, Mode::Operate).empty());
   CHECK_FALSE(check_mode(set, Mode::Ended).empty());
   const Command ovr = cmd(R"({"cmd":"override","name":"guidance.bank_cmd_deg","value":2})");
   for (Mode m : {Mode::Reset, Mode::Hold, Mode::Operate}) CHECK(check_mode(ovr, m).empty());
   CHECK_FALSE(check_mode(ovr, Mode::Ended).empty());
   const Command rec = cmd(R"({"cmd":"record","on":true})");
-  CHECK(check_mode(rec, Mode::Reset).empty());
-  CHECK_FALSE(check_mode(rec, Mode::Operate).empty());
+  for (Mode m : {Mode::Reset, Mode::Hold, Mode::Operate}) CHECK(check_mode(rec, m).empty());
+  CHECK_FALSE(check_mode(rec, Mode::Ended).empty());
   CHECK(check_mode(cmd(R"({"cmd":"record","on":false})"), Mode::Operate).empty());
   CHECK_FALSE(check_mode(cmd(R"({"cmd":"operate"})"), Mode::Ended).empty());
   CHECK(check_mode(cmd(R"({"cmd":"reset"})"), Mode::Ended).empty());

@@ -189,7 +189,7 @@
       d.className = "chan";
       d.innerHTML = `<input list="signal-list" value="${s}" title="channel ${i + 1}" data-always="1"><div class="g"></div>`;
       box.appendChild(d);
-      const ch = {signal: st.signals[s] ? s : "", data: [], g: null, el: d.querySelector(".g")};
+      const ch = {signal: st.signals[s] ? s : "", data: [], cv: null, el: d.querySelector(".g")};
       const inp = d.querySelector("input");
       inp.onchange = () => {
         const n = inp.value.trim();
@@ -200,15 +200,54 @@
       makeGraph(ch, i);
     });
   }
+  // Each channel is drawn by this script on its own canvas: the trace, its range and the
+  // time axis, in one pass of the canvas API and no DOM changes per frame (a dygraphs chart
+  // per channel, rebuilding its axis labels on every update, held headless chromium to
+  // 3.6 draws a second on a loaded machine: docs/console.md, "Speed").
   function makeGraph(ch, i) {
-    if (ch.g) ch.g.destroy();
-    ch.g = new Dygraph(ch.el, [[0, null]], {
-      labels: ["t [s]", ch.signal ? `${ch.signal} [${unitOf(ch.signal)}]` : "-"],
-      ylabel: ch.signal ? `${i + 1}  [${unitOf(ch.signal)}]` : `${i + 1}`, yLabelWidth: 12, axisLabelWidth: 40,
-      legend: "never", axisLabelFontSize: 9, xAxisHeight: 14, yAxisLabelWidth: 44,
-      strokeWidth: 1.2, colors: ["#1346a8"], animatedZooms: false, interactionModel: {},
-      labelsSeparateLines: false, drawGrid: true, gridLineColor: "#d4d4c8",
-    });
+    ch.el.innerHTML = "";
+    ch.cv = document.createElement("canvas");
+    ch.el.appendChild(ch.cv);
+    ch.label = ch.signal ? `${i + 1}  ${ch.signal} [${unitOf(ch.signal)}]` : `${i + 1}`;
+    drawChannel(ch);
+  }
+  function drawChannel(ch) {
+    const cv = ch.cv, W = ch.el.clientWidth || 300, H = ch.el.clientHeight || 86;
+    if (cv.width !== W || cv.height !== H) { cv.width = W; cv.height = H; }
+    const c = cv.getContext("2d");
+    const L = 46, R = 4, T = 12, B = 12;
+    c.fillStyle = "#fbfbf6"; c.fillRect(0, 0, W, H);
+    c.fillStyle = "#333"; c.font = "9px monospace";
+    c.fillText(ch.label, L, 9);
+    const d = ch.data;
+    let y0 = Infinity, y1 = -Infinity;
+    for (let k = 0; k < d.length; ++k) {
+      const v = d[k][1];
+      if (v === null || !Number.isFinite(v)) continue;
+      if (v < y0) y0 = v;
+      if (v > y1) y1 = v;
+    }
+    c.strokeStyle = "#d4d4c8"; c.lineWidth = 1;
+    c.beginPath();
+    for (let g = 0; g <= 4; ++g) { const y = Math.round(T + g * (H - T - B) / 4) + 0.5; c.moveTo(L, y); c.lineTo(W - R, y); }
+    c.stroke();
+    if (!(y1 >= y0)) return;
+    if (y1 - y0 < 1e-9 * Math.max(1, Math.abs(y1))) { y0 -= 1; y1 += 1; }
+    const t0 = d[0][0], t1 = Math.max(d[d.length - 1][0], t0 + 1e-9);
+    const sx = (W - L - R) / (t1 - t0), sy = (H - T - B) / (y1 - y0);
+    c.fillStyle = "#333";
+    c.fillText(fmt(y1), 1, T + 7); c.fillText(fmt(y0), 1, H - B);
+    c.fillText(t0.toFixed(1), L, H - 2); c.fillText(t1.toFixed(1) + " s", W - R - 44, H - 2);
+    c.strokeStyle = "#1346a8"; c.lineWidth = 1.2;
+    c.beginPath();
+    let pen = false;
+    for (let k = 0; k < d.length; ++k) {
+      const v = d[k][1];
+      if (v === null || !Number.isFinite(v)) { pen = false; continue; }
+      const x = L + (d[k][0] - t0) * sx, y = T + (y1 - v) * sy;
+      if (pen) c.lineTo(x, y); else { c.moveTo(x, y); pen = true; }
+    }
+    c.stroke();
   }
 
   // ---- X-Y plotter ----------------------------------------------------------------
@@ -286,16 +325,26 @@
       }
       const xy = st.panel.xy || {};
       const [h, V, la, lo] = [val(f, xy.altitude), val(f, xy.velocity), val(f, xy.lat), val(f, xy.lon)];
-      if (h !== undefined && V !== undefined && h !== null && V !== null) st.xyHV.push([V, h]);
-      if (la !== undefined && lo !== undefined && la !== null && lo !== null) st.xyTrack.push([lo, la]);
+      if (h !== undefined && V !== undefined && h !== null && V !== null) keepXY(st.xyHV, [V, h]);
+      if (la !== undefined && lo !== undefined && la !== null && lo !== null) keepXY(st.xyTrack, [lo, la]);
     }
     for (const e of f.log || []) typeOut(e);
     if (!drawPending) { drawPending = true; requestAnimationFrame(draw); }
   }
+  // An X-Y trace keeps at most XY_POINTS points: past that, every other one of the older
+  // half is dropped, so a whole entry (47,000 steps) is drawn from a few thousand.
+  const XY_POINTS = 4000;
+  function keepXY(pts, p) {
+    pts.push(p);
+    if (pts.length <= XY_POINTS) return;
+    const half = pts.length >> 1, kept = [];
+    for (let k = 0; k < half; k += 2) kept.push(pts[k]);
+    pts.splice(0, half, ...kept);
+  }
   function draw() {
     drawPending = false;
     for (const ch of st.strip)
-      if (ch.signal && ch.data.length) ch.g.updateOptions({file: ch.data});
+      if (ch.signal && ch.data.length) drawChannel(ch);
     st.stripDraws++;
     if (st.stripDraws % 3) return;  // the X-Y plots at a third of the strip chart's rate
     drawXY($("xy-hv"), st.xyHV, "V [ft/s]", "h [ft]");

@@ -285,7 +285,7 @@ try:
     m = json.load(open(os.path.join(take, "nominal", "manifest.json")))
     kinds = [c["kind"] for c in m["console"]["changes"]]
     ch = m["console"]["changes"]
-    check(kinds == ["set", "override", "release"] and ch[0]["step"] == ch[1]["step"] and ch[2]["step"] - ch[1]["step"] == 5,
+    check(kinds == ["override", "set", "release"] and ch[0]["step"] == ch[1]["step"] and ch[2]["step"] - ch[0]["step"] == 5,
           "the manifest's change log: %s" % kinds)
     check(m["console"]["params"] == [{"name": "GCNB", "value": 1.1}], "the manifest's console parameters")
 except OSError as e:

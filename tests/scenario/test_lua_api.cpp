@@ -290,10 +290,11 @@ local param_before = r:get("H0_FT")
 r:hold()
 local held, v_held, t_held = r:get("h_ft"), r:get("V_fps"), r:time()
 r:hold()
-local ok_set, err_set = pcall(function() r:set("H0_FT", 1) end)
+local ok_set, err_set = pcall(function() r:set("velocity.x0", 1) end)
+r:set("H0_FT", 1500)  -- during the run: a live change, y = y0 - rate t from now on
 local res = r:go(1)
 return {before_refused = not ok_before, before = before, param_before = param_before, held = held, v_held = v_held, t_held = t_held, t_after = r:time(),
-        steps = res.steps, set_refused = not ok_set, err_set = err_set}
+        steps = res.steps, set_refused = not ok_set, err_set = err_set, h_after = r:get("h_ft")}
 )");
   REQUIRE(o.exit_code == 0);
   const auto j = test_json::parse(o.results_json);
@@ -307,8 +308,10 @@ return {before_refused = not ok_before, before = before, param_before = param_be
   CHECK(j["t_held"].num == 0);     // and no time passes
   CHECK(j["steps"].num == 25);
   CHECK(j["t_after"].num == Approx(1.0));
+  // An initial condition cannot change during the run; a parameter read on every pass can.
   CHECK(j["set_refused"].b);
-  CHECK_THAT(j["err_set"].str, Contains("before the run starts"));
+  CHECK_THAT(j["err_set"].str, Contains("initial condition of block 'velocity'") && Contains("RESET"));
+  CHECK(j["h_after"].num == Approx(1500.0 - 30.0 * 1.0));
 }
 
 TEST_CASE("arfds.params and arfds.signals list names, values and units", "[api]") {

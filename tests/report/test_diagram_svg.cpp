@@ -108,7 +108,9 @@ TEST_CASE("diagram svg: figure B2 with its ports, every block and connection, an
   CHECK(g.at("block:dlec_law").find("gains [1, 0.1, 6, 1, 1]") != std::string::npos);
   CHECK(g.at("block:k_alpha").find("[[10000, 6], [12000, 2]]") != std::string::npos);
   CHECK(g.at("block:dlec").find("if qbar_lt_2") != std::string::npos);
-  CHECK(g.at("block:erali").find("CONTROL_DT = 0.04 s") != std::string::npos);
+  // The integrator's own parameters, and no other block's (CONTROL_DT is the sampled blocks').
+  CHECK(g.at("block:erali").find("k = 1") != std::string::npos);
+  CHECK(g.at("block:erali").find("CONTROL_DT") == std::string::npos);
 }
 
 TEST_CASE("diagram svg: the orbiter's included diagrams are nested clusters") {

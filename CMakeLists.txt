@@ -75,7 +75,7 @@ endif()
 if(ARFDS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
-  # Block::work<T>() / object<T>() check the declared type, as in Debug builds (engine/block.hpp).
+  # Block::work<T>() / object<T>() check the declared type, as in Debug builds (engine/kernel/block.hpp).
   add_compile_definitions(ARFDS_CHECKED_CASTS)
 endif()
 
@@ -107,17 +107,21 @@ function(arfds_library name dir)
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 endfunction()
 
-arfds_library(arfds_engine engine)
-target_link_libraries(arfds_engine PUBLIC yaml-cpp Eigen3::Eigen PkgConfig::LUA Threads::Threads)
-target_compile_definitions(arfds_engine PUBLIC ARFDS_VERSION="${PROJECT_VERSION}")
-# glibc's vector math library (part of libc6 on x86-64) for engine/batch_math.cpp's
+# engine/kernel: the loaded model and its runs; engine/host: scenario runs, recording, the Lua
+# scenario host, Monte Carlo. No kernel file includes a host file (the `layering` test).
+arfds_library(arfds_kernel engine/kernel)
+target_link_libraries(arfds_kernel PUBLIC yaml-cpp Threads::Threads)
+target_compile_definitions(arfds_kernel PUBLIC ARFDS_VERSION="${PROJECT_VERSION}")
+arfds_library(arfds_host engine/host)
+target_link_libraries(arfds_host PUBLIC arfds_kernel PkgConfig::LUA)
+# glibc's vector math library (part of libc6 on x86-64) for engine/kernel/batch_math.cpp's
 # four-lane atan2, sin and cos; without it each lane is a libm call.
 find_library(ARFDS_LIBMVEC mvec)
 if(ARFDS_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_link_libraries(arfds_engine PUBLIC ${ARFDS_LIBMVEC})
-  target_compile_definitions(arfds_engine PUBLIC ARFDS_HAVE_LIBMVEC=1)
+  target_link_libraries(arfds_kernel PUBLIC ${ARFDS_LIBMVEC})
+  target_compile_definitions(arfds_kernel PUBLIC ARFDS_HAVE_LIBMVEC=1)
 endif()
-# The build kind `arfds --version` and the benchmarks report (engine/build_info.cpp only).
+# The build kind `arfds --version` and the benchmarks report (engine/kernel/build_info.cpp only).
 set(arfds_build_kind "${CMAKE_BUILD_TYPE}")
 if(CMAKE_INTERPROCEDURAL_OPTIMIZATION)
   string(APPEND arfds_build_kind "+LTO")
@@ -136,11 +140,11 @@ endif()
 if(ARFDS_FUZZ)
   string(APPEND arfds_build_kind "+fuzz")
 endif()
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/build_info.cpp PROPERTIES
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/engine/kernel/build_info.cpp PROPERTIES
   COMPILE_DEFINITIONS "ARFDS_BUILD_KIND=\"${arfds_build_kind}\"")
 message(STATUS "arfds: build kind ${arfds_build_kind}")
 arfds_library(arfds_blocks blocks)
-target_link_libraries(arfds_blocks PUBLIC arfds_engine PkgConfig::MUPARSER)
+target_link_libraries(arfds_blocks PUBLIC arfds_kernel Eigen3::Eigen PkgConfig::MUPARSER)
 arfds_library(arfds_physics models/physics)
 target_link_libraries(arfds_physics PUBLIC arfds_blocks)
 arfds_library(arfds_orbiter models/orbiter)
@@ -150,7 +154,7 @@ target_link_libraries(arfds_orbiter PUBLIC arfds_physics)
 function(arfds_link_all target)
   # arfds_daveml: cmake/daveml.cmake (the `daveml` block type, on pugixml); arfds_orbiter_tapes:
   # cmake/codegen.cmake (the orbiter's compiled tapes, generated at build time).
-  target_link_libraries(${target} PRIVATE arfds_engine arfds_blocks arfds_physics arfds_orbiter arfds_daveml
+  target_link_libraries(${target} PRIVATE arfds_kernel arfds_host arfds_blocks arfds_physics arfds_orbiter arfds_daveml
                         arfds_orbiter_tapes)
 endfunction()
 
@@ -201,7 +205,7 @@ if(ARFDS_FUZZ)
     get_filename_component(fn ${f} NAME_WE)
     add_executable(${fn} ${f})
     # The harnesses use the engine and the generic blocks only (no orbiter model).
-    target_link_libraries(${fn} PRIVATE arfds_engine arfds_blocks)
+    target_link_libraries(${fn} PRIVATE arfds_kernel arfds_host arfds_blocks)
     target_link_options(${fn} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

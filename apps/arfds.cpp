@@ -14,15 +14,15 @@
 
 #include "apps/check_watch.hpp"
 #include "apps/commands.hpp"
-#include "engine/build_info.hpp"
-#include "engine/diagram.hpp"
-#include "engine/load_warnings.hpp"
-#include "engine/registry.hpp"
-#include "engine/scenario_dot.hpp"
-#include "engine/scenario_host.hpp"
-#include "engine/scenario_run.hpp"
+#include "engine/kernel/build_info.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/load_warnings.hpp"
+#include "engine/kernel/registry.hpp"
+#include "engine/host/scenario_dot.hpp"
+#include "engine/host/scenario_host.hpp"
+#include "engine/host/scenario_run.hpp"
 #include "report/src/report.hpp"
-#include "engine/units.hpp"
+#include "engine/kernel/units.hpp"
 
 namespace fs = std::filesystem;
 using namespace arfds;

@@ -16,7 +16,7 @@
 #include <set>
 #include <sstream>
 
-#include "engine/registry.hpp"
+#include "engine/kernel/registry.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,5 +1,5 @@
 // `arfds codegen DIAGRAM.yaml --out FILE.cpp`: a diagram's compiled tapes (docs/architecture.md,
-// "Compiled pass plans"; engine/compiled_tapes.hpp).
+// "Compiled pass plans"; engine/kernel/compiled_tapes.hpp).
 #include <getopt.h>
 
 #include <cstdlib>
@@ -7,11 +7,11 @@
 #include <string>
 
 #include "apps/commands.hpp"
-#include "engine/compiled_tapes.hpp"
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
-#include "engine/recorder.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/compiled_tapes.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/host/recorder.hpp"
+#include "engine/kernel/simulation.hpp"
 
 namespace {
 
@@ -20,7 +20,7 @@ const char* kCodegenHelp =
     "\n"
     "Plan a run of the diagram with its default parameters (as `arfds check` does) and\n"
     "write its tapes -- the runs of lowered blocks (sums, gains, limiters, compares,\n"
-    "logic, trig...: engine/lowered.hpp) that each pass evaluates as one entry -- as\n"
+    "logic, trig...: engine/kernel/lowered.hpp) that each pass evaluates as one entry -- as\n"
     "straight-line C++. Built into arfds, a run whose tape has exactly these operations\n"
     "runs the compiled code; any other tape is interpreted, with the same results. The\n"
     "build generates the orbiter's file itself (cmake/codegen.cmake, arfds_codegen).\n"

@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "apps/commands.hpp"
-#include "engine/registry.hpp"
-#include "engine/yaml_util.hpp"
+#include "engine/kernel/registry.hpp"
+#include "engine/kernel/yaml_util.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 
 #include "apps/commands.hpp"
 #include "daveml/export_yaml.hpp"
-#include "engine/error.hpp"
+#include "engine/kernel/error.hpp"
 
 namespace {
 

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "apps/commands.hpp"
-#include "engine/montecarlo/distributed.hpp"
-#include "engine/montecarlo/case_runner.hpp"
-#include "engine/montecarlo/driver.hpp"
+#include "engine/host/montecarlo/distributed.hpp"
+#include "engine/host/montecarlo/case_runner.hpp"
+#include "engine/host/montecarlo/driver.hpp"
 #include "report/src/study_report.hpp"
 
 namespace fs = std::filesystem;

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "apps/commands.hpp"
-#include "engine/diagram.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/registry.hpp"
 
 namespace {
 
@@ -31,7 +31,7 @@ constexpr const char* kHelp =
 
 constexpr const char* kIdentifier = "^[A-Za-z_][A-Za-z0-9_]*$";
 
-// The top-level `run_options:` section: each run option (engine/diagram.hpp kRunOptionKeys)
+// The top-level `run_options:` section: each run option (engine/kernel/diagram.hpp kRunOptionKeys)
 // names the run parameter it is taken from.
 Json run_options_schema() {
   Json props = Json::object();

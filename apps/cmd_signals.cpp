@@ -7,10 +7,10 @@
 #include <string>
 
 #include "apps/commands.hpp"
-#include "engine/block.hpp"
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
-#include "engine/scenario_host.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/host/scenario_host.hpp"
 
 namespace {
 

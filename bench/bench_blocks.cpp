@@ -6,8 +6,8 @@
 #include <string>
 
 #include "blocks/convolution.hpp"
-#include "engine/diagram.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/simulation.hpp"
 #include "blocks/modlag.hpp"
 #include "blocks/table_nd.hpp"
 

@@ -6,11 +6,11 @@
 
 #include <sstream>
 
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/diagram.hpp"
-#include "engine/registry.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/registry.hpp"
+#include "engine/kernel/simulation.hpp"
 
 namespace arfds {
 namespace {

@@ -9,8 +9,8 @@
 
 #include <vector>
 
-#include "engine/diagram.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/simulation.hpp"
 
 namespace arfds {
 namespace {

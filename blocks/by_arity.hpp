@@ -8,7 +8,7 @@
 #include <memory>
 #include <utility>
 
-#include "engine/block.hpp"
+#include "engine/kernel/block.hpp"
 
 namespace arfds {
 

@@ -1,9 +1,9 @@
 // compare: y = (a op b) as a boolean.
 #include <memory>
 
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 namespace {
 enum class CompareOp { Lt, Le, Gt, Ge, Eq, Ne };

@@ -1,7 +1,7 @@
 // constant: y = value (a run parameter, so a scenario can set it).
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Constant final : public Block {
  public:

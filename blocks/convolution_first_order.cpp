@@ -11,10 +11,10 @@
 // The input terms for the next state are read in sample(), after every output().
 #include "blocks/convolution.hpp"
 #include "blocks/taylor_input.hpp"
-#include "engine/block.hpp"
-#include "engine/discrete_state.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/discrete_state.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 namespace {
 // Whether the output at a pass reads that pass's input (see the file comment).
@@ -98,7 +98,7 @@ class ConvolutionFirstOrder final : public Block {
     st.in.commit();
   }
   // x(t_k) and the input terms kept from the last major pass (u, u', u'' and the past
-  // values the backward differences use), for linear analysis (engine/discrete_state.hpp).
+  // values the backward differences use), for linear analysis (engine/kernel/discrete_state.hpp).
   static std::size_t discrete_state(const Block& b, Context& c, double** out, std::size_t max) {
     auto& st = static_cast<const ConvolutionFirstOrder&>(b).work<State>(c);
     double* p[] = {&st.x_base, &st.in.u_base, &st.in.ud_base, &st.in.udd_base, &st.in.u1, &st.in.u2};

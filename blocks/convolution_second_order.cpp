@@ -3,10 +3,10 @@
 // convolution_first_order.
 #include "blocks/convolution.hpp"
 #include "blocks/taylor_input.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/discrete_state.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/discrete_state.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 namespace {
 // The output at a pass reads that pass's input only for Ks^2 and K(As^2+Bs+C) forms,
@@ -94,7 +94,7 @@ class ConvolutionSecondOrder final : public Block {
     st.in.commit();
   }
   // x(t_k) = (x1, x2) and the input terms kept from the last major pass (u, u', u'' and the
-  // past values the backward differences use), for linear analysis (engine/discrete_state.hpp).
+  // past values the backward differences use), for linear analysis (engine/kernel/discrete_state.hpp).
   static std::size_t discrete_state(const Block& b, Context& c, double** out, std::size_t max) {
     auto& st = static_cast<const ConvolutionSecondOrder&>(b).work<State>(c);
     double* p[] = {&st.x_base.x1, &st.x_base.x2, &st.in.u_base, &st.in.ud_base, &st.in.udd_base, &st.in.u1, &st.in.u2};

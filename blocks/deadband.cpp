@@ -1,8 +1,8 @@
 // deadband: 0 for |u| <= width, else u - sign(u)*width (like ERPHLM = ABPHI - 3, 004315).
 #include "blocks/nonlinear.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Deadband final : public Block {
  public:

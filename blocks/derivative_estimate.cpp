@@ -1,8 +1,8 @@
 // derivative_estimate: y = (u - u_past)/h, u_past = u at the previous major pass (listing
 // 005772: CON1(4,6) = (AY - CON1(3,6))*HI). 0 on the first step (no past value).
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class DerivativeEstimate final : public Block {
  public:

@@ -1,8 +1,8 @@
 // divide: y = a/b; |b| < eps is replaced by sign(b)*eps (sign(0) = +1) so no Inf appears.
 #include <cmath>
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Divide final : public Block {
  public:

@@ -4,9 +4,9 @@
 // BlockSetup::per_run_object) over a per-run array of input values.
 #include <muParser.h>
 #include <memory>
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Expression final : public Block {
  public:

@@ -1,8 +1,8 @@
 // hysteresis: appendix B sketch b, type 1 (constant level) or 2 (y = u), symmetric.
 #include "blocks/nonlinear.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Hysteresis final : public Block {
  public:

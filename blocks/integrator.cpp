@@ -1,7 +1,7 @@
 // integrator: y = initial + integral of k*u, integrated by the run's scheme (continuous state).
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Integrator final : public Block {
  public:

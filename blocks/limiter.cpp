@@ -1,8 +1,8 @@
 // limiter: y = u clamped to [min, max] (appendix B sketch a; listing LIMIT, e.g. 005211).
 #include "blocks/nonlinear.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Limiter final : public Block {
  public:

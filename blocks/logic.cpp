@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "blocks/by_arity.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 namespace {
 enum class LogicOp { And, Or, Not, Xor };
@@ -46,7 +46,7 @@ class LogicOf final : public Block {
     if constexpr (Op == LogicOp::Not) {
       c.sig[y_] = lowered::not1(sig[u_[0]]);
     } else if constexpr (N == 2) {
-      // The kernels of the lowered operations (engine/lowered.hpp): the fold below, unrolled.
+      // The kernels of the lowered operations (engine/kernel/lowered.hpp): the fold below, unrolled.
       const double a = sig[u_[0]], b = sig[u_[1]];
       if constexpr (Op == LogicOp::And) c.sig[y_] = lowered::and2(a, b);
       else if constexpr (Op == LogicOp::Or) c.sig[y_] = lowered::or2(a, b);

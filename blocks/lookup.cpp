@@ -4,9 +4,9 @@
 // Output out_of_range counts the major-pass lookups that were clamped.
 #include <memory>
 #include "blocks/table_nd.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Lookup final : public Block {
  public:

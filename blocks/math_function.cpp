@@ -3,9 +3,9 @@
 // (005311). NaN in, NaN out; sqrt and log of a negative number give NaN, which the run's
 // finite check reports with this block's name.
 #include <cmath>
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class MathFunction final : public Block {
  public:

@@ -6,10 +6,10 @@
 // from 0 as the listing does (PASTD = PASTR = PASTL = 0 at 000735, U1 = PASTL at 006007:
 // the first step's command ramps from 0, a one-step kick of the panels).
 #include "blocks/modlag.hpp"
-#include "engine/block.hpp"
-#include "engine/discrete_state.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/discrete_state.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class ModlagBlock final : public Block {
  public:
@@ -62,7 +62,7 @@ class ModlagBlock final : public Block {
     st.started = 1;
   }
   // Position, past command and rate (the rate output is the last step's), for linear
-  // analysis (engine/discrete_state.hpp).
+  // analysis (engine/kernel/discrete_state.hpp).
   static std::size_t discrete_state(const Block& b, Context& c, double** out, std::size_t max) {
     auto& st = static_cast<const ModlagBlock&>(b).work<State>(c);
     double* p[] = {&st.y, &st.upast, &st.rate};

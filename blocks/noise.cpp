@@ -3,18 +3,18 @@
 //   kind: band_limited  white noise of power spectral density `psd` (units^2/Hz) band-limited
 //                       by the hold: samples N(mean, psd/period), as Simulink's block does
 // Sample k (t in [k period, (k+1) period)) is a pure function of (seed, block path, k):
-// SplitMix64 of a counter (engine/montecarlo/random.hpp), Box-Muller to a normal. So the
+// SplitMix64 of a counter (engine/kernel/random.hpp), Box-Muller to a normal. So the
 // stream is the same on every run with the same seed, whatever the integration step or
 // the passes, and a Monte Carlo case gets its own by setting or dispersing `<block>.seed`.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/error.hpp"
-#include "engine/montecarlo/random.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/random.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Noise final : public Block {
  public:

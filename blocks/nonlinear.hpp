@@ -1,6 +1,6 @@
 // Static and memory nonlinearities of the entry autopilot (report appendix B,
 // sketches a and b; listing LIMIT and the RCS jet logic 004104-004590).
-// Pure math (engine/lowered.hpp holds the shared kernels); memory is passed in and out explicitly so the
+// Pure math (engine/kernel/lowered.hpp holds the shared kernels); memory is passed in and out explicitly so the
 // block wrappers can keep it in their per-run work areas.
 #pragma once
 
@@ -8,12 +8,12 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "engine/lowered.hpp"
+#include "engine/kernel/lowered.hpp"
 
 namespace arfds::nl {
 
 // Listing LIMIT (000006-000016): VARI < VMIN -> VMIN, VARI > VMAX -> VMAX. NaN passes.
-// The kernel the lowered limiter operation uses too (engine/lowered.hpp).
+// The kernel the lowered limiter operation uses too (engine/kernel/lowered.hpp).
 inline double limit(double v, double vmin, double vmax) { return lowered::limit(v, vmin, vmax); }
 
 // |y| <= bound (bound < 0 is treated as 0): the f(delta_e) aileron limit 005211-005236.

@@ -2,10 +2,10 @@
 // else 0 (edges at 1e-9 of a period, for the rounding of t). Checked at run start: period > 0, 0 <= width <= period.
 #include <cmath>
 #include <string>
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/error.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Pulse final : public Block {
  public:

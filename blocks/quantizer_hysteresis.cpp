@@ -4,9 +4,9 @@
 // tests do (004107: QB > 10 goes to 601).
 #include <cmath>
 #include "blocks/nonlinear.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class QuantizerHysteresis final : public Block {
  public:

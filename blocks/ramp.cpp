@@ -1,8 +1,8 @@
 // ramp: y = initial + slope * max(0, t - start).
 #include <algorithm>
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Ramp final : public Block {
  public:

@@ -1,8 +1,8 @@
 // rate_limiter: y moves towards u by at most rate*period per step; y = u on the first step.
 #include "blocks/nonlinear.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class RateLimiter final : public Block {
  public:

@@ -1,8 +1,8 @@
 // sample_hold: y = u while trigger is true, else the value held when it was last true.
-#include "engine/block.hpp"
-#include "engine/discrete_state.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/discrete_state.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class SampleHold final : public Block {
  public:
@@ -24,7 +24,7 @@ class SampleHold final : public Block {
     out(c, y_, y);
   }
   void update(Context& c) const override { auto& st = work<State>(c); st.held = st.pending; }
-  // Its discrete state for linear analysis (engine/discrete_state.hpp).
+  // Its discrete state for linear analysis (engine/kernel/discrete_state.hpp).
   static std::size_t discrete_state(const Block& b, Context& c, double** out, std::size_t max) {
     if (max > 0) out[0] = &static_cast<const SampleHold&>(b).work<State>(c).held;
     return 1;

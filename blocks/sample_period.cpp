@@ -2,9 +2,9 @@
 // `continuous` or `step` block, T for `{sampled: T}`. Quantities the listing defines per
 // control cycle from H (RATELIM = H*20., 000616) are then a rate times this, and follow the
 // run's step instead of being tied to h = .04 s.
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class SamplePeriod final : public Block {
  public:

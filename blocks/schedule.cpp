@@ -2,9 +2,9 @@
 // (GKAL vs V_R 004033-004051, C16/C17 vs drag).
 #include <memory>
 #include "blocks/table_nd.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Schedule final : public Block {
  public:

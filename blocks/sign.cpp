@@ -1,7 +1,7 @@
 // sign: y = +1 for u >= 0, -1 for u < 0 (FORTRAN SIGN(1.,U): sign(0) = +1).
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Sign final : public Block {
  public:

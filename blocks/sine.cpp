@@ -1,8 +1,8 @@
 // sine: y = bias + amplitude * sin(2 pi frequency t + phase).
 #include <cmath>
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Sine final : public Block {
  public:

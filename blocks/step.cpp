@@ -1,7 +1,7 @@
 // step: y = initial before `time`, final from `time` on.
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Step final : public Block {
  public:

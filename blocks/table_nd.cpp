@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "engine/error.hpp"
-#include "engine/input_cache.hpp"
-#include "engine/input_file.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/input_cache.hpp"
+#include "engine/kernel/input_file.hpp"
 
 namespace arfds {
 

@@ -146,7 +146,7 @@ class TableND {
 
  private:
   void finish();  // validates and computes strides
-  // The parsed table as the input cache (engine/input_cache.hpp) stores it, and back
+  // The parsed table as the input cache (engine/kernel/input_cache.hpp) stores it, and back
   // (false: a payload that is not a whole, valid table).
   std::string cache_payload() const;
   bool from_cache_payload(const std::string& payload);

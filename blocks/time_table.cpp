@@ -4,9 +4,9 @@
 // strictly increasing. The search starts from the last segment (time moves forward).
 #include <memory>
 #include "blocks/table_nd.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class TimeTable final : public Block {
  public:

@@ -10,11 +10,11 @@
 #include "blocks/convolution.hpp"
 #include "blocks/partial_fractions.hpp"
 #include "blocks/taylor_input.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/load_warnings.hpp"
-#include "engine/recorder.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/load_warnings.hpp"
+#include "engine/host/recorder.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class TransferFunction final : public Block {
  public:

@@ -3,9 +3,9 @@
 // SINALP = SIN(ALPDG*DTR) of the autopilot (003770) is one block.
 #include <numbers>
 #include <cmath>
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class Trig final : public Block {
  public:

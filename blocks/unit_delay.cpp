@@ -1,9 +1,9 @@
 // unit_delay: y(t_n) = u(t_{n-1}) (the major-pass value of the previous step); initial at t_0.
 // u is not feedthrough, so the block breaks algebraic loops.
-#include "engine/block.hpp"
-#include "engine/discrete_state.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/discrete_state.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class UnitDelay final : public Block {
  public:
@@ -21,7 +21,7 @@ class UnitDelay final : public Block {
   void output(Context& c) const override { out(c, y_, work<State>(c).y); }
   void sample(Context& c) const override { work<State>(c).pending = in(c, u_); }
   void update(Context& c) const override { auto& st = work<State>(c); st.y = st.pending; }
-  // Its discrete state for linear analysis (engine/discrete_state.hpp).
+  // Its discrete state for linear analysis (engine/kernel/discrete_state.hpp).
   static std::size_t discrete_state(const Block& b, Context& c, double** out, std::size_t max) {
     if (max > 0) out[0] = &static_cast<const UnitDelay&>(b).work<State>(c).y;
     return 1;

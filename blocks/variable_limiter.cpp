@@ -1,8 +1,8 @@
 // variable_limiter: |y| <= limit (a signal): the f(delta_e) aileron limit, 005211-005236.
 #include "blocks/nonlinear.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class VariableLimiter final : public Block {
  public:

@@ -5,7 +5,7 @@
 # links it (arfds_link_all). The file is rewritten only when its text changes, so an edit
 # that leaves the plan alone recompiles nothing.
 add_executable(arfds_codegen ${CMAKE_CURRENT_SOURCE_DIR}/tools/codegen/arfds_codegen.cpp)
-target_link_libraries(arfds_codegen PRIVATE arfds_engine arfds_blocks arfds_physics arfds_orbiter)
+target_link_libraries(arfds_codegen PRIVATE arfds_kernel arfds_host arfds_blocks arfds_physics arfds_orbiter)
 
 file(GLOB_RECURSE arfds_orbiter_model_files CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/models/orbiter/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/models/orbiter/*.csv)
@@ -27,7 +27,7 @@ add_custom_command(
 add_custom_target(arfds_orbiter_tapes_gen DEPENDS ${arfds_tapes_stamp})
 add_library(arfds_orbiter_tapes OBJECT ${ARFDS_ORBITER_TAPES_CPP})
 target_include_directories(arfds_orbiter_tapes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(arfds_orbiter_tapes PUBLIC arfds_engine)
+target_link_libraries(arfds_orbiter_tapes PUBLIC arfds_kernel arfds_host)
 add_dependencies(arfds_orbiter_tapes arfds_orbiter_tapes_gen)
 
 # tests/scenario/test_manifest_rerun.cpp reads the generated file's table of tapes.

@@ -8,7 +8,7 @@ set(_console_dir ${CMAKE_CURRENT_SOURCE_DIR}/console)
 add_library(arfds_console STATIC ${_console_dir}/protocol.cpp ${_console_dir}/session.cpp
             ${_console_dir}/server.cpp)
 target_include_directories(arfds_console PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(arfds_console PUBLIC arfds_engine arfds_report nlohmann_json::nlohmann_json
+target_link_libraries(arfds_console PUBLIC arfds_kernel arfds_host arfds_report nlohmann_json::nlohmann_json
                       PkgConfig::HTTPLIB)
 # The command is its own program, arfds-console, which `arfds console` execs
 # (apps/cmd_console_exec.cpp): cpp-httplib and the OpenSSL it initialises at load cost

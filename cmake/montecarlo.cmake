@@ -1,5 +1,5 @@
 # Monte Carlo dispersion studies (docs/montecarlo.md). The engine part
-# (engine/montecarlo/) and the command (apps/cmd_montecarlo.cpp) are globbed
+# (engine/host/montecarlo/) and the command (apps/cmd_montecarlo.cpp) are globbed
 # with their layers; this adds the optional MPI backend to the arfds program.
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)

@@ -34,7 +34,7 @@ endif()
 # (docs/python.md).
 # arfds_daveml: the `daveml` block type (cmake/daveml.cmake); arfds_orbiter_tapes: the orbiter's
 # compiled tapes, generated at build time (cmake/codegen.cmake); as every program links them.
-set(arfds_py_layers arfds_engine arfds_blocks arfds_physics arfds_orbiter arfds_daveml arfds_orbiter_tapes)
+set(arfds_py_layers arfds_kernel arfds_host arfds_blocks arfds_physics arfds_orbiter arfds_daveml arfds_orbiter_tapes)
 set_target_properties(${arfds_py_layers} PROPERTIES POSITION_INDEPENDENT_CODE ON
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 foreach(layer ${arfds_py_layers})

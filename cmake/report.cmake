@@ -41,7 +41,7 @@ add_custom_command(
 file(GLOB _report_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/src/*.cpp)
 add_library(arfds_report STATIC ${_report_srcs} ${_assets_cpp})
 target_include_directories(arfds_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(arfds_report PUBLIC arfds_engine)
+target_link_libraries(arfds_report PUBLIC arfds_kernel arfds_host)
 target_link_libraries(arfds PRIVATE arfds_report)
 
 # Tests (label "report"): the generator on synthetic run folders, and the page
@@ -49,7 +49,7 @@ target_link_libraries(arfds PRIVATE arfds_report)
 file(GLOB _report_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/report/test_*.cpp)
 if(_report_tests)
   add_executable(test_report ${_report_tests} $<TARGET_OBJECTS:arfds_test_main>)
-  target_link_libraries(test_report PRIVATE arfds_report arfds_engine Catch2::Catch2)
+  target_link_libraries(test_report PRIVATE arfds_report arfds_kernel arfds_host Catch2::Catch2)
   target_compile_definitions(test_report PRIVATE
     ARFDS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     ARFDS_BINARY="$<TARGET_FILE:arfds>")

@@ -9,7 +9,7 @@ endif()
 file(GLOB _tsan_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/tsan/*.cpp)
 add_executable(test_tsan ${_tsan_tests} ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine/test_concurrency.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine/test_blocks_fixture.cpp $<TARGET_OBJECTS:arfds_test_main>)
-target_link_libraries(test_tsan PRIVATE arfds_engine arfds_blocks arfds_physics arfds_orbiter Catch2::Catch2)
+target_link_libraries(test_tsan PRIVATE arfds_kernel arfds_host arfds_blocks arfds_physics arfds_orbiter Catch2::Catch2)
 target_compile_definitions(test_tsan PRIVATE ARFDS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_test(NAME tsan COMMAND test_tsan --order decl)
 set_tests_properties(tsan PROPERTIES LABELS tsan TIMEOUT 600

@@ -11,8 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/scenario_host.hpp"
-#include "engine/scenario_run.hpp"
+#include "engine/host/scenario_host.hpp"
+#include "engine/host/scenario_run.hpp"
 #include "report/src/report.hpp"
 
 namespace arfds::console {

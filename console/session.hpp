@@ -1,6 +1,6 @@
 // A console session: one scenario flown again and again ("takes") on the run thread,
 // steered by commands from the page. The scenario's Lua file runs as under `arfds run`;
-// the console joins each of its runs through two generic run hooks (engine/scenario_run.hpp):
+// the console joins each of its runs through two generic run hooks (engine/host/scenario_run.hpp):
 // before_reset sets the console's parameters, between_steps drains the command queue,
 // paces the run, holds it, and publishes telemetry. So a command takes effect between two
 // steps only, at a step's time t_n, exactly as a scenario's at(t_n) command would -- which

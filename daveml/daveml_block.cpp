@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "daveml/model.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 
 namespace arfds {
 namespace {

@@ -10,7 +10,7 @@
 #include <system_error>
 #include <utility>
 
-#include "engine/error.hpp"
+#include "engine/kernel/error.hpp"
 
 namespace arfds::daveml {
 namespace {

@@ -16,7 +16,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "engine/error.hpp"
+#include "engine/kernel/error.hpp"
 
 namespace arfds::daveml {
 namespace {

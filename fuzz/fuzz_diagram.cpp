@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "engine/diagram.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/simulation.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 1 << 16) return 0;

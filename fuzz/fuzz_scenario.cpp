@@ -10,7 +10,7 @@
 //     canary file are compared after each run.
 //
 // Runaway scripts (`while true do end`, string.rep(s, 1e12)) end on the
-// engine's own limits (engine/lua_sandbox.hpp SandboxLimits), set tighter here
+// engine's own limits (engine/host/lua_sandbox.hpp SandboxLimits), set tighter here
 // through ScenarioOptions::limits, so the harness exercises the limits users get.
 #include <dlfcn.h>
 #include <fcntl.h>
@@ -30,7 +30,7 @@
 #include <map>
 #include <string>
 
-#include "engine/scenario_host.hpp"
+#include "engine/host/scenario_host.hpp"
 
 namespace fs = std::filesystem;
 
@@ -254,7 +254,7 @@ int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
       std::fprintf(stderr, "staging folder left behind: %s\n", e.path().c_str());
       std::abort();
     }
-  // An existing output folder is staged inside itself (engine/scenario_host.cpp).
+  // An existing output folder is staged inside itself (engine/host/scenario_host.cpp).
   std::error_code ec;
   for (auto it = fs::directory_iterator(w.out, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
     if (it->path().filename().string().rfind(".arfds-staging-", 0) == 0) {

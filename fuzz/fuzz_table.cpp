@@ -16,7 +16,7 @@
 #include <string>
 
 #include "blocks/table_nd.hpp"
-#include "engine/error.hpp"
+#include "engine/kernel/error.hpp"
 
 namespace {
 

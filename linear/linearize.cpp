@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/discrete_state.hpp"
+#include "engine/kernel/discrete_state.hpp"
 
 namespace arfds::linear {
 

@@ -3,7 +3,7 @@
 //  - continuous: dx/dt = A x + B u, y = C x + D u over the continuous states, from the
 //    major pass's derivatives, every block's discrete memory held at the operating point;
 //  - discrete: z(k+1) = A z(k) + B u(k), y(k) = C z(k) + D u(k) over the continuous states
-//    and the blocks' discrete states (engine/discrete_state.hpp), one sample = `steps` steps
+//    and the blocks' discrete states (engine/kernel/discrete_state.hpp), one sample = `steps` steps
 //    of the run's own integrator, inputs held over the sample.
 // Inputs are signals forced to their operating value plus a perturbation; outputs are
 // signals, read as their blocks compute them (for a forced signal, the value before the
@@ -27,7 +27,7 @@ struct LinearModel {
   // table corner lies within the perturbation (the model is not valid there).
   std::vector<std::string> warnings;
   // Blocks whose memory from step to step is not a state of this model but held at the
-  // operating point, each "PATH (TYPE): why" (discrete model; engine/discrete_state.hpp).
+  // operating point, each "PATH (TYPE): why" (discrete model; engine/kernel/discrete_state.hpp).
   std::vector<std::string> held;
   double t_s = 0.0;  // time of the operating point
 };

@@ -1,5 +1,5 @@
 // model:trim{...} and model:linearize{...} in Lua scenarios (docs/linear.md, "From Lua"),
-// provided to the engine's scenario API (engine/lua_scenario.hpp, set_lua_model_method).
+// provided to the engine's scenario API (engine/host/lua_scenario.hpp, set_lua_model_method).
 // Each flies its own run of the model to the operating point; the scenario's runs are
 // untouched. Results are plain tables.
 #include <lua.hpp>
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/error.hpp"
-#include "engine/lua_scenario.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/host/lua_scenario.hpp"
 #include "linear/analysis.hpp"
 #include "linear/output.hpp"
 #include "linear/trim.hpp"

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/diagram.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/simulation.hpp"
 
 namespace arfds::linear {
 

@@ -1,7 +1,7 @@
 ---@meta arfds
 -- LuaLS / EmmyLua annotations of the scenario API (docs/scenarios.md) for editors: completion,
 -- hover documentation and type checks of scenario scripts. Not run: the API is registered in
--- C++ (engine/lua_scenario.cpp, open_arfds_api); tests/editing/test_lua_annotations.cpp fails
+-- C++ (engine/host/lua_scenario.cpp, open_arfds_api); tests/editing/test_lua_annotations.cpp fails
 -- when a function registered there has no annotation here, or this file annotates one that
 -- does not exist. Editor set-up: docs/scenarios.md, "Editor support".
 

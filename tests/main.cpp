@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "engine/build_info.hpp"
+#include "engine/kernel/build_info.hpp"
 
 int main(int argc, char* argv[]) {
   std::fprintf(stderr, "arfds build under test: %s\n", arfds::build_kind());

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/montecarlo/distributed.hpp"
+#include "engine/host/montecarlo/distributed.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-#include "engine/batch_math.hpp"
+#include "engine/kernel/batch_math.hpp"
 
 namespace arfds::guidance {
 namespace {
@@ -625,7 +625,7 @@ void step(const Constants& k, State& s, const Inputs& in, Outputs& o) {
   p.VSOVS = p.VS / k.vsats;            // 001641
   p.GS = k.gs;
   // SIN/COS(RLON) (002151) and COS(GAMMA), COS(PSIE) (003522-003523, read at 405) in one
-  // batch (engine/batch_math.hpp).
+  // batch (engine/kernel/batch_math.hpp).
   batch_math::Lanes trig_in{in.rlon_rad, in.gamma_rad, in.psie_rad, 0.0}, trig_sin, trig_cos;
   batch_math::sincos(trig_in, trig_sin, trig_cos);
   const double sinlon = trig_sin[0], coslon = trig_cos[0];

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/error.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/registry.hpp"
 #include "models/orbiter/entry_guidance.hpp"
 
 namespace arfds {

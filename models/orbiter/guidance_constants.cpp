@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "engine/error.hpp"
-#include "engine/yaml_cache.hpp"
-#include "engine/yaml_util.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/yaml_cache.hpp"
+#include "engine/kernel/yaml_util.hpp"
 
 namespace arfds::guidance {
 namespace {

@@ -12,9 +12,9 @@
 // NUDCTR is an integer (implicit typing): the roll term is added in real arithmetic to the
 // yaw count and truncated again (004645), which the code reproduces, quirks included.
 #include <cmath>
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 class UpDownCounter final : public Block {
  public:

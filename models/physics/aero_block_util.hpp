@@ -9,9 +9,9 @@
 #include <string>
 #include <utility>
 
-#include "engine/block_setup.hpp"
-#include "engine/context.hpp"
-#include "engine/error.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/context.hpp"
+#include "engine/kernel/error.hpp"
 
 namespace arfds {
 

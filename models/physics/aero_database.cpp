@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "engine/error.hpp"
+#include "engine/kernel/error.hpp"
 #include "models/physics/aero_yaml.hpp"
 
 namespace arfds {

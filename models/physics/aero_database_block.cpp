@@ -7,9 +7,9 @@
 #include <vector>
 #include <memory>
 
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 #include "models/physics/aero_block_util.hpp"
 #include "models/physics/aero_database.hpp"
 

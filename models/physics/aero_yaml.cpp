@@ -1,7 +1,7 @@
 #include "models/physics/aero_yaml.hpp"
 
-#include "engine/error.hpp"
-#include "engine/yaml_cache.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/yaml_cache.hpp"
 
 namespace arfds::aero_yaml {
 

@@ -4,9 +4,9 @@
 // as an input derivative (past-value storage CON1(4,2) = QDOT*RTD, 005770), and
 // taking it from the rigid body's outputs would make the moments feed through
 // the body (an algebraic loop).
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 #include "models/physics/mass_params.hpp"
 #include "models/physics/eom.hpp"
 

@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 #include "models/physics/atmosphere.hpp"
 #include "models/physics/eom.hpp"
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/batch_math.hpp"
+#include "engine/kernel/batch_math.hpp"
 
 namespace arfds::physics {
 
@@ -38,7 +38,7 @@ MassProperties MassProperties::from(double mass, double ex, double ey, double ez
 
 void compute_kinematics(const EarthModel& e, const RigidBodyState& x, double t,
                         const Vec3& wind_const, const WindProfile* profile, Kinematics& k) {
-  // The angles of a pass in three batches of four (engine/batch_math.hpp): sin and cos of
+  // The angles of a pass in three batches of four (engine/kernel/batch_math.hpp): sin and cos of
   // the Euler angles; then GCLAT, RLONI, GAMMA, PSIE from the position and Earth-relative
   // velocity; then ALPHA and BETA from the body-axis air velocity.
   batch_math::Lanes euler{x[kPhi], x[kTheta], x[kPsi], 0.0}, se, ce;

@@ -11,9 +11,9 @@
 //                    geodetic NED and in the geocentric one (down toward the Earth's centre)
 // Ellipsoid and rotation rate are parameters (default WGS-84, the NESC cases' Earth).
 #include <cmath>
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 namespace {
 constexpr double kDtr = M_PI / 180.0;

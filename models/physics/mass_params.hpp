@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/block_setup.hpp"
-#include "engine/context.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/context.hpp"
+#include "engine/kernel/registry.hpp"
 #include "models/physics/eom.hpp"
 
 namespace arfds {

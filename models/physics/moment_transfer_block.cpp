@@ -6,9 +6,9 @@
 // DXCG..DZCG). The offset is vehicle data: parameters, or inputs when the CG moves (a
 // propellant-dependent inertia model). Forces pass through unchanged.
 #include <optional>
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 namespace {
 class MomentTransfer final : public Block {

@@ -2,9 +2,9 @@
 // used (rcs_interference.hpp; listing 003650-003725, 004706-004762). In the listing
 // this code runs at the major pass only (004104 IF(INT-1)540,540,580), so the
 // block is meant for `rate: step`. FUELUSE integrates jets x h once per step.
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 #include "models/physics/aero_block_util.hpp"
 #include "models/physics/rcs_interference.hpp"
 

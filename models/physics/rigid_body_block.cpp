@@ -12,10 +12,10 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/error.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/registry.hpp"
 #include "models/physics/eom.hpp"
 #include "models/physics/initial_conditions.hpp"
 #include "models/physics/mass_params.hpp"

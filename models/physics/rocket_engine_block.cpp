@@ -11,10 +11,10 @@
 #include <optional>
 #include <string>
 #include "blocks/table_nd.hpp"
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/error.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/registry.hpp"
 namespace arfds {
 namespace {
 constexpr double kG0FtS2 = 9.80665 / 0.3048;

@@ -2,9 +2,9 @@
 // stagnation heating rate SHR (viscous_interaction.hpp; listing 001705, 001733-002063).
 // GCL and GCD scale CL and CD before the axial-force increment is formed (001727-001731);
 // wire them to the same run parameters as aero_forces' GCL/GCD.
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 #include "models/physics/aero_block_util.hpp"
 #include "models/physics/aero_vehicle.hpp"
 #include "models/physics/viscous_interaction.hpp"

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <exception>
 
-#include "engine/error.hpp"
+#include "engine/kernel/error.hpp"
 
 namespace arfds::py {
 

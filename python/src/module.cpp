@@ -11,10 +11,10 @@
 #include <optional>
 #include <string>
 
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
-#include "engine/montecarlo/driver.hpp"
-#include "engine/scenario_host.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/host/montecarlo/driver.hpp"
+#include "engine/host/scenario_host.hpp"
 #include "python/src/errors.hpp"
 #include "python/src/run.hpp"
 

@@ -10,7 +10,7 @@
 #include <limits>
 #include <mutex>
 
-#include "engine/error.hpp"
+#include "engine/kernel/error.hpp"
 #include "python/src/errors.hpp"
 
 namespace arfds::py {

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/scenario_run.hpp"
+#include "engine/host/scenario_run.hpp"
 
 namespace arfds::py {
 

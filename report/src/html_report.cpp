@@ -1,6 +1,6 @@
 // report.html: the page template (report/assets/report.html) with the dygraphs
 // library, the page script and the runs' data (JSON) inlined.
-#include "engine/recorder.hpp"
+#include "engine/host/recorder.hpp"
 #include <charconv>
 #include <cmath>
 #include <algorithm>

@@ -3,7 +3,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "engine/recorder.hpp"
+#include "engine/host/recorder.hpp"
 #include "report/src/run_data.hpp"
 
 namespace arfds::report {

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "engine/recorder.hpp"
+#include "engine/host/recorder.hpp"
 #include "report/src/html_util.hpp"
 #include "report/src/images.hpp"
 

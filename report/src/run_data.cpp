@@ -314,7 +314,7 @@ std::string param_text(const RunParam& p) {
   return p.name + " = " + std::string(buf, r.ptr) + (p.unit.empty() || p.unit == "-" || p.unit == "1" ? "" : " " + p.unit);
 }
 
-// steps.f64: rows of doubles, t then one per step channel (engine/scenario_run.hpp),
+// steps.f64: rows of doubles, t then one per step channel (engine/host/scenario_run.hpp),
 // mapped rather than read (no copy of the whole file) and split into columns.
 void load_steps(const fs::path& file, RunData& run) {
   const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);

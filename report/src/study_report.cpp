@@ -11,8 +11,8 @@
 #include <set>
 #include <sstream>
 
-#include "engine/montecarlo/results.hpp"
-#include "engine/recorder.hpp"
+#include "engine/host/montecarlo/results.hpp"
+#include "engine/host/recorder.hpp"
 #include "report/src/assets.hpp"
 #include "report/src/html_util.hpp"
 #include "report/src/images.hpp"

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <string>
 
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using namespace arfds;
 using Catch::Detail::Approx;

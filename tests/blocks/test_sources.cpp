@@ -11,9 +11,9 @@
 #include <unistd.h>
 #include <vector>
 
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using namespace arfds;
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "blocks/table_nd.hpp"
-#include "engine/error.hpp"
+#include "engine/kernel/error.hpp"
 
 using arfds::TableND;
 using Catch::Detail::Approx;

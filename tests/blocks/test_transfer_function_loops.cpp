@@ -7,10 +7,10 @@
 #include <cmath>
 #include <string>
 
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
-#include "engine/load_warnings.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/load_warnings.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using namespace arfds;
 

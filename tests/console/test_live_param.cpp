@@ -1,4 +1,4 @@
-// A run parameter changed between steps (Simulation::set_param_live, engine/live_param.cpp),
+// A run parameter changed between steps (Simulation::set_param_live, engine/kernel/live_param.cpp),
 // checked against closed-form solutions: the change takes effect from the step it is made
 // at, constants a block derived from the parameter at reset are derived again, the state is
 // kept, and what cannot change live is refused with the run unchanged.
@@ -11,10 +11,10 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
-#include "engine/scenario_host.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/host/scenario_host.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using namespace arfds;
 using Catch::Matchers::Contains;

@@ -14,7 +14,7 @@
 #include <functional>
 
 #include "console/session.hpp"
-#include "engine/scenario_host.hpp"
+#include "engine/host/scenario_host.hpp"
 
 using namespace arfds::console;
 namespace fs = std::filesystem;

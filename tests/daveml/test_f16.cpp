@@ -13,9 +13,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "engine/diagram.hpp"
-#include "engine/scenario_host.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/host/scenario_host.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using namespace arfds;
 namespace fs = std::filesystem;

@@ -12,9 +12,9 @@
 #include <unistd.h>
 
 #include "daveml_test_util.hpp"
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using namespace arfds;
 

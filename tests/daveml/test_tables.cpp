@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "daveml/model.hpp"
-#include "engine/error.hpp"
+#include "engine/kernel/error.hpp"
 
 using namespace arfds;
 using daveml::Model;

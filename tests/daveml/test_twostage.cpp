@@ -19,9 +19,9 @@
 
 #include "../physics/csv_reader.hpp"
 #include "daveml/model.hpp"
-#include "engine/diagram.hpp"
-#include "engine/scenario_host.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/host/scenario_host.hpp"
+#include "engine/kernel/simulation.hpp"
 
 namespace fs = std::filesystem;
 

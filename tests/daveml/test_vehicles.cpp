@@ -12,7 +12,7 @@
 #include <string>
 
 #include "daveml_test_util.hpp"
-#include "engine/scenario_host.hpp"
+#include "engine/host/scenario_host.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-// scenarios/arfds.d.lua annotates exactly the functions engine/lua_scenario.cpp registers
+// scenarios/arfds.d.lua annotates exactly the functions engine/host/lua_scenario.cpp registers
 // (open_arfds_api's luaL_Reg tables): a function added without its annotation fails here, as
 // does an annotation of a function that does not exist. Each has a doc line and its
 // parameters annotated.
@@ -65,7 +65,7 @@ Annotated annotated(const std::string& text, const std::string& owner, char sep)
 }  // namespace
 
 TEST_CASE("scenarios/arfds.d.lua annotates every registered scenario API function", "[lua][annotations]") {
-  const std::string source = read_file(src("engine/lua_scenario.cpp"));
+  const std::string source = read_file(src("engine/host/lua_scenario.cpp"));
   const std::string ann = read_file(src("scenarios/arfds.d.lua"));
   REQUIRE(!source.empty());
   REQUIRE(!ann.empty());
@@ -92,7 +92,7 @@ TEST_CASE("scenarios/arfds.d.lua annotates every registered scenario API functio
 }
 
 TEST_CASE("the annotation check notices a missing annotation", "[lua][annotations]") {
-  const std::string source = read_file(src("engine/lua_scenario.cpp"));
+  const std::string source = read_file(src("engine/host/lua_scenario.cpp"));
   std::string ann = read_file(src("scenarios/arfds.d.lua"));
   const auto at = ann.find("function Run:hold() end");
   REQUIRE(at != std::string::npos);

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <vector>
 
-#include "engine/batch_math.hpp"
+#include "engine/kernel/batch_math.hpp"
 
 using namespace arfds;
 using batch_math::Lanes;

@@ -2,9 +2,9 @@
 #pragma once
 #include <cmath>
 
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 
 namespace arfds::test {
 

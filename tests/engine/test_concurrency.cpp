@@ -5,8 +5,8 @@
 #include <thread>
 #include <vector>
 
-#include "engine/diagram.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using namespace arfds;
 

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "blocks/table_nd.hpp"
-#include "engine/diagram.hpp"
+#include "engine/kernel/diagram.hpp"
 #include "test_hostile_isolate.hpp"
 
 using arfds::Diagram;

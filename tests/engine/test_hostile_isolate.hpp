@@ -16,7 +16,7 @@
 #include <string>
 #include <thread>
 
-#include "engine/error.hpp"
+#include "engine/kernel/error.hpp"
 
 namespace arfds::hostile {
 

@@ -1,4 +1,4 @@
-// The input cache (engine/input_cache.hpp): a cached YAML tree is the tree yaml-cpp parses,
+// The input cache (engine/kernel/input_cache.hpp): a cached YAML tree is the tree yaml-cpp parses,
 // mark for mark; an entry is used only for the exact bytes it was made from; a damaged,
 // foreign or stale entry is ignored and rewritten; and the orbiter flies bit for bit the
 // same with the cache off, cold, warm and damaged.
@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "blocks/table_nd.hpp"
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
-#include "engine/input_cache.hpp"
-#include "engine/simulation.hpp"
-#include "engine/yaml_cache.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/input_cache.hpp"
+#include "engine/kernel/simulation.hpp"
+#include "engine/kernel/yaml_cache.hpp"
 
 using namespace arfds;
 namespace fs = std::filesystem;

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "engine/diagram.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using namespace arfds;
 

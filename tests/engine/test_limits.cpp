@@ -14,10 +14,10 @@
 #include <string>
 
 #include "blocks/table_nd.hpp"
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
-#include "engine/input_file.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/input_file.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using namespace arfds;
 

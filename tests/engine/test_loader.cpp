@@ -7,11 +7,11 @@
 #include <map>
 #include <string>
 
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/diagram.hpp"
-#include "engine/registry.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/registry.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using namespace arfds;
 using Catch::Contains;

@@ -1,4 +1,4 @@
-// Every lowered operation (engine/lowered.hpp): a diagram with one block of each lowerable
+// Every lowered operation (engine/kernel/lowered.hpp): a diagram with one block of each lowerable
 // type, fed by signals that cross zero, equality and the limits during the run. Checked
 // three ways: the planned run (its lowered blocks run as interpreted tapes) equals the run
 // as drawn (one output() call per block) bit for bit at every step; every such block is on
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/compiled_tapes.hpp"
-#include "engine/diagram.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/compiled_tapes.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using namespace arfds;
 

@@ -7,8 +7,8 @@
 #include <new>
 
 #include "../common/alloc_counter.hpp"
-#include "engine/diagram.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using arfds::test::g_allocs;
 using arfds::test::g_counting;

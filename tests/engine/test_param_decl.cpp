@@ -10,11 +10,11 @@
 #include <string>
 #include <variant>
 
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/diagram.hpp"
-#include "engine/registry.hpp"
-#include "engine/yaml_util.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/registry.hpp"
+#include "engine/kernel/yaml_util.hpp"
 
 using namespace arfds;
 using Catch::Contains;

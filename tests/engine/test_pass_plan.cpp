@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/diagram.hpp"
-#include "engine/registry.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/registry.hpp"
+#include "engine/kernel/simulation.hpp"
 
 namespace arfds::test {
 namespace {
@@ -227,7 +227,7 @@ TEST_CASE("minor passes run only what the stage derivatives read, and Anything b
 namespace {
 // Four chains clock -> gain -> limiter -> gain, declared chain by chain, then a sum and an
 // integrator: 18 runs of one class in declaration order. Grouped by class (group_by_class in
-// engine/simulation.cpp) the major pass needs six, the fewest its dependencies allow: the
+// engine/kernel/simulation.cpp) the major pass needs six, the fewest its dependencies allow: the
 // clocks, the first gains, the limiters, the second gains, the sum, the integrator. The
 // gains of one chain cannot share a run (the second reads the limiter that reads the first).
 const char* kChains = R"(

@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-#include "engine/diagram.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using namespace arfds;
 

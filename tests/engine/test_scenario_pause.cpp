@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
-#include "engine/scenario_run.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/host/scenario_run.hpp"
 
 using namespace arfds;
 namespace fs = std::filesystem;

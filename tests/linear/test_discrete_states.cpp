@@ -1,5 +1,5 @@
 // The sampled linear model of a second-order convolution block (its x(t_k) and stored input
-// terms as discrete states, engine/discrete_state.hpp) against the block's own transfer
+// terms as discrete states, engine/kernel/discrete_state.hpp) against the block's own transfer
 // function K/(s^2 + D s + E) by its zero-order-hold equivalent (the convolution with one
 // Taylor term holds u over the step, appendix D): frequency response and poles. And the
 // held blocks that a linear model names.

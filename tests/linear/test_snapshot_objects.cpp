@@ -7,9 +7,9 @@
 #include <memory>
 #include <string>
 
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 #include "linear/linearize.hpp"
 
 using namespace arfds;

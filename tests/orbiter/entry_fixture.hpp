@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/diagram.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/simulation.hpp"
 
 namespace arfds::test {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <utility>
 
-#include "engine/diagram.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/simulation.hpp"
 
 namespace arfds::autopilot_test {
 

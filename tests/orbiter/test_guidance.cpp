@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/simulation.hpp"
 #include "models/orbiter/entry_guidance.hpp"
 
 using namespace arfds;

@@ -1,6 +1,6 @@
 // The whole orbiter (guidance, the autopilot figures, aerodynamics, equations of motion)
 // flown with the pass plan (fixed blocks once, minor-pass skips, common subexpressions:
-// engine/simulation.cpp plan_passes) and as drawn (every block on every pass): every
+// engine/kernel/simulation.cpp plan_passes) and as drawn (every block on every pass): every
 // signal and state agrees bit for bit at every step, under RK2 and RK4. The first 400 s
 // cover the constant-attitude, heat-rate and equilibrium-glide phases and the first
 // bank reversal.

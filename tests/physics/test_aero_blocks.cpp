@@ -9,9 +9,9 @@
 #include <string>
 
 #include "../common/alloc_counter.hpp"  // the one file of test_physics that counts operator new
-#include "engine/diagram.hpp"
-#include "engine/simulation.hpp"
-#include "engine/block.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/simulation.hpp"
+#include "engine/kernel/block.hpp"
 #include "models/physics/aero_database.hpp"
 #include "models/physics/aero_forces.hpp"
 

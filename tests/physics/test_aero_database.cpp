@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/error.hpp"
+#include "engine/kernel/error.hpp"
 #include "models/physics/aero_database.hpp"
 
 using namespace arfds;

@@ -28,7 +28,7 @@ TEST_CASE("EOM at the Euler singularity: |cos theta| floored at 1e-10 as a divis
   CHECK(k.psi_dot == qs_rc / 1e-10);
   CHECK(std::isfinite(k.phi_dot));
   // Away from it the guard is the identity: tan is sin/cos (sin and cos from the batched
-  // trigonometry, engine/batch_math.hpp, a few ulp from libm's).
+  // trigonometry, engine/kernel/batch_math.hpp, a few ulp from libm's).
   x[kTheta] = 0.3;
   compute_kinematics(e, x, 0.0, {}, nullptr, k);
   CHECK(k.tan_theta == k.sin_theta / k.cos_theta);

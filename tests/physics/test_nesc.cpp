@@ -15,7 +15,7 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/scenario_host.hpp"
+#include "engine/host/scenario_host.hpp"
 
 namespace fs = std::filesystem;
 

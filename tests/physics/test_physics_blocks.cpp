@@ -11,10 +11,10 @@
 #include <fstream>
 #include <numbers>
 
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
 #include "models/physics/earth.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/simulation.hpp"
 #include "models/physics/atmosphere.hpp"
 #include "models/physics/initial_conditions.hpp"
 #include "rk4_driver.hpp"

@@ -1,9 +1,9 @@
 // Toy blocks for the scenario tests (the engine tests' fixture pattern, with
 // their own type names): known closed-form signals, so stop crossings and
 // recorded rows can be checked against hand calculations.
-#include "engine/block.hpp"
-#include "engine/block_setup.hpp"
-#include "engine/registry.hpp"
+#include "engine/kernel/block.hpp"
+#include "engine/kernel/block_setup.hpp"
+#include "engine/kernel/registry.hpp"
 
 namespace arfds::scenario_test {
 

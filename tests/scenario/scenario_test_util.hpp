@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/scenario_host.hpp"
+#include "engine/host/scenario_host.hpp"
 
 namespace arfds::scenario_test {
 

@@ -6,8 +6,8 @@
 
 #include <cstdlib>
 
-#include "engine/registry.hpp"
-#include "engine/scenario_dot.hpp"
+#include "engine/kernel/registry.hpp"
+#include "engine/host/scenario_dot.hpp"
 #include "json_read.hpp"
 #include "scenario_test_util.hpp"
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "engine/diagram.hpp"
+#include "engine/kernel/diagram.hpp"
 #include "json_read.hpp"
 #include "scenario_test_util.hpp"
 

@@ -13,9 +13,9 @@
 #include <cstdlib>
 #include <thread>
 
-#include "engine/diagram.hpp"
-#include "engine/montecarlo/distribution.hpp"
-#include "engine/scenario_run.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/host/montecarlo/distribution.hpp"
+#include "engine/host/scenario_run.hpp"
 #include "montecarlo_test_util.hpp"
 #include "scenario_test_util.hpp"
 

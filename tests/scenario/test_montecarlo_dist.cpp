@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/montecarlo/distribution.hpp"
-#include "engine/montecarlo/results.hpp"
+#include "engine/host/montecarlo/distribution.hpp"
+#include "engine/host/montecarlo/results.hpp"
 
 using namespace arfds::mc;
 

@@ -16,7 +16,7 @@
 #include <fstream>
 #include <map>
 
-#include "engine/diagram.hpp"
+#include "engine/kernel/diagram.hpp"
 #include "json_read.hpp"
 #include "failing_study.hpp"
 #include "montecarlo_test_util.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/recorder.hpp"
+#include "engine/host/recorder.hpp"
 #include "json_read.hpp"
 #include "scenario_test_util.hpp"
 

@@ -4,7 +4,7 @@
 // with the default options, and its parameters keep their values.
 #include <catch2/catch.hpp>
 
-#include "engine/diagram.hpp"
+#include "engine/kernel/diagram.hpp"
 #include "json_read.hpp"
 #include "scenario_test_util.hpp"
 

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/montecarlo/driver.hpp"
+#include "engine/host/montecarlo/driver.hpp"
 #include "montecarlo_test_util.hpp"
 #include "scenario_test_util.hpp"
 

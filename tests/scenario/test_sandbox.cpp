@@ -4,7 +4,7 @@
 
 #include <lua.hpp>
 
-#include "engine/lua_sandbox.hpp"
+#include "engine/host/lua_sandbox.hpp"
 #include "json_read.hpp"
 #include "scenario_test_util.hpp"
 

@@ -13,9 +13,9 @@
 #include <unistd.h>
 #include <vector>
 
-#include "engine/diagram.hpp"
-#include "engine/montecarlo/driver.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/host/montecarlo/driver.hpp"
+#include "engine/kernel/simulation.hpp"
 
 using namespace arfds;
 namespace fs = std::filesystem;

@@ -2,16 +2,16 @@
 // generator for compiled tapes (cmake/codegen.cmake writes the orbiter's at build time).
 // It links the engine and the block layers but no generated file, so it can always be
 // built, whatever the opcodes or the diagrams became; it plans and writes what
-// `arfds codegen` does (engine/compiled_tapes.hpp).
+// `arfds codegen` does (engine/kernel/compiled_tapes.hpp).
 #include <cstdlib>
 #include <iostream>
 #include <string>
 
-#include "engine/compiled_tapes.hpp"
-#include "engine/diagram.hpp"
-#include "engine/error.hpp"
-#include "engine/recorder.hpp"
-#include "engine/simulation.hpp"
+#include "engine/kernel/compiled_tapes.hpp"
+#include "engine/kernel/diagram.hpp"
+#include "engine/kernel/error.hpp"
+#include "engine/host/recorder.hpp"
+#include "engine/kernel/simulation.hpp"
 
 int main(int argc, char** argv) {
   std::string diagram, out;

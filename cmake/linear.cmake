@@ -2,7 +2,8 @@
 # linear/ (on top of the engine); the commands `arfds linearize`, `arfds margins` and
 # `arfds trim` are apps/cmd_linear.cpp; the tests tests/linear/, CTest label `linear`.
 arfds_library(arfds_linear linear)
-target_link_libraries(arfds_linear PUBLIC arfds_kernel Eigen3::Eigen)
+# The Lua bindings (linear/lua_linear.cpp: model:trim, model:linearize) use the host.
+target_link_libraries(arfds_linear PUBLIC arfds_kernel arfds_host Eigen3::Eigen)
 target_link_libraries(arfds PRIVATE arfds_linear)
 file(GLOB _linear_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/linear/*.cpp)
 if(_linear_tests)

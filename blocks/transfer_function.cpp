@@ -13,7 +13,7 @@
 #include "engine/kernel/block.hpp"
 #include "engine/kernel/block_setup.hpp"
 #include "engine/kernel/load_warnings.hpp"
-#include "engine/host/recorder.hpp"
+#include "engine/kernel/format_double.hpp"
 #include "engine/kernel/registry.hpp"
 namespace arfds {
 class TransferFunction final : public Block {

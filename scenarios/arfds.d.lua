@@ -202,6 +202,11 @@ function Run:stop(reason) end
 ---@param options arfds.RecordOptions
 function Run:record(options) end
 
+---Write record.csv rows, steps.f64 rows and events only at times after t (s): a recording
+---begun during the run (the console's replay of a take recorded from HOLD or OPERATE).
+---@param t number
+function Run:record_after(t) end
+
 ---Options of `run:report{margins = {...}}` (docs/linear.md): loop margins along this run's
 ---trajectory, written to its folder and shown in its report.html. Call after `run:go`.
 ---@class arfds.MarginsOptions

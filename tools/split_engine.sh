@@ -20,7 +20,7 @@ build_info.hpp compiled_tapes.cpp compiled_tapes.hpp context.hpp diagram.hpp dia
 diagram_builder.hpp did_you_mean.hpp discrete_state.hpp error.hpp input_cache.cpp input_cache.hpp
 input_file.hpp lowered.hpp param_doc.cpp param_doc.hpp params.hpp pass_plan.cpp registry.cpp
 registry.hpp signal.hpp simulation.cpp simulation.hpp units.cpp units.hpp yaml_cache.cpp
-yaml_cache.hpp yaml_util.hpp load_warnings.cpp load_warnings.hpp live_param.cpp"
+yaml_cache.hpp yaml_util.hpp load_warnings.cpp load_warnings.hpp live_param.cpp format_double.cpp format_double.hpp"
 HOST="lua_sandbox.cpp lua_sandbox.hpp lua_scenario.cpp lua_scenario.hpp recorder.cpp recorder.hpp
 scenario_dot.cpp scenario_dot.hpp scenario_host.cpp scenario_host.hpp scenario_run.cpp
 scenario_run.hpp"

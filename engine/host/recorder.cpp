@@ -80,18 +80,6 @@ std::string quote(const std::string& s) {
 std::string number(double v) { return std::isfinite(v) ? format_double(v) : "null"; }
 }  // namespace json
 
-std::string format_double(double v) {
-  std::string s;
-  append_double(s, v);
-  return s;
-}
-
-void append_double(std::string& out, double v) {
-  char b[32];
-  const auto r = std::to_chars(b, b + sizeof b, v, std::chars_format::general, 17);
-  out.append(b, static_cast<std::size_t>(r.ptr - b));  // 24 characters at most: never fails
-}
-
 // ---- AtomicFile -------------------------------------------------------------
 
 AtomicFile::AtomicFile(std::filesystem::path final_path) : final_(std::move(final_path)) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include "engine/kernel/format_double.hpp"
 
 namespace arfds {
 
@@ -21,12 +22,7 @@ std::string quote(const std::string& s);
 std::string number(double v);
 }  // namespace json
 
-// "%.17g": the shortest printf format that round-trips every double, so the
-// same run gives bit-identical files.
-std::string format_double(double v);
-// Appends v as printf's "%.17g" writes it (the same characters), through std::to_chars,
-// about 3x faster than snprintf in the recorder, which writes every value this way.
-void append_double(std::string& out, double v);
+// format_double, append_double: engine/kernel/format_double.hpp (included above).
 
 // Bytes a script (or one Monte Carlo case) may write into its output folder, counted by
 // every AtomicFile::write and the sandbox's io writes on the thread that set it

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "engine/kernel/error.hpp"
-#include "engine/host/recorder.hpp"
+#include "engine/kernel/format_double.hpp"
 #include "engine/kernel/simulation.hpp"
 
 namespace arfds {

@@ -191,8 +191,8 @@ def test_set_get_and_errors(growth):
     with pytest.raises(ValueError, match="finite"):
         run.stop_when("s", signal="x", below=float("nan"))
     run.reset()
-    with pytest.raises(arfds.ScenarioError, match="before the run starts"):
-        run.set("K", 1.0)
+    run.set("K", 1.0)  # read on every pass: it changes live (docs/scenarios.md, run:set)
+    assert run.get("K") == 1.0
 
 
 def test_python_exception_in_a_command_propagates(growth):

@@ -1,73 +1,22 @@
-// Run output files: the CSV time history of chosen signals, the event log
-// (JSON lines) and the run manifest (JSON). Every file is written to a
-// temporary name beside its final name and renamed into place by commit(), so
-// an error never leaves a half-written file; rows stream to disk, so memory
-// stays flat however long the run.
+// Run output files: the CSV time history of chosen signals and the event log (JSON lines),
+// with the schedule on which rows are due. Rows stream to disk through AtomicFile
+// (output_file.hpp), so memory stays flat however long the run and an error never leaves a
+// half-written file. The manifest is manifest.hpp, JSON text json_text.hpp.
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
+
+// The recorder's parts, included here for the files that use the recorder as a whole.
+#include "engine/host/json_text.hpp"
+#include "engine/host/manifest.hpp"
+#include "engine/host/output_file.hpp"
 #include "engine/kernel/format_double.hpp"
 
 namespace arfds {
-
-namespace json {
-// A JSON string literal (with quotes) for UTF-8 text.
-std::string quote(const std::string& s);
-// A JSON number: %.17g (round-trips a double); non-finite values become null.
-std::string number(double v);
-}  // namespace json
-
-// format_double, append_double: engine/kernel/format_double.hpp (included above).
-
-// Bytes a script (or one Monte Carlo case) may write into its output folder, counted by
-// every AtomicFile::write and the sandbox's io writes on the thread that set it
-// (OutputBudgetScope). Past the limit the write throws RunError(output_limit_message).
-struct OutputBudget {
-  std::uint64_t limit = 0;  // 0 = none
-  std::uint64_t used = 0;
-  void charge(std::size_t n);  // throws RunError past the limit
-};
-OutputBudget* current_output_budget();
-std::string output_limit_message(std::uint64_t limit);
-class OutputBudgetScope {
- public:
-  explicit OutputBudgetScope(OutputBudget* b);
-  ~OutputBudgetScope();
-  OutputBudgetScope(const OutputBudgetScope&) = delete;
-  OutputBudgetScope& operator=(const OutputBudgetScope&) = delete;
-
- private:
-  OutputBudget* prev_;
-};
-
-// A file written under `<final>.partial` and renamed to `<final>` by commit().
-// Destroyed without commit(), it removes the partial file.
-class AtomicFile {
- public:
-  AtomicFile() = default;
-  explicit AtomicFile(std::filesystem::path final_path);
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-  AtomicFile(AtomicFile&& o) noexcept { *this = std::move(o); }
-  AtomicFile& operator=(AtomicFile&& o) noexcept;
-  ~AtomicFile() { abandon(); }
-
-  bool is_open() const { return f_ != nullptr; }
-  void write(const char* data, std::size_t n);
-  void write(const std::string& s) { write(s.data(), s.size()); }
-  void commit();   // flush, close, rename into place; throws RunError on I/O failure
-  void abandon();  // close and remove the partial file
-  const std::filesystem::path& path() const { return final_; }
-
- private:
-  std::FILE* f_ = nullptr;
-  std::filesystem::path final_, partial_;
-};
 
 // When a row is due: the listing's RECORD test (006113-006124): every step
 // while T <= CNGRATE, then when T is within `tol` of a multiple of OFTEN
@@ -123,37 +72,5 @@ class EventLog {
   AtomicFile file_;
   std::int64_t count_ = 0;
 };
-
-// What a run was made from, to reproduce it.
-struct Manifest {
-  std::string scenario_file;
-  std::uint64_t scenario_fnv1a = 0;  // FNV-1a 64 of the scenario file's bytes (0 = none)
-  std::string diagram_file;
-  std::string diagram_name;
-  std::string run_name;
-  struct Param {
-    std::string name;
-    double value;
-    std::string unit, meaning;
-    bool changed;  // differs from the diagram's default
-  };
-  std::vector<Param> params;
-  std::vector<std::pair<std::string, std::string>> options;  // run options, as JSON values
-  // The pass plan the run flew (Simulation::PlanStats), as JSON values; empty = not written.
-  std::vector<std::pair<std::string, std::string>> plan;
-  std::vector<std::string> recorded_signals;
-  std::vector<std::string> recorded_columns;  // record{columns=}: CSV headers ("" = none given)
-  std::string recorded_time_column;           // record{time_column=} ("" = none given)
-  std::string result_json;  // the run's result, a JSON object ("" = none)
-  std::string fault;        // the NumericalFault that stopped the run ("" = none)
-  std::string table_clamps_json;  // a JSON array of Findings ("" = none found)
-  // More top-level members, each "key": JSON value (e.g. "step_record", "report").
-  std::vector<std::pair<std::string, std::string>> extra;
-};
-// Writes `manifest.json` atomically; adds engine version, UTC date, platform.
-void write_manifest(const std::filesystem::path& file, const Manifest& m);
-std::string platform_string();
-std::string utc_date_string();
-std::uint64_t fnv1a_file(const std::filesystem::path& file);
 
 }  // namespace arfds

@@ -1,0 +1,81 @@
+#include "engine/host/output_file.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "engine/kernel/error.hpp"
+
+namespace arfds {
+
+// ---- AtomicFile -------------------------------------------------------------
+
+AtomicFile::AtomicFile(std::filesystem::path final_path) : final_(std::move(final_path)) {
+  partial_ = final_;
+  partial_ += ".partial";
+  f_ = std::fopen(partial_.c_str(), "wb");
+  if (!f_)
+    throw RunError("cannot write '" + partial_.string() + "': " + std::strerror(errno));
+}
+
+AtomicFile& AtomicFile::operator=(AtomicFile&& o) noexcept {
+  if (this != &o) {
+    abandon();
+    f_ = std::exchange(o.f_, nullptr);
+    final_ = std::move(o.final_);
+    partial_ = std::move(o.partial_);
+  }
+  return *this;
+}
+
+namespace {
+thread_local OutputBudget* t_output_budget = nullptr;
+}
+
+void OutputBudget::charge(std::size_t n) {
+  if (limit > 0 && (n > limit || used > limit - n)) throw RunError(output_limit_message(limit));
+  used += n;
+}
+
+OutputBudget* current_output_budget() { return t_output_budget; }
+
+std::string output_limit_message(std::uint64_t limit) {
+  return "output limit of " + std::to_string(limit >> 20) + " MB reached (" + std::to_string(limit) +
+         " bytes written into the output folder; raise it with --output-limit MB, 0 = none)";
+}
+
+OutputBudgetScope::OutputBudgetScope(OutputBudget* b) : prev_(t_output_budget) { t_output_budget = b; }
+OutputBudgetScope::~OutputBudgetScope() { t_output_budget = prev_; }
+
+void AtomicFile::write(const char* data, std::size_t n) {
+  if (!f_) throw RunError("write to a closed output file '" + final_.string() + "'");
+  if (t_output_budget) t_output_budget->charge(n);
+  if (std::fwrite(data, 1, n, f_) != n)
+    throw RunError("cannot write '" + partial_.string() + "': " + std::strerror(errno));
+}
+
+void AtomicFile::commit() {
+  if (!f_) return;
+  // A full disk shows at the flush or the close: either failing, the file is removed.
+  bool ok = std::fflush(f_) == 0;
+  int err = ok ? 0 : errno;
+  if (std::fclose(f_) != 0 && ok) ok = false, err = errno;
+  f_ = nullptr;
+  std::error_code ec;
+  if (ok) std::filesystem::rename(partial_, final_, ec);
+  if (!ok || ec) {
+    std::filesystem::remove(partial_, ec);
+    throw RunError("cannot finish '" + final_.string() + "': " + (ok ? ec.message() : std::string(std::strerror(err))));
+  }
+}
+
+void AtomicFile::abandon() {
+  if (!f_) return;
+  std::fclose(f_);
+  f_ = nullptr;
+  std::error_code ec;
+  std::filesystem::remove(partial_, ec);
+}
+
+}  // namespace arfds

@@ -308,14 +308,8 @@ int cmd_margins(int argc, char** argv) {
       if (qbar < min_qbar) continue;
       ++points;
       for (const auto& b : breaks) {
-        const LinearModel m = linearize_discrete(op, {b}, {b}, lo);
-        MarginRow r;
-        r.t_s = op.time();
-        r.mach = op.sim().signal(mid);
-        r.qbar_psf = qbar;
-        r.loop = b;
-        r.m = loop_margins(m, 0, 0, 1e-3, 1e3, 400);
-        r.warnings = m.warnings.size();
+        LinearModel m;
+        MarginRow r = margin_row(op, b, lo, qbar, mid, &m);
         if (!r.m.active)
           std::printf("t = %8.2f s  M %6.3f  qbar %8.2f psf  %-32s inactive (zero loop gain: a dead band or a regime off)\n", r.t_s,
                       r.mach, r.qbar_psf, b.c_str());

@@ -374,14 +374,8 @@ void lua_run_margins(lua_State* L, int t, const std::shared_ptr<const Diagram>& 
       const double qbar = op.sim().signal(qid);
       if (qbar < min_qbar) continue;
       for (const auto& b : breaks) {
-        const LinearModel m = linearize_discrete(op, {b}, {b}, lo);
-        MarginRow r;
-        r.t_s = op.time();
-        r.mach = op.sim().signal(mid);
-        r.qbar_psf = qbar;
-        r.loop = b;
-        r.m = loop_margins(m, 0, 0, 1e-3, 1e3, 400);
-        r.warnings = m.warnings.size();
+        LinearModel m;
+        MarginRow r = margin_row(op, b, lo, qbar, mid, &m);
         for (double tb : bode_at)
           if (std::fabs(tb - r.t_s) <= 0.5 * every) {
             write_bode_files(dir, m, b, r.t_s);

@@ -1,13 +1,31 @@
 #include "linear/output.hpp"
 
+#include "linear/operating_point.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
 
 namespace arfds::linear {
+
+MarginRow margin_row(OperatingPoint& op, const std::string& loop, const LinearizeOptions& lo, double qbar_psf,
+                     std::uint32_t mach_signal, LinearModel* model) {
+  LinearModel m = linearize_discrete(op, {loop}, {loop}, lo);
+  MarginRow r;
+  r.t_s = op.time();
+  r.mach = op.sim().signal(mach_signal);
+  r.qbar_psf = qbar_psf;
+  r.loop = loop;
+  r.m = loop_margins(m, 0, 0, 1e-3, 1e3, 400);
+  r.warnings = m.warnings.size();
+  if (model) *model = std::move(m);
+  return r;
+}
+
 
 namespace {
 std::string g17(double v) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "linear/analysis.hpp"
+#include "linear/linearize.hpp"
 
 namespace arfds::linear {
 
@@ -22,6 +23,11 @@ struct MarginRow {
   Margins m;
   std::size_t warnings = 0;
 };
+// One loop's margins at the operating point's current time: the loop broken at `loop`,
+// linearised as sampled (`lo`), its margins over 1e-3..1e3 rad/s (`arfds margins` and
+// run:report{margins}). `model`, when given, receives the loop's linear model (for Bode charts).
+MarginRow margin_row(OperatingPoint& op, const std::string& loop, const LinearizeOptions& lo, double qbar_psf,
+                     std::uint32_t mach_signal, LinearModel* model = nullptr);
 std::string margins_csv(const std::vector<MarginRow>& rows);
 std::string margins_json(const std::vector<MarginRow>& rows);
 // Gain margin (dB) and phase margin (deg) against time, one line per loop.

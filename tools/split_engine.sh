@@ -8,7 +8,7 @@
 #      every tracked text file;
 #   3. replaces the one arfds_engine target by arfds_kernel and arfds_host in the CMake
 #      files (Lua linked by the host only, Eigen by the layers that use it).
-# Idempotent: run it again after merging branches that still add or include engine/xxx.hpp,
+# Idempotent: run it again after merging branches that still add or include engine/NAME.hpp,
 # and it moves and rewrites only what is left. Run from anywhere inside the repository:
 #   tools/split_engine.sh            (then: git add -A; git commit)
 # The `layering` test (cmake/layering.cmake) then fails on any include from kernel to host.

@@ -6,7 +6,7 @@
 // has the repository's scenarios/ and models/ (symbolic links); each must exit 0.
 //
 // What is not run, and why:
-// - synopses: a command with [options], <placeholders>, "..." or " | ", or a word in capitals
+// - synopses: a command with [options], <names in angle brackets>, "..." or " | ", or a word in capitals
 //   other than DIR and OUT (SCENARIO.lua, FILE.yaml, N): they describe, they do not show;
 // - inline spans that name no file of the repository (`arfds run --no-plot` names an option);
 // - the few commands in kSkipped, each with its reason.

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <string>
 
+#include "apps/heap_pages.hpp"
 #include "apps/check_watch.hpp"
 #include "apps/commands.hpp"
 #include "engine/kernel/build_info.hpp"
@@ -517,6 +518,7 @@ void print_main_help(std::ostream& o) {
 }
 
 int main(int argc, char** argv) {
+  arfds::use_large_heap_pages();
   if (argc < 2) {
     std::cerr << "arfds: no command\n\n";
     print_main_help(std::cerr);

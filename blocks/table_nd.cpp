@@ -102,14 +102,7 @@ TableND TableND::load_csv(const std::string& path) {
                            std::to_string(kMaxInputFileBytes));
   }
   std::string text;
-  {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) fail_at(path, 0, "cannot open table file");
-    std::ostringstream all;
-    all << file.rdbuf();  // block reads, not a character at a time
-    if (file.bad()) fail_at(path, 0, "cannot read table file");
-    text = std::move(all).str();
-  }
+  if (!input_cache::read_whole_file(path, text, kMaxInputFileBytes)) fail_at(path, 0, "cannot read table file");
   TableND t;
   if (auto payload = input_cache::find(kCacheKind, text); payload && t.from_cache_payload(*payload)) {
     t.file_ = path;

@@ -140,6 +140,8 @@ void Session::run_take() {
   steps_to_go_ = 0;
   anchored_ = false;
   overruns_ = 0;
+  overruns_unnoted_ = 0;
+  worst_unnoted_ms_ = 0;
   late_ = 0;
   operate_s_ = 0;
   operate_cpu_s_ = 0;
@@ -312,7 +314,10 @@ void Session::between_steps(ScenarioRun& run) {
                                                  std::chrono::duration<double>((run.time() - anchor_t_) / speed_));
         const auto frame = std::chrono::duration_cast<Clock::duration>(
             std::chrono::duration<double>(run.sim().context().h / speed_));
-        if (now > deadline + frame) ++overruns_;
+        if (now > deadline + frame) {
+          ++overruns_;
+          note_overrun(run, std::chrono::duration<double, std::milli>(now - deadline).count());
+        }
         if (now > deadline + std::chrono::milliseconds(1))
           ++late_;
         else
@@ -500,6 +505,32 @@ void Session::operate_clock(bool on) {
   operating_ = on;
   operate_since_ = now;
   operate_cpu_since_ = cpu;
+}
+
+// An overrun is typed out (stderr, with the UTC time, to set beside the machine's own
+// record) and logged on the page, as the listing's operator would want to know of it; at
+// most one note a second (at x200 on a loaded machine they come by the hundred), which
+// counts those since the last and gives the worst.
+void Session::note_overrun(const ScenarioRun& run, double late_ms) {
+  ++overruns_unnoted_;
+  worst_unnoted_ms_ = std::max(worst_unnoted_ms_, late_ms);
+  const auto now = Clock::now();
+  if (now < next_overrun_note_) return;
+  next_overrun_note_ = now + std::chrono::seconds(1);
+  std::string what = "overrun: step " + std::to_string(run.sim().steps_taken()) + " began " +
+                     num(std::round(late_ms * 10) / 10) + " ms after its deadline";
+  if (overruns_unnoted_ > 1)
+    what += " (" + std::to_string(overruns_unnoted_) + " overruns since the last note, the worst " +
+            num(std::round(worst_unnoted_ms_ * 10) / 10) + " ms late)";
+  overruns_unnoted_ = 0;
+  worst_unnoted_ms_ = 0;
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  tm utc{};
+  gmtime_r(&ts.tv_sec, &utc);
+  std::fprintf(stderr, "arfds console: %02d:%02d:%02d.%03ldZ t = %.3f s: %s\n", utc.tm_hour, utc.tm_min, utc.tm_sec,
+               ts.tv_nsec / 1000000L, run.time(), what.c_str());
+  add_log(Change{run.time(), run.sim().steps_taken(), run.name(), "note", "", 0, 0, false, false, what});
 }
 
 void Session::add_log(Change c) {

@@ -9,6 +9,7 @@
 
 #include "engine/kernel/block_setup.hpp"
 #include "engine/kernel/did_you_mean.hpp"
+#include "engine/kernel/input_cache.hpp"
 #include "engine/kernel/input_file.hpp"
 #include "engine/kernel/registry.hpp"
 #include "engine/kernel/yaml_cache.hpp"
@@ -70,13 +71,12 @@ YAML::Node parse_yaml_file(const std::filesystem::path& file) {
     throw LoadError({file.string(), 0, 0}, "",
                     "YAML file is " + std::to_string(size) + " bytes; the limit is " +
                         std::to_string(kMaxFileBytes));
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw LoadError({file.string(), 0, 0}, "", "cannot open YAML file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string text;
+  if (!input_cache::read_whole_file(file, text, kMaxFileBytes))
+    throw LoadError({file.string(), 0, 0}, "", "cannot read YAML file");
   try {
     // The duplicate-key walk depends on the bytes alone: a tree from the cache passed it.
-    return load_yaml_cached_checked(ss.str(), [&](const YAML::Node& root) { refuse_duplicate_keys(root, file.string()); });
+    return load_yaml_cached_checked(text, [&](const YAML::Node& root) { refuse_duplicate_keys(root, file.string()); });
   } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is "bad file"
     throw LoadError({file.string(), e.mark.line + 1, e.mark.column + 1}, "", nesting_message(e));
   } catch (const YAML::Exception& e) {
@@ -129,6 +129,12 @@ const YAML::Node& DiagramBuilder::parsed(const std::filesystem::path& file) {
   return it->second;
 }
 
+const std::string& DiagramBuilder::canonical(const std::filesystem::path& file) {
+  auto [it, fresh] = canonical_.try_emplace(file.string());
+  if (fresh) it->second = std::filesystem::weakly_canonical(file).string();
+  return it->second;
+}
+
 std::shared_ptr<Diagram> DiagramBuilder::build_file(const std::filesystem::path& file) {
   const YAML::Node root = parse_yaml_file(file);
   run(root, file.string());
@@ -175,7 +181,7 @@ void DiagramBuilder::run(const YAML::Node& root, const std::string& file) {
       for (const auto& dp : declared_params_) d_->params_.declare(dp.info);
     }
     if (m == Mode::Discover) scopes_.push_back(Scope{"", -1, file, std::nullopt});
-    std::vector<std::string> stack{std::filesystem::weakly_canonical(file).string()};
+    std::vector<std::string> stack{canonical(file)};
     walk(root, file, 0, 0, stack);
   }
   if (!errors_.empty()) throw LoadErrors(errors_);
@@ -365,7 +371,7 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
              "more than " + std::to_string(kMaxSubsystemInstances) + " subsystem instances in the expanded diagram");
       if (depth + 1 > kMaxIncludeDepth)
         fail(sn, file, prefix + nm, "subsystems nested deeper than " + std::to_string(kMaxIncludeDepth));
-      const std::string canon = std::filesystem::weakly_canonical(sub_path).string();
+      const std::string canon = canonical(sub_path);
       if (std::find(file_stack.begin(), file_stack.end(), canon) != file_stack.end())
         fail(sn["file"], file, prefix + nm, "subsystem file includes itself: " + sub_path.string());
       YAML::Node sub_doc;

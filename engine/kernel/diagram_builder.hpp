@@ -67,6 +67,9 @@ class DiagramBuilder {
   // file, several entries may name one data file, and several blocks read one vehicle
   // file (BlockSetup::yaml_file). Keyed by the lexically normal path.
   const YAML::Node& parsed(const std::filesystem::path& file);
+  // weakly_canonical(file) (the include-cycle check's key), looked up once per file and load:
+  // each call stats every component of the path.
+  const std::string& canonical(const std::filesystem::path& file);
 
  private:
   std::map<std::string, std::shared_ptr<const void>> shared_;
@@ -88,6 +91,7 @@ class DiagramBuilder {
   };
 
   std::map<std::string, YAML::Node> parsed_;  // parsed(): lexically normal path -> document
+  std::map<std::string, std::string> canonical_;  // canonical(): path -> weakly_canonical, once per load
 
   void run(const YAML::Node& root, const std::string& file);
   void walk(const YAML::Node& doc, const std::string& file, int scope, int depth,

@@ -1,6 +1,10 @@
 #include "engine/kernel/input_cache.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <algorithm>
 #include <atomic>
@@ -32,21 +36,6 @@ std::uint64_t max_bytes() {
     if (e && *e == '\0' && mb < (std::uint64_t{1} << 40)) return mb << 20;
   }
   return kDefaultMaxBytes;
-}
-
-bool read_all(const fs::path& file, std::string& out) {
-  std::FILE* f = std::fopen(file.c_str(), "rb");
-  if (!f) return false;
-  bool ok = false;
-  if (std::fseek(f, 0, SEEK_END) == 0) {
-    const long n = std::ftell(f);
-    if (n >= 0 && static_cast<std::uint64_t>(n) <= kMaxEntryBytes && std::fseek(f, 0, SEEK_SET) == 0) {
-      out.resize(static_cast<std::size_t>(n));
-      ok = std::fread(out.data(), 1, out.size(), f) == out.size();
-    }
-  }
-  std::fclose(f);
-  return ok;
 }
 
 // Removes the oldest entries (and temporary files left by killed writers) until the
@@ -88,6 +77,27 @@ void keep_bounded(const fs::path& dir) {
 }
 
 }  // namespace
+
+bool read_whole_file(const fs::path& file, std::string& out, std::uint64_t max_bytes) {
+  // O_NONBLOCK: opening a FIFO does not wait for a writer (fstat then refuses it).
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return false;
+  struct stat st {};
+  bool ok = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= 0 &&
+            static_cast<std::uint64_t>(st.st_size) <= max_bytes;
+  if (ok) {
+    out.resize(static_cast<std::size_t>(st.st_size));
+    std::size_t got = 0;
+    while (ok && got < out.size()) {
+      const ssize_t n = ::read(fd, out.data() + got, out.size() - got);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) ok = false;  // shorter than fstat said: changed under us, or an error
+      else got += static_cast<std::size_t>(n);
+    }
+  }
+  ::close(fd);
+  return ok;
+}
 
 std::uint64_t hash64(std::string_view bytes) {
   // Eight bytes a step, multiply-xorshift mixing; quality matters only for spreading names.
@@ -131,7 +141,7 @@ std::optional<std::string> find(std::string_view kind, std::string_view source) 
   const fs::path file = entry_path(kind, source);
   if (file.empty()) return std::nullopt;
   std::string bytes;
-  if (!read_all(file, bytes)) return std::nullopt;
+  if (!read_whole_file(file, bytes, kMaxEntryBytes)) return std::nullopt;
   Reader r(bytes);
   std::string magic(kMagic.size(), '\0');
   r.get(magic.data(), magic.size());

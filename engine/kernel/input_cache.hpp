@@ -38,6 +38,12 @@ void store(std::string_view kind, std::string_view source, std::string_view payl
 // The entry file (kind, source) maps to, existing or not (tests corrupt them).
 std::filesystem::path entry_path(std::string_view kind, std::string_view source);
 
+// The whole of `file` into `out` (false when it cannot be opened or read, or is over
+// `max_bytes`): one open, fstat and read, where an ifstream copied through a stringbuf cost a
+// tenth of loading the orbiter's 15 YAML and 36 CSV files. Regular files only: a FIFO or a
+// device is refused without waiting on it.
+bool read_whole_file(const std::filesystem::path& file, std::string& out, std::uint64_t max_bytes);
+
 // A 64-bit hash of `bytes` (names entries; equality is checked byte for byte, not by it).
 std::uint64_t hash64(std::string_view bytes);
 

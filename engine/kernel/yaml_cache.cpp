@@ -191,12 +191,10 @@ YAML::Node yaml_child(const YAML::Node& map, const std::string& key) {
 }
 
 YAML::Node load_yaml_file_cached(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw YAML::BadFile(file);
-  std::ostringstream all;
-  all << in.rdbuf();
-  if (in.bad()) throw YAML::BadFile(file);
-  return load_yaml_cached(std::move(all).str());
+  std::string text;
+  // Regular files only (a FIFO or device is refused); the callers bound the size first.
+  if (!input_cache::read_whole_file(file, text, std::uint64_t{1} << 40)) throw YAML::BadFile(file);
+  return load_yaml_cached(std::move(text));
 }
 
 }  // namespace arfds

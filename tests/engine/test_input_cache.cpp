@@ -4,7 +4,10 @@
 // same with the cache off, cold, warm and damaged.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <chrono>
 
 #include <cstdlib>
 #include <cstring>
@@ -345,4 +348,27 @@ TEST_CASE("a YAML file with a repeated key is refused warm as cold; only checked
   write_file(f, "diagram: dup\ninputs: [x]\nblocks:\n  - {name: g, type: gain, inputs: {u: x}, params: {k: 2, k: 3}}\n");
   CHECK(load_yaml_file_cached(f.string())["blocks"][0]["params"].size() == 2);
   CHECK(message() == cold);
+}
+
+TEST_CASE("read_whole_file reads a regular file whole and refuses the rest without waiting", "[input_cache]") {
+  CacheEnv env;
+  const fs::path dir = env.dir / "files";
+  fs::create_directories(dir);
+  std::string bytes(300000, '\0');  // bigger than a stdio buffer; every byte value, NULs too
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>((i * 131) % 256);
+  write_file(dir / "a.bin", bytes);
+  std::string out = "left over";
+  REQUIRE(input_cache::read_whole_file(dir / "a.bin", out, bytes.size()));
+  CHECK(out == bytes);
+  CHECK_FALSE(input_cache::read_whole_file(dir / "a.bin", out, bytes.size() - 1));  // over the bound
+  write_file(dir / "empty", "");
+  REQUIRE(input_cache::read_whole_file(dir / "empty", out, 10));
+  CHECK(out.empty());
+  CHECK_FALSE(input_cache::read_whole_file(dir / "none", out, 10));
+  CHECK_FALSE(input_cache::read_whole_file(dir, out, 10));  // a directory
+  // A FIFO with no writer: a blocking open would wait for one for ever.
+  REQUIRE(::mkfifo((dir / "fifo").c_str(), 0600) == 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  CHECK_FALSE(input_cache::read_whole_file(dir / "fifo", out, 10));
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 5);
 }

@@ -203,3 +203,21 @@ TEST_CASE("arfds diagram draws DOT and SVG", "[cli][dot]") {
   CHECK_THAT(s.out, Contains("<svg"));
   CHECK(cli(w, "diagram nothere.yaml").rc == 3);
 }
+
+TEST_CASE("the heap on huge pages changes no output: the nominal bit for bit with ARFDS_HEAP_PAGES=0", "[cli]") {
+  // apps/heap_pages.cpp changes where and how malloc takes memory; a result that depended on
+  // an address (an order by pointer) would show here.
+  Workspace w;
+  const std::string scen = std::string(ARFDS_SOURCE_DIR) + "/scenarios/nominal_entry.lua";
+  REQUIRE(cli(w, "run " + scen + " --no-plot --quiet --out " + (w.dir / "huge").string()).rc == 0);
+  ::setenv("ARFDS_HEAP_PAGES", "0", 1);
+  const int rc = cli(w, "run " + scen + " --no-plot --quiet --out " + (w.dir / "small").string()).rc;
+  ::unsetenv("ARFDS_HEAP_PAGES");
+  REQUIRE(rc == 0);
+  for (const char* f : {"record.csv", "steps.f64", "events.jsonl"}) {
+    INFO(f);
+    const std::string a = slurp(w.dir / "huge/nominal" / f), b = slurp(w.dir / "small/nominal" / f);
+    CHECK(a.size() > 1000);
+    CHECK(a == b);
+  }
+}

@@ -91,7 +91,11 @@ s.bind(("127.0.0.1", 0))
 dport = s.getsockname()[1]
 s.close()
 profile = tempfile.mkdtemp(prefix="arfds_console_bench_chromium_")
-browser = subprocess.Popen(["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+# The browser always at normal priority (SCHED_OTHER), even when the bench itself runs under
+# chrt: a browser at a real-time priority that takes the CPUs makes the kernel's real-time
+# throttling (sched_rt_runtime_us, 95 %) stop every real-time task, the server's run thread
+# too, for the last 50 ms of each second: overruns, once a second (docs/console.md, "Speed").
+browser = subprocess.Popen(["chrt", "-o", "0", "chromium", "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                             "--disable-background-networking", "--disable-component-update", "--disable-sync",
                             "--user-data-dir=" + profile, "--remote-debugging-port=%d" % dport,
                             "--window-size=1500,1250", url], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)

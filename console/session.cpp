@@ -140,8 +140,7 @@ void Session::run_take() {
   steps_to_go_ = 0;
   anchored_ = false;
   overruns_ = 0;
-  overruns_unnoted_ = 0;
-  worst_unnoted_ms_ = 0;
+  overrun_notes_.reset();
   late_ = 0;
   operate_s_ = 0;
   operate_cpu_s_ = 0;
@@ -509,21 +508,15 @@ void Session::operate_clock(bool on) {
 
 // An overrun is typed out (stderr, with the UTC time, to set beside the machine's own
 // record) and logged on the page, as the listing's operator would want to know of it; at
-// most one note a second (at x200 on a loaded machine they come by the hundred), which
-// counts those since the last and gives the worst.
+// most one note a second (OverrunNotes).
 void Session::note_overrun(const ScenarioRun& run, double late_ms) {
-  ++overruns_unnoted_;
-  worst_unnoted_ms_ = std::max(worst_unnoted_ms_, late_ms);
-  const auto now = Clock::now();
-  if (now < next_overrun_note_) return;
-  next_overrun_note_ = now + std::chrono::seconds(1);
-  std::string what = "overrun: step " + std::to_string(run.sim().steps_taken()) + " began " +
-                     num(std::round(late_ms * 10) / 10) + " ms after its deadline";
-  if (overruns_unnoted_ > 1)
-    what += " (" + std::to_string(overruns_unnoted_) + " overruns since the last note, the worst " +
-            num(std::round(worst_unnoted_ms_ * 10) / 10) + " ms late)";
-  overruns_unnoted_ = 0;
-  worst_unnoted_ms_ = 0;
+  const auto n = overrun_notes_.overrun(Clock::now(), late_ms);
+  if (!n) return;
+  auto ms = [](double v) { return num(std::round(v * 10) / 10); };
+  std::string what = "overrun: step " + std::to_string(run.sim().steps_taken()) + " began " + ms(n->late_ms) +
+                     " ms after its deadline";
+  if (n->count > 1)
+    what += " (" + std::to_string(n->count) + " overruns since the last note, the worst " + ms(n->worst_ms) + " ms late)";
   timespec ts{};
   clock_gettime(CLOCK_REALTIME, &ts);
   tm utc{};

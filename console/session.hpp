@@ -28,6 +28,7 @@
 #include <thread>
 #include <vector>
 
+#include "console/overrun_notes.hpp"
 #include "console/protocol.hpp"
 
 namespace arfds {
@@ -156,9 +157,7 @@ class Session {
   // Overruns: steps finished after the next step's clock pulse (a frame missed, as the RTSS
   // clock would call for I/O again); late: steps finished more than 1 ms after their own.
   std::int64_t overruns_ = 0, late_ = 0;
-  std::int64_t overruns_unnoted_ = 0;  // note_overrun(): since the last note
-  double worst_unnoted_ms_ = 0;
-  std::chrono::steady_clock::time_point next_overrun_note_{};
+  OverrunNotes overrun_notes_;
   // Wall-clock seconds spent in OPERATE this take (the page's achieved rate, the benchmark).
   double operate_s_ = 0;
   double operate_cpu_s_ = 0, operate_cpu_since_ = 0;  // the run thread's CPU time in OPERATE

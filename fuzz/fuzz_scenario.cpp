@@ -115,6 +115,10 @@ struct Workspace {
     canary = root / "canary.txt";
     std::ofstream(canary) << "untouched\n";
     g_allowed = fs::canonical(root / "out").string() + "/";
+    // The engine's input cache (docs/architecture.md, "Input cache") writes the parsed form
+    // of the files a script loads, named by their bytes: the engine's own writes, not the
+    // script's. Kept inside the allowed area, so that any other write outside it still trips.
+    ::setenv("ARFDS_CACHE_DIR", (root / "out" / "input-cache").c_str(), 1);
   }
   ~Workspace() {
     std::error_code ec;

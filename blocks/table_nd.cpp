@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -94,15 +93,12 @@ void TableND::finish() {
 
 TableND TableND::load_csv(const std::string& path) {
   if (const std::string what = input_file_problem(path); !what.empty()) fail_at(path, 0, "cannot open table file: " + what);
-  {
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(path, ec);
-    if (!ec && size > kMaxInputFileBytes)
-      fail_at(path, 0, "table file is " + std::to_string(size) + " bytes; the limit is " +
-                           std::to_string(kMaxInputFileBytes));
-  }
   std::string text;
-  if (!input_cache::read_whole_file(path, text, kMaxInputFileBytes)) fail_at(path, 0, "cannot read table file");
+  std::uint64_t size = 0;
+  if (!input_cache::read_whole_file(path, text, kMaxInputFileBytes, &size))
+    fail_at(path, 0, size > kMaxInputFileBytes ? "table file is " + std::to_string(size) + " bytes; the limit is " +
+                                                     std::to_string(kMaxInputFileBytes)
+                                               : std::string("cannot read table file"));
   TableND t;
   if (auto payload = input_cache::find(kCacheKind, text); payload && t.from_cache_payload(*payload)) {
     t.file_ = path;

@@ -26,7 +26,6 @@ MarginRow margin_row(OperatingPoint& op, const std::string& loop, const Lineariz
   return r;
 }
 
-
 namespace {
 std::string g17(double v) {
   if (!std::isfinite(v)) return v > 0 ? "\"inf\"" : (v < 0 ? "\"-inf\"" : "\"nan\"");

@@ -2,10 +2,8 @@
 #include "engine/kernel/load_warnings.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <functional>
 #include <queue>
-#include <sstream>
 
 #include "engine/kernel/block_setup.hpp"
 #include "engine/kernel/did_you_mean.hpp"
@@ -62,18 +60,15 @@ void refuse_duplicate_keys(const YAML::Node& root, const std::string& file) {
 }
 
 YAML::Node parse_yaml_file(const std::filesystem::path& file) {
-  std::error_code ec;
   if (const std::string what = input_file_problem(file.string()); !what.empty())
     throw LoadError({file.string(), 0, 0}, "", "cannot open YAML file: " + what);
-  const auto size = std::filesystem::file_size(file, ec);
-  if (ec) throw LoadError({file.string(), 0, 0}, "", "cannot read YAML file: " + ec.message());
-  if (size > kMaxFileBytes)
-    throw LoadError({file.string(), 0, 0}, "",
-                    "YAML file is " + std::to_string(size) + " bytes; the limit is " +
-                        std::to_string(kMaxFileBytes));
   std::string text;
-  if (!input_cache::read_whole_file(file, text, kMaxFileBytes))
-    throw LoadError({file.string(), 0, 0}, "", "cannot read YAML file");
+  std::uint64_t size = 0;
+  if (!input_cache::read_whole_file(file, text, kMaxFileBytes, &size))
+    throw LoadError({file.string(), 0, 0}, "",
+                    size > kMaxFileBytes ? "YAML file is " + std::to_string(size) + " bytes; the limit is " +
+                                               std::to_string(kMaxFileBytes)
+                                         : std::string("cannot read YAML file"));
   try {
     // The duplicate-key walk depends on the bytes alone: a tree from the cache passed it.
     return load_yaml_cached_checked(text, [&](const YAML::Node& root) { refuse_duplicate_keys(root, file.string()); });

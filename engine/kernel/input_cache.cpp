@@ -78,13 +78,15 @@ void keep_bounded(const fs::path& dir) {
 
 }  // namespace
 
-bool read_whole_file(const fs::path& file, std::string& out, std::uint64_t max_bytes) {
+bool read_whole_file(const fs::path& file, std::string& out, std::uint64_t max_bytes, std::uint64_t* size) {
+  if (size) *size = 0;
   // O_NONBLOCK: opening a FIFO does not wait for a writer (fstat then refuses it).
   const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) return false;
   struct stat st {};
-  bool ok = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= 0 &&
-            static_cast<std::uint64_t>(st.st_size) <= max_bytes;
+  bool ok = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= 0;
+  if (ok && size) *size = static_cast<std::uint64_t>(st.st_size);
+  ok = ok && static_cast<std::uint64_t>(st.st_size) <= max_bytes;
   if (ok) {
     out.resize(static_cast<std::size_t>(st.st_size));
     std::size_t got = 0;

@@ -42,7 +42,10 @@ std::filesystem::path entry_path(std::string_view kind, std::string_view source)
 // `max_bytes`): one open, fstat and read, where an ifstream copied through a stringbuf cost a
 // tenth of loading the orbiter's 15 YAML and 36 CSV files. Regular files only: a FIFO or a
 // device is refused without waiting on it.
-bool read_whole_file(const std::filesystem::path& file, std::string& out, std::uint64_t max_bytes);
+// `size`, when given, receives the file's size as fstat gave it (also when it is over the
+// bound, for the caller's message; 0 when the file could not be opened).
+bool read_whole_file(const std::filesystem::path& file, std::string& out, std::uint64_t max_bytes,
+                     std::uint64_t* size = nullptr);
 
 // A 64-bit hash of `bytes` (names entries; equality is checked byte for byte, not by it).
 std::uint64_t hash64(std::string_view bytes);

@@ -1,9 +1,8 @@
 #include "engine/kernel/yaml_cache.hpp"
 
-#include <fstream>
-#include <sstream>
 #include <unordered_set>
 
+#include "engine/kernel/error.hpp"
 #include "engine/kernel/input_cache.hpp"
 
 namespace arfds {
@@ -192,8 +191,15 @@ YAML::Node yaml_child(const YAML::Node& map, const std::string& key) {
 
 YAML::Node load_yaml_file_cached(const std::string& file) {
   std::string text;
-  // Regular files only (a FIFO or device is refused); the callers bound the size first.
-  if (!input_cache::read_whole_file(file, text, std::uint64_t{1} << 40)) throw YAML::BadFile(file);
+  // Regular files only (a FIFO or device is refused), at most kMaxInputFileBytes: the vehicle
+  // and guidance files come here straight from a block's parameter, with no check before.
+  std::uint64_t size = 0;
+  if (!input_cache::read_whole_file(file, text, kMaxInputFileBytes, &size)) {
+    if (size > kMaxInputFileBytes)
+      throw LoadError({file, 0, 0}, "",
+                      "YAML file is " + std::to_string(size) + " bytes; the limit is " + std::to_string(kMaxInputFileBytes));
+    throw YAML::BadFile(file);
+  }
   return load_yaml_cached(std::move(text));
 }
 

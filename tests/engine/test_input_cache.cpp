@@ -372,3 +372,24 @@ TEST_CASE("read_whole_file reads a regular file whole and refuses the rest witho
   CHECK_FALSE(input_cache::read_whole_file(dir / "fifo", out, 10));
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 5);
 }
+
+TEST_CASE("a file past its bound is refused with its size before any of it is read", "[input_cache]") {
+  // Sparse files of 64 GiB: read first and bounded after, each would take the memory.
+  CacheEnv env;
+  const fs::path dir = env.dir / "huge";
+  fs::create_directories(dir);
+  const std::uintmax_t huge = std::uintmax_t{1} << 36;
+  for (const char* f : {"t.csv", "g.yaml", "d.yaml"}) {
+    write_file(dir / f, "x");
+    fs::resize_file(dir / f, huge);
+  }
+  const std::string n = std::to_string(huge) + " bytes; the limit is ";
+  CHECK_THROWS_WITH(TableND::load_csv((dir / "t.csv").string()), Catch::Contains("table file is " + n + "67108864"));
+  CHECK_THROWS_WITH(load_yaml_file_cached((dir / "g.yaml").string()), Catch::Contains("YAML file is " + n + "67108864"));
+  CHECK_THROWS_WITH(Diagram::load(dir / "d.yaml"), Catch::Contains("YAML file is " + n + "2097152"));
+  std::string out;
+  std::uint64_t size = 0;
+  CHECK_FALSE(input_cache::read_whole_file(dir / "t.csv", out, 100, &size));
+  CHECK(size == huge);
+  CHECK(out.empty());
+}

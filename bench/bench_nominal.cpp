@@ -1,7 +1,9 @@
 // The nominal entry as a benchmark: 25 steps/s, RK2, ten signals recorded at 1 Hz into
 // memory, from the listing's initial conditions to the interface (h < 70,000 ft and
 // V < 1,500 ft/s). BM_LoadOrbiter times what comes before it: loading the orbiter diagram
-// (every YAML file, the aerodynamic tables, the builder's two walks, the plan).
+// again in a process that loaded it before (engine/kernel/loaded_models.hpp: every file read
+// and compared with what the diagram was built from); BM_LoadOrbiterFirst the first load in
+// a process (every YAML file, the aerodynamic tables, the builder's two walks, the plan).
 // Run: ./build/bench_nominal
 #include <benchmark/benchmark.h>
 
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "engine/kernel/diagram.hpp"
+#include "engine/kernel/loaded_models.hpp"
 #include "engine/kernel/simulation.hpp"
 
 namespace arfds {
@@ -63,6 +66,20 @@ void BM_LoadOrbiter(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LoadOrbiter)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The first load in a process (an `arfds run`): no diagram built before to reuse, so every
+// file is parsed or taken from the input cache and every block built. Clearing the loaded
+// models frees the diagram the iteration before built, as BM_LoadOrbiter did before they
+// were kept.
+void BM_LoadOrbiterFirst(benchmark::State& state) {
+  const std::string file = std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/orbiter.yaml";
+  for (auto _ : state) {
+    loaded_models::clear();
+    auto d = Diagram::load(file);
+    benchmark::DoNotOptimize(d.get());
+  }
+}
+BENCHMARK(BM_LoadOrbiterFirst)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace arfds

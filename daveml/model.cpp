@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
@@ -17,6 +16,8 @@
 #include <unordered_map>
 
 #include "engine/kernel/error.hpp"
+#include "engine/kernel/input_cache.hpp"
+#include "engine/kernel/input_file.hpp"
 
 namespace arfds::daveml {
 namespace {
@@ -491,16 +492,18 @@ std::uint32_t depth_of(const std::vector<Op>& ops) {
 }  // namespace
 
 Model Model::load(const std::string& path) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) throw LoadError({path, 0, 0}, "", "cannot read DAVE-ML file: " + ec.message());
-  if (size > kMaxInputFileBytes)
-    throw LoadError({path, 0, 0}, "", "file is larger than " + std::to_string(kMaxInputFileBytes) + " bytes");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw LoadError({path, 0, 0}, "", "cannot open DAVE-ML file");
-  std::ostringstream s;
-  s << f.rdbuf();
-  return parse(s.str(), path);
+  // Through the input reader (regular files only, bounded, and logged for
+  // engine/kernel/loaded_models.hpp: a changed .dml file rebuilds the diagram).
+  if (const std::string what = input_file_problem(path); !what.empty())
+    throw LoadError({path, 0, 0}, "", "cannot read DAVE-ML file: " + what);
+  std::string xml;
+  std::uint64_t size = 0;
+  if (!input_cache::read_whole_file(path, xml, kMaxInputFileBytes, &size)) {
+    if (size > kMaxInputFileBytes)
+      throw LoadError({path, 0, 0}, "", "file is larger than " + std::to_string(kMaxInputFileBytes) + " bytes");
+    throw LoadError({path, 0, 0}, "", "cannot open DAVE-ML file");
+  }
+  return parse(xml, path);
 }
 
 Model Model::parse(const std::string& xml, const std::string& file_name) {

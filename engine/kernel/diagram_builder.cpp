@@ -9,6 +9,7 @@
 #include "engine/kernel/did_you_mean.hpp"
 #include "engine/kernel/input_cache.hpp"
 #include "engine/kernel/input_file.hpp"
+#include "engine/kernel/loaded_models.hpp"
 #include "engine/kernel/registry.hpp"
 #include "engine/kernel/yaml_cache.hpp"
 #include "engine/kernel/yaml_util.hpp"
@@ -126,7 +127,10 @@ const YAML::Node& DiagramBuilder::parsed(const std::filesystem::path& file) {
 
 const std::string& DiagramBuilder::canonical(const std::filesystem::path& file) {
   auto [it, fresh] = canonical_.try_emplace(file.string());
-  if (fresh) it->second = std::filesystem::weakly_canonical(file).string();
+  if (fresh) {
+    it->second = std::filesystem::weakly_canonical(file).string();
+    input_cache::record_resolved(file.string(), it->second);
+  }
   return it->second;
 }
 
@@ -804,8 +808,15 @@ void DiagramBuilder::sort_and_finish() {
 // ---- Diagram ---------------------------------------------------------------
 
 std::shared_ptr<const Diagram> Diagram::load(const std::filesystem::path& file) {
-  DiagramBuilder b;
-  return b.build_file(file);
+  if (auto d = loaded_models::find(file)) return d;
+  std::shared_ptr<const Diagram> d;
+  input_cache::ReadLog read;  // every file the build reads, for the next load's check
+  {
+    DiagramBuilder b;
+    d = b.build_file(file);
+  }
+  loaded_models::keep(file, d, read);
+  return d;
 }
 
 std::shared_ptr<const Diagram> Diagram::check(const std::filesystem::path& file) {

@@ -78,7 +78,25 @@ void keep_bounded(const fs::path& dir) {
 
 }  // namespace
 
+namespace {
+thread_local ReadLog* t_log = nullptr;
+}  // namespace
+
+ReadLog::ReadLog() : prev_(t_log) { t_log = this; }
+ReadLog::~ReadLog() { t_log = prev_; }
+ReadLog* ReadLog::current() { return t_log; }
+
+void record_resolved(const std::string& path, const std::string& resolved) {
+  if (t_log) t_log->resolved.push_back({path, resolved});
+}
+
 bool read_whole_file(const fs::path& file, std::string& out, std::uint64_t max_bytes, std::uint64_t* size) {
+  const bool ok = read_file_unlogged(file, out, max_bytes, size);
+  if (t_log) t_log->reads.push_back({file.string(), ok, ok ? out : std::string()});
+  return ok;
+}
+
+bool read_file_unlogged(const fs::path& file, std::string& out, std::uint64_t max_bytes, std::uint64_t* size) {
   if (size) *size = 0;
   // O_NONBLOCK: opening a FIFO does not wait for a writer (fstat then refuses it).
   const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
@@ -143,7 +161,7 @@ std::optional<std::string> find(std::string_view kind, std::string_view source) 
   const fs::path file = entry_path(kind, source);
   if (file.empty()) return std::nullopt;
   std::string bytes;
-  if (!read_whole_file(file, bytes, kMaxEntryBytes)) return std::nullopt;
+  if (!read_file_unlogged(file, bytes, kMaxEntryBytes)) return std::nullopt;
   Reader r(bytes);
   std::string magic(kMagic.size(), '\0');
   r.get(magic.data(), magic.size());

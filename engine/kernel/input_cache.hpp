@@ -20,6 +20,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace arfds::input_cache {
 
@@ -46,6 +47,39 @@ std::filesystem::path entry_path(std::string_view kind, std::string_view source)
 // bound, for the caller's message; 0 when the file could not be opened).
 bool read_whole_file(const std::filesystem::path& file, std::string& out, std::uint64_t max_bytes,
                      std::uint64_t* size = nullptr);
+
+// What a load read: while a ReadLog is open on a thread, every read_whole_file there (the
+// inputs' reads; the cache's own entries are not inputs) and every path a loader resolved
+// through the file system (record_resolved) is appended to it. Closing it (its destructor)
+// reopens the one it was opened inside. engine/kernel/loaded_models.hpp checks a built
+// diagram's inputs against it.
+struct FileRead {
+  std::string path;   // as opened
+  bool ok = false;    // whether it could be read (bytes is the whole file when it could)
+  std::string bytes;
+};
+struct PathResolved {
+  std::string path, resolved;  // weakly_canonical(path) at the time
+};
+class ReadLog {
+ public:
+  ReadLog();
+  ~ReadLog();
+  ReadLog(const ReadLog&) = delete;
+  ReadLog& operator=(const ReadLog&) = delete;
+  static ReadLog* current();  // this thread's open log, or nullptr
+  std::vector<FileRead> reads;
+  std::vector<PathResolved> resolved;
+
+ private:
+  ReadLog* prev_;
+};
+// For loaders that resolve a path through the file system (symbolic links, ..): logged so a
+// later check can tell the same spelling now resolves elsewhere.
+void record_resolved(const std::string& path, const std::string& resolved);
+// read_whole_file without the log (the cache's own entries; the checks of a log's reads).
+bool read_file_unlogged(const std::filesystem::path& file, std::string& out, std::uint64_t max_bytes,
+                        std::uint64_t* size = nullptr);
 
 // A 64-bit hash of `bytes` (names entries; equality is checked byte for byte, not by it).
 std::uint64_t hash64(std::string_view bytes);

@@ -180,7 +180,15 @@ YAML::Node yaml_child(const YAML::Node& map, const std::string& key) {
   if (!n || !map.IsMap()) return map[key];
   for (auto it = n->begin(); it != n->end(); ++it) {
     const YAML::detail::node* k = it->first;
-    if (k && k->is_defined() && k->type() == YAML::NodeType::Scalar && k->scalar() == key) return map[key];
+    if (k && k->is_defined() && k->type() == YAML::NodeType::Scalar && k->scalar() == key) {
+      // What operator[] returns for it, Node(value, map's memory), without its second search
+      // (which makes a Node, and so a reference count, for every key it compares).
+      YAML::Node found;
+      // (operator[] const hands out the same non-const node: a Node holds no other kind)
+      found.*member(NodePtr{}) = const_cast<YAML::detail::node*>(it->second);
+      found.*member(NodeMemory{}) = map.*member(NodeMemory{});
+      return found;
+    }
   }
   // What operator[] returns for a missing key, Node(ZombieNode, key), without the stream.
   YAML::Node zombie;

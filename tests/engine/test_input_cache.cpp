@@ -21,6 +21,7 @@
 #include "engine/kernel/diagram.hpp"
 #include "engine/kernel/error.hpp"
 #include "engine/kernel/input_cache.hpp"
+#include "engine/kernel/loaded_models.hpp"
 #include "engine/kernel/simulation.hpp"
 #include "engine/kernel/yaml_cache.hpp"
 
@@ -97,6 +98,7 @@ void require_same_tree(const YAML::Node& a, const YAML::Node& b, const std::stri
 // The orbiter flown to the interface (as bench_nominal flies it): every signal at every
 // 25th step, as bits.
 std::vector<std::uint64_t> fly_orbiter() {
+  loaded_models::clear();  // each flight loads through the input cache, not the diagram kept
   auto d = Diagram::load(std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/orbiter.yaml");
   Simulation sim(d);
   sim.options().steps_per_second = 25;

@@ -21,19 +21,24 @@ void use_large_heap_pages() {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TOP_PAD, static_cast<int>(kReserve));
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
-  // The break moved up to a 2 MB boundary first, so that the whole reservation can be huge
-  // pages (malloc takes the gap for another program's sbrk and starts its top anew there).
+  // The reservation must be untouched when it is advised: a 2 MB range with one 4 KB page
+  // already faulted in stays 4 KB pages (about 500 faults more, the first 2 MB of heap a
+  // load fills). The probe below makes malloc grow the heap; malloc writes the probe's chunk
+  // header at the break and the top chunk's header just past the probe. So the break is
+  // first moved to kProbe + 4 KB below a 2 MB boundary: both writes land below it, and the
+  // reservation is advised from the boundary. (malloc takes the break moved under it for
+  // another program's sbrk and starts its top afresh there.)
+  constexpr std::size_t kProbe = std::size_t{256} << 10, kPage = 4096;
   const auto brk0 = reinterpret_cast<std::uintptr_t>(sbrk(0));
-  const std::uintptr_t pad = ((brk0 + kHuge - 1) & ~(kHuge - 1)) - brk0;
+  const std::uintptr_t boundary = (brk0 + kProbe + 2 * kPage + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t pad = boundary - kProbe - kPage - brk0;
   if (pad && sbrk(static_cast<intptr_t>(pad)) == reinterpret_cast<void*>(-1)) return;
-  const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
   // Makes the heap grow by the reservation now (volatile: a malloc/free pair with nothing
   // between is otherwise removed by the compiler).
-  void* volatile p = std::malloc(256 << 10);
+  void* volatile p = std::malloc(kProbe);
   std::free(p);
   const auto after = reinterpret_cast<std::uintptr_t>(sbrk(0));
-  const std::uintptr_t from = (before + kHuge - 1) & ~(kHuge - 1);
-  if (after > from + kHuge) madvise(reinterpret_cast<void*>(from), (after - from) & ~(kHuge - 1), MADV_HUGEPAGE);
+  if (after > boundary + kHuge) madvise(reinterpret_cast<void*>(boundary), (after - boundary) & ~(kHuge - 1), MADV_HUGEPAGE);
 #endif
 }
 

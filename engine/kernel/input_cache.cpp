@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <vector>
 
 namespace arfds::input_cache {
@@ -83,7 +84,14 @@ thread_local ReadLog* t_log = nullptr;
 }  // namespace
 
 ReadLog::ReadLog() : prev_(t_log) { t_log = this; }
-ReadLog::~ReadLog() { t_log = prev_; }
+ReadLog::~ReadLog() {
+  t_log = prev_;
+  if (!prev_) return;
+  // Opened inside another: what this load read, the outer load read too.
+  prev_->reads.insert(prev_->reads.end(), std::make_move_iterator(reads.begin()), std::make_move_iterator(reads.end()));
+  prev_->resolved.insert(prev_->resolved.end(), std::make_move_iterator(resolved.begin()),
+                         std::make_move_iterator(resolved.end()));
+}
 ReadLog* ReadLog::current() { return t_log; }
 
 void record_resolved(const std::string& path, const std::string& resolved) {

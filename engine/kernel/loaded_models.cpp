@@ -84,18 +84,22 @@ std::shared_ptr<const Diagram> find(const fs::path& file) {
   }
   // Checked outside the lock: other threads' loads need not wait on these reads.
   if (!e || !unchanged(*e)) return nullptr;
+  if (input_cache::ReadLog* outer = input_cache::ReadLog::current()) {
+    outer->reads.insert(outer->reads.end(), e->reads.begin(), e->reads.end());
+    outer->resolved.insert(outer->resolved.end(), e->resolved.begin(), e->resolved.end());
+  }
   return e->diagram;
 }
 
-void keep(const fs::path& file, const std::shared_ptr<const Diagram>& d, input_cache::ReadLog& read) {
+void keep(const fs::path& file, const std::shared_ptr<const Diagram>& d, const input_cache::ReadLog& read) {
   if (!enabled() || !d) return;
   const std::string key = key_of(file);
   if (key.empty()) return;
   auto e = std::make_shared<Entry>();
   e->key = key;
   e->diagram = d;
-  e->reads = std::move(read.reads);
-  e->resolved = std::move(read.resolved);
+  e->reads = read.reads;
+  e->resolved = read.resolved;
   std::list<std::shared_ptr<const Entry>> gone;  // freed after the lock, as in clear()
   Kept& k = kept();
   std::lock_guard<std::mutex> g(k.m);

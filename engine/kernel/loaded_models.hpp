@@ -25,10 +25,12 @@ namespace loaded_models {
 
 inline constexpr std::size_t kMaxModels = 8;
 
-// The diagram built from `file` before, when it may be reused (above); else nullptr.
+// The diagram built from `file` before, when it may be reused (above); else nullptr. Inside
+// another load (a ReadLog open), what that diagram was built from is added to its log.
 std::shared_ptr<const Diagram> find(const std::filesystem::path& file);
-// Keeps `d`, built from `file` while `read` was open (its records are moved out).
-void keep(const std::filesystem::path& file, const std::shared_ptr<const Diagram>& d, input_cache::ReadLog& read);
+// Keeps `d`, built from `file` while `read` was open.
+void keep(const std::filesystem::path& file, const std::shared_ptr<const Diagram>& d,
+          const input_cache::ReadLog& read);
 // Drops every entry (the diagrams live on while runs hold them).
 void clear();
 // Entries kept now.

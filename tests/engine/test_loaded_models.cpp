@@ -236,3 +236,17 @@ TEST_CASE("a file the build could not read must still be unreadable for the diag
   write_file(missing, "x: 1\n");  // now it can be read: what the build saw is no longer so
   CHECK(loaded_models::find(m.model()) == nullptr);
 }
+
+TEST_CASE("a load inside another's read log hands it every file it was built from, built or reused", "[loaded_models]") {
+  OrbiterCopy m;
+  CacheSwitch on("1");
+  input_cache::ReadLog outer;
+  const auto a = Diagram::load(m.model());  // built: its own log's reads go to the outer one
+  const std::size_t built = outer.reads.size();
+  CHECK(built >= 50);  // the orbiter's YAML files and CSV tables
+  CHECK(Diagram::load(m.model()) == a);  // reused: the same files, added again
+  CHECK(outer.reads.size() == 2 * built);
+  bool saw_table = false;
+  for (const auto& r : outer.reads) saw_table = saw_table || r.path.find("CL.csv") != std::string::npos;
+  CHECK(saw_table);
+}

@@ -205,7 +205,7 @@ int cmd_montecarlo(int argc, char** argv) {
   if (o.out_dir.empty()) o.out_dir = fs::path("out") / (fs::path(o.script).stem().string() + "-mc");
   o.progress = !o.quiet && ::isatty(2);
 
-  // Under mpirun, with the MPI backend linked in: spread over the ranks.
+  // Under mpirun, with the MPI backend built (apps/mpi/): spread over the ranks.
   std::unique_ptr<mc::Distributed> dist;
   if (mc::launched_by_mpi()) {
     if (!mc::distributed_factory()) {
@@ -213,6 +213,7 @@ int cmd_montecarlo(int argc, char** argv) {
       return 1;
     }
     dist = mc::distributed_factory()(&argc, &argv);
+    if (!dist) return 1;  // the backend did not load; the factory said why
     if (dist->size() > 1 && o.shard_n) {
       std::fprintf(stderr, "arfds: --shard and MPI ranks do not go together\n");
       return kUsage;

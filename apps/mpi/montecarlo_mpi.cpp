@@ -1,7 +1,9 @@
-// The MPI backend of `arfds montecarlo`: built only when CMake finds MPI
-// (cmake/montecarlo.cmake defines ARFDS_MC_MPI and links MPI::MPI_CXX into
-// the arfds program); registers itself with the engine's Distributed hook.
-#ifdef ARFDS_MC_MPI
+// The MPI backend of `arfds montecarlo`: the module arfds_mpi.so, built beside
+// arfds only when CMake finds MPI (cmake/montecarlo.cmake). arfds loads it only
+// under an MPI launcher (apps/mpi/load_mpi_backend.cpp), so other runs do not
+// pay for MPI's libraries at start-up. It uses nothing of the engine but the
+// header-only Distributed class, and exports only its entry point (the module
+// is built with hidden visibility).
 // Only the C API: the deprecated C++ bindings warn under -Wextra.
 #define OMPI_SKIP_MPICXX 1
 #define MPICH_SKIP_MPICXX 1
@@ -77,10 +79,8 @@ std::unique_ptr<arfds::mc::Distributed> make(int* argc, char*** argv) {
   return std::make_unique<MpiDistributed>(argc, argv);
 }
 
-const bool registered = [] {
-  arfds::mc::distributed_factory() = &make;
-  return true;
-}();
-
 }  // namespace
-#endif
+
+extern "C" __attribute__((visibility("default"))) arfds::mc::DistributedFactory arfds_mpi_factory(int abi) {
+  return abi == arfds::mc::kDistributedAbi ? &make : nullptr;
+}

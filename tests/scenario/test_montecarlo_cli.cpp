@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -162,6 +163,40 @@ TEST_CASE("montecarlo: 1 thread, 2 threads and 2 MPI ranks give identical files"
   CHECK(fs::exists(d.p / "mpi/journal/all-rank-0-of-2.tsv"));
   CHECK(fs::exists(d.p / "mpi/journal/all-rank-1-of-2.tsv"));
 }
+
+#ifdef ARFDS_MPI_MODULE
+// arfds does not link MPI; under a launcher it loads ARFDS_MPI_MODULE from its own folder
+// (apps/mpi/load_mpi_backend.cpp). Here a copy of arfds sits in a folder without it.
+TEST_CASE("montecarlo: under an MPI launcher, a missing or broken MPI module is one message and exit 1",
+          "[montecarlo]") {
+  std::string o;
+  REQUIRE(sh("ldd " + std::string(ARFDS_BINARY), &o) == 0);
+  CHECK(o.find("libmpi") == std::string::npos);
+  Dir d;
+  write(d.p / "s.lua", study(10));
+  fs::copy_file(ARFDS_BINARY, d.p / "arfds");
+  const std::string module = (d.p / ARFDS_MPI_MODULE).string();
+  auto copy_cmd = [&](const std::string& out) {
+    return (d.p / "arfds").string() + " montecarlo " + (d.p / "s.lua").string() +
+           " --runs 2 --seed 1 --quiet -P --out " + (d.p / out).string();
+  };
+  // Without the launcher's variables the copy runs the study: it never looks for the module.
+  CHECK(sh(copy_cmd("plain"), &o) == 0);
+  CHECK(fs::exists(d.p / "plain/runs.csv"));
+  // The launcher's environment, without a launcher: arfds stops before MPI is touched.
+  auto refused = [&](const std::string& why) {
+    INFO(why << ": " << o);
+    CHECK(o.find("MPI backend " + module + " does not load: ") != std::string::npos);
+    CHECK(std::count(o.begin(), o.end(), '\n') == 1);
+    CHECK(!fs::exists(d.p / "mpi"));
+  };
+  CHECK(sh("OMPI_COMM_WORLD_SIZE=1 " + copy_cmd("mpi"), &o) == 1);
+  refused("missing");
+  write(module, "not a shared library\n");
+  CHECK(sh("OMPI_COMM_WORLD_SIZE=1 " + copy_cmd("mpi"), &o) == 1);
+  refused("not a library");
+}
+#endif
 
 TEST_CASE("montecarlo: shards merged equal the whole study", "[montecarlo]") {
   Dir d;

@@ -1,7 +1,8 @@
 // How a study is spread over processes (MPI ranks). The engine knows only
-// this interface; the MPI implementation lives in apps/mpi/montecarlo_mpi.cpp,
-// is compiled only when CMake finds MPI (cmake/montecarlo.cmake), and
-// registers itself here from a static initialiser.
+// this interface. The MPI implementation (apps/mpi/montecarlo_mpi.cpp) is a
+// module, arfds_mpi.so, built beside arfds when CMake finds MPI
+// (cmake/montecarlo.cmake); apps/mpi/load_mpi_backend.cpp registers a factory
+// here that loads it on first use, so arfds itself does not link MPI.
 #pragma once
 
 #include <memory>
@@ -26,8 +27,17 @@ class Distributed {
 
 using DistributedFactory = std::unique_ptr<Distributed> (*)(int* argc, char*** argv);
 
-// Set by the MPI backend when it is linked in (nullptr otherwise).
+// Set when the arfds program is built with the MPI backend (nullptr otherwise).
+// The factory returns nullptr, having said why on stderr, if the backend cannot
+// be loaded.
 DistributedFactory& distributed_factory();
+// The module's one entry point, `extern "C"` so that dlsym finds it by this name:
+// given the interface version the program was built with, the module's factory,
+// or nullptr if the module was built against another version of this header.
+// Bump the version when the Distributed class changes.
+constexpr int kDistributedAbi = 1;
+constexpr const char* kMpiEntryPoint = "arfds_mpi_factory";
+using MpiEntryPoint = DistributedFactory (*)(int abi);
 // True when this process was started by mpirun/srun (the launcher's environment).
 bool launched_by_mpi();
 

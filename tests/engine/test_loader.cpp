@@ -2,6 +2,8 @@
 // message with file:line:column and the block path for every kind of mistake.
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -351,8 +353,17 @@ blocks:
   Simulation sim(d);
   sim.evaluate();
   CHECK(sim.signal(*d->find_signal("a2.y")) == 2.5);
-  // Per load: a second load makes them again (a data file may have changed between).
-  Diagram::load(f);
+  // Per load: a second build makes them again (a data file may have changed between). A
+  // second load of unchanged files reuses the diagram (engine/kernel/loaded_models.hpp), so
+  // the second build here is one with nothing kept.
+  CHECK(Diagram::load(f) == d);
+  CHECK(makes()["a"] == 1);
+  const char* was = std::getenv("ARFDS_CACHE");
+  const std::string saved = was ? was : "";
+  ::setenv("ARFDS_CACHE", "0", 1);
+  const auto again = Diagram::load(f);
+  was ? ::setenv("ARFDS_CACHE", saved.c_str(), 1) : ::unsetenv("ARFDS_CACHE");
+  CHECK(again != d);
   CHECK(makes()["a"] == 2);
 
   // A failed make keeps nothing: the next block asks again, and each reports it.

@@ -23,6 +23,7 @@
 #include "engine/kernel/input_cache.hpp"
 #include "engine/kernel/loaded_models.hpp"
 #include "engine/kernel/simulation.hpp"
+#include "../common/files.hpp"
 #include "engine/kernel/yaml_cache.hpp"
 
 using namespace arfds;
@@ -62,13 +63,8 @@ struct CacheEnv {
   }
 };
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-void write_file(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+using test::read_file;
+using test::write_file;
 
 // Everything YAML::Load puts in a node: type, tag, style, scalar, mark, children in order.
 void require_same_tree(const YAML::Node& a, const YAML::Node& b, const std::string& where) {

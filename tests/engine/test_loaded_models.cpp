@@ -10,7 +10,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -21,6 +20,7 @@
 #include "engine/kernel/input_cache.hpp"
 #include "engine/kernel/loaded_models.hpp"
 #include "engine/kernel/simulation.hpp"
+#include "../common/files.hpp"
 
 using namespace arfds;
 namespace fs = std::filesystem;
@@ -46,13 +46,8 @@ struct OrbiterCopy {
   fs::path model() const { return dir / "orbiter" / "orbiter.yaml"; }
 };
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-void write_file(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+using test::read_file;
+using test::write_file;
 
 // Sets ARFDS_CACHE for one scope.
 struct CacheSwitch {

@@ -11,15 +11,11 @@
 #include <vector>
 
 #include "engine/host/scenario_host.hpp"
+#include "../common/files.hpp"
 
 namespace arfds::scenario_test {
 
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+inline std::string slurp(const std::filesystem::path& p) { return test::read_file(p); }
 
 inline std::vector<std::string> lines(const std::string& s) {
   std::vector<std::string> v;

@@ -69,7 +69,9 @@ inline constexpr RunOptionKey kRunOptionKeys[] = {
 
 class Diagram {
  public:
-  // Load a YAML diagram file (and the files it includes). Throws LoadError.
+  // Load a YAML diagram file (and the files it includes). Throws LoadError. Loading the
+  // same path again while every file it read is unchanged returns the same diagram
+  // (engine/kernel/loaded_models.hpp).
   static std::shared_ptr<const Diagram> load(const std::filesystem::path& file);
   // Load, collecting every block-level problem instead of stopping at the first
   // (`arfds check`): throws LoadErrors listing them all. A diagram-level mistake

@@ -51,8 +51,8 @@ bool read_whole_file(const std::filesystem::path& file, std::string& out, std::u
 // What a load read: while a ReadLog is open on a thread, every read_whole_file there (the
 // inputs' reads; the cache's own entries are not inputs) and every path a loader resolved
 // through the file system (record_resolved) is appended to it. Closing it (its destructor)
-// reopens the one it was opened inside, and hands it what it recorded. engine/kernel/loaded_models.hpp checks a built
-// diagram's inputs against it.
+// reopens the one it was opened inside and hands it what it recorded.
+// engine/kernel/loaded_models.hpp checks a built diagram's inputs against it.
 struct FileRead {
   std::string path;   // as opened
   bool ok = false;    // whether it could be read (bytes is the whole file when it could)

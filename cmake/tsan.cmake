@@ -1,7 +1,7 @@
 # ThreadSanitizer build of the threaded tests (`./run.sh sanitize` builds it in build-tsan):
 # test_tsan = the engine's concurrency test (tests/engine/test_concurrency.cpp, with the test
 # blocks it flies), tests/tsan/ (the orbiter flown by two threads from one loaded diagram, a
-# Monte Carlo study on a pool of two threads, whose runs' loads reuse one diagram) and
+# Monte Carlo study on a pool of two threads) and
 # tests/engine/test_loaded_models.cpp (four threads loading one model at once). Only this
 # program is built there: the engine, blocks and the two model layers under
 # -fsanitize=thread (ARFDS_TSAN, CMakeLists.txt).

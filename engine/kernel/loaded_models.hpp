@@ -1,7 +1,7 @@
 // Diagrams this process has built, reused by Diagram::load when nothing they were built
 // from has changed (docs/architecture.md, "Loaded models"). A Diagram is immutable and
-// serves many runs at once, so a console, a Python session or a study that loads the same
-// model again gets the one already built, in the time it takes to read its files.
+// serves many runs at once, so a console or a Python session that loads the same model again
+// gets the one already built, in the time it takes to read its files.
 //
 // An entry is used only when the same path (with the same working directory) is loaded and
 // every file its build read still reads as exactly the same bytes (compared byte for byte,

@@ -10,7 +10,6 @@
 
 #include "engine/kernel/error.hpp"
 #include "engine/kernel/input_cache.hpp"
-#include "engine/kernel/input_file.hpp"
 
 namespace arfds {
 
@@ -92,13 +91,7 @@ void TableND::finish() {
 }
 
 TableND TableND::load_csv(const std::string& path) {
-  if (const std::string what = input_file_problem(path); !what.empty()) fail_at(path, 0, "cannot open table file: " + what);
-  std::string text;
-  std::uint64_t size = 0;
-  if (!input_cache::read_whole_file(path, text, kMaxInputFileBytes, &size))
-    fail_at(path, 0, size > kMaxInputFileBytes ? "table file is " + std::to_string(size) + " bytes; the limit is " +
-                                                     std::to_string(kMaxInputFileBytes)
-                                               : std::string("cannot read table file"));
+  const std::string text = input_cache::read_input_file(path, kMaxInputFileBytes, "table");
   TableND t;
   if (auto payload = input_cache::find(kCacheKind, text); payload && t.from_cache_payload(*payload)) {
     t.file_ = path;

@@ -17,7 +17,6 @@
 
 #include "engine/kernel/error.hpp"
 #include "engine/kernel/input_cache.hpp"
-#include "engine/kernel/input_file.hpp"
 
 namespace arfds::daveml {
 namespace {
@@ -494,16 +493,7 @@ std::uint32_t depth_of(const std::vector<Op>& ops) {
 Model Model::load(const std::string& path) {
   // Through the input reader (regular files only, bounded, and logged for
   // engine/kernel/loaded_models.hpp: a changed .dml file rebuilds the diagram).
-  if (const std::string what = input_file_problem(path); !what.empty())
-    throw LoadError({path, 0, 0}, "", "cannot read DAVE-ML file: " + what);
-  std::string xml;
-  std::uint64_t size = 0;
-  if (!input_cache::read_whole_file(path, xml, kMaxInputFileBytes, &size)) {
-    if (size > kMaxInputFileBytes)
-      throw LoadError({path, 0, 0}, "", "file is larger than " + std::to_string(kMaxInputFileBytes) + " bytes");
-    throw LoadError({path, 0, 0}, "", "cannot open DAVE-ML file");
-  }
-  return parse(xml, path);
+  return parse(input_cache::read_input_file(path, kMaxInputFileBytes, "DAVE-ML"), path);
 }
 
 Model Model::parse(const std::string& xml, const std::string& file_name) {

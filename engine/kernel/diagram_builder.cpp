@@ -61,15 +61,7 @@ void refuse_duplicate_keys(const YAML::Node& root, const std::string& file) {
 }
 
 YAML::Node parse_yaml_file(const std::filesystem::path& file) {
-  if (const std::string what = input_file_problem(file.string()); !what.empty())
-    throw LoadError({file.string(), 0, 0}, "", "cannot open YAML file: " + what);
-  std::string text;
-  std::uint64_t size = 0;
-  if (!input_cache::read_whole_file(file, text, kMaxFileBytes, &size))
-    throw LoadError({file.string(), 0, 0}, "",
-                    size > kMaxFileBytes ? "YAML file is " + std::to_string(size) + " bytes; the limit is " +
-                                               std::to_string(kMaxFileBytes)
-                                         : std::string("cannot read YAML file"));
+  const std::string text = input_cache::read_input_file(file.string(), kMaxFileBytes, "YAML");
   try {
     // The duplicate-key walk depends on the bytes alone: a tree from the cache passed it.
     return load_yaml_cached_checked(text, [&](const YAML::Node& root) { refuse_duplicate_keys(root, file.string()); });

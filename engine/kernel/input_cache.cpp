@@ -15,6 +15,9 @@
 #include <iterator>
 #include <vector>
 
+#include "engine/kernel/error.hpp"
+#include "engine/kernel/input_file.hpp"
+
 namespace arfds::input_cache {
 
 namespace {
@@ -104,6 +107,19 @@ bool read_whole_file(const fs::path& file, std::string& out, std::uint64_t max_b
   return ok;
 }
 
+std::string read_input_file(const std::string& path, std::uint64_t max_bytes, const std::string& kind) {
+  if (const std::string what = input_file_problem(path); !what.empty())
+    throw LoadError({path, 0, 0}, "", "cannot open " + kind + " file: " + what);
+  std::string text;
+  std::uint64_t size = 0;
+  if (!read_whole_file(path, text, max_bytes, &size))
+    throw LoadError({path, 0, 0}, "",
+                    size > max_bytes ? kind + " file is " + std::to_string(size) + " bytes; the limit is " +
+                                           std::to_string(max_bytes)
+                                     : "cannot read " + kind + " file");
+  return text;
+}
+
 bool read_file_unlogged(const fs::path& file, std::string& out, std::uint64_t max_bytes, std::uint64_t* size) {
   if (size) *size = 0;
   // O_NONBLOCK: opening a FIFO does not wait for a writer (fstat then refuses it).
@@ -147,8 +163,13 @@ std::uint64_t hash64(std::string_view bytes) {
   return h;
 }
 
+bool enabled() {
+  const char* off = std::getenv("ARFDS_CACHE");
+  return !(off && std::string_view(off) == "0");
+}
+
 fs::path directory() {
-  if (const char* off = std::getenv("ARFDS_CACHE"); off && std::string_view(off) == "0") return {};
+  if (!enabled()) return {};
   if (const char* d = std::getenv("ARFDS_CACHE_DIR"); d && *d) return fs::path(d);
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x == '/') return fs::path(x) / "arfds";
   if (const char* h = std::getenv("HOME"); h && *h == '/') return fs::path(h) / ".cache" / "arfds";

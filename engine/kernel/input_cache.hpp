@@ -24,6 +24,8 @@
 
 namespace arfds::input_cache {
 
+// False when ARFDS_CACHE=0: no parsed file and no built diagram (loaded_models.hpp) is kept.
+bool enabled();
 // The cache directory, or empty when the cache is off (ARFDS_CACHE=0, or no directory to use).
 std::filesystem::path directory();
 
@@ -47,6 +49,11 @@ std::filesystem::path entry_path(std::string_view kind, std::string_view source)
 // bound, for the caller's message; 0 when the file could not be opened).
 bool read_whole_file(const std::filesystem::path& file, std::string& out, std::uint64_t max_bytes,
                      std::uint64_t* size = nullptr);
+
+// An input file whole, for a loader: refused with a LoadError at `path` when it is not a
+// regular file ("cannot open <kind> file: a directory, not a file"), is over `max_bytes`
+// ("<kind> file is N bytes; the limit is M") or cannot be read ("cannot read <kind> file").
+std::string read_input_file(const std::string& path, std::uint64_t max_bytes, const std::string& kind);
 
 // What a load read: while a ReadLog is open on a thread, every read_whole_file there (the
 // inputs' reads; the cache's own entries are not inputs) and every path a loader resolved

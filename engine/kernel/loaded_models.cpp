@@ -1,11 +1,9 @@
 #include "engine/kernel/loaded_models.hpp"
 
-#include <cstdlib>
 #include <iterator>
 #include <list>
 #include <mutex>
 #include <string>
-#include <string_view>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -23,22 +21,19 @@ struct Entry {
   std::shared_ptr<const Diagram> diagram;
   std::vector<input_cache::FileRead> reads;
   std::vector<input_cache::PathResolved> resolved;
+  std::uint64_t bytes = 0;  // of the files recorded: what keeping the entry holds in memory
 };
 
 struct Kept {
   std::mutex m;
   std::list<std::shared_ptr<const Entry>> entries;  // most recently used first
+  std::uint64_t bytes = 0;                          // the entries' bytes, summed
 };
 // Never destroyed: a diagram's blocks must not be freed after other statics at exit (the
 // order across files is unspecified), and the process frees everything at exit anyway.
 Kept& kept() {
   static Kept* k = new Kept;
   return *k;
-}
-
-bool enabled() {
-  const char* off = std::getenv("ARFDS_CACHE");
-  return !(off && std::string_view(off) == "0");
 }
 
 std::string key_of(const fs::path& file) {
@@ -68,7 +63,7 @@ bool unchanged(const Entry& e) {
 }  // namespace
 
 std::shared_ptr<const Diagram> find(const fs::path& file) {
-  if (!enabled()) return nullptr;
+  if (!input_cache::enabled()) return nullptr;
   const std::string key = key_of(file);
   if (key.empty()) return nullptr;
   std::shared_ptr<const Entry> e;
@@ -92,24 +87,35 @@ std::shared_ptr<const Diagram> find(const fs::path& file) {
 }
 
 void keep(const fs::path& file, const std::shared_ptr<const Diagram>& d, const input_cache::ReadLog& read) {
-  if (!enabled() || !d) return;
+  if (!input_cache::enabled() || !d) return;
   const std::string key = key_of(file);
   if (key.empty()) return;
   auto e = std::make_shared<Entry>();
   e->key = key;
   e->diagram = d;
-  e->reads = read.reads;
-  e->resolved = read.resolved;
+  for (const auto& r : read.reads) e->bytes += r.bytes.size();
+  const bool fits = e->bytes <= kMaxKeptBytes;
+  if (fits) {
+    e->reads = read.reads;
+    e->resolved = read.resolved;
+  }
   std::list<std::shared_ptr<const Entry>> gone;  // freed after the lock, as in clear()
   Kept& k = kept();
   std::lock_guard<std::mutex> g(k.m);
+  auto drop = [&](std::list<std::shared_ptr<const Entry>>::iterator it) {
+    k.bytes -= (*it)->bytes;
+    gone.splice(gone.end(), k.entries, it);
+  };
+  // The entry built before from this path is stale now, kept or not.
   for (auto it = k.entries.begin(); it != k.entries.end();) {
     auto next = std::next(it);
-    if ((*it)->key == key) gone.splice(gone.end(), k.entries, it);
+    if ((*it)->key == key) drop(it);
     it = next;
   }
+  if (!fits) return;  // a model whose files alone pass the bound is built on every load
+  k.bytes += e->bytes;
   k.entries.push_front(std::move(e));
-  while (k.entries.size() > kMaxModels) gone.splice(gone.end(), k.entries, std::prev(k.entries.end()));
+  while (k.entries.size() > kMaxModels || k.bytes > kMaxKeptBytes) drop(std::prev(k.entries.end()));
 }
 
 void clear() {
@@ -117,6 +123,7 @@ void clear() {
   {
     std::lock_guard<std::mutex> g(kept().m);
     gone.swap(kept().entries);
+    kept().bytes = 0;
   }
 }  // the diagrams are freed here, outside the lock
 

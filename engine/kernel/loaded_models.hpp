@@ -8,10 +8,13 @@
 // not by a hash), every file it could not read still cannot be read, and every path it
 // resolved through the file system still resolves to the same place; otherwise the model is
 // built again and the entry replaced. Loads that fail are not kept. ARFDS_CACHE=0 turns this
-// off with the input cache. At most kMaxModels entries, the least recently used dropped.
+// off with the input cache. At most kMaxModels entries holding at most kMaxKeptBytes of
+// recorded files, the least recently used dropped; a model whose files alone are more is
+// not kept.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 
@@ -24,6 +27,7 @@ class Diagram;
 namespace loaded_models {
 
 inline constexpr std::size_t kMaxModels = 8;
+inline constexpr std::uint64_t kMaxKeptBytes = std::uint64_t{64} << 20;
 
 // The diagram built from `file` before, when it may be reused (above); else nullptr. Inside
 // another load (a ReadLog open), what that diagram was built from is added to its log.

@@ -245,3 +245,17 @@ TEST_CASE("a load inside another's read log hands it every file it was built fro
   for (const auto& r : outer.reads) saw_table = saw_table || r.path.find("CL.csv") != std::string::npos;
   CHECK(saw_table);
 }
+
+TEST_CASE("a model whose files pass kMaxKeptBytes is not kept, and the one kept before goes", "[loaded_models]") {
+  OrbiterCopy m;
+  CacheSwitch on("1");
+  const auto d = Diagram::load(m.model());
+  REQUIRE(loaded_models::size() == 1);
+  input_cache::ReadLog log;
+  log.reads.push_back({(m.dir / "big.csv").string(), true, std::string(loaded_models::kMaxKeptBytes + 1, 'x')});
+  loaded_models::keep(m.model(), fresh(m.model()), log);
+  CHECK(loaded_models::size() == 0);
+  CHECK(loaded_models::find(m.model()) == nullptr);
+  CHECK(Diagram::load(m.model()) != d);  // built again, and kept again (its files are small)
+  CHECK(loaded_models::size() == 1);
+}

@@ -234,6 +234,10 @@ int cmd_montecarlo(int argc, char** argv) {
                  r.stuck.size(), names.c_str());
     std::fflush(stdout);
     std::fflush(stderr);
+    // MPI_Finalize first (the stuck thread makes no MPI call): it waits for every rank, so
+    // rank 0 has written the files before this rank leaves, and the launcher sees a rank
+    // that ended properly rather than one that died, which it answers by killing the rest.
+    dist.reset();
     ::_exit(rc != 0 ? rc : 1);
   }
   return rc;

@@ -55,7 +55,12 @@ std::unique_ptr<Distributed> load_and_make(int* argc, char*** argv) {
   // global scope before MPI_Init, present after; 2 ranks under `mpirun --mca pml ob1
   // --mca btl tcp,self`). An older Open MPI would need RTLD_GLOBAL here.
   void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!h) return fail("its MPI backend " + path + " does not load: " + ::dlerror());
+  if (!h) {
+    // glibc's message starts "<path>: " when the file itself is the problem: not twice.
+    std::string why = ::dlerror();
+    if (why.compare(0, path.size() + 2, path + ": ") == 0) why.erase(0, path.size() + 2);
+    return fail("its MPI backend " + path + " does not load: " + why);
+  }
   // Never dlclose'd: the backend lives as long as the process (MPI is initialised once).
   const auto entry = reinterpret_cast<arfds::mc::MpiEntryPoint>(::dlsym(h, arfds::mc::kMpiEntryPoint));
   if (!entry) return fail("its MPI backend " + path + " has no entry point: " + ::dlerror());

@@ -75,6 +75,7 @@ class ReadLog {
   ReadLog(const ReadLog&) = delete;
   ReadLog& operator=(const ReadLog&) = delete;
   static ReadLog* current();  // this thread's open log, or nullptr
+  bool nested() const { return prev_ != nullptr; }  // closing it hands its reads on
   std::vector<FileRead> reads;
   std::vector<PathResolved> resolved;
 

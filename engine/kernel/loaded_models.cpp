@@ -86,7 +86,7 @@ std::shared_ptr<const Diagram> find(const fs::path& file) {
   return e->diagram;
 }
 
-void keep(const fs::path& file, const std::shared_ptr<const Diagram>& d, const input_cache::ReadLog& read) {
+void keep(const fs::path& file, const std::shared_ptr<const Diagram>& d, input_cache::ReadLog& read) {
   if (!input_cache::enabled() || !d) return;
   const std::string key = key_of(file);
   if (key.empty()) return;
@@ -95,9 +95,12 @@ void keep(const fs::path& file, const std::shared_ptr<const Diagram>& d, const i
   e->diagram = d;
   for (const auto& r : read.reads) e->bytes += r.bytes.size();
   const bool fits = e->bytes <= kMaxKeptBytes;
-  if (fits) {
+  if (fits && read.nested()) {
     e->reads = read.reads;
     e->resolved = read.resolved;
+  } else if (fits) {
+    e->reads = std::move(read.reads);
+    e->resolved = std::move(read.resolved);
   }
   std::list<std::shared_ptr<const Entry>> gone;  // freed after the lock, as in clear()
   Kept& k = kept();

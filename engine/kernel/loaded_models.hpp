@@ -32,9 +32,10 @@ inline constexpr std::uint64_t kMaxKeptBytes = std::uint64_t{64} << 20;
 // The diagram built from `file` before, when it may be reused (above); else nullptr. Inside
 // another load (a ReadLog open), what that diagram was built from is added to its log.
 std::shared_ptr<const Diagram> find(const std::filesystem::path& file);
-// Keeps `d`, built from `file` while `read` was open.
+// Keeps `d`, built from `file` while `read` was open. What `read` recorded is moved into the
+// entry (no second copy of the files' bytes), unless it is nested and its outer log needs it.
 void keep(const std::filesystem::path& file, const std::shared_ptr<const Diagram>& d,
-          const input_cache::ReadLog& read);
+          input_cache::ReadLog& read);
 // Drops every entry (the diagrams live on while runs hold them).
 void clear();
 // Entries kept now.

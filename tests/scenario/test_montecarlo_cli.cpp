@@ -24,6 +24,7 @@ namespace fs = std::filesystem;
 using namespace arfds;
 using namespace arfds::scenario_test;
 using namespace arfds::montecarlo_test;
+using Catch::Contains;
 
 #ifndef ARFDS_MPIEXEC
 #define ARFDS_MPIEXEC ""
@@ -187,6 +188,7 @@ TEST_CASE("montecarlo: under an MPI launcher, a missing or broken MPI module is 
   auto refused = [&](const std::string& why) {
     INFO(why << ": " << o);
     CHECK(o.find("MPI backend " + module + " does not load: ") != std::string::npos);
+    CHECK(o.find(module) == o.rfind(module));  // the path once, not again in dlerror()'s words
     CHECK(std::count(o.begin(), o.end(), '\n') == 1);
     CHECK(!fs::exists(d.p / "mpi"));
   };
@@ -197,6 +199,57 @@ TEST_CASE("montecarlo: under an MPI launcher, a missing or broken MPI module is 
   refused("not a library");
 }
 #endif
+
+// A case stuck in C code on rank 1 (runs are dealt round robin: 0 and 2 to rank 0, 1 to
+// rank 1). Rank 1 writes it as a failed row, which rank 0 gathers; rank 1 ends MPI
+// (MPI_Finalize waits for every rank) and exits 1; rank 0 writes every file whole.
+TEST_CASE("montecarlo: a case stuck in C code on one MPI rank leaves the study's files whole",
+          "[montecarlo][limits]") {
+  const std::string mpirun = ARFDS_MPIEXEC;
+  if (mpirun.empty() || ::access(mpirun.c_str(), X_OK) != 0) {
+    WARN("SKIPPED: arfds built without MPI, or no mpirun");
+    return;
+  }
+  Dir d;
+  write(d.p / "m.yaml",
+        "diagram: m\nparameters:\n  V: {value: 1, unit: \"-\", doc: rate}\nblocks:\n"
+        "  - {name: c, type: constant, params: {value: V}}\n"
+        "  - {name: i, type: integrator, inputs: {u: c}, params: {k: 1, initial: 0}}\noutputs:\n  y: i.y\n");
+  write(d.p / "study.lua",
+        "local model = arfds.load('" + (d.p / "m.yaml").string() + "')\n"
+        "return {\n"
+        "  dispersions = {V = montecarlo.uniform(1, 2)},\n"
+        "  metrics = {final = {'y'}},\n"
+        "  success = {'t_max'},\n"
+        "  case = function(c)\n"
+        "    local run = model:run{name = c.name, params = c.params}\n"
+        "    run:report(c.report)\n"
+        "    if c.index == 1 then string.find(string.rep('a', 1e5), '.-.-.-.-.-b') end\n"
+        "    return run:go(1)\n"
+        "  end,\n"
+        "}\n");
+  std::string o;
+  const int rc = sh("timeout -s KILL 120 " + mpirun + " --allow-run-as-root --oversubscribe -x ASAN_OPTIONS=detect_leaks=0 -n 2 " +
+                        mc_cmd(d.p / "study.lua", "--runs 3 --seed 1 --jobs 1 --case-time-limit 1 --quiet --out " +
+                                                      (d.p / "mc").string()),
+                    &o);
+  INFO(o);
+  CHECK(rc == 1);
+  CHECK_THAT(o, Contains("run000001") && Contains("process ends"));
+  const std::string csv = slurp(d.p / "mc" / "runs.csv");
+  INFO(csv);
+  CHECK_THAT(csv, Contains("1,fail,\"error: time limit of 1 s reached: stuck in C code"));
+  std::size_t ok_rows = 0;
+  for (const auto& l : lines(csv)) ok_rows += l.find(",t_max") != std::string::npos;
+  CHECK(ok_rows == 2);
+  for (const char* f : {"runs.json", "summary.json", "histograms.csv", "study.json", "report.html"})
+    CHECK(fs::exists(d.p / "mc" / f));
+  if (o.find("not found (Debian package gnuplot-nox)") == std::string::npos)
+    for (const char* f : {"hist_y.png", "hist_y.svg", "hist_t_s.svg"}) CHECK(fs::exists(d.p / "mc" / "plots" / f));
+  CHECK_FALSE(fs::exists(d.p / "mc" / ".work"));
+  for (const auto& e : fs::recursive_directory_iterator(d.p / "mc"))
+    CHECK(e.path().filename().string().find(".partial") == std::string::npos);
+}
 
 TEST_CASE("montecarlo: shards merged equal the whole study", "[montecarlo]") {
   Dir d;

@@ -1,6 +1,6 @@
 // Shared by the `arfds montecarlo` command-line tests (test_montecarlo_cli.cpp,
-// test_montecarlo_report.cpp): a scratch folder per test, the arfds command line, and a
-// shell call that captures the output.
+// test_montecarlo_report.cpp, test_runaway_limits.cpp): a scratch folder per test, the arfds
+// command line, a shell call that captures the output, and the --case-time-limit study.
 #pragma once
 
 #include <sys/wait.h>
@@ -43,5 +43,33 @@ inline std::string mc_cmd(const fs::path& script, const std::string& args) {
 }
 
 inline void write(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+
+// The --case-time-limit tests' study in `dir` (study.lua and its model m.yaml): 3 runs of
+// 1 s integrating a rate V drawn from [1, 2]; `first` is Lua each case runs first (c is the
+// case), to make one of them run too long or get stuck.
+inline void write_limit_study(const fs::path& dir, const std::string& first) {
+  write(dir / "m.yaml",
+        "diagram: m\nparameters:\n  V: {value: 1, unit: \"-\", doc: rate}\nblocks:\n"
+        "  - {name: c, type: constant, params: {value: V}}\n"
+        "  - {name: i, type: integrator, inputs: {u: c}, params: {k: 1, initial: 0}}\noutputs:\n  y: i.y\n");
+  write(dir / "study.lua",
+        "local model = arfds.load('m.yaml')\n"
+        "return {\n"
+        "  dispersions = {V = montecarlo.uniform(1, 2)},\n"
+        "  metrics = {final = {'y'}},\n"
+        "  success = {'t_max'},\n"
+        "  case = function(c)\n"
+        "    local run = model:run{name = c.name, params = c.params}\n"
+        "    run:report(c.report)\n"
+        "    " + first + "\n"
+        "    return run:go(1)\n"
+        "  end,\n"
+        "}\n");
+}
+// Case `index`'s first line for write_limit_study: stuck in C code (a string.find that
+// backtracks for ever and never returns to Lua, where the instruction hook would fire).
+inline std::string stuck_case(int index) {
+  return "if c.index == " + std::to_string(index) + " then string.find(string.rep('a', 1e5), '.-.-.-.-.-b') end";
+}
 
 }  // namespace arfds::montecarlo_test

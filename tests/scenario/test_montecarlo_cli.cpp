@@ -211,23 +211,7 @@ TEST_CASE("montecarlo: a case stuck in C code on one MPI rank leaves the study's
     return;
   }
   Dir d;
-  write(d.p / "m.yaml",
-        "diagram: m\nparameters:\n  V: {value: 1, unit: \"-\", doc: rate}\nblocks:\n"
-        "  - {name: c, type: constant, params: {value: V}}\n"
-        "  - {name: i, type: integrator, inputs: {u: c}, params: {k: 1, initial: 0}}\noutputs:\n  y: i.y\n");
-  write(d.p / "study.lua",
-        "local model = arfds.load('" + (d.p / "m.yaml").string() + "')\n"
-        "return {\n"
-        "  dispersions = {V = montecarlo.uniform(1, 2)},\n"
-        "  metrics = {final = {'y'}},\n"
-        "  success = {'t_max'},\n"
-        "  case = function(c)\n"
-        "    local run = model:run{name = c.name, params = c.params}\n"
-        "    run:report(c.report)\n"
-        "    if c.index == 1 then string.find(string.rep('a', 1e5), '.-.-.-.-.-b') end\n"
-        "    return run:go(1)\n"
-        "  end,\n"
-        "}\n");
+  write_limit_study(d.p, stuck_case(1));
   std::string o;
   const int rc = sh("timeout -s KILL 120 " + mpirun + " --allow-run-as-root --oversubscribe -x ASAN_OPTIONS=detect_leaks=0 -n 2 " +
                         mc_cmd(d.p / "study.lua", "--runs 3 --seed 1 --jobs 1 --case-time-limit 1 --quiet --out " +

@@ -177,23 +177,7 @@ TEST_CASE("runs count against the memory limit, and unreachable runs are freed",
 TEST_CASE("montecarlo: a case past its time limit is a failed row; the study finishes", "[limits][montecarlo]") {
   using namespace arfds::montecarlo_test;
   Dir d;
-  write(d.p / "m.yaml",
-        "diagram: m\nparameters:\n  V: {value: 1, unit: \"-\", doc: rate}\nblocks:\n"
-        "  - {name: c, type: constant, params: {value: V}}\n"
-        "  - {name: i, type: integrator, inputs: {u: c}, params: {k: 1, initial: 0}}\noutputs:\n  y: i.y\n");
-  write(d.p / "study.lua",
-        "local model = arfds.load('m.yaml')\n"
-        "return {\n"
-        "  dispersions = {V = montecarlo.uniform(1, 2)},\n"
-        "  metrics = {final = {'y'}},\n"
-        "  success = {'t_max'},\n"
-        "  case = function(c)\n"
-        "    local run = model:run{name = c.name, params = c.params}\n"
-        "    run:report(c.report)\n"
-        "    if c.index == 1 then return run:go(1/0) end\n"
-        "    return run:go(1)\n"
-        "  end,\n"
-        "}\n");
+  write_limit_study(d.p, "if c.index == 1 then return run:go(1/0) end");
   std::string log;
   const auto t0 = std::chrono::steady_clock::now();
   const int rc = sh("timeout -s KILL 60 " + mc_cmd(d.p / "study.lua", "--runs 3 --seed 1 --jobs 1 --case-time-limit 1 "
@@ -217,23 +201,7 @@ TEST_CASE("montecarlo: a case stuck in C code is a failed row; the study is writ
           "[limits][montecarlo]") {
   using namespace arfds::montecarlo_test;
   Dir d;
-  write(d.p / "m.yaml",
-        "diagram: m\nparameters:\n  V: {value: 1, unit: \"-\", doc: rate}\nblocks:\n"
-        "  - {name: c, type: constant, params: {value: V}}\n"
-        "  - {name: i, type: integrator, inputs: {u: c}, params: {k: 1, initial: 0}}\noutputs:\n  y: i.y\n");
-  write(d.p / "study.lua",
-        "local model = arfds.load('m.yaml')\n"
-        "return {\n"
-        "  dispersions = {V = montecarlo.uniform(1, 2)},\n"
-        "  metrics = {final = {'y'}},\n"
-        "  success = {'t_max'},\n"
-        "  case = function(c)\n"
-        "    local run = model:run{name = c.name, params = c.params}\n"
-        "    run:report(c.report)\n"
-        "    if c.index == 0 then string.find(string.rep('a', 1e5), '.-.-.-.-.-b') end\n"
-        "    return run:go(1)\n"
-        "  end,\n"
-        "}\n");
+  write_limit_study(d.p, stuck_case(0));
   const std::string args = "--runs 3 --seed 1 --jobs 1 --case-time-limit 1 --no-plot --quiet --out " + (d.p / "mc").string();
   std::string log;
   const auto t0 = std::chrono::steady_clock::now();

@@ -233,3 +233,122 @@ TEST_CASE("F-16 scenario: the autopilot climbs 200 ft and holds it", "[daveml][f
   CHECK(u[2] == Approx(12.234).margin(1e-3));
   fs::remove_all(out);
 }
+
+namespace {
+constexpr double kCircleFt = 3.0 * 6076.12;  // F16_gnc.dml circleRadius_ft
+struct Circle {
+  double r_min, r_max;        // distance from the centre after the first half circle, ft
+  double swept_deg;           // angle swept round the centre, counterclockwise seen from above (+)
+  double h_err, keas_err;     // largest altitude and airspeed errors after the first half circle
+};
+// Flies F16_gnc.dml's course guidance (FCS = 2; or F16_control.dml's autopilot holding the
+// course it starts on, FCS = 1) for t_end s from the trim u at the design point, wings level
+// on the circle: 3 nmi west of the equator/date-line point heading south
+// (pole = false), or 3 nmi south of the North Pole heading east (pole = true). The distance
+// from the centre: geodetic latitude and longitude in degrees of 60 nmi, as the file's own
+// navigation measures it (the longitude scaled by cos(latitude)), or by the spherical
+// cosine law round the pole.
+Circle fly_circle(const std::shared_ptr<const Diagram>& d, const std::array<double, 3>& u, double keas_trim, bool pole,
+                  double t_end, double fcs = 2.0) {
+  Simulation s(d);
+  set_state(s, u, kVd, kHd);
+  s.set_param("body.ic_vn_ft_s", 0.0);
+  s.set_param("body.ic_lat_gd_deg", pole ? 90.0 - 0.05 : 0.0);
+  s.set_param("body.ic_lon_deg", pole ? 0.0 : 180.0 - 0.05);
+  s.set_param(pole ? "body.ic_ve_ft_s" : "body.ic_vd_ft_s", 0.0);
+  if (pole) s.set_param("body.ic_ve_ft_s", kVd);
+  else s.set_param("body.ic_vn_ft_s", -kVd);
+  s.set_param("body.ic_yaw_deg", pole ? 90.0 : 180.0);
+  s.set_param("FCS", fcs);
+  s.set_param("CIRCLE_POLE", pole ? 1.0 : 0.0);
+  s.set_param("COURSE_CMD_DEG", pole ? 90.0 : 180.0);
+  s.set_param("AP_ON", 1.0);
+  s.set_param("ALT_CMD_FT", kHd);
+  s.set_param("KEAS_CMD_KT", keas_trim);
+  s.set_param("LONG_STK_TRIM", -u[1] / 25.0);
+  s.set_param("THROTTLE_TRIM", u[2] / 100.0);
+  s.set_param("DESIGN_ALPHA_DEG", u[0]);
+  s.set_param("DESIGN_THETA_DEG", u[0]);
+  s.set_param("DESIGN_KEAS_KT", keas_trim);
+  s.options().scheme = Scheme::RK4;
+  s.options().steps_per_second = 100;
+  Circle c{1e300, -1e300, 0, 0, 0};
+  const double half_s = M_PI * kCircleFt / kVd;
+  double last = std::nan("");
+  s.set_observer([&](const Simulation& x) {
+    const double lat = x.signal("body.lat_gd_deg"), lon = x.signal("body.lon_deg");
+    double r, ang;
+    if (pole) {
+      r = (90.0 - lat) * 60.0 * 6076.12;
+      ang = lon;  // eastward round the North Pole is counterclockwise seen from above it
+    } else {
+      const double e = (lon > 0 ? lon - 180.0 : lon + 180.0) * 60.0 * 6076.12 * std::cos(lat * kD2r);
+      const double n = lat * 60.0 * 6076.12;
+      r = std::hypot(e, n);
+      ang = std::atan2(n, e) / kD2r;
+    }
+    if (!std::isnan(last)) c.swept_deg += std::remainder(ang - last, 360.0);
+    last = ang;
+    if (x.time() < half_s) return;
+    c.r_min = std::min(c.r_min, r);
+    c.r_max = std::max(c.r_max, r);
+    c.h_err = std::max(c.h_err, std::fabs(x.signal("body.height_gd_ft") - kHd));
+    c.keas_err = std::max(c.keas_err, std::fabs(x.signal("keas") - keas_trim));
+  });
+  s.start();
+  s.run_until(t_end);
+  return c;
+}
+}  // namespace
+
+// F16_gnc.dml's course guidance steers onto its 3 nmi circle and follows it: a circle takes
+// 2 pi 3 nmi / 565.7 ft/s = 202 s at 28.7 deg of bank (tan(bank) = V^2 / (g r)), under the
+// laws' 30 deg bank limit. Over 300 s (one and a half circles) the airplane goes round the
+// centre counterclockwise, the distance from it stays near 3 nmi, and the altitude and
+// airspeed stay held. Without the guidance (FCS = 1 holding the southward course) it leaves
+// the circle at once.
+TEST_CASE("F-16 with F16_gnc.dml: the course guidance flies its 3 nmi circles round the equator/date-line point "
+          "and the North Pole", "[daveml][f16]") {
+  const auto d = Diagram::load(kModel);
+  const auto u = trim(d, kVd, kHd);
+  double keas_trim;
+  {
+    Simulation s(d);
+    set_state(s, u, kVd, kHd);
+    s.start();
+    s.evaluate();
+    keas_trim = s.signal("keas");
+  }
+  for (const bool pole : {false, true}) {
+    const Circle c = fly_circle(d, u, keas_trim, pole, 300.0);
+    std::printf("F16_gnc.dml round the %s, 300 s: swept %.1f deg; radius %.0f to %.0f ft (circle %.0f ft); "
+                "|h - cmd| <= %.2f ft, |KEAS - cmd| <= %.3f kt\n",
+                pole ? "North Pole" : "equator/date-line point", c.swept_deg, c.r_min, c.r_max, kCircleFt, c.h_err,
+                c.keas_err);
+    INFO((pole ? "pole" : "equator"));
+    CHECK(c.swept_deg > 360.0 + 90.0);  // one and a half circles at V / r = 1.78 deg/s: 534 deg
+    CHECK(c.swept_deg < 600.0);
+    CHECK(c.r_min > 0.95 * kCircleFt);  // outside by the lateral offset that holds the bank
+    CHECK(c.r_max < 1.05 * kCircleFt);
+    CHECK(c.h_err < 50.0);
+    CHECK(c.keas_err < 5.0);
+  }
+  const Circle straight = fly_circle(d, u, keas_trim, false, 300.0, 1.0);
+  std::printf("F16_control.dml holding south instead, 300 s: swept %.1f deg; radius up to %.0f ft\n", straight.swept_deg,
+              straight.r_max);
+  CHECK(straight.swept_deg < 180.0);
+  CHECK(straight.r_max > 5.0 * kCircleFt);
+}
+
+TEST_CASE("F-16 scenario: the course guidance circles the equator/date-line point", "[daveml][f16]") {
+  const fs::path out = fs::temp_directory_path() / ("arfds_f16circle_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  ScenarioOptions o;
+  o.out_dir = out;
+  o.quiet = true;
+  const auto r = run_scenario(fs::path(ARFDS_SOURCE_DIR) / "scenarios/f16_circle.lua", o);
+  INFO(r.error);
+  CHECK(r.exit_code == 0);  // the script fails unless it ends within 5 % of 3 nmi of the point
+  CHECK(fs::exists(out / "f16_circle/record.csv"));
+  fs::remove_all(out);
+}

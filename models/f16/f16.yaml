@@ -8,11 +8,7 @@ doc: >
   and power lever are run parameters (FCS = 0) or the outputs of NASA's control laws,
   F16_control.dml (FCS = 1): LQR stability augmentation (SAS_ON) and the autopilot holding
   altitude, equivalent airspeed and course (AP_ON), fed back the air data, Euler angles
-  relative to the local geodetic frame and body rates relative to the Earth; or of
-  F16_gnc.dml (FCS = 2), the same laws with the file's own course guidance, which flies a
-  circle of 3 nmi radius counterclockwise round the North Pole (CIRCLE_POLE = 1) or round
-  the point where the equator meets the date line (CIRCLE_POLE = 0) from the geodetic
-  latitude and the longitude. Rotating
+  relative to the local geodetic frame and body rates relative to the Earth. Rotating
   WGS-84 Earth, J2 gravity, 1962 U.S. Standard Atmosphere, still air; initial state from the body.ic_* parameters. Files copied unchanged
   from NASA (nasa/simupy-flight NESC_data/All_models).
 parameters:
@@ -21,8 +17,7 @@ parameters:
   RDR_DEG: {value: 0.0, unit: deg, doc: "rudder"}
   PWR_PCT: {value: 20.0, unit: "-", doc: "power lever angle, percent (50 = military, 100 = afterburner)"}
   CG_PCT: {value: 35.0, unit: "-", doc: "CG position, percent of the mean aerodynamic chord"}
-  FCS: {value: 0.0, unit: "-", doc: "1: surfaces and power from F16_control.dml; 2: from F16_gnc.dml; 0: from EL_DEG..PWR_PCT"}
-  CIRCLE_POLE: {value: 0.0, unit: "-", doc: "F16_gnc.dml circlePoleSW: 1 circles the North Pole, 0 the equator/date-line point (FCS = 2)"}
+  FCS: {value: 0.0, unit: "-", doc: "1: surfaces and power from F16_control.dml; 0: from EL_DEG..PWR_PCT"}
   SAS_ON: {value: 1.0, unit: "-", doc: "F16_control.dml sasOn: LQR stability augmentation (1 on)"}
   AP_ON: {value: 0.0, unit: "-", doc: "F16_control.dml apOn: autopilot (1 on; turns the SAS on too)"}
   ALT_CMD_FT: {value: 10013.0, unit: ft, doc: "autopilot altitude command (MSL)"}
@@ -45,7 +40,6 @@ blocks:
   - {name: alt_cmd, type: constant, params: {value: ALT_CMD_FT}}
   - {name: keas_cmd, type: constant, params: {value: KEAS_CMD_KT}}
   - {name: course_cmd, type: constant, params: {value: COURSE_CMD_DEG}}
-  - {name: circle_pole, type: constant, params: {value: CIRCLE_POLE}}
   - {name: long_trim, type: constant, params: {value: LONG_STK_TRIM}}
   - {name: throttle_trim, type: constant, params: {value: THROTTLE_TRIM}}
   - {name: design_alpha, type: constant, params: {value: DESIGN_ALPHA_DEG}}
@@ -64,24 +58,11 @@ blocks:
              pb: frames.p_e_rad_s, qb: frames.q_e_rad_s, rb: frames.r_e_rad_s,
              longStkTrim: long_trim, throttleTrim: throttle_trim,
              trimmedAlpha: design_alpha, trimmedTheta: design_theta, trimmedKEAS: design_keas}
-  # F16_gnc.dml: the same inputs, but the base course is its own (circlePoleSW) and it needs
-  # the position. ownshipN_deg is its latitude (60 nmi a degree).
-  - name: gnc
-    type: daveml
-    params: {file: F16_gnc.dml}
-    inputs: {sasOn: sas_on, apOn: ap_on, keasCmd: keas_cmd, altCmd: alt_cmd, circlePoleSW: circle_pole,
-             ownshipN_deg: body.lat_gd_deg, ownshipE_deg: body.lon_deg,
-             altMsl: body.height_gd_ft, Vequiv: keas, alpha: body.alpha_deg, beta: body.beta_deg,
-             phi: body.roll_ned_deg, theta: body.pitch_ned_deg, psi: body.yaw_ned_deg,
-             pb: frames.p_e_rad_s, qb: frames.q_e_rad_s, rb: frames.r_e_rad_s,
-             longStkTrim: long_trim, throttleTrim: throttle_trim,
-             trimmedAlpha: design_alpha, trimmedTheta: design_theta, trimmedKEAS: design_keas}
-  # The surfaces and power lever: F16_gnc.dml's when FCS = 2, F16_control.dml's when FCS = 1,
-  # the run parameters' if neither.
-  - {name: el, type: expression, inputs: {f: fcs_on, g: gnc.el, a: fcs.el, b: el_deg}, params: {expr: "f > 1.5 ? g : f > 0.5 ? a : b"}, units: {y: deg}}
-  - {name: ail, type: expression, inputs: {f: fcs_on, g: gnc.ail, a: fcs.ail, b: ail_deg}, params: {expr: "f > 1.5 ? g : f > 0.5 ? a : b"}, units: {y: deg}}
-  - {name: rdr, type: expression, inputs: {f: fcs_on, g: gnc.rdr, a: fcs.rdr, b: rdr_deg}, params: {expr: "f > 1.5 ? g : f > 0.5 ? a : b"}, units: {y: deg}}
-  - {name: pwr, type: expression, inputs: {f: fcs_on, g: gnc.PWR, a: fcs.PWR, b: pwr_pct}, params: {expr: "f > 1.5 ? g : f > 0.5 ? a : b"}}
+  # The surfaces and power lever: the control laws' when FCS = 1, the run parameters' if not.
+  - {name: el, type: expression, inputs: {f: fcs_on, a: fcs.el, b: el_deg}, params: {expr: "f > 0.5 ? a : b"}, units: {y: deg}}
+  - {name: ail, type: expression, inputs: {f: fcs_on, a: fcs.ail, b: ail_deg}, params: {expr: "f > 0.5 ? a : b"}, units: {y: deg}}
+  - {name: rdr, type: expression, inputs: {f: fcs_on, a: fcs.rdr, b: rdr_deg}, params: {expr: "f > 0.5 ? a : b"}, units: {y: deg}}
+  - {name: pwr, type: expression, inputs: {f: fcs_on, a: fcs.PWR, b: pwr_pct}, params: {expr: "f > 0.5 ? a : b"}}
   - name: inertia
     type: daveml
     params: {file: F16_inertia.dml}

@@ -1,4 +1,4 @@
--- The F-16 vehicle (models/f16) flown by NASA's control laws (F16_control.dml, FCS = 1):
+-- The F-16 vehicle (models/f16) flown by NASA's control laws (F16_gnc.dml holding a course, FCS = 1):
 -- from its trim at the laws' design point (565.7 ft/s, 10,013 ft: alpha 2.3533 deg,
 -- elevator -0.7393 deg, power 12.234 %, 287.99 KEAS, what tests/daveml/test_f16.cpp's
 -- Newton solve prints), the autopilot is commanded 200 ft higher at the same airspeed and

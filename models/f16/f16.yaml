@@ -5,10 +5,16 @@ doc: >
   alpha, beta, body rates relative to the Earth and the three surfaces; the engine thrust
   from the power lever, altitude and Mach; mass and inertia, and the CG's offset from the
   aerodynamic reference (35 % MAC) from CG_PCT, which moment_transfer applies. The surfaces
-  and power lever are run parameters (FCS = 0) or the outputs of NASA's control laws,
-  F16_control.dml (FCS = 1): LQR stability augmentation (SAS_ON) and the autopilot holding
+  and power lever are run parameters (FCS = 0) or the outputs of NASA's guidance and control
+  laws, F16_gnc.dml: LQR stability augmentation (SAS_ON) and the autopilot holding
   altitude, equivalent airspeed and course (AP_ON), fed back the air data, Euler angles
-  relative to the local geodetic frame and body rates relative to the Earth. Rotating
+  relative to the local geodetic frame, body rates relative to the Earth, and the geodetic
+  latitude and longitude. FCS = 1 holds the course COURSE_CMD_DEG: the file's course
+  guidance off (its cross-track gain 0, its polar navigator's base course the command),
+  which is NASA's F16_control.dml bit for bit (tests/daveml/test_f16.cpp). FCS = 2 lets
+  the guidance fly its circle of 3 nmi radius counterclockwise round the North Pole
+  (CIRCLE_POLE = 1) or round the point where the equator meets the date line
+  (CIRCLE_POLE = 0). Rotating
   WGS-84 Earth, J2 gravity, 1962 U.S. Standard Atmosphere, still air; initial state from the body.ic_* parameters. Files copied unchanged
   from NASA (nasa/simupy-flight NESC_data/All_models).
 parameters:
@@ -17,17 +23,20 @@ parameters:
   RDR_DEG: {value: 0.0, unit: deg, doc: "rudder"}
   PWR_PCT: {value: 20.0, unit: "-", doc: "power lever angle, percent (50 = military, 100 = afterburner)"}
   CG_PCT: {value: 35.0, unit: "-", doc: "CG position, percent of the mean aerodynamic chord"}
-  FCS: {value: 0.0, unit: "-", doc: "1: surfaces and power from F16_control.dml; 0: from EL_DEG..PWR_PCT"}
-  SAS_ON: {value: 1.0, unit: "-", doc: "F16_control.dml sasOn: LQR stability augmentation (1 on)"}
-  AP_ON: {value: 0.0, unit: "-", doc: "F16_control.dml apOn: autopilot (1 on; turns the SAS on too)"}
+  FCS: {value: 0.0, unit: "-", doc: "surfaces and power from F16_gnc.dml holding COURSE_CMD_DEG (1) or flying its circle (2); 0: from EL_DEG..PWR_PCT"}
+  CIRCLE_POLE: {value: 0.0, unit: "-", doc: "F16_gnc.dml circlePoleSW with FCS = 2: 1 circles the North Pole, 0 the equator/date-line point"}
+  COURSE_LINE_GAIN: {value: -0.01, unit: deg/ft, doc: "F16_gnc.dml chiCmdYErrGain with FCS = 2: course command per foot right of the circle"}
+  POLE_COURSE_DEG: {value: 90.0, unit: deg, doc: "F16_gnc.dml baseChiCmdPolar with FCS = 2: the base course round the North Pole"}
+  SAS_ON: {value: 1.0, unit: "-", doc: "F16_gnc.dml sasOn: LQR stability augmentation (1 on)"}
+  AP_ON: {value: 0.0, unit: "-", doc: "F16_gnc.dml apOn: autopilot (1 on; turns the SAS on too)"}
   ALT_CMD_FT: {value: 10013.0, unit: ft, doc: "autopilot altitude command (MSL)"}
   KEAS_CMD_KT: {value: 287.8088596053291, unit: "-", doc: "autopilot equivalent airspeed command, kt"}
-  COURSE_CMD_DEG: {value: 0.0, unit: deg, doc: "autopilot course command, clockwise from north"}
-  LONG_STK_TRIM: {value: 0.1296382327486013, unit: "-", doc: "F16_control.dml longStkTrim: trimmed stick, +aft (el = -25 deg x stick)"}
-  THROTTLE_TRIM: {value: 0.1390191130965607, unit: "-", doc: "F16_control.dml throttleTrim: trimmed throttle, 0-1 (PWR = 100 x throttle)"}
-  DESIGN_ALPHA_DEG: {value: 2.653813535191715, unit: deg, doc: "F16_control.dml trimmedAlpha: the LQR's design angle of attack"}
-  DESIGN_THETA_DEG: {value: 2.653813535191715, unit: deg, doc: "F16_control.dml trimmedTheta: the LQR's design pitch angle"}
-  DESIGN_KEAS_KT: {value: 287.8088596053291, unit: "-", doc: "F16_control.dml trimmedKEAS: the LQR's design equivalent airspeed, kt"}
+  COURSE_CMD_DEG: {value: 0.0, unit: deg, doc: "autopilot course command with FCS = 1, clockwise from north"}
+  LONG_STK_TRIM: {value: 0.1296382327486013, unit: "-", doc: "F16_gnc.dml longStkTrim: trimmed stick, +aft (el = -25 deg x stick)"}
+  THROTTLE_TRIM: {value: 0.1390191130965607, unit: "-", doc: "F16_gnc.dml throttleTrim: trimmed throttle, 0-1 (PWR = 100 x throttle)"}
+  DESIGN_ALPHA_DEG: {value: 2.653813535191715, unit: deg, doc: "F16_gnc.dml trimmedAlpha: the LQR's design angle of attack"}
+  DESIGN_THETA_DEG: {value: 2.653813535191715, unit: deg, doc: "F16_gnc.dml trimmedTheta: the LQR's design pitch angle"}
+  DESIGN_KEAS_KT: {value: 287.8088596053291, unit: "-", doc: "F16_gnc.dml trimmedKEAS: the LQR's design equivalent airspeed, kt"}
 blocks:
   - {name: el_deg, type: constant, params: {value: EL_DEG}}
   - {name: ail_deg, type: constant, params: {value: AIL_DEG}}
@@ -40,6 +49,15 @@ blocks:
   - {name: alt_cmd, type: constant, params: {value: ALT_CMD_FT}}
   - {name: keas_cmd, type: constant, params: {value: KEAS_CMD_KT}}
   - {name: course_cmd, type: constant, params: {value: COURSE_CMD_DEG}}
+  # The course guidance's switches: on with FCS = 2; with FCS = 1 the polar navigator with no
+  # cross-track feedback, so the course command is its base course, COURSE_CMD_DEG.
+  - {name: guided, type: expression, inputs: {f: fcs_on}, params: {expr: "f > 1.5 ? 1 : 0"}}
+  - {name: circle_sw, type: constant, params: {value: CIRCLE_POLE}}
+  - {name: line_gain, type: constant, params: {value: COURSE_LINE_GAIN}}
+  - {name: pole_course, type: constant, params: {value: POLE_COURSE_DEG}}
+  - {name: navigator, type: expression, inputs: {g: guided, c: circle_sw}, params: {expr: "g > 0.5 ? c : 1"}}
+  - {name: cross_gain, type: expression, inputs: {g: guided, k: line_gain}, params: {expr: "g > 0.5 ? k : 0"}}
+  - {name: base_course, type: expression, inputs: {g: guided, p: pole_course, c: course_cmd}, params: {expr: "g > 0.5 ? p : c"}}
   - {name: long_trim, type: constant, params: {value: LONG_STK_TRIM}}
   - {name: throttle_trim, type: constant, params: {value: THROTTLE_TRIM}}
   - {name: design_alpha, type: constant, params: {value: DESIGN_ALPHA_DEG}}
@@ -49,16 +67,19 @@ blocks:
   # (1962 U.S. Standard Atmosphere), 1 kt = 1.6878098571 ft/s.
   - {name: keas, type: expression, inputs: {v: body.V_ft_s, rho: atm.rho_slug_ft3},
      params: {expr: "v * sqrt(rho / 0.0023768907) / 1.6878098571"}}
+  # ownshipN_deg is the guidance's latitude (60 nmi a degree), ownshipE_deg its longitude.
   - name: fcs
     type: daveml
-    params: {file: F16_control.dml}
-    inputs: {sasOn: sas_on, apOn: ap_on, keasCmd: keas_cmd, altCmd: alt_cmd, baseChiCmd: course_cmd,
+    params: {file: F16_gnc.dml}
+    inputs: {sasOn: sas_on, apOn: ap_on, keasCmd: keas_cmd, altCmd: alt_cmd,
+             circlePoleSW: navigator, chiCmdYErrGain: cross_gain, baseChiCmdPolar: base_course,
+             ownshipN_deg: body.lat_gd_deg, ownshipE_deg: body.lon_deg,
              altMsl: body.height_gd_ft, Vequiv: keas, alpha: body.alpha_deg, beta: body.beta_deg,
              phi: body.roll_ned_deg, theta: body.pitch_ned_deg, psi: body.yaw_ned_deg,
              pb: frames.p_e_rad_s, qb: frames.q_e_rad_s, rb: frames.r_e_rad_s,
              longStkTrim: long_trim, throttleTrim: throttle_trim,
              trimmedAlpha: design_alpha, trimmedTheta: design_theta, trimmedKEAS: design_keas}
-  # The surfaces and power lever: the control laws' when FCS = 1, the run parameters' if not.
+  # The surfaces and power lever: the laws' when FCS >= 1, the run parameters' if not.
   - {name: el, type: expression, inputs: {f: fcs_on, a: fcs.el, b: el_deg}, params: {expr: "f > 0.5 ? a : b"}, units: {y: deg}}
   - {name: ail, type: expression, inputs: {f: fcs_on, a: fcs.ail, b: ail_deg}, params: {expr: "f > 0.5 ? a : b"}, units: {y: deg}}
   - {name: rdr, type: expression, inputs: {f: fcs_on, a: fcs.rdr, b: rdr_deg}, params: {expr: "f > 0.5 ? a : b"}, units: {y: deg}}

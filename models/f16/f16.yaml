@@ -51,13 +51,12 @@ blocks:
   - {name: course_cmd, type: constant, params: {value: COURSE_CMD_DEG}}
   # The course guidance's switches: on with FCS = 2; with FCS = 1 the polar navigator with no
   # cross-track feedback, so the course command is its base course, COURSE_CMD_DEG.
-  - {name: guided, type: expression, inputs: {f: fcs_on}, params: {expr: "f > 1.5 ? 1 : 0"}}
   - {name: circle_sw, type: constant, params: {value: CIRCLE_POLE}}
   - {name: line_gain, type: constant, params: {value: COURSE_LINE_GAIN}}
   - {name: pole_course, type: constant, params: {value: POLE_COURSE_DEG}}
-  - {name: navigator, type: expression, inputs: {g: guided, c: circle_sw}, params: {expr: "g > 0.5 ? c : 1"}}
-  - {name: cross_gain, type: expression, inputs: {g: guided, k: line_gain}, params: {expr: "g > 0.5 ? k : 0"}}
-  - {name: base_course, type: expression, inputs: {g: guided, p: pole_course, c: course_cmd}, params: {expr: "g > 0.5 ? p : c"}}
+  - {name: navigator, type: expression, inputs: {f: fcs_on, c: circle_sw}, params: {expr: "f > 1.5 ? c : 1"}}
+  - {name: cross_gain, type: expression, inputs: {f: fcs_on, k: line_gain}, params: {expr: "f > 1.5 ? k : 0"}}
+  - {name: base_course, type: expression, inputs: {f: fcs_on, p: pole_course, c: course_cmd}, params: {expr: "f > 1.5 ? p : c"}}
   - {name: long_trim, type: constant, params: {value: LONG_STK_TRIM}}
   - {name: throttle_trim, type: constant, params: {value: THROTTLE_TRIM}}
   - {name: design_alpha, type: constant, params: {value: DESIGN_ALPHA_DEG}}

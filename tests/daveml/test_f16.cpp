@@ -246,29 +246,28 @@ TEST_CASE("F-16 scenario: the autopilot climbs 200 ft and holds it", "[daveml][f
 }
 
 namespace {
-constexpr double kCircleFt = 3.0 * 6076.12;  // F16_gnc.dml circleRadius_ft
+constexpr double kFtPerNmi = 6076.12, kFtPerDeg = 60.0 * kFtPerNmi;  // F16_gnc.dml's deg_to_ft
+constexpr double kCircleFt = 3.0 * kFtPerNmi;                          // F16_gnc.dml circleRadius_ft
 struct Circle {
   double r_min, r_max;        // distance from the centre after the first half circle, ft
   double swept_deg;           // angle swept round the centre, counterclockwise seen from above (+)
   double h_err, keas_err;     // largest altitude and airspeed errors after the first half circle
 };
 // Flies F16_gnc.dml's course guidance (FCS = 2; or, FCS = 1, the guidance off and the
-// autopilot holding the course it starts on) for t_end s from the trim u at the design point, wings level
-// on the circle: 3 nmi west of the equator/date-line point heading south
+// autopilot holding the course it starts on) for t_end s from the trim u at the design
+// point, wings level on the circle: 3 nmi west of the equator/date-line point heading south
 // (pole = false), or 3 nmi south of the North Pole heading east (pole = true). The distance
-// from the centre: geodetic latitude and longitude in degrees of 60 nmi, as the file's own
-// navigation measures it (the longitude scaled by cos(latitude)), or by the spherical
-// cosine law round the pole.
+// from the centre is measured as the file's own navigation does, in degrees of 60 nmi: the
+// geodetic latitude and the longitude scaled by cos(latitude), or 90 deg less the latitude
+// round the pole.
 Circle fly_circle(const std::shared_ptr<const Diagram>& d, const std::array<double, 3>& u, double keas_trim, bool pole,
                   double t_end, double fcs = 2.0) {
   Simulation s(d);
   set_laws(s, u, keas_trim, fcs);
-  s.set_param("body.ic_vn_ft_s", 0.0);
   s.set_param("body.ic_lat_gd_deg", pole ? 90.0 - 0.05 : 0.0);
   s.set_param("body.ic_lon_deg", pole ? 0.0 : 180.0 - 0.05);
-  s.set_param(pole ? "body.ic_ve_ft_s" : "body.ic_vd_ft_s", 0.0);
-  if (pole) s.set_param("body.ic_ve_ft_s", kVd);
-  else s.set_param("body.ic_vn_ft_s", -kVd);
+  s.set_param("body.ic_vn_ft_s", pole ? 0.0 : -kVd);
+  s.set_param("body.ic_ve_ft_s", pole ? kVd : 0.0);
   s.set_param("body.ic_yaw_deg", pole ? 90.0 : 180.0);
   s.set_param("CIRCLE_POLE", pole ? 1.0 : 0.0);
   s.set_param("COURSE_CMD_DEG", pole ? 90.0 : 180.0);
@@ -280,11 +279,11 @@ Circle fly_circle(const std::shared_ptr<const Diagram>& d, const std::array<doub
     const double lat = x.signal("body.lat_gd_deg"), lon = x.signal("body.lon_deg");
     double r, ang;
     if (pole) {
-      r = (90.0 - lat) * 60.0 * 6076.12;
+      r = (90.0 - lat) * kFtPerDeg;
       ang = lon;  // eastward round the North Pole is counterclockwise seen from above it
     } else {
-      const double e = (lon > 0 ? lon - 180.0 : lon + 180.0) * 60.0 * 6076.12 * std::cos(lat * kD2r);
-      const double n = lat * 60.0 * 6076.12;
+      const double e = (lon > 0 ? lon - 180.0 : lon + 180.0) * kFtPerDeg * std::cos(lat * kD2r);
+      const double n = lat * kFtPerDeg;
       r = std::hypot(e, n);
       ang = std::atan2(n, e) / kD2r;
     }
@@ -370,7 +369,7 @@ std::vector<double> fly_fcs1(const std::shared_ptr<const Diagram>& d, const std:
 // FCS = 1 is F16_gnc.dml with its course guidance off (cross-track gain 0, the polar
 // navigator's base course the command). NASA's F16_control.dml, the same laws without the
 // guidance, in its place (a copy of the diagram taking the course command as its baseChiCmd)
-// flies the same turn and climb bit for bit; so does the course the run then ends on.
+// flies the same turn and climb bit for bit, to the commanded course.
 TEST_CASE("F-16: F16_gnc.dml with its course guidance off flies as NASA's F16_control.dml, bit for bit",
           "[daveml][f16]") {
   const fs::path dir = fs::temp_directory_path() / ("arfds_f16control_" + std::to_string(::getpid()));

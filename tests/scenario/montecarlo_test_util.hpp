@@ -3,6 +3,8 @@
 // command line, a shell call that captures the output, and the --case-time-limit study.
 #pragma once
 
+#include <catch2/catch.hpp>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -70,6 +72,19 @@ inline void write_limit_study(const fs::path& dir, const std::string& first) {
 // backtracks for ever and never returns to Lua, where the instruction hook would fire).
 inline std::string stuck_case(int index) {
   return "if c.index == " + std::to_string(index) + " then string.find(string.rep('a', 1e5), '.-.-.-.-.-b') end";
+}
+// The stuck-case study's outputs in `out`, written whole: two good rows, the result files,
+// no work folder and no partial file.
+inline void check_limit_study_written(const fs::path& out) {
+  const std::string csv = scenario_test::slurp(out / "runs.csv");
+  INFO(csv);
+  std::size_t ok_rows = 0;
+  for (const auto& l : scenario_test::lines(csv)) ok_rows += l.find(",t_max") != std::string::npos;
+  CHECK(ok_rows == 2);  // --jobs 1: the worker that replaced the stuck one flew them
+  for (const char* f : {"runs.json", "summary.json", "histograms.csv", "study.json"}) CHECK(fs::exists(out / f));
+  CHECK_FALSE(fs::exists(out / ".work"));
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    CHECK(e.path().filename().string().find(".partial") == std::string::npos);
 }
 
 }  // namespace arfds::montecarlo_test

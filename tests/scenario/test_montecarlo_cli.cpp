@@ -220,19 +220,11 @@ TEST_CASE("montecarlo: a case stuck in C code on one MPI rank leaves the study's
   INFO(o);
   CHECK(rc == 1);
   CHECK_THAT(o, Contains("run000001") && Contains("process ends"));
-  const std::string csv = slurp(d.p / "mc" / "runs.csv");
-  INFO(csv);
-  CHECK_THAT(csv, Contains("1,fail,\"error: time limit of 1 s reached: stuck in C code"));
-  std::size_t ok_rows = 0;
-  for (const auto& l : lines(csv)) ok_rows += l.find(",t_max") != std::string::npos;
-  CHECK(ok_rows == 2);
-  for (const char* f : {"runs.json", "summary.json", "histograms.csv", "study.json", "report.html"})
-    CHECK(fs::exists(d.p / "mc" / f));
+  CHECK_THAT(slurp(d.p / "mc" / "runs.csv"), Contains("1,fail,\"error: time limit of 1 s reached: stuck in C code"));
+  check_limit_study_written(d.p / "mc");
+  CHECK(fs::exists(d.p / "mc" / "report.html"));
   if (o.find("not found (Debian package gnuplot-nox)") == std::string::npos)
     for (const char* f : {"hist_y.png", "hist_y.svg", "hist_t_s.svg"}) CHECK(fs::exists(d.p / "mc" / "plots" / f));
-  CHECK_FALSE(fs::exists(d.p / "mc" / ".work"));
-  for (const auto& e : fs::recursive_directory_iterator(d.p / "mc"))
-    CHECK(e.path().filename().string().find(".partial") == std::string::npos);
 }
 
 TEST_CASE("montecarlo: shards merged equal the whole study", "[montecarlo]") {

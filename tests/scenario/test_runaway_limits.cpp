@@ -214,13 +214,7 @@ TEST_CASE("montecarlo: a case stuck in C code is a failed row; the study is writ
   const std::string csv = slurp(d.p / "mc" / "runs.csv");
   INFO(csv);
   CHECK_THAT(csv, Contains("0,fail,\"error: time limit of 1 s reached: stuck in C code (string.find?)"));
-  std::size_t ok_rows = 0;
-  for (const auto& l : lines(csv)) ok_rows += l.find(",t_max") != std::string::npos;
-  CHECK(ok_rows == 2);  // --jobs 1: the worker that replaced the stuck one flew them
-  for (const char* f : {"runs.json", "summary.json", "histograms.csv", "study.json"}) CHECK(fs::exists(d.p / "mc" / f));
-  CHECK_FALSE(fs::exists(d.p / "mc" / ".work"));
-  for (const auto& e : fs::recursive_directory_iterator(d.p / "mc"))
-    CHECK(e.path().filename().string().find(".partial") == std::string::npos);
+  check_limit_study_written(d.p / "mc");
   // The journal holds the row: a resume runs nothing, exits 0, and keeps the same files.
   const int rc2 = sh(mc_cmd(d.p / "study.lua", args), &log);
   INFO(log);

@@ -5,7 +5,7 @@
 // `--git REV FILE` compares FILE at a git revision with the working copy; `--external` takes
 // git's external-diff arguments (docs/diagrams.md, "Reviewing changes").
 // Exit 0: equivalent; 1: different; 3: unreadable input.
-#include <yaml-cpp/yaml.h>
+#include "engine/kernel/yaml_tree.hpp"
 
 #include <sys/wait.h>
 
@@ -38,7 +38,7 @@ constexpr const char* kHelp =
     "  formatting and block order do not count. Exit 0: equivalent; 1: different; 3: bad input.\n";
 
 // A value as text that ignores formatting: numbers by value (1 == 1.0), maps by sorted key.
-std::string canon(const YAML::Node& n) {
+std::string canon(const arfds::YamlNode& n) {
   if (!n || n.IsNull()) return "~";
   if (n.IsScalar()) {
     if (auto v = arfds::scalar_number(n)) {
@@ -102,7 +102,7 @@ std::vector<std::string> port_names(const std::string& type) {
   return out;
 }
 
-Fields inputs_of(const YAML::Node& ins, const std::string& type) {
+Fields inputs_of(const arfds::YamlNode& ins, const std::string& type) {
   Fields f;
   if (!ins) return f;
   if (ins.IsMap()) {
@@ -115,23 +115,23 @@ Fields inputs_of(const YAML::Node& ins, const std::string& type) {
   return f;
 }
 
-DiagramView view(const YAML::Node& doc, const std::string& file) {
+DiagramView view(const arfds::YamlNode& doc, const std::string& file) {
   if (!doc.IsMap() || (doc.size() > 0 && !doc["diagram"]))
     throw NotADiagram(file + ": not a diagram (a YAML map with diagram:, blocks:, ...)");
   DiagramView d;
   d.name = canon(doc["diagram"]);
   if (doc["rate"]) d.rate = canon(doc["rate"]);
-  if (const YAML::Node p = doc["parameters"]; p && p.IsMap())
+  if (const arfds::YamlNode p = doc["parameters"]; p && p.IsMap())
     for (auto it = p.begin(); it != p.end(); ++it) d.parameters[it->first.Scalar()] = canon(it->second);
-  if (const YAML::Node pf = doc["parameters_from"]) d.parameters["(parameters_from)"] = canon(pf);
-  if (const YAML::Node ro = doc["run_options"]; ro && ro.IsMap())
+  if (const arfds::YamlNode pf = doc["parameters_from"]) d.parameters["(parameters_from)"] = canon(pf);
+  if (const arfds::YamlNode ro = doc["run_options"]; ro && ro.IsMap())
     for (auto it = ro.begin(); it != ro.end(); ++it)
       d.parameters["(run_options " + it->first.Scalar() + ")"] = canon(it->second);
-  if (const YAML::Node o = doc["outputs"]; o && o.IsMap())
+  if (const arfds::YamlNode o = doc["outputs"]; o && o.IsMap())
     for (auto it = o.begin(); it != o.end(); ++it) d.outputs[it->first.Scalar()] = canon(it->second);
-  if (const YAML::Node i = doc["inputs"]; i && i.IsSequence())
+  if (const arfds::YamlNode i = doc["inputs"]; i && i.IsSequence())
     for (const auto& e : i) d.inputs.insert(canon(e));
-  if (const YAML::Node ss = doc["subsystems"]; ss && ss.IsSequence())
+  if (const arfds::YamlNode ss = doc["subsystems"]; ss && ss.IsSequence())
     for (const auto& s : ss) {
       Fields f;
       f["file"] = canon(s["file"]);
@@ -139,7 +139,7 @@ DiagramView view(const YAML::Node& doc, const std::string& file) {
       for (const auto& [k, v] : inputs_of(s["inputs"], "")) f["input " + k] = v;
       d.subsystems[canon(s["name"])] = f;
     }
-  if (const YAML::Node bs = doc["blocks"]; bs && bs.IsSequence())
+  if (const arfds::YamlNode bs = doc["blocks"]; bs && bs.IsSequence())
     for (const auto& b : bs) {
       if (!b.IsMap()) continue;
       const std::string name = canon(b["name"]);
@@ -147,7 +147,7 @@ DiagramView view(const YAML::Node& doc, const std::string& file) {
       v.type = canon(b["type"]);
       v.rate = b["rate"] ? canon(b["rate"]) : "continuous";
       if (b["units"]) v.units = canon(b["units"]);
-      if (const YAML::Node p = b["params"]; p && p.IsMap())
+      if (const arfds::YamlNode p = b["params"]; p && p.IsMap())
         for (auto it = p.begin(); it != p.end(); ++it) v.params[it->first.Scalar()] = canon(it->second);
       v.inputs = inputs_of(b["inputs"], v.type);
       d.blocks[name] = v;
@@ -251,9 +251,9 @@ std::vector<std::string> semantic_diff(const DiagramView& a, const DiagramView& 
   return out;
 }
 
-YAML::Node parse(const std::string& text, const std::string& name) {
+arfds::YamlNode parse(const std::string& text, const std::string& name) {
   try {
-    return YAML::Load(text);
+    return arfds::parse_yaml(text);
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(name + ":" + std::to_string(e.mark.line + 1) + ": YAML error: " + e.msg);
   }
@@ -323,8 +323,8 @@ int cmd_diff(int argc, char** argv) {
       std::cerr << "arfds: diff: give two files, --git REV FILE, or --external and git's 7 arguments\n" << kHelp;
       return 2;
     }
-    const YAML::Node a = a_text.empty() ? YAML::Node(YAML::NodeType::Map) : parse(a_text, a_name);
-    const YAML::Node b = b_text.empty() ? YAML::Node(YAML::NodeType::Map) : parse(b_text, b_name);
+    const arfds::YamlNode a = a_text.empty() ? arfds::parse_yaml("{}") : parse(a_text, a_name);
+    const arfds::YamlNode b = b_text.empty() ? arfds::parse_yaml("{}") : parse(b_text, b_name);
     const auto d = semantic_diff(view(a, a_name), view(b, b_name));
     if (d.empty()) {
       if (external) std::cout << "arfds diff " << a_name << " " << b_name << ": no semantic difference\n";

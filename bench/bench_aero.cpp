@@ -13,6 +13,7 @@
 
 #include "models/physics/aero_database.hpp"
 #include "models/physics/aero_forces.hpp"
+#include "models/physics/aero_yaml.hpp"
 #include "models/physics/aero_vehicle.hpp"
 #include "models/physics/rcs_interference.hpp"
 #include "models/physics/viscous_interaction.hpp"
@@ -34,7 +35,7 @@ void BM_AeroFullEvaluation(benchmark::State& state) {
   const AeroDatabase db = AeroDatabase::load(kVehicle);
   const AeroVehicle v = AeroVehicle::load(kVehicle);
   const RcsInterference rcs = RcsInterference::load(kVehicle);
-  const ViscousConstants vk = ViscousConstants::from_node(YAML::LoadFile(kVehicle), kVehicle);
+  const ViscousConstants vk = ViscousConstants::from_node(aero_yaml::load_file(kVehicle), kVehicle);
   AeroForceConstants k;
   k.s_ft2 = v.s_ft2;
   k.chord_ft = v.chord_ft;

@@ -16,7 +16,7 @@ class Expression final : public Block {
   };
   explicit Expression(BlockSetup& s) : expr_(s.text("expr")) {
     s.output_depends_on(OutputDependence::InputsOnly);
-    const YAML::Node ins = s.node()["inputs"];
+    const YamlNode ins = s.node()["inputs"];
     if (ins && !ins.IsMap()) s.fail(ins, "expression inputs must be a map {variable: signal}");
     if (ins)
       for (const auto& kv : ins) names_.push_back(kv.first.as<std::string>());

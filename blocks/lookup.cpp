@@ -21,7 +21,7 @@ class Lookup final : public Block {
       const auto file = s.resolve_path(s.text("file"));
       table_ = std::make_shared<const TableND>(TableND::load_csv(file.string()));
     } else {
-      const YAML::Node bp = s.structured("breakpoints");
+      const YamlNode bp = s.structured("breakpoints");
       if (!bp || !bp.IsSequence() || bp.size() == 0)
         s.fail("give either file: <csv> or breakpoints: [[...], ...] and values: [...]");
       std::vector<std::vector<double>> axes;

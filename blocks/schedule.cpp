@@ -10,7 +10,7 @@ class Schedule final : public Block {
  public:
   explicit Schedule(BlockSetup& s) : u_(s.input("u")), y_(s.output("y")) {
     s.output_depends_on(OutputDependence::InputsOnly);
-    const YAML::Node pts = s.structured("points");
+    const YamlNode pts = s.structured("points");
     if (!pts || !pts.IsSequence() || pts.size() == 0) s.fail("points: [[x0, y0], [x1, y1], ...] required");
     std::vector<double> xs, ys;
     for (const auto& p : pts) {

@@ -145,7 +145,7 @@ std::string poly_text(const std::vector<double>& c) {
 }
 
 // The map node of `n` that starts at (line, column), both from 0.
-std::optional<YAML::Node> node_at(const YAML::Node& n, int line, int column) {
+std::optional<YamlNode> node_at(const YamlNode& n, int line, int column) {
   if (!n.IsMap() && !n.IsSequence()) return std::nullopt;
   if (n.IsMap() && n.Mark().line == line && n.Mark().column == column) return n;
   for (auto it = n.begin(); it != n.end(); ++it)
@@ -161,14 +161,14 @@ struct Fraction {
 };
 // A block's `params:` map as written in its YAML entry (found by the place its first
 // output was declared); nullopt if there is none.
-std::optional<YAML::Node> params_yaml(const Diagram& d, std::size_t b) {
+std::optional<YamlNode> params_yaml(const Diagram& d, std::size_t b) {
   const auto& outs = d.block_outputs(b);
   if (outs.empty()) return std::nullopt;
   const SourceLocation& w = d.signals()[outs[0]].where;
   try {
     const auto entry = node_at(load_yaml_file_cached(w.file), w.line - 1, w.column - 1);
     if (!entry) return std::nullopt;
-    const YAML::Node ps = yaml_child(*entry, "params");
+    const YamlNode ps = (*entry)["params"];
     if (!ps || !ps.IsMap()) return std::nullopt;
     return ps;
   } catch (const std::exception&) {
@@ -200,7 +200,7 @@ std::optional<Fraction> transfer_of(const Diagram& d, std::size_t b, const std::
       return std::nullopt;  // not a list of numbers: drawn by name
     }
   }
-  const YAML::Node fn = yaml_child(*ps, "form");
+  const YamlNode fn = (*ps)["form"];
   const std::string form = fn && fn.IsScalar() ? fn.Scalar() : std::string();
   const double K = p("K").value_or(1.0), A = p("A").value_or(0.0), B = p("B").value_or(type == "convolution_first_order" ? 1.0 : 0.0),
                C = p("C").value_or(0.0);

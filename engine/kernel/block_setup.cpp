@@ -44,14 +44,14 @@ std::string nearest_name(const std::string& given, const std::vector<std::string
   return best;
 }
 
-BlockSetup::BlockSetup(DiagramBuilder& b, const YAML::Node& node, std::string path,
+BlockSetup::BlockSetup(DiagramBuilder& b, const YamlNode& node, std::string path,
                        std::string type, std::string file, const std::vector<ParamDoc>& declared)
     : builder_(b), node_(node), path_(std::move(path)), type_(std::move(type)), file_(std::move(file)),
       declared_(declared) {
-  const YAML::Node ins = yaml_child(node_, "inputs");
+  const YamlNode ins = node_["inputs"];
   if (ins && !ins.IsMap() && !ins.IsSequence())
     fail(ins, "'inputs' must be a map {port: signal} or a list [signal, ...]");
-  const YAML::Node ps = yaml_child(node_, "params");
+  const YamlNode ps = node_["params"];
   if (ps && !ps.IsMap()) fail(ps, "'params' must be a map {name: value}");
 }
 
@@ -69,11 +69,11 @@ void BlockSetup::fail(const std::string& message) const {
   throw LoadError(builder_.location(node_, file_), path_, message);
 }
 
-void BlockSetup::fail(const YAML::Node& where, const std::string& message) const {
+void BlockSetup::fail(const YamlNode& where, const std::string& message) const {
   throw LoadError(builder_.location(where && where.IsDefined() ? where : node_, file_), path_, message);
 }
 
-std::uint32_t BlockSetup::connect(const std::string& port, const YAML::Node& ref, SigType type,
+std::uint32_t BlockSetup::connect(const std::string& port, const YamlNode& ref, SigType type,
                                   bool feedthrough) {
   return builder_.resolve_input(*this, port, ref, type, feedthrough, pending_unit_);
 }
@@ -89,22 +89,22 @@ std::uint32_t BlockSetup::input_unit(const std::string& port, const std::string&
 std::optional<std::uint32_t> BlockSetup::optional_input(const std::string& port, SigType type,
                                                         bool feedthrough) {
   declared_ports_.push_back(port);
-  const YAML::Node ins = yaml_child(node_, "inputs");
+  const YamlNode ins = node_["inputs"];
   if (!ins) return std::nullopt;
   if (ins.IsMap()) {
-    const YAML::Node ref = yaml_child(ins, port);
+    const YamlNode ref = ins[port];
     if (ref) return connect(port, ref, type, feedthrough);
     // `"*": prefix` connects every port not named to the signal `prefix.port`
     // when there is one (35 aerodynamic coefficients from one database block).
-    const YAML::Node wild = yaml_child(ins, "*");
+    const YamlNode wild = ins["*"];
     if (!wild) return std::nullopt;
     if (!wild.IsScalar()) fail(wild, "'*' must name a block or subsystem whose outputs feed ports of the same name");
     if (!builder_.can_resolve(wild.Scalar() + "." + port) && !builder_.is_failed_reference(wild.Scalar()))
       return std::nullopt;
-    return connect(port, YAML::Node(wild.Scalar() + "." + port), type, feedthrough);
+    return connect(port, YamlNode::scalar(wild.Scalar() + "." + port), type, feedthrough);
   }
   if (next_list_index_ < ins.size()) {
-    const YAML::Node ref = ins[next_list_index_++];
+    const YamlNode ref = ins[next_list_index_++];
     return connect(port, ref, type, feedthrough);
   }
   return std::nullopt;
@@ -118,7 +118,7 @@ std::uint32_t BlockSetup::input(const std::string& port, SigType type, bool feed
 
 std::vector<std::uint32_t> BlockSetup::input_list(std::size_t min_count, SigType type,
                                                   bool feedthrough) {
-  const YAML::Node ins = yaml_child(node_, "inputs");
+  const YamlNode ins = node_["inputs"];
   if (!ins || !ins.IsSequence())
     fail(ins, "inputs must be a list [signal, ...] for a " + type_ + " block");
   if (ins.size() < min_count)
@@ -137,10 +137,10 @@ std::uint32_t BlockSetup::output(const std::string& port, SigType type, const st
   return builder_.declare_output(*this, port, type, unit, node_);
 }
 
-YAML::Node BlockSetup::lookup_param(const std::string& key) const {
-  const YAML::Node ps = yaml_child(node_, "params");
-  if (!ps) return YAML::Node(YAML::NodeType::Undefined);
-  return yaml_child(ps, key);
+YamlNode BlockSetup::lookup_param(const std::string& key) const {
+  const YamlNode ps = node_["params"];
+  if (!ps) return YamlNode::undefined();
+  return ps[key];
 }
 
 namespace {
@@ -190,7 +190,7 @@ std::uint32_t BlockSetup::param(const std::string& key, double load_default) {
 
 double BlockSetup::constant(const std::string& key) {
   const ParamDoc& d = declared(key, {ParamType::Real, ParamType::Integer}, "constant");
-  const YAML::Node v = lookup_param(key);
+  const YamlNode v = lookup_param(key);
   if (!v) {
     if (!d.default_value && !d.default_from.empty()) computed_default_read(type_, key);
     if (!d.default_value) fail("missing parameter '" + key + "' (" + d.meaning + ", " + d.unit + ")");
@@ -206,7 +206,7 @@ double BlockSetup::constant(const std::string& key) {
 
 bool BlockSetup::flag(const std::string& key) {
   const ParamDoc& d = declared(key, {ParamType::Boolean}, "flag");
-  const YAML::Node v = lookup_param(key);
+  const YamlNode v = lookup_param(key);
   if (!v) {
     if (!d.default_value && !d.default_from.empty()) computed_default_read(type_, key);
     if (!d.default_value) fail("missing parameter '" + key + "' (" + d.meaning + ")");
@@ -219,7 +219,7 @@ bool BlockSetup::flag(const std::string& key) {
 
 std::string BlockSetup::text(const std::string& key) {
   const ParamDoc& d = declared(key, {ParamType::Text}, "text");
-  const YAML::Node v = lookup_param(key);
+  const YamlNode v = lookup_param(key);
   if (!v) {
     if (!d.default_value && !d.default_from.empty()) computed_default_read(type_, key);
     if (!d.default_value) fail("missing parameter '" + key + "' (" + d.meaning + ")");
@@ -236,7 +236,7 @@ std::string BlockSetup::text(const std::string& key) {
 
 std::vector<double> BlockSetup::reals(const std::string& key) {
   const ParamDoc& d = declared(key, {ParamType::RealList}, "reals");
-  const YAML::Node v = lookup_param(key);
+  const YamlNode v = lookup_param(key);
   if (!v) {
     if (!d.default_value && !d.default_from.empty()) computed_default_read(type_, key);
     if (!d.default_value) fail("missing parameter '" + key + "' (a list of numbers)");
@@ -253,9 +253,9 @@ std::vector<double> BlockSetup::reals(const std::string& key) {
   return out;
 }
 
-YAML::Node BlockSetup::structured(const std::string& key) {
+YamlNode BlockSetup::structured(const std::string& key) {
   const ParamDoc& d = declared(key, {ParamType::Structured}, "structured");
-  const YAML::Node v = lookup_param(key);
+  const YamlNode v = lookup_param(key);
   if (!v && d.required()) fail("missing parameter '" + key + "' (" + d.meaning + ")");
   return v;
 }
@@ -275,7 +275,7 @@ std::filesystem::path BlockSetup::resolve_path(const std::string& relative) cons
   return (std::filesystem::path(file_).parent_path() / p).lexically_normal();
 }
 
-const YAML::Node& BlockSetup::yaml_file(const std::filesystem::path& file) {
+const YamlNode& BlockSetup::yaml_file(const std::filesystem::path& file) {
   return builder_.parsed(file);
 }
 
@@ -294,7 +294,7 @@ void BlockSetup::finish(Block& block) {
   block.dependence_ = n_cstate_ > 0 ? OutputDependence::Anything : dependence_;
   // Parameters the YAML gives that the type does not declare are mistakes (with the nearest
   // declared name); so are declared ones this configuration of the block does not read.
-  if (const YAML::Node ps = yaml_child(node_, "params")) {
+  if (const YamlNode ps = node_["params"]) {
     for (auto it = ps.begin(); it != ps.end(); ++it) {
       const std::string k = it->first.Scalar();
       if (std::find(used_params_.begin(), used_params_.end(), k) != used_params_.end()) continue;
@@ -311,7 +311,7 @@ void BlockSetup::finish(Block& block) {
                           (known.empty() ? std::string(" (it takes none)") : " (parameters: " + known + ")"));
     }
   }
-  if (const YAML::Node ins = yaml_child(node_, "inputs")) {
+  if (const YamlNode ins = node_["inputs"]) {
     if (ins.IsMap()) {
       for (auto it = ins.begin(); it != ins.end(); ++it) {
         const std::string k = it->first.Scalar();

@@ -7,7 +7,7 @@
 // block's path.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
+#include "engine/kernel/yaml_tree.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -37,7 +37,7 @@ std::string nearest_name(const std::string& given, const std::vector<std::string
 
 class BlockSetup {
  public:
-  BlockSetup(DiagramBuilder& b, const YAML::Node& node, std::string path, std::string type,
+  BlockSetup(DiagramBuilder& b, const YamlNode& node, std::string path, std::string type,
              std::string file, const std::vector<ParamDoc>& declared);
 
   // ---- ports -----------------------------------------------------------
@@ -84,7 +84,7 @@ class BlockSetup {
   std::string text(const std::string& key);   // pd::text or pd::path
   std::vector<double> reals(const std::string& key);  // pd::reals
   // pd::structured: the YAML value as given (undefined when absent and not required).
-  YAML::Node structured(const std::string& key);
+  YamlNode structured(const std::string& key);
   // Whether the YAML gives the (declared) parameter.
   bool has(const std::string& key) const;
   // A file named relative to the diagram file that declares the block.
@@ -92,7 +92,7 @@ class BlockSetup {
   // A YAML data file (a vehicle file), parsed once per diagram load however many blocks
   // read it, in both walks. A missing file, one over the size limit or a syntax error
   // throws LoadError at the file's own line.
-  const YAML::Node& yaml_file(const std::filesystem::path& file);
+  const YamlNode& yaml_file(const std::filesystem::path& file);
 
   // ---- data shared between blocks --------------------------------------------
   // An immutable object loaded from files (a vehicle's aerodynamic data base, its
@@ -135,11 +135,11 @@ class BlockSetup {
   // Throw a LoadError about this block, at the block's YAML location (or
   // at `where` when given).
   [[noreturn]] void fail(const std::string& message) const;
-  [[noreturn]] void fail(const YAML::Node& where, const std::string& message) const;
+  [[noreturn]] void fail(const YamlNode& where, const std::string& message) const;
 
   const std::string& path() const { return path_; }
   const std::string& file() const { return file_; }
-  const YAML::Node& node() const { return node_; }
+  const YamlNode& node() const { return node_; }
   bool discovering() const;  // true during the builder's first walk (inputs not yet resolved)
 
   // Called by the builder after construction.
@@ -152,16 +152,16 @@ class BlockSetup {
   void reserve_work(std::size_t bytes, std::size_t align);
   std::shared_ptr<const void> find_shared(const std::string& key) const;
   void keep_shared(const std::string& key, std::shared_ptr<const void> v);
-  YAML::Node lookup_param(const std::string& key) const;
+  YamlNode lookup_param(const std::string& key) const;
   // The declaration of `key` (throws std::logic_error when there is none or it is not
   // of one of `types`); marks the parameter read.
   const ParamDoc& declared(const std::string& key, std::initializer_list<ParamType> types,
                            const char* reader);
-  std::uint32_t connect(const std::string& port, const YAML::Node& ref, SigType type,
+  std::uint32_t connect(const std::string& port, const YamlNode& ref, SigType type,
                         bool feedthrough);
 
   DiagramBuilder& builder_;
-  YAML::Node node_;
+  YamlNode node_;
   std::string path_;
   std::string type_;
   std::string file_;

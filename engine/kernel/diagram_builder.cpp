@@ -38,7 +38,7 @@ std::string nesting_message(const YAML::DeepRecursion& e) {
 // the tree a graph that can expand exponentially ("billion laughs"): the walk counts the
 // nodes it visits and stops at kMaxYamlNodes.
 constexpr std::size_t kMaxYamlNodes = 5'000'000;
-void refuse_duplicate_keys(const YAML::Node& n, const std::string& file, std::size_t& visited) {
+void refuse_duplicate_keys(const YamlNode& n, const std::string& file, std::size_t& visited) {
   if (++visited > kMaxYamlNodes)
     throw LoadError({file, n.Mark().line + 1, n.Mark().column + 1}, "",
                     "the YAML expands to more than " + std::to_string(kMaxYamlNodes) + " nodes (aliases?)");
@@ -47,7 +47,7 @@ void refuse_duplicate_keys(const YAML::Node& n, const std::string& file, std::si
   } else if (n.IsMap()) {
     std::set<std::string> seen;
     for (auto it = n.begin(); it != n.end(); ++it) {
-      const YAML::Node k = it->first;
+      const YamlNode k = it->first;
       if (k.IsScalar() && !seen.insert(k.Scalar()).second)
         throw LoadError({file, k.Mark().line + 1, k.Mark().column + 1}, "",
                         "key '" + k.Scalar().substr(0, 60) + "' appears twice in the same map");
@@ -55,16 +55,16 @@ void refuse_duplicate_keys(const YAML::Node& n, const std::string& file, std::si
     }
   }
 }
-void refuse_duplicate_keys(const YAML::Node& root, const std::string& file) {
+void refuse_duplicate_keys(const YamlNode& root, const std::string& file) {
   std::size_t visited = 0;
   refuse_duplicate_keys(root, file, visited);
 }
 
-YAML::Node parse_yaml_file(const std::filesystem::path& file) {
+YamlNode parse_yaml_file(const std::filesystem::path& file) {
   const std::string text = input_cache::read_input_file(file.string(), kMaxFileBytes, "YAML");
   try {
     // The duplicate-key walk depends on the bytes alone: a tree from the cache passed it.
-    return load_yaml_cached_checked(text, [&](const YAML::Node& root) { refuse_duplicate_keys(root, file.string()); });
+    return load_yaml_cached_checked(text, [&](const YamlNode& root) { refuse_duplicate_keys(root, file.string()); });
   } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is "bad file"
     throw LoadError({file.string(), e.mark.line + 1, e.mark.column + 1}, "", nesting_message(e));
   } catch (const YAML::Exception& e) {
@@ -77,7 +77,7 @@ YAML::Node parse_yaml_file(const std::filesystem::path& file) {
 // each node's type, style and tag (not the plain and quoted scalars' "?" and "!", which
 // blocks do not read), its scalar length-prefixed, its children in order. (It replaced
 // YAML::Dump, a tenth of a load, and distinguishes at least what Dump did.)
-void append_content_key(const YAML::Node& n, std::string& key) {
+void append_content_key(const YamlNode& n, std::string& key) {
   key += static_cast<char>('0' + static_cast<int>(n.Type()));
   key += static_cast<char>('0' + static_cast<int>(n.Style()));
   if (const std::string& tag = n.Tag(); !tag.empty() && tag != "?" && tag != "!") key.append(tag).push_back('\0');
@@ -100,17 +100,17 @@ void append_content_key(const YAML::Node& n, std::string& key) {
 
 }  // namespace
 
-SourceLocation DiagramBuilder::location(const YAML::Node& n, const std::string& file) const {
+SourceLocation DiagramBuilder::location(const YamlNode& n, const std::string& file) const {
   if (n && n.Mark().line >= 0) return {file, n.Mark().line + 1, n.Mark().column + 1};
   return {file, 0, 0};
 }
 
-void DiagramBuilder::fail(const YAML::Node& n, const std::string& file, const std::string& block,
+void DiagramBuilder::fail(const YamlNode& n, const std::string& file, const std::string& block,
                           const std::string& msg) const {
   throw LoadError(location(n, file), block, msg);
 }
 
-const YAML::Node& DiagramBuilder::parsed(const std::filesystem::path& file) {
+const YamlNode& DiagramBuilder::parsed(const std::filesystem::path& file) {
   const std::string key = file.lexically_normal().string();
   auto it = parsed_.find(key);
   if (it == parsed_.end()) it = parsed_.emplace(key, parse_yaml_file(file)).first;
@@ -127,16 +127,16 @@ const std::string& DiagramBuilder::canonical(const std::filesystem::path& file) 
 }
 
 std::shared_ptr<Diagram> DiagramBuilder::build_file(const std::filesystem::path& file) {
-  const YAML::Node root = parse_yaml_file(file);
+  const YamlNode root = parse_yaml_file(file);
   run(root, file.string());
   return d_;
 }
 
 std::shared_ptr<Diagram> DiagramBuilder::build_string(const std::string& yaml,
                                                       const std::string& name) {
-  YAML::Node root;
+  YamlNode root;
   try {
-    root = YAML::Load(yaml);
+    root = parse_yaml(yaml);
     refuse_duplicate_keys(root, name);
   } catch (const YAML::DeepRecursion& e) {
     throw LoadError({name, e.mark.line + 1, e.mark.column + 1}, "", nesting_message(e));
@@ -147,7 +147,7 @@ std::shared_ptr<Diagram> DiagramBuilder::build_string(const std::string& yaml,
   return d_;
 }
 
-void DiagramBuilder::run(const YAML::Node& root, const std::string& file) {
+void DiagramBuilder::run(const YamlNode& root, const std::string& file) {
   if (!root.IsMap()) fail(root, file, "", "a diagram file must be a map (diagram:, blocks:, ...)");
   LoadWarningSink warnings;
   for (Mode m : {Mode::Discover, Mode::Build}) {
@@ -180,13 +180,13 @@ void DiagramBuilder::run(const YAML::Node& root, const std::string& file) {
   warnings.keep(d_);
 }
 
-void DiagramBuilder::declare_parameters(const YAML::Node& params, const std::string& file) {
+void DiagramBuilder::declare_parameters(const YamlNode& params, const std::string& file) {
   if (!params) return;
   if (!params.IsMap()) fail(params, file, "", "'parameters' must be a map NAME: {value, unit, doc}");
   for (auto it = params.begin(); it != params.end(); ++it) {
     const std::string name = it->first.Scalar();
     if (!is_identifier(name)) fail(it->first, file, "", "bad parameter name '" + name + "'");
-    const YAML::Node spec = it->second;  // a copy: it-> yields a proxy that dies at the ;
+    const YamlNode spec = it->second;  // a copy: it-> yields a proxy that dies at the ;
     if (!spec.IsMap())
       fail(spec, file, "",
            "parameter '" + name + "' must be a map {value: ..., unit: ..., doc: ...}");
@@ -202,7 +202,7 @@ void DiagramBuilder::declare_parameters(const YAML::Node& params, const std::str
     if (!spec["unit"] || !spec["unit"].IsScalar())
       fail(spec, file, "", "parameter '" + name + "' needs a 'unit' (use \"-\" for none)");
     ParamInfo info{name, *v, spec["unit"].Scalar(),
-                   yaml_child(spec, "doc") && spec["doc"].IsScalar() ? spec["doc"].Scalar() : "",
+                   spec["doc"] && spec["doc"].IsScalar() ? spec["doc"].Scalar() : "",
                    location(it->first, file)};
     if (mode_ == Mode::Discover) {
       auto f = declared_param_index_.find(name);
@@ -219,7 +219,7 @@ void DiagramBuilder::declare_parameters(const YAML::Node& params, const std::str
   }
 }
 
-void DiagramBuilder::parse_run_options(const YAML::Node& ro, const std::string& file, int depth) {
+void DiagramBuilder::parse_run_options(const YamlNode& ro, const std::string& file, int depth) {
   if (depth > 0) fail(ro, file, "", "'run_options' belongs in the top-level diagram, not in a subsystem file");
   if (!ro.IsMap()) fail(ro, file, "", "'run_options' must be a map OPTION: RUN_PARAMETER (e.g. steps_per_second: IDELT)");
   std::vector<std::string> keys;
@@ -234,7 +234,7 @@ void DiagramBuilder::parse_run_options(const YAML::Node& ro, const std::string& 
       for (const auto& c : keys) all += (all.empty() ? "" : ", ") + c;
       fail(it->first, file, "", "unknown run option '" + key + "'" + did_you_mean(key, keys) + " (options: " + all + ")");
     }
-    const YAML::Node v = it->second;
+    const YamlNode v = it->second;
     if (!v.IsScalar() || !is_identifier(v.Scalar()))
       fail(v, file, "", "run option '" + key + "' must name a run parameter");
     if (mode_ != Mode::Build) continue;
@@ -247,9 +247,9 @@ void DiagramBuilder::parse_run_options(const YAML::Node& ro, const std::string& 
     fail(ro, file, "", "run options 'record_every_step_until' and 'record_every' go together: give both or neither");
 }
 
-RateSpec DiagramBuilder::parse_rate(const YAML::Node& n, const std::string& file) const {
+RateSpec DiagramBuilder::parse_rate(const YamlNode& n, const std::string& file) const {
   RateSpec r;
-  auto param_or_number = [&](const YAML::Node& v, const char* what) -> std::pair<double, std::optional<std::uint32_t>> {
+  auto param_or_number = [&](const YamlNode& v, const char* what) -> std::pair<double, std::optional<std::uint32_t>> {
     if (auto num = scalar_number(v)) return {*num, std::nullopt};
     if (v && v.IsScalar()) {
       if (mode_ == Mode::Discover) return {0.0, std::nullopt};
@@ -270,29 +270,29 @@ RateSpec DiagramBuilder::parse_rate(const YAML::Node& n, const std::string& file
     if (k != "sampled" && k != "step" && k != "when")
       fail(it->first, file, "", "unknown rate key '" + k + "' (sampled, step, when)");
   }
-  if (yaml_child(n, "sampled")) {
+  if (n["sampled"]) {
     r.kind = RateKind::Sampled;
-    auto [v, p] = param_or_number(yaml_child(n, "sampled"), "period");
+    auto [v, p] = param_or_number(n["sampled"], "period");
     r.period_s = v;
     r.period_param = p;
-    if (!p && mode_ == Mode::Build && !(v > 0.0)) fail(yaml_child(n, "sampled"), file, "", "sampling period must be > 0 s");
-  } else if (yaml_child(n, "step")) {
+    if (!p && mode_ == Mode::Build && !(v > 0.0)) fail(n["sampled"], file, "", "sampling period must be > 0 s");
+  } else if (n["step"]) {
     r.kind = RateKind::Step;
   } else {
     fail(n, file, "", "rate map needs 'sampled: T' or 'step: true'");
   }
-  if (yaml_child(n, "when")) {
-    if (!yaml_child(n, "when").IsScalar()) fail(yaml_child(n, "when"), file, "", "rate 'when' must name a run parameter");
+  if (n["when"]) {
+    if (!n["when"].IsScalar()) fail(n["when"], file, "", "rate 'when' must name a run parameter");
     if (mode_ == Mode::Build) {
-      auto id = d_->params_.find(yaml_child(n, "when").Scalar());
-      if (!id) fail(yaml_child(n, "when"), file, "", "rate 'when': unknown run parameter '" + yaml_child(n, "when").Scalar() + "'");
+      auto id = d_->params_.find(n["when"].Scalar());
+      if (!id) fail(n["when"], file, "", "rate 'when': unknown run parameter '" + n["when"].Scalar() + "'");
       r.when_param = *id;
     }
   }
   return r;
 }
 
-void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int scope, int depth,
+void DiagramBuilder::walk(const YamlNode& doc, const std::string& file, int scope, int depth,
                           std::vector<std::string>& file_stack) {
   if (!doc.IsMap()) fail(doc, file, "", "a diagram file must be a map (diagram:, blocks:, ...)");
   for (auto it = doc.begin(); it != doc.end(); ++it) {
@@ -304,31 +304,31 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
                "run_options)");
   }
   const std::string prefix = scopes_[scope].prefix;
-  declare_parameters(yaml_child(doc, "parameters"), file);
+  declare_parameters(doc["parameters"], file);
   // Run parameters kept in a data file (the vehicle file): sections of it,
   // each entry NAME: {value, unit[, doc]}.
-  if (const YAML::Node& pf = yaml_child(doc, "parameters_from")) {
+  if (const YamlNode& pf = doc["parameters_from"]) {
     if (!pf.IsSequence()) fail(pf, file, "", "'parameters_from' must be a list of {file, sections}");
     for (const auto& e : pf) {
       if (!e.IsMap() || !e["file"] || !e["file"].IsScalar() || !e["sections"] || !e["sections"].IsSequence())
         fail(e, file, "", "a parameters_from entry is {file: path, sections: [name, ...]}");
       const auto path = (std::filesystem::path(file).parent_path() / e["file"].Scalar()).lexically_normal();
-      const YAML::Node data = parsed(path);
+      const YamlNode data = parsed(path);
       for (const auto& sec : e["sections"]) {
         if (!sec.IsScalar()) fail(sec, file, "", "a section is a name");
-        const YAML::Node part = data.IsMap() ? data[sec.Scalar()] : YAML::Node();
+        const YamlNode part = data.IsMap() ? data[sec.Scalar()] : YamlNode();
         if (!part) fail(sec, file, "", "no section '" + sec.Scalar() + "' in " + path.string());
         declare_parameters(part, path.string());
       }
     }
   }
-  if (const YAML::Node& ro = yaml_child(doc, "run_options")) parse_run_options(ro, file, depth);
+  if (const YamlNode& ro = doc["run_options"]) parse_run_options(ro, file, depth);
   // A file's own `rate:` wins over the rate its includer gives the subsystem.
-  if (yaml_child(doc, "rate")) scopes_[scope].default_rate = parse_rate(yaml_child(doc, "rate"), file);
+  if (doc["rate"]) scopes_[scope].default_rate = parse_rate(doc["rate"], file);
 
   std::set<std::string> names;  // block, subsystem and input names in this scope
   // Inputs: bound by the includer; at the root they are free signals a run may set.
-  if (const YAML::Node& ins = yaml_child(doc, "inputs")) {
+  if (const YamlNode& ins = doc["inputs"]) {
     if (!ins.IsSequence()) fail(ins, file, "", "'inputs' must be a list of signal names");
     for (const auto& in : ins) {
       if (!in.IsScalar() || !is_identifier(in.Scalar()))
@@ -343,7 +343,7 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
     }
   }
   // Subsystems first: their exports are names in this scope.
-  if (const YAML::Node& subs = yaml_child(doc, "subsystems")) {
+  if (const YamlNode& subs = doc["subsystems"]) {
     if (!subs.IsSequence()) fail(subs, file, "", "'subsystems' must be a list");
     for (const auto& sn : subs) {
       if (!sn.IsMap()) fail(sn, file, "", "a subsystem must be a map {name, file, inputs}");
@@ -365,7 +365,7 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
       const std::string canon = canonical(sub_path);
       if (std::find(file_stack.begin(), file_stack.end(), canon) != file_stack.end())
         fail(sn["file"], file, prefix + nm, "subsystem file includes itself: " + sub_path.string());
-      YAML::Node sub_doc;
+      YamlNode sub_doc;
       try {
         sub_doc = parsed(sub_path);
       } catch (const LoadError& e) {
@@ -375,15 +375,15 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
       }
       const int child = next_scope_++;
       Scope sc{prefix + nm + ".", scope, sub_path.string(), scopes_[scope].default_rate};
-      if (yaml_child(sn, "rate")) sc.default_rate = parse_rate(sn["rate"], file);
+      if (sn["rate"]) sc.default_rate = parse_rate(sn["rate"], file);
       if (mode_ == Mode::Discover) scopes_.push_back(sc);
       else scopes_[child] = sc;  // same walk order: same index (rates now resolved)
       // Bind the child's inputs to references in this scope.
       std::set<std::string> child_inputs;
-      if (sub_doc.IsMap() && yaml_child(sub_doc, "inputs") && yaml_child(sub_doc, "inputs").IsSequence())
-        for (const auto& in : yaml_child(sub_doc, "inputs"))
+      if (sub_doc.IsMap() && sub_doc["inputs"] && sub_doc["inputs"].IsSequence())
+        for (const auto& in : sub_doc["inputs"])
           if (in.IsScalar()) child_inputs.insert(in.Scalar());
-      const YAML::Node& binds = sn["inputs"];
+      const YamlNode& binds = sn["inputs"];
       if (binds && !binds.IsMap()) fail(binds, file, prefix + nm, "subsystem 'inputs' must be a map {its_input: signal}");
       std::set<std::string> bound;
       if (binds)
@@ -403,7 +403,7 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
       file_stack.pop_back();
     }
   }
-  if (const YAML::Node& blocks = yaml_child(doc, "blocks")) {
+  if (const YamlNode& blocks = doc["blocks"]) {
     if (!blocks.IsSequence()) fail(blocks, file, "", "'blocks' must be a list");
     for (const auto& bn : blocks) {
       // Outside the try: `arfds check` collects block errors, but this one ends the load.
@@ -419,7 +419,7 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
       }
     }
   }
-  if (const YAML::Node& outs = yaml_child(doc, "outputs")) {
+  if (const YamlNode& outs = doc["outputs"]) {
     if (!outs.IsMap()) fail(outs, file, "", "'outputs' must be a map {export_name: signal}");
     for (auto it = outs.begin(); it != outs.end(); ++it) {
       const std::string nm = it->first.Scalar();
@@ -436,7 +436,7 @@ void DiagramBuilder::walk(const YAML::Node& doc, const std::string& file, int sc
   }
 }
 
-void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, int scope,
+void DiagramBuilder::build_block(const YamlNode& bn, const std::string& file, int scope,
                                  std::set<std::string>& names) {
   const std::string prefix = scopes_[scope].prefix;
   if (!bn.IsMap()) fail(bn, file, "", "a block must be a map {name, type, inputs, params}");
@@ -476,9 +476,9 @@ void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, 
   setup.finish(*block);
   // In both walks: discovery sets the labels before any connection is checked, and the
   // build meets a bad `units:` again, which is where `arfds check` collects its errors.
-  if (yaml_child(bn, "units")) label_units(yaml_child(bn, "units"), file, path);
+  if (bn["units"]) label_units(bn["units"], file, path);
   RateSpec rate = scopes_[scope].default_rate.value_or(RateSpec{});
-  if (yaml_child(bn, "rate")) rate = parse_rate(yaml_child(bn, "rate"), file);
+  if (bn["rate"]) rate = parse_rate(bn["rate"], file);
   // What makes two InputsOnly blocks compute the same function (besides their inputs
   // and the values of their run parameters, compared per run): the type and everything
   // under params: as written. The folder is part of it because a block may name a file
@@ -486,7 +486,7 @@ void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, 
   std::string key;
   if (block->output_dependence() == OutputDependence::InputsOnly) {
     key = type + "\n" + std::filesystem::path(file).parent_path().string() + "\n";
-    if (const YAML::Node ps = yaml_child(bn, "params")) append_content_key(ps, key);
+    if (const YamlNode ps = bn["params"]) append_content_key(ps, key);
   }
   blocks_.push_back(std::move(block));
   rates_.push_back(rate);
@@ -498,7 +498,7 @@ void DiagramBuilder::build_block(const YAML::Node& bn, const std::string& file, 
 // `units: {port: unit}` on a block: the unit of an output a generic block cannot know
 // (a gain or a limiter passes degrees through as well as feet). A block that declares its
 // output's unit itself must agree.
-void DiagramBuilder::label_units(const YAML::Node& units, const std::string& file, const std::string& path) {
+void DiagramBuilder::label_units(const YamlNode& units, const std::string& file, const std::string& path) {
   if (!units.IsMap()) fail(units, file, path, "'units' must be a map {output: unit}, e.g. {y: deg}");
   for (auto it = units.begin(); it != units.end(); ++it) {
     const std::string port = it->first.Scalar();
@@ -522,7 +522,7 @@ void DiagramBuilder::label_units(const YAML::Node& units, const std::string& fil
 
 std::uint32_t DiagramBuilder::declare_output(const BlockSetup& s, const std::string& port,
                                              SigType type, const std::string& unit,
-                                             const YAML::Node& where) {
+                                             const YamlNode& where) {
   const std::string full = s.path() + "." + port;
   if (mode_ == Mode::Discover) {
     if (produced_.count(full) || aliases_.count(full))
@@ -581,7 +581,7 @@ std::string DiagramBuilder::suggestions(int scope, const std::string& ref) const
 }
 
 std::uint32_t DiagramBuilder::resolve_input(const BlockSetup& s, const std::string& port,
-                                            const YAML::Node& ref, SigType type, bool feedthrough,
+                                            const YamlNode& ref, SigType type, bool feedthrough,
                                             const std::string& unit) {
   if (mode_ == Mode::Discover) return 0;
   if (!ref.IsScalar()) throw LoadError(location(ref, s.file()), s.path(), "input '" + port + "' must name a signal");
@@ -613,19 +613,19 @@ bool definite_unit(const std::string& u) {
 }  // namespace
 
 std::uint32_t DiagramBuilder::block_param(const BlockSetup& s, const std::string& key,
-                                          const YAML::Node& value, double default_value,
+                                          const YamlNode& value, double default_value,
                                           bool has_default, const std::string& unit,
                                           const std::string& meaning) {
   if (mode_ == Mode::Discover) return 0;
   double v = default_value;
-  YAML::Node value_node = value;
+  YamlNode value_node = value;
   if (value && value.IsMap()) {
     // {value: 2.0, unit: deg}: the unit must be the one the block takes.
     for (auto it = value.begin(); it != value.end(); ++it)
       if (it->first.Scalar() != "value" && it->first.Scalar() != "unit")
         throw LoadError(location(it->first, s.file()), s.path(),
                         "parameter '" + key + "': unknown key '" + it->first.Scalar() + "' (value, unit)");
-    const YAML::Node u = value["unit"];
+    const YamlNode u = value["unit"];
     if (!u || !u.IsScalar())
       throw LoadError(location(value, s.file()), s.path(), "parameter '" + key + "': a {value, unit} map needs a unit");
     if (!unit.empty() && u.Scalar() != unit)
@@ -635,7 +635,7 @@ std::uint32_t DiagramBuilder::block_param(const BlockSetup& s, const std::string
     if (!value_node)
       throw LoadError(location(value, s.file()), s.path(), "parameter '" + key + "': a {value, unit} map needs a value");
   }
-  if (const YAML::Node& value = value_node) {
+  if (const YamlNode& value = value_node) {
     if (auto num = scalar_number(value)) {
       v = *num;
     } else if (value.IsScalar()) {

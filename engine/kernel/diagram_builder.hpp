@@ -8,7 +8,7 @@
 // state and work offsets are assigned. Internal to the engine.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
+#include "engine/kernel/yaml_tree.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -37,10 +37,10 @@ class DiagramBuilder {
   // ---- used by BlockSetup ------------------------------------------------
   Mode mode() const { return mode_; }
   std::uint32_t declare_output(const BlockSetup& s, const std::string& port, SigType type,
-                               const std::string& unit, const YAML::Node& where);
-  std::uint32_t resolve_input(const BlockSetup& s, const std::string& port, const YAML::Node& ref,
+                               const std::string& unit, const YamlNode& where);
+  std::uint32_t resolve_input(const BlockSetup& s, const std::string& port, const YamlNode& ref,
                               SigType type, bool feedthrough, const std::string& unit = "");
-  std::uint32_t block_param(const BlockSetup& s, const std::string& key, const YAML::Node& value,
+  std::uint32_t block_param(const BlockSetup& s, const std::string& key, const YamlNode& value,
                             double default_value, bool has_default, const std::string& unit,
                             const std::string& meaning);
   void reserve_state(std::size_t n_cstate, std::size_t work_bytes, std::size_t work_align,
@@ -56,7 +56,7 @@ class DiagramBuilder {
   bool is_failed_reference(const std::string& ref) const {
     return collect_ && mode_ == Mode::Build && refers_to_failed(scopes_[current_scope_].prefix + ref);
   }
-  SourceLocation location(const YAML::Node& n, const std::string& file) const;
+  SourceLocation location(const YamlNode& n, const std::string& file) const;
   // BlockSetup::shared: objects loaded for blocks, by type and key, for this load.
   std::shared_ptr<const void> find_shared(const std::string& key) const {
     const auto it = shared_.find(key);
@@ -66,7 +66,7 @@ class DiagramBuilder {
   // A diagram or data file parsed once per load: discovery and build both walk every
   // file, several entries may name one data file, and several blocks read one vehicle
   // file (BlockSetup::yaml_file). Keyed by the lexically normal path.
-  const YAML::Node& parsed(const std::filesystem::path& file);
+  const YamlNode& parsed(const std::filesystem::path& file);
   // weakly_canonical(file) (the include-cycle check's key), looked up once per file and load:
   // each call stats every component of the path.
   const std::string& canonical(const std::filesystem::path& file);
@@ -90,24 +90,24 @@ class DiagramBuilder {
     bool feedthrough;
   };
 
-  std::map<std::string, YAML::Node> parsed_;  // parsed(): lexically normal path -> document
+  std::map<std::string, YamlNode> parsed_;  // parsed(): lexically normal path -> document
   std::map<std::string, std::string> canonical_;  // canonical(): path -> weakly_canonical, once per load
 
-  void run(const YAML::Node& root, const std::string& file);
-  void walk(const YAML::Node& doc, const std::string& file, int scope, int depth,
+  void run(const YamlNode& root, const std::string& file);
+  void walk(const YamlNode& doc, const std::string& file, int scope, int depth,
             std::vector<std::string>& file_stack);
-  void declare_parameters(const YAML::Node& params, const std::string& file);
-  void build_block(const YAML::Node& bn, const std::string& file, int scope,
+  void declare_parameters(const YamlNode& params, const std::string& file);
+  void build_block(const YamlNode& bn, const std::string& file, int scope,
                    std::set<std::string>& names);
-  RateSpec parse_rate(const YAML::Node& n, const std::string& file) const;
+  RateSpec parse_rate(const YamlNode& n, const std::string& file) const;
   // The top-level `run_options:` section (Diagram::run_option_params).
-  void parse_run_options(const YAML::Node& ro, const std::string& file, int depth);
-  void label_units(const YAML::Node& units, const std::string& file, const std::string& path);
+  void parse_run_options(const YamlNode& ro, const std::string& file, int depth);
+  void label_units(const YamlNode& units, const std::string& file, const std::string& path);
   std::optional<std::uint32_t> lookup(const std::string& full, int depth) const;
   std::optional<std::uint32_t> resolve(int scope, const std::string& ref, int depth = 0) const;
   std::string suggestions(int scope, const std::string& ref) const;
   void sort_and_finish();
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& file, const std::string& block,
+  [[noreturn]] void fail(const YamlNode& n, const std::string& file, const std::string& block,
                          const std::string& msg) const;
 
   Mode mode_ = Mode::Discover;

@@ -1,7 +1,7 @@
 // Small helpers for reading YAML scalars strictly.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
+#include "engine/kernel/yaml_tree.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -12,7 +12,7 @@
 namespace arfds {
 
 // A scalar that is a number (or true/false, read as 1/0); nullopt otherwise.
-inline std::optional<double> scalar_number(const YAML::Node& n) {
+inline std::optional<double> scalar_number(const YamlNode& n) {
   if (!n || !n.IsScalar()) return std::nullopt;
   const std::string& s = n.Scalar();
   if (s == "true" || s == "True" || s == "TRUE") return 1.0;
@@ -27,7 +27,7 @@ inline std::optional<double> scalar_number(const YAML::Node& n) {
   return v;
 }
 
-inline std::string node_kind(const YAML::Node& n) {
+inline std::string node_kind(const YamlNode& n) {
   if (!n) return "nothing";
   if (n.IsScalar()) return "a scalar";
   if (n.IsSequence()) return "a list";

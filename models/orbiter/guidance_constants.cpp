@@ -1,6 +1,6 @@
 #include "models/orbiter/guidance_constants.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include "engine/kernel/yaml_tree.hpp"
 
 #include <cmath>
 
@@ -11,7 +11,7 @@
 namespace arfds::guidance {
 namespace {
 
-[[noreturn]] void fail(const YAML::Node& where, const std::string& file, const std::string& msg) {
+[[noreturn]] void fail(const YamlNode& where, const std::string& file, const std::string& msg) {
   SourceLocation loc{file, 0, 0};
   if (where.IsDefined() && where.Mark().line >= 0) {
     loc.line = where.Mark().line + 1;
@@ -22,13 +22,13 @@ namespace {
 
 class Reader {
  public:
-  Reader(YAML::Node root, std::string file) : root_(std::move(root)), file_(std::move(file)) {}
+  Reader(YamlNode root, std::string file) : root_(std::move(root)), file_(std::move(file)) {}
 
-  YAML::Node entry(const std::string& section, const std::string& key, const std::string& unit,
+  YamlNode entry(const std::string& section, const std::string& key, const std::string& unit,
                    const char* value_key) const {
-    const YAML::Node sec = root_[section];
+    const YamlNode sec = root_[section];
     if (!sec || !sec.IsMap()) fail(root_, file_, "missing section '" + section + "'");
-    const YAML::Node n = sec[key];
+    const YamlNode n = sec[key];
     const std::string name = section + "." + key;
     if (!n) fail(sec, file_, "missing constant '" + name + "' [" + unit + "]");
     if (!n.IsMap() || !n[value_key] || !n["unit"])
@@ -39,7 +39,7 @@ class Reader {
   }
 
   double get(const std::string& section, const std::string& key, const std::string& unit) const {
-    const YAML::Node v = entry(section, key, unit, "value");
+    const YamlNode v = entry(section, key, unit, "value");
     const auto num = scalar_number(v);
     if (!num) fail(v, file_, "'" + section + "." + key + "' value is not a number");
     return *num;
@@ -47,7 +47,7 @@ class Reader {
 
   void get_list(const std::string& section, const std::string& key, const std::string& unit,
                 double* out, int count) const {
-    const YAML::Node v = entry(section, key, unit, "values");
+    const YamlNode v = entry(section, key, unit, "values");
     if (!v.IsSequence() || static_cast<int>(v.size()) != count)
       fail(v, file_, "'" + section + "." + key + "' must be a list of " + std::to_string(count) +
                          " numbers");
@@ -59,7 +59,7 @@ class Reader {
   }
 
  private:
-  YAML::Node root_;
+  YamlNode root_;
   std::string file_;
 };
 
@@ -112,7 +112,7 @@ void derive(Constants& k) {
 }
 
 Constants load_constants(const std::string& file) {
-  YAML::Node root;
+  YamlNode root;
   try {
     root = load_yaml_file_cached(file);
   } catch (const YAML::BadFile&) {

@@ -23,17 +23,17 @@ AeroDatabase AeroDatabase::load(const std::string& vehicle_yaml) {
   return from_document(aero_yaml::load_file(vehicle_yaml), vehicle_yaml);
 }
 
-AeroDatabase AeroDatabase::from_document(const YAML::Node& root, const std::string& vehicle_yaml) {
+AeroDatabase AeroDatabase::from_document(const YamlNode& root, const std::string& vehicle_yaml) {
   const std::string dir = std::filesystem::path(vehicle_yaml).parent_path().string();
   return from_node(aero_yaml::section(root, "aero", vehicle_yaml), dir, vehicle_yaml);
 }
 
-AeroDatabase AeroDatabase::from_node(const YAML::Node& aero, const std::string& vehicle_dir,
+AeroDatabase AeroDatabase::from_node(const YamlNode& aero, const std::string& vehicle_dir,
                                      const std::string& file) {
   using aero_yaml::fail;
   std::filesystem::path dir = vehicle_dir;
   if (aero["directory"]) dir /= aero["directory"].as<std::string>();
-  const YAML::Node coefs = aero_yaml::section(aero, "coefficients", file);
+  const YamlNode coefs = aero_yaml::section(aero, "coefficients", file);
 
   AeroDatabase db;
   std::array<bool, kAeroCoefCount> seen{};
@@ -44,13 +44,13 @@ AeroDatabase AeroDatabase::from_node(const YAML::Node& aero, const std::string& 
     const auto c = static_cast<std::size_t>(*id);
     if (seen[c]) fail(kv.first, file, "coefficient '" + name + "' listed twice");
     seen[c] = true;
-    const YAML::Node spec = kv.second;
+    const YamlNode spec = kv.second;
     if (!spec.IsMap() || !spec["file"] || !spec["args"] || !spec["args"].IsSequence())
       fail(spec, file, "coefficient '" + name + "' must be written {file: NAME.csv, args: [...]}");
 
     Entry& e = db.entries_[c];
     e.table = TableND::load_csv((dir / spec["file"].as<std::string>()).string());
-    const YAML::Node args = spec["args"];
+    const YamlNode args = spec["args"];
     if (args.size() != e.table.dims())
       fail(args, file, "coefficient '" + name + "': " + std::to_string(args.size()) +
                            " args for a table of " + std::to_string(e.table.dims()) + " axes");

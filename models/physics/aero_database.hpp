@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
+#include "engine/kernel/yaml_tree.hpp"
 
 #include "blocks/table_nd.hpp"
 #include "models/physics/aero_coefficients.hpp"
@@ -26,9 +26,9 @@ class AeroDatabase {
   // Loads the `aero:` section of a vehicle YAML file. Throws LoadError.
   static AeroDatabase load(const std::string& vehicle_yaml);
   // The same from the vehicle file's parsed document (`root`), read from `vehicle_yaml`.
-  static AeroDatabase from_document(const YAML::Node& root, const std::string& vehicle_yaml);
+  static AeroDatabase from_document(const YamlNode& root, const std::string& vehicle_yaml);
   // `aero` is the section node; CSV files are relative to `vehicle_dir`/<directory>.
-  static AeroDatabase from_node(const YAML::Node& aero, const std::string& vehicle_dir,
+  static AeroDatabase from_node(const YamlNode& aero, const std::string& vehicle_dir,
                                 const std::string& file);
 
   // At most every axis of every table distinct.

@@ -8,11 +8,11 @@ AeroVehicle AeroVehicle::load(const std::string& vehicle_yaml) {
   return from_node(aero_yaml::load_file(vehicle_yaml), vehicle_yaml);
 }
 
-AeroVehicle AeroVehicle::from_node(const YAML::Node& root, const std::string& file) {
+AeroVehicle AeroVehicle::from_node(const YamlNode& root, const std::string& file) {
   using aero_yaml::quantity;
   using aero_yaml::section;
   AeroVehicle v;
-  const YAML::Node mp = section(root, "mass_properties", file);
+  const YamlNode mp = section(root, "mass_properties", file);
   v.weight_lb = quantity(mp, "WEIGHT", "lb", file);
   v.g0_ftps2 = quantity(mp, "G0", "ft/s^2", file);
   v.ixx_slugft2 = quantity(mp, "EX", "slug-ft^2", file);
@@ -21,16 +21,16 @@ AeroVehicle AeroVehicle::from_node(const YAML::Node& root, const std::string& fi
   v.ixz_slugft2 = quantity(mp, "EXZ", "slug-ft^2", file);
   v.ixy_slugft2 = quantity(mp, "EXY", "slug-ft^2", file);
   v.iyz_slugft2 = quantity(mp, "EYZ", "slug-ft^2", file);
-  const YAML::Node rg = section(root, "reference_geometry", file);
+  const YamlNode rg = section(root, "reference_geometry", file);
   v.s_ft2 = quantity(rg, "S", "ft^2", file);
   v.chord_ft = quantity(rg, "CHORD", "ft", file);
   v.span_ft = quantity(rg, "SPAN", "ft", file);
   v.rnref_ft = quantity(rg, "RNREF", "ft", file);
-  const YAML::Node cg = section(root, "cg_offsets", file);
+  const YamlNode cg = section(root, "cg_offsets", file);
   v.xoff_ft = quantity(cg, "XOFF", "ft", file);
   v.yoff_ft = quantity(cg, "YOFF", "ft", file);
   v.zoff_ft = quantity(cg, "ZOFF", "ft", file);
-  const YAML::Node cs = section(root, "control_surfaces", file);
+  const YamlNode cs = section(root, "control_surfaces", file);
   v.delbf_deg = quantity(cs, "DELBF", "deg", file);
   v.elevon_hinge_ref_ft2in = quantity(cs, "elevon_hinge_ref", "ft^2-in", file);
   v.rudder_hinge_ref_ft2in = quantity(cs, "rudder_hinge_ref", "ft^2-in", file);

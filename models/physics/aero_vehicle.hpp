@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include <yaml-cpp/yaml.h>
+#include "engine/kernel/yaml_tree.hpp"
 
 namespace arfds {
 
@@ -28,7 +28,7 @@ struct AeroVehicle {
   // Reads the vehicle file's mass_properties, reference_geometry, cg_offsets and
   // control_surfaces sections. Throws LoadError (file:line: what).
   static AeroVehicle load(const std::string& vehicle_yaml);
-  static AeroVehicle from_node(const YAML::Node& root, const std::string& file);
+  static AeroVehicle from_node(const YamlNode& root, const std::string& file);
 };
 
 }  // namespace arfds

@@ -5,7 +5,7 @@
 
 namespace arfds::aero_yaml {
 
-void fail(const YAML::Node& where, const std::string& file, const std::string& msg) {
+void fail(const YamlNode& where, const std::string& file, const std::string& msg) {
   SourceLocation loc{file, 0, 0};
   if (where.IsDefined() && where.Mark().line >= 0) {
     loc.line = where.Mark().line + 1;
@@ -14,16 +14,16 @@ void fail(const YAML::Node& where, const std::string& file, const std::string& m
   throw LoadError(loc, "", msg);
 }
 
-YAML::Node section(const YAML::Node& parent, const std::string& key, const std::string& file) {
-  YAML::Node n = parent[key];
+YamlNode section(const YamlNode& parent, const std::string& key, const std::string& file) {
+  YamlNode n = parent[key];
   if (!n) fail(parent, file, "missing section '" + key + "'");
   if (!n.IsMap()) fail(n, file, "'" + key + "' must be a map");
   return n;
 }
 
-double quantity(const YAML::Node& parent, const std::string& key, const std::string& unit,
+double quantity(const YamlNode& parent, const std::string& key, const std::string& unit,
                 const std::string& file) {
-  YAML::Node n = parent[key];
+  YamlNode n = parent[key];
   if (!n) fail(parent, file, "missing value '" + key + "' [" + unit + "]");
   if (!n.IsMap() || !n["value"] || !n["unit"])
     fail(n, file, "'" + key + "' must be written {value: <number>, unit: " + unit + "}");
@@ -37,9 +37,9 @@ double quantity(const YAML::Node& parent, const std::string& key, const std::str
   }
 }
 
-std::vector<double> numbers(const YAML::Node& parent, const std::string& key,
+std::vector<double> numbers(const YamlNode& parent, const std::string& key,
                             const std::string& file) {
-  YAML::Node n = parent[key];
+  YamlNode n = parent[key];
   if (!n || !n.IsSequence()) fail(n ? n : parent, file, "'" + key + "' must be a list of numbers");
   std::vector<double> v;
   for (const auto& e : n) {
@@ -52,7 +52,7 @@ std::vector<double> numbers(const YAML::Node& parent, const std::string& key,
   return v;
 }
 
-YAML::Node load_file(const std::string& file) {
+YamlNode load_file(const std::string& file) {
   try {
     return load_yaml_file_cached(file);
   } catch (const YAML::BadFile&) {

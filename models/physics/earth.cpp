@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/kernel/yaml_cache.hpp"
+
 namespace arfds::physics {
 namespace {
 
@@ -42,18 +44,19 @@ nesc_round_rotating:
   omega_rad_s: 7.292115e-5
 )";
 
-const YAML::Node& presets() {
-  static const YAML::Node n = YAML::Load(kPresetsYaml);
+const YamlNode& presets() {
+  // Through the input cache like any model file: parsing the text was 5 % of a first load.
+  static const YamlNode n = load_yaml_cached(kPresetsYaml);
   return n;
 }
 
-std::string mark(const YAML::Node& n, const std::string& where) {
+std::string mark(const YamlNode& n, const std::string& where) {
   const auto m = n.Mark();
   if (m.line < 0) return where;
   return where + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
 
-double number(const YAML::Node& n, const std::string& key, const std::string& where) {
+double number(const YamlNode& n, const std::string& key, const std::string& where) {
   try {
     return n[key].as<double>();
   } catch (const YAML::Exception&) {
@@ -62,7 +65,7 @@ double number(const YAML::Node& n, const std::string& key, const std::string& wh
   }
 }
 
-EarthModel from_map(const YAML::Node& n, EarthModel e, const std::string& where) {
+EarthModel from_map(const YamlNode& n, EarthModel e, const std::string& where) {
   for (const auto& kv : n) {
     const auto key = kv.first.as<std::string>();
     if (key == "preset") continue;
@@ -99,7 +102,7 @@ void EarthModel::validate() const {
 }
 
 EarthModel earth_preset(const std::string& name) {
-  const YAML::Node n = presets()[name];
+  const YamlNode n = presets()[name];
   if (!n || !n.IsMap()) {
     std::string known;
     for (const auto& k : earth_preset_names()) known += (known.empty() ? "" : ", ") + k;
@@ -120,7 +123,7 @@ std::vector<std::string> earth_preset_names() {
   return v;
 }
 
-EarthModel earth_from_yaml(const YAML::Node& node, const std::string& where) {
+EarthModel earth_from_yaml(const YamlNode& node, const std::string& where) {
   if (!node) throw std::invalid_argument(where + ": earth model: missing");
   if (node.IsScalar()) return earth_preset(node.as<std::string>());
   if (!node.IsMap())

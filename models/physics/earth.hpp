@@ -3,7 +3,7 @@
 // earth.cpp, and a vehicle/scenario file may give its own mapping (earth_from_yaml).
 #pragma once
 
-#include <yaml-cpp/yaml.h>
+#include "engine/kernel/yaml_tree.hpp"
 
 #include <string>
 #include <vector>
@@ -41,6 +41,6 @@ std::vector<std::string> earth_preset_names();
 // A scalar node names a preset; a mapping gives `preset:` (optional base) and any of
 // equatorial_radius_ft, polar_radius_ft, flattening_inverse (instead of the polar radius),
 // mu_ft3_s2, j2, omega_rad_s. `where` labels error messages.
-EarthModel earth_from_yaml(const YAML::Node& node, const std::string& where);
+EarthModel earth_from_yaml(const YamlNode& node, const std::string& where);
 
 }  // namespace arfds::physics

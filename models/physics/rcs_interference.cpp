@@ -18,9 +18,9 @@ double RcsCurve::eval(double u) const {
 
 namespace {
 
-RcsCurve read_curve(const YAML::Node& parent, const std::string& key, const std::string& x_name,
+RcsCurve read_curve(const YamlNode& parent, const std::string& key, const std::string& x_name,
                     const std::string& file) {
-  const YAML::Node n = parent[key];
+  const YamlNode n = parent[key];
   if (!n || !n.IsMap()) aero_yaml::fail(parent, file, "missing RCS interference table '" + key + "'");
   if (!n["x_name"] || n["x_name"].as<std::string>() != x_name)
     aero_yaml::fail(n, file, "RCS table '" + key + "' must be a function of " + x_name);
@@ -39,15 +39,15 @@ RcsInterference RcsInterference::load(const std::string& vehicle_yaml) {
   return from_node(aero_yaml::load_file(vehicle_yaml), vehicle_yaml);
 }
 
-RcsInterference RcsInterference::from_node(const YAML::Node& root, const std::string& file) {
+RcsInterference RcsInterference::from_node(const YamlNode& root, const std::string& file) {
   using aero_yaml::quantity;
-  const YAML::Node rcs = aero_yaml::section(root, "rcs", file);
+  const YamlNode rcs = aero_yaml::section(root, "rcs", file);
   RcsInterference r;
   r.l_rj_ = quantity(rcs, "roll_jet_moment", "ft-lbf", file);
   r.m_pj_ = quantity(rcs, "pitch_jet_moment", "ft-lbf", file);
   r.n_yj_ = quantity(rcs, "yaw_jet_moment", "ft-lbf", file);
   r.tisph_ = quantity(rcs, "fuel_per_jet_second", "lb/s", file);
-  const YAML::Node t = aero_yaml::section(rcs, "interference", file);
+  const YamlNode t = aero_yaml::section(rcs, "interference", file);
   r.qbar_max_psf_ = quantity(t, "qbar_table_max", "psf", file);
   r.kl_ = read_curve(t, "KL", "qbar_psf", file);
   r.cln_ = read_curve(t, "CLN", "qbar_psf", file);

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
+#include "engine/kernel/yaml_tree.hpp"
 
 namespace arfds {
 
@@ -43,7 +43,7 @@ struct RcsMoments {
 class RcsInterference {
  public:
   static RcsInterference load(const std::string& vehicle_yaml);
-  static RcsInterference from_node(const YAML::Node& root, const std::string& file);
+  static RcsInterference from_node(const YamlNode& root, const std::string& file);
 
   // 003650-003725: every factor vs qbar clamped to 0..20 psf; above 20 psf C_LN
   // and C_MN vs Mach clamped to 2..30 instead.

@@ -2,7 +2,7 @@
 // with the listing's initial conditions as run parameters, or (`initial_conditions:
 // geodetic_ned`) the NESC check-case convention of NASA/TM-2015-218675 (CASES.md 2.3).
 // Docs: `arfds blocks rigid_body_6dof`, docs/blocks.md; units are in each port name.
-#include <yaml-cpp/yaml.h>
+#include "engine/kernel/yaml_tree.hpp"
 
 #include <array>
 #include <cstddef>
@@ -345,7 +345,7 @@ class RigidBody6Dof final : public Block {
   const physics::WindProfile* profile_ptr() const { return profile_.empty() ? nullptr : &profile_; }
 
   static bool connects(const BlockSetup& s, const char* port) {
-    const YAML::Node ins = s.node()["inputs"];
+    const YamlNode ins = s.node()["inputs"];
     return ins && ins.IsMap() && ins[port];
   }
   static constexpr std::array<const char*, 7> kMassInputs{"mass_slug",   "Ixx_slugft2", "Iyy_slugft2", "Izz_slugft2",

@@ -14,9 +14,9 @@ constexpr double kCp = 0.24;          // Btu/lbm-R
 constexpr double kSutherlandR = 198.72;  // 002012: 110.4 K in degR
 }  // namespace
 
-ViscousConstants ViscousConstants::from_node(const YAML::Node& root, const std::string& file) {
+ViscousConstants ViscousConstants::from_node(const YamlNode& root, const std::string& file) {
   using aero_yaml::quantity;
-  const YAML::Node v = aero_yaml::section(root, "viscous", file);
+  const YamlNode v = aero_yaml::section(root, "viscous", file);
   ViscousConstants k;
   k.mach_min = quantity(v, "mach_min", "-", file);
   k.vbar_c = quantity(v, "vbar_c", "-", file);

@@ -4,7 +4,7 @@
 // force increment that becomes CLV, CDV, CMV. Pure function; no allocation.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
+#include "engine/kernel/yaml_tree.hpp"
 
 #include <string>
 
@@ -20,7 +20,7 @@ struct ViscousConstants {
   int max_iterations = 50;        // guard; the listing loops without bound
 
   // Reads the vehicle file's `viscous:` section. Throws LoadError.
-  static ViscousConstants from_node(const YAML::Node& root, const std::string& file);
+  static ViscousConstants from_node(const YamlNode& root, const std::string& file);
 };
 
 struct ViscousInputs {

@@ -16,7 +16,7 @@ class ViscousInteractionBlock final : public Block {
   explicit ViscousInteractionBlock(BlockSetup& s) {
     const std::string file = aero_vehicle_path(s);
     aero_load_for_block(s, [&] {
-      const YAML::Node& root = s.yaml_file(file);
+      const YamlNode& root = s.yaml_file(file);
       k_ = *s.shared<ViscousConstants>(file, [&] { return ViscousConstants::from_node(root, file); });
       rnref_ft_ = s.shared<AeroVehicle>(file, [&] { return AeroVehicle::from_node(root, file); })->rnref_ft;
       return 0;

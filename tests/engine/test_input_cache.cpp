@@ -67,7 +67,7 @@ using test::read_file;
 using test::write_file;
 
 // Everything YAML::Load puts in a node: type, tag, style, scalar, mark, children in order.
-void require_same_tree(const YAML::Node& a, const YAML::Node& b, const std::string& where) {
+void require_same_tree(const YAML::Node& a, const YamlNode& b, const std::string& where) {
   INFO(where << " at line " << a.Mark().line + 1 << " column " << a.Mark().column + 1);
   REQUIRE(a.Type() == b.Type());
   REQUIRE(a.Tag() == b.Tag());
@@ -125,36 +125,42 @@ TEST_CASE("a cached YAML tree is yaml-cpp's tree, mark for mark, for every model
     if (e.path().extension() != ".yaml") continue;
     const std::string text = read_file(e.path());
     const YAML::Node parsed = YAML::Load(text);
-    std::string payload;
-    REQUIRE(encode_yaml_tree(parsed, payload));
-    const auto back = decode_yaml_tree(payload);
+    require_same_tree(parsed, parse_yaml(text), e.path().string() + " (parsed)");
+    const auto back = decode_yaml_doc(encode_yaml_doc(parse_yaml(text)));
     REQUIRE(back);
-    require_same_tree(parsed, *back, e.path().string());
+    require_same_tree(parsed, *back, e.path().string() + " (from the cache)");
     ++files;
   }
   CHECK(files >= 16);
 }
 
-TEST_CASE("tags, styles, nulls, quoting and empty documents survive the cache; aliases are not cached", "[input_cache]") {
+TEST_CASE("tags, styles, nulls, quoting, aliases and empty documents survive the cache", "[input_cache]") {
   const std::string text =
       "a: !custom 1\nb: [1, 'two', \"three\"]\nc: {x: ~, y: }\nd:\n  - null\n  - !!str 5\n"
       "e: |\n  block\n  text\nk: 1\nk: 2\n";  // a duplicate key is kept as yaml-cpp keeps it
   const YAML::Node parsed = YAML::Load(text);
-  std::string payload;
-  REQUIRE(encode_yaml_tree(parsed, payload));
-  require_same_tree(parsed, *decode_yaml_tree(payload), "inline");
+  require_same_tree(parsed, *decode_yaml_doc(encode_yaml_doc(parse_yaml(text))), "inline");
 
-  REQUIRE(encode_yaml_tree(YAML::Load(""), payload));
-  const auto empty = decode_yaml_tree(payload);
+  const auto empty = decode_yaml_doc(encode_yaml_doc(parse_yaml("")));
   REQUIRE(empty);
-  CHECK(!empty->IsDefined() == !YAML::Load("").IsDefined());
+  CHECK(empty->IsDefined() == YAML::Load("").IsDefined());
   CHECK(empty->Type() == YAML::Load("").Type());
 
-  CHECK_FALSE(encode_yaml_tree(YAML::Load("a: &x [1, 2]\nb: *x\n"), payload));
+  // An alias is the node it names, as in yaml-cpp, from the parser and from the cache.
   CacheEnv env;
-  const YAML::Node aliased = load_yaml_cached("a: &x [1, 2]\nb: *x\n");
-  CHECK(aliased["b"][1].as<int>() == 2);
-  CHECK(env.entries().empty());  // nothing stored for it
+  const std::string aliases = "a: &x [1, 2]\nb: *x\n";
+  for (const char* pass : {"cold", "warm"}) {
+    INFO(pass);
+    const YamlNode n = load_yaml_cached(aliases);
+    CHECK(n["b"].is(n["a"]));
+    CHECK(n["b"][1].as<double>() == 2.0);
+    require_same_tree(YAML::Load(aliases), n, pass);
+  }
+  CHECK(env.entries().size() == 1);
+  // An anchor inside itself is a cycle in yaml-cpp's tree, and the same cycle here.
+  const YamlNode cyc = *decode_yaml_doc(encode_yaml_doc(parse_yaml("&a [*a, 1]")));
+  CHECK(cyc.size() == 2);
+  CHECK(cyc[0].is(cyc));
 }
 
 TEST_CASE("an entry answers only its own bytes; damaged, foreign and truncated ones are ignored", "[input_cache]") {

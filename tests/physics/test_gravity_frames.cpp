@@ -29,13 +29,13 @@ TEST_CASE("earth presets hold the listing and WGS-84 constants", "[physics][eart
   CHECK(w.polar_radius_ft * 0.3048 == Approx(6356752.314245).epsilon(1e-12));
   CHECK_THROWS_WITH(earth_preset("mars"), Catch::Contains("unknown earth preset 'mars'"));
 
-  const YAML::Node n = YAML::Load("{preset: arfds_oblate, j2: 0.0, omega_rad_s: 0.0}");
+  const arfds::YamlNode n = arfds::parse_yaml("{preset: arfds_oblate, j2: 0.0, omega_rad_s: 0.0}");
   const EarthModel c = earth_from_yaml(n, "test.yaml");
   CHECK(c.j2 == 0.0);
   CHECK(c.equatorial_radius_ft == 20925662.73);
-  CHECK_THROWS_WITH(earth_from_yaml(YAML::Load("{preset: wgs84, radius: 3}"), "v.yaml"),
+  CHECK_THROWS_WITH(earth_from_yaml(arfds::parse_yaml("{preset: wgs84, radius: 3}"), "v.yaml"),
                     Catch::Contains("v.yaml:1:") && Catch::Contains("unknown key 'radius'"));
-  CHECK_THROWS_WITH(earth_from_yaml(YAML::Load("{preset: wgs84, mu_ft3_s2: -1}"), "v.yaml"),
+  CHECK_THROWS_WITH(earth_from_yaml(arfds::parse_yaml("{preset: wgs84, mu_ft3_s2: -1}"), "v.yaml"),
                     Catch::Contains("mu_ft3_s2 must be positive"));
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "models/physics/viscous_interaction.hpp"
+#include "../common/files.hpp"
 
 using namespace arfds;
 
@@ -33,7 +34,7 @@ ViscousInputs high_point() {
 const ViscousConstants& constants() {
   static const ViscousConstants k = [] {
     const std::string f = std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/data/vehicle.yaml";
-    return ViscousConstants::from_node(YAML::LoadFile(f), f);
+    return ViscousConstants::from_node(parse_yaml(test::read_file(f)), f);
   }();
   return k;
 }

@@ -1,0 +1,248 @@
+#include "engine/kernel/yaml_tree.hpp"
+
+#include <cstring>
+#include <type_traits>
+#include <unordered_map>
+
+#include "engine/kernel/input_cache.hpp"
+
+namespace arfds {
+
+static_assert(sizeof(YamlDoc::Item) == 32 && std::has_unique_object_representations_v<YamlDoc::Item>,
+              "the cache stores Items as bytes: no padding");
+
+const std::string& YamlNode::empty() {
+  static const std::string e;
+  return e;
+}
+
+YamlNode YamlNode::scalar(std::string text) {
+  auto d = std::make_shared<YamlDoc>();
+  d->strings = {std::string(), std::move(text)};
+  YamlDoc::Item it;
+  it.type = YAML::NodeType::Scalar;
+  it.scalar = 1;
+  d->items.push_back(it);
+  return YamlNode(std::move(d), 0);
+}
+
+YAML::Mark YamlNode::Mark() const {
+  if (undefined_) return YAML::Mark();  // a node yaml-cpp made: its mark is 0, 0, 0
+  if (!doc_) return YAML::Mark::null_mark();
+  YAML::Mark m;
+  m.pos = item().pos;
+  m.line = item().line;
+  m.column = item().column;
+  return m;
+}
+
+YamlNode YamlNode::operator[](const std::string& key) const {
+  if (!doc_) return undefined();
+  const YamlDoc::Item& it = item();
+  if (it.type == YAML::NodeType::Scalar) throw YAML::BadSubscript(Mark(), key);
+  if (it.type != YAML::NodeType::Map) return undefined();
+  const std::uint32_t* kv = doc_->kids.data() + it.first;
+  for (std::uint32_t i = 0; i < it.count; ++i) {
+    const YamlDoc::Item& k = doc_->items[kv[2 * i]];
+    if (k.type == YAML::NodeType::Scalar && doc_->strings[k.scalar] == key) return YamlNode(doc_, kv[2 * i + 1]);
+  }
+  return undefined();
+}
+
+YamlNode YamlNode::operator[](std::size_t index) const {
+  if (!doc_) return undefined();
+  const YamlDoc::Item& it = item();
+  if (it.type == YAML::NodeType::Scalar) throw YAML::BadSubscript(Mark(), index);
+  if (it.type == YAML::NodeType::Sequence) {
+    if (index < it.count) return YamlNode(doc_, doc_->kids[it.first + index]);
+  } else if (it.type == YAML::NodeType::Map) {
+    // yaml-cpp compares each key converted to the index's type.
+    const std::uint32_t* kv = doc_->kids.data() + it.first;
+    for (std::uint32_t i = 0; i < it.count; ++i) {
+      const YamlDoc::Item& k = doc_->items[kv[2 * i]];
+      std::size_t v = 0;
+      if (k.type == YAML::NodeType::Scalar && YAML::convert<std::size_t>::decode(YAML::Node(doc_->strings[k.scalar]), v) &&
+          v == index)
+        return YamlNode(doc_, kv[2 * i + 1]);
+    }
+  }
+  return undefined();
+}
+
+YamlNode YamlNode::operator[](int index) const {
+  if (index < 0) {
+    if (doc_ && item().type == YAML::NodeType::Scalar) throw YAML::BadSubscript(Mark(), index);
+    return undefined();
+  }
+  return (*this)[static_cast<std::size_t>(index)];
+}
+
+template <>
+std::string YamlNode::as<std::string>() const {
+  if (!doc_ || !IsScalar()) throw YAML::TypedBadConversion<std::string>(Mark());
+  return Scalar();
+}
+
+template <>
+double YamlNode::as<double>() const {
+  if (!doc_ || !IsScalar()) throw YAML::TypedBadConversion<double>(Mark());
+  double v = 0.0;
+  // yaml-cpp's own conversion (a stream, then .inf/.nan spellings), on the same text.
+  if (!YAML::convert<double>::decode(YAML::Node(Scalar()), v)) throw YAML::TypedBadConversion<double>(Mark());
+  return v;
+}
+
+template <>
+std::vector<double> YamlNode::as<std::vector<double>>() const {
+  if (!doc_ || !IsSequence()) throw YAML::TypedBadConversion<std::vector<double>>(Mark());
+  std::vector<double> v;
+  v.reserve(size());
+  for (const auto& e : *this) v.push_back(e.as<double>());
+  return v;
+}
+
+YamlNode::const_iterator YamlNode::begin() const {
+  if (!doc_) return {};
+  const YamlDoc::Item& it = item();
+  if (it.type != YAML::NodeType::Sequence && it.type != YAML::NodeType::Map) return {};
+  return const_iterator(doc_, index_, 0);
+}
+
+YamlNode::const_iterator YamlNode::end() const {
+  if (!doc_) return {};
+  const YamlDoc::Item& it = item();
+  if (it.type != YAML::NodeType::Sequence && it.type != YAML::NodeType::Map) return {};
+  return const_iterator(doc_, index_, it.count);
+}
+
+YamlEntry YamlNode::const_iterator::operator*() const {
+  const YamlDoc::Item& it = doc_->items[node_];
+  if (it.type == YAML::NodeType::Sequence) return YamlEntry(YamlNode(doc_, doc_->kids[it.first + at_]));
+  return YamlEntry(YamlNode(doc_, doc_->kids[it.first + 2 * at_]), YamlNode(doc_, doc_->kids[it.first + 2 * at_ + 1]));
+}
+
+namespace {
+
+// yaml-cpp's detail node behind a Node, reached through the standard's rule that an explicit
+// instantiation may name private members: the identity that tells an alias from a copy.
+template <class Tag, typename Tag::type M>
+struct Expose {
+  friend typename Tag::type member(Tag) { return M; }
+};
+struct NodePtr {
+  using type = YAML::detail::node* YAML::Node::*;
+  friend type member(NodePtr);
+};
+template struct Expose<NodePtr, &YAML::Node::m_pNode>;
+
+class Copier {
+ public:
+  explicit Copier(YamlDoc& d) : d_(d) { d_.strings.emplace_back(); }
+
+  // The node's index; a node met before (an alias) keeps its first index, so the copy is
+  // the same graph as yaml-cpp's (an anchor inside itself stays a cycle, as it was there).
+  std::uint32_t copy(const YAML::Node& n) {
+    const void* id = n.*member(NodePtr{});
+    if (auto f = seen_.find(id); f != seen_.end()) return f->second;
+    const auto at = static_cast<std::uint32_t>(d_.items.size());
+    seen_.emplace(id, at);
+    YamlDoc::Item item;
+    item.type = static_cast<std::uint8_t>(n.Type());
+    item.style = static_cast<std::uint8_t>(n.Style());
+    const YAML::Mark m = n.Mark();
+    item.pos = m.pos;
+    item.line = m.line;
+    item.column = m.column;
+    item.tag = tag(n.Tag());
+    if (!n.Scalar().empty()) {
+      item.scalar = static_cast<std::uint32_t>(d_.strings.size());
+      d_.strings.push_back(n.Scalar());
+    }
+    d_.items.push_back(item);
+    std::vector<std::uint32_t> kids;
+    if (n.IsSequence()) {
+      for (const auto& c : n) kids.push_back(copy(c));
+      d_.items[at].count = static_cast<std::uint32_t>(kids.size());
+    } else if (n.IsMap()) {
+      for (const auto& kv : n) {
+        kids.push_back(copy(kv.first));
+        kids.push_back(copy(kv.second));
+      }
+      d_.items[at].count = static_cast<std::uint32_t>(kids.size() / 2);
+    }
+    d_.items[at].first = static_cast<std::uint32_t>(d_.kids.size());
+    d_.kids.insert(d_.kids.end(), kids.begin(), kids.end());
+    return at;
+  }
+
+ private:
+  std::uint32_t tag(const std::string& t) {
+    if (t.empty()) return 0;
+    auto [it, added] = tags_.emplace(t, static_cast<std::uint32_t>(d_.strings.size()));
+    if (added) d_.strings.push_back(t);
+    return it->second;
+  }
+  YamlDoc& d_;
+  std::unordered_map<const void*, std::uint32_t> seen_;
+  std::unordered_map<std::string, std::uint32_t> tags_;
+};
+
+}  // namespace
+
+YamlNode copy_yaml_tree(const YAML::Node& root) {
+  if (!(root.*member(NodePtr{}))) return YamlNode();  // YAML::Load of an empty document: Node()
+  auto doc = std::make_shared<YamlDoc>();
+  Copier(*doc).copy(root);
+  return YamlNode(std::move(doc), 0);
+}
+
+YamlNode parse_yaml(const std::string& text) { return copy_yaml_tree(YAML::Load(text)); }
+
+std::string encode_yaml_doc(const YamlNode& root) {
+  input_cache::Writer w;
+  const YamlDoc* d = root.doc();
+  if (!d || root.index() != 0) {  // an empty document (a node within one is never stored)
+    w.u64(0);
+    return w.bytes();
+  }
+  w.u64(d->items.size());
+  w.raw(d->items.data(), d->items.size() * sizeof(YamlDoc::Item));
+  w.u64(d->kids.size());
+  w.raw(d->kids.data(), d->kids.size() * sizeof(std::uint32_t));
+  w.u64(d->strings.size());
+  for (const auto& s : d->strings) w.str(s);
+  return w.bytes();
+}
+
+std::optional<YamlNode> decode_yaml_doc(const std::string& payload) {
+  input_cache::Reader r(payload);
+  const std::uint64_t n_items = r.u64();
+  if (r.failed()) return std::nullopt;
+  if (n_items == 0) return r.done() ? std::optional<YamlNode>(YamlNode()) : std::nullopt;
+  auto d = std::make_shared<YamlDoc>();
+  if (n_items > r.remaining() / sizeof(YamlDoc::Item)) return std::nullopt;
+  d->items.resize(n_items);
+  r.get(d->items.data(), n_items * sizeof(YamlDoc::Item));
+  const std::uint64_t n_kids = r.u64();
+  if (r.failed() || n_kids > r.remaining() / sizeof(std::uint32_t)) return std::nullopt;
+  d->kids.resize(n_kids);
+  r.get(d->kids.data(), n_kids * sizeof(std::uint32_t));
+  const std::uint64_t n_strings = r.u64();
+  if (r.failed() || n_strings == 0 || n_strings > r.remaining() / sizeof(std::uint64_t)) return std::nullopt;
+  d->strings.reserve(n_strings);
+  for (std::uint64_t i = 0; i < n_strings && !r.failed(); ++i) d->strings.push_back(r.str());
+  if (!r.done() || !d->strings[0].empty()) return std::nullopt;
+  // Every index inside its array: a payload that is not one this program wrote is refused.
+  for (const auto& it : d->items) {
+    if (it.type < YAML::NodeType::Null || it.type > YAML::NodeType::Map || it.style > YAML::EmitterStyle::Flow)
+      return std::nullopt;
+    if (it.tag >= n_strings || it.scalar >= n_strings) return std::nullopt;
+    const std::uint64_t width = it.type == YAML::NodeType::Map ? 2 : it.type == YAML::NodeType::Sequence ? 1 : 0;
+    if ((width == 0 && it.count != 0) || it.first > n_kids || width * it.count > n_kids - it.first) return std::nullopt;
+  }
+  for (std::uint32_t k : d->kids)
+    if (k >= n_items) return std::nullopt;
+  return YamlNode(std::move(d), 0);
+}
+
+}  // namespace arfds

@@ -139,13 +139,18 @@ class Copier {
  public:
   explicit Copier(YamlDoc& d) : d_(d) { d_.strings.emplace_back(); }
 
-  // The node's index; a node met before (an alias) keeps its first index, so the copy is
-  // the same graph as yaml-cpp's (an anchor inside itself stays a cycle, as it was there).
+  // The node's index; a node met before (an alias) keeps its first index, so the copy shares
+  // what yaml-cpp's tree shares. An alias inside its own anchor (`&a [*a]`) made yaml-cpp's
+  // tree a cycle, which every walk over it followed until the stack ran out: refused here.
   std::uint32_t copy(const YAML::Node& n) {
     const void* id = n.*member(NodePtr{});
-    if (auto f = seen_.find(id); f != seen_.end()) return f->second;
+    if (auto f = seen_.find(id); f != seen_.end()) {
+      if (on_path_[f->second]) throw YAML::ParserException(n.Mark(), "an alias inside the node its anchor names (a cycle)");
+      return f->second;
+    }
     const auto at = static_cast<std::uint32_t>(d_.items.size());
     seen_.emplace(id, at);
+    on_path_.push_back(1);
     YamlDoc::Item item;
     item.type = static_cast<std::uint8_t>(n.Type());
     item.style = static_cast<std::uint8_t>(n.Style());
@@ -172,6 +177,7 @@ class Copier {
     }
     d_.items[at].first = static_cast<std::uint32_t>(d_.kids.size());
     d_.kids.insert(d_.kids.end(), kids.begin(), kids.end());
+    on_path_[at] = 0;
     return at;
   }
 
@@ -184,6 +190,7 @@ class Copier {
   }
   YamlDoc& d_;
   std::unordered_map<const void*, std::uint32_t> seen_;
+  std::vector<char> on_path_;  // by item: still being copied (an ancestor of the node now)
   std::unordered_map<std::string, std::uint32_t> tags_;
 };
 
@@ -197,6 +204,37 @@ YamlNode copy_yaml_tree(const YAML::Node& root) {
 }
 
 YamlNode parse_yaml(const std::string& text) { return copy_yaml_tree(YAML::Load(text)); }
+
+namespace {
+// Whether a node is its own descendant: a depth-first walk with an explicit stack (a payload
+// is not trusted to be shallow), white/grey/black by item.
+bool has_cycle(const YamlDoc& d) {
+  std::vector<std::uint8_t> state(d.items.size(), 0);  // 0 unseen, 1 on the path, 2 done
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack;  // (item, next kid)
+  for (std::uint32_t root = 0; root < d.items.size(); ++root) {
+    if (state[root]) continue;
+    state[root] = 1;
+    stack.emplace_back(root, 0);
+    while (!stack.empty()) {
+      auto& [node, next] = stack.back();
+      const YamlDoc::Item& it = d.items[node];
+      const std::uint32_t width = it.type == YAML::NodeType::Map ? 2 : 1;
+      if (next < width * it.count) {
+        const std::uint32_t kid = d.kids[it.first + next++];
+        if (state[kid] == 1) return true;
+        if (state[kid] == 0) {
+          state[kid] = 1;
+          stack.emplace_back(kid, 0);
+        }
+      } else {
+        state[node] = 2;
+        stack.pop_back();
+      }
+    }
+  }
+  return false;
+}
+}  // namespace
 
 std::string encode_yaml_doc(const YamlNode& root) {
   input_cache::Writer w;
@@ -242,6 +280,7 @@ std::optional<YamlNode> decode_yaml_doc(const std::string& payload) {
   }
   for (std::uint32_t k : d->kids)
     if (k >= n_items) return std::nullopt;
+  if (has_cycle(*d)) return std::nullopt;  // parse_yaml never makes one
   return YamlNode(std::move(d), 0);
 }
 

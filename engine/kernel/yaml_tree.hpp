@@ -162,13 +162,14 @@ double YamlNode::as<double>() const;
 template <>
 std::vector<double> YamlNode::as<std::vector<double>>() const;
 
-// YAML::Load(text), copied into a YamlDoc: throws what YAML::Load throws.
+// YAML::Load(text), copied into a YamlDoc: throws what YAML::Load throws, and
+// YAML::ParserException for an alias inside the node its anchor names (a cycle).
 YamlNode parse_yaml(const std::string& text);
 // A yaml-cpp tree copied (tests; parse_yaml's second half).
 YamlNode copy_yaml_tree(const YAML::Node& root);
 
-// The document as the input cache stores it, and back (nullopt: a payload that is not whole
-// or whose indices leave its arrays).
+// The document as the input cache stores it, and back (nullopt: a payload that is not whole,
+// whose indices leave its arrays, or whose nodes make a cycle).
 std::string encode_yaml_doc(const YamlNode& root);
 std::optional<YamlNode> decode_yaml_doc(const std::string& payload);
 

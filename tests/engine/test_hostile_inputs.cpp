@@ -187,6 +187,20 @@ TEST_CASE("YAML nested 100,000 levels deep is refused without a crash", "[hostil
   }
 }
 
+TEST_CASE("an alias inside its own anchor is refused at its line, not followed until the stack runs out",
+          "[hostile][nesting]") {
+  // yaml-cpp makes each of these a tree with a cycle; `arfds check` on the first crashed.
+  for (const char* text : {"diagram: cyc\nblocks: &a [*a]\n", "diagram: cyc\nparameters: &a {x: *a}\nblocks: []\n",
+                           "diagram: cyc\nblocks:\n  - &b {name: g, type: gain, inputs: [*b]}\n"}) {
+    INFO(text);
+    const Isolated r = run_isolated([&] { Diagram::load_string(text, "cyc.yaml"); }, 60);
+    INFO(r.describe());
+    REQUIRE(r.how == Isolated::How::LoadError);
+    CHECK(has_location(r.message, "cyc.yaml"));
+    CHECK_THAT(r.message, Contains("alias inside the node its anchor names (a cycle)"));
+  }
+}
+
 TEST_CASE("a 1 MB block name loads or is refused, in bounded time", "[hostile][names]") {
   const std::string name(1 << 20, 'a');
   const std::string text = "diagram: big\nblocks:\n  - {name: " + name +

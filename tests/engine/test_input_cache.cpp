@@ -157,10 +157,6 @@ TEST_CASE("tags, styles, nulls, quoting, aliases and empty documents survive the
     require_same_tree(YAML::Load(aliases), n, pass);
   }
   CHECK(env.entries().size() == 1);
-  // An anchor inside itself is a cycle in yaml-cpp's tree, and the same cycle here.
-  const YamlNode cyc = *decode_yaml_doc(encode_yaml_doc(parse_yaml("&a [*a, 1]")));
-  CHECK(cyc.size() == 2);
-  CHECK(cyc[0].is(cyc));
 }
 
 TEST_CASE("an entry answers only its own bytes; damaged, foreign and truncated ones are ignored", "[input_cache]") {

@@ -128,6 +128,24 @@ TEST_CASE("YamlNode: a cache payload that is not whole, or whose indices leave i
   CHECK_FALSE(decode_yaml_doc(patched(kids_at, &huge, 4)));             // a kid
   const std::uint32_t too_far = static_cast<std::uint32_t>(n_items);
   CHECK_FALSE(decode_yaml_doc(patched(kids_at, &too_far, 4)));          // one past the last item
+  const std::uint32_t root = 0;
+  CHECK_FALSE(decode_yaml_doc(patched(kids_at + 4, &root, 4)));         // a node inside itself
   const std::uint32_t last = static_cast<std::uint32_t>(n_items - 1);
   CHECK(decode_yaml_doc(patched(kids_at, &last, 4)));                   // in range: a payload, if another
+}
+
+TEST_CASE("YamlNode: an alias inside its own anchor is refused where yaml-cpp made a cycle", "[yaml_tree]") {
+  // yaml-cpp builds these as graphs with a cycle (the sequence is its own first element);
+  // every walk over such a tree recursed until the stack ran out (arfds check crashed).
+  const YAML::Node y = YAML::Load("&a [*a, 1]");
+  REQUIRE(y[0].is(y));
+  for (const char* text : {"&a [*a, 1]", "m: &a {k: [1, *a]}\n", "&a {*a : 1}"}) {
+    INFO(text);
+    CHECK_THROWS_AS(parse_yaml(text), YAML::ParserException);
+    CHECK(message_of([&] { parse_yaml(text); }).find("(a cycle)") != std::string::npos);
+  }
+  // An alias beside its anchor, not inside it, is a shared node as before.
+  const YamlNode t = parse_yaml("a: &x [1, {b: 2}]\nc: [*x, *x]\n");
+  CHECK(t["c"][0].is(t["a"]));
+  CHECK(t["c"][1][1]["b"].as<double>() == 2.0);
 }

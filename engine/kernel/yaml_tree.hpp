@@ -9,8 +9,8 @@
 // yaml-cpp shares them, map lookups finding the first scalar key equal to the one asked, a
 // subscript of a scalar YAML::BadSubscript, a failed as<T> YAML::TypedBadConversion<T>.
 // A missing key or index gives an undefined node (false, of type Undefined, scalar ""), as
-// a non-const YAML::Node's operator[] does; yaml-cpp's const one gave a "zombie" that threw
-// YAML::InvalidNode when read, which no loader here relied on (each tests the node first).
+// a non-const YAML::Node's operator[] does; yaml-cpp's const one gives a "zombie" that throws
+// YAML::InvalidNode when read, which no loader here relies on (each tests the node first).
 // Read-only: nothing writes to a document once parsed.
 #pragma once
 
@@ -47,7 +47,7 @@ class YamlNode {
   YamlNode(std::shared_ptr<const YamlDoc> doc, std::uint32_t index) : doc_(std::move(doc)), index_(index) {}
   // As YAML::Node(text): a scalar of no document (no tag, mark 0, 0, 0).
   static YamlNode scalar(std::string text);
-  // As YAML::Node(YAML::NodeType::Undefined): valid, not defined, of type Undefined.
+  // As YAML::Node(YAML::NodeType::Undefined): not defined, of type Undefined.
   static YamlNode undefined() {
     YamlNode n;
     n.undefined_ = true;
@@ -109,8 +109,7 @@ class YamlNode {
 };
 
 // What iterating yields, as yaml-cpp's iterator_value: the element itself in a sequence,
-// `first` and `second` in a map.
-// The parts that do not apply are undefined.
+// `first` and `second` in a map; the parts that do not apply are undefined.
 class YamlEntry : public YamlNode {
  public:
   explicit YamlEntry(YamlNode element)
@@ -147,7 +146,7 @@ class YamlNode::const_iterator {
     ++at_;
     return t;
   }
-  bool operator==(const const_iterator& o) const { return at_ == o.at_; }
+  bool operator==(const const_iterator& o) const { return at_ == o.at_; }  // of one node
   bool operator!=(const const_iterator& o) const { return at_ != o.at_; }
 
  private:
@@ -165,7 +164,7 @@ std::vector<double> YamlNode::as<std::vector<double>>() const;
 // YAML::Load(text), copied into a YamlDoc: throws what YAML::Load throws, and
 // YAML::ParserException for an alias inside the node its anchor names (a cycle).
 YamlNode parse_yaml(const std::string& text);
-// A yaml-cpp tree copied (tests; parse_yaml's second half).
+// A yaml-cpp tree copied (parse_yaml's second half), with the same refusal.
 YamlNode copy_yaml_tree(const YAML::Node& root);
 
 // The document as the input cache stores it, and back (nullopt: a payload that is not whole,

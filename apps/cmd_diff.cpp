@@ -12,17 +12,17 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "apps/commands.hpp"
+#include "engine/kernel/input_cache.hpp"
+#include "engine/kernel/input_file.hpp"
 #include "engine/kernel/registry.hpp"
 #include "engine/kernel/yaml_util.hpp"
 
@@ -252,19 +252,31 @@ std::vector<std::string> semantic_diff(const DiagramView& a, const DiagramView& 
 }
 
 arfds::YamlNode parse(const std::string& text, const std::string& name) {
+  arfds::YamlNode doc;
   try {
-    return arfds::parse_yaml(text);
+    doc = arfds::parse_yaml(text);
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(name + ":" + std::to_string(e.mark.line + 1) + ": YAML error: " + e.msg);
   }
+  // The comparison walks every node as written out: a few aliases can stand for billions.
+  if (arfds::expanded_node_count(doc, arfds::kMaxYamlExpandedNodes) > arfds::kMaxYamlExpandedNodes)
+    throw std::runtime_error(name + ": the YAML expands to more than " + std::to_string(arfds::kMaxYamlExpandedNodes) +
+                             " nodes (aliases?)");
+  return doc;
 }
 
+// A diagram file whole: a regular file of at most the loader's bound (a FIFO or /dev/zero is
+// refused, not read for ever).
 std::string read_text(const std::string& file) {
-  std::ifstream f(file, std::ios::binary);
-  if (!f) throw std::runtime_error(file + ": cannot read (no such file?)");
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
+  std::string text;
+  std::uint64_t size = 0;
+  if (!arfds::input_cache::read_whole_file(file, text, arfds::kMaxDiagramFileBytes, &size)) {
+    if (size > arfds::kMaxDiagramFileBytes)
+      throw std::runtime_error(file + ": the file is " + std::to_string(size) + " bytes; the limit is " +
+                               std::to_string(arfds::kMaxDiagramFileBytes));
+    throw std::runtime_error(file + ": cannot read (no such file, or not a regular file?)");
+  }
+  return text;
 }
 
 // `git show REV:./FILE`, run in FILE's folder; throws with git's message when it fails.

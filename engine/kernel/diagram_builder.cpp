@@ -37,7 +37,7 @@ std::string nesting_message(const YAML::DeepRecursion& e) {
 // a second `k:` was silently ignored. Refused here, at the repeated key. Aliases make
 // the tree a graph that can expand exponentially ("billion laughs"): the walk counts the
 // nodes it visits and stops at kMaxYamlNodes.
-constexpr std::size_t kMaxYamlNodes = 5'000'000;
+constexpr std::size_t kMaxYamlNodes = kMaxYamlExpandedNodes;
 void refuse_duplicate_keys(const YamlNode& n, const std::string& file, std::size_t& visited) {
   if (++visited > kMaxYamlNodes)
     throw LoadError({file, n.Mark().line + 1, n.Mark().column + 1}, "",

@@ -1,5 +1,6 @@
 #include "engine/kernel/yaml_tree.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <type_traits>
 #include <unordered_map>
@@ -235,6 +236,38 @@ bool has_cycle(const YamlDoc& d) {
   return false;
 }
 }  // namespace
+
+std::uint64_t expanded_node_count(const YamlNode& root, std::uint64_t cap) {
+  const YamlDoc* d = root.doc();
+  if (!d) return root.IsDefined() ? 1 : 0;
+  // Each item's expanded size once, children before parents (an explicit stack: no recursion
+  // however deep), saturating past the cap.
+  // (A document has no cycle, parse_yaml and decode_yaml_doc see to it; one would count as
+  // over the cap.)
+  constexpr std::uint64_t kOpen = ~std::uint64_t{0};
+  std::vector<std::uint64_t> size(d->items.size(), 0);  // 0: not yet known; kOpen: on the stack
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{root.index(), 0}};
+  size[root.index()] = kOpen;
+  while (!stack.empty()) {
+    auto& [node, next] = stack.back();
+    const YamlDoc::Item& it = d->items[node];
+    const std::uint32_t width = it.type == YAML::NodeType::Map ? 2 : 1;
+    if (next < width * it.count) {
+      const std::uint32_t kid = d->kids[it.first + next++];
+      if (size[kid] == kOpen) return cap + 1;
+      if (size[kid] == 0) {
+        size[kid] = kOpen;
+        stack.emplace_back(kid, 0);
+      }
+      continue;
+    }
+    std::uint64_t n = 1;
+    for (std::uint32_t k = 0; k < width * it.count && n <= cap; ++k) n += size[d->kids[it.first + k]];
+    size[node] = std::min(n, cap + 1);
+    stack.pop_back();
+  }
+  return size[root.index()];
+}
 
 std::string encode_yaml_doc(const YamlNode& root) {
   input_cache::Writer w;

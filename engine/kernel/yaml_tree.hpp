@@ -167,6 +167,12 @@ YamlNode parse_yaml(const std::string& text);
 // A yaml-cpp tree copied (parse_yaml's second half), with the same refusal.
 YamlNode copy_yaml_tree(const YAML::Node& root);
 
+// Nodes the document has with every alias expanded (aliases share nodes, so a short file can
+// stand for a huge tree: "billion laughs"), counted without expanding, up to `cap` + 1.
+std::uint64_t expanded_node_count(const YamlNode& root, std::uint64_t cap);
+// The bound the loaders keep to.
+constexpr std::uint64_t kMaxYamlExpandedNodes = 5'000'000;
+
 // The document as the input cache stores it, and back (nullopt: a payload that is not whole,
 // whose indices leave its arrays, or whose nodes make a cycle).
 std::string encode_yaml_doc(const YamlNode& root);

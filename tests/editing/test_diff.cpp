@@ -117,3 +117,38 @@ TEST_CASE("arfds diff --git compares a file across revisions; bad input is a cle
   const Run ext = run(diff_cmd("--external m.yaml " + f.string() + " 0000 100644 " + broken.string() + " 0000 100644"));
   CHECK(ext.rc == 0);
 }
+
+TEST_CASE("arfds diff: a billion-laughs file, a cycle, a FIFO and an oversized file are refused at once",
+          "[diff][hostile]") {
+  TempDir t("diff_hostile");
+  const auto f = t.write("m.yaml", kBase);
+  // Nine levels of nine aliases: 9^10 nodes written out, 100 lines written in. The comparison
+  // walked them all (over 60 s and 1.5 GB before it was bounded).
+  std::string laughs = "diagram: lol\nparameters:\n  a0: &a0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 10; ++i) {
+    laughs += "  a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 9; ++k) laughs += (k ? ", *a" : "*a") + std::to_string(i - 1);
+    laughs += "]\n";
+  }
+  laughs += "blocks: []\n";
+  const auto lol = t.write("lol.yaml", laughs);
+  const Run r = run("timeout 30 " + diff_cmd(lol.string() + " " + f.string()));
+  CHECK(r.rc == 3);
+  CHECK_THAT(r.out, Contains("lol.yaml: the YAML expands to more than 5000000 nodes (aliases?)"));
+  // The same aliases a few times over are a diagram like any other.
+  const auto few = t.write("few.yaml", kBase + "run_options: {a: &d [1, 2], b: *d}\n");
+  CHECK(run("timeout 30 " + diff_cmd(few.string() + " " + few.string())).rc == 0);
+  const auto cyc = t.write("cyc.yaml", "diagram: c\nblocks: &a [*a]\n");
+  const Run c = run("timeout 30 " + diff_cmd(cyc.string() + " " + f.string()));
+  CHECK(c.rc == 3);
+  CHECK_THAT(c.out, Contains("cyc.yaml:2: YAML error: an alias inside the node its anchor names (a cycle)"));
+  const std::string fifo = (t.dir / "fifo.yaml").string();
+  REQUIRE(run("mkfifo '" + fifo + "'").rc == 0);
+  const Run ff = run("timeout 30 " + diff_cmd(fifo + " " + f.string()));
+  CHECK(ff.rc == 3);
+  CHECK_THAT(ff.out, Contains("fifo.yaml: cannot read (no such file, or not a regular file?)"));
+  const auto big = t.write("big.yaml", kBase + "# " + std::string(3u << 20, 'x') + "\n");
+  const Run b = run("timeout 30 " + diff_cmd(big.string() + " " + f.string()));
+  CHECK(b.rc == 3);
+  CHECK_THAT(b.out, Contains("big.yaml: the file is ") && Contains("bytes; the limit is 2097152"));
+}

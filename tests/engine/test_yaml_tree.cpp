@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -148,4 +149,38 @@ TEST_CASE("YamlNode: an alias inside its own anchor is refused where yaml-cpp ma
   const YamlNode t = parse_yaml("a: &x [1, {b: 2}]\nc: [*x, *x]\n");
   CHECK(t["c"][0].is(t["a"]));
   CHECK(t["c"][1][1]["b"].as<double>() == 2.0);
+}
+
+TEST_CASE("YamlNode: expanded_node_count counts every alias written out, without writing it out", "[yaml_tree]") {
+  // A count by walking yaml-cpp's own tree, every alias followed: the independent answer.
+  std::function<std::uint64_t(const YAML::Node&)> walk = [&](const YAML::Node& n) -> std::uint64_t {
+    std::uint64_t c = 1;
+    if (n.IsSequence())
+      for (const auto& e : n) c += walk(e);
+    if (n.IsMap())
+      for (const auto& kv : n) c += walk(kv.first) + walk(kv.second);
+    return c;
+  };
+  for (const char* text : {"a: &x [1, 2]\nb: [*x, *x]\n", "k: v\n", "[1, [2, [3, {a: b}]]]", "&r {a: &s [x, y], b: *s, c: [*s, *s]}"}) {
+    INFO(text);
+    CHECK(expanded_node_count(parse_yaml(text), 1000) == walk(YAML::Load(text)));
+  }
+  CHECK(expanded_node_count(parse_yaml("a: &x [1, 2]\nb: [*x, *x]\n"), 1000) == 13);  // 1 + 2 keys + 3 + 7
+  // Nine levels of nine aliases: counted by formula, and capped.
+  std::string laughs = "a0: &a0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 10; ++i) {
+    laughs += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 9; ++k) laughs += (k ? ", *a" : "*a") + std::to_string(i - 1);
+    laughs += "]\n";
+  }
+  // Level i has s_i = 1 + 9 s_{i-1} nodes, s_0 = 10; the map adds itself and its 10 keys.
+  std::uint64_t s = 10, total = 1 + 10 + 10;
+  for (int i = 1; i < 10; ++i) {
+    s = 1 + 9 * s;
+    total += s;
+  }
+  CHECK(expanded_node_count(parse_yaml(laughs), 1ull << 40) == total);
+  CHECK(expanded_node_count(parse_yaml(laughs), 5'000'000) == 5'000'001);
+  CHECK(expanded_node_count(YamlNode(), 10) == 1);
+  CHECK(expanded_node_count(YamlNode::undefined(), 10) == 0);
 }

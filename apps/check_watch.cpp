@@ -5,18 +5,17 @@
 #include <sys/inotify.h>
 #include <unistd.h>
 
-#include <yaml-cpp/yaml.h>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <regex>
 #include <set>
-#include <sstream>
 
+#include "engine/kernel/input_cache.hpp"
+#include "engine/kernel/input_file.hpp"
 #include "engine/kernel/registry.hpp"
+#include "engine/kernel/yaml_tree.hpp"
 
 namespace fs = std::filesystem;
 
@@ -37,31 +36,31 @@ void collect(const fs::path& file, std::set<std::string>& seen, std::vector<std:
   if (!seen.insert(f).second || depth > 32) return;
   out.push_back(f);
   const fs::path dir = fs::path(f).parent_path();
+  // Regular files of at most the diagram bound only: a FIFO named as a subsystem file blocked
+  // the watcher before its first check. Anything else is still watched, read after a save.
+  std::string text;
+  if (!input_cache::read_whole_file(f, text, kMaxDiagramFileBytes)) return;
   if (file.extension() == ".lua") {
-    std::ifstream in(f);
-    std::stringstream s;
-    s << in.rdbuf();
-    const std::string text = s.str();
     static const std::regex load(R"re(arfds\s*\.\s*load\s*\(?\s*["']([^"']+)["'])re");
     for (std::sregex_iterator it(text.begin(), text.end(), load), e; it != e; ++it)
       collect(dir / (*it)[1].str(), seen, out, depth + 1);
     return;
   }
-  YAML::Node doc;
+  YamlNode doc;
   try {
-    doc = YAML::LoadFile(f);
+    doc = parse_yaml(text);
   } catch (const std::exception&) {
-    return;  // unreadable now: still watched, read again after the next save
+    return;  // not YAML now: still watched, read again after the next save
   }
   if (!doc.IsMap() || !doc["diagram"]) return;  // a data file: nothing further
-  const auto file_of = [&](const YAML::Node& n) {
+  const auto file_of = [&](const YamlNode& n) {
     if (n && n.IsScalar()) collect(dir / n.Scalar(), seen, out, depth + 1);
   };
-  if (const YAML::Node ss = doc["subsystems"]; ss && ss.IsSequence())
+  if (const YamlNode ss = doc["subsystems"]; ss && ss.IsSequence())
     for (const auto& s : ss) file_of(s["file"]);
-  if (const YAML::Node pf = doc["parameters_from"]; pf && pf.IsSequence())
+  if (const YamlNode pf = doc["parameters_from"]; pf && pf.IsSequence())
     for (const auto& p : pf) file_of(p["file"]);
-  if (const YAML::Node bs = doc["blocks"]; bs && bs.IsSequence())
+  if (const YamlNode bs = doc["blocks"]; bs && bs.IsSequence())
     for (const auto& b : bs) {
       if (!b.IsMap() || !b["type"] || !b["type"].IsScalar() || !b["params"] || !b["params"].IsMap()) continue;
       const BlockTypeInfo* info = nullptr;

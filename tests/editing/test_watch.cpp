@@ -6,6 +6,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -106,4 +107,19 @@ TEST_CASE("arfds check --watch follows the diagrams a scenario loads", "[watch]"
   CHECK(interrupt(pid) == 0);
   const Run none = run(std::string("'") + ARFDS_BINARY + "' check --watch");
   CHECK(none.rc == 2);
+}
+
+TEST_CASE("arfds check --watch checks a diagram whose subsystem file is a FIFO instead of waiting on it", "[watch]") {
+  // The watcher read every file the diagram names with a blocking open: a FIFO held it before
+  // its first check, printing nothing.
+  TempDir t("watch_fifo");
+  const auto top = t.write("top.yaml", "diagram: top\ninputs: [u]\nsubsystems:\n  - {name: s, file: s.yaml, inputs: {x: u}}\n");
+  REQUIRE(::mkfifo((t.dir / "s.yaml").c_str(), 0600) == 0);
+  const auto out = t.dir / "out.txt";
+  const pid_t pid = start_watch(top, out);
+  REQUIRE(pid > 0);
+  CHECK(wait_for(out, "a FIFO (named pipe), not a regular file", 1) >= 0.0);
+  INFO(read_file(out));
+  CHECK_THAT(read_file(out), Contains("top.yaml:4:"));
+  CHECK(interrupt(pid) == 0);
 }

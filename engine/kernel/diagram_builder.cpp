@@ -36,12 +36,11 @@ std::string nesting_message(const YAML::DeepRecursion& e) {
 // yaml-cpp keeps every entry of a map with a repeated key, and lookups find the first:
 // a second `k:` was silently ignored. Refused here, at the repeated key. Aliases make
 // the tree a graph that can expand exponentially ("billion laughs"): the walk counts the
-// nodes it visits and stops at kMaxYamlNodes.
-constexpr std::size_t kMaxYamlNodes = kMaxYamlExpandedNodes;
+// nodes it visits and stops at kMaxYamlExpandedNodes.
 void refuse_duplicate_keys(const YamlNode& n, const std::string& file, std::size_t& visited) {
-  if (++visited > kMaxYamlNodes)
+  if (++visited > kMaxYamlExpandedNodes)
     throw LoadError({file, n.Mark().line + 1, n.Mark().column + 1}, "",
-                    "the YAML expands to more than " + std::to_string(kMaxYamlNodes) + " nodes (aliases?)");
+                    "the YAML expands to more than " + std::to_string(kMaxYamlExpandedNodes) + " nodes (aliases?)");
   if (n.IsSequence()) {
     for (const auto& c : n) refuse_duplicate_keys(c, file, visited);
   } else if (n.IsMap()) {

@@ -12,6 +12,54 @@ namespace arfds {
 static_assert(sizeof(YamlDoc::Item) == 32 && std::has_unique_object_representations_v<YamlDoc::Item>,
               "the cache stores Items as bytes: no padding");
 
+namespace {
+
+// How many entries of `kids` an item owns: its elements, or two per key/value pair.
+std::uint64_t child_slots(const YamlDoc::Item& it) {
+  if (it.type == YAML::NodeType::Map) return 2 * std::uint64_t{it.count};
+  return it.type == YAML::NodeType::Sequence ? it.count : 0;
+}
+
+// The value of a map's first scalar key that `matches`, or undefined().
+template <class Matches>
+YamlNode find_value(const std::shared_ptr<const YamlDoc>& d, const YamlDoc::Item& map, Matches matches) {
+  const std::uint32_t* kv = d->kids.data() + map.first;
+  for (std::uint32_t i = 0; i < map.count; ++i) {
+    const YamlDoc::Item& k = d->items[kv[2 * i]];
+    if (k.type == YAML::NodeType::Scalar && matches(d->strings[k.scalar])) return YamlNode(d, kv[2 * i + 1]);
+  }
+  return YamlNode::undefined();
+}
+
+// Visits every node reachable from `root` once, children before parents, with an explicit
+// stack (a payload is not trusted to be shallow); false, before visiting everything, when a
+// node is its own descendant.
+template <class Visit>
+bool post_order(const YamlDoc& d, std::uint32_t root, Visit visit) {
+  std::vector<std::uint8_t> state(d.items.size(), 0);  // 0 unseen, 1 on the path, 2 done
+  std::vector<std::pair<std::uint32_t, std::uint64_t>> stack{{root, 0}};  // (item, next slot)
+  state[root] = 1;
+  while (!stack.empty()) {
+    auto& [node, next] = stack.back();
+    const YamlDoc::Item& it = d.items[node];
+    if (next < child_slots(it)) {
+      const std::uint32_t kid = d.kids[it.first + next++];
+      if (state[kid] == 1) return false;
+      if (state[kid] == 0) {
+        state[kid] = 1;
+        stack.emplace_back(kid, 0);
+      }
+      continue;
+    }
+    state[node] = 2;
+    visit(node);
+    stack.pop_back();
+  }
+  return true;
+}
+
+}  // namespace
+
 const std::string& YamlNode::empty() {
   static const std::string e;
   return e;
@@ -42,12 +90,7 @@ YamlNode YamlNode::operator[](const std::string& key) const {
   const YamlDoc::Item& it = item();
   if (it.type == YAML::NodeType::Scalar) throw YAML::BadSubscript(Mark(), key);
   if (it.type != YAML::NodeType::Map) return undefined();
-  const std::uint32_t* kv = doc_->kids.data() + it.first;
-  for (std::uint32_t i = 0; i < it.count; ++i) {
-    const YamlDoc::Item& k = doc_->items[kv[2 * i]];
-    if (k.type == YAML::NodeType::Scalar && doc_->strings[k.scalar] == key) return YamlNode(doc_, kv[2 * i + 1]);
-  }
-  return undefined();
+  return find_value(doc_, it, [&](const std::string& k) { return k == key; });
 }
 
 YamlNode YamlNode::operator[](std::size_t index) const {
@@ -58,14 +101,10 @@ YamlNode YamlNode::operator[](std::size_t index) const {
     if (index < it.count) return YamlNode(doc_, doc_->kids[it.first + index]);
   } else if (it.type == YAML::NodeType::Map) {
     // yaml-cpp compares each key converted to the index's type.
-    const std::uint32_t* kv = doc_->kids.data() + it.first;
-    for (std::uint32_t i = 0; i < it.count; ++i) {
-      const YamlDoc::Item& k = doc_->items[kv[2 * i]];
+    return find_value(doc_, it, [&](const std::string& k) {
       std::size_t v = 0;
-      if (k.type == YAML::NodeType::Scalar && YAML::convert<std::size_t>::decode(YAML::Node(doc_->strings[k.scalar]), v) &&
-          v == index)
-        return YamlNode(doc_, kv[2 * i + 1]);
-    }
+      return YAML::convert<std::size_t>::decode(YAML::Node(k), v) && v == index;
+    });
   }
   return undefined();
 }
@@ -102,18 +141,15 @@ std::vector<double> YamlNode::as<std::vector<double>>() const {
   return v;
 }
 
+// A scalar, a null and an undefined node have no children: begin() == end().
 YamlNode::const_iterator YamlNode::begin() const {
-  if (!doc_) return {};
-  const YamlDoc::Item& it = item();
-  if (it.type != YAML::NodeType::Sequence && it.type != YAML::NodeType::Map) return {};
+  if (!doc_ || child_slots(item()) == 0) return {};
   return const_iterator(doc_, index_, 0);
 }
 
 YamlNode::const_iterator YamlNode::end() const {
-  if (!doc_) return {};
-  const YamlDoc::Item& it = item();
-  if (it.type != YAML::NodeType::Sequence && it.type != YAML::NodeType::Map) return {};
-  return const_iterator(doc_, index_, it.count);
+  if (!doc_ || child_slots(item()) == 0) return {};
+  return const_iterator(doc_, index_, item().count);
 }
 
 YamlEntry YamlNode::const_iterator::operator*() const {
@@ -206,67 +242,19 @@ YamlNode copy_yaml_tree(const YAML::Node& root) {
 
 YamlNode parse_yaml(const std::string& text) { return copy_yaml_tree(YAML::Load(text)); }
 
-namespace {
-// Whether a node is its own descendant: a depth-first walk with an explicit stack (a payload
-// is not trusted to be shallow), white/grey/black by item.
-bool has_cycle(const YamlDoc& d) {
-  std::vector<std::uint8_t> state(d.items.size(), 0);  // 0 unseen, 1 on the path, 2 done
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack;  // (item, next kid)
-  for (std::uint32_t root = 0; root < d.items.size(); ++root) {
-    if (state[root]) continue;
-    state[root] = 1;
-    stack.emplace_back(root, 0);
-    while (!stack.empty()) {
-      auto& [node, next] = stack.back();
-      const YamlDoc::Item& it = d.items[node];
-      const std::uint32_t width = it.type == YAML::NodeType::Map ? 2 : 1;
-      if (next < width * it.count) {
-        const std::uint32_t kid = d.kids[it.first + next++];
-        if (state[kid] == 1) return true;
-        if (state[kid] == 0) {
-          state[kid] = 1;
-          stack.emplace_back(kid, 0);
-        }
-      } else {
-        state[node] = 2;
-        stack.pop_back();
-      }
-    }
-  }
-  return false;
-}
-}  // namespace
-
 std::uint64_t expanded_node_count(const YamlNode& root, std::uint64_t cap) {
   const YamlDoc* d = root.doc();
   if (!d) return root.IsDefined() ? 1 : 0;
-  // Each item's expanded size once, children before parents (an explicit stack: no recursion
-  // however deep), saturating past the cap.
-  // (A document has no cycle, parse_yaml and decode_yaml_doc see to it; one would count as
-  // over the cap.)
-  constexpr std::uint64_t kOpen = ~std::uint64_t{0};
-  std::vector<std::uint64_t> size(d->items.size(), 0);  // 0: not yet known; kOpen: on the stack
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{root.index(), 0}};
-  size[root.index()] = kOpen;
-  while (!stack.empty()) {
-    auto& [node, next] = stack.back();
+  // Each node's expanded size once, children before parents, saturating past the cap. (A
+  // document has no cycle, parse_yaml and decode_yaml_doc see to it; one counts as over.)
+  std::vector<std::uint64_t> size(d->items.size(), 0);
+  const bool whole = post_order(*d, root.index(), [&](std::uint32_t node) {
     const YamlDoc::Item& it = d->items[node];
-    const std::uint32_t width = it.type == YAML::NodeType::Map ? 2 : 1;
-    if (next < width * it.count) {
-      const std::uint32_t kid = d->kids[it.first + next++];
-      if (size[kid] == kOpen) return cap + 1;
-      if (size[kid] == 0) {
-        size[kid] = kOpen;
-        stack.emplace_back(kid, 0);
-      }
-      continue;
-    }
     std::uint64_t n = 1;
-    for (std::uint32_t k = 0; k < width * it.count && n <= cap; ++k) n += size[d->kids[it.first + k]];
+    for (std::uint64_t k = 0; k < child_slots(it) && n <= cap; ++k) n += size[d->kids[it.first + k]];
     size[node] = std::min(n, cap + 1);
-    stack.pop_back();
-  }
-  return size[root.index()];
+  });
+  return whole ? size[root.index()] : cap + 1;
 }
 
 std::string encode_yaml_doc(const YamlNode& root) {
@@ -308,12 +296,13 @@ std::optional<YamlNode> decode_yaml_doc(const std::string& payload) {
     if (it.type < YAML::NodeType::Null || it.type > YAML::NodeType::Map || it.style > YAML::EmitterStyle::Flow)
       return std::nullopt;
     if (it.tag >= n_strings || it.scalar >= n_strings) return std::nullopt;
-    const std::uint64_t width = it.type == YAML::NodeType::Map ? 2 : it.type == YAML::NodeType::Sequence ? 1 : 0;
-    if ((width == 0 && it.count != 0) || it.first > n_kids || width * it.count > n_kids - it.first) return std::nullopt;
+    if ((child_slots(it) == 0 && it.count != 0) || it.first > n_kids || child_slots(it) > n_kids - it.first)
+      return std::nullopt;
   }
   for (std::uint32_t k : d->kids)
     if (k >= n_items) return std::nullopt;
-  if (has_cycle(*d)) return std::nullopt;  // parse_yaml never makes one
+  // A cycle among the nodes the root reaches (parse_yaml never makes one; others are never read).
+  if (!post_order(*d, 0, [](std::uint32_t) {})) return std::nullopt;
   return YamlNode(std::move(d), 0);
 }
 

@@ -174,7 +174,7 @@ std::uint64_t expanded_node_count(const YamlNode& root, std::uint64_t cap);
 constexpr std::uint64_t kMaxYamlExpandedNodes = 5'000'000;
 
 // The document as the input cache stores it, and back (nullopt: a payload that is not whole,
-// whose indices leave its arrays, or whose nodes make a cycle).
+// whose indices leave its arrays, or whose root reaches a cycle).
 std::string encode_yaml_doc(const YamlNode& root);
 std::optional<YamlNode> decode_yaml_doc(const std::string& payload);
 

@@ -212,6 +212,6 @@ endif()
 
 # Feature areas keep their build rules in cmake/ (regression suite, run report, Monte Carlo,
 # fuzzing); each file is optional so an area can be added without touching this one.
-foreach(area codegen layering regression report montecarlo fuzz daveml linear console python editing tsan)
+foreach(area codegen layering regression report montecarlo fuzz daveml linear console python editing tsan bench)
   include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${area}.cmake OPTIONAL)
 endforeach()

@@ -111,32 +111,46 @@ double speed_of_sound(double tm) { return std::sqrt(gamma * Rstar / M0 * tm); }
 double viscosity(double t) { return kSutherlandBeta * t * std::sqrt(t) / (t + kSutherlandS); }
 
 // Values above 90 km for a and mu (ATMOS3 000244-000245, ratios .791785926 and .67974 of
-// the sea-level values), i.e. their 90 km values.
-double a_90km() { return speed_of_sound(180.65); }
-double mu_90km() { return viscosity(180.65); }
+// the sea-level values), i.e. their 90 km values: computed once, not on every call.
+struct Above90km {
+  double a_m_s, mu_kg_m_s;
+};
+const Above90km& above_90km() {
+  static const Above90km v{speed_of_sound(180.65), viscosity(180.65)};
+  return v;
+}
 
 AtmosphereSI out_of_range() {
   AtmosphereSI a;
-  a.speed_of_sound_m_s = a_90km();
-  a.viscosity_kg_m_s = mu_90km();
+  a.speed_of_sound_m_s = above_90km().a_m_s;
+  a.viscosity_kg_m_s = above_90km().mu_kg_m_s;
   return a;
 }
 
+// What both forms share at Z: TM, p and g as given, the molecular weight and kinetic
+// temperature, and above 90 km a and mu (their 90 km values). The density, and a and mu up
+// to 90 km, each form sets itself (ATMOS3 has its own fits), so nothing is computed twice.
 void fill_common(AtmosphereSI& a, double z, double tm, double p, double g) {
   a.molecular_temperature_K = tm;
   a.pressure_Pa = p;
-  a.density_kg_m3 = kMR * p / tm;
   a.gravity_m_s2 = g;
   if (z <= z_90_m) {
     a.molecular_weight = M0;
     a.temperature_K = tm;
-    a.speed_of_sound_m_s = speed_of_sound(tm);
-    a.viscosity_kg_m_s = viscosity(tm);
   } else {
     a.molecular_weight = molecular_weight_above_90km(z * 1e-3);
     a.temperature_K = tm * a.molecular_weight / M0;
-    a.speed_of_sound_m_s = a_90km();
-    a.viscosity_kg_m_s = mu_90km();
+    a.speed_of_sound_m_s = above_90km().a_m_s;
+    a.viscosity_kg_m_s = above_90km().mu_kg_m_s;
+  }
+}
+
+// The defining equations' density, and a and mu up to 90 km.
+void fill_defined(AtmosphereSI& a, double z, double tm, double p) {
+  a.density_kg_m3 = kMR * p / tm;
+  if (z <= z_90_m) {
+    a.speed_of_sound_m_s = speed_of_sound(tm);
+    a.viscosity_kg_m_s = viscosity(tm);
   }
 }
 
@@ -153,8 +167,9 @@ AtmosphereSI us1962(double z) {
     const double lapse = b.lapse_h[i];
     const double dh = h - b.hb[i];
     const double tm = kTMh[i] + lapse * dh;
-    fill_common(a, z, tm, std::exp(b.ln_p_h[i] + ln_p_ratio_h(kTMh[i], lapse, dh)),
-                gravity_exact(z));
+    const double p = std::exp(b.ln_p_h[i] + ln_p_ratio_h(kTMh[i], lapse, dh));
+    fill_common(a, z, tm, p, gravity_exact(z));
+    fill_defined(a, z, tm, p);
     return a;
   }
   std::size_t i = 0;
@@ -163,7 +178,9 @@ AtmosphereSI us1962(double z) {
   const double tm = kTMz[i] + lapse * (z - kZb[i]);
   // ln_p_ratio_z with the base-level integral from the table.
   const double ln_ratio = -kMR * (gravity_integral(kTMz[i], lapse, kZb[i], z) - b.gi_base_z[i]);
-  fill_common(a, z, tm, std::exp(b.ln_p_z[i] + ln_ratio), gravity_exact(z));
+  const double p = std::exp(b.ln_p_z[i] + ln_ratio);
+  fill_common(a, z, tm, p, gravity_exact(z));
+  fill_defined(a, z, tm, p);
   return a;
 }
 

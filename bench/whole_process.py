@@ -28,15 +28,26 @@ import sys
 import tempfile
 
 
-def cut(text, start, end, what, through_end=False):
-    """text without the part from `start` to the next `end` (and `end` too if through_end)."""
+def cut(text, start, end, what, through_end=False, allow=()):
+    """text without the part from `start` to the next `end` (and `end` too if through_end).
+    The part must hold no run call but its own (`start`'s, or those in `allow`), so a
+    changed layout of the scenario is an error here rather than a variant that lost more
+    than its name says."""
     a = text.find(start)
     if a < 0:
         sys.exit(f"whole_process: nominal_entry.lua has no {what} (looked for {start!r})")
     b = text.find(end, a + len(start))
     if b < 0:
         sys.exit(f"whole_process: nominal_entry.lua: the end of the {what} not found ({end!r})")
-    return text[:a] + text[b + (len(end) if through_end else 0):]
+    b += len(end) if through_end else 0
+    calls = [c for c in RUN_CALLS if c in text[a:b] and not start.startswith(c) and c not in allow]
+    if calls:
+        sys.exit(f"whole_process: nominal_entry.lua: the {what} also holds {', '.join(calls)}")
+    return text[:a] + text[b:]
+
+
+# What a variant may take away: each of these belongs to one part.
+RUN_CALLS = ["run:record", "run:report", "run:on_change", "run:when", "run:stop_when", "run:go"]
 
 
 def variants(nominal):
@@ -47,17 +58,19 @@ def variants(nominal):
     no_record = no_report.replace("run:record{signals = recorded}", "", 1)
     if no_record == no_report:
         sys.exit("whole_process: nominal_entry.lua has no `run:record{signals = recorded}`")
-    stops = cut(no_record, "-- Event log", "-- Stop at the interface", "event log section")
+    stops = cut(no_record, "-- Event log", "-- Stop at the interface", "event log section",
+                allow=("run:on_change", "run:when"))
     model_line = nominal.find("local model = arfds.load(")
     if model_line < 0:
         sys.exit("whole_process: nominal_entry.lua does not load a model with arfds.load")
     load = nominal[:nominal.index("\n", model_line) + 1]
     run_files = ["manifest.json", "events.jsonl"]
+    no_files = ["nominal/record.csv", "nominal/steps.f64"]
     return [
         ("version", None, [], []),
         ("load", load, [], ["nominal/manifest.json"]),
-        ("stops", stops, ["nominal/" + f for f in run_files], ["nominal/record.csv", "nominal/steps.f64"]),
-        ("+ events", no_record, ["nominal/" + f for f in run_files], ["nominal/record.csv", "nominal/steps.f64"]),
+        ("stops", stops, ["nominal/" + f for f in run_files], no_files),
+        ("+ events", no_record, ["nominal/" + f for f in run_files], no_files),
         ("+ record.csv", no_report, ["nominal/record.csv"], ["nominal/steps.f64"]),
         ("+ steps.f64", nominal, ["nominal/record.csv", "nominal/steps.f64"], []),
     ]
@@ -80,9 +93,11 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("arfds")
     ap.add_argument("src")
-    ap.add_argument("--runs", type=int, default=8)
+    ap.add_argument("--runs", type=int, default=8, help="runs of each variant, 1 to 1000")
     ap.add_argument("--json", action="store_true", help="print JSON instead of a table")
     a = ap.parse_args()
+    if not 1 <= a.runs <= 1000:
+        ap.error(f"--runs must be 1 to 1000, got {a.runs}")
     arfds = os.path.abspath(a.arfds)
     src = os.path.abspath(a.src)
     with open(os.path.join(src, "scenarios", "nominal_entry.lua")) as f:
@@ -102,7 +117,7 @@ def main():
                 with open(path, "w") as f:
                     f.write(text)
                 cmd = [arfds, "run", path, "--no-plot", "--quiet", "--out", out]
-            ms = [cpu_ms(cmd, os.path.join(tmp, 'stderr.txt')) for _ in range(a.runs)]
+            ms = [cpu_ms(cmd, os.path.join(tmp, "stderr.txt")) for _ in range(a.runs)]
             for p in must:
                 if not os.path.isfile(os.path.join(out, p)):
                     sys.exit(f"whole_process: variant '{name}' wrote no {p}")

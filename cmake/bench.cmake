@@ -1,7 +1,7 @@
 # The whole-process budget (bench/whole_process.py, docs/verification.md "Loading and the whole
 # process") run once per variant as a test: every variant it cuts from
-# scenarios/nominal_entry.lua must still run and write exactly the files it should, so the
-# script keeps measuring what its table says when the scenario changes.
+# scenarios/nominal_entry.lua must still run, write the files it should and not the ones whose
+# part it cut, so the script keeps measuring what its table says when the scenario changes.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME bench_whole_process

@@ -28,6 +28,10 @@ import sys
 import tempfile
 
 
+# What a variant may take away: each of these belongs to one part.
+RUN_CALLS = ["run:record", "run:report", "run:on_change", "run:when", "run:stop_when", "run:go"]
+
+
 def cut(text, start, end, what, through_end=False, allow=()):
     """text without the part from `start` to the next `end` (and `end` too if through_end).
     The part must hold no run call but its own (`start`'s, or those in `allow`), so a
@@ -46,18 +50,12 @@ def cut(text, start, end, what, through_end=False, allow=()):
     return text[:a] + text[b:]
 
 
-# What a variant may take away: each of these belongs to one part.
-RUN_CALLS = ["run:record", "run:report", "run:on_change", "run:when", "run:stop_when", "run:go"]
-
-
 def variants(nominal):
     """(name, scenario text or None for --version, files it writes, files it must not)."""
     # The summary line reads recorded signals; the variants end with the result alone.
     bare = cut(nominal, "print(string.format(", "return result", "summary print")
     no_report = cut(bare, "run:report{", "\n}\n", "run:report call", through_end=True)
-    no_record = no_report.replace("run:record{signals = recorded}", "", 1)
-    if no_record == no_report:
-        sys.exit("whole_process: nominal_entry.lua has no `run:record{signals = recorded}`")
+    no_record = cut(no_report, "run:record{", "\n", "run:record call")
     stops = cut(no_record, "-- Event log", "-- Stop at the interface", "event log section",
                 allow=("run:on_change", "run:when"))
     model_line = nominal.find("local model = arfds.load(")
@@ -100,8 +98,13 @@ def main():
         ap.error(f"--runs must be 1 to 1000, got {a.runs}")
     arfds = os.path.abspath(a.arfds)
     src = os.path.abspath(a.src)
-    with open(os.path.join(src, "scenarios", "nominal_entry.lua")) as f:
-        nominal = f.read()
+    if not os.access(arfds, os.X_OK) or not os.path.isfile(arfds):
+        sys.exit(f"whole_process: {a.arfds}: not an executable file")
+    try:
+        with open(os.path.join(src, "scenarios", "nominal_entry.lua")) as f:
+            nominal = f.read()
+    except OSError as e:
+        sys.exit(f"whole_process: {a.src} is not an arfds source folder: {e}")
     rows = []
     with tempfile.TemporaryDirectory(prefix="arfds-whole-") as tmp:
         scen = os.path.join(tmp, "scenarios")

@@ -122,8 +122,9 @@ const Above90km& above_90km() {
 
 AtmosphereSI out_of_range() {
   AtmosphereSI a;
-  a.speed_of_sound_m_s = above_90km().a_m_s;
-  a.viscosity_kg_m_s = above_90km().mu_kg_m_s;
+  const Above90km& v = above_90km();
+  a.speed_of_sound_m_s = v.a_m_s;
+  a.viscosity_kg_m_s = v.mu_kg_m_s;
   return a;
 }
 
@@ -138,20 +139,25 @@ void fill_common(AtmosphereSI& a, double z, double tm, double p, double g) {
     a.molecular_weight = M0;
     a.temperature_K = tm;
   } else {
+    const Above90km& v = above_90km();
     a.molecular_weight = molecular_weight_above_90km(z * 1e-3);
     a.temperature_K = tm * a.molecular_weight / M0;
-    a.speed_of_sound_m_s = above_90km().a_m_s;
-    a.viscosity_kg_m_s = above_90km().mu_kg_m_s;
+    a.speed_of_sound_m_s = v.a_m_s;
+    a.viscosity_kg_m_s = v.mu_kg_m_s;
   }
 }
 
-// The defining equations' density, and a and mu up to 90 km.
-void fill_defined(AtmosphereSI& a, double z, double tm, double p) {
+// The defining equations' atmosphere at Z: the common part, their density, and a and mu up
+// to 90 km.
+AtmosphereSI defined_atmosphere(double z, double tm, double p, double g) {
+  AtmosphereSI a;
+  fill_common(a, z, tm, p, g);
   a.density_kg_m3 = kMR * p / tm;
   if (z <= z_90_m) {
     a.speed_of_sound_m_s = speed_of_sound(tm);
     a.viscosity_kg_m_s = viscosity(tm);
   }
+  return a;
 }
 
 }  // namespace
@@ -159,7 +165,6 @@ void fill_defined(AtmosphereSI& a, double z, double tm, double p) {
 AtmosphereSI us1962(double z) {
   if (!(z >= z_min_m && z <= z_max_m)) return out_of_range();
   const Bases& b = bases();
-  AtmosphereSI a;
   if (z <= z_90_m) {
     const double h = geopotential_m(z);
     std::size_t i = 0;
@@ -167,10 +172,8 @@ AtmosphereSI us1962(double z) {
     const double lapse = b.lapse_h[i];
     const double dh = h - b.hb[i];
     const double tm = kTMh[i] + lapse * dh;
-    const double p = std::exp(b.ln_p_h[i] + ln_p_ratio_h(kTMh[i], lapse, dh));
-    fill_common(a, z, tm, p, gravity_exact(z));
-    fill_defined(a, z, tm, p);
-    return a;
+    return defined_atmosphere(z, tm, std::exp(b.ln_p_h[i] + ln_p_ratio_h(kTMh[i], lapse, dh)),
+                              gravity_exact(z));
   }
   std::size_t i = 0;
   while (i + 2 < kZb.size() && z >= kZb[i + 1]) ++i;
@@ -178,10 +181,7 @@ AtmosphereSI us1962(double z) {
   const double tm = kTMz[i] + lapse * (z - kZb[i]);
   // ln_p_ratio_z with the base-level integral from the table.
   const double ln_ratio = -kMR * (gravity_integral(kTMz[i], lapse, kZb[i], z) - b.gi_base_z[i]);
-  const double p = std::exp(b.ln_p_z[i] + ln_ratio);
-  fill_common(a, z, tm, p, gravity_exact(z));
-  fill_defined(a, z, tm, p);
-  return a;
+  return defined_atmosphere(z, tm, std::exp(b.ln_p_z[i] + ln_ratio), gravity_exact(z));
 }
 
 // ATMOS3 as printed (listing subroutine ATMOS3, addresses relative to the subroutine).

@@ -76,6 +76,10 @@ struct Server::Impl {
     files["/dygraph.min.js"] = {"text/javascript", read_file(opt.dygraphs_dir / "dygraph.min.js")};
     files["/dygraph.css"] = {"text/css", read_file(opt.dygraphs_dir / "dygraph.css")};
 
+    // Each connection holds a worker for its life, and each of the 4 streams one for good:
+    // with the library's default of 8, four open pages and their keep-alive connections
+    // left requests waiting. 4 streams + 28 request workers.
+    http.new_task_queue = [] { return new httplib::ThreadPool(32); };
     http.set_payload_max_length(8192);
     http.set_keep_alive_max_count(1000);
     http.set_keep_alive_timeout(1);  // Ctrl-C: idle connections close within a second
@@ -112,8 +116,9 @@ struct Server::Impl {
     {
       std::lock_guard<std::mutex> lk(mu);
       id = "c" + std::to_string(next_client++) + "-" + random_token().substr(0, 8);
-      if (controller.empty()) controller = id;
-      j["controlling"] = controller == id;
+      // Control goes with an open stream (stream()): a hello whose page never opens one, or
+      // closes before it does, held control for good and locked every later page out.
+      j["controlling"] = controller.empty();  // it will control when its stream opens
     }
     j["client"] = id;
     auto& ps = j["params"] = nlohmann::json::array();
@@ -138,6 +143,7 @@ struct Server::Impl {
       }
       ++streams;
       ++client_streams[client];
+      if (controller.empty() && !client.empty()) controller = client;  // the first page watching
     }
     struct State {
       std::uint64_t seq = 0;

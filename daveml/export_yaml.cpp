@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "engine/kernel/error.hpp"
+#include "engine/kernel/input_file.hpp"
 
 namespace arfds::daveml {
 namespace {
@@ -56,13 +57,29 @@ std::vector<ExportedFile> to_yaml(const Model& m, const std::filesystem::path& o
   auto fail = [&](std::uint32_t v, const std::string& msg) -> void {
     throw LoadError({m.file(), vars[v].line, 1}, "", "variable '" + vars[v].id + "': " + msg);
   };
-  for (std::uint32_t v = 0; v < vars.size(); ++v)
+  for (std::uint32_t v = 0; v < vars.size(); ++v) {
     if (!identifier(vars[v].id)) fail(v, "the varID is not an identifier (letters, digits, _), so it cannot name a block");
+    if (vars[v].id == "_pi" || vars[v].id == "_e")
+      fail(v, "the varID is one of the expression language's constants (_pi, _e); use the daveml block instead");
+  }
+  std::set<std::string> ids;
+  for (const auto& var : vars) ids.insert(var.id);
+  // Names this writer makes up (limiters, tables) must not be a varID already.
+  auto made_up = [&](std::uint32_t v, const std::string& name) {
+    if (ids.count(name)) fail(v, "the block name '" + name + "' this import makes is also a varID; use the daveml block instead");
+    return name;
+  };
 
-  const std::string stem = std::filesystem::path(m.file()).stem().string();
+  // The diagram's name and its files' names: the file's stem with anything but letters,
+  // digits, '_', '-' and '.' made '_' (a ':' or '#' in it broke the YAML).
+  std::string stem = std::filesystem::path(m.file()).stem().string();
+  for (auto& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+  if (stem.empty() || stem[0] == '.' || stem[0] == '-') stem.insert(0, "m");
   std::vector<ExportedFile> files;
   std::string y;
-  y += "# " + std::string(std::filesystem::path(m.file()).filename()) + " (DAVE-ML) as an arfds diagram, written by `arfds import daveml`.\n";
+  y += "# " + one_line(std::filesystem::path(m.file()).filename().string()) +
+       " (DAVE-ML) as an arfds diagram, written by `arfds import daveml`.\n";
   if (!m.title().empty()) y += "# " + one_line(m.title()) + "\n";
   y += "# Block names are the file's varIDs; each block's output is in the file's units.\n";
   y += "diagram: " + stem + "\n";
@@ -89,7 +106,7 @@ std::vector<ExportedFile> to_yaml(const Model& m, const std::filesystem::path& o
   };
   auto sig = [&](std::uint32_t w) { return vars[w].is_input && limited(w) ? vars[w].id + "__limit" : vars[w].id; };
   for (const auto v : m.inputs())
-    if (limited(v)) y += "  - {name: " + sig(v) + ", type: limiter, inputs: {u: " + vars[v].id + "}, " + lim_params(v) + units(v) + "}\n";
+    if (limited(v)) y += "  - {name: " + made_up(v, sig(v)) + ", type: limiter, inputs: {u: " + vars[v].id + "}, " + lim_params(v) + units(v) + "}\n";
   std::vector<int> table_of(vars.size(), -1);
   for (std::size_t t = 0; t < m.tables().size(); ++t) table_of[m.tables()[t].output] = static_cast<int>(t);
   std::set<std::string> csv_names;
@@ -108,18 +125,21 @@ std::vector<ExportedFile> to_yaml(const Model& m, const std::filesystem::path& o
         fail(v, "the calculation uses floor, ceiling, xor, infinity or NaN, which an expression block cannot write; "
                 "use the daveml block instead");
       // The expression's variables: every varID it reads, each an input of the block.
+      // Each whole word of the text that is a varID (they are all identifiers, checked above),
+      // found in one pass over the text: a search per varID was quadratic (200,000
+      // calculations ran for over a minute).
       std::set<std::string> reads;
-      for (std::uint32_t w = 0; w < vars.size(); ++w) {
-        const std::string& id = vars[w].id;
-        for (std::size_t p = e.find(id); p != std::string::npos; p = e.find(id, p + 1)) {
-          const bool lb = p == 0 || !(std::isalnum(static_cast<unsigned char>(e[p - 1])) || e[p - 1] == '_');
-          const std::size_t q = p + id.size();
-          const bool rb = q >= e.size() || !(std::isalnum(static_cast<unsigned char>(e[q])) || e[q] == '_');
-          if (lb && rb) {
-            reads.insert(id);
-            break;
-          }
+      auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+      for (std::size_t p = 0; p < e.size();) {
+        if (!word(e[p])) {
+          ++p;
+          continue;
         }
+        std::size_t q = p;
+        while (q < e.size() && word(e[q])) ++q;
+        const std::string w = e.substr(p, q - p);
+        if (ids.count(w)) reads.insert(w);
+        p = q;
       }
       if (limited(v))
         e = "min(max(" + e + ", " + num(std::max(var.min, -DBL_MAX)) + "), " + num(std::min(var.max, DBL_MAX)) + ")";
@@ -145,7 +165,7 @@ std::vector<ExportedFile> to_yaml(const Model& m, const std::filesystem::path& o
       const auto& b = f.table->breakpoints(k);
       std::string in = sig(f.inputs[k]);
       if (f.lo[k] > b.front() || f.hi[k] < b.back()) {  // the file's limits act inside the table
-        const std::string lim = var.id + "__limit" + std::to_string(k + 1);
+        const std::string lim = made_up(v, var.id + "__limit" + std::to_string(k + 1));
         y += "  - {name: " + lim + ", type: limiter, inputs: {u: " + in + "}, params: {min: " +
              num(std::isfinite(f.lo[k]) ? f.lo[k] : -DBL_MAX) + ", max: " + num(std::isfinite(f.hi[k]) ? f.hi[k] : DBL_MAX) + "}}\n";
         in = lim;
@@ -154,7 +174,7 @@ std::vector<ExportedFile> to_yaml(const Model& m, const std::filesystem::path& o
     }
     std::string csv = stem + "_" + var.id + ".csv";
     if (!csv_names.insert(csv).second) fail(v, "two tables would share the file " + csv);
-    const std::string look = limited(v) ? var.id + "__table" : var.id;
+    const std::string look = limited(v) ? made_up(v, var.id + "__table") : var.id;
     y += "  - {name: " + look + ", type: lookup, inputs: [";
     for (std::size_t k = 0; k < ins.size(); ++k) y += (k ? ", " : "") + ins[k];
     y += "], params: {file: " + csv + "}" + units(v) + doc(v) + "}\n";
@@ -176,8 +196,16 @@ std::vector<ExportedFile> to_yaml(const Model& m, const std::filesystem::path& o
         idx[k] = 0;
       }
     }
+    if (c.size() > kMaxInputFileBytes)
+      fail(v, "its table would be a CSV file of " + std::to_string(c.size()) + " bytes, over the tables' limit of " +
+                  std::to_string(kMaxInputFileBytes) + "; use the daveml block instead");
     files.push_back({out_dir / csv, c});
   }
+  // What arfds would refuse to load is not written.
+  if (y.size() > kMaxDiagramFileBytes)
+    throw LoadError({m.file(), 0, 0}, "",
+                    "the diagram would be " + std::to_string(y.size()) + " bytes of YAML, over the diagrams' limit of " +
+                        std::to_string(kMaxDiagramFileBytes) + "; use the daveml block instead");
   files.insert(files.begin(), ExportedFile{out_dir / (stem + ".yaml"), y});
   return files;
 }
@@ -189,8 +217,14 @@ std::filesystem::path write_yaml(const Model& m, const std::filesystem::path& ou
   if (ec) throw LoadError({out_dir.string(), 0, 0}, "", "cannot create the folder: " + ec.message());
   std::vector<std::filesystem::path> tmps;
   auto cleanup = [&] {
-    for (const auto& t : tmps) std::filesystem::remove(t, ec);
+    std::error_code ignored;  // keeps ec: the reason the message gives
+    for (const auto& t : tmps) std::filesystem::remove(t, ignored);
   };
+  // Every target must be free to take a file (not a folder) before any is renamed: a
+  // failed rename used to leave the YAML renamed beside the previous import's tables.
+  for (const auto& f : files)
+    if (std::filesystem::exists(f.path, ec) && !std::filesystem::is_regular_file(f.path, ec))
+      throw LoadError({f.path.string(), 0, 0}, "", "cannot write the file: something other than a file is there");
   for (const auto& f : files) {
     const auto tmp = f.path.string() + ".tmp";
     tmps.push_back(tmp);

@@ -98,13 +98,20 @@ class Reader {
     // arithmetic (+ - * / parentheses, π or pi, implicit products).
     ConstExpr e{s, 0};
     const auto v = e.parse();
+    if (e.too_deep)
+      fail(n, std::string("attribute ") + attr + ": parentheses and signs nested deeper than " +
+                  std::to_string(ConstExpr::kMaxDepth) + " levels");
     if (!v) fail(n, std::string("attribute ") + attr + "=\"" + a.value() + "\" is not a finite number");
     return *v;
   }
 
   struct ConstExpr {
+    // factor() recurses once per '(' or sign: 30,000 of them overflowed the stack.
+    static constexpr int kMaxDepth = 200;
     const std::string& s;
     std::size_t i;
+    int depth = 0;
+    bool too_deep = false;
     void ws() {
       while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
     }
@@ -154,6 +161,15 @@ class Reader {
     std::optional<double> factor() {
       ws();
       if (i >= s.size()) return std::nullopt;
+      if (depth >= kMaxDepth) {
+        too_deep = true;
+        return std::nullopt;
+      }
+      struct Nest {
+        int& d;
+        explicit Nest(int& x) : d(++x) {}
+        ~Nest() { --d; }
+      } nest(depth);
       if (s[i] == '-' || s[i] == '+') {
         const char op = s[i++];
         const auto v = factor();
@@ -202,8 +218,11 @@ class Reader {
     }
   }
 
-  // MathML -> tape; returns the infix text (muparser syntax).
+  // MathML -> tape; returns the infix text (muparser syntax). Recursive, one level per
+  // element: 1,000 nested <apply>s overflowed the stack under ASan, so deeper is refused.
   std::string compile(const pugi::xml_node& n, std::vector<Op>& ops);
+  static constexpr int kMaxMathDepth = 200;
+  int math_depth_ = 0;
 
   const std::string& xml_;
   std::string file_;
@@ -234,6 +253,13 @@ const Bin kCompare[] = {{"lt", OpCode::Lt, "<"}, {"leq", OpCode::Le, "<="}, {"gt
                         {"geq", OpCode::Ge, ">="}, {"eq", OpCode::Eq, "=="}, {"neq", OpCode::Ne, "!="}};
 
 std::string Reader::compile(const pugi::xml_node& n, std::vector<Op>& ops) {
+  if (math_depth_ >= kMaxMathDepth)
+    fail(n, "MathML nested deeper than " + std::to_string(kMaxMathDepth) + " levels");
+  struct Nest {
+    int& d;
+    explicit Nest(int& x) : d(++x) {}
+    ~Nest() { --d; }
+  } nest(math_depth_);
   const std::string tag = local(n);
   if (tag == "math") {
     pugi::xml_node only;
@@ -503,6 +529,16 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
   pugi::xml_document doc;
   const pugi::xml_parse_result res = doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
   if (!res) throw LoadError(r.where(res.offset), "", std::string("XML: ") + res.description());
+  // XML has no NUL character, but pugixml turns &#0; into one, and the text then ends
+  // there: "20&#0;55" was read as 20, hiding a value count that did not match.
+  for (std::size_t p = xml.find("&#"); p != std::string::npos; p = xml.find("&#", p + 2)) {
+    std::size_t q = p + 2;
+    const bool hex = q < xml.size() && (xml[q] == 'x' || xml[q] == 'X');
+    if (hex) ++q;
+    while (q < xml.size() && xml[q] == '0') ++q;
+    if (q < xml.size() && xml[q] == ';' && q > p + 2 + (hex ? 1 : 0))
+      throw LoadError(r.where(static_cast<std::ptrdiff_t>(p)), "", "XML: a character reference to NUL (&#0;) is not allowed");
+  }
   const pugi::xml_node root = doc.document_element();
   if (local(root) != "DAVEfunc") r.fail(root, "the root element of a DAVE-ML file is <DAVEfunc>");
 
@@ -569,13 +605,18 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
       if (id.empty()) r.fail(n, "breakpointDef without bpID");
       std::vector<double> v = r.numbers(n.child("bpVals"));
       if (v.empty()) r.fail(n, "no breakpoint values");
+      if (bps.count(id)) r.fail(n, "bpID '" + id + "' is defined twice");
       for (std::size_t i = 1; i < v.size(); ++i)
         if (!(v[i] > v[i - 1])) r.fail(n.child("bpVals"), "breakpoints must increase strictly (value " + std::to_string(i + 1) + ")");
+      // -1e308 .. 1e308: the span is inf, and every interpolation fraction 0.
+      if (!std::isfinite(v.back() - v.front()))
+        r.fail(n.child("bpVals"), "the breakpoints span more than a double holds (last - first is not finite)");
       bps[id] = v;
       bp_units[id] = n.attribute("units").value();
     } else if (tag == "griddedTableDef") {
       const std::string id = n.attribute("gtID").value();
       if (id.empty()) r.fail(n, "griddedTableDef at top level without gtID");
+      if (grids.count(id)) r.fail(n, "gtID '" + id + "' is defined twice");
       grids[id] = read_grid(n);
       grid_lines[id] = r.line(n);
     } else if (tag == "ungriddedTableDef") {
@@ -601,6 +642,9 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
       const std::uint32_t v = r.ids_[trim(n.attribute("varID").value())];
       const pugi::xml_node math = calc.find_child([](const pugi::xml_node& c) { return local(c) == "math"; });
       if (!math) r.fail(calc, "calculation without <math>");
+      // A function before it in the file may have defined it already (after it, the
+      // function's own check refuses it).
+      if (defined_by[v]) r.fail(calc, "variable '" + m.vars_[v].id + "' is already defined by a function");
       r.export_ok_ = true;
       m.infix_[v] = r.compile(math, calcs[v]);
       if (!r.export_ok_) m.infix_[v].insert(0, "!");  // marks: no muparser spelling
@@ -726,21 +770,44 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
   for (std::size_t t = 0; t < m.tables_.size(); ++t) table_of[m.tables_[t].output] = static_cast<int>(t);
   std::vector<std::uint8_t> mark(m.vars_.size(), 0);  // 0 new, 1 visiting, 2 done
   std::vector<std::uint32_t> order;
-  std::function<void(std::uint32_t)> visit = [&](std::uint32_t v) {
-    if (mark[v] == 2) return;
-    if (mark[v] == 1)
-      throw LoadError({file_name, m.vars_[v].line, 1}, "", "variable '" + m.vars_[v].id + "' depends on itself");
-    mark[v] = 1;
-    if (defined_by[v] == 1) {
-      for (const auto& o : calcs[v])
-        if (o.code == OpCode::Var) visit(o.a);
-    } else if (defined_by[v] == 2) {
-      for (const auto i : m.tables_[table_of[v]].inputs) visit(i);
-    }
-    mark[v] = 2;
-    if (defined_by[v]) order.push_back(v);
+  // Depth-first with its own stack: a chain of 30,000 calculations overflowed the call stack.
+  struct Frame {
+    std::uint32_t v;
+    std::size_t k;  // the next of v's operands (tape ops or table inputs) to look at
   };
-  for (std::uint32_t v = 0; v < m.vars_.size(); ++v) visit(v);
+  auto next_read = [&](Frame& f) -> std::optional<std::uint32_t> {
+    if (defined_by[f.v] == 1) {
+      const auto& ops = calcs[f.v];
+      while (f.k < ops.size()) {
+        const Op& o = ops[f.k++];
+        if (o.code == OpCode::Var) return o.a;
+      }
+    } else if (defined_by[f.v] == 2) {
+      const auto& in = m.tables_[static_cast<std::size_t>(table_of[f.v])].inputs;
+      if (f.k < in.size()) return in[f.k++];
+    }
+    return std::nullopt;
+  };
+  std::vector<Frame> stack;
+  for (std::uint32_t root = 0; root < m.vars_.size(); ++root) {
+    if (mark[root]) continue;
+    mark[root] = 1;
+    stack.push_back({root, 0});
+    while (!stack.empty()) {
+      const auto r = next_read(stack.back());
+      if (!r) {
+        const std::uint32_t v = stack.back().v;
+        stack.pop_back();
+        mark[v] = 2;
+        if (defined_by[v]) order.push_back(v);
+      } else if (mark[*r] == 1) {
+        throw LoadError({file_name, m.vars_[*r].line, 1}, "", "variable '" + m.vars_[*r].id + "' depends on itself");
+      } else if (mark[*r] == 0) {
+        mark[*r] = 1;
+        stack.push_back({*r, 0});
+      }
+    }
+  }
   for (const auto v : order) {
     if (defined_by[v] == 2) {
       m.steps_.push_back({true, static_cast<std::uint32_t>(table_of[v]), 0, v, m.vars_[v].min, m.vars_[v].max,
@@ -752,6 +819,11 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
       m.steps_.push_back({false, start, static_cast<std::uint32_t>(calcs[v].size()), v, m.vars_[v].min, m.vars_[v].max,
                           m.vars_[v].min > -kInf || m.vars_[v].max < kInf});
     }
+  }
+
+  for (std::uint32_t i = 0; i < m.vars_.size(); ++i) {  // the first of a name or varID wins
+    m.by_name_.emplace(m.vars_[i].name, i);
+    m.by_id_.emplace(m.vars_[i].id, i);
   }
 
   // checkData.
@@ -791,10 +863,8 @@ Model Model::parse(const std::string& xml, const std::string& file_name) {
 }
 
 std::optional<std::uint32_t> Model::find(const std::string& key) const {
-  for (std::uint32_t i = 0; i < vars_.size(); ++i)
-    if (vars_[i].name == key) return i;
-  for (std::uint32_t i = 0; i < vars_.size(); ++i)
-    if (vars_[i].id == key) return i;
+  if (const auto it = by_name_.find(key); it != by_name_.end()) return it->second;
+  if (const auto it = by_id_.find(key); it != by_id_.end()) return it->second;
   return std::nullopt;
 }
 

@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "blocks/table_nd.hpp"
@@ -137,6 +138,8 @@ class Model {
   std::vector<std::uint32_t> limited_inputs_;  // inputs with a minValue or maxValue
   std::uint32_t max_depth_ = 0;
   std::uint32_t n_hints_ = 0;
+  // find(): by name first, then by varID (60,000 check signals scanned 60,000 variables each).
+  std::unordered_map<std::string, std::uint32_t> by_name_, by_id_;
 };
 
 }  // namespace arfds::daveml

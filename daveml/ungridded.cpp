@@ -131,8 +131,18 @@ double UngriddedTable::eval(const double* in) const {
     const double t = (x - this->x[j - 1]) / (this->x[j] - this->x[j - 1]);
     return v[j - 1] + t * (v[j] - v[j - 1]);
   }
-  const double px = (in[0] - lo[0]) * scale[0], py = (in[1] - lo[1]) * scale[1];
+  double px = (in[0] - lo[0]) * scale[0], py = (in[1] - lo[1]) * scale[1];
   if (std::isnan(px) || std::isnan(py)) return std::numeric_limits<double>::quiet_NaN();
+  // The points lie in [0, 1]^2 here. Beyond 1e300 a point is brought to 1e300 along its
+  // direction (an infinite coordinate to 1e300), so the comparisons below stay finite.
+  if (const double r = std::max(std::fabs(px), std::fabs(py)); r > 1e300) {
+    if (std::isinf(r)) {
+      px = std::isinf(px) ? std::copysign(1e300, px) : std::clamp(px, -1e300, 1e300);
+      py = std::isinf(py) ? std::copysign(1e300, py) : std::clamp(py, -1e300, 1e300);
+    } else {
+      px *= 1e300 / r, py *= 1e300 / r;
+    }
+  }
   const double* q = x.data();
   for (std::size_t t = 0; t < tri.size(); t += 3) {  // barycentric coordinates
     const std::uint32_t a = tri[t], b = tri[t + 1], c = tri[t + 2];
@@ -144,13 +154,21 @@ double UngriddedTable::eval(const double* in) const {
     constexpr double kEps = -1e-12;
     if (l1 >= kEps && l2 >= kEps && 1.0 - l1 - l2 >= kEps) return v[a] + l1 * (v[b] - v[a]) + l2 * (v[c] - v[a]);
   }
-  double best = std::numeric_limits<double>::infinity(), val = std::numeric_limits<double>::quiet_NaN();
-  for (std::size_t e = 0; e < hull.size(); e += 2) {  // outside: the nearest point of the hull
+  // Outside: the nearest point of the hull. Candidates are compared by the difference of
+  // their squared distances, (hc - hb)(hc + hb - 2p) in each coordinate, which keeps the
+  // small terms: at x = 1e160 the squares overflowed (the result was NaN), and even scaled,
+  // 1e320 + 1 and 1e320 + 0 are one number.
+  double bx = 0.0, by = 0.0, val = std::numeric_limits<double>::quiet_NaN();
+  bool have = false;
+  for (std::size_t e = 0; e < hull.size(); e += 2) {
     const std::uint32_t a = hull[e], b = hull[e + 1];
     const double ex = q[2 * b] - q[2 * a], ey = q[2 * b + 1] - q[2 * a + 1];
     const double t = std::min(std::max(((px - q[2 * a]) * ex + (py - q[2 * a + 1]) * ey) / (ex * ex + ey * ey), 0.0), 1.0);
-    const double dx = q[2 * a] + t * ex - px, dy = q[2 * a + 1] + t * ey - py, d2 = dx * dx + dy * dy;
-    if (d2 < best) best = d2, val = v[a] + t * (v[b] - v[a]);
+    const double hx = q[2 * a] + t * ex, hy = q[2 * a + 1] + t * ey;
+    if (!have || (hx - bx) * (hx + bx - 2.0 * px) + (hy - by) * (hy + by - 2.0 * py) < 0.0) {
+      bx = hx, by = hy, val = v[a] + t * (v[b] - v[a]);
+      have = true;
+    }
   }
   return val;
 }

@@ -2,14 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <cstdio>
 #include <limits>
 #include <unsupported/Eigen/MatrixFunctions>
 
 namespace arfds::linear {
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
 
 std::vector<Mode> modes(const LinearModel& m, std::size_t shape_terms) {
   std::vector<Mode> out;
@@ -124,7 +122,15 @@ LinearModel c2d_zoh(const LinearModel& m, double h) {
 Margins loop_margins(const LinearModel& m, std::size_t in, std::size_t out, double w_min, double w_max, int points) {
   if (in >= m.inputs.size() || out >= m.outputs.size()) throw LinearError("loop_margins: no such input or output");
   if (!(w_min > 0) || !(w_max > w_min) || points < 2) throw LinearError("loop_margins: need 0 < w_min < w_max");
-  if (m.h_s > 0) w_max = std::min(w_max, kPi / m.h_s * (1 - 1e-9));
+  if (m.h_s > 0) {
+    w_max = std::min(w_max, std::numbers::pi / m.h_s * (1 - 1e-9));
+    if (!(w_max > w_min)) {
+      char b[160];
+      std::snprintf(b, sizeof b, "the sample interval %.6g s is too long: its Nyquist frequency %.6g rad/s is below the "
+                    "lowest frequency scanned, %.6g rad/s", m.h_s, std::numbers::pi / m.h_s, w_min);
+      throw LinearError(b);
+    }
+  }
   Margins r;
   r.w_min = w_min;
   r.w_max = w_max;
@@ -154,7 +160,7 @@ Margins loop_margins(const LinearModel& m, std::size_t in, std::size_t out, doub
     const cd Lw = L(w);
     if ((std::abs(Lp) < 1) != (std::abs(Lw) < 1)) {
       const double wc = bisect(gain_f, wp, w);
-      double pm = std::arg(L(wc)) * 180 / kPi + 180;
+      double pm = std::arg(L(wc)) * 180 / std::numbers::pi + 180;
       while (pm > 180) pm -= 360;
       while (pm <= -180) pm += 360;
       r.gain_crossovers.push_back({wc, pm});
@@ -193,6 +199,7 @@ Margins loop_margins(const LinearModel& m, std::size_t in, std::size_t out, doub
   // flight-path angle, heading) that the held guidance would fly, not the autopilot's.
   constexpr double kGrowth = 0.01;
   auto count_unstable = [&](const Eigen::MatrixXd& A) {
+    if (A.rows() == 0) return 0;  // no states, no roots (Eigen's solver reads A(0, 0))
     const Eigen::VectorXcd ev = A.eigenvalues();
     int n = 0;
     for (Eigen::Index k = 0; k < ev.size(); ++k)

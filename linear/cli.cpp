@@ -270,9 +270,11 @@ int cmd_margins(int argc, char** argv) {
   if (at) {
     times.push_back(*at);
   } else if (from && to && every) {
-    if (!(*every > 0) || *to < *from || (*to - *from) / *every > 1e6)
-      return usage(kMarginsHelp, "margins: need --every > 0, --to >= --from and at most 1e6 points");
-    for (double t = *from; t <= *to + 1e-9 * *every; t = *from + *every * static_cast<double>(times.size())) times.push_back(t);
+    try {
+      times = sweep_times(*from, *to, *every, kMaxSweepPoints);
+    } catch (const LinearError& e) {
+      return usage(kMarginsHelp, std::string("margins: ") + e.what());
+    }
   } else {
     return usage(kMarginsHelp, "margins: give --at T or --from, --to and --every");
   }
@@ -292,6 +294,7 @@ int cmd_margins(int argc, char** argv) {
     std::size_t points = 0;
     std::string ended;
     bool failed = false;
+    bool analysis_failed = false;  // a point's linearisation, not the trajectory
     for (std::size_t k = 0; k < times.size(); ++k) {
       if (k) {
         try {
@@ -306,10 +309,19 @@ int cmd_margins(int argc, char** argv) {
       }
       const double qbar = op.sim().signal(qid);
       if (qbar < min_qbar) continue;
-      ++points;
+      const std::size_t rows_before = rows.size();
       for (const auto& b : breaks) {
         LinearModel m;
-        MarginRow r = margin_row(op, b, lo, qbar, mid, &m);
+        MarginRow r;
+        try {
+          r = margin_row(op, b, lo, qbar, mid, &m);
+        } catch (const LinearError& e) {
+          if (rows.empty()) throw;  // nothing analysed yet: the input is wrong
+          // A later point that cannot be analysed ends the sweep like a failed trajectory.
+          failed = analysis_failed = true;
+          ended = e.what();
+          break;
+        }
         if (!r.m.active)
           std::printf("t = %8.2f s  M %6.3f  qbar %8.2f psf  %-32s inactive (zero loop gain: a dead band or a regime off)\n", r.t_s,
                       r.mach, r.qbar_psf, b.c_str());
@@ -322,9 +334,13 @@ int cmd_margins(int argc, char** argv) {
         if (bode && !cm.out.empty()) write_bode_files(cm.out, m, b, r.t_s);
         rows.push_back(std::move(r));
       }
+      if (rows.size() > rows_before) ++points;
+      if (failed) break;
     }
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
-    if (!ended.empty()) std::printf("the sweep stops%s: %s\n", failed ? " (the trajectory failed)" : "", ended.c_str());
+    if (!ended.empty())
+      std::printf("the sweep stops%s: %s\n",
+                  analysis_failed ? " (a point could not be analysed)" : failed ? " (the trajectory failed)" : "", ended.c_str());
     std::printf("%zu points, %zu loop analyses in %.2f s\n", points, rows.size(), secs);
     if (!cm.out.empty()) {
       write_file_atomic(fs::path(cm.out) / "margins.csv", margins_csv(rows));

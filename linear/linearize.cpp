@@ -1,5 +1,6 @@
 #include "linear/linearize.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -15,8 +16,16 @@ struct Io {
 
 Io resolve(const Diagram& d, const std::vector<std::string>& inputs, const std::vector<std::string>& outputs) {
   Io io;
-  for (const auto& n : inputs) io.in.push_back(real_signal(d, n, "input"));
-  for (const auto& n : outputs) io.out.push_back(real_signal(d, n, "output"));
+  auto add = [&](std::vector<std::uint32_t>& ids, const std::string& n, const char* role) {
+    const auto id = real_signal(d, n, role);
+    // Each signal once: a repeat adds nothing but a copy of a column or row (and, for
+    // 40,000 repeats, minutes of quadratic work).
+    if (std::find(ids.begin(), ids.end(), id) != ids.end())
+      throw LinearError(std::string(role) + " signal '" + n + "' is listed twice");
+    ids.push_back(id);
+  };
+  for (const auto& n : inputs) add(io.in, n, "input");
+  for (const auto& n : outputs) add(io.out, n, "output");
   return io;
 }
 

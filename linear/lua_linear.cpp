@@ -20,7 +20,10 @@ namespace arfds::linear {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& what, const std::string& msg) { throw RunError("model:" + what + ": " + msg); }
+// `what` is the method ("trim"), of the model unless it names its receiver ("run:...").
+[[noreturn]] void fail(const std::string& what, const std::string& msg) {
+  throw RunError((what.rfind("run:", 0) == 0 ? "" : "model:") + what + ": " + msg);
+}
 
 void check_keys(lua_State* L, int t, const std::string& what, const std::set<std::string>& known) {
   lua_pushnil(L);
@@ -304,7 +307,7 @@ int lua_linearize(lua_State* L, const std::shared_ptr<const Diagram>& d, bool ch
 void lua_run_margins(lua_State* L, int t, const std::shared_ptr<const Diagram>& d,
                      const std::vector<std::pair<std::string, double>>& params, const std::filesystem::path& dir,
                      bool check_only) {
-  const std::string what = "report{margins}";
+  const std::string what = "run:report{margins}";
   check_keys(L, t, what,
              {"breaks", "from", "to", "every", "min_qbar", "hold", "stop", "sample_steps", "qbar_signal", "mach_signal", "bode_at"});
   const auto breaks = strings(L, t, "breaks", what);
@@ -332,7 +335,12 @@ void lua_run_margins(lua_State* L, int t, const std::shared_ptr<const Diagram>& 
   const double k = num("sample_steps", 1, false);
   if (!(k >= 1 && k <= 100000) || k != static_cast<double>(static_cast<int>(k))) fail(what, "sample_steps must be a whole number 1 .. 100000");
   lo.steps_per_sample = static_cast<int>(k);
-  if (!(every > 0) || to < from || (to - from) / every > 1e5) fail(what, "need every > 0, to >= from and at most 1e5 points");
+  std::vector<double> times;
+  try {
+    times = sweep_times(from, to, every, kMaxSweepPoints);
+  } catch (const LinearError& e) {
+    fail(what, e.what());
+  }
   const std::string qsig = str("qbar_signal", "qbar_psf"), msig = str("mach_signal", "mach");
   OperatingPointSpec spec;
   spec.params = params;
@@ -361,12 +369,10 @@ void lua_run_margins(lua_State* L, int t, const std::shared_ptr<const Diagram>& 
     const auto mid = real_signal(*d, msig, "Mach");
     std::filesystem::create_directories(dir);
     OperatingPoint op(d, spec);
-    for (std::size_t i = 0;; ++i) {
+    for (std::size_t i = 0; i < times.size(); ++i) {
       if (i) {
-        const double ti = from + every * static_cast<double>(i);
-        if (ti > to + 1e-9 * every) break;
         try {
-          op.advance_to(ti);
+          op.advance_to(times[i]);
         } catch (const LinearError&) {
           break;  // the trajectory ended (or failed): the points before it are kept
         }

@@ -15,6 +15,25 @@ std::string num(double v) {
 }
 }  // namespace
 
+std::vector<double> sweep_times(double from, double to, double every, std::size_t max_points) {
+  if (!std::isfinite(from) || !std::isfinite(to) || !std::isfinite(every) || !(every > 0) || to < from)
+    throw LinearError("a sweep needs finite times, every > 0 and to >= from");
+  // Counted before any is made: (to - from) / every can be 1e300.
+  const double span = (to - from) / every;
+  if (!(span + 1.0 <= static_cast<double>(max_points)))
+    throw LinearError("a sweep from " + num(from) + " s to " + num(to) + " s every " + num(every) + " s has more than " +
+                      std::to_string(max_points) + " points");
+  const auto n = static_cast<std::size_t>(std::floor(span + 1e-9)) + 1;
+  std::vector<double> t(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    t[i] = from + every * static_cast<double>(i);
+    if (i && !(t[i] > t[i - 1]))
+      throw LinearError("a sweep every " + num(every) + " s from " + num(from) +
+                        " s: the interval is below the resolution of the times (two points at " + num(t[i]) + " s)");
+  }
+  return t;
+}
+
 std::uint32_t real_signal(const Diagram& d, const std::string& name, const char* role) {
   const auto id = d.find_signal(name);
   if (!id) throw LinearError(std::string(role) + " signal '" + name + "' does not exist in diagram '" + d.name() + "'");

@@ -39,6 +39,15 @@ struct OperatingPointSpec {
   std::vector<std::string> hold;                       // signals forced to their value there
 };
 
+// The times of a sweep along the trajectory: from, from + every, ... up to `to` (within
+// 1e-9 of a period), counted from `from` so they do not drift. Throws LinearError unless
+// every > 0, to >= from, there are at most max_points times, and each is later than the
+// one before (an `every` below the resolution of the times gives equal ones).
+std::vector<double> sweep_times(double from, double to, double every, std::size_t max_points);
+// A sweep's most points, in `arfds margins` and run:report{margins}: each is a
+// linearisation per loop, so this is hours of work already.
+constexpr std::size_t kMaxSweepPoints = 100000;
+
 // The signal `name` of `d`, which must exist and be real (not integer or boolean).
 std::uint32_t real_signal(const Diagram& d, const std::string& name, const char* role);
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -14,13 +15,20 @@ namespace arfds::linear {
 
 MarginRow margin_row(OperatingPoint& op, const std::string& loop, const LinearizeOptions& lo, double qbar_psf,
                      std::uint32_t mach_signal, LinearModel* model) {
-  LinearModel m = linearize_discrete(op, {loop}, {loop}, lo);
   MarginRow r;
   r.t_s = op.time();
+  LinearModel m;
+  try {
+    m = linearize_discrete(op, {loop}, {loop}, lo);
+    r.m = loop_margins(m, 0, 0, 1e-3, 1e3, 400);
+  } catch (const LinearError& e) {  // say where in the sweep
+    char at[64];
+    std::snprintf(at, sizeof at, "t = %.6g s, ", r.t_s);
+    throw LinearError(at + ("loop '" + loop + "': ") + e.what());
+  }
   r.mach = op.sim().signal(mach_signal);
   r.qbar_psf = qbar_psf;
   r.loop = loop;
-  r.m = loop_margins(m, 0, 0, 1e-3, 1e3, 400);
   r.warnings = m.warnings.size();
   if (model) *model = std::move(m);
   return r;
@@ -57,16 +65,20 @@ std::string names_json(const std::vector<std::string>& v) {
 
 void write_file_atomic(const std::filesystem::path& p, const std::string& text) {
   const auto tmp = p.string() + ".tmp";
+  std::error_code ec;
+  auto fail = [&](const std::string& why) {
+    std::filesystem::remove(tmp, ec);  // a failed write leaves nothing behind
+    throw LinearError(why);
+  };
   {
     std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw LinearError("cannot write " + tmp);
+    if (!f) fail("cannot write " + tmp);
     f << text;
     f.close();
-    if (!f) throw LinearError("cannot write " + tmp);
+    if (!f) fail("cannot write " + tmp);
   }
-  std::error_code ec;
   std::filesystem::rename(tmp, p, ec);
-  if (ec) throw LinearError("cannot rename " + tmp + " to " + p.string() + ": " + ec.message());
+  if (ec) fail("cannot rename " + tmp + " to " + p.string() + ": " + ec.message());
 }
 
 std::string json_escape(const std::string& s) {
@@ -305,14 +317,20 @@ std::string bode_svg(const std::vector<double>& w, const std::vector<double>& ma
 }
 
 void write_bode_files(const std::filesystem::path& dir, const LinearModel& m, const std::string& loop, double t_s) {
+  if (m.h_s > 0 && !(std::numbers::pi / m.h_s > 1e-2)) {
+    char b[160];
+    std::snprintf(b, sizeof b, "Bode chart: the sample interval %.6g s is too long: its Nyquist frequency %.6g rad/s is "
+                  "below the chart's lowest frequency, 0.01 rad/s", m.h_s, std::numbers::pi / m.h_s);
+    throw LinearError(b);
+  }
   const FrequencyEvaluator G(m, 0, 0);
   std::string s = "w_rad_s,mag_db,phase_deg\n";
   std::vector<double> ws, mags, phs;
   double unwrap = 0, prev = 0;
   for (int i = 0; i < 400; ++i) {
-    const double w = 1e-2 * std::pow(std::min(1e3, 3.14159265358979 / m.h_s) / 1e-2, i / 399.0);
+    const double w = 1e-2 * std::pow(std::min(1e3, std::numbers::pi / m.h_s) / 1e-2, i / 399.0);
     const cd L = -G(w);
-    double ph = std::arg(L) * 180 / 3.14159265358979323846;
+    double ph = std::arg(L) * 180 / std::numbers::pi;
     if (i) {
       while (ph + unwrap - prev > 180) unwrap -= 360;
       while (ph + unwrap - prev < -180) unwrap += 360;

@@ -53,6 +53,20 @@ TrimResult trim(OperatingPoint& op, const TrimSpec& spec) {
     forced.push_back(resolve_value(d, name, "forced"));
     if (!std::isfinite(v)) throw LinearError("forced signal '" + name + "' must be finite");
   }
+  // Each value is free once or forced once: a repeat was reported as a singular Jacobian
+  // ("changes no equation"), and a free value also forced silently lost its force.
+  auto same = [](const Target& a, const Target& b) { return a.state == b.state && (a.state >= 0 || a.signal == b.signal); };
+  for (std::size_t j = 0; j < fid.size(); ++j) {
+    for (std::size_t k = 0; k < j; ++k)
+      if (same(fid[j], fid[k])) throw LinearError("free signal '" + spec.free[j].signal + "' is listed twice");
+    for (std::size_t k = 0; k < forced.size(); ++k)
+      if (same(fid[j], forced[k]))
+        throw LinearError("'" + spec.free[j].signal + "' is both free and forced (to " + spec.force[k].first + " = " +
+                          std::to_string(spec.force[k].second) + "); give it one role");
+  }
+  for (std::size_t j = 0; j < forced.size(); ++j)
+    for (std::size_t k = 0; k < j; ++k)
+      if (same(forced[j], forced[k])) throw LinearError("forced signal '" + spec.force[j].first + "' is listed twice");
   auto put = [&](const Target& t, double v) {
     if (t.state >= 0)
       sim.context().x[static_cast<std::size_t>(t.state)] = v;

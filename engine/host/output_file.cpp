@@ -4,6 +4,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <map>
+#include <mutex>
 
 #include "engine/kernel/error.hpp"
 
@@ -65,7 +67,8 @@ void AtomicFile::commit() {
   std::error_code ec;
   if (ok) std::filesystem::rename(partial_, final_, ec);
   if (!ok || ec) {
-    std::filesystem::remove(partial_, ec);
+    std::error_code ignored;  // ec keeps the rename's reason for the message ("Success" otherwise)
+    std::filesystem::remove(partial_, ignored);
     throw RunError("cannot finish '" + final_.string() + "': " + (ok ? ec.message() : std::string(std::strerror(err))));
   }
 }
@@ -76,6 +79,45 @@ void AtomicFile::abandon() {
   f_ = nullptr;
   std::error_code ec;
   std::filesystem::remove(partial_, ec);
+}
+
+// ---- OutputDirClaim ---------------------------------------------------------
+
+namespace {
+std::mutex g_claims_mutex;
+std::map<std::string, std::string>& claims() {  // folder -> the run writing there
+  static std::map<std::string, std::string> m;
+  return m;
+}
+}  // namespace
+
+OutputDirClaim::OutputDirClaim(const std::filesystem::path& dir, const std::string& run) {
+  std::error_code ec;
+  std::filesystem::path abs = std::filesystem::absolute(dir, ec);
+  if (ec) abs = dir;
+  std::string key = abs.lexically_normal().string();
+  while (key.size() > 1 && key.back() == '/') key.pop_back();
+  const std::lock_guard<std::mutex> lk(g_claims_mutex);
+  const auto [it, fresh] = claims().emplace(key, run);
+  if (!fresh)
+    throw RunError("run '" + run + "' cannot write into '" + key + "': run '" + it->second +
+                   "' is writing there (give each run its own folder)");
+  key_ = std::move(key);
+}
+
+OutputDirClaim& OutputDirClaim::operator=(OutputDirClaim&& o) noexcept {
+  if (this != &o) {
+    release();
+    key_ = std::exchange(o.key_, {});
+  }
+  return *this;
+}
+
+void OutputDirClaim::release() {
+  if (key_.empty()) return;
+  const std::lock_guard<std::mutex> lk(g_claims_mutex);
+  claims().erase(key_);
+  key_.clear();
 }
 
 }  // namespace arfds

@@ -56,4 +56,23 @@ class AtomicFile {
   std::filesystem::path final_, partial_;
 };
 
+// The folder a live run writes its files into, held from the first file opened until the
+// last is committed or abandoned: a second live run in this process claiming the same
+// folder is refused (two runs with one out= wrote each other's record.csv, manifest and
+// event log). A folder is named by its absolute, lexically normal path.
+class OutputDirClaim {
+ public:
+  OutputDirClaim() = default;
+  OutputDirClaim(const std::filesystem::path& dir, const std::string& run);  // throws RunError
+  OutputDirClaim(const OutputDirClaim&) = delete;
+  OutputDirClaim& operator=(const OutputDirClaim&) = delete;
+  OutputDirClaim(OutputDirClaim&& o) noexcept : key_(std::exchange(o.key_, {})) {}
+  OutputDirClaim& operator=(OutputDirClaim&& o) noexcept;
+  ~OutputDirClaim() { release(); }
+  void release();
+
+ private:
+  std::string key_;  // empty: nothing held
+};
+
 }  // namespace arfds

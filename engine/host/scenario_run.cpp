@@ -412,6 +412,8 @@ void ScenarioRun::open_outputs() {
     schedule_ = (c && o) ? RecordSchedule{sim_.param(*c), sim_.param(*o)} : RecordSchedule{0.0, 0.0};
   }
   if (out_dir_.empty() || (hooks_ && hooks_->check_only)) return;
+  out_claim_.release();  // this run's own earlier claim, if it opens its files again
+  out_claim_ = OutputDirClaim(out_dir_, name_);
   std::filesystem::create_directories(out_dir_);
   events_.open(out_dir_ / "events.jsonl");
   for (const auto& e : pending_) events_.add(e.t, e.kind, e.text, e.values);
@@ -807,6 +809,7 @@ void ScenarioRun::finish_files(const RunResult& r, const std::string& fault) {
   m.fault = fault;
   if (!r.table_clamps.empty()) m.table_clamps_json = findings_json(r.table_clamps);
   write_manifest(out_dir_ / "manifest.json", m);
+  out_claim_.release();
 }
 
 void ScenarioRun::write_row(double t, const double* values) {
@@ -821,6 +824,7 @@ void ScenarioRun::abandon_files() {
   csv_.abandon();
   steps_file_.abandon();
   events_.abandon();
+  out_claim_.release();
 }
 
 }  // namespace arfds

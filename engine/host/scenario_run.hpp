@@ -274,6 +274,7 @@ class ScenarioRun {
   std::optional<bool> predictor_only_;
 
   std::filesystem::path out_dir_;
+  OutputDirClaim out_claim_;  // out_dir_, while this run's files are open (before them: released after)
   std::string scenario_file_;
   std::vector<std::uint32_t> recorded_, reported_, chosen_;  // chosen = recorded + reported + stop signals
   std::vector<std::string> recorded_names_, reported_names_, chosen_names_;  // as the scenario wrote them

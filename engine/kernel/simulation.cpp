@@ -230,6 +230,18 @@ void Simulation::start() {
   }
   ctx_.h = 1.0 / opts_.steps_per_second;
   t0_ = opts_.t0_s;
+  if (!std::isfinite(t0_)) throw RunError("t0 must be finite");
+  {
+    // t = t0 + n h must resolve the steps: at t0 = 1e300 it never moved (t0 + h == t0) and
+    // a run to any later time spun for ever. Doubles there must be at most h/1024 apart.
+    const double spacing = std::nextafter(std::fabs(t0_), INFINITY) - std::fabs(t0_);
+    if (!(spacing <= ctx_.h / 1024.0)) {
+      std::ostringstream m;
+      m << "t0 = " << t0_ << " s is too large for steps of " << ctx_.h << " s: times there are " << spacing
+        << " s apart, more than h/1024 (|t0| at most about " << ctx_.h * 0x1p42 << " s)";
+      throw RunError(m.str());
+    }
+  }
   ctx_.t = t0_;
   ctx_.step = 0;
   ctx_.pass = 0;

@@ -60,9 +60,10 @@ Scheme scheme_of(pyb::handle s) {
     throw pyb::value_error("scheme must be 'RK2', 'RK4', 'AM2' or 'AM4' (or ISKEM 1-4), not '" + v + "'");
   }
   if (PyLong_Check(s.ptr()) && !PyBool_Check(s.ptr())) {
-    const long k = s.cast<long>();
-    if (k >= 1 && k <= 4) return static_cast<Scheme>(k);
-    throw pyb::value_error("scheme must be 'RK2', 'RK4', 'AM2' or 'AM4' (or ISKEM 1-4), not " + std::to_string(k));
+    int overflow = 0;  // 2**63 is not a C long: a ValueError like any other number, not a cast error
+    const long k = PyLong_AsLongAndOverflow(s.ptr(), &overflow);
+    if (overflow == 0 && k >= 1 && k <= 4) return static_cast<Scheme>(k);
+    throw pyb::value_error("scheme must be 'RK2', 'RK4', 'AM2' or 'AM4' (or ISKEM 1-4), not " + std::string(pyb::str(s)));
   }
   throw pyb::type_error("scheme must be a string such as 'RK2' or an ISKEM number 1-4");
 }
@@ -94,7 +95,12 @@ std::unique_ptr<PyRun> make_run(PyModel& m, std::optional<std::string> name, std
                               std::string(pyb::str(v.get_type().attr("__name__"))));
       if (!m.diagram->find_param(pn) && !m.diagram->find_signal(pn))
         throw pyb::key_error("unknown parameter '" + pn + "' in model '" + m.diagram->name() + "'");
-      r->set(pn, v.cast<double>());
+      const double d = PyFloat_AsDouble(v.ptr());  // an int past 1.8e308 (2**2000) sets OverflowError
+      if (d == -1.0 && PyErr_Occurred()) {
+        PyErr_Clear();
+        throw pyb::value_error("params['" + pn + "'] is too large for a double");
+      }
+      r->set(pn, d);
     }
   }
   if (out) r->set_output(std::filesystem::absolute(*out).string());

@@ -128,6 +128,47 @@ PyRun::PyRun(std::shared_ptr<const Diagram> d, std::string name)
 
 PyRun::~PyRun() = default;
 
+ScenarioRun* PyRun::mine(const char* method) const {
+  if (flying_.load() && flyer_.load() != std::this_thread::get_id())
+    throw RunError("run '" + run_->name() + "' is flying in another thread: " + method +
+                   "() would use it under the flight (call it from the run's commands, or after go() returns)");
+  return run_.get();
+}
+
+// Engine work on the run with the GIL released: one thread at a time (a second go() or
+// step() from a command, or any of them from another thread, is refused).
+class PyRun::Exclusive {
+ public:
+  Exclusive(PyRun& r, const char* method) : r_(r) {
+    bool idle = false;
+    if (!r.flying_.compare_exchange_strong(idle, true))
+      throw RunError("run '" + r.name() + "' is already flying: " + method +
+                     "() cannot start (go() or step() from a command, or from another thread)");
+    r.flyer_ = std::this_thread::get_id();
+  }
+  ~Exclusive() {
+    r_.flyer_ = std::thread::id();
+    r_.flying_ = false;
+  }
+  Exclusive(const Exclusive&) = delete;
+  Exclusive& operator=(const Exclusive&) = delete;
+
+ private:
+  PyRun& r_;
+};
+
+// The outcome of an operate that a command's exception ended.
+void PyRun::errored() {
+  last_ = RunResult{};
+  last_.stop_reason = "error";
+  last_.t_s = run_->time();
+  last_.steps = run_->sim().steps_taken();
+  result_ = pyb::none();
+}
+
+// Called from the flying thread's own commands (with the GIL taken back)?
+bool PyRun::commanding() const { return flying_.load() && flyer_.load() == std::this_thread::get_id(); }
+
 std::uint32_t PyRun::signal_id(const std::string& name) const {
   const auto s = run_->diagram().find_signal(name);
   if (!s) throw pyb::key_error("unknown signal '" + name + "' in model '" + run_->diagram().name() + "'");
@@ -147,6 +188,7 @@ void PyRun::call(pyb::handle fn) {
 }
 
 void PyRun::record(const std::vector<std::string>& signals, std::optional<double> every) {
+  mine("record");
   for (const auto& s : signals) signal_id(s);
   if (every && (!std::isfinite(*every) || *every < 0.0))
     throw pyb::value_error("record(every=...) must be >= 0 s and finite (0 = every step)");
@@ -160,11 +202,13 @@ void PyRun::record(const std::vector<std::string>& signals, std::optional<double
 }
 
 void PyRun::report(const std::vector<std::string>& signals) {
+  mine("report");
   for (const auto& s : signals) signal_id(s);
   run_->report(signals);
 }
 
 void PyRun::set(const std::string& name, double v) {
+  mine("set");
   if (!run_->diagram().find_param(name) && !run_->diagram().find_signal(name))
     throw pyb::key_error("unknown parameter or input '" + name + "' in model '" + run_->diagram().name() + "'");
   if (!std::isfinite(v)) throw pyb::value_error("'" + name + "' must be finite");
@@ -172,29 +216,34 @@ void PyRun::set(const std::string& name, double v) {
 }
 
 double PyRun::get(const std::string& name) const {
+  mine("get");
   if (auto s = run_->diagram().find_signal(name)) return run_->sim().signal(*s);
   if (auto p = run_->diagram().find_param(name)) return run_->sim().param(*p);
   throw pyb::key_error("unknown signal or parameter '" + name + "' in model '" + run_->diagram().name() + "'");
 }
 
 void PyRun::override_signal(const std::string& name, double v) {
+  mine("override");
   signal_id(name);
   if (!std::isfinite(v)) throw pyb::value_error("override '" + name + "': value must be finite");
   run_->override_signal(name, v);
 }
 
 void PyRun::release(const std::string& name) {
+  mine("release");
   signal_id(name);
   run_->release_signal(name);
 }
 
 void PyRun::at(double t, pyb::object fn) {
+  mine("at");
   if (!std::isfinite(t)) throw pyb::value_error("at(t, fn): t must be finite");
   const pyb::handle f = keep(std::move(fn));
   run_->at(t, [this, f] { call(f); });
 }
 
 void PyRun::every(double dt, pyb::object fn) {
+  mine("every");
   if (!(dt > 0.0) || !std::isfinite(dt)) throw pyb::value_error("every(dt, fn): dt must be > 0 s and finite");
   const pyb::handle f = keep(std::move(fn));
   run_->every(dt, [this, f] { call(f); });
@@ -248,6 +297,7 @@ std::vector<ScenarioRun::StopTerm> PyRun::terms(pyb::handle spec, const std::str
 }
 
 void PyRun::when(pyb::object cond, pyb::object fn) {
+  mine("when");
   if (PyCallable_Check(cond.ptr())) {
     const pyb::handle c = keep(std::move(cond));
     const pyb::handle f = keep(std::move(fn));
@@ -265,6 +315,7 @@ void PyRun::when(pyb::object cond, pyb::object fn) {
 }
 
 void PyRun::on_change(const std::string& signal, pyb::object fn) {
+  mine("on_change");
   signal_id(signal);
   const pyb::handle f = keep(std::move(fn));
   run_->on_change(signal, [this, f](double now, std::optional<double> old) {
@@ -274,6 +325,7 @@ void PyRun::on_change(const std::string& signal, pyb::object fn) {
 }
 
 void PyRun::stop_when(const std::string& name, pyb::object cond) {
+  mine("stop_when");
   if (name.empty()) throw pyb::value_error("stop_when: the condition needs a name");
   if (PyCallable_Check(cond.ptr())) {
     const pyb::handle c = keep(std::move(cond));
@@ -291,6 +343,7 @@ void PyRun::stop_when(const std::string& name, pyb::object cond) {
 }
 
 void PyRun::log(const std::string& text, pyb::object values) {
+  mine("log");
   std::vector<std::pair<std::string, double>> vals;
   if (!values.is_none()) {
     if (!pyb::isinstance<pyb::dict>(values)) throw pyb::type_error("log(text, values): values must be a dict {name: number}");
@@ -301,14 +354,20 @@ void PyRun::log(const std::string& text, pyb::object values) {
   run_->log("script", text, vals);
 }
 
-void PyRun::set_output(const std::string& dir) { run_->set_output(dir, ""); }
+void PyRun::set_output(const std::string& dir) { mine("set_output")->set_output(dir, ""); }
 
 void PyRun::reset() {
+  // From the run's own commands, in place (the engine says what it allows there).
+  std::optional<Exclusive> own;
+  if (!commanding()) own.emplace(*this, "reset");
   pyb::gil_scoped_release nogil;
   run_->reset();
 }
 
 void PyRun::hold() {
+  // From the run's own commands, in place (the engine says what it allows there).
+  std::optional<Exclusive> own;
+  if (!commanding()) own.emplace(*this, "hold");
   if (run_->finished()) throw RunError("run '" + name() + "' has finished; make a new run with model.run()");
   if (run_->paused()) return;  // operate paused at a check: the outputs are the current state's
   pyb::gil_scoped_release nogil;
@@ -327,13 +386,14 @@ pyb::object PyRun::go(double t_max) {
 }
 
 pyb::object PyRun::finish() {
-  if (run_->finished()) return result();
+  if (mine("finish")->finished()) return result();
   if (!run_->paused()) throw RunError("run '" + name() + "': finish() ends a run that go() or step() paused; it has not flown");
   operate(run_->time(), -1, true);
   return result();
 }
 
 pyb::object PyRun::result() {
+  mine("result");
   if (result_.is_none() && (run_->paused() || run_->finished())) result_ = make_result(run_->finished());
   return result_;
 }
@@ -401,14 +461,8 @@ pyb::object PyRun::make_result(bool final) {
 }
 
 void PyRun::operate(double t_max, long max_steps, bool finish) {
+  const Exclusive own(*this, finish ? "finish" : max_steps >= 0 ? "step" : "go");
   if (run_->finished()) throw RunError("run '" + name() + "' has finished; make a new run with model.run()");
-  bool idle = false;
-  if (!flying_.compare_exchange_strong(idle, true))
-    throw RunError("run '" + name() + "' is already flying (go() or step() from a command, or from another thread)");
-  struct Landed {
-    std::atomic<bool>& f;
-    ~Landed() { f = false; }
-  } landed{flying_};
   self_ = pyb::cast(this, pyb::return_value_policy::reference);
   result_ = pyb::none();
   RunResult r;
@@ -440,6 +494,12 @@ void PyRun::operate(double t_max, long max_steps, bool finish) {
       s["fault"] = std::string(e.what());
       s["steps"] = run_->sim().steps_taken();
       raise(run_fault(e.what(), result_));
+    } catch (...) {
+      // Anything else (a command's own exception, a stop condition's wrong type, an engine
+      // error) ends the operate: its Result says so and where (it said stop_reason '' at
+      // t = 0 before).
+      errored();
+      throw;
     }
   }
   last_ = std::move(r);

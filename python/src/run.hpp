@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -37,7 +38,7 @@ class PyRun {
   void when(pyb::object cond, pyb::object fn);
   void on_change(const std::string& signal, pyb::object fn);
   void stop_when(const std::string& name, pyb::object cond);
-  void stop(const std::string& reason) { run_->stop(reason); }
+  void stop(const std::string& reason) { mine("stop")->stop(reason); }
   void log(const std::string& text, pyb::object values);
   void set_output(const std::string& dir);
 
@@ -47,12 +48,19 @@ class PyRun {
   pyb::object go(double t_max);
   pyb::object finish();
   pyb::object result();
-  double time() const { return run_->time(); }
-  bool finished() const { return run_->finished(); }
-  bool paused() const { return run_->paused(); }
-  bool started() const { return run_->sim().started(); }
+  double time() const { return mine("time")->time(); }
+  bool finished() const { return mine("finished")->finished(); }
+  bool paused() const { return mine("paused")->paused(); }
+  bool started() const { return mine("started")->sim().started(); }
 
  private:
+  // The run, for `method`: refused (ScenarioError) while the run flies in another thread,
+  // whose engine work reads and changes it with the GIL released. The flying thread's own
+  // commands (called back with the GIL) may use it.
+  ScenarioRun* mine(const char* method) const;
+  class Exclusive;  // the run taken by this thread for engine work (go, step, reset, hold)
+  bool commanding() const;  // called from the flying thread's own commands
+  void errored();           // last_ for an operate a command's exception ended
   std::uint32_t signal_id(const std::string& name) const;  // KeyError for an unknown name
   std::vector<ScenarioRun::StopTerm> terms(pyb::handle spec, const std::string& what, bool with_scale) const;
   pyb::handle keep(pyb::object fn);  // hold a reference for the run's life; borrowed handle back
@@ -78,6 +86,7 @@ class PyRun {
   std::vector<Event> events_;
   const class SigintWatchScope* watch_ = nullptr;  // the operate in progress watches SIGINT
   std::atomic<bool> flying_{false};
+  std::atomic<std::thread::id> flyer_{};  // the thread flying it, while flying_
   RunResult last_;           // the engine's outcome of the last operate
   bool interrupted_ = false;  // the run was stopped by SIGINT
   pyb::object result_ = pyb::none();  // the Result of the run as it is now (None: to be made)

@@ -156,6 +156,17 @@ def test_reset_hold_step_then_go(growth):
         run.go(1)
 
 
+def test_absurd_scheme_and_parameter_numbers_are_value_errors(growth):
+    # 2**63 and 2**2000 do not fit a C long or a double: they were pybind11 cast errors
+    # (RuntimeError) that named nothing.
+    for bad in (2**63, -2**70, 0, 5):
+        with pytest.raises(ValueError, match="scheme must be"):
+            growth.run(scheme=bad)
+    with pytest.raises(ValueError, match=r"params\['K'\] is too large for a double"):
+        growth.run(params={"K": 2**2000})
+    assert growth.run(params={"K": 2**60}).get("K") == float(2**60)
+
+
 def test_set_get_and_errors(growth):
     run = growth.run()
     run.set("K", -3.0)
@@ -204,6 +215,11 @@ def test_python_exception_in_a_command_propagates(growth):
     run.at(0.2, boom)
     with pytest.raises(ZeroDivisionError, match="from a command"):
         run.go(1)
+    # The Result says how and where the run ended: at the first step at or after 0.2 s
+    # (it said stop_reason '' at t = 0).
+    assert run.result.summary["stop_reason"] == "error"
+    assert run.result.summary["t"] == pytest.approx(0.2)
+    assert run.time == pytest.approx(0.2)
     r2 = growth.run()
     r2.stop_when("s", lambda r: "not a distance")
     with pytest.raises(TypeError, match="bool or a number"):
@@ -236,6 +252,28 @@ def test_output_folder_like_the_cli(growth, tmp_path):
     vals = np.array([[float(v) for v in line.split(",")] for line in text[1:]])
     np.testing.assert_array_equal(vals, res.array)
     assert (tmp_path / "files" / "manifest.json").exists()
+
+
+def test_two_live_runs_cannot_share_an_output_folder(growth, tmp_path):
+    """Two runs with one out= wrote each other's record.csv (the second's columns under the
+    first's manifest). The second is refused while the first is live; once the first has
+    finished, a later run may write there (as a rerun does)."""
+    out = str(tmp_path / "shared")
+    a = growth.run(name="a", out=out)
+    b = growth.run(name="b", out=out)
+    a.record(["x"], every=0)
+    b.record(["g"], every=0)
+    a.step(3)
+    with pytest.raises(arfds.ScenarioError, match="run 'b' cannot write into .* run 'a' is writing there"):
+        b.step(5)
+    res = a.finish()
+    header = (tmp_path / "shared" / "record.csv").read_text().splitlines()[0]
+    assert header.startswith("t [s],x") and len(res) == 4  # a's own file: t0 and three steps
+    c = growth.run(name="c", out=out)
+    c.record(["g"], every=0)
+    c.step(2)
+    c.finish()
+    assert (tmp_path / "shared" / "record.csv").read_text().splitlines()[0].startswith("t [s],g")
 
 
 def test_report_and_run_state(growth):

@@ -11,7 +11,8 @@ stops); a bank override shown on the display, five single steps, released; OPERA
 interface; the guidance phase lights 61-65 lit in order; the strip chart drew (its points
 and its canvas pixels); the take's replay.lua, run with `arfds run`, gives its record.csv
 bit for bit. Timing is not asserted here (bench/console_bench.py measures it). Also: no token or a
-wrong token gets 403; a second page is read-only; Ctrl-C ends the server cleanly.
+wrong token gets 403; a client that never opens its stream holds no control; a second page is
+read-only; Ctrl-C ends the server cleanly.
 Exit 77 (skipped) when chromium or python3-websocket is missing.
 """
 import base64
@@ -95,6 +96,11 @@ code, _ = http(base + "/api/stream?token=bad")
 check(code == 403, "telemetry stream with a wrong token: 403 (got %d)" % code)
 code, _ = http(base + "/api/cmd?token=bad", '{"cmd":"operate"}')
 check(code == 403, "command with a wrong token: 403 (got %d)" % code)
+# A client that says hello and never opens its stream (a page closed at once) holds no
+# control: it used to keep it for good, and the browser's page below was read-only.
+stray = json.loads(http(base + "/api/hello?token=" + token)[1])
+code, _ = http(base + "/api/cmd?token=%s&client=%s" % (token, stray["client"]), '{"cmd":"reset"}')
+check(code == 403, "a client with no stream open cannot command (got %d)" % code)
 
 # ---- the browser -----------------------------------------------------------------------
 profile = tempfile.mkdtemp(prefix="arfds_console_chromium_")
@@ -149,7 +155,8 @@ try:
 
     S = "window.arfdsConsole"
     wait(S + " && " + S + ".ready && " + S + ".frames > 2", what="the page connected and streams")
-    check(js("document.getElementById('control-state').textContent") == "CONTROL", "the first page has control")
+    check(js("document.getElementById('control-state').textContent") == "CONTROL",
+          "the first page to open its stream has control (after a client that never opened one)")
 
     # A second page is read-only.
     hello = json.loads(http(base + "/api/hello?token=" + token)[1])

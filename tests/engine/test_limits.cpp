@@ -162,3 +162,23 @@ TEST_CASE("a table with a repeated column name is refused; a long bad field is n
     CHECK(m.size() < 400);
   }
 }
+
+TEST_CASE("a t0 too large for the step is refused, not a run whose time never moves", "[limits]") {
+  // At t0 = 1e300, t0 + n h == t0: a run to any later time spun for ever (in Python, go()
+  // until Ctrl-C). Times must be resolved to h/1024: |t0| up to about h 2^42.
+  auto d = Diagram::load_string("blocks:\n  - {name: clock, type: test_clock}\n");
+  auto starts = [&](double t0) {
+    Simulation sim(d);
+    sim.options().steps_per_second = 25;  // h = 0.04 s, h/1024 = 3.9e-5 s
+    sim.options().t0_s = t0;
+    sim.start();
+    for (int i = 0; i < 25; ++i) sim.step();
+    return sim.time() - t0;  // 25 steps: 1 s
+  };
+  CHECK(starts(1e10) == 1.0);      // doubles 1.9e-6 s apart there
+  CHECK(starts(-1.7e11) == 1.0);   // 2^-15 = 3.05e-5 s apart
+  for (const double t0 : {3e11, -3e11, 1e20, 1e300}) {  // 6.1e-5 s apart and more
+    INFO("t0 = " << t0);
+    CHECK_THROWS_WITH(starts(t0), Catch::Contains("is too large for steps of 0.04 s"));
+  }
+}

@@ -111,6 +111,16 @@ TEST_CASE("trim failures say which equation and by how much", "[linear][trim][er
   CHECK_THROWS_WITH(trim(op, bad), Catch::Contains("lower <= upper"));
   bad.free = {{"no.such.signal", 0, 1, 0}};
   CHECK_THROWS_WITH(trim(op, bad), Catch::Contains("'no.such.signal' does not exist"));
+  // A value free twice was a "singular Jacobian"; free and forced at once lost its force.
+  bad.free = {{"autopilot.dele_deg", -30, 30, 0}, {"autopilot.dele_deg", -30, 30, 0}};
+  CHECK_THROWS_WITH(trim(op, bad), Catch::Contains("free signal 'autopilot.dele_deg' is listed twice"));
+  bad = t;
+  bad.free = {{"autopilot.dele_deg", -30, 30, 0}};
+  bad.force.push_back({"autopilot.dele_deg", 3.0});
+  CHECK_THROWS_WITH(trim(op, bad), Catch::Contains("'autopilot.dele_deg' is both free and forced"));
+  bad = t;
+  bad.force.push_back({"air.mach", 20.0});
+  CHECK_THROWS_WITH(trim(op, bad), Catch::Contains("forced signal 'air.mach' is listed twice"));
 }
 
 TEST_CASE("6-DOF trim of a small airframe against its hand solution", "[linear][trim][6dof]") {

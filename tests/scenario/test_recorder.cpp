@@ -48,6 +48,31 @@ TEST_CASE("an output file appears only when committed", "[recorder]") {
   b.commit();
   CHECK(slurp(f) == "whole\n");
   CHECK_FALSE(std::filesystem::exists(w.dir / "x.csv.partial"));
+  // A commit that cannot rename (a folder is in the way) says why; the removal of the
+  // partial file after it used to overwrite the reason with "Success".
+  const auto blocked = w.dir / "y.csv";
+  std::filesystem::create_directories(blocked / "sub");
+  AtomicFile c(blocked);
+  c.write("lost\n");
+  CHECK_THROWS_WITH(c.commit(), Catch::Contains("cannot finish") && Catch::Contains("Is a directory") &&
+                                    !Catch::Contains("Success"));
+  CHECK_FALSE(std::filesystem::exists(w.dir / "y.csv.partial"));
+}
+
+TEST_CASE("two live runs cannot write into one folder; one after the other can", "[recorder]") {
+  Workspace w;
+  const auto dir = w.dir / "out";
+  OutputDirClaim a(dir, "first");
+  CHECK_THROWS_WITH(OutputDirClaim(dir, "second"),
+                    Catch::Contains("run 'second' cannot write into") && Catch::Contains("run 'first' is writing there"));
+  // The same folder spelt another way is the same folder.
+  CHECK_THROWS_WITH(OutputDirClaim(w.dir / "out" / "." / "", "third"), Catch::Contains("run 'first' is writing there"));
+  CHECK_THROWS_WITH(OutputDirClaim(w.dir / "sub" / ".." / "out", "fourth"), Catch::Contains("run 'first' is writing there"));
+  OutputDirClaim other(w.dir / "out2", "other");  // another folder is free
+  a.release();
+  OutputDirClaim b(dir, "second");  // free again once the first let go
+  OutputDirClaim moved(std::move(b));
+  CHECK_THROWS(OutputDirClaim(dir, "fifth"));  // still held, by the moved-to claim
 }
 
 TEST_CASE("CSV has units in the header and round-trips doubles", "[recorder]") {

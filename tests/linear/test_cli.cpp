@@ -8,24 +8,15 @@
 #include <sstream>
 #include <string>
 
+#include "../common/command.hpp"
+
 namespace {
 const std::string kArfds = ARFDS_BINARY;
 const std::string kOrbiter = std::string(ARFDS_SOURCE_DIR) + "/models/orbiter/orbiter.yaml";
 const std::string kEntry = " --stop 'h_ft<70000' --stop 'V_fps<1500' --hold guidance.alpha_cmd_deg --hold guidance.bank_cmd_deg ";
 
-struct Out {
-  int rc;
-  std::string text;
-};
-Out run(const std::string& args) {
-  const std::string cmd = kArfds + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string s;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) s += buf;
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, s};
-}
+using Out = arfds::test::CommandOutput;
+Out run(const std::string& args) { return arfds::test::run_command(kArfds + " " + args); }
 std::string fresh_dir(const char* name) {
   const auto d = std::filesystem::temp_directory_path() / name;
   std::filesystem::remove_all(d);

@@ -11,23 +11,13 @@
 #include <string>
 
 #include "linear/operating_point.hpp"
+#include "../common/command.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-struct Out {
-  int rc;
-  std::string text;
-};
-Out run(const std::string& args) {
-  const std::string cmd = std::string(ARFDS_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string s;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) s += buf;
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, s};
-}
+using Out = arfds::test::CommandOutput;
+Out run(const std::string& args) { return arfds::test::run_command(std::string(ARFDS_BINARY) + " " + args); }
 fs::path fresh(const char* name) {
   const auto d = fs::temp_directory_path() / name;
   fs::remove_all(d);

@@ -9,20 +9,11 @@
 #include <iterator>
 #include <string>
 
+#include "../common/command.hpp"
+
 namespace {
-struct Out {
-  int rc;
-  std::string text;
-};
-Out run(const std::string& args) {
-  const std::string cmd = std::string(ARFDS_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string s;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) s += buf;
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, s};
-}
+using Out = arfds::test::CommandOutput;
+Out run(const std::string& args) { return arfds::test::run_command(std::string(ARFDS_BINARY) + " " + args); }
 }  // namespace
 
 TEST_CASE("model:trim and model:linearize from a scenario", "[linear][lua]") {

@@ -11,14 +11,23 @@ namespace {
 
 pyb::object cls(const char* name) { return pyb::module_::import("arfds._errors").attr(name); }
 
+// Messages may hold bytes that are not UTF-8 (a path's, os.fsdecode(b"g\xff.yaml")): pybind11's
+// own conversion raised UnicodeDecodeError in place of the error. Text shows them as \xff;
+// a file name keeps them as surrogates, so os.fsencode gives the path back.
+pyb::str decoded(const std::string& s, const char* errors) {
+  PyObject* o = PyUnicode_DecodeUTF8(s.data(), static_cast<Py_ssize_t>(s.size()), errors);
+  if (!o) throw pyb::error_already_set();
+  return pyb::reinterpret_steal<pyb::str>(o);
+}
+
 pyb::dict problem(const LoadError& e) {
   pyb::dict d;
-  d["file"] = e.where().file;
+  d["file"] = decoded(e.where().file, "surrogateescape");
   d["line"] = e.where().line;
   d["column"] = e.where().column;
-  d["block"] = e.block_path();
-  d["message"] = e.bare_message();
-  d["text"] = std::string(e.what());
+  d["block"] = text(e.block_path());
+  d["message"] = text(e.bare_message());
+  d["text"] = text(e.what());
   return d;
 }
 
@@ -37,7 +46,7 @@ void fault_fields(const std::string& m, pyb::object& t, pyb::object& sig, pyb::o
     const auto b = a + after.size();
     const auto c = m.find('\'', b);
     if (c == std::string::npos) return pyb::none();
-    return pyb::str(m.substr(b, c - b));
+    return text(m.substr(b, c - b));
   };
   sig = quoted("signal '");
   block = quoted("block '");
@@ -45,13 +54,15 @@ void fault_fields(const std::string& m, pyb::object& t, pyb::object& sig, pyb::o
 
 }  // namespace
 
-pyb::object diagram_error(const std::string& what) { return cls("DiagramError")(what); }
-pyb::object scenario_error(const std::string& what) { return cls("ScenarioError")(what); }
+pyb::str text(const std::string& s) { return decoded(s, "backslashreplace"); }
+
+pyb::object diagram_error(const std::string& what) { return cls("DiagramError")(text(what)); }
+pyb::object scenario_error(const std::string& what) { return cls("ScenarioError")(text(what)); }
 
 pyb::object run_fault(const std::string& what, pyb::object result) {
   pyb::object t, sig, block;
   fault_fields(what, t, sig, block);
-  return cls("RunFault")(what, t, sig, block, result);
+  return cls("RunFault")(text(what), t, sig, block, result);
 }
 
 void raise(const pyb::object& exc) {
@@ -67,12 +78,12 @@ void register_errors() {
     } catch (const LoadErrors& e) {
       pyb::list all;
       for (const auto& x : e.all()) all.append(problem(x));
-      pyb::object exc = cls("DiagramError")(std::string(e.what()), all);
+      pyb::object exc = cls("DiagramError")(text(e.what()), all);
       PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(exc.ptr())), exc.ptr());
     } catch (const LoadError& e) {
       pyb::list all;
       all.append(problem(e));
-      pyb::object exc = cls("DiagramError")(std::string(e.what()), all);
+      pyb::object exc = cls("DiagramError")(text(e.what()), all);
       PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(exc.ptr())), exc.ptr());
     } catch (const NumericalFault& e) {
       pyb::object exc = run_fault(e.what(), pyb::none());

@@ -15,6 +15,8 @@ namespace pyb = pybind11;
 void register_errors();
 
 // The Python exception objects (for raising with attributes).
+// An engine message as Python text: bytes that are not UTF-8 (a path's) shown as \xff.
+pyb::str text(const std::string& s);
 pyb::object diagram_error(const std::string& what);
 pyb::object run_fault(const std::string& what, pyb::object result);
 pyb::object scenario_error(const std::string& what);

@@ -114,10 +114,10 @@ pyb::list check_model(const PyModel& m) {
       pyb::gil_scoped_release nogil;
       Diagram::check(m.diagram->file());
     } catch (const LoadErrors& e) {
-      for (const auto& x : e.all()) problems.append(std::string(x.what()));
+      for (const auto& x : e.all()) problems.append(arfds::py::text(x.what()));
       return problems;
     } catch (const LoadError& e) {
-      problems.append(std::string(e.what()));
+      problems.append(arfds::py::text(e.what()));
       return problems;
     }
   }
@@ -127,7 +127,7 @@ pyb::list check_model(const PyModel& m) {
     pyb::gil_scoped_release nogil;
     r.hold();
   } catch (const RunError& e) {
-    problems.append(std::string(e.what()));
+    problems.append(arfds::py::text(e.what()));
   }
   return problems;
 }

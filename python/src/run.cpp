@@ -491,7 +491,7 @@ void PyRun::operate(double t_max, long max_steps, bool finish) {
       last_.t_s = run_->time();
       result_ = make_result(true);
       pyb::dict s = result_.attr("summary");
-      s["fault"] = std::string(e.what());
+      s["fault"] = text(e.what());
       s["steps"] = run_->sim().steps_taken();
       raise(run_fault(e.what(), result_));
     } catch (...) {

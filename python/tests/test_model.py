@@ -48,6 +48,23 @@ def test_missing_file_is_a_diagram_error():
         arfds.load(os.path.join(DATA, "no_such.yaml"))
 
 
+def test_paths_that_are_not_utf8(tmp_path):
+    """A file name with a byte that is not UTF-8 loads; a missing one is a DiagramError
+    whose message shows the byte as \\xff and whose file gives the path back (os.fsencode).
+    The error was a UnicodeDecodeError in place of either."""
+    import shutil
+
+    raw = os.fsencode(str(tmp_path)) + b"/g\xff.yaml"
+    shutil.copy(os.path.join(DATA, "growth.yaml"), raw)
+    model = arfds.load(os.fsdecode(raw))
+    assert model.run().go(0.1).summary["t"] == pytest.approx(0.08)  # 25 steps/s
+    missing = os.fsencode(str(tmp_path)) + b"/missing\xff.yaml"
+    with pytest.raises(arfds.DiagramError) as e:
+        arfds.load(os.fsdecode(missing))
+    assert "missing\\xff.yaml" in str(e.value) and "no such file" in str(e.value)
+    assert os.fsencode(e.value.problems[0]["file"]) == missing
+
+
 def test_load_wrong_type():
     with pytest.raises(TypeError):
         arfds.load(42)

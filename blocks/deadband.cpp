@@ -8,6 +8,10 @@ class Deadband final : public Block {
  public:
   explicit Deadband(BlockSetup& s)
       : u_(s.input("u")), y_(s.output("y")), w_(s.param("width")) { s.output_depends_on(OutputDependence::InputsOnly); }
+  // A negative width gave a jump and a bias, not a dead zone (run start and live changes).
+  void init(Context& c, double) const override {
+    if (!(param(c, w_) >= 0.0)) throw RunError("block '" + path() + "': width must be >= 0");
+  }
   void output(Context& c) const override { out(c, y_, nl::deadband(in(c, u_), param(c, w_))); }
   bool lower(LoweredOp& op) const override {
     op = {.code = LoweredOp::Deadband, .y = y_, .a = u_, .p0 = w_};

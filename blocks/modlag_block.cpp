@@ -35,6 +35,10 @@ class ModlagBlock final : public Block {
   }
   void init(Context& c, double period_s) const override {
     if (!(param(c, pmin_) <= param(c, pmax_))) throw RunError("block '" + path() + "': min > max");
+    // Crossed rate limits ran the actuator the wrong way. Wired as inputs they are the
+    // model's (the orbiter's hinge-moment limits), as in the listing's MODLAG.
+    if (!rmin_in_ && !rmax_in_ && !(param(c, rmin_) <= param(c, rmax_)))
+      throw RunError("block '" + path() + "': rate_min > rate_max");
     auto& st = work<State>(c);
     st = State{};
     st.y = nl_clamp(param(c, init_), param(c, pmin_), param(c, pmax_));

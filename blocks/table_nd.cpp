@@ -79,11 +79,26 @@ void TableND::finish() {
                                     std::to_string(b[i - 1]) + " then " + std::to_string(b[i]) +
                                     ")");
     }
-    count *= b.size();
+    // Interpolation divides by breakpoint differences: their span must be a double.
+    if (!std::isfinite(b.back() - b.front()))
+      throw std::invalid_argument("axis '" + names_[k] + "': the breakpoints span more than a double holds");
+    // 256^8 wrapped to 0 unchecked, and a table of no values was read past its end.
+    if (__builtin_mul_overflow(count, b.size(), &count))
+      throw std::invalid_argument("the grid has more than 2^64 points");
   }
   if (values_.size() != count)
     throw std::invalid_argument("table has " + std::to_string(values_.size()) +
                                 " values; the grid needs " + std::to_string(count));
+  // Each interpolation is lo + f (hi - lo): finite when every value is, and their span too
+  // (-1e308 and 1e308 gave inf between them).
+  double vmin = 0.0, vmax = 0.0;
+  for (std::size_t i = 0; i < values_.size(); ++i) {
+    const double v = values_[i];
+    if (!std::isfinite(v)) throw std::invalid_argument("table value " + std::to_string(i + 1) + " is not finite");
+    vmin = i ? std::min(vmin, v) : v;
+    vmax = i ? std::max(vmax, v) : v;
+  }
+  if (!std::isfinite(vmax - vmin)) throw std::invalid_argument("the table's values span more than a double holds");
   dims_ = d;
   stride_[d - 1] = 1;
   for (std::size_t k = d - 1; k-- > 0;) stride_[k] = stride_[k + 1] * bp_[k + 1].size();

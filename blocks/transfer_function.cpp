@@ -30,11 +30,17 @@ class TransferFunction final : public Block {
   explicit TransferFunction(BlockSetup& s) : nterm_(static_cast<int>(s.constant("nterm"))) {
     s.output_depends_on(OutputDependence::DiscreteState);
     try {
-      const std::vector<double> den = s.reals("den");
+      const std::vector<double> den = s.reals("den"), num = s.reals("num");
       if (!den.empty() && den.front() == 0.0)
         s.fail("den's leading coefficient is 0: give the denominator from its highest nonzero power "
                "(a leading 0 would silently lower the order)");
-      pf_ = conv::split_transfer_function(s.reals("num"), den);
+      // Before the roots are found (an O(n^3) eigenvalue problem): 1,000 coefficients took
+      // minutes under the sanitizers, 10^5 asked for 80 GB.
+      if (den.size() > 1 + kMax1 + 2 * kMax2)
+        s.fail("den has degree " + std::to_string(den.size() - 1) + "; at most " + std::to_string(kMax1 + 2 * kMax2) +
+               " (16 real roots and 8 complex pairs)");
+      if (num.empty()) s.fail("num is empty: give [0] for a zero transfer function");
+      pf_ = conv::split_transfer_function(num, den);
       rec_ = conv::parse_reconstruction(s.text("reconstruction"));
     } catch (const std::invalid_argument& e) {
       s.fail(e.what());

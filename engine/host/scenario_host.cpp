@@ -18,6 +18,7 @@
 #include "engine/kernel/input_file.hpp"
 #include "engine/host/montecarlo/study.hpp"
 #include "engine/host/recorder.hpp"
+#include "engine/host/wall_clock.hpp"
 
 namespace arfds {
 
@@ -243,9 +244,7 @@ ScenarioOutcome run_scenario(const fs::path& script, const ScenarioOptions& opts
     host.on_warning = opts.on_warning;
     host.paths.limits = opts.limits;
     if (opts.time_limit_s > 0.0) {
-      const auto deadline = std::chrono::steady_clock::now() +
-                            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                std::chrono::duration<double>(opts.time_limit_s));
+      const auto deadline = std::chrono::steady_clock::now() + wall_seconds(opts.time_limit_s);
       host.hooks.deadline = deadline;
       host.hooks.time_limit_s = opts.time_limit_s;
       host.paths.limits.deadline = deadline;

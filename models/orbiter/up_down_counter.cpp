@@ -11,7 +11,9 @@
 // roll_sign +1 reproduce that). 004076-004103 "YAWN=YAWN" are YAWNL=YAWN (previous counts).
 // NUDCTR is an integer (implicit typing): the roll term is added in real arithmetic to the
 // yaw count and truncated again (004645), which the code reproduces, quirks included.
+#include <algorithm>
 #include <cmath>
+
 #include "engine/kernel/block.hpp"
 #include "engine/kernel/block_setup.hpp"
 #include "engine/kernel/registry.hpp"
@@ -37,6 +39,7 @@ class UpDownCounter final : public Block {
     s.uses_update();
   }
   void init(Context& c, double) const override {
+    if (!(param(c, limit_) >= 0.0)) throw RunError("block '" + path() + "': limit must be >= 0");
     auto& st = work<State>(c);
     st = State{};
     st.acc = st.pending_acc = param(c, init_);
@@ -47,13 +50,13 @@ class UpDownCounter final : public Block {
     const double ys = param(c, ysign_), rs = param(c, rsign_);
     int n = 0;  // NUDCTR
     if (yn - st.prev[0] - 0.1 > 0.0)                                     // 004620
-      n = static_cast<int>(-ys * (yn - st.prev[0]) + (-ys > 0 ? 0.1 : -0.1));  // 830
+      n = jets(-ys * (yn - st.prev[0]) + (-ys > 0 ? 0.1 : -0.1));  // 830
     else if (yp - st.prev[1] - 0.1 > 0.0)                                // 004631
-      n = static_cast<int>(ys * (yp - st.prev[1]) + (ys > 0 ? 0.1 : -0.1));    // 832
+      n = jets(ys * (yp - st.prev[1]) + (ys > 0 ? 0.1 : -0.1));    // 832
     if (rn - st.prev[2] - 0.1 > 0.0)                                     // 004641
-      n = static_cast<int>(n - rs * (rn - st.prev[2]) + (-rs > 0 ? 0.1 : -0.1));  // 834
+      n = jets(n - rs * (rn - st.prev[2]) + (-rs > 0 ? 0.1 : -0.1));  // 834
     else if (rp - st.prev[3] - 0.1 > 0.0)                                // 004653
-      n = static_cast<int>(n + rs * (rp - st.prev[3]) + (rs > 0 ? 0.1 : -0.1));   // 836
+      n = jets(n + rs * (rp - st.prev[3]) + (rs > 0 ? 0.1 : -0.1));   // 836
     const double g = gain_in_ ? in(c, *gain_in_) : param(c, gain_);
     double acc = st.acc + g * n;                                         // 004674
     const double lim = param(c, limit_);
@@ -73,6 +76,9 @@ class UpDownCounter final : public Block {
  private:
   std::uint32_t yn_, yp_, rn_, rp_;
   std::optional<std::uint32_t> gain_in_;
+  // FORTRAN's INT of a jet count: truncation. Clamped first: a count of 1e300 jets cast to
+  // int is undefined (it gave -2147483648); no count is near 1e9.
+  static int jets(double v) { return static_cast<int>(std::clamp(v, -1e9, 1e9)); }
   std::uint32_t count_, y_, gain_, limit_, ysign_, rsign_, init_;
 };
 ARFDS_REGISTER_BLOCK(UpDownCounter, "up_down_counter", "RCS jet up-down counter (fig. B4, 004617-004706)",

@@ -148,6 +148,51 @@ TEST_CASE("distribution declarations are checked", "[montecarlo]") {
   d.values = {1, 2};
   d.weights = {1};
   CHECK_THROWS(d.validate());
+  // Declarations whose draws would overflow: each drew inf (or, for the weights, the last
+  // value) every time.
+  d.weights = {1e308, 1e308};
+  CHECK_THROWS_WITH(d.validate(), Catch::Contains("weights add up to more than a double holds"));
+  d.weights = {1e307, 1e307};
+  CHECK_NOTHROW(d.validate());
+  d.kind = Distribution::Kind::Uniform;
+  d.lo = -1e308;
+  d.hi = 1e308;
+  CHECK_THROWS_WITH(d.validate(), Catch::Contains("hi - lo must be a finite number"));
+  d.lo = -8e307;
+  d.hi = 8e307;
+  CHECK_NOTHROW(d.validate());
+  d.kind = Distribution::Kind::Normal;
+  d.mean = 0;
+  d.sd = 1.7e308;
+  CHECK_THROWS_WITH(d.validate(), Catch::Contains("mean +- 40 sd must be a finite number"));
+  d.sd = 1e306;
+  CHECK_NOTHROW(d.validate());
+  d.kind = Distribution::Kind::TruncatedNormal;
+  d.sd = 1e307;
+  d.lo = -1e308;
+  d.hi = 1e308;
+  CHECK_THROWS_WITH(d.validate(), Catch::Contains("mean +- 40 sd must be a finite number"));
+}
+
+TEST_CASE("draws from the widest declarations allowed are finite", "[montecarlo]") {
+  // The checks above leave room: these draws stay finite, and choice still splits.
+  Distribution u;
+  u.kind = Distribution::Kind::Uniform;
+  u.lo = -8e307;
+  u.hi = 8e307;
+  Distribution n;
+  n.kind = Distribution::Kind::Normal;
+  n.sd = 1e306;
+  Distribution c;
+  c.kind = Distribution::Kind::Choice;
+  c.values = {1, 2};
+  c.weights = {1e307, 1e307};
+  int twos = 0;
+  for (double x : sample(u, 2000)) CHECK(std::isfinite(x));
+  for (double x : sample(n, 2000)) CHECK(std::isfinite(x));
+  for (double x : sample(c, 2000)) twos += x == 2.0;
+  CHECK(twos > 900);  // 1000 expected; 4.5 sigma is 100
+  CHECK(twos < 1100);
 }
 
 TEST_CASE("summary percentiles match hand-computed order statistics", "[montecarlo]") {

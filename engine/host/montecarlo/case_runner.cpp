@@ -10,6 +10,7 @@
 #include "engine/kernel/input_file.hpp"
 #include "engine/host/lua_scenario.hpp"
 #include "engine/host/lua_sandbox.hpp"
+#include "engine/host/wall_clock.hpp"
 
 namespace arfds::mc {
 
@@ -56,7 +57,10 @@ struct Tracker {
     for (std::size_t i = 0; i < out_id.size(); ++i)
       if (out_id[i] >= 0) out_time[i] = 0.0;
   }
-  void observe(const ScenarioRun& r) {
+  // Every step's state before the step (the progress hook), and the last one at the stop
+  // (after_stop: without it a peak missed the final step, below the final value). The stop's
+  // state ends no interval, so it adds no time outside.
+  void observe(const ScenarioRun& r, bool count_time = true) {
     const Simulation& sim = r.sim();
     // A new run (or a new run at a recycled address: its step count restarts).
     if (&r != run || sim.steps_taken() < last_step) begin(r);
@@ -71,6 +75,7 @@ struct Tracker {
       const double v = std::abs(sim.signal(static_cast<std::uint32_t>(abs_id[i])));
       if (std::isnan(abs_peak[i]) || v > abs_peak[i]) abs_peak[i] = v;
     }
+    if (!count_time) return;
     const double h = sim.context().h;
     for (std::size_t i = 0; i < out_id.size(); ++i) {
       if (out_id[i] < 0) continue;
@@ -117,6 +122,7 @@ CaseRunner::CaseRunner(const fs::path& script, const fs::path& work_dir, const M
     if (p_->cancelled && p_->cancelled()) throw RunError("interrupted");
     p_->tracker.observe(r);
   };
+  h.hooks.after_stop = [this](const ScenarioRun& r) { p_->tracker.observe(r, false); };
   p_->L = new_sandboxed_state(h.paths);
   lua_State* L = p_->L;
   open_arfds_api(L, &h);
@@ -221,9 +227,7 @@ Row CaseRunner::run(const StudySpec& spec, std::uint64_t seed, std::uint64_t k, 
   h.hooks.deadline.reset();
   h.paths.limits.deadline.reset();
   if (p.case_time_limit_s > 0.0) {
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                              std::chrono::duration<double>(p.case_time_limit_s));
+    const auto deadline = std::chrono::steady_clock::now() + wall_seconds(p.case_time_limit_s);
     h.hooks.deadline = deadline;
     h.hooks.time_limit_s = p.case_time_limit_s;
     h.paths.limits.deadline = deadline;

@@ -10,6 +10,8 @@ namespace arfds::mc {
 namespace {
 // Standard normal CDF, for the acceptance probability of a truncation window.
 double phi(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+// mean + sd z stays finite for every draw: no standard normal draw of doubles reaches 40.
+bool draws_fit(double mean, double sd) { return std::isfinite(mean + 40.0 * sd) && std::isfinite(mean - 40.0 * sd); }
 }  // namespace
 
 void Distribution::validate() const {
@@ -20,13 +22,18 @@ void Distribution::validate() const {
       break;
     case Kind::Normal:
       if (!finite(mean) || !finite(sd) || sd < 0.0) throw RunError("normal: mean finite and sd >= 0 required");
+      if (!draws_fit(mean, sd)) throw RunError("normal: mean +- 40 sd must be a finite number (draws would overflow to inf)");
       break;
     case Kind::Uniform:
       if (!finite(lo) || !finite(hi) || !(lo <= hi)) throw RunError("uniform: finite lo <= hi required");
+      // lo + (hi - lo) u: -1e308 .. 1e308 drew inf every time.
+      if (!finite(hi - lo)) throw RunError("uniform: hi - lo must be a finite number (draws would overflow to inf)");
       break;
     case Kind::TruncatedNormal: {
       if (!finite(mean) || !finite(sd) || sd < 0.0) throw RunError("truncated normal: mean finite and sd >= 0 required");
       if (std::isnan(lo) || std::isnan(hi) || !(lo <= hi)) throw RunError("truncated normal: lo <= hi required");
+      if (!draws_fit(mean, sd))
+        throw RunError("truncated normal: mean +- 40 sd must be a finite number (draws would overflow to inf)");
       if (sd == 0.0) {
         if (mean < lo || mean > hi) throw RunError("truncated normal: sd = 0 and the mean is outside [lo, hi]");
         break;
@@ -50,6 +57,8 @@ void Distribution::validate() const {
           sum += w;
         }
         if (!(sum > 0.0)) throw RunError("choice: the weights add up to 0");
+        // An infinite total picked the last value every time.
+        if (!finite(sum)) throw RunError("choice: the weights add up to more than a double holds");
       }
       break;
   }

@@ -18,6 +18,7 @@
 #include "engine/host/montecarlo/case_runner.hpp"
 #include "engine/host/recorder.hpp"
 #include "engine/host/scenario_host.hpp"
+#include "engine/host/wall_clock.hpp"
 
 namespace arfds::mc {
 
@@ -295,7 +296,7 @@ StudyOutcome run_study(const StudyOptions& o, Distributed* dist) {
   // Rows finished earlier: rank 0 reads the journals and tells the others, so
   // that every rank deals the remaining runs from the same list.
   std::map<std::uint64_t, Row> done;
-  if (o.only.empty() && rank == 0) done = read_journals(dir, ncols);
+  if (o.only.empty() && rank == 0) done = read_journals(dir, ncols, o.runs);
   if (o.only.empty() && dist && nranks > 1) {
     std::string text;
     for (const auto& [k, r] : done) text += row_to_line(r);
@@ -304,7 +305,7 @@ StudyOutcome run_study(const StudyOptions& o, Distributed* dist) {
       std::size_t a = 0;
       for (std::size_t b; (b = text.find('\n', a)) != std::string::npos; a = b + 1) {
         Row r;
-        if (line_to_row(text.substr(a, b - a), ncols, r)) done.emplace(r.run, std::move(r));
+        if (line_to_row(text.substr(a, b - a), ncols, o.runs, r)) done.emplace(r.run, std::move(r));
       }
     }
   }
@@ -352,8 +353,7 @@ StudyOutcome run_study(const StudyOptions& o, Distributed* dist) {
     // Its row is written as a failure, its thread abandoned, and a new worker takes its
     // place; the process ends once the rest are done (StudyOutcome::stuck).
     const double limit = o.case_time_limit_s;
-    const auto after = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(limit + watchdog_grace_seconds(limit)));
+    const auto after = wall_seconds(limit + watchdog_grace_seconds(limit));
     while (P->live > 0) {
       if (limit <= 0.0) {
         P->cv.wait(lk);
@@ -424,7 +424,7 @@ StudyOutcome run_study(const StudyOptions& o, Distributed* dist) {
       std::size_t a = 0;
       for (std::size_t b; (b = part.find('\n', a)) != std::string::npos; a = b + 1) {
         Row r;
-        if (line_to_row(part.substr(a, b - a), ncols, r)) all.emplace(r.run, std::move(r));
+        if (line_to_row(part.substr(a, b - a), ncols, o.runs, r)) all.emplace(r.run, std::move(r));
       }
     }
     std::uint64_t ran_total = 0;
@@ -436,7 +436,7 @@ StudyOutcome run_study(const StudyOptions& o, Distributed* dist) {
   if (rank == 0) {
     // Shards of one study may share the folder: take their rows too.
     if (o.only.empty())
-      for (auto& [k, r] : read_journals(dir, ncols)) all.emplace(k, std::move(r));
+      for (auto& [k, r] : read_journals(dir, ncols, o.runs)) all.emplace(k, std::move(r));
     const auto rows = sorted_rows(all);
     try {
       write_results(dir, id.cols, rows, o.only.empty() ? o.runs : o.only.size(), o.seed);
@@ -471,7 +471,7 @@ StudyOutcome merge_studies(const std::vector<fs::path>& dirs, const fs::path& ou
                   " (study.json differs)";
       return out;
     }
-    for (auto& [k, r] : read_journals(dirs[i], id.cols.size())) all.emplace(k, std::move(r));
+    for (auto& [k, r] : read_journals(dirs[i], id.cols.size(), id.runs)) all.emplace(k, std::move(r));
   }
   try {
     if (!usable_dir(out_dir)) {

@@ -81,13 +81,14 @@ std::string row_to_line(const Row& r) {
   return s + "\n";
 }
 
-bool line_to_row(const std::string& line, std::size_t ncols, Row& out) {
+bool line_to_row(const std::string& line, std::size_t ncols, std::uint64_t runs, Row& out) {
   const auto f = split_tabs(line);
   if (f.size() != 5 + ncols || f[0] != "R") return false;
   if (f[2] != "ok" && f[2] != "fail") return false;
+  if (f[1].empty() || f[1].size() > 20 || f[1].find_first_not_of("0123456789") != std::string::npos) return false;
   char* end = nullptr;
   const unsigned long long run = std::strtoull(f[1].c_str(), &end, 10);
-  if (f[1].empty() || *end) return false;
+  if (*end || !(run < runs)) return false;
   if (f[4] != std::to_string(ncols)) return false;
   Row r;
   r.run = run;
@@ -137,7 +138,7 @@ void Journal::append(const Row& r) {
   if (::fdatasync(fd_) != 0) throw RunError("cannot sync the study journal");
 }
 
-std::map<std::uint64_t, Row> read_journals(const fs::path& dir, std::size_t ncols) {
+std::map<std::uint64_t, Row> read_journals(const fs::path& dir, std::size_t ncols, std::uint64_t runs) {
   std::map<std::uint64_t, Row> rows;
   std::error_code ec;
   const fs::path jd = dir / "journal";
@@ -154,7 +155,7 @@ std::map<std::uint64_t, Row> read_journals(const fs::path& dir, std::size_t ncol
       const std::size_t b = text.find('\n', a);
       if (b == std::string::npos) break;  // a torn last line
       Row r;
-      if (line_to_row(text.substr(a, b - a), ncols, r)) rows.emplace(r.run, std::move(r));
+      if (line_to_row(text.substr(a, b - a), ncols, runs, r)) rows.emplace(r.run, std::move(r));
       a = b + 1;
     }
   }

@@ -35,8 +35,9 @@ std::vector<std::string> split_tabs(const std::string& s);
 // empty unit when n is 1); empty when its field count is not n.
 std::vector<std::string> split_units(const std::string& s, std::size_t n);
 std::string row_to_line(const Row& r);  // one journal line, with its '\n'
-// Parse one journal line (without '\n'); false for a torn or foreign line.
-bool line_to_row(const std::string& line, std::size_t ncols, Row& out);
+// Parse one journal line (without '\n'); false for a torn or foreign line, and for one
+// whose run index is not one of the study's 0 .. runs-1 (an edited "-1" or 999 was a row).
+bool line_to_row(const std::string& line, std::size_t ncols, std::uint64_t runs, Row& out);
 
 class Journal {
  public:
@@ -52,7 +53,7 @@ class Journal {
 };
 
 // Every row in DIR/journal/*.tsv, by run index (the first of duplicates).
-std::map<std::uint64_t, Row> read_journals(const std::filesystem::path& dir, std::size_t ncols);
+std::map<std::uint64_t, Row> read_journals(const std::filesystem::path& dir, std::size_t ncols, std::uint64_t runs);
 
 struct Columns {
   std::vector<std::string> inputs, metrics;

@@ -298,6 +298,12 @@ StudySpec read_study(lua_State* L, int idx) {
     s.final_signals = str_list(L, m, "final", "study.metrics");
     s.peak = str_list(L, m, "peak", "study.metrics");
     s.peak_abs = str_list(L, m, "peak_abs", "study.metrics");
+    for (const auto* list : {&s.final_signals, &s.peak, &s.peak_abs})  // each a column once
+      for (std::size_t i = 0; i < list->size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+          if ((*list)[i] == (*list)[j])
+            throw RunError("study.metrics: '" + (*list)[i] + "' is listed twice in " +
+                           (list == &s.final_signals ? "final" : list == &s.peak ? "peak" : "peak_abs"));
     lua_getfield(L, m, "time_outside");
     if (!lua_isnil(L, -1)) {
       if (!lua_istable(L, -1)) throw RunError("study.metrics.time_outside must be {label = {signal =, min =, max =}}");
@@ -309,6 +315,11 @@ StudySpec read_study(lua_State* L, int idx) {
         OutsideMetric o;
         o.label = lua_tostring(L, -2);
         const std::string what = "study.metrics.time_outside." + o.label;
+        // The label names a column of study.columns (tab-separated lines) and the CSVs: a tab
+        // or newline in it broke the folder, and merge then dropped every row.
+        if (o.label.empty() || o.label.find_first_of("\t\r\n,\"") != std::string::npos)
+          throw RunError("study.metrics.time_outside: the label '" + o.label +
+                         "' must be non-empty, without tabs, line breaks, commas or quotes");
         const int e = lua_gettop(L);
         lua_getfield(L, e, "signal");
         if (lua_type(L, -1) != LUA_TSTRING) throw RunError(what + ".signal must be a signal name");

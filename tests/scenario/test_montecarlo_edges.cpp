@@ -115,3 +115,16 @@ TEST_CASE("montecarlo: a metric name that would break the folder's columns is re
   CHECK(sh(mc_cmd(d.p / "s.lua", "--runs 2 --seed 1 --out " + (d.p / "u").string()), &o) == 3);
   CHECK_THAT(o, Contains("'y' is listed twice in final"));
 }
+
+TEST_CASE("arfds run --time-limit 1e300 is as good as no limit", "[montecarlo][limits]") {
+  // The same overflow in the script's deadline: "time limit of 1e+300 s reached" at once.
+  Dir d;
+  write_ramp_study(d.p);
+  write(d.p / "r.lua", "local r = arfds.load('m.yaml'):run{name = 'r'}\nr:record{signals = {'y'}}\nr:go(1)\n");
+  std::string o;
+  CHECK(sh(std::string(ARFDS_BINARY) + " run " + (d.p / "r.lua").string() + " --no-plot --time-limit 1e300 --out " +
+               (d.p / "out").string(),
+           &o) == 0);
+  INFO(o);
+  CHECK(lines(slurp(d.p / "out" / "r" / "record.csv")).size() == 27);  // the header and t = 0 .. 1 s at 25 steps/s
+}

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -393,6 +394,8 @@ int cmd_diagram(int argc, char** argv) {
   }
   if (format != "dot" && format != "svg") return usage(kDiagramHelp, "diagram: --format is dot or svg");
   if (optind != argc - 1) return usage(kDiagramHelp, "diagram: give exactly one diagram file");
+  if (!output.empty() && app::replaces_input(output, argv[optind]))
+    return usage(kDiagramHelp, "diagram: --output " + output + " is the diagram itself");
   std::string dot;
   try {
     dot = diagram_to_dot(*Diagram::load(argv[optind]));
@@ -517,7 +520,26 @@ void print_main_help(std::ostream& o) {
   }
 }
 
+namespace {
+int dispatch(int argc, char** argv);
+}  // namespace
+
+// A command's output that could not be written (a full disk, `> /dev/full`, a closed
+// stdout) is a failure: it exited 0 with nothing said.
 int main(int argc, char** argv) {
+  const int rc = dispatch(argc, argv);
+  std::cout.flush();
+  errno = 0;
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || std::cout.bad()) {
+    std::fprintf(stderr, "arfds: cannot write the standard output: %s\n",
+                 errno ? std::strerror(errno) : "a write failed (a full disk, or a closed output?)");
+    return rc == kOk ? kRunFailure : rc;
+  }
+  return rc;
+}
+
+namespace {
+int dispatch(int argc, char** argv) {
   arfds::use_large_heap_pages();
   if (argc < 2) {
     std::cerr << "arfds: no command\n\n";
@@ -556,3 +578,4 @@ int main(int argc, char** argv) {
   }
   return usage(kMainHelp, "unknown command '" + cmd + "'");
 }
+}  // namespace

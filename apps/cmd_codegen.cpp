@@ -63,6 +63,10 @@ int cmd_codegen(int argc, char** argv) {
     return 2;
   }
   const std::string diagram = argv[optind];
+  if (arfds::app::replaces_input(out, diagram)) {
+    std::cerr << "arfds: codegen: --out " << out << " is the diagram itself\n";
+    return 2;
+  }
   try {
     arfds::Simulation sim(arfds::Diagram::load(diagram));
     sim.options().steps_per_second = steps_per_second;

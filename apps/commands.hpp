@@ -7,6 +7,7 @@
 // the exit code (0 ok, 1 run failure, 2 usage, 3 input error).
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <string>
 
@@ -29,5 +30,12 @@ struct CommandRegistrar {
     commands()[name] = Command{summary, fn};
   }
 };
+
+// True when writing `output` would replace `input` (the same file by another name too):
+// `arfds codegen d.yaml --out d.yaml` replaced the diagram with C++.
+inline bool replaces_input(const std::string& output, const std::string& input) {
+  std::error_code ec;
+  return std::filesystem::equivalent(output, input, ec) && !ec;
+}
 
 }  // namespace arfds::app

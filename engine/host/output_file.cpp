@@ -8,12 +8,25 @@
 #include <mutex>
 
 #include "engine/kernel/error.hpp"
+#include "engine/kernel/input_file.hpp"
 
 namespace arfds {
 
 // ---- AtomicFile -------------------------------------------------------------
 
 AtomicFile::AtomicFile(std::filesystem::path final_path) : final_(std::move(final_path)) {
+  // The rename replaces what is at the path: through a symbolic link its target is written
+  // (not the link replaced by a file), and only a regular file is ever replaced. Run as
+  // root, `arfds diagram -o /dev/full` replaced the device with a text file.
+  std::error_code ec;
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(final_, ec))) {
+    const auto target = std::filesystem::weakly_canonical(final_, ec);
+    if (!ec) final_ = target;
+  }
+  const auto st = std::filesystem::status(final_, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    throw RunError("cannot write '" + final_.string() + "': " + input_file_problem(final_.string()) +
+                   " (only a regular file is replaced)");
   partial_ = final_;
   partial_ += ".partial";
   f_ = std::fopen(partial_.c_str(), "wb");

@@ -366,6 +366,19 @@ std::vector<std::pair<std::string, double>> ScenarioRun::changed_params() const 
 void ScenarioRun::apply_switch_parameters() {
   RunOptions& o = sim_.options();
   const RunOptionParams& m = diagram().run_option_params();
+  // A --set of a run option's parameter that the script's own option then overrides was
+  // dropped silently (and listed as applied in the manifest): say which wins.
+  auto overrides_set = [&](std::uint32_t id, bool given, const char* option) {
+    if (!given || !hooks_) return;
+    for (const auto& sp : hooks_->set_params)
+      if (diagram().find_param(sp.name) == std::optional<std::uint32_t>(id))
+        throw RunError("--set " + sp.name + "=" + sp.given + ": run '" + name_ + "' sets " + option +
+                       " itself, which would override it; change it in the script, or drop the --set");
+  };
+  if (auto id = m.steps_per_second) overrides_set(*id, steps_per_second_.has_value(), "steps_per_second");
+  if (auto id = m.scheme) overrides_set(*id, scheme_.has_value(), "scheme");
+  if (auto id = m.predictor_only) overrides_set(*id, predictor_only_.has_value(), "predictor_only");
+  if (auto id = m.t0) overrides_set(*id, t0_.has_value(), "t0");
   if (auto id = m.steps_per_second) {
     if (steps_per_second_) sim_.set_param(*id, *steps_per_second_);
     o.steps_per_second = sim_.param(*id);

@@ -98,7 +98,10 @@ CompiledTapeFn find_compiled_tape(const std::vector<LoweredOp>& ops) {
 std::string compiled_tapes_source(const std::vector<std::vector<LoweredOp>>& tapes,
                                   const std::string& what) {
   std::ostringstream o;
-  o << "// Generated from " << what << " by `arfds codegen` (or the build's arfds_codegen): do not edit.\n"
+  std::string shown = what;  // a newline in the path would end the comment: stray code after it
+  for (char& c : shown)
+    if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+  o << "// Generated from " << shown << " by `arfds codegen` (or the build's arfds_codegen): do not edit.\n"
     << "// The pass plan's runs of lowered blocks as straight-line code (engine/kernel/compiled_tapes.hpp).\n"
     << "// A run uses its function only when its operations equal the table beside it exactly.\n"
     << "#include \"engine/kernel/compiled_tapes.hpp\"\n\n"

@@ -15,6 +15,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "engine/kernel/input_file.hpp"
 #include "report/src/json_lite.hpp"
 
 namespace fs = std::filesystem;
@@ -351,6 +352,18 @@ void load_steps(const fs::path& file, RunData& run) {
 RunData load_run(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw ReportError(dir.string() + ": error: not a run folder");
+  // The run's files as a run writes them: regular files. A FIFO there was read for ever and
+  // /dev/zero (a link to it) until memory ran out; an empty folder made an empty report.
+  bool any = false;
+  for (const char* f : {"manifest.json", "steps.f64", "record.csv", "events.jsonl"}) {
+    const fs::path p = dir / f;
+    const std::string what = input_file_problem(p.string());
+    if (what == "no such file") continue;
+    if (!what.empty()) throw ReportError(p.string() + ": error: " + what);
+    any = true;
+  }
+  if (!any)
+    throw ReportError(dir.string() + ": error: not a run folder (no manifest.json, record.csv, steps.f64 or events.jsonl)");
   RunData run;
   run.dir = dir;
   run.name = fs::absolute(dir).lexically_normal().filename().string();

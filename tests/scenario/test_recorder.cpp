@@ -51,12 +51,14 @@ TEST_CASE("an output file appears only when committed", "[recorder]") {
   // A commit that cannot rename (a folder is in the way) says why; the removal of the
   // partial file after it used to overwrite the reason with "Success".
   const auto blocked = w.dir / "y.csv";
-  std::filesystem::create_directories(blocked / "sub");
   AtomicFile c(blocked);
   c.write("lost\n");
+  std::filesystem::create_directories(blocked / "sub");  // in the way after the file was opened
   CHECK_THROWS_WITH(c.commit(), Catch::Contains("cannot finish") && Catch::Contains("Is a directory") &&
                                     !Catch::Contains("Success"));
   CHECK_FALSE(std::filesystem::exists(w.dir / "y.csv.partial"));
+  // In the way already: refused before anything is written.
+  CHECK_THROWS_WITH(AtomicFile(blocked), Catch::Contains("a directory, not a file (only a regular file is replaced)"));
 }
 
 TEST_CASE("two live runs cannot write into one folder; one after the other can", "[recorder]") {

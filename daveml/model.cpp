@@ -21,6 +21,16 @@
 namespace arfds::daveml {
 namespace {
 
+// One level deeper for the life of a recursive call (MathML, initialValue arithmetic),
+// whose callers refuse to go past their limit.
+struct Nesting {
+  int& depth;
+  explicit Nesting(int& d) : depth(++d) {}
+  ~Nesting() { --depth; }
+  Nesting(const Nesting&) = delete;
+  Nesting& operator=(const Nesting&) = delete;
+};
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The element's local name (a MathML prefix such as `mml:` dropped).
@@ -165,11 +175,7 @@ class Reader {
         too_deep = true;
         return std::nullopt;
       }
-      struct Nest {
-        int& d;
-        explicit Nest(int& x) : d(++x) {}
-        ~Nest() { --d; }
-      } nest(depth);
+      const Nesting nest(depth);
       if (s[i] == '-' || s[i] == '+') {
         const char op = s[i++];
         const auto v = factor();
@@ -255,11 +261,7 @@ const Bin kCompare[] = {{"lt", OpCode::Lt, "<"}, {"leq", OpCode::Le, "<="}, {"gt
 std::string Reader::compile(const pugi::xml_node& n, std::vector<Op>& ops) {
   if (math_depth_ >= kMaxMathDepth)
     fail(n, "MathML nested deeper than " + std::to_string(kMaxMathDepth) + " levels");
-  struct Nest {
-    int& d;
-    explicit Nest(int& x) : d(++x) {}
-    ~Nest() { --d; }
-  } nest(math_depth_);
+  const Nesting nest(math_depth_);
   const std::string tag = local(n);
   if (tag == "math") {
     pugi::xml_node only;

@@ -95,12 +95,7 @@ std::unique_ptr<PyRun> make_run(PyModel& m, std::optional<std::string> name, std
                               std::string(pyb::str(v.get_type().attr("__name__"))));
       if (!m.diagram->find_param(pn) && !m.diagram->find_signal(pn))
         throw pyb::key_error("unknown parameter '" + pn + "' in model '" + m.diagram->name() + "'");
-      const double d = PyFloat_AsDouble(v.ptr());  // an int past 1.8e308 (2**2000) sets OverflowError
-      if (d == -1.0 && PyErr_Occurred()) {
-        PyErr_Clear();
-        throw pyb::value_error("params['" + pn + "'] is too large for a double");
-      }
-      r->set(pn, d);
+      r->set(pn, arfds::py::number_as_double(v, "params['" + pn + "']"));
     }
   }
   if (out) r->set_output(std::filesystem::absolute(*out).string());

@@ -100,12 +100,21 @@ namespace {
 double finite_arg(pyb::handle v, const std::string& what) {
   if (!PyFloat_Check(v.ptr()) && !PyLong_Check(v.ptr()) && !PyBool_Check(v.ptr()))
     throw pyb::type_error(what + " must be a number, not " + std::string(pyb::str(v.get_type().attr("__name__"))));
-  const double d = v.cast<double>();
+  const double d = number_as_double(v, what);
   if (!std::isfinite(d)) throw pyb::value_error(what + " must be finite, not " + std::string(pyb::str(v)));
   return d;
 }
 
 }  // namespace
+
+double number_as_double(pyb::handle v, const std::string& what) {
+  const double d = PyFloat_AsDouble(v.ptr());  // an int past 1.8e308 (2**2000) sets OverflowError
+  if (d == -1.0 && PyErr_Occurred()) {
+    PyErr_Clear();
+    throw pyb::value_error(what + " is too large for a double");
+  }
+  return d;
+}
 
 PyRun::PyRun(std::shared_ptr<const Diagram> d, std::string name)
     : run_(std::make_unique<ScenarioRun>(std::move(d), std::move(name))) {
@@ -129,7 +138,7 @@ PyRun::PyRun(std::shared_ptr<const Diagram> d, std::string name)
 PyRun::~PyRun() = default;
 
 ScenarioRun* PyRun::mine(const char* method) const {
-  if (flying_.load() && flyer_.load() != std::this_thread::get_id())
+  if (flying_.load() && !commanding())
     throw RunError("run '" + run_->name() + "' is flying in another thread: " + method +
                    "() would use it under the flight (call it from the run's commands, or after go() returns)");
   return run_.get();

@@ -19,6 +19,10 @@ namespace arfds::py {
 
 namespace pyb = pybind11;
 
+// A Python float or int as a double; ValueError "WHAT is too large for a double" for an
+// int past the largest double (pybind11's own cast raised a RuntimeError naming nothing).
+double number_as_double(pyb::handle v, const std::string& what);
+
 class PyRun {
  public:
   PyRun(std::shared_ptr<const Diagram> d, std::string name);

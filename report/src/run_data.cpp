@@ -357,9 +357,9 @@ RunData load_run(const fs::path& dir) {
   bool any = false;
   for (const char* f : {"manifest.json", "steps.f64", "record.csv", "events.jsonl"}) {
     const fs::path p = dir / f;
-    const std::string what = input_file_problem(p.string());
-    if (what == "no such file") continue;
-    if (!what.empty()) throw ReportError(p.string() + ": error: " + what);
+    if (!fs::exists(p, ec)) continue;
+    if (const std::string what = input_file_problem(p.string()); !what.empty())
+      throw ReportError(p.string() + ": error: " + what);
     any = true;
   }
   if (!any)
